@@ -1,0 +1,7 @@
+set(classes
+  vtkRateOfStrainTensor
+  vtkTensorInvariants)
+vtk_module_add_module(TensorScope::FiltersCore
+  CLASSES ${classes}
+  SOURCES tsFilterSupport.cxx
+  NOWRAP_HEADERS tsFilterSupport.h)

@@ -1,0 +1,174 @@
+#include "tsFilterSupport.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkSMPTools.h"
+#include "vtkStructuredGrid.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace tensorscope
+{
+
+std::string InputArrayName(vtkAlgorithm* algorithm, int idx)
+{
+  vtkInformation* info = algorithm->GetInputArrayInformation(idx);
+  if (info && info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    return info->Get(vtkDataObject::FIELD_NAME());
+  }
+  if (info && info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    return std::string("(active ") +
+      vtkDataSetAttributes::GetAttributeTypeAsString(info->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE())) +
+      ")";
+  }
+  return "(unnamed)";
+}
+
+const char* AssociationName(int association)
+{
+  return association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point";
+}
+
+std::string CheckNotEmpty(vtkDataSet* input)
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return "the input data set is empty (it has no points)";
+  }
+  return {};
+}
+
+std::string CheckVolumetric(vtkDataSet* input)
+{
+  int dims[3] = { 0, 0, 0 };
+  bool structured = false;
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    image->GetDimensions(dims);
+    structured = true;
+  }
+  else if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rect->GetDimensions(dims);
+    structured = true;
+  }
+  else if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    grid->GetDimensions(dims);
+    structured = true;
+  }
+  std::ostringstream msg;
+  if (structured)
+  {
+    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+    {
+      const int d = (dims[0] > 1) + (dims[1] > 1) + (dims[2] > 1);
+      msg << "the input is a " << d << "D grid (dimensions " << dims[0]
+          << " x " << dims[1] << " x " << dims[2]
+          << "); derivatives in three directions need a 3D grid with at least 2 points per axis";
+    }
+    return msg.str();
+  }
+  if (input->GetNumberOfCells() == 0)
+  {
+    msg << "the input " << input->GetClassName() << " has " << input->GetNumberOfPoints()
+        << " points but no cells; derivatives need volumetric (3D) cells";
+    return msg.str();
+  }
+  vtkNew<vtkCellTypes> types;
+  input->GetCellTypes(types);
+  int maxDimension = 0;
+  for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+  {
+    maxDimension = std::max(maxDimension, vtkCellTypes::GetDimension(types->GetCellType(i)));
+  }
+  if (maxDimension < 3)
+  {
+    msg << "the input " << input->GetClassName() << " has only " << maxDimension
+        << "D cells; derivatives in three directions need volumetric (3D) cells";
+  }
+  return msg.str();
+}
+
+std::string CheckArray(
+  vtkDataArray* array, const std::string& name, const char* association, const int* allowed)
+{
+  std::ostringstream msg;
+  if (!array)
+  {
+    msg << "no " << association << " data array " << name << " in the input";
+    return msg.str();
+  }
+  const int nc = array->GetNumberOfComponents();
+  for (const int* a = allowed; *a; ++a)
+  {
+    if (*a == nc)
+    {
+      return {};
+    }
+  }
+  msg << "input array " << name << " has " << nc << " component" << (nc == 1 ? "" : "s")
+      << "; expected ";
+  for (const int* a = allowed; *a; ++a)
+  {
+    msg << (a == allowed ? "" : (a[1] ? ", " : " or ")) << *a;
+  }
+  return msg.str();
+}
+
+std::string CheckFinite(vtkDataArray* array, const std::string& name)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  const int nc = array->GetNumberOfComponents();
+  std::atomic<vtkIdType> count{ 0 };
+  std::atomic<vtkIdType> first{ std::numeric_limits<vtkIdType>::max() };
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double tuple[9];
+    std::vector<double> wide(nc > 9 ? nc : 0);
+    double* t = nc > 9 ? wide.data() : tuple;
+    vtkIdType localCount = 0, localFirst = std::numeric_limits<vtkIdType>::max();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      array->GetTuple(i, t);
+      for (int c = 0; c < nc; ++c)
+      {
+        if (!std::isfinite(t[c]))
+        {
+          ++localCount;
+          localFirst = std::min(localFirst, i);
+          break;
+        }
+      }
+    }
+    count += localCount;
+    vtkIdType current = first.load();
+    while (localFirst < current && !first.compare_exchange_weak(current, localFirst))
+    {
+    }
+  });
+  if (count == 0)
+  {
+    return {};
+  }
+  std::ostringstream msg;
+  msg << "input array " << name << " has " << count.load()
+      << " tuple(s) with NaN or Inf values (first at tuple " << first.load() << ")";
+  return msg.str();
+}
+
+} // namespace tensorscope

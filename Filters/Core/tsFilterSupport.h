@@ -1,0 +1,49 @@
+/**
+ * @file tsFilterSupport.h
+ * @brief Input validation shared by TensorScope filters: the checks behind
+ * their error messages (empty input, missing or malformed arrays, non-finite
+ * values, grids that are not volumetric).
+ *
+ * Each check returns an empty string when the input is fine and otherwise a
+ * sentence naming the problem, which the filter passes to vtkErrorMacro.
+ */
+#ifndef tsFilterSupport_h
+#define tsFilterSupport_h
+
+#include "TensorScopeFiltersCoreModule.h"
+
+#include <string>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkDataSet;
+class vtkInformationVector;
+
+namespace tensorscope
+{
+
+/// Human-readable name of input array @p idx of @p algorithm (its FIELD_NAME,
+/// or its attribute type when it was selected by attribute).
+TENSORSCOPEFILTERSCORE_EXPORT std::string InputArrayName(vtkAlgorithm* algorithm, int idx);
+
+/// "point" or "cell" for a vtkDataObject::FieldAssociations value.
+TENSORSCOPEFILTERSCORE_EXPORT const char* AssociationName(int association);
+
+/// Error if the data set has no points.
+TENSORSCOPEFILTERSCORE_EXPORT std::string CheckNotEmpty(vtkDataSet* input);
+
+/// Error unless the data set has 3D cells (or is a grid of dimension 3):
+/// derivatives in all three directions need volumetric cells.
+TENSORSCOPEFILTERSCORE_EXPORT std::string CheckVolumetric(vtkDataSet* input);
+
+/// Error if @p array is null (missing) or its component count is not one of
+/// @p allowed (a list terminated by 0).
+TENSORSCOPEFILTERSCORE_EXPORT std::string CheckArray(vtkDataArray* array, const std::string& name,
+  const char* association, const int* allowedComponents);
+
+/// Error if @p array holds NaN or Inf values; names how many and the first.
+TENSORSCOPEFILTERSCORE_EXPORT std::string CheckFinite(vtkDataArray* array, const std::string& name);
+
+} // namespace tensorscope
+
+#endif

@@ -1,0 +1,10 @@
+# Header-only, VTK-free C++17 on Eigen. Unit tests: Testing/Core (also
+# buildable on their own, e.g. under sanitizers).
+vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 FORWARD_VERSION_REQ MINOR)
+vtk_module_add_module(TensorScope::Math HEADER_ONLY
+  HEADERS
+    tsAnalyticFlows.h
+    tsSullivanVortex.h
+    tsSymmetricTensor.h
+    tsTensorInvariants.h)
+vtk_module_link(TensorScope::Math INTERFACE Eigen3::Eigen)

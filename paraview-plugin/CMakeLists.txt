@@ -1,0 +1,6 @@
+# The TensorScope ParaView plugin packages the already built TensorScope
+# modules (client-server wrapped here) with their server-manager XML.
+paraview_add_plugin(TensorScope
+  VERSION            "${PROJECT_VERSION}"
+  MODULES            TensorScope::FiltersCore TensorScope::FiltersSources
+  SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml)
