@@ -1,1 +1,1 @@
-# CLI
+add_subdirectory(tensorscope)

@@ -1,1 +1,212 @@
-<ServerManagerConfiguration></ServerManagerConfiguration>
+<ServerManagerConfiguration>
+  <!--
+    TensorScope filters: from flow to tensors (thesis 6.4.1) and the tensor
+    invariants used by the topology filters (thesis 2.2, 6.1). One proxy per
+    VTK class. Both accept any vtkDataSet; composite inputs (multiblock,
+    partitioned) are processed block by block by the pipeline.
+  -->
+  <ProxyGroup name="filters">
+
+    <!-- ================================================================ -->
+    <SourceProxy name="RateOfStrainTensor" class="vtkRateOfStrainTensor"
+                 label="Rate Of Strain Tensor">
+      <Documentation short_help="Rate-of-strain tensor, vorticity and divergence of a velocity field."
+                     long_help="Computes the rate-of-strain tensor S = (grad u + grad u^T) / 2 of a velocity field (thesis 6.4.1), optionally its deviator, the vorticity and the divergence.">
+        Computes, from a 3-component velocity array u (point or cell data),
+        the rate-of-strain tensor S = (grad u + (grad u)^T) / 2 of thesis
+        section 6.4.1, the time rate of angular deformation, stored as a
+        9-component row-major array (the active tensors of the output).
+        Gradients are those of vtkGradientFilter (central differences in the
+        interior of structured grids). Optionally the filter also outputs the
+        deviator S - trace(S)/3 I, the vorticity vector curl u and the
+        divergence div u = trace(S). The input array may instead be a general
+        3x3 tensor (9 components) read as a velocity gradient, or a symmetric
+        tensor (6 components XX, YY, ZZ, XY, YZ, XZ); the output is then its
+        symmetric part. In parallel the filter asks for one extra ghost level
+        so that gradients at piece boundaries equal those of a serial run.
+        The input must be volumetric (a 3D grid or 3D cells) when the array
+        is a velocity; empty inputs, missing arrays, other component counts
+        and NaN/Inf values are rejected with an error.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any-except-field"
+                          number_of_components="3,6,9" />
+        <Documentation>
+          The data set holding the velocity (any vtkDataSet; composite data
+          is processed block by block).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputVectors"
+                            label="Vectors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Vectors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The velocity array u: a point or cell array with 3 components
+          (default: the active point vectors). A 9-component array is read as
+          the velocity gradient (row-major, G_ij = du_i/dx_j) and a
+          6-component array as an already symmetric tensor (XX, YY, ZZ, XY,
+          YZ, XZ); no differentiation happens then. The outputs have the
+          association of this array.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ResultArrayName"
+                            command="SetResultArrayName"
+                            number_of_elements="1"
+                            default_values="RateOfStrain">
+        <Documentation>
+          Name of the output rate-of-strain array S (9 components, row-major;
+          default "RateOfStrain"). The deviator, when computed, is named
+          "&lt;ResultArrayName&gt;Deviator".
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ComputeDeviator"
+                         command="SetComputeDeviator"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also output the deviator S - trace(S)/3 I, on which tensor topology
+          is computed (thesis 2.2.1), as "&lt;ResultArrayName&gt;Deviator"
+          (default off). For incompressible flow S is traceless already.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeVorticity"
+                         command="SetComputeVorticity"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also output the vorticity vector curl u, the antisymmetric part of
+          the velocity gradient, as "Vorticity" (default on).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeDivergence"
+                         command="SetComputeDivergence"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also output the divergence div u = trace(S) as "Divergence" (default
+          on); zero for an incompressible flow up to discretization error.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="TensorInvariants" class="vtkTensorInvariants"
+                 label="Tensor Invariants">
+      <Documentation short_help="Eigenvalues, eigenvectors and invariants of a symmetric tensor field."
+                     long_help="Computes the eigen-decomposition of the symmetric part of a tensor field and its invariants: trace, magnitudes, mode (eq. 2.18), lune coordinates (6.1.1), tensor-type angle (eq. 5.1), discriminant (eq. 2.22) and linear/planar/neutral class (2.2.1).">
+        Reads a tensor array (point or cell data; 9 components row-major as
+        VTK stores tensors, or 6 components in ParaView's symmetric order XX,
+        YY, ZZ, XY, YZ, XZ) and adds, for its symmetric part T:
+        "Eigenvalues" (lambda1 &gt;= lambda2 &gt;= lambda3) and the unit
+        "MajorEigenvector", "MediumEigenvector", "MinorEigenvector" (a
+        right-handed frame); "Trace", "Magnitude" ||T|| and
+        "DeviatorMagnitude"; "Mode", the skewness of the eigenvalues of
+        eq. 2.18 (+1 linear degenerate, 0 neutral, -1 planar degenerate);
+        "LuneRho", "LuneTheta", "LunePhi", the eigenvalue-manifold
+        coordinates of section 6.1.1; "LPTypeAngle"
+        t = 2 atan((lambda1 - lambda2) / (lambda2 - lambda3)) - pi/2 of
+        eq. 5.1; "Discriminant" of the deviator, eq. 2.22, zero exactly at
+        degenerate tensors; "DeviatorDeterminant", zero on the neutral
+        surface; and "TensorClass" (0 neutral, 1 linear, 2 planar: the sign
+        of the deviator's medium eigenvalue, section 2.2.1). The eigen-solver
+        stays accurate at and near repeated eigenvalues, and the result does
+        not depend on the number of threads. Empty inputs, missing arrays,
+        other component counts and NaN/Inf values are rejected with an
+        error.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any-except-field"
+                          number_of_components="6,9" />
+        <Documentation>
+          The data set holding the tensor field (any vtkDataSet; composite
+          data is processed block by block).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputTensors"
+                            label="Tensors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The tensor array: a point or cell array with 9 components
+          (row-major) or 6 components (XX, YY, ZZ, XY, YZ, XZ); default the
+          active point tensors, e.g. the RateOfStrain output of Rate Of
+          Strain Tensor. Only its symmetric part is used. The outputs have
+          the association of this array.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ComputeEigenvectors"
+                         command="SetComputeEigenvectors"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Output the three eigenvector arrays MajorEigenvector,
+          MediumEigenvector and MinorEigenvector, unit vectors forming a
+          right-handed frame (default on). The eigenvalues are always output.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeLuneCoordinates"
+                         command="SetComputeLuneCoordinates"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Output the eigenvalue-manifold coordinates of thesis section 6.1.1
+          (default on): LuneRho, the magnitude; LuneTheta, -1 linear
+          degenerate, 0 neutral, +1 planar degenerate; LunePhi, -1 / +1
+          isotropic contraction / expansion, 0 traceless.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NeutralTolerance"
+                            command="SetNeutralTolerance"
+                            number_of_elements="1"
+                            default_values="1e-6">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Relative tolerance of the neutral class in TensorClass (default
+          1e-6): a tensor is neutral when |(lambda1 - lambda2) - (lambda2 -
+          lambda3)| &lt;= NeutralTolerance (lambda1 - lambda3); isotropic
+          tensors are always neutral. Values are clamped to [0, 1].
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

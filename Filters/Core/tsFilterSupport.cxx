@@ -12,6 +12,8 @@
 #include "vtkRectilinearGrid.h"
 #include "vtkSMPTools.h"
 #include "vtkStructuredGrid.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <atomic>
@@ -90,12 +92,22 @@ std::string CheckVolumetric(vtkDataSet* input)
         << " points but no cells; derivatives need volumetric (3D) cells";
     return msg.str();
   }
-  vtkNew<vtkCellTypes> types;
-  input->GetCellTypes(types);
   int maxDimension = 0;
-  for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
   {
-    maxDimension = std::max(maxDimension, vtkCellTypes::GetDimension(types->GetCellType(i)));
+    vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
+    for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+    {
+      maxDimension = std::max(maxDimension, vtkCellTypes::GetDimension(types->GetValue(i)));
+    }
+  }
+  else
+  {
+    const vtkIdType cells = input->GetNumberOfCells();
+    for (vtkIdType i = 0; i < cells && maxDimension < 3; ++i)
+    {
+      maxDimension = std::max(maxDimension, vtkCellTypes::GetDimension(input->GetCellType(i)));
+    }
   }
   if (maxDimension < 3)
   {

@@ -1,0 +1,20 @@
+# The `tensorscope` command-line program.
+add_executable(tensorscope
+  main.cxx
+  tsCommandLine.cxx
+  tsAnalyzeJob.cxx
+  tsProgressBar.cxx
+  tsPicture.cxx)
+target_link_libraries(tensorscope PRIVATE
+  TensorScope::FiltersCore
+  TensorScope::FiltersSources
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
+  VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::RenderingAnnotation VTK::InteractionStyle)
+target_compile_options(tensorscope PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+target_compile_definitions(tensorscope PRIVATE TENSORSCOPE_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS tensorscope MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+install(TARGETS tensorscope RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,560 @@
+#include "tsAnalyzeJob.h"
+
+#include "tsPicture.h"
+#include "tsProgressBar.h"
+
+#include "vtkABCFlowSource.h"
+#include "vtkBenardConvectionSource.h"
+#include "vtkRateOfStrainTensor.h"
+#include "vtkSullivanVortexSource.h"
+#include "vtkTensorInvariants.h"
+#include "vtkTornadoSource.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDataSet.h"
+#include "vtkExodusIIReader.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkXMLDataObjectWriter.h"
+#include "vtkXMLMultiBlockDataWriter.h"
+#include "vtkXMLPartitionedDataSetCollectionWriter.h"
+#include "vtkXMLPartitionedDataSetWriter.h"
+#include "vtkXMLGenericDataObjectReader.h"
+#include "vtkXMLWriterBase.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+namespace tensorscope::cli
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+/// Collects the ErrorEvents of the algorithms it watches (instead of VTK's
+/// output window) so that the program reports them in its own words.
+class ErrorCollector
+{
+public:
+  ErrorCollector()
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
+      static_cast<ErrorCollector*>(self)->Messages.emplace_back(
+        message ? static_cast<const char*>(message) : "unknown error");
+    });
+  }
+  void Watch(vtkObject* object) { object->AddObserver(vtkCommand::ErrorEvent, this->Callback); }
+  bool Empty() const { return this->Messages.empty(); }
+  std::string Text() const
+  {
+    std::string text;
+    for (const auto& m : this->Messages)
+    {
+      // Drop VTK's "ERROR: In file, line ... vtkClass (0x...): " prefix.
+      std::string line = m;
+      const auto pos = line.find("): ");
+      if (line.rfind("ERROR:", 0) == 0 && pos != std::string::npos)
+      {
+        line = line.substr(pos + 3);
+      }
+      while (!line.empty() && (line.back() == '\n' || line.back() == ' '))
+      {
+        line.pop_back();
+      }
+      text += (text.empty() ? "" : "\n  ") + line;
+    }
+    return text;
+  }
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+  std::vector<std::string> Messages;
+};
+
+/// Calls @p f on every non-empty leaf data set of @p data.
+void ForEachDataSet(vtkDataObject* data, const std::function<void(vtkDataSet*)>& f)
+{
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it =
+      vtk::TakeSmartPointer(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        if (ds->GetNumberOfPoints() > 0)
+        {
+          f(ds);
+        }
+      }
+    }
+  }
+  else if (auto* ds = vtkDataSet::SafeDownCast(data))
+  {
+    f(ds);
+  }
+}
+
+vtkDataSet* FirstDataSet(vtkDataObject* data)
+{
+  vtkDataSet* first = nullptr;
+  ForEachDataSet(data, [&](vtkDataSet* ds) {
+    if (!first)
+    {
+      first = ds;
+    }
+  });
+  return first;
+}
+
+struct ArrayChoice
+{
+  std::string Name;
+  int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  int Components = 0;
+};
+
+std::string ListArrays(vtkDataSet* ds)
+{
+  std::ostringstream s;
+  auto list = [&](vtkDataSetAttributes* attributes, const char* where) {
+    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+    {
+      vtkDataArray* a = attributes->GetArray(i);
+      if (a && a->GetName())
+      {
+        s << (s.tellp() > 0 ? ", " : "") << a->GetName() << " (" << where << ", "
+          << a->GetNumberOfComponents() << ")";
+      }
+    }
+  };
+  list(ds->GetPointData(), "point");
+  list(ds->GetCellData(), "cell");
+  return s.tellp() > 0 ? s.str() : "none";
+}
+
+/// Finds the array to analyze; an empty Name plus @p error on failure.
+ArrayChoice ChooseArray(vtkDataSet* ds, const std::string& requested, std::string& error)
+{
+  ArrayChoice choice;
+  auto take = [&](vtkDataArray* a, int association) {
+    choice.Name = a->GetName() ? a->GetName() : "";
+    choice.Association = association;
+    choice.Components = a->GetNumberOfComponents();
+  };
+  if (!requested.empty())
+  {
+    if (vtkDataArray* a = ds->GetPointData()->GetArray(requested.c_str()))
+    {
+      take(a, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    }
+    else if (vtkDataArray* c = ds->GetCellData()->GetArray(requested.c_str()))
+    {
+      take(c, vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    }
+    else
+    {
+      error = "no point or cell array named '" + requested + "'; arrays: " + ListArrays(ds);
+      return {};
+    }
+  }
+  else
+  {
+    // Active vectors, then any 3-component array, then any tensor array.
+    vtkDataArray* vectors = ds->GetPointData()->GetVectors();
+    if (vectors && vectors->GetName())
+    {
+      take(vectors, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    }
+    for (int wanted : { 3, 9, 6 })
+    {
+      for (auto association :
+        { vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataObject::FIELD_ASSOCIATION_CELLS })
+      {
+        vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS
+          ? static_cast<vtkDataSetAttributes*>(ds->GetPointData())
+          : static_cast<vtkDataSetAttributes*>(ds->GetCellData());
+        for (int i = 0; i < attributes->GetNumberOfArrays() && choice.Name.empty(); ++i)
+        {
+          vtkDataArray* a = attributes->GetArray(i);
+          if (a && a->GetName() && a->GetNumberOfComponents() == wanted)
+          {
+            take(a, association);
+          }
+        }
+      }
+    }
+    if (choice.Name.empty())
+    {
+      error = "no velocity (3-component) or tensor (6/9-component) array found; arrays: " +
+        ListArrays(ds) + ". Choose one with --array NAME";
+      return {};
+    }
+  }
+  if (choice.Components != 3 && choice.Components != 6 && choice.Components != 9)
+  {
+    std::ostringstream s;
+    s << "array '" << choice.Name << "' has " << choice.Components
+      << " components; expected 3 (a velocity) or 6/9 (a tensor)";
+    error = s.str();
+    return {};
+  }
+  return choice;
+}
+
+/// Reader for @p file chosen by its extension (nullptr: unknown format).
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& file)
+{
+  std::string ext = fs::path(file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  if (ext == ".vtk")
+  {
+    auto r = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+    r->SetFileName(file.c_str());
+    r->ReadAllScalarsOn();
+    r->ReadAllVectorsOn();
+    r->ReadAllTensorsOn();
+    r->ReadAllFieldsOn();
+    return r;
+  }
+  if (ext == ".ex2" || ext == ".exo" || ext == ".e" || ext == ".g" || ext == ".exii")
+  {
+    auto r = vtkSmartPointer<vtkExodusIIReader>::New();
+    r->SetFileName(file.c_str());
+    r->UpdateInformation();
+    r->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
+    r->SetAllArrayStatus(vtkExodusIIReader::ELEM_BLOCK, 1);
+    return r;
+  }
+  if (ext.size() >= 3 && (ext.rfind(".vt", 0) == 0 || ext.rfind(".pvt", 0) == 0))
+  {
+    auto r = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    r->SetFileName(file.c_str());
+    return r;
+  }
+  return nullptr;
+}
+
+/// A copy of @p tree without its empty branches (children that hold no data
+/// set at all). VTK 9.2's vtkXMLMultiBlockDataWriter fails on a multiblock with
+/// an empty child multiblock, which is how vtkExodusIIReader reports absent
+/// face, edge and set blocks.
+vtkSmartPointer<vtkMultiBlockDataSet> PruneEmptyBranches(vtkMultiBlockDataSet* tree)
+{
+  auto pruned = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  for (unsigned int i = 0; i < tree->GetNumberOfBlocks(); ++i)
+  {
+    vtkDataObject* child = tree->GetBlock(i);
+    vtkSmartPointer<vtkDataObject> kept = child;
+    if (auto* branch = vtkMultiBlockDataSet::SafeDownCast(child))
+    {
+      auto sub = PruneEmptyBranches(branch);
+      kept = sub->GetNumberOfBlocks() > 0 ? sub : nullptr;
+    }
+    if (!kept)
+    {
+      continue;
+    }
+    const unsigned int index = pruned->GetNumberOfBlocks();
+    pruned->SetBlock(index, kept);
+    if (tree->HasMetaData(i))
+    {
+      pruned->GetMetaData(index)->Copy(tree->GetMetaData(i));
+    }
+  }
+  return pruned;
+}
+
+/// XML writer for @p data's type (nullptr: none).
+vtkSmartPointer<vtkXMLWriterBase> MakeWriter(vtkDataObject* data)
+{
+  if (vtkMultiBlockDataSet::SafeDownCast(data))
+  {
+    return vtkSmartPointer<vtkXMLMultiBlockDataWriter>::New();
+  }
+  if (vtkPartitionedDataSetCollection::SafeDownCast(data))
+  {
+    return vtkSmartPointer<vtkXMLPartitionedDataSetCollectionWriter>::New();
+  }
+  if (vtkPartitionedDataSet::SafeDownCast(data))
+  {
+    return vtkSmartPointer<vtkXMLPartitionedDataSetWriter>::New();
+  }
+  return vtk::TakeSmartPointer(vtkXMLDataObjectWriter::NewWriter(data->GetDataObjectType()));
+}
+
+vtkSmartPointer<vtkAlgorithm> MakeSource(const AnalyzeOptions& o, std::string& title)
+{
+  vtkSmartPointer<vtkAnalyticFlowSource> source;
+  if (o.Source == "sullivan" || o.Source == "twosullivan")
+  {
+    auto s = vtkSmartPointer<vtkSullivanVortexSource>::New();
+    if (o.Source == "twosullivan")
+    {
+      s->TwoVorticesOn();
+      s->SetVortexCenter(-2.0, 0.0);
+      s->SetSecondVortexCenter(2.0, 0.0);
+      s->SetBounds(-6.0, 6.0, -4.0, 4.0, 0.0, 4.0);
+      title = "Two Sullivan vortices";
+    }
+    else
+    {
+      title = "Sullivan vortex";
+    }
+    source = s;
+  }
+  else if (o.Source == "abc")
+  {
+    source = vtkSmartPointer<vtkABCFlowSource>::New();
+    title = "ABC flow";
+  }
+  else if (o.Source == "tornado")
+  {
+    source = vtkSmartPointer<vtkTornadoSource>::New();
+    title = "Crawfis tornado";
+  }
+  else
+  {
+    source = vtkSmartPointer<vtkBenardConvectionSource>::New();
+    title = "Rayleigh-Benard convection";
+  }
+  source->SetDimensions(o.Dimensions, o.Dimensions, o.Dimensions);
+  return source;
+}
+
+/// Summary statistics over all blocks.
+std::string Summarize(vtkDataObject* result, const std::string& title, const ArrayChoice& input,
+  bool velocity)
+{
+  vtkIdType points = 0, counts[3] = { 0, 0, 0 };
+  double maxDivergence = 0.0, sumDivergence2 = 0.0, maxStrain = 0.0;
+  double modeMin = 1.0, modeMax = -1.0;
+  vtkIdType blocks = 0;
+  ForEachDataSet(result, [&](vtkDataSet* ds) {
+    vtkDataSetAttributes* attributes = input.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? static_cast<vtkDataSetAttributes*>(ds->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(ds->GetPointData());
+    vtkDataArray* mode = attributes->GetArray("Mode");
+    vtkDataArray* cls = attributes->GetArray("TensorClass");
+    vtkDataArray* magnitude = attributes->GetArray("DeviatorMagnitude");
+    vtkDataArray* divergence = attributes->GetArray("Divergence");
+    if (!mode || !cls || !magnitude)
+    {
+      return;
+    }
+    ++blocks;
+    const vtkIdType n = mode->GetNumberOfTuples();
+    points += n;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const int c = static_cast<int>(cls->GetComponent(i, 0));
+      counts[c < 0 || c > 2 ? 0 : c]++;
+      modeMin = std::min(modeMin, mode->GetComponent(i, 0));
+      modeMax = std::max(modeMax, mode->GetComponent(i, 0));
+      maxStrain = std::max(maxStrain, magnitude->GetComponent(i, 0));
+      if (divergence)
+      {
+        const double d = divergence->GetComponent(i, 0);
+        maxDivergence = std::max(maxDivergence, std::abs(d));
+        sumDivergence2 += d * d;
+      }
+    }
+  });
+  std::ostringstream s;
+  const double total = points > 0 ? double(points) : 1.0;
+  s << "dataset:             " << title << "\n";
+  s << "input array:         " << input.Name << " (" << (velocity ? "velocity" : "tensor") << ", "
+    << (input.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point")
+    << " data)\n";
+  s << "blocks:              " << blocks << "\n";
+  s << "samples:             " << points << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line,
+    "linear / planar / neutral: %.1f%% / %.1f%% / %.1f%%\n", 100.0 * counts[1] / total,
+    100.0 * counts[2] / total, 100.0 * counts[0] / total);
+  s << line;
+  std::snprintf(line, sizeof line, "mode range:          [%+.4f, %+.4f]\n", modeMin, modeMax);
+  s << line;
+  std::snprintf(line, sizeof line, "max |deviator|:      %.6g\n", maxStrain);
+  s << line;
+  if (velocity)
+  {
+    std::snprintf(line, sizeof line,
+      "divergence:          max |div u| = %.3g, rms = %.3g (relative to max |dev S|: %.3g)\n",
+      maxDivergence, std::sqrt(sumDivergence2 / total),
+      maxStrain > 0 ? maxDivergence / maxStrain : 0.0);
+    s << line;
+  }
+  return s.str();
+}
+
+} // namespace
+
+int RunAnalyze(const AnalyzeOptions& o)
+{
+  ProgressBar progress(!o.Quiet);
+  ErrorCollector errors;
+
+  // ---- input
+  vtkSmartPointer<vtkAlgorithm> producer;
+  std::string title;
+  if (!o.Input.empty())
+  {
+    std::ifstream probe(o.Input, std::ios::binary);
+    if (!probe)
+    {
+      std::cerr << "tensorscope: cannot open input file '" << o.Input << "'\n";
+      return 2;
+    }
+    producer = MakeReader(o.Input);
+    if (!producer)
+    {
+      std::cerr << "tensorscope: unsupported file format '" << o.Input
+                << "' (XML .vt?/.pvt?, legacy .vtk and Exodus II .ex2/.exo/.e are read)\n";
+      return 2;
+    }
+    title = fs::path(o.Input).filename().string();
+  }
+  else
+  {
+    producer = MakeSource(o, title);
+  }
+  errors.Watch(producer);
+  progress.Watch(producer, o.Input.empty() ? "sampling " + o.Source : "reading");
+  producer->Update();
+  progress.Done();
+  vtkDataObject* data = producer->GetOutputDataObject(0);
+  vtkDataSet* first = data ? FirstDataSet(data) : nullptr;
+  if (!errors.Empty() || !first)
+  {
+    std::cerr << "tensorscope: cannot read '" << (o.Input.empty() ? o.Source : o.Input) << "'"
+              << (errors.Empty() ? ": it holds no data set with points" : ":\n  " + errors.Text())
+              << "\n";
+    return 2;
+  }
+
+  // ---- array
+  std::string problem;
+  const std::string requested = o.Array.empty() && o.Input.empty() ? "Velocity" : o.Array;
+  const ArrayChoice array = ChooseArray(first, requested, problem);
+  if (array.Name.empty())
+  {
+    std::cerr << "tensorscope: " << problem << "\n";
+    return 2;
+  }
+  const bool velocity = array.Components == 3;
+
+  // ---- rate of strain (velocity input) and invariants
+  vtkNew<vtkRateOfStrainTensor> strain;
+  vtkNew<vtkTensorInvariants> invariants;
+  errors.Watch(strain);
+  errors.Watch(invariants);
+  if (velocity)
+  {
+    strain->SetInputData(data);
+    strain->SetInputArrayToProcess(0, 0, 0, array.Association, array.Name.c_str());
+    progress.Watch(strain, "rate of strain");
+    invariants->SetInputConnection(strain->GetOutputPort());
+    invariants->SetInputArrayToProcess(0, 0, 0, array.Association, strain->GetResultArrayName());
+  }
+  else
+  {
+    invariants->SetInputData(data);
+    invariants->SetInputArrayToProcess(0, 0, 0, array.Association, array.Name.c_str());
+  }
+  progress.Watch(invariants, "tensor invariants");
+  invariants->Update();
+  progress.Done();
+  vtkDataObject* result = invariants->GetOutputDataObject(0);
+  if (!errors.Empty() || !result || !FirstDataSet(result))
+  {
+    std::cerr << "tensorscope: analysis failed:\n  " << errors.Text() << "\n";
+    return 1;
+  }
+
+  // ---- files
+  std::error_code ec;
+  fs::create_directories(o.OutputDirectory, ec);
+  if (ec)
+  {
+    std::cerr << "tensorscope: cannot create output folder '" << o.OutputDirectory
+              << "': " << ec.message() << "\n";
+    return 2;
+  }
+  vtkSmartPointer<vtkXMLWriterBase> typed = MakeWriter(result);
+  if (!typed)
+  {
+    std::cerr << "tensorscope: no XML writer for " << result->GetClassName() << "\n";
+    return 1;
+  }
+  const std::string dataFile =
+    (fs::path(o.OutputDirectory) / ("tensors." + std::string(typed->GetDefaultFileExtension())))
+      .string();
+  vtkSmartPointer<vtkDataObject> toWrite = result;
+  if (auto* tree = vtkMultiBlockDataSet::SafeDownCast(result))
+  {
+    toWrite = PruneEmptyBranches(tree);
+  }
+  typed->SetInputDataObject(toWrite);
+  typed->SetFileName(dataFile.c_str());
+  typed->SetDataModeToAppended();
+  typed->SetCompressorTypeToZLib();
+  errors.Watch(typed);
+  progress.Watch(typed, "writing");
+  const bool written = typed->Write() != 0;
+  progress.Done();
+  if (!errors.Empty() || !written)
+  {
+    std::cerr << "tensorscope: cannot write '" << dataFile << "': " << errors.Text() << "\n";
+    return 1;
+  }
+
+  const std::string summary = Summarize(result, title, array, velocity);
+  std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
+  std::cout << summary << "wrote:               " << dataFile << "\n";
+
+  // ---- picture
+  if (o.Picture)
+  {
+    PictureOptions picture;
+    picture.FileName = (fs::path(o.OutputDirectory) / "analysis.png").string();
+    picture.Size = o.PictureSize;
+    picture.SliceNormal = o.SliceNormal;
+    picture.Title = title + ": rate-of-strain mode, slice normal to " + o.SliceNormal;
+    if (!velocity)
+    {
+      picture.Title = title + ": tensor mode of '" + array.Name + "', slice normal to " +
+        o.SliceNormal;
+    }
+    const std::string failure = RenderModeSlice(result, picture);
+    if (!failure.empty())
+    {
+      std::cerr << "tensorscope: no picture: " << failure << "\n";
+      return 1;
+    }
+    std::cout << "wrote:               " << picture.FileName << "\n";
+  }
+  return 0;
+}
+
+} // namespace tensorscope::cli

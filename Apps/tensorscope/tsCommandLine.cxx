@@ -1,0 +1,181 @@
+#include "tsCommandLine.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace tensorscope::cli
+{
+
+std::string Usage()
+{
+  return R"(tensorscope - tensor-field analysis of flow data (TensorScope )" TENSORSCOPE_VERSION R"()
+
+Usage:
+  tensorscope [analyze] [options]
+  tensorscope --help | --version
+
+analyze (the default command) computes the rate-of-strain tensor of a velocity
+field (or takes a given 6/9-component tensor field), its eigenvalues,
+eigenvectors and invariants (mode, lune coordinates, LP-type angle,
+discriminant, linear/planar class), writes them as VTK XML files, prints a
+summary and renders a picture: a slice colored by the tensor mode (green
+linear, gray neutral, red planar). Without options it analyzes the built-in
+Sullivan vortex.
+
+Input (one of):
+  --source NAME     built-in dataset: sullivan (default), twosullivan, abc,
+                    tornado, benard
+  --input FILE      any file a VTK reader handles: XML (.vti .vtu .vts .vtr .vtp
+                    .vtm .pvti ...), legacy .vtk, Exodus II (.ex2 .exo .e)
+  --array NAME      the point or cell array to analyze: a 3-component velocity
+                    or a 6/9-component tensor (default: "Velocity" for built-in
+                    data; for files the active vectors, else the first
+                    3-component array, else the first tensor array)
+
+Options:
+  --dims N          samples per axis of a built-in dataset (default 64)
+  --out DIR         output folder (default ./tensorscope-output)
+  --slice AXIS      normal of the picture's slice: x, y (default) or z
+  --size WxH        picture size in pixels (default 1024x768)
+  --no-picture      do not render (no X display needed)
+  --quiet           no progress bar
+  -h, --help        this text
+  --version         the version
+
+Outputs in DIR: tensors.<ext> (input, RateOfStrain, Vorticity, Divergence and
+the invariants), analysis.png, summary.txt. Rendering needs an X display; on a
+headless machine run it under `xvfb-run -a`.
+
+Exit status: 0 on success, 1 on a failed analysis, 2 on bad usage or input.
+)";
+}
+
+namespace
+{
+ParseResult Fail(const std::string& message)
+{
+  ParseResult r;
+  r.What = ParseResult::Action::Exit;
+  r.ExitCode = 2;
+  r.Message = "tensorscope: " + message + "\nTry 'tensorscope --help'.";
+  return r;
+}
+}
+
+ParseResult Parse(int argc, char* argv[])
+{
+  ParseResult result;
+  AnalyzeOptions& o = result.Analyze;
+  int i = 1;
+  if (i < argc && std::string(argv[i]) == "analyze")
+  {
+    ++i;
+  }
+  bool haveSource = false;
+  for (; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc)
+      {
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (arg == "-h" || arg == "--help")
+    {
+      result.What = ParseResult::Action::Exit;
+      result.Message = Usage();
+      return result;
+    }
+    if (arg == "--version")
+    {
+      result.What = ParseResult::Action::Exit;
+      result.Message = "tensorscope " TENSORSCOPE_VERSION;
+      return result;
+    }
+    if (arg == "--source")
+    {
+      static const std::set<std::string> known = { "sullivan", "twosullivan", "abc", "tornado",
+        "benard" };
+      if (!value(v) || !known.count(v))
+      {
+        return Fail("--source needs one of: sullivan, twosullivan, abc, tornado, benard");
+      }
+      o.Source = v;
+      haveSource = true;
+    }
+    else if (arg == "--input")
+    {
+      if (!value(o.Input))
+      {
+        return Fail("--input needs a file name");
+      }
+    }
+    else if (arg == "--array")
+    {
+      if (!value(o.Array) || o.Array.empty())
+      {
+        return Fail("--array needs an array name");
+      }
+    }
+    else if (arg == "--dims")
+    {
+      char* end = nullptr;
+      if (!value(v) || (o.Dimensions = static_cast<int>(std::strtol(v.c_str(), &end, 10)), *end) ||
+        o.Dimensions < 4 || o.Dimensions > 2048)
+      {
+        return Fail("--dims needs an integer between 4 and 2048");
+      }
+    }
+    else if (arg == "--out")
+    {
+      if (!value(o.OutputDirectory) || o.OutputDirectory.empty())
+      {
+        return Fail("--out needs a folder name");
+      }
+    }
+    else if (arg == "--slice")
+    {
+      if (!value(v) || v.size() != 1 || std::string("xyz").find(v[0]) == std::string::npos)
+      {
+        return Fail("--slice needs x, y or z");
+      }
+      o.SliceNormal = v[0];
+    }
+    else if (arg == "--size")
+    {
+      int w = 0, h = 0;
+      char extra = 0;
+      if (!value(v) || std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 16 ||
+        h < 16 || w > 8192 || h > 8192)
+      {
+        return Fail("--size needs WIDTHxHEIGHT, e.g. 1024x768");
+      }
+      o.PictureSize = { { w, h } };
+    }
+    else if (arg == "--no-picture")
+    {
+      o.Picture = false;
+    }
+    else if (arg == "--quiet")
+    {
+      o.Quiet = true;
+    }
+    else
+    {
+      return Fail("unknown argument '" + arg + "'");
+    }
+  }
+  if (haveSource && !o.Input.empty())
+  {
+    return Fail("give either --source or --input, not both");
+  }
+  return result;
+}
+
+} // namespace tensorscope::cli

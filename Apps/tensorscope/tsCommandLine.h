@@ -1,0 +1,49 @@
+/**
+ * @file tsCommandLine.h
+ * @brief Options of the `tensorscope` program and their parsing.
+ */
+#ifndef tsCommandLine_h
+#define tsCommandLine_h
+
+#include <array>
+#include <string>
+
+namespace tensorscope::cli
+{
+
+/// Options of `tensorscope analyze`.
+struct AnalyzeOptions
+{
+  std::string Source = "sullivan"; ///< built-in dataset, when no Input is given
+  std::string Input;               ///< a file any VTK reader handles
+  std::string Array;               ///< input array (velocity or tensor); empty: automatic
+  int Dimensions = 64;             ///< samples per axis of a built-in dataset
+  std::string OutputDirectory = "tensorscope-output";
+  bool Picture = true;
+  std::array<int, 2> PictureSize = { { 1024, 768 } };
+  char SliceNormal = 'y';          ///< axis normal to the picture's slice
+  bool Quiet = false;
+};
+
+/// Result of parsing: what to run, or an exit code with a message.
+struct ParseResult
+{
+  enum class Action
+  {
+    Analyze,
+    Exit
+  } What = Action::Analyze;
+  int ExitCode = 0;
+  std::string Message; ///< printed to stdout when ExitCode is 0, else to stderr
+  AnalyzeOptions Analyze;
+};
+
+/// Parses argv. No arguments means `analyze` of the built-in Sullivan vortex.
+ParseResult Parse(int argc, char* argv[]);
+
+/// The text of `tensorscope --help`.
+std::string Usage();
+
+} // namespace tensorscope::cli
+
+#endif

@@ -1,0 +1,160 @@
+#include "tsPicture.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkCutter.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkNew.h"
+#include "vtkOutlineFilter.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlane.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkScalarBarActor.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cstdlib>
+
+namespace tensorscope::cli
+{
+
+namespace
+{
+void Bounds(vtkDataObject* data, double b[6])
+{
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    composite->GetBounds(b);
+  }
+  else
+  {
+    vtkDataSet::SafeDownCast(data)->GetBounds(b);
+  }
+}
+}
+
+std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return "no X display (DISPLAY is unset); run under 'xvfb-run -a' or pass --no-picture";
+  }
+  double b[6];
+  Bounds(data, b);
+  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const int axis = options.SliceNormal - 'x';
+
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(center);
+  double normal[3] = { 0, 0, 0 };
+  normal[axis] = 1.0;
+  plane->SetNormal(normal);
+  vtkNew<vtkCutter> slice;
+  slice->SetInputData(data);
+  slice->SetCutFunction(plane);
+
+  // thesis 6.4.1 / Fig. 6.6: red planar, green linear; neutral gray.
+  vtkNew<vtkColorTransferFunction> colors;
+  colors->SetColorSpaceToLab();
+  colors->AddRGBPoint(-1.0, 0.80, 0.10, 0.12);
+  colors->AddRGBPoint(0.0, 0.78, 0.78, 0.78);
+  colors->AddRGBPoint(1.0, 0.10, 0.62, 0.20);
+
+  vtkNew<vtkCompositePolyDataMapper2> sliceMapper;
+  sliceMapper->SetInputConnection(slice->GetOutputPort());
+  sliceMapper->SetScalarModeToUsePointFieldData();
+  sliceMapper->SelectColorArray("Mode");
+  sliceMapper->SetLookupTable(colors);
+  sliceMapper->SetScalarRange(-1.0, 1.0);
+  sliceMapper->SetInterpolateScalarsBeforeMapping(true);
+  sliceMapper->ScalarVisibilityOn();
+  vtkNew<vtkActor> sliceActor;
+  sliceActor->SetMapper(sliceMapper);
+  sliceActor->GetProperty()->SetAmbient(0.3);
+  sliceActor->GetProperty()->SetDiffuse(0.7);
+
+  vtkNew<vtkOutlineFilter> outline;
+  outline->SetInputData(data);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputConnection(outline->GetOutputPort());
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  outlineActor->GetProperty()->SetColor(0.9, 0.9, 0.9);
+  outlineActor->GetProperty()->SetLineWidth(2.0);
+
+  vtkNew<vtkScalarBarActor> legend;
+  legend->SetLookupTable(colors);
+  legend->SetTitle("mode");
+  legend->SetNumberOfLabels(5);
+  legend->SetLabelFormat("%+.1f");
+  legend->SetPosition(0.87, 0.12);
+  legend->SetWidth(0.09);
+  legend->SetHeight(0.72);
+  legend->UnconstrainedFontSizeOn();
+  legend->GetTitleTextProperty()->SetFontSize(18);
+  legend->GetLabelTextProperty()->SetFontSize(14);
+
+  vtkNew<vtkTextActor> title;
+  title->SetInput(options.Title.c_str());
+  title->GetTextProperty()->SetFontSize(20);
+  title->GetTextProperty()->SetColor(1, 1, 1);
+  title->SetDisplayPosition(16, options.Size[1] - 36);
+  vtkNew<vtkTextActor> key;
+  key->SetInput("green: linear (+1)   gray: neutral (0)   red: planar (-1)");
+  key->GetTextProperty()->SetFontSize(15);
+  key->GetTextProperty()->SetColor(0.85, 0.85, 0.85);
+  key->SetDisplayPosition(16, 14);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.11, 0.13, 0.17);
+  renderer->AddActor(sliceActor);
+  renderer->AddActor(outlineActor);
+  renderer->AddViewProp(legend);
+  renderer->AddViewProp(title);
+  renderer->AddViewProp(key);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(center);
+  double position[3] = { center[0], center[1], center[2] };
+  position[axis] -= 1.0;
+  if (axis == 0)
+  {
+    position[0] += 2.0; // look along -x
+  }
+  camera->SetPosition(position);
+  camera->SetViewUp(axis == 2 ? 0.0 : 0.0, axis == 2 ? 1.0 : 0.0, axis == 2 ? 0.0 : 1.0);
+  camera->ParallelProjectionOn();
+  renderer->ResetCamera();
+  camera->Zoom(1.35);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.Size[0], options.Size[1]);
+  window->AddRenderer(renderer);
+  window->Render();
+
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetFileName(options.FileName.c_str());
+  png->SetInputConnection(capture->GetOutputPort());
+  png->Write();
+  if (png->GetErrorCode())
+  {
+    return "could not write " + options.FileName;
+  }
+  return {};
+}
+
+} // namespace tensorscope::cli
