@@ -517,7 +517,9 @@ int RunAnalyze(const AnalyzeOptions& o)
   }
   typed->SetInputDataObject(toWrite);
   typed->SetFileName(dataFile.c_str());
-  typed->SetDataModeToAppended();
+  // Inline (not appended) data: Debian 12's expat security update breaks VTK 9.2's
+  // reading of appended XML data, so files written that way would not load.
+  typed->SetDataModeToBinary();
   typed->SetCompressorTypeToZLib();
   errors.Watch(typed);
   progress.Watch(typed, "writing");

@@ -21,6 +21,8 @@
 #include "vtkTextProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace tensorscope::cli
@@ -132,9 +134,33 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   }
   camera->SetPosition(position);
   camera->SetViewUp(axis == 2 ? 0.0 : 0.0, axis == 2 ? 1.0 : 0.0, axis == 2 ? 0.0 : 1.0);
+  // Fit the slice's extent (with a margin, leaving room for the legend).
   camera->ParallelProjectionOn();
   renderer->ResetCamera();
-  camera->Zoom(1.35);
+  const int horizontal = axis == 0 ? 1 : 0, vertical = axis == 2 ? 1 : 2;
+  const double w = b[2 * horizontal + 1] - b[2 * horizontal];
+  const double h = b[2 * vertical + 1] - b[2 * vertical];
+  const double aspect = 0.80 * options.Size[0] / double(options.Size[1]);
+  camera->SetParallelScale(0.5 * 1.12 * std::max(h, w / aspect));
+  double fp[3], pos[3];
+  camera->GetFocalPoint(fp);
+  camera->GetPosition(pos);
+  // Shift the view so that the slice sits left of the legend.
+  double right[3];
+  const double* up = camera->GetViewUp();
+  double dir[3] = { fp[0] - pos[0], fp[1] - pos[1], fp[2] - pos[2] };
+  right[0] = dir[1] * up[2] - dir[2] * up[1];
+  right[1] = dir[2] * up[0] - dir[0] * up[2];
+  right[2] = dir[0] * up[1] - dir[1] * up[0];
+  const double norm = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+  const double shift = 0.08 * camera->GetParallelScale() * options.Size[0] / options.Size[1];
+  for (int c = 0; c < 3; ++c)
+  {
+    fp[c] += shift * right[c] / norm;
+    pos[c] += shift * right[c] / norm;
+  }
+  camera->SetFocalPoint(fp);
+  camera->SetPosition(pos);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

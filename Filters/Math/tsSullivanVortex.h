@@ -149,8 +149,11 @@ public:
     const double h11 = -4 * s3 + 7 * s4 - 3 * s5;
     const double h21 = 0.5 * (s3 - 2 * s4 + s5);
     const double dt = Step;
-    return h00 * this->G[k] + h10 * dt * this->D1[k] + h20 * dt * dt * this->D2[k] +
-      h01 * this->G[k + 1] + h11 * dt * this->D1[k + 1] + h21 * dt * dt * this->D2[k + 1];
+    // Written as G[k] plus an increment (h00 + h01 = 1): far out, where the
+    // increments fall below the rounding of g, this keeps g monotone.
+    return this->G[k] +
+      (h01 * (this->G[k + 1] - this->G[k]) + h10 * dt * this->D1[k] + h20 * dt * dt * this->D2[k] +
+        h11 * dt * this->D1[k + 1] + h21 * dt * dt * this->D2[k + 1]);
   }
 
   /// g(infinity).

@@ -70,7 +70,17 @@ inline double ModeFromGaps(double a, double b)
   const double s = std::max(a, b);
   const double x = a / s, y = b / s;
   const double q = x * x + x * y + y * y;
-  const double m = (x - y) * (2.0 * x + y) * (x + 2.0 * y) / (2.0 * q * std::sqrt(q));
+  double m = (x - y) * (2.0 * x + y) * (x + 2.0 * y) / (2.0 * q * std::sqrt(q));
+  if (std::abs(m) > 0.5)
+  {
+    // Near the degenerate ends the rounded factors above leave |m| a few ulps
+    // off 1. There 1 - |m| = e / (1 + |m|) with e = 1 - m^2 =
+    // 27 (x y (x + y))^2 / (4 q^3) (eq. 2.22 over ||A||^6), free of
+    // cancellation, so m rounds to exactly +-1 when the smaller gap is tiny.
+    const double p = x * y * (x + y);
+    const double e = 27.0 * p * p / (4.0 * q * q * q);
+    m = std::copysign(1.0 - e / (1.0 + std::abs(m)), m);
+  }
   return std::clamp(m, -1.0, 1.0);
 }
 

@@ -1,1 +1,8 @@
-# Benchmarks tests
+# Benchmarks (Google Benchmark). Not tests: run them by hand, e.g.
+#   build/bin/BenchFlowToTensors
+find_package(benchmark REQUIRED)
+add_executable(BenchFlowToTensors BenchFlowToTensors.cxx)
+target_link_libraries(BenchFlowToTensors PRIVATE
+  TensorScope::FiltersCore TensorScope::FiltersSources
+  VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
+target_compile_options(BenchFlowToTensors PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

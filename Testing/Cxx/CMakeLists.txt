@@ -1,1 +1,17 @@
-# Cxx tests
+# C++ tests of the VTK filters and sources (Google Test).
+add_executable(TensorScopeFilterTests
+  TestSources.cxx
+  TestRateOfStrainTensor.cxx
+  TestTensorInvariants.cxx
+  TestBadInput.cxx
+  TestComposite.cxx)
+target_link_libraries(TensorScopeFilterTests PRIVATE
+  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::FiltersCore VTK::FiltersGeneral
+  GTest::gtest GTest::gtest_main)
+target_compile_options(TensorScopeFilterTests PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+include(GoogleTest)
+gtest_discover_tests(TensorScopeFilterTests
+  TEST_PREFIX "Filters."
+  PROPERTIES ENVIRONMENT "${TENSORSCOPE_TEST_ENVIRONMENT}" LABELS "cxx")

@@ -1,1 +1,10 @@
-# Python tests
+# Python tests: the `tensorscope` package from /usr/bin/python3, the CLI, and
+# the CLI's picture against its baseline.
+tensorscope_add_python_test(NAME Python.Import SCRIPT test_import.py)
+tensorscope_add_python_test(NAME Python.Pipeline SCRIPT test_pipeline.py)
+tensorscope_add_python_test(NAME Python.BadInput SCRIPT test_bad_input.py)
+tensorscope_add_python_test(NAME CLI.Usage SCRIPT test_cli.py ARGS usage)
+tensorscope_add_python_test(NAME CLI.Errors SCRIPT test_cli.py ARGS errors)
+tensorscope_add_python_test(NAME CLI.Sources SCRIPT test_cli.py ARGS sources)
+tensorscope_add_python_test(NAME CLI.RealData SCRIPT test_cli.py ARGS realdata LABELS data)
+tensorscope_add_python_test(NAME CLI.Picture SCRIPT test_cli_picture.py LABELS rendering)

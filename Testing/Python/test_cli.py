@@ -1,0 +1,132 @@
+"""The `tensorscope` program: usage, errors with clear messages and exit
+codes, every built-in source, real data (skipped when ../shared/data is absent)."""
+import os
+import subprocess
+import sys
+import tempfile
+
+CLI = os.environ["TENSORSCOPE_CLI"]
+DATA = os.environ.get("TENSORSCOPE_DATA", "")
+TEMP = os.environ.get("TENSORSCOPE_TEMP", tempfile.gettempdir())
+
+
+def run(*args):
+    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=600)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(condition, message):
+    if not condition:
+        sys.exit("FAIL: " + message)
+
+
+def usage():
+    rc, out, err = run("--help")
+    check(rc == 0 and "Usage:" in out and "--source" in out and "--input" in out, out + err)
+    rc, out, _ = run("--version")
+    check(rc == 0 and out.startswith("tensorscope "), out)
+    rc, _, err = run("--bogus")
+    check(rc == 2 and "unknown argument '--bogus'" in err, err)
+    rc, _, err = run("--source", "nowhere")
+    check(rc == 2 and "--source needs one of" in err, err)
+    rc, _, err = run("--dims", "two")
+    check(rc == 2 and "--dims needs an integer" in err, err)
+
+
+def errors():
+    out_dir = os.path.join(TEMP, "cli-errors")
+    rc, _, err = run("--input", "/no/such/file.vti", "--out", out_dir, "--no-picture")
+    check(rc == 2 and "cannot open input file '/no/such/file.vti'" in err, err)
+    # A file that exists but is not data.
+    junk = os.path.join(TEMP, "junk.vti")
+    with open(junk, "w") as f:
+        f.write("this is not a VTK file\n")
+    rc, _, err = run("--input", junk, "--out", out_dir, "--no-picture", "--quiet")
+    check(rc == 2 and "cannot read" in err, err)
+    rc, _, err = run("--input", junk.replace(".vti", ".xyz"), "--no-picture")
+    check(rc == 2, err)
+    open(junk.replace(".vti", ".xyz"), "w").close()
+    rc, _, err = run("--input", junk.replace(".vti", ".xyz"), "--no-picture")
+    check(rc == 2 and "unsupported file format" in err, err)
+    # Missing array and wrong component count, on a file written here.
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+    img = vtkImageData()
+    img.SetDimensions(5, 5, 5)
+    a = vtkDoubleArray()
+    a.SetName("Flat")
+    a.SetNumberOfComponents(2)
+    a.SetNumberOfTuples(125)
+    a.Fill(1.0)
+    img.GetPointData().AddArray(a)
+    path = os.path.join(TEMP, "twocomponents.vti")
+    w = vtkXMLImageDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(img)
+    w.Write()
+    rc, _, err = run("--input", path, "--array", "Velocity", "--no-picture", "--out", out_dir)
+    check(rc == 2 and "no point or cell array named 'Velocity'" in err and "Flat" in err, err)
+    rc, _, err = run("--input", path, "--array", "Flat", "--no-picture", "--out", out_dir)
+    check(rc == 2 and "has 2 components; expected 3" in err, err)
+    rc, _, err = run("--input", path, "--no-picture", "--out", out_dir)
+    check(rc == 2 and "no velocity (3-component) or tensor" in err, err)
+
+
+def sources():
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    for name in ("sullivan", "twosullivan", "abc", "tornado", "benard"):
+        out_dir = os.path.join(TEMP, "cli-" + name)
+        rc, out, err = run("--source", name, "--dims", "16", "--out", out_dir, "--no-picture")
+        check(rc == 0, name + ": " + err)
+        check("linear / planar / neutral" in out and "divergence" in out, out)
+        r = vtkXMLImageDataReader()
+        r.SetFileName(os.path.join(out_dir, "tensors.vti"))
+        r.Update()
+        pd = r.GetOutput().GetPointData()
+        for array in ("Velocity", "RateOfStrain", "Vorticity", "Divergence", "Eigenvalues",
+                      "MajorEigenvector", "Mode", "LuneTheta", "TensorClass"):
+            check(pd.GetArray(array) is not None, name + " lacks " + array)
+        check(r.GetOutput().GetNumberOfPoints() == 16 ** 3, name)
+        check(os.path.exists(os.path.join(out_dir, "summary.txt")), "summary")
+
+
+def realdata():
+    fields = os.path.join(DATA, "fields")
+    office = os.path.join(fields, "office.binary.vtk")
+    disk = os.path.join(fields, "disk_out_ref.ex2")
+    notch = os.path.join(fields, "notch_stress.vtk")
+    if not all(os.path.exists(p) for p in (office, disk, notch)):
+        print("skipping: real data not found under", fields)
+        sys.exit(125)
+    from vtkmodules.vtkIOXML import vtkXMLStructuredGridReader, vtkXMLMultiBlockDataReader
+    out_dir = os.path.join(TEMP, "cli-office")
+    rc, out, err = run("--input", office, "--out", out_dir, "--no-picture")
+    check(rc == 0 and "vectors (velocity, point data)" in out, out + err)
+    r = vtkXMLStructuredGridReader()
+    r.SetFileName(os.path.join(out_dir, "tensors.vts"))
+    r.Update()
+    check(r.GetOutput().GetNumberOfPoints() == 8400, "office points")
+    check(r.GetOutput().GetPointData().GetArray("Mode") is not None, "office mode")
+
+    out_dir = os.path.join(TEMP, "cli-disk")
+    rc, out, err = run("--input", disk, "--array", "V", "--out", out_dir, "--no-picture")
+    check(rc == 0 and "V (velocity, point data)" in out, out + err)
+    m = vtkXMLMultiBlockDataReader()
+    m.SetFileName(os.path.join(out_dir, "tensors.vtm"))
+    m.Update()
+    mb = m.GetOutput()
+    check(mb.IsA("vtkMultiBlockDataSet"), "disk: multiblock kept")
+    leaf = mb.GetBlock(0).GetBlock(0)
+    check(leaf.GetNumberOfPoints() == 8499 and leaf.GetPointData().GetArray("Eigenvalues"),
+          "disk leaf")
+
+    out_dir = os.path.join(TEMP, "cli-notch")
+    rc, out, err = run("--input", notch, "--out", out_dir, "--no-picture")
+    check(rc == 0 and "Nodal Stress (tensor, point data)" in out, out + err)
+    rc, out, err = run("--input", office, "--array", "scalars", "--no-picture", "--out", out_dir)
+    check(rc == 2 and "has 1 components" in err, err)
+
+
+{"usage": usage, "errors": errors, "sources": sources, "realdata": realdata}[sys.argv[1]]()
+print(sys.argv[1], "OK")
