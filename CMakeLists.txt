@@ -131,6 +131,18 @@ add_subdirectory(Apps)
 add_subdirectory(cmake)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+  # `cmake --build build --target check`: the whole suite under an X server.
+  find_program(TENSORSCOPE_XVFB_RUN xvfb-run)
+  if (TENSORSCOPE_XVFB_RUN)
+    set(_tensorscope_check_command "${TENSORSCOPE_XVFB_RUN}" -a "${CMAKE_CTEST_COMMAND}")
+  else ()
+    set(_tensorscope_check_command "${CMAKE_CTEST_COMMAND}")
+  endif ()
+  add_custom_target(check
+    COMMAND ${_tensorscope_check_command} --output-on-failure
+    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
+    USES_TERMINAL
+    COMMENT "Running the TensorScope test suite")
 endif ()
 
 # A small environment script to use the build tree without installing:
