@@ -142,7 +142,7 @@ public:
     const double s = u - double(k);
     // Quintic Hermite basis on [0, 1].
     const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
-    const double h00 = 1 - 10 * s3 + 15 * s4 - 6 * s5;
+    // (h00 = 1 - h01 is folded into the increment form below.)
     const double h10 = s - 6 * s3 + 8 * s4 - 3 * s5;
     const double h20 = 0.5 * (s2 - 3 * s3 + 3 * s4 - s5);
     const double h01 = 10 * s3 - 15 * s4 + 6 * s5;
