@@ -435,6 +435,7 @@
       </Documentation>
       <DoubleVectorProperty name="T0"
                             command="SetT0"
+                            argument_is_array="1"
                             number_of_elements="9"
                             default_values="0 0 0 0 0 0 0 0 1">
         <Documentation>
@@ -443,6 +444,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Tx"
                             command="SetTx"
+                            argument_is_array="1"
                             number_of_elements="9"
                             default_values="1 0 0 0 -1 0 0 0 0">
         <Documentation>
@@ -451,6 +453,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Ty"
                             command="SetTy"
+                            argument_is_array="1"
                             number_of_elements="9"
                             default_values="0 1 0 1 0 0 0 0 0">
         <Documentation>
@@ -460,6 +463,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Tz"
                             command="SetTz"
+                            argument_is_array="1"
                             number_of_elements="9"
                             default_values="0 0 0 0 0 0 0 0 0">
         <Documentation>

@@ -1,1 +1,29 @@
-# MPI tests
+# MPI tests: pvbatch on 2 ranks (mpirun --oversubscribe, allowed as root),
+# label "mpi". Test names start with "MPI.".
+#
+#   MPI.RateOfStrainGhosts  RateOfStrainTensor over 2 pieces == serial at every
+#                           point, the piece boundary plane included (the
+#                           filter's extra ghost level); .pvti round trip
+find_program(TENSORSCOPE_PVBATCH NAMES pvbatch
+  HINTS "${ParaView_PREFIX_PATH}/bin" "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}"
+  DOC "pvbatch used by the ParaView tests")
+find_program(TENSORSCOPE_MPIEXEC NAMES mpirun mpiexec
+  DOC "MPI launcher of the MPI tests (Open MPI's options are used)")
+if (NOT TENSORSCOPE_PVBATCH OR NOT TENSORSCOPE_MPIEXEC OR NOT TENSORSCOPE_WRAP_PYTHON)
+  message(STATUS "TensorScope: pvbatch, mpirun or the Python wrapping missing; MPI tests disabled")
+  return ()
+endif ()
+
+set(_mpi_environment ${TENSORSCOPE_TEST_ENVIRONMENT}
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_test(NAME MPI.RateOfStrainGhosts
+  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_rate_of_strain.py")
+set_tests_properties(MPI.RateOfStrainGhosts PROPERTIES
+  ENVIRONMENT "${_mpi_environment}"
+  LABELS "mpi;paraview"
+  SKIP_RETURN_CODE 125
+  TIMEOUT 600
+  PROCESSORS 2
+  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")

@@ -1,1 +1,52 @@
-# ParaView tests
+# ParaView tests: the plugin driven through paraview.simple in pvbatch (and
+# pvpython), comparing with the `tensorscope` Python package in the same
+# process. Test names start with "ParaView."; label "paraview" ("data" for
+# the one that reads the shared real data and skips, exit 125, without it).
+#
+#   ParaView.Proxies[.pvpython]  every proxy, label/menu/documentation, XML
+#                                defaults == C++ defaults, property round trip
+#   ParaView.Consistency         proxies == C++/Python bit for bit; ABC flow
+#                                against the analytic strain
+#   ParaView.BadInput            errors, empty output, no crash
+#   ParaView.Composite           multiblock / partitioned collection input
+#   ParaView.RealData.Exodus     disk_out_ref.ex2 (skips when absent)
+find_program(TENSORSCOPE_PVBATCH NAMES pvbatch
+  HINTS "${ParaView_PREFIX_PATH}/bin" "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}"
+  DOC "pvbatch used by the ParaView tests")
+find_program(TENSORSCOPE_PVPYTHON NAMES pvpython
+  HINTS "${ParaView_PREFIX_PATH}/bin" "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}"
+  DOC "pvpython used by the ParaView tests")
+if (NOT TENSORSCOPE_PVBATCH OR NOT TENSORSCOPE_WRAP_PYTHON)
+  message(STATUS "TensorScope: pvbatch or the Python wrapping missing; ParaView tests disabled")
+  return ()
+endif ()
+
+# tensorscope_add_pvbatch_test(<name> <script> [LABELS ...] [PROGRAM <exe>])
+function (tensorscope_add_pvbatch_test name script)
+  cmake_parse_arguments(PARSE_ARGV 2 _t "" "PROGRAM;TIMEOUT" "LABELS")
+  if (NOT _t_PROGRAM)
+    set(_t_PROGRAM "${TENSORSCOPE_PVBATCH}")
+  endif ()
+  if (NOT _t_TIMEOUT)
+    set(_t_TIMEOUT 300)
+  endif ()
+  add_test(NAME "${name}"
+    COMMAND "${_t_PROGRAM}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  set_tests_properties("${name}" PROPERTIES
+    ENVIRONMENT "${TENSORSCOPE_TEST_ENVIRONMENT}"
+    LABELS "paraview;${_t_LABELS}"
+    SKIP_RETURN_CODE 125
+    TIMEOUT "${_t_TIMEOUT}"
+    # The plugin and the Python package must be built first.
+    REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+endfunction ()
+
+tensorscope_add_pvbatch_test(ParaView.Proxies test_pv_proxies.py)
+if (TENSORSCOPE_PVPYTHON)
+  tensorscope_add_pvbatch_test(ParaView.Proxies.pvpython test_pv_proxies.py
+    PROGRAM "${TENSORSCOPE_PVPYTHON}")
+endif ()
+tensorscope_add_pvbatch_test(ParaView.Consistency test_pv_consistency.py)
+tensorscope_add_pvbatch_test(ParaView.BadInput test_pv_bad_input.py)
+tensorscope_add_pvbatch_test(ParaView.Composite test_pv_composite.py)
+tensorscope_add_pvbatch_test(ParaView.RealData.Exodus test_pv_exodus.py LABELS data)
