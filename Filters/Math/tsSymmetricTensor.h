@@ -7,9 +7,10 @@
  * - 9 components, row-major (VTK's tensor arrays): T00 T01 T02 T10 ... T22;
  * - 6 components in ParaView's symmetric order: XX, YY, ZZ, XY, YZ, XZ.
  *
- * The eigen-decomposition uses Eigen's iterative SelfAdjointEigenSolver
- * (Householder tridiagonalisation and implicit symmetric QR), not the
- * closed-form `computeDirect`, because the closed form loses accuracy at and
+ * The eigen-decomposition uses Eigen's SelfAdjointEigenSolver: the closed-form
+ * `computeDirect` where its result verifies to round-off (residual and
+ * orthogonality), else the iterative solver (Householder tridiagonalisation
+ * and implicit symmetric QR), because the closed form loses accuracy at and
  * near repeated eigenvalues. The trace is removed first (thesis 2.2.1: T and
  * its deviator have the same eigenvectors), which keeps the eigenvalue
  * differences accurate when the isotropic part dominates.
@@ -19,7 +20,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tensorscope
 {
@@ -113,17 +116,48 @@ inline EigenDecomposition Decompose(const Matrix3& t)
   const Matrix3 s = SymmetricPart(t);
   const double mean = s.trace() / 3.0;
   const Matrix3 a = s - mean * Matrix3::Identity();
-  if (a.cwiseAbs().maxCoeff() == 0.0)
+  const double scale = a.cwiseAbs().maxCoeff();
+  if (scale == 0.0)
   {
     out.Values.setConstant(mean);
     return out; // isotropic (or zero): every frame is an eigenframe
   }
-  Eigen::SelfAdjointEigenSolver<Matrix3> solver(a, Eigen::ComputeEigenvectors);
-  // Eigen sorts ascending; we want lambda1 >= lambda2 >= lambda3.
+  Vector3 values;
+  Matrix3 vectors;
+  if (a(0, 1) == 0.0 && a(0, 2) == 0.0 && a(1, 2) == 0.0)
+  {
+    // Diagonal: the eigen-decomposition is exact.
+    values = a.diagonal();
+    vectors.setIdentity();
+  }
+  else
+  {
+    // Fast closed form first; it is accepted only when its residual and
+    // orthogonality are at round-off level, which fails near repeated
+    // eigenvalues. Then the iterative solver (tridiagonalisation + implicit
+    // QR) is used, which is accurate there too.
+    Eigen::SelfAdjointEigenSolver<Matrix3> solver;
+    solver.computeDirect(a);
+    values = solver.eigenvalues();
+    vectors = solver.eigenvectors();
+    const double tolerance = 64.0 * std::numeric_limits<double>::epsilon();
+    const double residual = (a * vectors - vectors * values.asDiagonal()).cwiseAbs().maxCoeff();
+    const double orthogonality =
+      (vectors.transpose() * vectors - Matrix3::Identity()).cwiseAbs().maxCoeff();
+    if (!(residual <= tolerance * scale) || !(orthogonality <= tolerance))
+    {
+      solver.compute(a, Eigen::ComputeEigenvectors);
+      values = solver.eigenvalues();
+      vectors = solver.eigenvectors();
+    }
+  }
+  // Sort descending: lambda1 >= lambda2 >= lambda3.
+  int order[3] = { 0, 1, 2 };
+  std::sort(order, order + 3, [&](int i, int j) { return values[i] > values[j]; });
   for (int i = 0; i < 3; ++i)
   {
-    out.Values[i] = solver.eigenvalues()[2 - i] + mean;
-    out.Vectors.col(i) = solver.eigenvectors().col(2 - i);
+    out.Values[i] = values[order[i]] + mean;
+    out.Vectors.col(i) = vectors.col(order[i]);
   }
   CanonicalSign(out.Vectors.col(0));
   CanonicalSign(out.Vectors.col(1));

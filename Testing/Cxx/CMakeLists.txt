@@ -14,4 +14,4 @@ target_compile_options(TensorScopeFilterTests PRIVATE ${TENSORSCOPE_WARNING_FLAG
 include(GoogleTest)
 gtest_discover_tests(TensorScopeFilterTests
   TEST_PREFIX "Filters."
-  PROPERTIES ENVIRONMENT "${TENSORSCOPE_TEST_ENVIRONMENT}" LABELS "cxx")
+  PROPERTIES LABELS "cxx")
