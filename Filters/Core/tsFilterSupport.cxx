@@ -1,6 +1,8 @@
 #include "tsFilterSupport.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellData.h"
+#include "vtkPointData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -28,9 +30,9 @@ namespace tensorscope
 std::string InputArrayName(vtkAlgorithm* algorithm, int idx)
 {
   vtkInformation* info = algorithm->GetInputArrayInformation(idx);
-  if (info && info->Has(vtkDataObject::FIELD_NAME()))
+  if (info && info->Has(vtkDataObject::FIELD_NAME()) && *info->Get(vtkDataObject::FIELD_NAME()))
   {
-    return info->Get(vtkDataObject::FIELD_NAME());
+    return std::string("'") + info->Get(vtkDataObject::FIELD_NAME()) + "'";
   }
   if (info && info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
   {
@@ -39,6 +41,41 @@ std::string InputArrayName(vtkAlgorithm* algorithm, int idx)
       ")";
   }
   return "(unnamed)";
+}
+
+vtkDataArray* ResolveInputArray(vtkAlgorithm* algorithm, int idx, vtkDataArray* array,
+  vtkDataSet* input, const int* allowed, int& association, std::string& name)
+{
+  name = InputArrayName(algorithm, idx);
+  vtkInformation* info = algorithm->GetInputArrayInformation(idx);
+  const bool named =
+    info && info->Has(vtkDataObject::FIELD_NAME()) && *info->Get(vtkDataObject::FIELD_NAME());
+  if (array || named || !input)
+  {
+    return array;
+  }
+  // Nothing named and no active attribute: the first array that fits.
+  for (const int* wanted = allowed; *wanted; ++wanted)
+  {
+    for (int where : { vtkDataObject::FIELD_ASSOCIATION_POINTS,
+           vtkDataObject::FIELD_ASSOCIATION_CELLS })
+    {
+      vtkDataSetAttributes* attributes = where == vtkDataObject::FIELD_ASSOCIATION_POINTS
+        ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
+        : static_cast<vtkDataSetAttributes*>(input->GetCellData());
+      for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+      {
+        vtkDataArray* candidate = attributes->GetArray(i);
+        if (candidate && candidate->GetName() && candidate->GetNumberOfComponents() == *wanted)
+        {
+          association = where;
+          name = std::string("'") + candidate->GetName() + "'";
+          return candidate;
+        }
+      }
+    }
+  }
+  return nullptr;
 }
 
 const char* AssociationName(int association)
@@ -124,6 +161,12 @@ std::string CheckArray(
   if (!array)
   {
     msg << "no " << association << " data array " << name << " in the input";
+    if (name.empty() || name[0] != '\'')
+    {
+      msg.str("");
+      msg << "no input array selected and no " << association
+          << " data array with a suitable number of components in the input";
+    }
     return msg.str();
   }
   const int nc = array->GetNumberOfComponents();
@@ -136,9 +179,15 @@ std::string CheckArray(
   }
   msg << "input array " << name << " has " << nc << " component" << (nc == 1 ? "" : "s")
       << "; expected ";
+  std::vector<int> counts;
   for (const int* a = allowed; *a; ++a)
   {
-    msg << (a == allowed ? "" : (a[1] ? ", " : " or ")) << *a;
+    counts.push_back(*a);
+  }
+  std::sort(counts.begin(), counts.end());
+  for (std::size_t i = 0; i < counts.size(); ++i)
+  {
+    msg << (i == 0 ? "" : (i + 1 < counts.size() ? ", " : " or ")) << counts[i];
   }
   return msg.str();
 }

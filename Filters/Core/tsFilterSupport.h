@@ -17,14 +17,26 @@
 class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
-class vtkInformationVector;
 
 namespace tensorscope
 {
 
-/// Human-readable name of input array @p idx of @p algorithm (its FIELD_NAME,
-/// or its attribute type when it was selected by attribute).
+/// Human-readable name of input array @p idx of @p algorithm: its FIELD_NAME
+/// in quotes, or its attribute type when it was selected by attribute.
 TENSORSCOPEFILTERSCORE_EXPORT std::string InputArrayName(vtkAlgorithm* algorithm, int idx);
+
+/**
+ * The array to process: @p selected, what GetInputArrayToProcess(idx, ...)
+ * returned (with its @p association). When no array name was given (the
+ * default attribute selection with no active attribute, or an empty name as
+ * an unset ParaView property leaves it), the first point array, else cell
+ * array, whose component count is in @p allowedComponents (a 0-terminated
+ * list, in order of preference). Updates @p association and sets @p name (for
+ * messages). Null when nothing fits.
+ */
+TENSORSCOPEFILTERSCORE_EXPORT vtkDataArray* ResolveInputArray(vtkAlgorithm* algorithm, int idx,
+  vtkDataArray* selected, vtkDataSet* input, const int* allowedComponents, int& association,
+  std::string& name);
 
 /// "point" or "cell" for a vtkDataObject::FieldAssociations value.
 TENSORSCOPEFILTERSCORE_EXPORT const char* AssociationName(int association);

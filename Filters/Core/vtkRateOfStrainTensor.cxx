@@ -69,10 +69,11 @@ int vtkRateOfStrainTensor::RequestData(
   }
 
   // ---- validate
+  const int allowed[] = { 3, 9, 6, 0 };
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-  const std::string name = tensorscope::InputArrayName(this, 0);
-  const int allowed[] = { 3, 6, 9, 0 };
+  std::string name;
+  vtkDataArray* array = tensorscope::ResolveInputArray(this, 0,
+    this->GetInputArrayToProcess(0, inputVector, association), input, allowed, association, name);
   std::string problem = tensorscope::CheckNotEmpty(input);
   if (problem.empty())
   {

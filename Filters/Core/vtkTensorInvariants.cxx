@@ -60,10 +60,11 @@ int vtkTensorInvariants::RequestData(
     return 0;
   }
 
+  const int allowed[] = { 9, 6, 0 };
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* tensors = this->GetInputArrayToProcess(0, inputVector, association);
-  const std::string name = tensorscope::InputArrayName(this, 0);
-  const int allowed[] = { 6, 9, 0 };
+  std::string name;
+  vtkDataArray* tensors = tensorscope::ResolveInputArray(this, 0,
+    this->GetInputArrayToProcess(0, inputVector, association), input, allowed, association, name);
   std::string problem = tensorscope::CheckNotEmpty(input);
   if (problem.empty())
   {

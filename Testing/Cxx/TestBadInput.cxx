@@ -58,8 +58,24 @@ void ExpectFailure(vtkDataObject* input, const char* name, const std::string& ex
 TEST(BadInput, MissingArray)
 {
   auto image = Image(4, 4, 4, 3, "Velocity");
-  ExpectFailure<vtkRateOfStrainTensor>(image, "Speed", "no point data array Speed");
-  ExpectFailure<vtkTensorInvariants>(image, "Stress", "no point data array Stress");
+  ExpectFailure<vtkRateOfStrainTensor>(image, "Speed", "no point data array 'Speed'");
+  ExpectFailure<vtkTensorInvariants>(image, "Stress", "no point data array 'Stress'");
+}
+
+TEST(BadInput, UnsetArrayFallsBackToAFittingArray)
+{
+  // An empty array name (as an unset ParaView property leaves it) and no
+  // active vectors: the first 3-component point array is used.
+  auto image = Image(5, 5, 5, 3, "U");
+  vtkNew<vtkRateOfStrainTensor> strain;
+  strain->SetInputData(image);
+  strain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
+  EXPECT_EQ(tstest::UpdateAndReport(strain), 1);
+  EXPECT_NE(strain->GetOutput()->GetPointData()->GetArray("RateOfStrain"), nullptr);
+  // Nothing that fits: a clear error.
+  auto flat = Image(5, 5, 5, 2, "Q");
+  ExpectFailure<vtkRateOfStrainTensor>(flat, "", "no input array selected");
+  ExpectFailure<vtkTensorInvariants>(image, "", "no input array selected");
 }
 
 TEST(BadInput, WrongComponentCount)

@@ -50,3 +50,19 @@ tensorscope_add_pvbatch_test(ParaView.Consistency test_pv_consistency.py)
 tensorscope_add_pvbatch_test(ParaView.BadInput test_pv_bad_input.py)
 tensorscope_add_pvbatch_test(ParaView.Composite test_pv_composite.py)
 tensorscope_add_pvbatch_test(ParaView.RealData.Exodus test_pv_exodus.py LABELS data)
+
+# The GUI: the paraview application loads the plugin and runs a pipeline of
+# its filters without choosing arrays explicitly (the defaults must work).
+find_program(TENSORSCOPE_PARAVIEW_GUI NAMES paraview
+  HINTS "${ParaView_PREFIX_PATH}/bin" DOC "the ParaView GUI used by ParaView.GUI")
+if (TENSORSCOPE_PARAVIEW_GUI)
+  add_test(NAME ParaView.GUI
+    COMMAND "${TENSORSCOPE_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/test_pv_gui.py" --exit)
+  set_tests_properties(ParaView.GUI PROPERTIES
+    ENVIRONMENT "${TENSORSCOPE_TEST_ENVIRONMENT}"
+    LABELS "paraview;rendering"
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "TensorScope GUI OK"
+    FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
+    REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+endif ()

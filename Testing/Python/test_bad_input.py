@@ -63,7 +63,7 @@ cloud.GetPointData().AddArray(vel)
 
 S = tensorscope.vtkRateOfStrainTensor
 I = tensorscope.vtkTensorInvariants
-expect_error(S, image((4, 4, 4), 3), "Missing", "no point data array Missing")
+expect_error(S, image((4, 4, 4), 3), "Missing", "no point data array 'Missing'")
 expect_error(S, image((4, 4, 4), 2), "Velocity", "has 2 components")
 expect_error(S, image((4, 4, 4), 3, bad=math.nan), "Velocity", "NaN or Inf")
 expect_error(S, image((4, 4, 4), 3, bad=math.inf), "Velocity", "NaN or Inf")
