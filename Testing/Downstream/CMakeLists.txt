@@ -11,5 +11,6 @@ add_test(NAME Install.Downstream
     "-DLIBDIR=${CMAKE_INSTALL_LIBDIR}"
     "-DUSE_PARAVIEW=${TENSORSCOPE_USE_PARAVIEW}"
     "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DPVBATCH=${TENSORSCOPE_PVBATCH}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDownstream.cmake")
 set_tests_properties(Install.Downstream PROPERTIES LABELS "install" TIMEOUT 900)

@@ -36,3 +36,23 @@ endif ()
 set(ENV{PYTHONPATH} "${prefix}/${PYTHON_SITE}")
 run("${PYTHON}" -c "import tensorscope, os; f = tensorscope.vtkRateOfStrainTensor(); assert tensorscope.__file__.startswith('${prefix}'), tensorscope.__file__; print('installed python OK')")
 message(STATUS "${last_output}")
+
+# The installed ParaView plugin loads in pvbatch and runs its filters.
+if (USE_PARAVIEW AND PVBATCH)
+  set(script "${WORK_DIR}/load_installed_plugin.py")
+  file(WRITE "${script}" "
+from paraview.simple import *
+LoadPlugin('${prefix}/${LIBDIR}/paraview-5.11/plugins/TensorScope/TensorScope.so', remote=False, ns=globals())
+s = ABCFlow(Dimensions=[8, 8, 8])
+s.UpdatePipeline()
+i = TensorInvariants(RateOfStrainTensor(s))
+i.UpdatePipeline()
+assert i.GetDataInformation().GetNumberOfPoints() == 512
+print('installed plugin OK')
+")
+  run("${PVBATCH}" --force-offscreen-rendering "${script}")
+  if (NOT last_output MATCHES "installed plugin OK")
+    message(FATAL_ERROR "installed plugin: ${last_output}")
+  endif ()
+  message(STATUS "${last_output}")
+endif ()
