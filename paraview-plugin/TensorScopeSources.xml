@@ -430,7 +430,7 @@
         Tx = diag(1, -1, 0), Ty = e_x e_y^T + e_y e_x^T, Tz = 0, i.e.
         T = [[x, y, 0], [y, -x, 0], [0, 0, 1]], whose only degenerate curve is
         the z axis (a linear-degenerate wedge with eigenvalues 1, 0, 0);
-        Bounds [-1, 1]^3, 11^3 points. In parallel, images are split by
+        Bounds [-0.5, 0.5]^3 (inside the cylinder x^2 + y^2 = 1, where this field is degenerate everywhere), 11^3 points. In parallel, images are split by
         extent and tetrahedra by blocks of voxels.
       </Documentation>
       <DoubleVectorProperty name="T0"
@@ -485,10 +485,11 @@
       <DoubleVectorProperty name="Bounds"
                             command="SetBounds"
                             number_of_elements="6"
-                            default_values="-1 1 -1 1 -1 1">
+                            default_values="-0.5 0.5 -0.5 0.5 -0.5 0.5">
         <Documentation>
           Sampled box (xmin, xmax, ymin, ymax, zmin, zmax), min smaller than
-          max on every axis (default [-1, 1]^3).
+          max on every axis (default [-0.5, 0.5]^3, inside the cylinder
+          x^2 + y^2 = 1 where the default field is degenerate everywhere).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="OutputType"

@@ -13,9 +13,11 @@
  * uses; a non-symmetric field can stand for a velocity gradient).
  *
  * Defaults: T0 = diag(0, 0, 1), Tx = diag(1, -1, 0), Ty = e_x e_y^T + e_y e_x^T,
- * Tz = 0, i.e. T = [[x, y, 0], [y, -x, 0], [0, 0, 1]], whose only degenerate
- * curve is the z axis (linear degenerate: eigenvalues 1, 0, 0, a wedge);
- * bounds [-1, 1]^3, 11^3 points.
+ * Tz = 0, i.e. T = [[x, y, 0], [y, -x, 0], [0, 0, 1]] with eigenvalues 1 and
+ * +-sqrt(x^2 + y^2), on bounds [-0.5, 0.5]^3 with 11^3 points. There its only
+ * degenerate curve is the z axis (linear degenerate: eigenvalues 1, 0, 0, a
+ * wedge); the bounds stay inside the cylinder x^2 + y^2 = 1 on which this
+ * field is planar degenerate everywhere (a non-generic degenerate surface).
  *
  * In parallel, image output is split by extent; tetrahedral output gives each
  * piece the tetrahedra of its block of voxels.
@@ -68,7 +70,7 @@ public:
   vtkGetVector3Macro(Dimensions, int);
   ///@}
   ///@{
-  /** Sampled box (xmin, xmax, ymin, ymax, zmin, zmax). Default [-1, 1]^3. */
+  /** Sampled box (xmin, xmax, ymin, ymax, zmin, zmax). Default [-0.5, 0.5]^3. */
   vtkSetVector6Macro(Bounds, double);
   vtkGetVector6Macro(Bounds, double);
   ///@}
@@ -102,7 +104,7 @@ protected:
   double Ty[9] = { 0, 1, 0, 1, 0, 0, 0, 0, 0 };
   double Tz[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
   int Dimensions[3] = { 11, 11, 11 };
-  double Bounds[6] = { -1, 1, -1, 1, -1, 1 };
+  double Bounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
   int OutputType = IMAGE_DATA;
   std::string TensorArrayName = "Tensor";
 
