@@ -3,4 +3,5 @@
 paraview_add_plugin(TensorScope
   VERSION            "${PROJECT_VERSION}"
   MODULES            TensorScope::FiltersCore TensorScope::FiltersSources
+                     TensorScope::FiltersTopology
   SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml)

@@ -208,5 +208,184 @@
       </Hints>
     </SourceProxy>
 
+    <!-- ================================================================ -->
+    <SourceProxy name="DegenerateCurves" class="vtkDegenerateCurves"
+                 label="Degenerate Curves">
+      <Documentation short_help="Degenerate curves of a 3D symmetric tensor field, classified linear/planar and wedge/trisector."
+                     long_help="Extracts the curves where the deviator of a tensor field has a repeated eigenvalue (thesis 2.2.2, 6.2), classifies them (linear/planar, wedge/trisector, thesis 6.3 colors) and finds their transition points.">
+        Extracts the degenerate curves of the deviator of a tensor field (a
+        6- or 9-component point array): the curves where two eigenvalues are
+        equal (thesis 2.2.2). The field is interpolated linearly on
+        tetrahedra (other cells are split into tetrahedra first). Tetrahedra
+        that provably hold no degenerate point are culled by the
+        Bernstein-Bezier test of thesis 6.2 on the seven constraint
+        functions of eq. 2.24; on the faces of the others the degenerate
+        points are found by Newton's method and joined into whole curves.
+        Output 0: the curves as polylines, with per point the tensor, trace,
+        magnitude, non-degenerate eigenvector, tangent, strength,
+        "LinearPlanar" (0 linear, 1 planar), "WedgeTrisector" (+1/-1),
+        "Delta" and "DegenerateType" (thesis 6.3 colors: linear wedge green,
+        linear trisector blue, planar wedge yellow, planar trisector red);
+        per curve "CurveId", "Closed", "LinearPlanar", "Length",
+        "NumberOfTransitionPoints", "MeanStrength" and "Winding" (eq. 5.3).
+        Output 1: the transition points, where the wedge/trisector type
+        changes along a curve.
+      </Documentation>
+      <OutputPort name="Curves" index="0" />
+      <OutputPort name="Transition Points" index="1" />
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"
+                          number_of_components="6,9" />
+        <Documentation>
+          The data set holding the tensor field as point data (any
+          vtkDataSet with 3D cells; composite data is processed block by
+          block).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputTensors"
+                            label="Tensors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The tensor point array (9 components row-major, or 6 components
+          XX, YY, ZZ, XY, YZ, XZ); default the active point tensors, e.g. the
+          RateOfStrain output of Rate Of Strain Tensor. Topology is computed
+          on its deviator.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MaximumSubdivisionLevel"
+                         command="SetMaximumSubdivisionLevel"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="8" />
+        <Documentation>
+          Depth of the Bernstein-Bezier subdivision used to cull tetrahedra
+          and to find initial guesses on faces (default 3). Deeper costs more
+          and separates curves that pass close to each other.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TripleDegenerateThreshold"
+                            command="SetTripleDegenerateThreshold"
+                            number_of_elements="1"
+                            default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Tetrahedra whose vertices all have a deviator magnitude below this
+          fraction of the data's maximum are a triple-degenerate
+          (near-isotropic) region: they are skipped and counted in the field
+          data "TripleDegenerateTetrahedra" (default 0.001).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumLength"
+                            command="SetMinimumLength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Curves shorter than this, in world units, are dropped (default 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumStrength"
+                            command="SetMinimumStrength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Curves whose mean deviator magnitude is below this fraction of the
+          data's maximum are dropped (default 0).
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="DegenerateCurveTubes" class="vtkDegenerateCurveTubes"
+                 label="Degenerate Curve Tubes">
+      <Documentation short_help="Tubes along degenerate curves, colored by type, and spheres at transition points."
+                     long_help="Renders the output of Degenerate Curves as tubes colored by the thesis 6.3 scheme, with transition points as larger white spheres.">
+        Builds tubes around the curves of Degenerate Curves with an RGB
+        point array "Colors" (linear wedge green, linear trisector blue,
+        planar wedge yellow, planar trisector red, thesis 6.3) and, when the
+        transition points are connected, white spheres at them. Show it with
+        "Map Scalars" off to see the colors directly.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The Curves output of Degenerate Curves.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="TransitionPoints" port_index="1"
+                     command="SetInputConnection" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional: the Transition Points output of Degenerate Curves.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TubeRadius"
+                            command="SetTubeRadius"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Tube radius in world units; 0 (the default) means 0.004 of the
+          curves' bounding-box diagonal.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SphereRadiusFactor"
+                            command="SetSphereRadiusFactor"
+                            number_of_elements="1"
+                            default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Radius of the transition-point spheres relative to the tube radius
+          (default 3).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSides"
+                         command="SetNumberOfSides"
+                         number_of_elements="1"
+                         default_values="12">
+        <IntRangeDomain name="range" min="3" max="256" />
+        <Documentation>
+          Number of sides of the tubes (default 12).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -5,6 +5,7 @@
 
 #include "vtkABCFlowSource.h"
 #include "vtkBenardConvectionSource.h"
+#include "vtkDegenerateCurves.h"
 #include "vtkRateOfStrainTensor.h"
 #include "vtkSullivanVortexSource.h"
 #include "vtkTensorInvariants.h"
@@ -16,7 +17,9 @@
 #include "vtkCommand.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkDataObjectTreeIterator.h"
+#include "vtkPolyData.h"
 #include "vtkDataSet.h"
 #include "vtkExodusIIReader.h"
 #include "vtkGenericDataObjectReader.h"
@@ -303,6 +306,113 @@ vtkSmartPointer<vtkXMLWriterBase> MakeWriter(vtkDataObject* data)
   return vtk::TakeSmartPointer(vtkXMLDataObjectWriter::NewWriter(data->GetDataObjectType()));
 }
 
+/// Writes @p data as XML (inline binary, see below) to DIR/stem.<ext>;
+/// returns the file name, or an empty string (and @p error) on failure.
+std::string WriteXML(vtkDataObject* data, const std::string& directory, const std::string& stem,
+  ErrorCollector& errors, ProgressBar& progress, std::string& error)
+{
+  vtkSmartPointer<vtkXMLWriterBase> writer = MakeWriter(data);
+  if (!writer)
+  {
+    error = std::string("no XML writer for ") + data->GetClassName();
+    return {};
+  }
+  const std::string file =
+    (fs::path(directory) / (stem + "." + writer->GetDefaultFileExtension())).string();
+  vtkSmartPointer<vtkDataObject> toWrite = data;
+  if (auto* tree = vtkMultiBlockDataSet::SafeDownCast(data))
+  {
+    toWrite = PruneEmptyBranches(tree);
+  }
+  writer->SetInputDataObject(toWrite);
+  writer->SetFileName(file.c_str());
+  // Inline (not appended) data: Debian 12's expat security update breaks VTK 9.2's
+  // reading of appended XML data, so files written that way would not load.
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  errors.Watch(writer);
+  progress.Watch(writer, "writing " + stem);
+  const bool written = writer->Write() != 0;
+  progress.Done();
+  if (!errors.Empty() || !written)
+  {
+    error = "cannot write '" + file + "': " + errors.Text();
+    return {};
+  }
+  return file;
+}
+
+/// Per-type counts of the degenerate curves, over all blocks.
+std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
+{
+  int count[2] = { 0, 0 }, closed = 0, linked = 0;
+  vtkIdType transitionCount = 0;
+  double length = 0.0;
+  std::ostringstream list;
+  int listed = 0;
+  auto visit = [&](vtkDataObject* object, const std::function<void(vtkPolyData*)>& f) {
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(object))
+    {
+      vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        if (auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+        {
+          f(poly);
+        }
+      }
+    }
+    else if (auto* poly = vtkPolyData::SafeDownCast(object))
+    {
+      f(poly);
+    }
+  };
+  visit(curves, [&](vtkPolyData* poly) {
+    vtkCellData* cd = poly->GetCellData();
+    vtkDataArray* lp = cd->GetArray("LinearPlanar");
+    vtkDataArray* isClosed = cd->GetArray("Closed");
+    vtkDataArray* len = cd->GetArray("Length");
+    vtkDataArray* tp = cd->GetArray("NumberOfTransitionPoints");
+    vtkDataArray* winding = cd->GetArray("Winding");
+    if (!lp || !isClosed || !len || !tp || !winding)
+    {
+      return;
+    }
+    for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+    {
+      const int planar = static_cast<int>(lp->GetComponent(c, 0));
+      count[planar ? 1 : 0]++;
+      closed += static_cast<int>(isClosed->GetComponent(c, 0));
+      linked += winding->GetComponent(c, 0) != 0 ? 1 : 0;
+      length += len->GetComponent(c, 0);
+      if (listed < 12)
+      {
+        char line[160];
+        std::snprintf(line, sizeof line,
+          "  curve %3lld: %-7s %-6s length %9.4g, %d transition point(s), winding %+d\n",
+          static_cast<long long>(c), planar ? "planar" : "linear",
+          isClosed->GetComponent(c, 0) ? "loop" : "open", len->GetComponent(c, 0),
+          static_cast<int>(tp->GetComponent(c, 0)),
+          static_cast<int>(winding->GetComponent(c, 0)));
+        list << line;
+        ++listed;
+      }
+    }
+  });
+  visit(transitions, [&](vtkPolyData* poly) { transitionCount += poly->GetNumberOfPoints(); });
+  std::ostringstream s;
+  s << "degenerate curves:   " << count[0] + count[1] << " (" << count[0] << " linear, " << count[1]
+    << " planar; " << closed << " closed, " << linked << " with nonzero winding), total length "
+    << length << "\n";
+  s << "transition points:   " << transitionCount << "\n";
+  s << list.str();
+  if (count[0] + count[1] > listed)
+  {
+    s << "  ...\n";
+  }
+  return s.str();
+}
+
 vtkSmartPointer<vtkAlgorithm> MakeSource(const AnalyzeOptions& o, std::string& title)
 {
   vtkSmartPointer<vtkAnalyticFlowSource> source;
@@ -501,39 +611,58 @@ int RunAnalyze(const AnalyzeOptions& o)
               << "': " << ec.message() << "\n";
     return 2;
   }
-  vtkSmartPointer<vtkXMLWriterBase> typed = MakeWriter(result);
-  if (!typed)
-  {
-    std::cerr << "tensorscope: no XML writer for " << result->GetClassName() << "\n";
-    return 1;
-  }
+  std::string failure;
   const std::string dataFile =
-    (fs::path(o.OutputDirectory) / ("tensors." + std::string(typed->GetDefaultFileExtension())))
-      .string();
-  vtkSmartPointer<vtkDataObject> toWrite = result;
-  if (auto* tree = vtkMultiBlockDataSet::SafeDownCast(result))
+    WriteXML(result, o.OutputDirectory, "tensors", errors, progress, failure);
+  if (dataFile.empty())
   {
-    toWrite = PruneEmptyBranches(tree);
-  }
-  typed->SetInputDataObject(toWrite);
-  typed->SetFileName(dataFile.c_str());
-  // Inline (not appended) data: Debian 12's expat security update breaks VTK 9.2's
-  // reading of appended XML data, so files written that way would not load.
-  typed->SetDataModeToBinary();
-  typed->SetCompressorTypeToZLib();
-  errors.Watch(typed);
-  progress.Watch(typed, "writing");
-  const bool written = typed->Write() != 0;
-  progress.Done();
-  if (!errors.Empty() || !written)
-  {
-    std::cerr << "tensorscope: cannot write '" << dataFile << "': " << errors.Text() << "\n";
+    std::cerr << "tensorscope: " << failure << "\n";
     return 1;
   }
 
-  const std::string summary = Summarize(result, title, array, velocity);
+  // ---- degenerate curves (thesis 6.2) of the rate of strain or the given tensor
+  vtkNew<vtkDegenerateCurves> degenerate;
+  std::string curveSummary, curvesFile, transitionsFile;
+  const bool curves = o.Curves && array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (curves)
+  {
+    degenerate->SetInputConnection(invariants->GetOutputPort());
+    degenerate->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      velocity ? strain->GetResultArrayName() : array.Name.c_str());
+    errors.Watch(degenerate);
+    progress.Watch(degenerate, "degenerate curves");
+    degenerate->Update();
+    progress.Done();
+    if (!errors.Empty())
+    {
+      std::cerr << "tensorscope: degenerate curves failed:\n  " << errors.Text() << "\n";
+      return 1;
+    }
+    curvesFile = WriteXML(degenerate->GetOutputDataObject(0), o.OutputDirectory,
+      "degenerate-curves", errors, progress, failure);
+    transitionsFile = curvesFile.empty() ? std::string() : WriteXML(
+      degenerate->GetOutputDataObject(1), o.OutputDirectory, "transition-points", errors, progress, failure);
+    if (curvesFile.empty() || transitionsFile.empty())
+    {
+      std::cerr << "tensorscope: " << failure << "\n";
+      return 1;
+    }
+    curveSummary =
+      SummarizeCurves(degenerate->GetOutputDataObject(0), degenerate->GetOutputDataObject(1));
+  }
+  else if (o.Curves)
+  {
+    curveSummary = "degenerate curves:   skipped (they need point data; the tensors are cell data)\n";
+  }
+
+  const std::string summary = Summarize(result, title, array, velocity) + curveSummary;
   std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
   std::cout << summary << "wrote:               " << dataFile << "\n";
+  if (curves)
+  {
+    std::cout << "wrote:               " << curvesFile << "\n";
+    std::cout << "wrote:               " << transitionsFile << "\n";
+  }
 
   // ---- picture
   if (o.Picture)
@@ -548,13 +677,27 @@ int RunAnalyze(const AnalyzeOptions& o)
       picture.Title = title + ": tensor mode of '" + array.Name + "', slice normal to " +
         o.SliceNormal;
     }
-    const std::string failure = RenderModeSlice(result, picture);
-    if (!failure.empty())
+    const std::string sliceFailure = RenderModeSlice(result, picture);
+    if (!sliceFailure.empty())
     {
-      std::cerr << "tensorscope: no picture: " << failure << "\n";
+      std::cerr << "tensorscope: no picture: " << sliceFailure << "\n";
       return 1;
     }
     std::cout << "wrote:               " << picture.FileName << "\n";
+    if (curves)
+    {
+      picture.FileName = (fs::path(o.OutputDirectory) / "degenerate-curves.png").string();
+      picture.Title = title + ": degenerate curves of the " +
+        (velocity ? std::string("rate of strain") : "tensor '" + array.Name + "'");
+      const std::string curveFailure = RenderDegenerateCurves(degenerate->GetOutputDataObject(0),
+        degenerate->GetOutputDataObject(1), result, picture);
+      if (!curveFailure.empty())
+      {
+        std::cerr << "tensorscope: no picture: " << curveFailure << "\n";
+        return 1;
+      }
+      std::cout << "wrote:               " << picture.FileName << "\n";
+    }
   }
   return 0;
 }

@@ -19,9 +19,12 @@ Usage:
 analyze (the default command) computes the rate-of-strain tensor of a velocity
 field (or takes a given 6/9-component tensor field), its eigenvalues,
 eigenvectors and invariants (mode, lune coordinates, LP-type angle,
-discriminant, linear/planar class), writes them as VTK XML files, prints a
-summary and renders a picture: a slice colored by the tensor mode (green
-linear, gray neutral, red planar). Without options it analyzes the built-in
+discriminant, linear/planar class) and its topology, the degenerate curves
+(classified linear/planar and wedge/trisector, with transition points), writes
+them as VTK XML files, prints a summary and renders two pictures: a slice
+colored by the tensor mode (green linear, gray neutral, red planar) and the
+degenerate curves as tubes (green linear wedge, blue linear trisector, yellow
+planar wedge, red planar trisector). Without options it analyzes the built-in
 Sullivan vortex.
 
 Input (one of):
@@ -40,12 +43,14 @@ Options:
   --slice AXIS      normal of the picture's slice: x, y (default) or z
   --size WxH        picture size in pixels (default 1024x768)
   --no-picture      do not render (no X display needed)
+  --no-curves       skip the degenerate curves
   --quiet           no progress bar
   -h, --help        this text
   --version         the version
 
 Outputs in DIR: tensors.<ext> (input, RateOfStrain, Vorticity, Divergence and
-the invariants), analysis.png, summary.txt. Rendering needs an X display; on a
+the invariants), degenerate-curves.vtp and transition-points.vtp (.vtm for
+multiblock input), analysis.png, degenerate-curves.png, summary.txt. Rendering needs an X display; on a
 headless machine run it under `xvfb-run -a`.
 
 Exit status: 0 on success, 1 on a failed analysis, 2 on bad usage or input.
@@ -161,6 +166,10 @@ ParseResult Parse(int argc, char* argv[])
     else if (arg == "--no-picture")
     {
       o.Picture = false;
+    }
+    else if (arg == "--no-curves")
+    {
+      o.Curves = false;
     }
     else if (arg == "--quiet")
     {

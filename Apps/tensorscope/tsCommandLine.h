@@ -20,6 +20,7 @@ struct AnalyzeOptions
   int Dimensions = 64;             ///< samples per axis of a built-in dataset
   std::string OutputDirectory = "tensorscope-output";
   bool Picture = true;
+  bool Curves = true;              ///< extract degenerate curves (thesis 6.2)
   std::array<int, 2> PictureSize = { { 1024, 768 } };
   char SliceNormal = 'y';          ///< axis normal to the picture's slice
   bool Quiet = false;

@@ -1,6 +1,13 @@
 #include "tsPicture.h"
 
+#include "vtkDegenerateCurveTubes.h"
+#include "vtkDegenerateCurves.h"
+
 #include "vtkActor.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCompositeDataSet.h"
@@ -30,6 +37,56 @@ namespace tensorscope::cli
 
 namespace
 {
+/// The first vtkPolyData of @p data (itself, or the first leaf of a composite).
+vtkPolyData* FirstPolyData(vtkDataObject* data)
+{
+  if (auto* poly = vtkPolyData::SafeDownCast(data))
+  {
+    return poly;
+  }
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        return poly;
+      }
+    }
+  }
+  return nullptr;
+}
+
+vtkSmartPointer<vtkPolyData> MergedPolyData(vtkDataObject* data)
+{
+  auto merged = vtkSmartPointer<vtkPolyData>::New();
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkNew<vtkAppendPolyData> append;
+    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+    int inputs = 0;
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        append->AddInputData(poly);
+        ++inputs;
+      }
+    }
+    if (inputs > 0)
+    {
+      append->Update();
+      merged->ShallowCopy(append->GetOutput());
+    }
+  }
+  else if (auto* poly = FirstPolyData(data))
+  {
+    merged->ShallowCopy(poly);
+  }
+  return merged;
+}
+
 void Bounds(vtkDataObject* data, double b[6])
 {
   if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
@@ -169,6 +226,103 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   window->AddRenderer(renderer);
   window->Render();
 
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetFileName(options.FileName.c_str());
+  png->SetInputConnection(capture->GetOutputPort());
+  png->Write();
+  if (png->GetErrorCode())
+  {
+    return "could not write " + options.FileName;
+  }
+  return {};
+}
+
+std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transitions,
+  vtkDataObject* domain, const PictureOptions& options)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return "no X display (DISPLAY is unset); run under 'xvfb-run -a' or pass --no-picture";
+  }
+  vtkSmartPointer<vtkPolyData> lines = MergedPolyData(curves);
+  vtkSmartPointer<vtkPolyData> points = MergedPolyData(transitions);
+  double b[6];
+  Bounds(domain, b);
+  const double diagonal =
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+
+  vtkNew<vtkDegenerateCurveTubes> tubes;
+  tubes->SetInputData(lines);
+  tubes->SetInputData(1, points);
+  tubes->SetTubeRadius(0.003 * diagonal);
+  vtkNew<vtkPolyDataMapper> tubeMapper;
+  tubeMapper->SetInputConnection(tubes->GetOutputPort());
+  tubeMapper->SetColorModeToDirectScalars();
+  tubeMapper->ScalarVisibilityOn();
+  vtkNew<vtkActor> tubeActor;
+  tubeActor->SetMapper(tubeMapper);
+  tubeActor->GetProperty()->SetSpecular(0.3);
+  tubeActor->GetProperty()->SetSpecularPower(20);
+
+  vtkNew<vtkOutlineFilter> outline;
+  outline->SetInputData(domain);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputConnection(outline->GetOutputPort());
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  outlineActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+  outlineActor->GetProperty()->SetLineWidth(1.5);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.11, 0.13, 0.17);
+  renderer->AddActor(outlineActor);
+  if (lines->GetNumberOfPoints() > 0)
+  {
+    renderer->AddActor(tubeActor);
+  }
+  vtkNew<vtkTextActor> title;
+  title->SetInput(options.Title.c_str());
+  title->GetTextProperty()->SetFontSize(20);
+  title->GetTextProperty()->SetColor(1, 1, 1);
+  title->SetDisplayPosition(16, options.Size[1] - 36);
+  renderer->AddViewProp(title);
+  const char* names[4] = { "linear wedge", "linear trisector", "planar wedge", "planar trisector" };
+  for (int t = 0; t < 5; ++t)
+  {
+    vtkNew<vtkTextActor> key;
+    double rgb[3] = { 1, 1, 1 };
+    if (t < 4)
+    {
+      vtkDegenerateCurves::GetDegenerateTypeColor(t, rgb);
+    }
+    key->SetInput(t < 4 ? names[t] : "o transition point");
+    key->GetTextProperty()->SetFontSize(16);
+    key->GetTextProperty()->SetBold(1);
+    key->GetTextProperty()->SetColor(rgb);
+    key->SetDisplayPosition(16 + 170 * t, 14);
+    renderer->AddViewProp(key);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0], center[1] - 1.0, center[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->Azimuth(30);
+  camera->Elevation(25);
+  renderer->ResetCamera(b);
+  camera->Zoom(1.2);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.Size[0], options.Size[1]);
+  window->AddRenderer(renderer);
+  window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
   capture->ReadFrontBufferOff();

@@ -29,6 +29,15 @@ struct PictureOptions
  */
 std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options);
 
+/**
+ * Renders offscreen the degenerate curves @p curves (vtkDegenerateCurves'
+ * first output, composite or not) as tubes colored by type (thesis 6.3),
+ * the transition points @p transitions as white spheres, inside the outline
+ * of @p domain, in an oblique view, with a color key; writes the PNG.
+ */
+std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transitions,
+  vtkDataObject* domain, const PictureOptions& options);
+
 } // namespace tensorscope::cli
 
 #endif

@@ -4,6 +4,9 @@ vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 FORWARD_VERSION_REQ MINOR)
 vtk_module_add_module(TensorScope::Math HEADER_ONLY
   HEADERS
     tsAnalyticFlows.h
+    tsBernstein.h
+    tsCurveAssembly.h
+    tsDegenerateCurves.h
     tsSullivanVortex.h
     tsSymmetricTensor.h
     tsTensorInvariants.h)

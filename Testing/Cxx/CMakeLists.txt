@@ -4,9 +4,10 @@ add_executable(TensorScopeFilterTests
   TestRateOfStrainTensor.cxx
   TestTensorInvariants.cxx
   TestBadInput.cxx
-  TestComposite.cxx)
+  TestComposite.cxx
+  TestDegenerateCurves.cxx)
 target_link_libraries(TensorScopeFilterTests PRIVATE
-  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::Math
+  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral
   GTest::gtest GTest::gtest_main)

@@ -66,3 +66,4 @@ if (TENSORSCOPE_PARAVIEW_GUI)
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
     REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
 endif ()
+tensorscope_add_pvbatch_test(ParaView.DegenerateCurves test_pv_degenerate.py)

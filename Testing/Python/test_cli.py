@@ -89,6 +89,9 @@ def sources():
             check(pd.GetArray(array) is not None, name + " lacks " + array)
         check(r.GetOutput().GetNumberOfPoints() == 16 ** 3, name)
         check(os.path.exists(os.path.join(out_dir, "summary.txt")), "summary")
+        check("degenerate curves:" in out and "transition points:" in out, out)
+        for f in ("degenerate-curves.vtp", "transition-points.vtp"):
+            check(os.path.exists(os.path.join(out_dir, f)), name + " lacks " + f)
 
 
 def realdata():
@@ -122,7 +125,8 @@ def realdata():
           "disk leaf")
 
     out_dir = os.path.join(TEMP, "cli-notch")
-    rc, out, err = run("--input", notch, "--out", out_dir, "--no-picture")
+    # (curves skipped: this test is about reading; see the curve tests)
+    rc, out, err = run("--input", notch, "--out", out_dir, "--no-picture", "--no-curves")
     check(rc == 0 and "Nodal Stress (tensor, point data)" in out, out + err)
     rc, out, err = run("--input", office, "--array", "scalars", "--no-picture", "--out", out_dir)
     check(rc == 2 and "has 1 components" in err, err)

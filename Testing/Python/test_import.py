@@ -7,6 +7,7 @@ EXPECTED = [
     "vtkRateOfStrainTensor", "vtkTensorInvariants",
     "vtkAnalyticFlowSource", "vtkSullivanVortexSource", "vtkABCFlowSource",
     "vtkTornadoSource", "vtkBenardConvectionSource", "vtkLinearTensorFieldSource",
+    "vtkDegenerateCurves", "vtkDegenerateCurveTubes",
 ]
 missing = [name for name in EXPECTED if not hasattr(tensorscope, name)]
 if missing:

@@ -1,0 +1,989 @@
+#include "vtkDegenerateCurves.h"
+
+#include "tsCurveAssembly.h"
+#include "tsDegenerateCurves.h"
+#include "tsFilterSupport.h"
+#include "tsSymmetricTensor.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommunicator.h"
+#include "vtkImageData.h"
+#include "vtkMultiProcessController.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkStructuredGrid.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <initializer_list>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+vtkStandardNewMacro(vtkDegenerateCurves);
+
+namespace
+{
+using tensorscope::Matrix3;
+using tensorscope::Vector3;
+namespace dg = tensorscope::degenerate;
+
+/**
+ * The tetrahedra the field is interpolated on. Structured data (images,
+ * rectilinear and structured grids) is split implicitly: every voxel into the
+ * six tetrahedra of the Kuhn (Freudenthal) triangulation around its main
+ * diagonal, which is translation invariant, so neighbouring voxels and
+ * neighbouring pieces of a distributed grid share their faces exactly.
+ * Unstructured tetrahedral grids are used as they are; other data sets are
+ * tetrahedralized by vtkDataSetTriangleFilter.
+ */
+struct TetMesh
+{
+  // explicit tetrahedra
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  std::vector<vtkIdType> Connectivity;
+  // implicit (structured) tetrahedra
+  bool Structured = false;
+  vtkIdType Dims[3] = { 0, 0, 0 };
+  vtkIdType Origin[3] = { 0, 0, 0 }; // global index of the first point (extent minimum)
+
+  vtkIdType NumberOfTets = 0;
+  std::vector<Vector3> Points;
+  std::vector<Matrix3> Tensors;   // symmetric part of the input tensors
+  std::vector<Matrix3> Deviators; // what topology is computed on
+  std::vector<unsigned char> SkipCell; // per input cell: ghost (another piece owns it)
+  double MaxDeviator = 0.0;
+
+  void Tet(vtkIdType t, vtkIdType ids[4]) const
+  {
+    if (!this->Structured)
+    {
+      std::copy_n(this->Connectivity.data() + 4 * t, 4, ids);
+      return;
+    }
+    // Kuhn triangulation: permutation p of the axes; the path 0 -> e_p0 ->
+    // e_p0 + e_p1 -> (1,1,1) through the voxel.
+    static const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
+      { 2, 0, 1 }, { 2, 1, 0 } };
+    const vtkIdType voxel = t / 6;
+    const int* p = permutations[t % 6];
+    const vtkIdType cx = this->Dims[0] - 1, cy = this->Dims[1] - 1;
+    vtkIdType ijk[3] = { voxel % cx, (voxel / cx) % cy, voxel / (cx * cy) };
+    auto id = [&](const vtkIdType* c) { return c[0] + this->Dims[0] * (c[1] + this->Dims[1] * c[2]); };
+    ids[0] = id(ijk);
+    for (int step = 0; step < 3; ++step)
+    {
+      ++ijk[p[step]];
+      ids[step + 1] = id(ijk);
+    }
+  }
+
+  /// The input cell a tetrahedron comes from (for ghost skipping).
+  vtkIdType Cell(vtkIdType t) const { return this->Structured ? t / 6 : -1; }
+
+  /// A key of a point that is the same on every piece of a distributed grid.
+  std::int64_t GlobalKey(vtkIdType id) const
+  {
+    if (!this->Structured)
+    {
+      return id;
+    }
+    const vtkIdType i = id % this->Dims[0], j = (id / this->Dims[0]) % this->Dims[1],
+                    k = id / (this->Dims[0] * this->Dims[1]);
+    // Wide enough for any grid that fits in memory.
+    return ((k + this->Origin[2]) * 2097152 + (j + this->Origin[1])) * 2097152 + (i + this->Origin[0]);
+  }
+};
+
+/// The faces of a tetrahedron, as ids into its 4 vertices.
+constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+
+using Face = std::array<vtkIdType, 3>;
+
+/// A face with its vertices in a canonical order (by global key), so that
+/// every tetrahedron and every piece solves it identically.
+Face CanonicalFace(const TetMesh& mesh, const vtkIdType* tet, int f)
+{
+  Face face = { tet[FaceVertices[f][0]], tet[FaceVertices[f][1]], tet[FaceVertices[f][2]] };
+  std::sort(face.begin(), face.end(),
+    [&](vtkIdType a, vtkIdType b) { return mesh.GlobalKey(a) < mesh.GlobalKey(b); });
+  return face;
+}
+
+/**
+ * True when the degenerate curve through the interior face point with
+ * barycentric coordinates @p b runs inside the face (the in-face Jacobian of
+ * the constraints is rank deficient) rather than piercing it. That happens in
+ * symmetric data, e.g. a curve in a diagonal plane of the grid; such a curve
+ * is represented by its crossings of the face's edges instead.
+ */
+bool RunsInsideFace(const Matrix3 t[3], const Vector3& b)
+{
+  const double inside = 1e-9;
+  if (b.minCoeff() <= inside)
+  {
+    return false; // on an edge or a vertex: kept
+  }
+  const Matrix3 a = b[0] * t[0] + b[1] * t[1] + b[2] * t[2];
+  Eigen::Matrix<double, 7, 2> jacobian;
+  jacobian.col(0) = dg::ConstraintsDerivative(a, t[1] - t[0]);
+  jacobian.col(1) = dg::ConstraintsDerivative(a, t[2] - t[0]);
+  const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix<double, 7, 2>>(jacobian).singularValues();
+  return sigma[1] <= 1e-6 * sigma[0];
+}
+
+/// What one piece contributes: degenerate points (position, tensor, field
+/// gradient of a tetrahedron holding it) and the segments between them.
+struct Soup
+{
+  std::vector<Vector3> Positions;
+  std::vector<Matrix3> Tensors;
+  std::vector<std::array<Matrix3, 3>> Gradients;
+  std::vector<std::pair<std::int64_t, std::int64_t>> Segments;
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkDegenerateCurves::vtkDegenerateCurves()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    vtkDataSetAttributes::TENSORS);
+}
+
+//------------------------------------------------------------------------------
+void vtkDegenerateCurves::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumSubdivisionLevel: " << this->MaximumSubdivisionLevel << "\n";
+  os << indent << "TripleDegenerateThreshold: " << this->TripleDegenerateThreshold << "\n";
+  os << indent << "MinimumLength: " << this->MinimumLength << "\n";
+  os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkDegenerateCurves::GetDegenerateTypeColor(int type, double rgb[3])
+{
+  // thesis 6.3: linear wedge green, linear trisector blue, planar wedge
+  // yellow, planar trisector red.
+  static const double colors[4][3] = { { 0.10, 0.70, 0.20 }, { 0.15, 0.35, 0.95 },
+    { 0.98, 0.85, 0.10 }, { 0.90, 0.12, 0.12 } };
+  const int t = type < 0 || type > 3 ? 0 : type;
+  std::copy_n(colors[t], 3, rgb);
+}
+
+//------------------------------------------------------------------------------
+vtkLookupTable* vtkDegenerateCurves::NewDegenerateTypeLookupTable()
+{
+  vtkLookupTable* table = vtkLookupTable::New();
+  table->IndexedLookupOn();
+  table->SetNumberOfTableValues(4);
+  const char* names[4] = { "linear wedge", "linear trisector", "planar wedge",
+    "planar trisector" };
+  for (int t = 0; t < 4; ++t)
+  {
+    double rgb[3];
+    GetDegenerateTypeColor(t, rgb);
+    table->SetTableValue(t, rgb[0], rgb[1], rgb[2], 1.0);
+    table->SetAnnotation(vtkVariant(t), names[t]);
+  }
+  return table;
+}
+
+//------------------------------------------------------------------------------
+int vtkDegenerateCurves::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+namespace
+{
+/// Builds the tetrahedral mesh of @p input with the tensors @p tensors.
+/// Returns an error message or an empty string.
+std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
+{
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
+  bool structured = false;
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    image->GetExtent(extent);
+    structured = true;
+  }
+  else if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rect->GetExtent(extent);
+    structured = true;
+  }
+  else if (auto* sgrid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    sgrid->GetExtent(extent);
+    structured = true;
+  }
+  vtkDataSet* geometry = input;
+  vtkDataArray* meshTensors = tensors;
+  vtkSmartPointer<vtkUnstructuredGrid> tetrahedralized;
+  if (structured)
+  {
+    mesh.Structured = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      mesh.Dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+      mesh.Origin[a] = extent[2 * a];
+    }
+    mesh.NumberOfTets = 6 * (mesh.Dims[0] - 1) * (mesh.Dims[1] - 1) * (mesh.Dims[2] - 1);
+    vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+    if (ghosts)
+    {
+      const vtkIdType cells = input->GetNumberOfCells();
+      mesh.SkipCell.resize(cells);
+      for (vtkIdType c = 0; c < cells; ++c)
+      {
+        mesh.SkipCell[c] = (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
+      }
+    }
+  }
+  else
+  {
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
+    bool allTets = grid != nullptr;
+    if (grid)
+    {
+      vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
+      for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+      {
+        allTets = allTets && types->GetValue(i) == VTK_TETRA;
+      }
+    }
+    if (!allTets)
+    {
+      vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(input->NewInstance());
+      copy->CopyStructure(input);
+      vtkSmartPointer<vtkDataArray> named = vtk::TakeSmartPointer(tensors->NewInstance());
+      named->ShallowCopy(tensors);
+      named->SetName("vtkDegenerateCurves_Tensor");
+      copy->GetPointData()->AddArray(named);
+      vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
+      tetrahedralize->SetInputData(copy);
+      tetrahedralize->TetrahedraOnlyOn();
+      tetrahedralize->Update();
+      tetrahedralized = tetrahedralize->GetOutput();
+      grid = tetrahedralized;
+      meshTensors = grid->GetPointData()->GetArray("vtkDegenerateCurves_Tensor");
+      if (!meshTensors)
+      {
+        return "tetrahedralization lost the tensor array";
+      }
+    }
+    mesh.Grid = grid;
+    geometry = grid;
+    mesh.NumberOfTets = grid->GetNumberOfCells();
+    mesh.Connectivity.resize(4 * mesh.NumberOfTets);
+    vtkDataArray* connectivity = grid->GetCells()->GetConnectivityArray();
+    vtkSMPTools::For(0, 4 * mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        mesh.Connectivity[i] = static_cast<vtkIdType>(connectivity->GetComponent(i, 0));
+      }
+    });
+    vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+    if (ghosts)
+    {
+      mesh.SkipCell.resize(mesh.NumberOfTets);
+      for (vtkIdType c = 0; c < mesh.NumberOfTets; ++c)
+      {
+        mesh.SkipCell[c] = (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
+      }
+    }
+  }
+
+  const vtkIdType n = geometry->GetNumberOfPoints();
+  mesh.Points.resize(n);
+  mesh.Tensors.resize(n);
+  mesh.Deviators.resize(n);
+  const int nc = meshTensors->GetNumberOfComponents();
+  geometry->GetPoint(0, mesh.Points[0].data()); // builds any lazy structure first
+  vtkSMPThreadLocal<double> localMax(0.0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double c[9], p[3];
+    double& m = localMax.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      meshTensors->GetTuple(i, c);
+      geometry->GetPoint(i, p);
+      mesh.Points[i] = Vector3(p[0], p[1], p[2]);
+      mesh.Tensors[i] = tensorscope::SymmetricPart(tensorscope::TensorFromComponents(c, nc));
+      mesh.Deviators[i] = tensorscope::Deviator(mesh.Tensors[i]);
+      m = std::max(m, mesh.Deviators[i].norm());
+    }
+  });
+  for (double m : localMax)
+  {
+    mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
+  }
+  return {};
+}
+
+/// A typical edge length of the mesh (for merge tolerances).
+double CellSize(const TetMesh& mesh)
+{
+  Vector3 lo = mesh.Points[0], hi = mesh.Points[0];
+  for (const Vector3& p : mesh.Points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm() / std::cbrt(std::max(1.0, double(mesh.NumberOfTets) / 6.0));
+}
+
+/// Merges points closer than @p tolerance; returns old -> new ids and the
+/// representative (old) id of each new point, in order of first appearance.
+void MergePositions(const std::vector<Vector3>& positions, double tolerance,
+  std::vector<vtkIdType>& merged, std::vector<vtkIdType>& representative)
+{
+  const vtkIdType n = static_cast<vtkIdType>(positions.size());
+  merged.assign(n, 0);
+  representative.clear();
+  if (n == 0)
+  {
+    return;
+  }
+  vtkNew<vtkPoints> raw;
+  raw->SetDataTypeToDouble();
+  raw->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    raw->SetPoint(i, positions[i].data());
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(raw);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  std::vector<vtkIdType> mergeMap(n);
+  locator->MergePoints(tolerance, mergeMap.data());
+  std::vector<vtkIdType> compact(n, -1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const vtkIdType r = mergeMap[i];
+    if (compact[r] < 0)
+    {
+      compact[r] = static_cast<vtkIdType>(representative.size());
+      representative.push_back(r);
+    }
+    merged[i] = compact[r];
+  }
+}
+
+/// Gathers every piece's soup on process 0 (positions merged there later).
+void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
+{
+  const int rank = controller->GetLocalProcessId();
+  const int ranks = controller->GetNumberOfProcesses();
+  vtkNew<vtkDoubleArray> points;
+  points->SetNumberOfComponents(39); // 3 position + 9 tensor + 27 gradient
+  points->SetNumberOfTuples(static_cast<vtkIdType>(soup.Positions.size()));
+  for (std::size_t i = 0; i < soup.Positions.size(); ++i)
+  {
+    double* r = points->GetPointer(39 * static_cast<vtkIdType>(i));
+    std::copy_n(soup.Positions[i].data(), 3, r);
+    std::copy_n(soup.Tensors[i].data(), 9, r + 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy_n(soup.Gradients[i][k].data(), 9, r + 12 + 9 * k);
+    }
+  }
+  vtkNew<vtkIdTypeArray> segments;
+  segments->SetNumberOfComponents(2);
+  segments->SetNumberOfTuples(static_cast<vtkIdType>(soup.Segments.size()));
+  for (std::size_t i = 0; i < soup.Segments.size(); ++i)
+  {
+    segments->SetTypedComponent(static_cast<vtkIdType>(i), 0, soup.Segments[i].first);
+    segments->SetTypedComponent(static_cast<vtkIdType>(i), 1, soup.Segments[i].second);
+  }
+  vtkIdType counts[2] = { points->GetNumberOfTuples(), segments->GetNumberOfTuples() };
+  std::vector<vtkIdType> allCounts(2 * ranks, 0);
+  controller->Gather(counts, allCounts.data(), 2, 0);
+  vtkNew<vtkDoubleArray> allPoints;
+  vtkNew<vtkIdTypeArray> allSegments;
+  controller->GatherV(points, allPoints, 0);
+  controller->GatherV(segments, allSegments, 0);
+  soup = Soup();
+  if (rank != 0)
+  {
+    return;
+  }
+  const vtkIdType totalPoints = allPoints->GetNumberOfValues() / 39;
+  soup.Positions.resize(totalPoints);
+  soup.Tensors.resize(totalPoints);
+  soup.Gradients.resize(totalPoints);
+  for (vtkIdType i = 0; i < totalPoints; ++i)
+  {
+    const double* r = allPoints->GetPointer(39 * i);
+    soup.Positions[i] = Vector3(r[0], r[1], r[2]);
+    soup.Tensors[i] = Eigen::Map<const Matrix3>(r + 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      soup.Gradients[i][k] = Eigen::Map<const Matrix3>(r + 12 + 9 * k);
+    }
+  }
+  vtkIdType pointOffset = 0, segment = 0;
+  for (int p = 0; p < ranks; ++p)
+  {
+    for (vtkIdType s = 0; s < allCounts[2 * p + 1]; ++s, ++segment)
+    {
+      soup.Segments.emplace_back(allSegments->GetValue(2 * segment) + pointOffset,
+        allSegments->GetValue(2 * segment + 1) + pointOffset);
+    }
+    pointOffset += allCounts[2 * p];
+  }
+}
+} // namespace
+
+namespace
+{
+/// This piece's contribution: culling, face points, segments (thesis 6.2).
+/// False when aborted.
+bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, Soup& soup,
+  vtkIdType& culledCount, vtkIdType& tripleCount)
+{
+  // Culling (thesis 6.2), in parallel; survivors in ascending order.
+  const double tripleThreshold = self->GetTripleDegenerateThreshold() * mesh.MaxDeviator;
+  const int level = self->GetMaximumSubdivisionLevel();
+  vtkSMPThreadLocal<std::vector<vtkIdType>> localSurvivors;
+  vtkSMPThreadLocal<vtkIdType> localTriple(0), localSkipped(0);
+  const vtkIdType chunk = std::max<vtkIdType>(mesh.NumberOfTets / 20, 65536);
+  for (vtkIdType start = 0; start < mesh.NumberOfTets; start += chunk)
+  {
+    const vtkIdType stop = std::min(mesh.NumberOfTets, start + chunk);
+    vtkSMPTools::For(start, stop, [&](vtkIdType begin, vtkIdType end) {
+      auto& survivors = localSurvivors.Local();
+      vtkIdType& triple = localTriple.Local();
+      vtkIdType& skipped = localSkipped.Local();
+      Matrix3 t[4];
+      vtkIdType ids[4];
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        if (!mesh.SkipCell.empty() &&
+          mesh.SkipCell[mesh.Structured ? mesh.Cell(k) : k])
+        {
+          ++skipped; // a ghost: another piece owns it
+          continue;
+        }
+        mesh.Tet(k, ids);
+        bool nearlyIsotropic = true;
+        for (int v = 0; v < 4; ++v)
+        {
+          t[v] = mesh.Deviators[ids[v]];
+          nearlyIsotropic = nearlyIsotropic && t[v].norm() <= tripleThreshold;
+        }
+        if (nearlyIsotropic)
+        {
+          ++triple;
+        }
+        else if (dg::TetrahedronMayBeDegenerate(t, level))
+        {
+          survivors.push_back(k);
+        }
+      }
+    });
+    self->UpdateProgress(0.1 + 0.5 * double(stop) / double(mesh.NumberOfTets));
+    if (self->CheckAbort())
+    {
+      return false;
+    }
+  }
+  std::vector<vtkIdType> survivors;
+  for (auto& s : localSurvivors)
+  {
+    survivors.insert(survivors.end(), s.begin(), s.end());
+  }
+  std::sort(survivors.begin(), survivors.end());
+  vtkIdType skipped = 0;
+  tripleCount = 0;
+  for (vtkIdType t : localTriple)
+  {
+    tripleCount += t;
+  }
+  for (vtkIdType t : localSkipped)
+  {
+    skipped += t;
+  }
+  culledCount = mesh.NumberOfTets - skipped - tripleCount - static_cast<vtkIdType>(survivors.size());
+
+  // Degenerate points on the faces of the surviving tets, each face once.
+  std::vector<Face> faces;
+  faces.reserve(4 * survivors.size());
+  for (vtkIdType k : survivors)
+  {
+    vtkIdType ids[4];
+    mesh.Tet(k, ids);
+    for (int f = 0; f < 4; ++f)
+    {
+      faces.push_back(CanonicalFace(mesh, ids, f));
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  std::vector<std::vector<Vector3>> facePoints(faces.size()); // barycentric
+  vtkSMPTools::For(0, static_cast<vtkIdType>(faces.size()), [&](vtkIdType begin, vtkIdType end) {
+    Matrix3 t[3];
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      for (int v = 0; v < 3; ++v)
+      {
+        t[v] = mesh.Deviators[faces[f][v]];
+      }
+      facePoints[f] = dg::DegeneratePointsOnTriangle(t, level);
+      auto& found = facePoints[f];
+      found.erase(std::remove_if(found.begin(), found.end(),
+                    [&](const Vector3& b) { return RunsInsideFace(t, b); }),
+        found.end());
+    }
+  });
+  self->UpdateProgress(0.75);
+  if (self->CheckAbort())
+  {
+    return false;
+  }
+
+  // Positions and tensors of the face points, merged across faces (points on
+  // shared edges come out equal).
+  std::vector<vtkIdType> faceFirst(faces.size() + 1, 0);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    faceFirst[f + 1] = faceFirst[f] + static_cast<vtkIdType>(facePoints[f].size());
+  }
+  std::vector<Vector3> rawPosition(faceFirst.back());
+  std::vector<Matrix3> rawTensor(faceFirst.back());
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    for (std::size_t i = 0; i < facePoints[f].size(); ++i)
+    {
+      const Vector3& b = facePoints[f][i];
+      Vector3 x = Vector3::Zero();
+      Matrix3 t = Matrix3::Zero();
+      for (int v = 0; v < 3; ++v)
+      {
+        x += b[v] * mesh.Points[faces[f][v]];
+        t += b[v] * mesh.Tensors[faces[f][v]];
+      }
+      rawPosition[faceFirst[f] + i] = x;
+      rawTensor[faceFirst[f] + i] = t;
+    }
+  }
+  std::vector<vtkIdType> merged, representative;
+  MergePositions(rawPosition, 1e-7 * CellSize(mesh), merged, representative);
+  const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
+
+  // Segments through the surviving tets.
+  auto faceIndex = [&](const Face& face) {
+    return static_cast<std::size_t>(
+      std::lower_bound(faces.begin(), faces.end(), face) - faces.begin());
+  };
+  vtkSMPThreadLocal<std::vector<std::pair<std::int64_t, std::int64_t>>> localSegments;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(survivors.size()), [&](vtkIdType begin, vtkIdType end) {
+    auto& segments = localSegments.Local();
+    std::vector<vtkIdType> ids;
+    std::vector<Vector3> positions;
+    Vector3 p[4];
+    Matrix3 t[4];
+    vtkIdType tet[4];
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      mesh.Tet(survivors[s], tet);
+      ids.clear();
+      for (int f = 0; f < 4; ++f)
+      {
+        const std::size_t fi = faceIndex(CanonicalFace(mesh, tet, f));
+        for (vtkIdType r = faceFirst[fi]; r < faceFirst[fi + 1]; ++r)
+        {
+          ids.push_back(merged[r]);
+        }
+      }
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+      if (ids.size() < 2)
+      {
+        continue;
+      }
+      positions.clear();
+      for (vtkIdType id : ids)
+      {
+        positions.push_back(rawPosition[representative[id]]);
+      }
+      for (int v = 0; v < 4; ++v)
+      {
+        p[v] = mesh.Points[tet[v]];
+        t[v] = mesh.Deviators[tet[v]];
+      }
+      for (const auto& pair : dg::ConnectFacePoints(p, t, positions))
+      {
+        segments.emplace_back(ids[pair.first], ids[pair.second]);
+      }
+    }
+  });
+  for (auto& s : localSegments)
+  {
+    soup.Segments.insert(soup.Segments.end(), s.begin(), s.end());
+  }
+  std::sort(soup.Segments.begin(), soup.Segments.end());
+
+  // Each point's field gradient, from the lowest surviving tet holding it.
+  std::vector<vtkIdType> owner(pointCount, std::numeric_limits<vtkIdType>::max());
+  for (vtkIdType k : survivors)
+  {
+    vtkIdType tet[4];
+    mesh.Tet(k, tet);
+    for (int f = 0; f < 4; ++f)
+    {
+      const std::size_t fi = faceIndex(CanonicalFace(mesh, tet, f));
+      for (vtkIdType r = faceFirst[fi]; r < faceFirst[fi + 1]; ++r)
+      {
+        owner[merged[r]] = std::min(owner[merged[r]], k);
+      }
+    }
+  }
+  soup.Positions.resize(pointCount);
+  soup.Tensors.resize(pointCount);
+  soup.Gradients.resize(pointCount);
+  vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
+    Vector3 p[4];
+    Matrix3 t[4];
+    vtkIdType tet[4];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      mesh.Tet(owner[i], tet);
+      for (int v = 0; v < 4; ++v)
+      {
+        p[v] = mesh.Points[tet[v]];
+        t[v] = mesh.Deviators[tet[v]];
+      }
+      soup.Positions[i] = rawPosition[representative[i]];
+      soup.Tensors[i] = rawTensor[representative[i]];
+      dg::LinearFieldGradient(p, t, soup.Gradients[i].data());
+    }
+  });
+  self->UpdateProgress(0.85);
+  return true;
+}
+
+/// All pieces' points merged, curves assembled, classified and written out.
+void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
+  double cellSize, vtkPolyData* curvesOut, vtkPolyData* transitionsOut)
+{
+  using Types = vtkDegenerateCurves::DegenerateTypes;
+  // Merge the points of all pieces (in serial this is the identity).
+  std::vector<vtkIdType> merged, representative;
+  MergePositions(raw.Positions, 1e-7 * cellSize, merged, representative);
+  const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
+  std::vector<std::pair<std::int64_t, std::int64_t>> segments;
+  segments.reserve(raw.Segments.size());
+  for (const auto& s : raw.Segments)
+  {
+    segments.emplace_back(merged[s.first], merged[s.second]);
+  }
+  const std::vector<tensorscope::AssembledCurve> curves =
+    tensorscope::AssembleCurves(std::move(segments));
+  auto position = [&](std::int64_t id) -> const Vector3& { return raw.Positions[representative[id]]; };
+  auto tensor = [&](std::int64_t id) -> const Matrix3& { return raw.Tensors[representative[id]]; };
+  auto gradient = [&](std::int64_t id) { return raw.Gradients[representative[id]].data(); };
+
+  // Classification of every point.
+  std::vector<dg::PointClassification> info(pointCount);
+  vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      info[i] = dg::Classify(tensorscope::Deviator(tensor(i)), gradient(i));
+    }
+  });
+
+  // Output arrays.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto makeArray = [](const char* n, int components) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(n);
+    a->SetNumberOfComponents(components);
+    return a;
+  };
+  auto makeInt = [](const char* n) {
+    auto a = vtkSmartPointer<vtkIntArray>::New();
+    a->SetName(n);
+    return a;
+  };
+  auto tensorOut = makeArray("Tensor", 9);
+  auto traceOut = makeArray("Trace", 1);
+  auto magnitudeOut = makeArray("Magnitude", 1);
+  auto eigenOut = makeArray("NonDegenerateEigenvector", 3);
+  auto tangentOut = makeArray("Tangent", 3);
+  auto strengthOut = makeArray("Strength", 1);
+  auto deltaOut = makeArray("Delta", 1);
+  auto lpOut = makeInt("LinearPlanar");
+  auto wtOut = makeInt("WedgeTrisector");
+  auto typeOut = makeInt("DegenerateType");
+  auto curveIdOut = makeInt("CurveId");
+  auto closedOut = makeInt("Closed");
+  auto curveLpOut = makeInt("LinearPlanar");
+  auto lengthOut = makeArray("Length", 1);
+  auto transitionsCountOut = makeInt("NumberOfTransitionPoints");
+  auto meanStrengthOut = makeArray("MeanStrength", 1);
+  auto windingOut = makeInt("Winding");
+
+  vtkNew<vtkPoints> transitionPoints;
+  transitionPoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> transitionVerts;
+  auto transitionCurve = makeInt("CurveId");
+  auto transitionLp = makeInt("LinearPlanar");
+  auto transitionEigen = makeArray("NonDegenerateEigenvector", 3);
+
+  int curveId = 0;
+  for (const auto& curve : curves)
+  {
+    const std::size_t n = curve.Points.size();
+    if (n < 2)
+    {
+      continue;
+    }
+    double length = 0.0, strength = 0.0;
+    int linear = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::int64_t id = curve.Points[i];
+      strength += info[id].Strength;
+      linear += info[id].Linear ? 1 : 0;
+      if (i + 1 < n || curve.Closed)
+      {
+        length += (position(curve.Points[(i + 1) % n]) - position(id)).norm();
+      }
+    }
+    strength /= double(n);
+    if (length < self->GetMinimumLength() || strength < self->GetMinimumStrength() * maxDeviator)
+    {
+      continue;
+    }
+    const bool curveLinear = 2 * linear >= int(n);
+
+    // Transition points: between neighbours whose wedge/trisector type differs.
+    int transitions = 0;
+    const std::size_t pairs = curve.Closed ? n : n - 1;
+    for (std::size_t i = 0; i < pairs; ++i)
+    {
+      const std::int64_t a = curve.Points[i], b = curve.Points[(i + 1) % n];
+      if ((info[a].Delta > 0.0) != (info[b].Delta > 0.0))
+      {
+        const Vector3 x = dg::TransitionPoint(position(a), position(b),
+          tensorscope::Deviator(tensor(a)), tensorscope::Deviator(tensor(b)), gradient(a));
+        const vtkIdType tp = transitionPoints->InsertNextPoint(x.data());
+        transitionVerts->InsertNextCell(1, &tp);
+        transitionCurve->InsertNextValue(curveId);
+        transitionLp->InsertNextValue(curveLinear ? 0 : 1);
+        transitionEigen->InsertNextTuple(info[a].NonDegenerate.data());
+        ++transitions;
+      }
+    }
+
+    // Winding of the non-degenerate eigenvector field along a loop (eq. 5.3).
+    int winding = 0;
+    if (curve.Closed)
+    {
+      std::vector<Vector3> loop, field;
+      for (std::int64_t id : curve.Points)
+      {
+        loop.push_back(position(id));
+        field.push_back(info[id].NonDegenerate);
+      }
+      winding = tensorscope::LineFieldWinding(loop, field);
+    }
+
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::int64_t id = curve.Points[i];
+      const Matrix3& t = tensor(id);
+      const dg::PointClassification& c = info[id];
+      points->InsertNextPoint(position(id).data());
+      double t9[9];
+      tensorscope::TensorTo9(t, t9);
+      tensorOut->InsertNextTuple(t9);
+      traceOut->InsertNextValue(t.trace());
+      magnitudeOut->InsertNextValue(t.norm());
+      eigenOut->InsertNextTuple(c.NonDegenerate.data());
+      tangentOut->InsertNextTuple(c.Tangent.data());
+      strengthOut->InsertNextValue(c.Strength);
+      deltaOut->InsertNextValue(c.Delta);
+      lpOut->InsertNextValue(c.Linear ? 0 : 1);
+      const bool wedge = c.Delta > 0.0;
+      wtOut->InsertNextValue(wedge ? 1 : -1);
+      typeOut->InsertNextValue(c.Linear
+          ? (wedge ? Types::LINEAR_WEDGE : Types::LINEAR_TRISECTOR)
+          : (wedge ? Types::PLANAR_WEDGE : Types::PLANAR_TRISECTOR));
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(n + (curve.Closed ? 1 : 0)));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      lines->InsertCellPoint(first + static_cast<vtkIdType>(i));
+    }
+    if (curve.Closed)
+    {
+      lines->InsertCellPoint(first);
+    }
+    curveIdOut->InsertNextValue(curveId);
+    closedOut->InsertNextValue(curve.Closed ? 1 : 0);
+    curveLpOut->InsertNextValue(curveLinear ? 0 : 1);
+    lengthOut->InsertNextValue(length);
+    transitionsCountOut->InsertNextValue(transitions);
+    meanStrengthOut->InsertNextValue(strength);
+    windingOut->InsertNextValue(winding);
+    ++curveId;
+  }
+
+  curvesOut->SetPoints(points);
+  curvesOut->SetLines(lines);
+  vtkPointData* pd = curvesOut->GetPointData();
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ tensorOut, traceOut, magnitudeOut,
+         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut })
+  {
+    pd->AddArray(a);
+  }
+  pd->SetScalars(typeOut);
+  pd->SetTensors(tensorOut);
+  vtkCellData* cd = curvesOut->GetCellData();
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ curveIdOut, closedOut, curveLpOut,
+         lengthOut, transitionsCountOut, meanStrengthOut, windingOut })
+  {
+    cd->AddArray(a);
+  }
+  transitionsOut->SetPoints(transitionPoints);
+  transitionsOut->SetVerts(transitionVerts);
+  transitionsOut->GetPointData()->AddArray(transitionCurve);
+  transitionsOut->GetPointData()->AddArray(transitionLp);
+  transitionsOut->GetPointData()->AddArray(transitionEigen);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkDegenerateCurves::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkPolyData* curvesOut = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* transitionsOut = vtkPolyData::GetData(outputVector, 1);
+  if (!input || !curvesOut || !transitionsOut)
+  {
+    vtkErrorMacro("Degenerate curves: the input must be a vtkDataSet.");
+    return 0;
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
+
+  // ---- validate (an empty piece of a distributed data set is fine)
+  const int allowed[] = { 9, 6, 0 };
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  std::string name;
+  vtkDataArray* tensors = tensorscope::ResolveInputArray(this, 0,
+    this->GetInputArrayToProcess(0, inputVector, association), input, allowed, association, name);
+  const bool emptyPiece = parallel && input->GetNumberOfPoints() == 0;
+  std::string problem = emptyPiece ? std::string() : tensorscope::CheckNotEmpty(input);
+  if (problem.empty() && !emptyPiece)
+  {
+    problem =
+      tensorscope::CheckArray(tensors, name, tensorscope::AssociationName(association), allowed);
+    if (problem.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      problem = "the tensor array " + name +
+        " is cell data; degenerate curves need point data (use vtkCellDataToPointData)";
+    }
+    if (problem.empty())
+    {
+      problem = tensorscope::CheckVolumetric(input);
+    }
+    if (problem.empty())
+    {
+      problem = tensorscope::CheckFinite(tensors, name);
+    }
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Degenerate curves: " << problem << ".");
+    return 0;
+  }
+
+  // ---- this piece: mesh, culling, face points, segments
+  TetMesh mesh;
+  Soup soup;
+  vtkIdType culled = 0, triple = 0;
+  double maxDeviator = 0.0, cellSize = 0.0;
+  if (!emptyPiece)
+  {
+    problem = BuildMesh(input, tensors, mesh);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("Degenerate curves: " << problem << ".");
+      return 0;
+    }
+    this->UpdateProgress(0.1);
+    maxDeviator = mesh.MaxDeviator;
+    cellSize = CellSize(mesh);
+    if (!ExtractSegments(this, mesh, soup, culled, triple))
+    {
+      return 1; // aborted
+    }
+  }
+  if (parallel)
+  {
+    double localMax = maxDeviator, globalMax = 0.0, localCell = cellSize, globalCell = 0.0;
+    controller->AllReduce(&localMax, &globalMax, 1, vtkCommunicator::MAX_OP);
+    controller->AllReduce(&localCell, &globalCell, 1, vtkCommunicator::MAX_OP);
+    vtkIdType local[3] = { mesh.NumberOfTets, culled, triple }, global[3] = { 0, 0, 0 };
+    controller->AllReduce(local, global, 3, vtkCommunicator::SUM_OP);
+    maxDeviator = globalMax;
+    cellSize = globalCell;
+    mesh.NumberOfTets = global[0];
+    culled = global[1];
+    triple = global[2];
+    GatherSoup(controller, soup);
+    if (controller->GetLocalProcessId() != 0)
+    {
+      return 1; // the curves are assembled, whole, on process 0
+    }
+  }
+  AssembleOutput(this, soup, maxDeviator, cellSize, curvesOut, transitionsOut);
+  auto addCount = [&](const char* n, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(n);
+    a->InsertNextValue(value);
+    curvesOut->GetFieldData()->AddArray(a);
+  };
+  addCount("Tetrahedra", double(mesh.NumberOfTets));
+  addCount("CulledTetrahedra", double(culled));
+  addCount("TripleDegenerateTetrahedra", double(triple));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+

@@ -1,0 +1,140 @@
+/**
+ * @class   vtkDegenerateCurves
+ * @brief   degenerate curves of a 3D symmetric tensor field, classified
+ *
+ * vtkDegenerateCurves extracts the degenerate curves of the deviator of a
+ * tensor field (9- or 6-component point array, chosen with
+ * SetInputArrayToProcess; default the active point tensors): the curves along
+ * which two eigenvalues are equal (thesis 2.2.2). The field is interpolated
+ * piecewise linearly on tetrahedra: tetrahedral grids are used as they are,
+ * other data sets are split into tetrahedra first (images and structured grids
+ * with a consistent pattern, other cells by their own triangulation), by
+ * vtkDataSetTriangleFilter.
+ *
+ * Method (thesis 6.2): in every tetrahedron the seven cubic constraint
+ * functions of eq. 2.24 are written in Bernstein-Bezier form; a tetrahedron
+ * (or sub-tetrahedron, up to MaximumSubdivisionLevel) where the coefficients of
+ * one constraint all have one strict sign holds no degenerate point and is
+ * culled. On the faces of the remaining tetrahedra the degenerate points are
+ * found by Newton's method from Bernstein-Bezier initial guesses; each face is
+ * solved once, so neighbouring tetrahedra see the same points. Points are
+ * joined through the tetrahedra (tracing along the curve tangent where a
+ * tetrahedron holds more than two) and the segments assembled into whole
+ * curves: loops closed, open curves ending on the boundary.
+ *
+ * Output 0 (vtkPolyData, one polyline per curve). Point data: "Tensor" (the
+ * interpolated tensor), "Trace", "Magnitude", "NonDegenerateEigenvector",
+ * "Tangent", "Strength" (deviator magnitude), "LinearPlanar" (0 linear,
+ * 1 planar), "WedgeTrisector" (+1 wedge, -1 trisector), "Delta" (the
+ * Delmarcelle-Hesselink discriminant of the tensor projected onto the
+ * degenerate plane: > 0 wedge, < 0 trisector) and "DegenerateType" with the
+ * colors of thesis 6.3: LINEAR_WEDGE (green), LINEAR_TRISECTOR (blue),
+ * PLANAR_WEDGE (yellow), PLANAR_TRISECTOR (red); see GetDegenerateTypeColor()
+ * and NewDegenerateTypeLookupTable(). Cell data (per curve): "CurveId",
+ * "Closed", "LinearPlanar", "Length", "NumberOfTransitionPoints", "MeanStrength"
+ * and "Winding": for closed curves the winding, in units of pi, of the
+ * non-degenerate eigenvector field along the curve (eq. 5.3: d_w - d_t of the
+ * curves linked to it); 0 for open curves.
+ *
+ * Output 1 (vtkPolyData, vertices): the transition points, where the
+ * wedge/trisector type changes along a curve, i.e. where the degenerate plane
+ * is tangent to the curve (Zheng, Parlett and Pang 2005), with "CurveId",
+ * "LinearPlanar" and "NonDegenerateEigenvector".
+ *
+ * Regions where the deviator nearly vanishes (below TripleDegenerateThreshold
+ * times its maximum over the data) are triple-degenerate: their tetrahedra are
+ * skipped and counted (field data "TripleDegenerateTetrahedra") instead of
+ * producing a tangle of curves. MinimumLength and MinimumStrength filter the
+ * curves. Composite inputs are processed block by block.
+ *
+ * @warning Bad input (no tensor array, a wrong component count, NaN/Inf
+ * tensors, an empty or 2D data set) is rejected with an error.
+ *
+ * @sa vtkTensorInvariants vtkDegenerateCurveTubes vtkLinearTensorFieldSource
+ */
+#ifndef vtkDegenerateCurves_h
+#define vtkDegenerateCurves_h
+
+#include "TensorScopeFiltersTopologyModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkLookupTable;
+
+class TENSORSCOPEFILTERSTOPOLOGY_EXPORT vtkDegenerateCurves : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDegenerateCurves* New();
+  vtkTypeMacro(vtkDegenerateCurves, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of the "DegenerateType" point array (thesis 6.3 colors).
+  enum DegenerateTypes
+  {
+    LINEAR_WEDGE = 0,     ///< green
+    LINEAR_TRISECTOR = 1, ///< blue
+    PLANAR_WEDGE = 2,     ///< yellow
+    PLANAR_TRISECTOR = 3  ///< red
+  };
+
+  /// RGB in [0, 1] of a DegenerateTypes value (thesis 6.3).
+  static void GetDegenerateTypeColor(int type, double rgb[3]);
+
+  /// A categorical lookup table for "DegenerateType" with the colors and
+  /// annotations of thesis 6.3. The caller owns the result.
+  static vtkLookupTable* NewDegenerateTypeLookupTable();
+
+  ///@{
+  /**
+   * Bernstein-Bezier subdivision depth of the culling test of each
+   * tetrahedron and of the initial-guess search on each face. Default 3.
+   */
+  vtkSetClampMacro(MaximumSubdivisionLevel, int, 0, 8);
+  vtkGetMacro(MaximumSubdivisionLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Tetrahedra whose vertices all have a deviator magnitude below this
+   * fraction of the maximum over the data are treated as a triple-degenerate
+   * region and skipped. Default 1e-3.
+   */
+  vtkSetClampMacro(TripleDegenerateThreshold, double, 0.0, 1.0);
+  vtkGetMacro(TripleDegenerateThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Curves shorter than this (in world units) are dropped. Default 0.
+   */
+  vtkSetClampMacro(MinimumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Curves whose mean strength (deviator magnitude along the curve) is below
+   * this fraction of the maximum deviator magnitude of the data are dropped.
+   * Default 0.
+   */
+  vtkSetClampMacro(MinimumStrength, double, 0.0, 1.0);
+  vtkGetMacro(MinimumStrength, double);
+  ///@}
+
+protected:
+  vtkDegenerateCurves();
+  ~vtkDegenerateCurves() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int MaximumSubdivisionLevel = 3;
+  double TripleDegenerateThreshold = 1e-3;
+  double MinimumLength = 0.0;
+  double MinimumStrength = 0.0;
+
+private:
+  vtkDegenerateCurves(const vtkDegenerateCurves&) = delete;
+  void operator=(const vtkDegenerateCurves&) = delete;
+};
+
+#endif
