@@ -32,6 +32,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -899,8 +900,12 @@ int vtkDegenerateCurves::RequestData(
     vtkErrorMacro("Degenerate curves: the input must be a vtkDataSet.");
     return 0;
   }
+  // Distributed when the pipeline asks for one of several pieces (a serial
+  // pipeline inside an MPI program must not enter collectives).
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool parallel = controller && controller->GetNumberOfProcesses() > 1;
+  const int pieces = outputVector->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  const bool parallel = controller && controller->GetNumberOfProcesses() > 1 && pieces > 1;
 
   // ---- validate (an empty piece of a distributed data set is fine)
   const int allowed[] = { 9, 6, 0 };

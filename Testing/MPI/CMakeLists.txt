@@ -27,3 +27,14 @@ set_tests_properties(MPI.RateOfStrainGhosts PROPERTIES
   TIMEOUT 600
   PROCESSORS 2
   REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+
+add_test(NAME MPI.DegenerateCurves
+  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_degenerate.py")
+set_tests_properties(MPI.DegenerateCurves PROPERTIES
+  ENVIRONMENT "${_mpi_environment}"
+  LABELS "mpi;paraview"
+  TIMEOUT 600
+  PROCESSORS 2
+  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")

@@ -1,0 +1,89 @@
+"""MPI.DegenerateCurves: vtkDegenerateCurves on a distributed Sullivan vortex
+(2 pvbatch ranks, one piece each) gives the same curves as one process:
+points and segments of every piece are gathered on rank 0 and stitched across
+the piece boundary, with no duplicates.
+
+Checks: 2 partitions; rank 0 holds all curves, rank 1 none; the number of
+curves, of closed curves and of points equal the serial run; every point of
+the parallel result is within 1e-9 of a serial point and vice versa; the
+piece boundary adds no duplicate points."""
+import builtins
+import os
+import sys
+
+import numpy as np
+
+from paraview import servermanager
+from paraview.simple import *  # noqa: F401,F403
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import tensorscope
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL: " + message)
+
+
+LoadPlugin(os.environ["TENSORSCOPE_PLUGIN"], remote=False, ns=globals())
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+if ranks != 2:
+    print("FAIL: expected 2 ranks (mpirun -np 2), got %d" % ranks)
+    sys.exit(1)
+
+DIMS = [32, 32, 24]
+vortex = SullivanVortex(Dimensions=DIMS)
+strain = RateOfStrainTensor(vortex)
+curves = DegenerateCurves(strain)
+curves.UpdatePipeline()
+pieces = [servermanager.Fetch(curves, k) for k in range(ranks)]
+parallel = pieces[0]
+check(pieces[1].GetNumberOfPoints() == 0, "rank 1 should hold no curves (they are stitched on rank 0)")
+
+src = tensorscope.vtkSullivanVortexSource()
+src.SetDimensions(*DIMS)
+ros = tensorscope.vtkRateOfStrainTensor()
+ros.SetInputConnection(src.GetOutputPort())
+dc = tensorscope.vtkDegenerateCurves()
+dc.SetInputConnection(ros.GetOutputPort())
+dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+dc.Update()
+serial = dc.GetOutput(0)
+
+
+def summary(c):
+    closed = c.GetCellData().GetArray("Closed")
+    loops = int(vtk_to_numpy(closed).sum()) if closed else 0
+    return c.GetNumberOfCells(), loops, c.GetNumberOfPoints()
+
+
+sp, ss = summary(parallel), summary(serial)
+print("parallel (curves, loops, points) =", sp, " serial =", ss)
+check(ss[0] > 0, "serial run found no curves")
+check(sp == ss, "parallel %s != serial %s" % (sp, ss))
+if parallel.GetNumberOfPoints() and serial.GetNumberOfPoints():
+    P = vtk_to_numpy(parallel.GetPoints().GetData())
+    S = vtk_to_numpy(serial.GetPoints().GetData())
+
+    def farthest(A, B):
+        worst = 0.0
+        for a in A:
+            worst = builtins.max(worst, float(np.min(np.abs(B - a).max(axis=1))))
+        return worst
+
+    d1, d2 = farthest(P, S), farthest(S, P)
+    print("max distance parallel->serial %.3g, serial->parallel %.3g" % (d1, d2))
+    check(d1 < 1e-9 and d2 < 1e-9, "curve points differ: %g / %g" % (d1, d2))
+    # Points shared by curves meeting at a junction appear once per curve; the
+    # piece boundary must add no further duplicates.
+    shared = len(P) - len({tuple(np.round(p, 9)) for p in P})
+    shared_serial = len(S) - len({tuple(np.round(p, 9)) for p in S})
+    print("points shared between curves: parallel %d, serial %d" % (shared, shared_serial))
+    check(shared == shared_serial, "duplicate points at the piece boundary")
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("MPI.DegenerateCurves OK")
