@@ -2,10 +2,19 @@
 #include "tsAnalyzeJob.h"
 #include "tsCommandLine.h"
 
+#include "vtkSMPTools.h"
+
+#include <cstdlib>
 #include <iostream>
 
 int main(int argc, char* argv[])
 {
+  // Debian's ParaView VTK defaults to the Sequential vtkSMPTools backend;
+  // use its STDThread backend unless the user chose one.
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
   const tensorscope::cli::ParseResult parsed = tensorscope::cli::Parse(argc, argv);
   if (parsed.What == tensorscope::cli::ParseResult::Action::Exit)
   {

@@ -105,6 +105,7 @@ int main(int argc, char** argv)
       Dims = std::atoi(argv[i] + 7);
     }
   }
+  vtkSMPTools::SetBackend("STDThread"); // Debian's default backend is Sequential
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

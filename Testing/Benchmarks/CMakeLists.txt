@@ -6,3 +6,9 @@ target_link_libraries(BenchFlowToTensors PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchFlowToTensors PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+
+add_executable(BenchDegenerateCurves BenchDegenerateCurves.cxx)
+target_link_libraries(BenchDegenerateCurves PRIVATE
+  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology
+  VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
+target_compile_options(BenchDegenerateCurves PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -235,7 +235,9 @@ TEST(DegenerateCurves, RotationAndTranslation)
 TEST(DegenerateCurves, SameResultForAnyThreadCount)
 {
   auto run = [](int threads) {
+    EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
     vtkSMPTools::Initialize(threads);
+    EXPECT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), threads);
     Field f;
     f.Tz[2] = f.Tz[6] = 0.4; // couple z: a curved network
     return Extract(Source(f, 9, false));

@@ -251,7 +251,9 @@ TEST(RateOfStrain, TensorInputGivesItsSymmetricPart)
 TEST(RateOfStrain, SameResultForAnyThreadCount)
 {
   auto run = [](int threads) {
+    EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
     vtkSMPTools::Initialize(threads);
+    EXPECT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), threads);
     vtkNew<vtkSullivanVortexSource> source;
     source->SetDimensions(20, 20, 20);
     vtkNew<vtkRateOfStrainTensor> strain;

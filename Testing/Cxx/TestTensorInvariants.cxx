@@ -166,7 +166,9 @@ TEST(TensorInvariants, OptionalOutputsAndThreads)
 {
   vtkSmartPointer<vtkImageData> field = DefaultField(33);
   auto run = [&](int threads, bool vectors, bool lune) {
+    EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
     vtkSMPTools::Initialize(threads);
+    EXPECT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), threads);
     vtkNew<vtkTensorInvariants> invariants;
     invariants->SetInputData(field);
     invariants->SetComputeEigenvectors(vectors);
