@@ -1,0 +1,130 @@
+"""Degenerate curves of the Sullivan vortex's rate of strain (thesis 6.4.1,
+Fig. 6.1c) against what can be computed independently:
+
+- On the ground plane z = 0 the strain has e_z as an eigenvector (S_xz =
+  S_yz = 0) and depends on r only, so the degenerate loops there are circles
+  whose radii are the zeros of the eigenvalue gaps of S(r, 0, 0); they are
+  found here by minimising the gaps of S from central differences of the
+  source's closed-form velocity (no use of the filter).
+- A linear loop at that radius (closed, on z = 0), with winding 2 of the
+  non-degenerate eigenvector along it (eq. 5.3: d_w - d_t = 2 linked curves
+  of the other, planar, type), and
+- the two vertical planar degenerate lines near the axis (the thesis calls
+  them planar in one sentence and linear in the next: they are planar)
+  running from the ground to the top, which are the curves linked to it;
+- planar curve pieces on the planar ground circle;
+- the same loop radius at two resolutions."""
+import math
+import sys
+
+import numpy as np
+
+import tensorscope
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+source = tensorscope.vtkSullivanVortexSource()
+
+
+def strain(x, y, z, h=1e-5):
+    g = np.zeros((3, 3))
+    for j in range(3):
+        e = np.zeros(3)
+        e[j] = h
+        vp, vm = [0.0] * 3, [0.0] * 3
+        source.EvaluateVelocityAt(list(np.array([x, y, z]) + e), vp)
+        source.EvaluateVelocityAt(list(np.array([x, y, z]) - e), vm)
+        g[:, j] = (np.array(vp) - np.array(vm)) / (2 * h)
+    return 0.5 * (g + g.T)
+
+
+def gap(r, which):
+    lam = np.sort(np.linalg.eigvalsh(strain(r, 0.0, 0.0)))[::-1]
+    return lam[0] - lam[1] if which == "planar" else lam[1] - lam[2]
+
+
+def radius(which):
+    rs = np.linspace(0.2, 3.8, 721)
+    g = np.array([gap(r, which) for r in rs])
+    i = int(np.argmin(g))
+    lo, hi = rs[max(i - 1, 0)], rs[min(i + 1, len(rs) - 1)]
+    for _ in range(60):  # golden section on the bracketing interval
+        a, b = lo + 0.382 * (hi - lo), lo + 0.618 * (hi - lo)
+        if gap(a, which) < gap(b, which):
+            hi = b
+        else:
+            lo = a
+    return 0.5 * (lo + hi), gap(0.5 * (lo + hi), which)
+
+
+r_linear, g_linear = radius("linear")
+r_planar, g_planar = radius("planar")
+print("ground circles: linear r = %.4f (gap %.1e), planar r = %.4f (gap %.1e)"
+      % (r_linear, g_linear, r_planar, g_planar))
+assert g_linear < 1e-6 and g_planar < 1e-6
+
+
+def extract(n):
+    src = tensorscope.vtkSullivanVortexSource()
+    src.SetDimensions(n, n, n)
+    ros = tensorscope.vtkRateOfStrainTensor()
+    ros.SetInputConnection(src.GetOutputPort())
+    dc = tensorscope.vtkDegenerateCurves()
+    dc.SetInputConnection(ros.GetOutputPort())
+    dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+    dc.Update()
+    return dc.GetOutput(0)
+
+
+failures = []
+
+
+def check(ok, message):
+    print(("ok   " if ok else "FAIL ") + message)
+    if not ok:
+        failures.append(message)
+
+
+loop_radii = []
+for n in (40, 56):
+    curves = extract(n)
+    cd = curves.GetCellData()
+    closed = vtk_to_numpy(cd.GetArray("Closed"))
+    planar = vtk_to_numpy(cd.GetArray("LinearPlanar"))
+    winding = vtk_to_numpy(cd.GetArray("Winding"))
+    length = vtk_to_numpy(cd.GetArray("Length"))
+    P = vtk_to_numpy(curves.GetPoints().GetData())
+    cell = 8.0 / (n - 1)
+
+    def points(c):
+        cellobj = curves.GetCell(int(c))
+        return P[[cellobj.GetPointId(k) for k in range(cellobj.GetNumberOfPoints())]]
+
+    linear_loops = [c for c in range(curves.GetNumberOfCells()) if closed[c] and not planar[c]
+                    and np.abs(points(c)[:, 2]).max() < 1e-6]
+    check(len(linear_loops) == 1, "%d^3: one linear loop on the ground (found %d)" % (n, len(linear_loops)))
+    if linear_loops:
+        c = linear_loops[0]
+        r = np.hypot(points(c)[:, 0], points(c)[:, 1])
+        loop_radii.append(r.mean())
+        check(np.abs(r - r_linear).max() < 0.1 * cell,
+              "%d^3: linear loop radius %.4f..%.4f vs %.4f (0.1 cell = %.3f)"
+              % (n, r.min(), r.max(), r_linear, 0.1 * cell))
+        check(abs(length[c] - 2 * math.pi * r_linear) < 0.01 * 2 * math.pi * r_linear,
+              "%d^3: linear loop length %.4f vs 2 pi r = %.4f" % (n, length[c], 2 * math.pi * r_linear))
+        check(abs(winding[c]) == 2, "%d^3: winding of the linear loop %d (eq. 5.3: 2 linked curves)"
+              % (n, winding[c]))
+    vertical = [c for c in range(curves.GetNumberOfCells()) if planar[c] and not closed[c]
+                and points(c)[:, 2].min() < 0.2 and points(c)[:, 2].max() > 3.8
+                and np.hypot(points(c)[:, 0], points(c)[:, 1]).max() < 1.0]
+    check(len(vertical) == 2, "%d^3: two vertical planar lines near the axis from ground to top (found %d)"
+          % (n, len(vertical)))
+    ground_planar = [c for c in range(curves.GetNumberOfCells()) if planar[c]
+                     and np.abs(points(c)[:, 2]).max() < 1e-6
+                     and np.abs(np.hypot(points(c)[:, 0], points(c)[:, 1]) - r_planar).max() < 0.1 * cell]
+    covered = sum(length[c] for c in ground_planar) / (2 * math.pi * r_planar)
+    check(covered > 0.3, "%d^3: planar curves on the planar ground circle r = %.4f cover %.0f%% of it"
+          % (n, r_planar, 100 * covered))
+if len(loop_radii) == 2:
+    check(abs(loop_radii[0] - loop_radii[1]) < 0.01, "loop radius independent of resolution: %.4f, %.4f"
+          % tuple(loop_radii))
+sys.exit(1 if failures else 0)
