@@ -299,11 +299,12 @@ std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transit
     {
       vtkDegenerateCurves::GetDegenerateTypeColor(t, rgb);
     }
-    key->SetInput(t < 4 ? names[t] : "o transition point");
+    key->SetInput(t < 4 ? names[t] : "o  transition point");
     key->GetTextProperty()->SetFontSize(16);
     key->GetTextProperty()->SetBold(1);
     key->GetTextProperty()->SetColor(rgb);
-    key->SetDisplayPosition(16 + 170 * t, 14);
+    key->GetTextProperty()->SetJustificationToRight();
+    key->SetDisplayPosition(options.Size[0] - 16, options.Size[1] - 40 - 22 * t);
     renderer->AddViewProp(key);
   }
 

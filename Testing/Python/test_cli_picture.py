@@ -1,6 +1,8 @@
-"""Regression image of the CLI's main picture (Sullivan vortex, mode slice)
-against Testing/Data/Baseline/TestCLIAnalyze.png. Needs an X server (run the
-suite under xvfb-run). On a mismatch the new image is left in TENSORSCOPE_TEMP."""
+"""Regression images of the CLI's pictures of the Sullivan vortex against
+Testing/Data/Baseline: the mode slice (TestCLIAnalyze.png) and the degenerate
+curves as tubes with transition points (TestCLIDegenerateCurves.png). Needs
+an X server (run the suite under xvfb-run). On a mismatch the new image is
+left in TENSORSCOPE_TEMP."""
 import os
 import shutil
 import subprocess
@@ -11,7 +13,7 @@ from vtkmodules.vtkImagingCore import vtkImageDifference
 
 CLI = os.environ["TENSORSCOPE_CLI"]
 TEMP = os.environ["TENSORSCOPE_TEMP"]
-BASELINE = os.path.join(os.environ["TENSORSCOPE_BASELINE"], "TestCLIAnalyze.png")
+BASELINES = os.environ["TENSORSCOPE_BASELINE"]
 THRESHOLD = 10.0  # vtkTesting's default for thresholded image differences
 
 out_dir = os.path.join(TEMP, "cli-picture")
@@ -19,7 +21,6 @@ p = subprocess.run([CLI, "--dims", "48", "--size", "800x600", "--out", out_dir, 
                    capture_output=True, text=True, timeout=600)
 if p.returncode != 0:
     sys.exit("tensorscope failed: " + p.stderr)
-image = os.path.join(out_dir, "analysis.png")
 
 
 def read(path):
@@ -29,15 +30,23 @@ def read(path):
     return r.GetOutput()
 
 
-if not os.path.exists(BASELINE):
-    sys.exit("no baseline %s; candidate written to %s" % (BASELINE, image))
-diff = vtkImageDifference()
-diff.SetInputData(read(image))
-diff.SetImageData(read(BASELINE))
-diff.Update()
-error = diff.GetThresholdedError()
-print("thresholded image difference:", error)
-if error > THRESHOLD:
-    kept = os.path.join(TEMP, "TestCLIAnalyze-failed.png")
-    shutil.copy(image, kept)
-    sys.exit("image differs from baseline by %g (> %g); see %s" % (error, THRESHOLD, kept))
+failed = []
+for picture, baseline_name in (("analysis.png", "TestCLIAnalyze.png"),
+                               ("degenerate-curves.png", "TestCLIDegenerateCurves.png")):
+    image = os.path.join(out_dir, picture)
+    baseline = os.path.join(BASELINES, baseline_name)
+    if not os.path.exists(baseline):
+        failed.append("no baseline %s; candidate written to %s" % (baseline, image))
+        continue
+    diff = vtkImageDifference()
+    diff.SetInputData(read(image))
+    diff.SetImageData(read(baseline))
+    diff.Update()
+    error = diff.GetThresholdedError()
+    print("%s: thresholded image difference %g" % (picture, error))
+    if error > THRESHOLD:
+        kept = os.path.join(TEMP, baseline_name.replace(".png", "-failed.png"))
+        shutil.copy(image, kept)
+        failed.append("%s differs from its baseline by %g (> %g); see %s" % (picture, error, THRESHOLD, kept))
+if failed:
+    sys.exit("\n".join(failed))
