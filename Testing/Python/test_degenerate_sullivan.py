@@ -11,7 +11,15 @@ Fig. 6.1c) against what can be computed independently:
   of the other, planar, type), and
 - the two vertical planar degenerate lines near the axis (the thesis calls
   them planar in one sentence and linear in the next: they are planar)
-  running from the ground to the top, which are the curves linked to it;
+  running from the ground to the top, which are the curves linked to it.
+  By axisymmetry the exact field is degenerate on the whole axis (S_rr =
+  S_thetatheta there), a non-generic line of index 1; the piecewise-linear
+  field splits it into two planar wedge lines (index 1/2 each), which is what
+  the thesis' figure shows too. How it splits depends on the
+  tetrahedralization: with the Kuhn tetrahedra of images the two lines run
+  from the ground to the top at every resolution, with
+  vtkDataSetTriangleFilter's pattern they break into loops above z = 1, so
+  the lines are checked on images only;
 - planar curve pieces on the planar ground circle;
 - the same loop radius at two resolutions."""
 import math
@@ -63,13 +71,21 @@ print("ground circles: linear r = %.4f (gap %.1e), planar r = %.4f (gap %.1e)"
 assert g_linear < 1e-6 and g_planar < 1e-6
 
 
-def extract(n):
+def extract(n, tetrahedralize=False):
+    """Curves at n^3; on the image (6 Kuhn tetrahedra per voxel, implicit) or
+    on vtkDataSetTriangleFilter's tetrahedra (5 per voxel, alternating)."""
     src = tensorscope.vtkSullivanVortexSource()
     src.SetDimensions(n, n, n)
     ros = tensorscope.vtkRateOfStrainTensor()
     ros.SetInputConnection(src.GetOutputPort())
     dc = tensorscope.vtkDegenerateCurves()
-    dc.SetInputConnection(ros.GetOutputPort())
+    if tetrahedralize:
+        from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+        tets = vtkDataSetTriangleFilter()
+        tets.SetInputConnection(ros.GetOutputPort())
+        dc.SetInputConnection(tets.GetOutputPort())
+    else:
+        dc.SetInputConnection(ros.GetOutputPort())
     dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
     dc.Update()
     return dc.GetOutput(0)
@@ -85,8 +101,10 @@ def check(ok, message):
 
 
 loop_radii = []
-for n in (40, 56):
-    curves = extract(n)
+for n, tetrahedralize in ((40, False), (56, False), (40, True)):
+    curves = extract(n, tetrahedralize)
+    if tetrahedralize:
+        print("-- 40^3 on vtkDataSetTriangleFilter's tetrahedra (another pattern)")
     cd = curves.GetCellData()
     closed = vtk_to_numpy(cd.GetArray("Closed"))
     planar = vtk_to_numpy(cd.GetArray("LinearPlanar"))
@@ -116,15 +134,16 @@ for n in (40, 56):
     vertical = [c for c in range(curves.GetNumberOfCells()) if planar[c] and not closed[c]
                 and points(c)[:, 2].min() < 0.2 and points(c)[:, 2].max() > 3.8
                 and np.hypot(points(c)[:, 0], points(c)[:, 1]).max() < 1.0]
-    check(len(vertical) == 2, "%d^3: two vertical planar lines near the axis from ground to top (found %d)"
-          % (n, len(vertical)))
+    if not tetrahedralize:
+        check(len(vertical) == 2, "%d^3: two vertical planar lines near the axis from ground to top (found %d)"
+              % (n, len(vertical)))
     ground_planar = [c for c in range(curves.GetNumberOfCells()) if planar[c]
                      and np.abs(points(c)[:, 2]).max() < 1e-6
                      and np.abs(np.hypot(points(c)[:, 0], points(c)[:, 1]) - r_planar).max() < 0.1 * cell]
     covered = sum(length[c] for c in ground_planar) / (2 * math.pi * r_planar)
     check(covered > 0.3, "%d^3: planar curves on the planar ground circle r = %.4f cover %.0f%% of it"
           % (n, r_planar, 100 * covered))
-if len(loop_radii) == 2:
-    check(abs(loop_radii[0] - loop_radii[1]) < 0.01, "loop radius independent of resolution: %.4f, %.4f"
-          % tuple(loop_radii))
+if len(loop_radii) == 3:
+    check(abs(loop_radii[0] - loop_radii[1]) < 0.01 and abs(loop_radii[0] - loop_radii[2]) < 0.01,
+          "loop radius independent of resolution and tetrahedra: %.4f, %.4f, %.4f" % tuple(loop_radii))
 sys.exit(1 if failures else 0)
