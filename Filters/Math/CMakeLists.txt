@@ -6,6 +6,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsAnalyticFlows.h
     tsBernstein.h
     tsCurveAssembly.h
+    tsDegenerateConstraints.h
     tsDegenerateCurves.h
     tsSullivanVortex.h
     tsSymmetricTensor.h

@@ -1,6 +1,7 @@
-// Unit tests of tsBernstein.h and tsDegenerateCurves.h: the constraint
-// functions (eqs. 2.24-2.25), Bernstein-Bezier coefficients and subdivision,
-// culling (thesis 6.2), degenerate points on faces, classification
+// Unit tests of tsBernstein.h, tsDegenerateConstraints.h and
+// tsDegenerateCurves.h: the constraint functions (eqs. 2.24-2.25),
+// Bernstein-Bezier coefficients and subdivision, culling (thesis 6.2),
+// degenerate points on faces, classification
 // (linear / planar, wedge / trisector), curve segments through tetrahedra and
 // transition points. Known answers come from fields whose degenerate curves
 // are known in closed form:
@@ -15,7 +16,11 @@
 //    (x', y', 1) is perpendicular to it (a transition point) where
 //    w = k1/(k1 + 1), which exists for k1 < -1 (k1 = -4: w = 4/3,
 //    z = +-sqrt(7/288), x = 1/6 for k2 = 0).
+// Away from these, the first fields are also degenerate on the cylinder
+// x^2 + y^2 = 1 and the second on a branch at x <= -1 (k2 = 0) and on the
+// circle x^2 + y^2 = 1 in z = 0; the tests stay clear of them.
 #include "tsBernstein.h"
+#include "tsDegenerateConstraints.h"
 #include "tsDegenerateCurves.h"
 #include "tsSymmetricTensor.h"
 #include "tsTensorInvariants.h"
@@ -27,6 +32,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -298,7 +304,7 @@ TEST(DegenerateConstraints, SumOfSquaresIsTheDiscriminant)
   // eq. 2.25 against eq. 2.22 evaluated from the eigenvalue gaps of the deviator.
   Random rng(12);
   double worst = 0.0;
-  for (int i = 0; i < 20000; ++i)
+  for (int i = 0; i < TestCount(20000); ++i)
   {
     const Matrix3 t = rng.Symmetric() + rng.Uniform(-3, 3) * Matrix3::Identity();
     const double d = ts::ComputeInvariants(t).Discriminant;
@@ -321,7 +327,7 @@ TEST(DegenerateConstraints, DerivativeMatchesFiniteDifferences)
   // exactly; Richardson extrapolation (4 D(h/2) - D(h))/3 removes the error.
   Random rng(13);
   double worst = 0.0;
-  for (int i = 0; i < 2000; ++i)
+  for (int i = 0; i < TestCount(2000); ++i)
   {
     const Matrix3 t = rng.Symmetric(), dt = rng.Symmetric();
     auto central = [&](double h) {
@@ -688,6 +694,44 @@ TEST(DegenerateCulling, CullsWellSeparatedFields)
   EXPECT_GT(previous, 0.98); // at level 5
 }
 
+TEST(DegenerateCulling, SpecialInput)
+{
+  // Isotropic everywhere (triple degenerate): kept; nothing isolated on a face.
+  const Matrix3 iso[4] = { 2.0 * Matrix3::Identity(), -1.0 * Matrix3::Identity(), Matrix3::Zero(),
+    5.0 * Matrix3::Identity() };
+  dg::CullStatistics stats;
+  EXPECT_TRUE(dg::TetrahedronMayBeDegenerate(iso, 3, &stats));
+  EXPECT_EQ(stats.Isotropic, 1u);
+  EXPECT_TRUE(dg::TriangleMayBeDegenerate(iso, 3));
+  EXPECT_TRUE(dg::DegeneratePointsOnTriangle(iso, 3).empty());
+  // Not finite: kept (never culled), no points, no crash.
+  Matrix3 bad[4] = { Matrix3::Identity(), Matrix3::Zero(), Matrix3::Zero(), Matrix3::Zero() };
+  bad[1](0, 1) = bad[1](1, 0) = std::nan("");
+  bad[2](2, 2) = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(dg::TetrahedronMayBeDegenerate(bad, 3));
+  EXPECT_TRUE(dg::DegeneratePointsOnTriangle(bad, 3).empty());
+  // Scale invariance of the culling, down to tiny and up to huge tensors.
+  Random rng(54);
+  for (int i = 0; i < 200; ++i)
+  {
+    Matrix3 t[4];
+    for (auto& m : t)
+    {
+      m = rng.Symmetric();
+    }
+    const bool reference = dg::TetrahedronMayBeDegenerate(t, 2);
+    for (const double scale : { 0x1p-300, 0x1p-40, 0x1p40, 0x1p300 })
+    {
+      Matrix3 ts[4];
+      for (int v = 0; v < 4; ++v)
+      {
+        ts[v] = scale * t[v];
+      }
+      EXPECT_EQ(dg::TetrahedronMayBeDegenerate(ts, 2), reference) << "scale " << scale;
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Known straight curves: classification
 
@@ -793,14 +837,15 @@ TEST(DegenerateFacePoints, StraightLinePiercings)
   Random rng(71);
   int pierced = 0, missed = 0;
   double worst = 0.0;
-  for (int i = 0; i < TestCount(1000); ++i)
+  const int n = TestCount(1000);
+  for (int i = 0; i < n; ++i)
   {
     const Matrix3 r = rng.Rotation();
     const Vector3 c = rng.InBall(2.0);
     const LinearField f = AxisField(i % 2 ? 1 : -1, i % 3 ? 1 : -1).Transformed(r, c);
     // A random triangle; the line x = c + s r e_z pierces its plane at a known point.
     Vector3 q[3];
-    const Vector3 centre = c + r * Vector3(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3), rng.Uniform(-1, 1));
+    const Vector3 centre = c + r * Vector3(rng.Uniform(-0.2, 0.2), rng.Uniform(-0.2, 0.2), rng.Uniform(-1, 1));
     for (auto& v : q)
     {
       v = centre + rng.InBall(0.5);
@@ -834,8 +879,8 @@ TEST(DegenerateFacePoints, StraightLinePiercings)
     }
   }
   std::printf("[ info ] %d pierced triangles (max barycentric error %.2e), %d not pierced\n", pierced, worst, missed);
-  EXPECT_GT(pierced, 100);
-  EXPECT_GT(missed, 100);
+  EXPECT_GT(pierced, n / 10);
+  EXPECT_GT(missed, n / 10);
 
   // A triangle parallel to the line, close to it: nothing.
   const LinearField f = AxisField(1, 1);
@@ -957,48 +1002,66 @@ TEST(DegenerateTransition, KnownTransitionPoints)
   const LinearField base = AxisField(1, 1, curve.K1, curve.K2);
 
   // Found numerically, independently of the closed form: the curve point on
-  // planes z = const by the face solver, classified; Delta and Tangent . e
-  // change sign between the same two planes, which bracket z*.
+  // planes z = const by the face solver, classified. Delta and Tangent . e
+  // (oriented continuously) change sign between the same two planes; bisection
+  // on z of the sign of Tangent . e then locates the transition points.
+  struct OnPlane
   {
-    const int planes = 400;
-    int signChanges = 0;
-    double prevDelta = 0.0, prevDot = 0.0, prevZ = 0.0;
+    bool Found = false;
+    Vector3 X;
+    double Delta = 0.0, Dot = 0.0;
+  };
+  auto onPlane = [&](double z) {
+    OnPlane out;
+    const Vector3 q[3] = { Vector3(-0.4, -1.0, z), Vector3(1.8, 0.0, z), Vector3(-0.4, 1.0, z) };
+    const Matrix3 t[3] = { base.At(q[0]), base.At(q[1]), base.At(q[2]) };
+    const std::vector<Vector3> found = dg::DegeneratePointsOnTriangle(t, 3);
+    if (found.size() != 1)
+    {
+      return out;
+    }
+    out.Found = true;
+    out.X = found[0][0] * q[0] + found[0][1] * q[1] + found[0][2] * q[2];
+    const dg::PointClassification pc = dg::Classify(base.At(out.X), base.G);
+    const Vector3 tangent = pc.Tangent[2] < 0.0 ? Vector3(-pc.Tangent) : pc.Tangent; // along +z
+    const Vector3 e = pc.NonDegenerate[2] < 0.0 ? Vector3(-pc.NonDegenerate) : pc.NonDegenerate;
+    out.Delta = pc.Delta;
+    out.Dot = tangent.dot(e);
+    return out;
+  };
+  std::vector<Vector3> numerical;
+  {
+    const int planes = 200;
+    OnPlane prev;
+    double prevZ = 0.0;
     for (int i = 0; i <= planes; ++i)
     {
       // Planes off z = 0, where the field is also degenerate on the circle x^2 + y^2 = 1.
       const double z = -0.45 + 0.9 * (i + 1.0 / 3.0) / double(planes);
-      const Vector3 q[3] = { Vector3(-0.4, -1.0, z), Vector3(1.8, 0.0, z), Vector3(-0.4, 1.0, z) };
-      const Matrix3 t[3] = { base.At(q[0]), base.At(q[1]), base.At(q[2]) };
-      const std::vector<Vector3> found = dg::DegeneratePointsOnTriangle(t, 4);
-      ASSERT_EQ(found.size(), 1u) << "z " << z << " i " << i;
-      const Vector3 y = found[0][0] * q[0] + found[0][1] * q[1] + found[0][2] * q[2];
-      const dg::PointClassification pc = dg::Classify(base.At(y), base.G);
-      Vector3 tangent = pc.Tangent;
-      if (tangent[2] < 0.0)
+      const OnPlane now = onPlane(z);
+      ASSERT_TRUE(now.Found) << "z " << z;
+      EXPECT_EQ(now.Delta > 0.0, std::abs(z) < zStar) << "z " << z; // wedge for |z| < z*
+      if (i > 0 && (now.Delta > 0.0) != (prev.Delta > 0.0))
       {
-        tangent = -tangent; // orient along +z
+        EXPECT_NE(now.Dot > 0.0, prev.Dot > 0.0) << "z " << z;
+        double lo = prevZ, hi = z;
+        const bool loPositive = prev.Dot > 0.0;
+        OnPlane mid;
+        for (int it = 0; it < 60 && hi - lo > 1e-13; ++it)
+        {
+          mid = onPlane(0.5 * (lo + hi));
+          ASSERT_TRUE(mid.Found);
+          ((mid.Dot > 0.0) == loPositive ? lo : hi) = 0.5 * (lo + hi);
+        }
+        numerical.push_back(mid.X);
+        EXPECT_NEAR(std::abs(0.5 * (lo + hi)), zStar, 1e-9);
       }
-      Vector3 e = pc.NonDegenerate;
-      if (e[2] < 0.0)
-      {
-        e = -e;
-      }
-      const double dot = tangent.dot(e);
-      if (i > 0 && (pc.Delta > 0.0) != (prevDelta > 0.0))
-      {
-        ++signChanges;
-        // Tangent . e changes sign in the same interval (oriented continuously).
-        EXPECT_NE(dot > 0.0, prevDot > 0.0) << "z " << z;
-        EXPECT_TRUE((std::abs(z) >= zStar && std::abs(prevZ) <= zStar) ||
-          (std::abs(z) <= zStar && std::abs(prevZ) >= zStar))
-          << "Delta changes sign between z = " << prevZ << " and " << z;
-      }
-      prevDelta = pc.Delta;
-      prevDot = dot;
+      prev = now;
       prevZ = z;
-      EXPECT_EQ(pc.Delta > 0.0, std::abs(z) < zStar) << "z " << z; // wedge for |z| < z*
     }
-    EXPECT_EQ(signChanges, 2);
+    ASSERT_EQ(numerical.size(), 2u);
+    std::printf("[ info ] transition points by bisection on planes: z = %.12f, %.12f (closed form +-%.12f)\n",
+      numerical[0][2], numerical[1][2], zStar);
   }
 
   // TransitionPoint from curve points around +-z*, in the field, rotated and translated copies.
@@ -1017,6 +1080,7 @@ TEST(DegenerateTransition, KnownTransitionPoints)
       const Vector3 x = dg::TransitionPoint(a, b, f.At(a), f.At(b), f.G);
       const Vector3 want = c + r * curve.Point(sign * zStar);
       EXPECT_LE((x - want).norm(), 1e-9) << "case " << i << " sign " << sign;
+      EXPECT_LE((x - (c + r * numerical[sign > 0 ? 1 : 0])).norm(), 1e-8);
       // There the tangent lies in the degenerate plane.
       const dg::PointClassification px = dg::Classify(f.At(x), f.G);
       EXPECT_LE(std::abs(px.Tangent.dot(px.NonDegenerate)), 1e-8);
@@ -1043,7 +1107,8 @@ TEST(DegenerateConnect, StraightLineThroughTetrahedra)
 {
   Random rng(91);
   int tested = 0;
-  for (int i = 0; i < TestCount(300); ++i)
+  const int n = TestCount(300);
+  for (int i = 0; i < n; ++i)
   {
     const Matrix3 r = rng.Rotation();
     const Vector3 c = rng.InBall(1.0);
@@ -1090,7 +1155,7 @@ TEST(DegenerateConnect, StraightLineThroughTetrahedra)
     EXPECT_NE(pairs[0].second, s);
     ++tested;
   }
-  EXPECT_GT(tested, 50);
+  EXPECT_GT(tested, n / 2);
 }
 
 TEST(DegenerateConnect, TwoCurvePiecesInOneTetrahedron)
