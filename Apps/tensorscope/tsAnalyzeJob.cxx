@@ -629,6 +629,20 @@ int RunAnalyze(const AnalyzeOptions& o)
     degenerate->SetInputConnection(invariants->GetOutputPort());
     degenerate->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
       velocity ? strain->GetResultArrayName() : array.Name.c_str());
+    double b[6];
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(result))
+    {
+      composite->GetBounds(b);
+    }
+    else
+    {
+      vtkDataSet::SafeDownCast(result)->GetBounds(b);
+    }
+    const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
+      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+    degenerate->SetMinimumLength(o.MinCurveLength * diagonal);
+    degenerate->SetMinimumStrength(o.MinCurveStrength);
+    degenerate->SetTripleDegenerateThreshold(o.TripleThreshold);
     errors.Watch(degenerate);
     progress.Watch(degenerate, "degenerate curves");
     degenerate->Update();

@@ -44,6 +44,12 @@ Options:
   --size WxH        picture size in pixels (default 1024x768)
   --no-picture      do not render (no X display needed)
   --no-curves       skip the degenerate curves
+  --min-curve-length F    drop curves shorter than F times the data's
+                    bounding-box diagonal (default 0)
+  --min-curve-strength F  drop curves whose mean deviator magnitude is below
+                    F times its maximum (default 0)
+  --triple-threshold F    deviator magnitude (relative to its maximum) below
+                    which a region counts as triple degenerate (default 1e-3)
   --quiet           no progress bar
   -h, --help        this text
   --version         the version
@@ -166,6 +172,22 @@ ParseResult Parse(int argc, char* argv[])
     else if (arg == "--no-picture")
     {
       o.Picture = false;
+    }
+    else if (arg == "--min-curve-length" || arg == "--min-curve-strength" ||
+      arg == "--triple-threshold")
+    {
+      char* end = nullptr;
+      double f = -1.0;
+      if (value(v))
+      {
+        f = std::strtod(v.c_str(), &end);
+      }
+      if (v.empty() || !end || *end || !(f >= 0.0 && f <= 1.0))
+      {
+        return Fail(arg + " needs a fraction between 0 and 1");
+      }
+      (arg == "--min-curve-length" ? o.MinCurveLength
+        : arg == "--min-curve-strength" ? o.MinCurveStrength : o.TripleThreshold) = f;
     }
     else if (arg == "--no-curves")
     {

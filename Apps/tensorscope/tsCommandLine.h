@@ -21,6 +21,9 @@ struct AnalyzeOptions
   std::string OutputDirectory = "tensorscope-output";
   bool Picture = true;
   bool Curves = true;              ///< extract degenerate curves (thesis 6.2)
+  double MinCurveLength = 0.0;     ///< drop curves shorter than this fraction of the diagonal
+  double MinCurveStrength = 0.0;   ///< drop curves weaker than this fraction of max |dev|
+  double TripleThreshold = 1e-3;   ///< near-isotropic fraction (triple-degenerate regions)
   std::array<int, 2> PictureSize = { { 1024, 768 } };
   char SliceNormal = 'y';          ///< axis normal to the picture's slice
   bool Quiet = false;

@@ -153,8 +153,10 @@ bool RunsInsideFace(const Matrix3 t[3], const Vector3& b)
   Eigen::Matrix<double, 7, 2> jacobian;
   jacobian.col(0) = dg::ConstraintsDerivative(a, t[1] - t[0]);
   jacobian.col(1) = dg::ConstraintsDerivative(a, t[2] - t[0]);
-  const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix<double, 7, 2>>(jacobian).singularValues();
-  return sigma[1] <= 1e-6 * sigma[0];
+  // Singular values from the 2x2 Gram matrix: sigma_min^2 <= 1e-12 sigma_max^2.
+  const Eigen::Matrix2d gram = jacobian.transpose() * jacobian;
+  const Eigen::Vector2d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(gram).eigenvalues();
+  return lambda[0] <= 1e-12 * lambda[1];
 }
 
 /// What one piece contributes: degenerate points (position, tensor, field
