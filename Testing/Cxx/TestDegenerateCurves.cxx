@@ -328,3 +328,74 @@ TEST(DegenerateCurves, TubesColoredByType)
     EXPECT_NE(s.str().find(p), std::string::npos) << p;
   }
 }
+
+TEST(DegenerateCurves, CurvedCurveWithTransitionPoints)
+{
+  // T = [[x, y, k1 z], [y, -x, k2 z], [k1 z, k2 z, 1]] with k1 = -4, k2 = 0 is
+  // degenerate exactly on the curve y = 0, x = (w - 1)/2, w = sqrt(1 + 32 z^2),
+  // with transition points where w = k1/(k1 + 1) = 4/3: (1/6, 0, +-sqrt(7/288))
+  // (closed form derived for the core tests). The bounds keep clear of the
+  // field's other degenerate sets (x <= -1, the circle x^2 + y^2 = 1 at z = 0).
+  Field curved;
+  curved.Tz[2] = curved.Tz[6] = -4.0;
+  const double bounds[6] = { -0.3, 0.6, -0.3, 0.3, -0.3, 0.3 };
+  auto s = Source(curved, 12, false, bounds);
+  s->SetDimensions(19, 14, 14);
+  Result r = Extract(s);
+  ASSERT_EQ(r.Curves->GetNumberOfCells(), 1);
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < r.Curves->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    r.Curves->GetPoint(i, p);
+    const double w = std::sqrt(1.0 + 32.0 * p[2] * p[2]);
+    worst = std::max({ worst, std::abs(p[1]), std::abs(p[0] - 0.5 * (w - 1.0)) });
+  }
+  const double cell = 0.9 / 18;
+  EXPECT_LT(worst, 1e-3 * cell) << "distance to the closed-form curve";
+
+  // Exactly the two transition points, where the curve is tangent to the
+  // degenerate plane (Zheng, Parlett, Pang 2005).
+  ASSERT_EQ(r.Transitions->GetNumberOfPoints(), 2);
+  const double zt = std::sqrt(7.0 / 288.0);
+  for (vtkIdType i = 0; i < 2; ++i)
+  {
+    double p[3];
+    r.Transitions->GetPoint(i, p);
+    EXPECT_NEAR(p[0], 1.0 / 6.0, 1e-3 * cell);
+    EXPECT_NEAR(std::abs(p[2]), zt, 1e-3 * cell);
+    EXPECT_NEAR(p[1], 0.0, 1e-9);
+  }
+  EXPECT_EQ(r.Curves->GetCellData()->GetArray("NumberOfTransitionPoints")->GetComponent(0, 0), 2);
+  // Between the transitions the type is constant and differs from outside;
+  // the tangent is perpendicular to the non-degenerate eigenvector only near them.
+  vtkDataArray* wt = r.Curves->GetPointData()->GetArray("WedgeTrisector");
+  vtkDataArray* e = r.Curves->GetPointData()->GetArray("NonDegenerateEigenvector");
+  vtkDataArray* t = r.Curves->GetPointData()->GetArray("Tangent");
+  int inside = 0, outside = 0;
+  for (vtkIdType i = 0; i < r.Curves->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    r.Curves->GetPoint(i, p);
+    const int type = static_cast<int>(wt->GetComponent(i, 0));
+    if (std::abs(p[2]) < zt - 0.01)
+    {
+      inside = inside == 0 ? type : inside;
+      EXPECT_EQ(type, inside) << "z = " << p[2];
+    }
+    else if (std::abs(p[2]) > zt + 0.01)
+    {
+      outside = outside == 0 ? type : outside;
+      EXPECT_EQ(type, outside) << "z = " << p[2];
+    }
+    double ev[3], tv[3];
+    e->GetTuple(i, ev);
+    t->GetTuple(i, tv);
+    const double dot = std::abs(ev[0] * tv[0] + ev[1] * tv[1] + ev[2] * tv[2]);
+    if (std::abs(std::abs(p[2]) - zt) > 0.05)
+    {
+      EXPECT_GT(dot, 1e-3) << "a tangency away from the transition points at z = " << p[2];
+    }
+  }
+  EXPECT_EQ(inside, -outside);
+}
