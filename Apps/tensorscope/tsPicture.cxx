@@ -87,6 +87,29 @@ vtkSmartPointer<vtkPolyData> MergedPolyData(vtkDataObject* data)
   return merged;
 }
 
+/// Renders @p renderer offscreen at the options' size into the options' PNG.
+std::string RenderToPNG(vtkRenderer* renderer, const PictureOptions& options)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.Size[0], options.Size[1]);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetFileName(options.FileName.c_str());
+  png->SetInputConnection(capture->GetOutputPort());
+  png->Write();
+  if (png->GetErrorCode())
+  {
+    return "could not write " + options.FileName;
+  }
+  return {};
+}
+
 void Bounds(vtkDataObject* data, double b[6])
 {
   if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
@@ -219,25 +242,7 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   camera->SetFocalPoint(fp);
   camera->SetPosition(pos);
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(options.Size[0], options.Size[1]);
-  window->AddRenderer(renderer);
-  window->Render();
-
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window);
-  capture->ReadFrontBufferOff();
-  vtkNew<vtkPNGWriter> png;
-  png->SetFileName(options.FileName.c_str());
-  png->SetInputConnection(capture->GetOutputPort());
-  png->Write();
-  if (png->GetErrorCode())
-  {
-    return "could not write " + options.FileName;
-  }
-  return {};
+  return RenderToPNG(renderer, options);
 }
 
 std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transitions,
@@ -316,26 +321,9 @@ std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transit
   camera->Azimuth(30);
   camera->Elevation(25);
   renderer->ResetCamera(b);
-  camera->Zoom(1.2);
+  camera->Zoom(1.05);
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(options.Size[0], options.Size[1]);
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window);
-  capture->ReadFrontBufferOff();
-  vtkNew<vtkPNGWriter> png;
-  png->SetFileName(options.FileName.c_str());
-  png->SetInputConnection(capture->GetOutputPort());
-  png->Write();
-  if (png->GetErrorCode())
-  {
-    return "could not write " + options.FileName;
-  }
-  return {};
+  return RenderToPNG(renderer, options);
 }
 
 } // namespace tensorscope::cli
