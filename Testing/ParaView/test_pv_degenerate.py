@@ -65,10 +65,36 @@ for i in range(builtins.min(pv_out.GetNumberOfPoints(), py_out.GetNumberOfPoints
     worst = builtins.max([worst] + [abs(a[k] - b[k]) for k in range(3)])
 T.check(worst == 0.0, "Sullivan: curve points differ by %g" % worst)
 
+# XML defaults equal the C++ defaults, and every property reaches the VTK object.
+props = {"MaximumSubdivisionLevel": 5, "TripleDegenerateThreshold": 0.01, "MinimumLength": 0.25,
+         "MinimumStrength": 0.125}
+cpp = tensorscope.vtkDegenerateCurves()
+for name in props:
+    T.check(abs(curves.GetPropertyValue(name) - getattr(cpp, "Get" + name)()) < 1e-15,
+            "DegenerateCurves %s default %s, C++ %s" % (name, curves.GetPropertyValue(name),
+                                                       getattr(cpp, "Get" + name)()))
+for name, value in props.items():
+    curves.SetPropertyWithName(name, value)
+curves.UpdatePipeline()
+vtk_object = curves.GetClientSideObject()
+for name, value in props.items():
+    T.check(abs(getattr(vtk_object, "Get" + name)() - value) < 1e-15,
+            "DegenerateCurves %s did not reach the VTK object" % name)
+
 # Tubes from both outputs.
 tubes = DegenerateCurveTubes(Input=OutputPort(pv_curves, 0), TransitionPoints=OutputPort(pv_curves, 1))
 tubes.UpdatePipeline()
 info = tubes.GetDataInformation()
 T.check(info.GetNumberOfCells() > 0, "tubes: empty output")
 T.check(tubes.PointData.GetArray("Colors") is not None, "tubes: no Colors array")
+cpp_tubes = tensorscope.vtkDegenerateCurveTubes()
+tube_props = {"TubeRadius": 0.05, "SphereRadiusFactor": 2.0, "NumberOfSides": 8}
+for name, value in tube_props.items():
+    T.check(abs(tubes.GetPropertyValue(name) - getattr(cpp_tubes, "Get" + name)()) < 1e-15,
+            "DegenerateCurveTubes %s default differs from C++" % name)
+    tubes.SetPropertyWithName(name, value)
+tubes.UpdatePipeline()
+for name, value in tube_props.items():
+    T.check(abs(getattr(tubes.GetClientSideObject(), "Get" + name)() - value) < 1e-15,
+            "DegenerateCurveTubes %s did not reach the VTK object" % name)
 T.finish()
