@@ -350,24 +350,7 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
   double length = 0.0;
   std::ostringstream list;
   int listed = 0;
-  auto visit = [&](vtkDataObject* object, const std::function<void(vtkPolyData*)>& f) {
-    if (auto* composite = vtkCompositeDataSet::SafeDownCast(object))
-    {
-      vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        if (auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-        {
-          f(poly);
-        }
-      }
-    }
-    else if (auto* poly = vtkPolyData::SafeDownCast(object))
-    {
-      f(poly);
-    }
-  };
-  visit(curves, [&](vtkPolyData* poly) {
+  ForEachDataSet(curves, [&](vtkDataSet* poly) {
     vtkCellData* cd = poly->GetCellData();
     vtkDataArray* lp = cd->GetArray("LinearPlanar");
     vtkDataArray* isClosed = cd->GetArray("Closed");
@@ -399,7 +382,7 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
       }
     }
   });
-  visit(transitions, [&](vtkPolyData* poly) { transitionCount += poly->GetNumberOfPoints(); });
+  ForEachDataSet(transitions, [&](vtkDataSet* poly) { transitionCount += poly->GetNumberOfPoints(); });
   std::ostringstream s;
   s << "degenerate curves:   " << count[0] + count[1] << " (" << count[0] << " linear, " << count[1]
     << " planar; " << closed << " closed, " << linked << " with nonzero winding), total length "
@@ -630,14 +613,7 @@ int RunAnalyze(const AnalyzeOptions& o)
     degenerate->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
       velocity ? strain->GetResultArrayName() : array.Name.c_str());
     double b[6];
-    if (auto* composite = vtkCompositeDataSet::SafeDownCast(result))
-    {
-      composite->GetBounds(b);
-    }
-    else
-    {
-      vtkDataSet::SafeDownCast(result)->GetBounds(b);
-    }
+    DataBounds(result, b);
     const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
       (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
     degenerate->SetMinimumLength(o.MinCurveLength * diagonal);

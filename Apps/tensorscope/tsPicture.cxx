@@ -37,27 +37,7 @@ namespace tensorscope::cli
 
 namespace
 {
-/// The first vtkPolyData of @p data (itself, or the first leaf of a composite).
-vtkPolyData* FirstPolyData(vtkDataObject* data)
-{
-  if (auto* poly = vtkPolyData::SafeDownCast(data))
-  {
-    return poly;
-  }
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        return poly;
-      }
-    }
-  }
-  return nullptr;
-}
-
+/// All polydata leaves of @p data appended into one (or @p data itself).
 vtkSmartPointer<vtkPolyData> MergedPolyData(vtkDataObject* data)
 {
   auto merged = vtkSmartPointer<vtkPolyData>::New();
@@ -80,7 +60,7 @@ vtkSmartPointer<vtkPolyData> MergedPolyData(vtkDataObject* data)
       merged->ShallowCopy(append->GetOutput());
     }
   }
-  else if (auto* poly = FirstPolyData(data))
+  else if (auto* poly = vtkPolyData::SafeDownCast(data))
   {
     merged->ShallowCopy(poly);
   }
@@ -110,7 +90,9 @@ std::string RenderToPNG(vtkRenderer* renderer, const PictureOptions& options)
   return {};
 }
 
-void Bounds(vtkDataObject* data, double b[6])
+}
+
+void DataBounds(vtkDataObject* data, double b[6])
 {
   if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
   {
@@ -121,7 +103,6 @@ void Bounds(vtkDataObject* data, double b[6])
     vtkDataSet::SafeDownCast(data)->GetBounds(b);
   }
 }
-}
 
 std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
 {
@@ -131,7 +112,7 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
     return "no X display (DISPLAY is unset); run under 'xvfb-run -a' or pass --no-picture";
   }
   double b[6];
-  Bounds(data, b);
+  DataBounds(data, b);
   const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
   const int axis = options.SliceNormal - 'x';
 
@@ -256,7 +237,7 @@ std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transit
   vtkSmartPointer<vtkPolyData> lines = MergedPolyData(curves);
   vtkSmartPointer<vtkPolyData> points = MergedPolyData(transitions);
   double b[6];
-  Bounds(domain, b);
+  DataBounds(domain, b);
   const double diagonal =
     std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 

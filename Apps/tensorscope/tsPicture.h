@@ -29,6 +29,9 @@ struct PictureOptions
  */
 std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options);
 
+/// Bounds of a data set or of all leaves of a composite data set.
+void DataBounds(vtkDataObject* data, double bounds[6]);
+
 /**
  * Renders offscreen the degenerate curves @p curves (vtkDegenerateCurves'
  * first output, composite or not) as tubes colored by type (thesis 6.3),
