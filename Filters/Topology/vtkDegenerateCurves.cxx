@@ -104,7 +104,7 @@ struct TetMesh
   }
 
   /// The input cell a tetrahedron comes from (for ghost skipping).
-  vtkIdType Cell(vtkIdType t) const { return this->Structured ? t / 6 : -1; }
+  vtkIdType Cell(vtkIdType t) const { return this->Structured ? t / 6 : t; }
 
   /// A key of a point that is the same on every piece of a distributed grid.
   std::int64_t GlobalKey(vtkIdType id) const
@@ -471,7 +471,7 @@ namespace
 {
 /// This piece's contribution: culling, face points, segments (thesis 6.2).
 /// False when aborted.
-bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, Soup& soup,
+bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cellSize, Soup& soup,
   vtkIdType& culledCount, vtkIdType& tripleCount)
 {
   // Culling (thesis 6.2), in parallel; survivors in ascending order.
@@ -492,7 +492,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, Soup& soup,
       for (vtkIdType k = begin; k < end; ++k)
       {
         if (!mesh.SkipCell.empty() &&
-          mesh.SkipCell[mesh.Structured ? mesh.Cell(k) : k])
+          mesh.SkipCell[mesh.Cell(k)])
         {
           ++skipped; // a ghost: another piece owns it
           continue;
@@ -600,7 +600,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, Soup& soup,
     }
   }
   std::vector<vtkIdType> merged, representative;
-  MergePositions(rawPosition, 1e-7 * CellSize(mesh), merged, representative);
+  MergePositions(rawPosition, 1e-7 * cellSize, merged, representative);
   const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
 
   // Segments through the surviving tets.
@@ -957,7 +957,7 @@ int vtkDegenerateCurves::RequestData(
     this->UpdateProgress(0.1);
     maxDeviator = mesh.MaxDeviator;
     cellSize = CellSize(mesh);
-    if (!ExtractSegments(this, mesh, soup, culled, triple))
+    if (!ExtractSegments(this, mesh, cellSize, soup, culled, triple))
     {
       return 1; // aborted
     }
