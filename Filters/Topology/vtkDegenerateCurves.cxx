@@ -259,16 +259,6 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
       mesh.Origin[a] = extent[2 * a];
     }
     mesh.NumberOfTets = 6 * (mesh.Dims[0] - 1) * (mesh.Dims[1] - 1) * (mesh.Dims[2] - 1);
-    vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
-    if (ghosts)
-    {
-      const vtkIdType cells = input->GetNumberOfCells();
-      mesh.SkipCell.resize(cells);
-      for (vtkIdType c = 0; c < cells; ++c)
-      {
-        mesh.SkipCell[c] = (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
-      }
-    }
   }
   else
   {
@@ -313,14 +303,16 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
         mesh.Connectivity[i] = static_cast<vtkIdType>(connectivity->GetComponent(i, 0));
       }
     });
-    vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
-    if (ghosts)
+  }
+
+  // Cells another piece owns (ghosts) are skipped; tetrahedra map to the
+  // cells of `geometry` (TetMesh::Cell).
+  if (vtkUnsignedCharArray* ghosts = geometry->GetCellGhostArray())
+  {
+    mesh.SkipCell.resize(geometry->GetNumberOfCells());
+    for (vtkIdType c = 0; c < geometry->GetNumberOfCells(); ++c)
     {
-      mesh.SkipCell.resize(mesh.NumberOfTets);
-      for (vtkIdType c = 0; c < mesh.NumberOfTets; ++c)
-      {
-        mesh.SkipCell[c] = (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
-      }
+      mesh.SkipCell[c] = (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
     }
   }
 
