@@ -458,6 +458,20 @@ inline Vector7 ConstraintsDerivative(const Matrix3& t, const Matrix3& dt)
 }
 
 /**
+ * The 7x2 Jacobian of the constraints at @p t along the directions @p d1 and
+ * @p d2 (ConstraintsDerivative for both, from one blossom evaluation).
+ */
+inline Eigen::Matrix<double, 7, 2> ConstraintsJacobian(const Matrix3& t, const Matrix3& d1, const Matrix3& d2)
+{
+  const detail::Tensor6 a = detail::DeviatorComponents(t);
+  const detail::Gradient67 g = 3.0 * detail::PolarGradient(a, a);
+  Eigen::Matrix<double, 7, 2> j;
+  j.col(0).noalias() = g.transpose() * detail::DeviatorComponents(d1);
+  j.col(1).noalias() = g.transpose() * detail::DeviatorComponents(d2);
+  return j;
+}
+
+/**
  * Culling (thesis 6.2). True when the linear field over the tetrahedron with
  * vertex tensors @p t may contain a degenerate point; false only when it
  * provably cannot (up to rounding, covered by margins). First the cheap bound

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -58,11 +59,21 @@ inline bool LexicographicLess(const Matrix3& x, const Matrix3& y)
   return false;
 }
 
-/// The Gauss-Newton step: the minimum-norm least-squares solution of
-/// j step = -f (Eigen's complete orthogonal decomposition, rank-revealing, so
-/// that a rank-deficient j gives a finite step).
+/// The Gauss-Newton step: the least-squares solution of j step = -f. Where j
+/// is well conditioned (cond(j) below about 1e6) from the 2x2 normal
+/// equations, in closed form; otherwise the minimum-norm solution by Eigen's
+/// complete orthogonal decomposition (rank-revealing, so that a rank-deficient
+/// j gives a finite step).
 inline Eigen::Vector2d LeastSquaresStep(const Eigen::Matrix<double, 7, 2>& j, const Vector7& f)
 {
+  const double a = j.col(0).squaredNorm(), b = j.col(0).dot(j.col(1)), c = j.col(1).squaredNorm();
+  const double det = a * c - b * b;
+  const double trace = a + c;
+  if (det > 1e-12 * trace * trace)
+  {
+    const double g0 = -j.col(0).dot(f), g1 = -j.col(1).dot(f);
+    return Eigen::Vector2d((c * g0 - b * g1) / det, (a * g1 - b * g0) / det);
+  }
   Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 7, 2>> cod;
   cod.setThreshold(1e-10);
   cod.compute(j);
@@ -139,18 +150,31 @@ inline bool SolveOnEdge(const Matrix3& ti, const Matrix3& tj, double sj, double&
 }
 
 /// Gauss-Newton for the constraints in the barycentric unknowns (b1, b2) of the
-/// scaled face a0 + b1 e1 + b2 e2. Returns the final (b1, b2).
+/// scaled face a0 + b1 e1 + b2 e2. Returns the final (b1, b2). Gives up early
+/// (the result then fails the convergence test) when the iterate leaves the
+/// triangle by more than half its size, or when the residual has not halved
+/// in 8 iterations (a local minimum of ||f||, not a root; near a root, even a
+/// double one where the curve touches the face, it at least halves).
 inline Eigen::Vector2d FaceNewton(
   const Matrix3& a0, const Matrix3& e1, const Matrix3& e2, Eigen::Vector2d b)
 {
-  Eigen::Matrix<double, 7, 2> j;
+  double reference = std::numeric_limits<double>::infinity();
+  int sinceHalved = 0;
   for (int it = 0; it < 60; ++it)
   {
     const Matrix3 a = a0 + b[0] * e1 + b[1] * e2;
     const Vector7 f = Constraints(a);
-    j.col(0) = ConstraintsDerivative(a, e1);
-    j.col(1) = ConstraintsDerivative(a, e2);
-    Eigen::Vector2d step = LeastSquaresStep(j, f);
+    const double residual = f.norm();
+    if (residual <= 0.5 * reference)
+    {
+      reference = residual;
+      sinceHalved = 0;
+    }
+    else if (++sinceHalved >= 8)
+    {
+      break;
+    }
+    Eigen::Vector2d step = LeastSquaresStep(ConstraintsJacobian(a, e1, e2), f);
     const double len = step.norm();
     if (!std::isfinite(len))
     {
@@ -161,7 +185,7 @@ inline Eigen::Vector2d FaceNewton(
       step *= 0.25 / len;
     }
     b += step;
-    if (!(len > 1e-14))
+    if (!(len > 1e-14) || std::min({ b[0], b[1], 1.0 - b[0] - b[1] }) < -0.5)
     {
       break;
     }
@@ -471,14 +495,10 @@ inline bool ProjectOntoCurve(
   const Vector3 e2 = n.normalized().cross(e1);
   const Matrix3 d1 = field.Along(e1), d2 = field.Along(e2);
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();
-  Eigen::Matrix<double, 7, 2> j;
   for (int it = 0; it < 30; ++it)
   {
     const Matrix3 a = field.At(x0 + uv[0] * e1 + uv[1] * e2);
-    const Vector7 f = Constraints(a);
-    j.col(0) = ConstraintsDerivative(a, d1);
-    j.col(1) = ConstraintsDerivative(a, d2);
-    Eigen::Vector2d step = LeastSquaresStep(j, f);
+    Eigen::Vector2d step = LeastSquaresStep(ConstraintsJacobian(a, d1, d2), Constraints(a));
     const double len = step.norm();
     if (!std::isfinite(len))
     {
@@ -597,17 +617,17 @@ struct Barycentric
 
 /**
  * Traces the degenerate curve from @p start along @p direction (a unit
- * tangent) through the tetrahedron: predictor step (at most 1/16 of the
+ * tangent) through the tetrahedron: predictor step (at most 1/8 of the
  * tetrahedron's size), Gauss-Newton correction in the plane normal to the
  * tangent, step halving where the correction fails or exceeds a tenth of the
  * step or the tangent turns by more than 20 degrees. Returns true with the
  * exit point (the curve point where it leaves the tetrahedron, by bisection
- * of the last step's length) in @p exit.
+ * of the last step's length to 1e-6 of the size) in @p exit.
  */
 inline bool TraceThroughTetrahedron(const AffineField& field, const Barycentric& bary,
   const Matrix3 g[3], double size, const Vector3& start, Vector3 direction, Vector3& exit)
 {
-  const double hMax = size / 16.0;
+  const double hMax = size / 8.0;
   const double cosMax = std::cos(20.0 * 3.14159265358979323846 / 180.0);
   double h = size / 64.0;
   Vector3 x = start;
@@ -645,7 +665,7 @@ inline bool TraceThroughTetrahedron(const AffineField& field, const Barycentric&
       // point where it crosses the boundary.
       double lo = 0.0, hi = h;
       exit = xn;
-      for (int it = 0; it < 60 && hi - lo > 1e-13 * size; ++it)
+      for (int it = 0; it < 60 && hi - lo > 1e-6 * size; ++it)
       {
         const double mid = 0.5 * (lo + hi);
         Vector3 xm, tm;
