@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -149,21 +150,66 @@ inline bool SolveOnEdge(const Matrix3& ti, const Matrix3& tj, double sj, double&
   return true;
 }
 
-/// Gauss-Newton for the constraints in the barycentric unknowns (b1, b2) of the
-/// scaled face a0 + b1 e1 + b2 e2. Returns the final (b1, b2). Gives up early
-/// (the result then fails the convergence test) when the iterate leaves the
+/**
+ * The seven constraints on the face a(b) = a0 + b1 e1 + b2 e2 as cubics in
+ * the power basis of (b1, b2): column m of P holds the coefficients of the
+ * monomial m in 1, b1, b2, b1^2, b1 b2, b2^2, b1^3, b1^2 b2, b1 b2^2, b2^3,
+ * expanded from the blossom F (f(x) = F(x, x, x)). Evaluating the values and
+ * the 7x2 Jacobian costs three 7x10 products, a fraction of the blossom at
+ * every Newton step.
+ */
+struct FaceCubic
+{
+  Eigen::Matrix<double, 7, 10> P;
+
+  FaceCubic(const Matrix3& a0, const Matrix3& e1, const Matrix3& e2)
+  {
+    const Tensor6 x0 = DeviatorComponents(a0), x1 = DeviatorComponents(e1),
+                  x2 = DeviatorComponents(e2);
+    const Gradient67 g00 = PolarGradient(x0, x0), g11 = PolarGradient(x1, x1),
+                     g22 = PolarGradient(x2, x2), g12 = PolarGradient(x1, x2);
+    auto f = [](const Tensor6& x, const Gradient67& g) { return Vector7(g.transpose() * x); };
+    this->P.col(0) = f(x0, g00);
+    this->P.col(1) = 3.0 * f(x1, g00);
+    this->P.col(2) = 3.0 * f(x2, g00);
+    this->P.col(3) = 3.0 * f(x0, g11);
+    this->P.col(4) = 6.0 * f(x0, g12);
+    this->P.col(5) = 3.0 * f(x0, g22);
+    this->P.col(6) = f(x1, g11);
+    this->P.col(7) = 3.0 * f(x2, g11);
+    this->P.col(8) = 3.0 * f(x1, g22);
+    this->P.col(9) = f(x2, g22);
+  }
+
+  /// Values @p f and Jacobian @p j (columns: d/db1, d/db2) at @p b.
+  void Evaluate(const Eigen::Vector2d& b, Vector7& f, Eigen::Matrix<double, 7, 2>& j) const
+  {
+    const double u = b[0], v = b[1];
+    Eigen::Matrix<double, 10, 3> m;
+    m.col(0) << 1.0, u, v, u * u, u * v, v * v, u * u * u, u * u * v, u * v * v, v * v * v;
+    m.col(1) << 0.0, 1.0, 0.0, 2.0 * u, v, 0.0, 3.0 * u * u, 2.0 * u * v, v * v, 0.0;
+    m.col(2) << 0.0, 0.0, 1.0, 0.0, u, 2.0 * v, 0.0, u * u, 2.0 * u * v, 3.0 * v * v;
+    const Eigen::Matrix<double, 7, 3> r = this->P.lazyProduct(m);
+    f = r.col(0);
+    j = r.rightCols<2>();
+  }
+};
+
+/// Gauss-Newton for the constraints (@p cubic) in the barycentric unknowns
+/// (b1, b2) of a face. Returns the final (b1, b2). Gives up early (the
+/// result then fails the convergence test) when the iterate leaves the
 /// triangle by more than half its size, or when the residual has not halved
 /// in 8 iterations (a local minimum of ||f||, not a root; near a root, even a
 /// double one where the curve touches the face, it at least halves).
-inline Eigen::Vector2d FaceNewton(
-  const Matrix3& a0, const Matrix3& e1, const Matrix3& e2, Eigen::Vector2d b)
+inline Eigen::Vector2d FaceNewton(const FaceCubic& cubic, Eigen::Vector2d b)
 {
   double reference = std::numeric_limits<double>::infinity();
   int sinceHalved = 0;
+  Vector7 f;
+  Eigen::Matrix<double, 7, 2> j;
   for (int it = 0; it < 60; ++it)
   {
-    const Matrix3 a = a0 + b[0] * e1 + b[1] * e2;
-    const Vector7 f = Constraints(a);
+    cubic.Evaluate(b, f, j);
     const double residual = f.norm();
     if (residual <= 0.5 * reference)
     {
@@ -174,7 +220,7 @@ inline Eigen::Vector2d FaceNewton(
     {
       break;
     }
-    Eigen::Vector2d step = LeastSquaresStep(ConstraintsJacobian(a, e1, e2), f);
+    Eigen::Vector2d step = LeastSquaresStep(j, f);
     const double len = step.norm();
     if (!std::isfinite(len))
     {
@@ -195,7 +241,7 @@ inline Eigen::Vector2d FaceNewton(
 
 /// Further subdivision levels below maxLevel for leaves whose initial guess
 /// does not converge (DegeneratePointsOnTriangle).
-constexpr int ExtraFaceLevels = 6;
+constexpr int ExtraFaceLevels = 3;
 
 /// The face solver of DegeneratePointsOnTriangle.
 class FaceSolver
@@ -223,6 +269,7 @@ public:
     this->A0 = FromComponents(this->A.col(0));
     this->E1 = FromComponents(this->A.col(1)) - this->A0;
     this->E2 = FromComponents(this->A.col(2)) - this->A0;
+    this->Cubic = FaceCubic(this->A0, this->E1, this->E2);
     this->Deepest = maxLevel + ExtraFaceLevels;
     auto leaf = [&](const Tensors& a, const Coefficients<3>& cc, const BB::Vertices& region) {
       this->Solve(a, cc, region, maxLevel, false);
@@ -286,7 +333,7 @@ private:
   bool TryFrom(const Vector3& start, Vector3& found)
   {
     const double tol = BoundaryTolerance;
-    const Eigen::Vector2d s = FaceNewton(this->A0, this->E1, this->E2, start.tail<2>());
+    const Eigen::Vector2d s = FaceNewton(*this->Cubic, start.tail<2>());
     Vector3 b(1.0 - s[0] - s[1], s[0], s[1]);
     const Matrix3 at = this->A0 + s[0] * this->E1 + s[1] * this->E2;
     if (!b.allFinite() || b.minCoeff() < -tol || !Converged(Constraints(at), at))
@@ -339,6 +386,7 @@ private:
   const Matrix3* T;
   Tensors A;
   Matrix3 A0, E1, E2;
+  std::optional<FaceCubic> Cubic;
   int Deepest = 0;
 };
 
@@ -704,7 +752,9 @@ inline bool TraceThroughTetrahedron(const AffineField& field, const Barycentric&
  * first) until the curve leaves, and joined with the unjoined face point
  * nearest to the exit, provided that lies within 1e-3 of the tetrahedron's
  * longest edge (a farther one means a face point is missing or the trace
- * went astray). No point is
+ * went astray). When a pair has been found and the two points left have not
+ * been tried yet, they are joined without tracing (the curve's other
+ * passage). No point is
  * joined twice; points left over are curve ends (returned unpaired).
  */
 inline std::vector<std::pair<int, int>> ConnectFacePoints(
@@ -739,11 +789,23 @@ inline std::vector<std::pair<int, int>> ConnectFacePoints(
     }
   }
   std::vector<char> joined(n, 0);
+  int left = n; // points not joined yet
   for (int i = 0; i < n; ++i)
   {
     if (joined[i])
     {
       continue;
+    }
+    if (left == 2 && !pairs.empty())
+    {
+      // The last two (the curve's other passage through the tetrahedron),
+      // unless the other one was tried already (then it is a curve end).
+      const int j = static_cast<int>(std::find(joined.begin() + i + 1, joined.end(), 0) - joined.begin());
+      if (j < n)
+      {
+        pairs.emplace_back(i, j);
+        break;
+      }
     }
     {
       // Not on a curve (up to a loose tolerance): nothing to trace from.
@@ -788,6 +850,7 @@ inline std::vector<std::pair<int, int>> ConnectFacePoints(
     {
       joined[i] = joined[partner] = 1;
       pairs.emplace_back(i, partner);
+      left -= 2;
     }
   }
   return pairs;

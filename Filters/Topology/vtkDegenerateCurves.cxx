@@ -14,6 +14,10 @@
 #include "vtkStructuredGrid.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkFloatArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkPointSet.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
@@ -73,9 +77,30 @@ struct TetMesh
   vtkIdType Origin[3] = { 0, 0, 0 }; // global index of the first point (extent minimum)
 
   vtkIdType NumberOfTets = 0;
-  std::vector<Vector3> Points;
-  std::vector<Matrix3> Tensors;   // symmetric part of the input tensors
-  std::vector<Matrix3> Deviators; // what topology is computed on
+  std::vector<Vector3> Points; // empty for image data (computed by Point)
+  std::vector<std::array<double, 6>> Deviators; // xx yy zz xy xz yz: what topology is computed on
+  // image data: point = ImageOrigin + ImageAxes * index
+  Vector3 ImageOrigin = Vector3::Zero();
+  Matrix3 ImageAxes = Matrix3::Identity();
+
+  Vector3 Point(vtkIdType id) const
+  {
+    if (!this->Points.empty())
+    {
+      return this->Points[id];
+    }
+    const Vector3 ijk(double(id % this->Dims[0]), double((id / this->Dims[0]) % this->Dims[1]),
+      double(id / (this->Dims[0] * this->Dims[1])));
+    return this->ImageOrigin + this->ImageAxes * ijk;
+  }
+  Matrix3 Deviator(vtkIdType id) const
+  {
+    const double* c = this->Deviators[id].data();
+    Matrix3 m;
+    m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+    return m;
+  }
+  vtkSmartPointer<vtkDataArray> TensorArray; // the input tensors on Points
   std::vector<unsigned char> SkipCell; // per input cell: ghost (another piece owns it)
   double MaxDeviator = 0.0;
 
@@ -101,6 +126,27 @@ struct TetMesh
       ++ijk[p[step]];
       ids[step + 1] = id(ijk);
     }
+  }
+
+  /// The symmetric part of the input tensor at point @p id.
+  Matrix3 Tensor(vtkIdType id) const
+  {
+    double c[9];
+    this->TensorArray->GetTuple(id, c);
+    return tensorscope::SymmetricPart(
+      tensorscope::TensorFromComponents(c, this->TensorArray->GetNumberOfComponents()));
+  }
+
+  /// Structured: the first point of voxel @p v, and the offset of its corner
+  /// @p c (bits: +x, +y, +z) from it.
+  vtkIdType VoxelOrigin(vtkIdType v) const
+  {
+    const vtkIdType cx = this->Dims[0] - 1, cy = this->Dims[1] - 1;
+    return v % cx + this->Dims[0] * ((v / cx) % cy + this->Dims[1] * (v / (cx * cy)));
+  }
+  vtkIdType CornerOffset(int c) const
+  {
+    return (c & 1) + this->Dims[0] * (((c >> 1) & 1) + this->Dims[1] * ((c >> 2) & 1));
   }
 
   /// The input cell a tetrahedron comes from (for ghost skipping).
@@ -226,6 +272,100 @@ int vtkDegenerateCurves::FillInputPortInformation(int, vtkInformation* info)
 
 namespace
 {
+/// The point coordinates of @p geometry into @p mesh: for image data its
+/// origin and axes (index to position), otherwise every point (in parallel,
+/// point sets read through their typed arrays).
+void FillPoints(vtkDataSet* geometry, TetMesh& mesh)
+{
+  const vtkIdType n = geometry->GetNumberOfPoints();
+  if (auto* image = vtkImageData::SafeDownCast(geometry))
+  {
+    int extent[6];
+    image->GetExtent(extent);
+    const Eigen::Map<const Vector3> spacing(image->GetSpacing());
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> direction(
+      image->GetDirectionMatrix()->GetData());
+    mesh.ImageAxes = direction * spacing.asDiagonal();
+    mesh.ImageOrigin = Eigen::Map<const Vector3>(image->GetOrigin()) +
+      mesh.ImageAxes * Vector3(extent[0], extent[2], extent[4]);
+    return;
+  }
+  std::vector<Vector3>& points = mesh.Points;
+  points.resize(n);
+  if (auto* set = vtkPointSet::SafeDownCast(geometry))
+  {
+    if (vtkPoints* p = set->GetPoints())
+    {
+      auto fill = [&](auto* array) {
+        const auto range = vtk::DataArrayTupleRange<3>(array);
+        vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            const auto x = range[i];
+            points[i] = Vector3(x[0], x[1], x[2]);
+          }
+        });
+      };
+      if (auto* d = vtkDoubleArray::FastDownCast(p->GetData()))
+      {
+        fill(d);
+      }
+      else if (auto* f = vtkFloatArray::FastDownCast(p->GetData()))
+      {
+        fill(f);
+      }
+      else
+      {
+        fill(p->GetData());
+      }
+      return;
+    }
+  }
+  geometry->GetPoint(0, points[0].data()); // builds any lazy structure first
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      geometry->GetPoint(i, points[i].data());
+    }
+  });
+}
+
+/// The deviators of the symmetric parts of @p tensors into @p deviators (in
+/// parallel), with each thread's largest Frobenius norm in @p localMax.
+void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& deviators,
+  vtkSMPThreadLocal<double>& localMax)
+{
+  const int nc = tensors->GetNumberOfComponents();
+  auto fill = [&](auto* array) {
+    const auto range = vtk::DataArrayTupleRange(array);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(deviators.size()), [&](vtkIdType begin, vtkIdType end) {
+      double c[9];
+      double& m = localMax.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const auto tuple = range[i];
+        std::copy(tuple.begin(), tuple.end(), c);
+        const Matrix3 d =
+          tensorscope::Deviator(tensorscope::SymmetricPart(tensorscope::TensorFromComponents(c, nc)));
+        deviators[i] = { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
+        m = std::max(m, d.norm());
+      }
+    });
+  };
+  if (auto* d = vtkDoubleArray::FastDownCast(tensors))
+  {
+    fill(d);
+  }
+  else if (auto* f = vtkFloatArray::FastDownCast(tensors))
+  {
+    fill(f);
+  }
+  else
+  {
+    fill(tensors);
+  }
+}
+
 /// Builds the tetrahedral mesh of @p input with the tensors @p tensors.
 /// Returns an error message or an empty string.
 std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
@@ -317,25 +457,11 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
   }
 
   const vtkIdType n = geometry->GetNumberOfPoints();
-  mesh.Points.resize(n);
-  mesh.Tensors.resize(n);
   mesh.Deviators.resize(n);
-  const int nc = meshTensors->GetNumberOfComponents();
-  geometry->GetPoint(0, mesh.Points[0].data()); // builds any lazy structure first
+  mesh.TensorArray = meshTensors;
+  FillPoints(geometry, mesh);
   vtkSMPThreadLocal<double> localMax(0.0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double c[9], p[3];
-    double& m = localMax.Local();
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      meshTensors->GetTuple(i, c);
-      geometry->GetPoint(i, p);
-      mesh.Points[i] = Vector3(p[0], p[1], p[2]);
-      mesh.Tensors[i] = tensorscope::SymmetricPart(tensorscope::TensorFromComponents(c, nc));
-      mesh.Deviators[i] = tensorscope::Deviator(mesh.Tensors[i]);
-      m = std::max(m, mesh.Deviators[i].norm());
-    }
-  });
+  FillDeviators(meshTensors, mesh.Deviators, localMax);
   for (double m : localMax)
   {
     mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
@@ -346,11 +472,23 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
 /// A typical edge length of the mesh (for merge tolerances).
 double CellSize(const TetMesh& mesh)
 {
-  Vector3 lo = mesh.Points[0], hi = mesh.Points[0];
-  for (const Vector3& p : mesh.Points)
-  {
+  Vector3 lo = mesh.Point(0), hi = lo;
+  auto add = [&](const Vector3& p) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
+  };
+  if (mesh.Points.empty())
+  {
+    // image data: the corners
+    for (int c = 0; c < 8; ++c)
+    {
+      add(mesh.Point(((c & 1) ? mesh.Dims[0] - 1 : 0) +
+        mesh.Dims[0] * (((c & 2) ? mesh.Dims[1] - 1 : 0) + mesh.Dims[1] * ((c & 4) ? mesh.Dims[2] - 1 : 0))));
+    }
+  }
+  for (const Vector3& p : mesh.Points)
+  {
+    add(p);
   }
   return (hi - lo).norm() / std::cbrt(std::max(1.0, double(mesh.NumberOfTets) / 6.0));
 }
@@ -471,42 +609,69 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
   const int level = self->GetMaximumSubdivisionLevel();
   vtkSMPThreadLocal<std::vector<vtkIdType>> localSurvivors;
   vtkSMPThreadLocal<vtkIdType> localTriple(0), localSkipped(0);
-  const vtkIdType chunk = std::max<vtkIdType>(mesh.NumberOfTets / 20, 65536);
-  for (vtkIdType start = 0; start < mesh.NumberOfTets; start += chunk)
+  // Structured meshes are culled a voxel at a time first: the linear field
+  // of each of its 6 tetrahedra takes values in the convex hull of the
+  // voxel's 8 tensors, so the cheap bound over those 8 culls all 6 at once
+  // (unless a vertex is nearly isotropic, when the tetrahedra are counted
+  // one by one as below).
+  const vtkIdType tetsPerItem = mesh.Structured ? 6 : 1;
+  const vtkIdType items = mesh.NumberOfTets / tetsPerItem;
+  const vtkIdType chunk = std::max<vtkIdType>(items / 20, 65536 / tetsPerItem);
+  for (vtkIdType start = 0; start < items; start += chunk)
   {
-    const vtkIdType stop = std::min(mesh.NumberOfTets, start + chunk);
+    const vtkIdType stop = std::min(items, start + chunk);
     vtkSMPTools::For(start, stop, [&](vtkIdType begin, vtkIdType end) {
       auto& survivors = localSurvivors.Local();
       vtkIdType& triple = localTriple.Local();
       vtkIdType& skipped = localSkipped.Local();
       Matrix3 t[4];
       vtkIdType ids[4];
-      for (vtkIdType k = begin; k < end; ++k)
+      double voxel[6 * 8];
+      for (vtkIdType item = begin; item < end; ++item)
       {
-        if (!mesh.SkipCell.empty() &&
-          mesh.SkipCell[mesh.Cell(k)])
+        if (!mesh.SkipCell.empty() && mesh.SkipCell[mesh.Cell(item * tetsPerItem)])
         {
-          ++skipped; // a ghost: another piece owns it
+          skipped += tetsPerItem; // a ghost: another piece owns it
           continue;
         }
-        mesh.Tet(k, ids);
-        bool nearlyIsotropic = true;
-        for (int v = 0; v < 4; ++v)
+        if (mesh.Structured)
         {
-          t[v] = mesh.Deviators[ids[v]];
-          nearlyIsotropic = nearlyIsotropic && t[v].norm() <= tripleThreshold;
+          bool anyNearlyIsotropic = false;
+          const vtkIdType base = mesh.VoxelOrigin(item);
+          for (int c = 0; c < 8; ++c)
+          {
+            const double* d = mesh.Deviators[base + mesh.CornerOffset(c)].data();
+            std::copy_n(d, 6, voxel + 6 * c);
+            const double norm2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] +
+              2.0 * (d[3] * d[3] + d[4] * d[4] + d[5] * d[5]);
+            anyNearlyIsotropic = anyNearlyIsotropic || norm2 <= tripleThreshold * tripleThreshold;
+          }
+          if (!anyNearlyIsotropic && dg::detail::CulledByBound<8>(voxel))
+          {
+            continue;
+          }
         }
-        if (nearlyIsotropic)
+        for (vtkIdType k = item * tetsPerItem; k < (item + 1) * tetsPerItem; ++k)
         {
-          ++triple;
-        }
-        else if (dg::TetrahedronMayBeDegenerate(t, level))
-        {
-          survivors.push_back(k);
+          mesh.Tet(k, ids);
+          bool nearlyIsotropic = true;
+          for (int v = 0; v < 4; ++v)
+          {
+            t[v] = mesh.Deviator(ids[v]);
+            nearlyIsotropic = nearlyIsotropic && t[v].norm() <= tripleThreshold;
+          }
+          if (nearlyIsotropic)
+          {
+            ++triple;
+          }
+          else if (dg::TetrahedronMayBeDegenerate(t, level))
+          {
+            survivors.push_back(k);
+          }
         }
       }
     });
-    self->UpdateProgress(0.1 + 0.5 * double(stop) / double(mesh.NumberOfTets));
+    self->UpdateProgress(0.1 + 0.5 * double(stop) / double(items));
     if (self->CheckAbort())
     {
       return false;
@@ -551,7 +716,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
     {
       for (int v = 0; v < 3; ++v)
       {
-        t[v] = mesh.Deviators[faces[f][v]];
+        t[v] = mesh.Deviator(faces[f][v]);
       }
       facePoints[f] = dg::DegeneratePointsOnTriangle(t, level);
       auto& found = facePoints[f];
@@ -584,8 +749,8 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
       Matrix3 t = Matrix3::Zero();
       for (int v = 0; v < 3; ++v)
       {
-        x += b[v] * mesh.Points[faces[f][v]];
-        t += b[v] * mesh.Tensors[faces[f][v]];
+        x += b[v] * mesh.Point(faces[f][v]);
+        t += b[v] * mesh.Tensor(faces[f][v]);
       }
       rawPosition[faceFirst[f] + i] = x;
       rawTensor[faceFirst[f] + i] = t;
@@ -633,8 +798,8 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
       }
       for (int v = 0; v < 4; ++v)
       {
-        p[v] = mesh.Points[tet[v]];
-        t[v] = mesh.Deviators[tet[v]];
+        p[v] = mesh.Point(tet[v]);
+        t[v] = mesh.Deviator(tet[v]);
       }
       for (const auto& pair : dg::ConnectFacePoints(p, t, positions))
       {
@@ -675,8 +840,8 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
       mesh.Tet(owner[i], tet);
       for (int v = 0; v < 4; ++v)
       {
-        p[v] = mesh.Points[tet[v]];
-        t[v] = mesh.Deviators[tet[v]];
+        p[v] = mesh.Point(tet[v]);
+        t[v] = mesh.Deviator(tet[v]);
       }
       soup.Positions[i] = rawPosition[representative[i]];
       soup.Tensors[i] = rawTensor[representative[i]];

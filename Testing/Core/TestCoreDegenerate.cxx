@@ -1153,6 +1153,20 @@ TEST(DegenerateConnect, StraightLineThroughTetrahedra)
     ASSERT_EQ(pairs.size(), 1u) << "tet " << i;
     EXPECT_NE(pairs[0].first, s);
     EXPECT_NE(pairs[0].second, s);
+    // Spurious points first and last: after the real pair, the two left are
+    // the last one and one tried already; they are not joined.
+    const Vector3 spurious2 = (p[0] + p[1] + p[2]) / 3.0;
+    if ((spurious2 - points[s == 0 ? 1 : 0]).norm() >= 0.2 * (p[1] - p[2]).norm() &&
+      (spurious2 - points[s == 2 ? 1 : 2]).norm() >= 0.2 * (p[1] - p[2]).norm())
+    {
+      std::vector<Vector3> four = points;
+      std::rotate(four.begin(), four.begin() + s, four.begin() + s + 1); // spurious first
+      four.push_back(spurious2);
+      pairs = dg::ConnectFacePoints(p, t, four);
+      ASSERT_EQ(pairs.size(), 1u) << "tet " << i;
+      EXPECT_EQ(std::min(pairs[0].first, pairs[0].second), 1);
+      EXPECT_EQ(std::max(pairs[0].first, pairs[0].second), 2);
+    }
     ++tested;
   }
   EXPECT_GT(tested, n / 2);
