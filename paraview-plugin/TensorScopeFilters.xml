@@ -229,10 +229,14 @@
         per curve "CurveId", "Closed", "LinearPlanar", "Length",
         "NumberOfTransitionPoints", "MeanStrength" and "Winding" (eq. 5.3).
         Output 1: the transition points, where the wedge/trisector type
-        changes along a curve.
+        changes along a curve. Output 2: the nearly isotropic
+        (triple-degenerate) region, the tetrahedra with a vertex whose
+        deviator magnitude is at most Triple Degenerate Threshold times the
+        largest, where no curves are searched.
       </Documentation>
       <OutputPort name="Curves" index="0" />
       <OutputPort name="Transition Points" index="1" />
+      <OutputPort name="Triple-Degenerate Region" index="2" />
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
@@ -284,10 +288,11 @@
                             default_values="0.001">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
-          Tetrahedra whose vertices all have a deviator magnitude below this
+          Tetrahedra with a vertex whose deviator magnitude is at most this
           fraction of the data's maximum are a triple-degenerate
-          (near-isotropic) region: they are skipped and counted in the field
-          data "TripleDegenerateTetrahedra" (default 0.001).
+          (near-isotropic) region: they are not searched for curves, counted
+          in the field data "TripleDegenerateTetrahedra" and output on the
+          third port (default 0.001).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumLength"

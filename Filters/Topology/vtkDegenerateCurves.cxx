@@ -22,6 +22,7 @@
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -150,7 +151,11 @@ struct TetMesh
   }
 
   /// The input cell a tetrahedron comes from (for ghost skipping).
-  vtkIdType Cell(vtkIdType t) const { return this->Structured ? t / 6 : t; }
+  vtkIdType Cell(vtkIdType t) const
+  {
+    return this->Structured ? t / 6 : (this->TetToCell.empty() ? t : this->TetToCell[t]);
+  }
+  std::vector<vtkIdType> TetToCell; // explicit tetrahedra of split cells
 
   /// A key of a point that is the same on every piece of a distributed grid.
   std::int64_t GlobalKey(vtkIdType id) const
@@ -219,7 +224,7 @@ struct Soup
 //------------------------------------------------------------------------------
 vtkDegenerateCurves::vtkDegenerateCurves()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
     vtkDataSetAttributes::TENSORS);
 }
@@ -261,6 +266,13 @@ vtkLookupTable* vtkDegenerateCurves::NewDegenerateTypeLookupTable()
     table->SetAnnotation(vtkVariant(t), names[t]);
   }
   return table;
+}
+
+//------------------------------------------------------------------------------
+int vtkDegenerateCurves::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 2 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -366,6 +378,146 @@ void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& de
   }
 }
 
+/// The faces of the linear 3D cells, as vertex cycles (-1: a triangle).
+struct CellFaces
+{
+  int Count;
+  int Corners;
+  int Face[6][4];
+};
+const CellFaces* FacesOf(int type)
+{
+  static const CellFaces hexahedron = { 6, 8,
+    { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 }, { 0, 3, 2, 1 }, { 4, 5, 6, 7 } } };
+  static const CellFaces voxel = { 6, 8,
+    { { 0, 2, 6, 4 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 }, { 0, 1, 3, 2 }, { 4, 5, 7, 6 } } };
+  static const CellFaces wedge = { 5, 6,
+    { { 0, 1, 2, -1 }, { 3, 4, 5, -1 }, { 0, 1, 4, 3 }, { 1, 2, 5, 4 }, { 2, 0, 3, 5 } } };
+  static const CellFaces pyramid = { 5, 5,
+    { { 0, 1, 2, 3 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } } };
+  switch (type)
+  {
+    case VTK_HEXAHEDRON:
+      return &hexahedron;
+    case VTK_VOXEL:
+      return &voxel;
+    case VTK_WEDGE:
+      return &wedge;
+    case VTK_PYRAMID:
+      return &pyramid;
+    default:
+      return nullptr;
+  }
+}
+
+/**
+ * Tetrahedra of a grid of linear cells (tetrahedra, hexahedra, voxels,
+ * wedges, pyramids; only their corner points are used, as VTK's linear cells
+ * do): tetrahedra as they are; every other cell is split into the tetrahedra
+ * joining its centroid (a new point, tensor the mean of the corners) to its
+ * faces, quadrilaterals cut along the diagonal through their corner that is
+ * first in the lexicographic order of the positions. The cut depends only on
+ * the face, so neighbouring cells (also on other pieces) agree. False (and
+ * nothing done) when another cell type is present.
+ */
+bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, TetMesh& mesh)
+{
+  vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
+  for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+  {
+    if (types->GetValue(i) != VTK_TETRA && !FacesOf(types->GetValue(i)))
+    {
+      return false;
+    }
+  }
+  const vtkIdType n = grid->GetNumberOfPoints();
+  const int nc = tensors->GetNumberOfComponents();
+  vtkNew<vtkDoubleArray> extended; // input tensors, then the centroids'
+  extended->SetNumberOfComponents(nc);
+  extended->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double c[9];
+    tensors->GetTuple(i, c);
+    extended->SetTypedTuple(i, c);
+  }
+  std::vector<Vector3> points(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    grid->GetPoint(i, points[i].data());
+  }
+  auto before = [&](vtkIdType a, vtkIdType b) {
+    return std::lexicographical_compare(
+      points[a].data(), points[a].data() + 3, points[b].data(), points[b].data() + 3);
+  };
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < grid->GetNumberOfCells(); ++cell)
+  {
+    grid->GetCellPoints(cell, ids);
+    const int type = grid->GetCellType(cell);
+    if (type == VTK_TETRA)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        mesh.Connectivity.push_back(ids->GetId(v));
+      }
+      mesh.TetToCell.push_back(cell);
+      continue;
+    }
+    const CellFaces* faces = FacesOf(type);
+    const vtkIdType centroid = static_cast<vtkIdType>(points.size());
+    Vector3 x = Vector3::Zero();
+    double mean[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+    for (int v = 0; v < faces->Corners; ++v)
+    {
+      const vtkIdType id = ids->GetId(v);
+      x += points[id];
+      double c[9];
+      tensors->GetTuple(id, c);
+      for (int k = 0; k < nc; ++k)
+      {
+        mean[k] += c[k] / faces->Corners;
+      }
+    }
+    points.push_back(x / faces->Corners);
+    extended->InsertNextTypedTuple(mean);
+    auto tet = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+      mesh.Connectivity.insert(mesh.Connectivity.end(), { a, b, c, centroid });
+      mesh.TetToCell.push_back(cell);
+    };
+    for (int f = 0; f < faces->Count; ++f)
+    {
+      const int* q = faces->Face[f];
+      const vtkIdType a = ids->GetId(q[0]), b = ids->GetId(q[1]), c = ids->GetId(q[2]);
+      if (q[3] < 0)
+      {
+        tet(a, b, c);
+        continue;
+      }
+      const vtkIdType d = ids->GetId(q[3]);
+      vtkIdType first = a;
+      for (vtkIdType v : { b, c, d })
+      {
+        first = before(v, first) ? v : first;
+      }
+      if (first == a || first == c)
+      {
+        tet(a, b, c);
+        tet(a, c, d);
+      }
+      else
+      {
+        tet(b, c, d);
+        tet(b, d, a);
+      }
+    }
+  }
+  mesh.NumberOfTets = static_cast<vtkIdType>(mesh.TetToCell.size());
+  mesh.Points = std::move(points);
+  mesh.TensorArray = extended;
+  return true;
+}
+
 /// Builds the tetrahedral mesh of @p input with the tensors @p tensors.
 /// Returns an error message or an empty string.
 std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
@@ -412,7 +564,8 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
         allTets = allTets && types->GetValue(i) == VTK_TETRA;
       }
     }
-    if (!allTets)
+    const bool split = !allTets && grid && SplitLinearCells(grid, tensors, mesh);
+    if (!allTets && !split)
     {
       vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(input->NewInstance());
       copy->CopyStructure(input);
@@ -434,6 +587,10 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
     }
     mesh.Grid = grid;
     geometry = grid;
+  }
+  if (mesh.Grid && mesh.TetToCell.empty())
+  {
+    vtkUnstructuredGrid* grid = mesh.Grid;
     mesh.NumberOfTets = grid->GetNumberOfCells();
     mesh.Connectivity.resize(4 * mesh.NumberOfTets);
     vtkDataArray* connectivity = grid->GetCells()->GetConnectivityArray();
@@ -456,12 +613,14 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
     }
   }
 
-  const vtkIdType n = geometry->GetNumberOfPoints();
-  mesh.Deviators.resize(n);
-  mesh.TensorArray = meshTensors;
-  FillPoints(geometry, mesh);
+  if (!mesh.TensorArray)
+  {
+    mesh.TensorArray = meshTensors;
+    FillPoints(geometry, mesh);
+  } // else: SplitLinearCells set both, with the cells' centroids appended
+  mesh.Deviators.resize(mesh.TensorArray->GetNumberOfTuples());
   vtkSMPThreadLocal<double> localMax(0.0);
-  FillDeviators(meshTensors, mesh.Deviators, localMax);
+  FillDeviators(mesh.TensorArray, mesh.Deviators, localMax);
   for (double m : localMax)
   {
     mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
@@ -601,14 +760,15 @@ namespace
 {
 /// This piece's contribution: culling, face points, segments (thesis 6.2).
 /// False when aborted.
-bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cellSize, Soup& soup,
-  vtkIdType& culledCount, vtkIdType& tripleCount)
+bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxDeviator,
+  double cellSize, Soup& soup, vtkIdType& culledCount, std::vector<vtkIdType>& tripleTets)
 {
   // Culling (thesis 6.2), in parallel; survivors in ascending order.
-  const double tripleThreshold = self->GetTripleDegenerateThreshold() * mesh.MaxDeviator;
+  const double tripleThreshold = self->GetTripleDegenerateThreshold() * maxDeviator;
   const int level = self->GetMaximumSubdivisionLevel();
   vtkSMPThreadLocal<std::vector<vtkIdType>> localSurvivors;
-  vtkSMPThreadLocal<vtkIdType> localTriple(0), localSkipped(0);
+  vtkSMPThreadLocal<std::vector<vtkIdType>> localTriple;
+  vtkSMPThreadLocal<vtkIdType> localSkipped(0);
   // Structured meshes are culled a voxel at a time first: the linear field
   // of each of its 6 tetrahedra takes values in the convex hull of the
   // voxel's 8 tensors, so the cheap bound over those 8 culls all 6 at once
@@ -622,7 +782,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
     const vtkIdType stop = std::min(items, start + chunk);
     vtkSMPTools::For(start, stop, [&](vtkIdType begin, vtkIdType end) {
       auto& survivors = localSurvivors.Local();
-      vtkIdType& triple = localTriple.Local();
+      auto& triple = localTriple.Local();
       vtkIdType& skipped = localSkipped.Local();
       Matrix3 t[4];
       vtkIdType ids[4];
@@ -654,15 +814,15 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
         for (vtkIdType k = item * tetsPerItem; k < (item + 1) * tetsPerItem; ++k)
         {
           mesh.Tet(k, ids);
-          bool nearlyIsotropic = true;
+          bool nearlyIsotropic = false;
           for (int v = 0; v < 4; ++v)
           {
             t[v] = mesh.Deviator(ids[v]);
-            nearlyIsotropic = nearlyIsotropic && t[v].norm() <= tripleThreshold;
+            nearlyIsotropic = nearlyIsotropic || t[v].norm() <= tripleThreshold;
           }
           if (nearlyIsotropic)
           {
-            ++triple;
+            triple.push_back(k);
           }
           else if (dg::TetrahedronMayBeDegenerate(t, level))
           {
@@ -684,11 +844,13 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
   }
   std::sort(survivors.begin(), survivors.end());
   vtkIdType skipped = 0;
-  tripleCount = 0;
-  for (vtkIdType t : localTriple)
+  tripleTets.clear();
+  for (auto& t : localTriple)
   {
-    tripleCount += t;
+    tripleTets.insert(tripleTets.end(), t.begin(), t.end());
   }
+  std::sort(tripleTets.begin(), tripleTets.end());
+  const vtkIdType tripleCount = static_cast<vtkIdType>(tripleTets.size());
   for (vtkIdType t : localSkipped)
   {
     skipped += t;
@@ -851,6 +1013,49 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double cell
   self->UpdateProgress(0.85);
   return true;
 }
+
+/// The tetrahedra @p tets (ascending) of @p mesh as an unstructured grid
+/// with the point array "DeviatorMagnitude" (the nearly isotropic region).
+void BuildRegion(const TetMesh& mesh, const std::vector<vtkIdType>& tets, vtkUnstructuredGrid* out)
+{
+  std::vector<vtkIdType> used;
+  used.reserve(4 * tets.size());
+  for (vtkIdType k : tets)
+  {
+    vtkIdType ids[4];
+    mesh.Tet(k, ids);
+    used.insert(used.end(), ids, ids + 4);
+  }
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(used.size()));
+  vtkNew<vtkDoubleArray> magnitude;
+  magnitude->SetName("DeviatorMagnitude");
+  magnitude->SetNumberOfTuples(static_cast<vtkIdType>(used.size()));
+  for (std::size_t i = 0; i < used.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.Point(used[i]).data());
+    magnitude->SetValue(static_cast<vtkIdType>(i), mesh.Deviator(used[i]).norm());
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(static_cast<vtkIdType>(tets.size()), 4 * static_cast<vtkIdType>(tets.size()));
+  for (vtkIdType k : tets)
+  {
+    vtkIdType ids[4];
+    mesh.Tet(k, ids);
+    for (vtkIdType& id : ids)
+    {
+      id = static_cast<vtkIdType>(std::lower_bound(used.begin(), used.end(), id) - used.begin());
+    }
+    cells->InsertNextCell(4, ids);
+  }
+  out->SetPoints(points);
+  out->SetCells(VTK_TETRA, cells);
+  out->GetPointData()->AddArray(magnitude);
+}
+
 
 /// All pieces' points merged, curves assembled, classified and written out.
 void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
@@ -1054,7 +1259,8 @@ int vtkDegenerateCurves::RequestData(
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkPolyData* curvesOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* transitionsOut = vtkPolyData::GetData(outputVector, 1);
-  if (!input || !curvesOut || !transitionsOut)
+  vtkUnstructuredGrid* regionOut = vtkUnstructuredGrid::GetData(outputVector, 2);
+  if (!input || !curvesOut || !transitionsOut || !regionOut)
   {
     vtkErrorMacro("Degenerate curves: the input must be a vtkDataSet.");
     return 0;
@@ -1098,10 +1304,8 @@ int vtkDegenerateCurves::RequestData(
     return 0;
   }
 
-  // ---- this piece: mesh, culling, face points, segments
+  // ---- this piece: mesh (the largest deviator and the cell size are global)
   TetMesh mesh;
-  Soup soup;
-  vtkIdType culled = 0, triple = 0;
   double maxDeviator = 0.0, cellSize = 0.0;
   if (!emptyPiece)
   {
@@ -1114,20 +1318,29 @@ int vtkDegenerateCurves::RequestData(
     this->UpdateProgress(0.1);
     maxDeviator = mesh.MaxDeviator;
     cellSize = CellSize(mesh);
-    if (!ExtractSegments(this, mesh, cellSize, soup, culled, triple))
-    {
-      return 1; // aborted
-    }
   }
   if (parallel)
   {
-    double localMax = maxDeviator, globalMax = 0.0, localCell = cellSize, globalCell = 0.0;
-    controller->AllReduce(&localMax, &globalMax, 1, vtkCommunicator::MAX_OP);
-    controller->AllReduce(&localCell, &globalCell, 1, vtkCommunicator::MAX_OP);
+    double local[2] = { maxDeviator, cellSize }, global[2] = { 0.0, 0.0 };
+    controller->AllReduce(local, global, 2, vtkCommunicator::MAX_OP);
+    maxDeviator = global[0];
+    cellSize = global[1];
+  }
+
+  // ---- culling, face points, segments; the nearly isotropic region
+  Soup soup;
+  std::vector<vtkIdType> tripleTets;
+  vtkIdType culled = 0;
+  if (!emptyPiece && !ExtractSegments(this, mesh, maxDeviator, cellSize, soup, culled, tripleTets))
+  {
+    return 1; // aborted
+  }
+  BuildRegion(mesh, tripleTets, regionOut);
+  vtkIdType triple = static_cast<vtkIdType>(tripleTets.size());
+  if (parallel)
+  {
     vtkIdType local[3] = { mesh.NumberOfTets, culled, triple }, global[3] = { 0, 0, 0 };
     controller->AllReduce(local, global, 3, vtkCommunicator::SUM_OP);
-    maxDeviator = globalMax;
-    cellSize = globalCell;
     mesh.NumberOfTets = global[0];
     culled = global[1];
     triple = global[2];

@@ -41,11 +41,15 @@
  * is tangent to the curve (Zheng, Parlett and Pang 2005), with "CurveId",
  * "LinearPlanar" and "NonDegenerateEigenvector".
  *
- * Regions where the deviator nearly vanishes (below TripleDegenerateThreshold
- * times its maximum over the data) are triple-degenerate: their tetrahedra are
- * skipped and counted (field data "TripleDegenerateTetrahedra") instead of
- * producing a tangle of curves. MinimumLength and MinimumStrength filter the
- * curves. Composite inputs are processed block by block.
+ * Regions where the deviator nearly vanishes (at a vertex, at most
+ * TripleDegenerateThreshold times its maximum over the whole data set, all
+ * pieces together) are (nearly) triple-degenerate: a tetrahedron with such a
+ * vertex is not searched for curves (every direction is nearly an
+ * eigenvector there and the curves would be a tangle of noise) but counted
+ * (field data "TripleDegenerateTetrahedra") and output as the region (output
+ * 2, vtkUnstructuredGrid: those tetrahedra with the point array
+ * "DeviatorMagnitude"; in parallel each piece holds its own part).
+ * MinimumLength and MinimumStrength filter the curves. Composite inputs are processed block by block.
  *
  * @warning Bad input (no tensor array, a wrong component count, NaN/Inf
  * tensors, an empty or 2D data set) is rejected with an error.
@@ -94,9 +98,9 @@ public:
 
   ///@{
   /**
-   * Tetrahedra whose vertices all have a deviator magnitude below this
+   * Tetrahedra with a vertex whose deviator magnitude is at most this
    * fraction of the maximum over the data are treated as a triple-degenerate
-   * region and skipped. Default 1e-3.
+   * region: skipped and output on port 2. Default 1e-3.
    */
   vtkSetClampMacro(TripleDegenerateThreshold, double, 0.0, 1.0);
   vtkGetMacro(TripleDegenerateThreshold, double);
@@ -125,6 +129,7 @@ protected:
   ~vtkDegenerateCurves() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int MaximumSubdivisionLevel = 3;

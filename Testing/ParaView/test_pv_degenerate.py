@@ -45,6 +45,10 @@ strain.UpdatePipeline()
 pv_curves = DegenerateCurves(strain)
 pv_curves.UpdatePipeline()
 pv_out = servermanager.Fetch(pv_curves, arg1=None, arg2=None, idx=0)
+pv_region = servermanager.Fetch(pv_curves, arg1=None, arg2=None, idx=2)
+T.check(pv_curves.GetOutputPort(2) is not None and pv_region.IsA("vtkUnstructuredGrid")
+        and pv_region.GetNumberOfCells() == 0,
+        "third port: the (here empty) triple-degenerate region, an unstructured grid")
 
 src = tensorscope.vtkSullivanVortexSource()
 src.SetDimensions(24, 24, 16)

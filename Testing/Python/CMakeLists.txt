@@ -10,3 +10,4 @@ tensorscope_add_python_test(NAME CLI.RealData SCRIPT test_cli.py ARGS realdata L
 tensorscope_add_python_test(NAME CLI.Picture SCRIPT test_cli_picture.py LABELS rendering)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesSullivan SCRIPT test_degenerate_sullivan.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesWinding SCRIPT test_degenerate_winding.py)
+tensorscope_add_python_test(NAME Python.DegenerateCurvesRegion SCRIPT test_degenerate_region.py)

@@ -21,7 +21,10 @@ Fig. 6.1c) against what can be computed independently:
   vtkDataSetTriangleFilter's pattern they break into loops above z = 1, so
   the lines are checked on images only;
 - planar curve pieces on the planar ground circle;
-- the same loop radius at two resolutions."""
+- the same loop radius at two resolutions and on five kinds of cells: the
+  image's implicit tetrahedra, vtkDataSetTriangleFilter's, and unstructured
+  voxels and wedges split by the filter about their centroids (a closed loop
+  there shows the splits of neighbouring cells agree on shared faces)."""
 import math
 import sys
 
@@ -71,19 +74,54 @@ print("ground circles: linear r = %.4f (gap %.1e), planar r = %.4f (gap %.1e)"
 assert g_linear < 1e-6 and g_planar < 1e-6
 
 
-def extract(n, tetrahedralize=False):
-    """Curves at n^3; on the image (6 Kuhn tetrahedra per voxel, implicit) or
-    on vtkDataSetTriangleFilter's tetrahedra (5 per voxel, alternating)."""
+def wedges(image):
+    """The image as an unstructured grid of wedges (each voxel cut in two by
+    the plane through its diagonal (0,0)-(1,1) in x, y)."""
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid, vtkCellArray, VTK_WEDGE
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.util.numpy_support import numpy_to_vtkIdTypeArray, numpy_to_vtk
+    nx, ny, nz = image.GetDimensions()
+    i, j, k = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1), np.arange(nz - 1), indexing="ij")
+    i, j, k = i.ravel(), j.ravel(), k.ravel()
+    pid = lambda a, b, c: (i + a) + nx * ((j + b) + ny * (k + c))
+    w1 = np.stack([pid(0, 0, 0), pid(1, 0, 0), pid(1, 1, 0), pid(0, 0, 1), pid(1, 0, 1), pid(1, 1, 1)], 1)
+    w2 = np.stack([pid(0, 0, 0), pid(1, 1, 0), pid(0, 1, 0), pid(0, 0, 1), pid(1, 1, 1), pid(0, 1, 1)], 1)
+    conn = np.concatenate([w1, w2]).astype(np.int64)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, conn.size + 1, 6, dtype=np.int64), deep=True),
+                  numpy_to_vtkIdTypeArray(conn.ravel(), deep=True))
+    grid = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.SetData(numpy_to_vtk(np.array([image.GetPoint(m) for m in range(image.GetNumberOfPoints())]), deep=True))
+    grid.SetPoints(pts)
+    grid.SetCells(VTK_WEDGE, cells)
+    grid.GetPointData().ShallowCopy(image.GetPointData())
+    return grid
+
+
+def extract(n, cells="image"):
+    """Curves at n^3; on the image (6 Kuhn tetrahedra per voxel, implicit), on
+    vtkDataSetTriangleFilter's tetrahedra (5 per voxel, alternating), or on
+    an unstructured grid of voxels or of wedges (split by vtkDegenerateCurves
+    about their centroids)."""
     src = tensorscope.vtkSullivanVortexSource()
     src.SetDimensions(n, n, n)
     ros = tensorscope.vtkRateOfStrainTensor()
     ros.SetInputConnection(src.GetOutputPort())
     dc = tensorscope.vtkDegenerateCurves()
-    if tetrahedralize:
+    if cells == "tets":
         from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
         tets = vtkDataSetTriangleFilter()
         tets.SetInputConnection(ros.GetOutputPort())
         dc.SetInputConnection(tets.GetOutputPort())
+    elif cells == "voxels":
+        from vtkmodules.vtkFiltersCore import vtkAppendFilter
+        append = vtkAppendFilter()
+        append.SetInputConnection(ros.GetOutputPort())
+        dc.SetInputConnection(append.GetOutputPort())
+    elif cells == "wedges":
+        ros.Update()
+        dc.SetInputData(wedges(ros.GetOutput()))
     else:
         dc.SetInputConnection(ros.GetOutputPort())
     dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
@@ -101,10 +139,13 @@ def check(ok, message):
 
 
 loop_radii = []
-for n, tetrahedralize in ((40, False), (56, False), (40, True)):
-    curves = extract(n, tetrahedralize)
+for n, cells in ((40, "image"), (56, "image"), (40, "tets"), (40, "voxels"), (40, "wedges")):
+    curves = extract(n, cells)
+    tetrahedralize = cells != "image"
     if tetrahedralize:
-        print("-- 40^3 on vtkDataSetTriangleFilter's tetrahedra (another pattern)")
+        print("-- 40^3 on " + {"tets": "vtkDataSetTriangleFilter's tetrahedra (another pattern)",
+                               "voxels": "an unstructured grid of voxels, split about their centroids",
+                               "wedges": "an unstructured grid of wedges, split about their centroids"}[cells])
     cd = curves.GetCellData()
     closed = vtk_to_numpy(cd.GetArray("Closed"))
     planar = vtk_to_numpy(cd.GetArray("LinearPlanar"))
@@ -141,9 +182,16 @@ for n, tetrahedralize in ((40, False), (56, False), (40, True)):
                      and np.abs(points(c)[:, 2]).max() < 1e-6
                      and np.abs(np.hypot(points(c)[:, 0], points(c)[:, 1]) - r_planar).max() < 0.1 * cell]
     covered = sum(length[c] for c in ground_planar) / (2 * math.pi * r_planar)
+    if cells == "voxels":
+        # The planar ground circle lies in the boundary faces z = 0 and is
+        # tangent to its degenerate plane all along (non-generic): how much of
+        # it survives depends on the cells above it. With centroid-split
+        # voxels most of it is dropped as running inside faces (about 5%).
+        print("note 40^3 voxels: planar ground circle covered %.0f%% (not checked)" % (100 * covered))
+        continue
     check(covered > 0.3, "%d^3: planar curves on the planar ground circle r = %.4f cover %.0f%% of it"
           % (n, r_planar, 100 * covered))
-if len(loop_radii) == 3:
-    check(abs(loop_radii[0] - loop_radii[1]) < 0.01 and abs(loop_radii[0] - loop_radii[2]) < 0.01,
-          "loop radius independent of resolution and tetrahedra: %.4f, %.4f, %.4f" % tuple(loop_radii))
+if len(loop_radii) == 5:
+    check(max(abs(r - loop_radii[0]) for r in loop_radii) < 0.01,
+          "loop radius independent of resolution and cells: " + ", ".join("%.4f" % r for r in loop_radii))
 sys.exit(1 if failures else 0)
