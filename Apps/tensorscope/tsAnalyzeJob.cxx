@@ -17,6 +17,7 @@
 #include "vtkCommand.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkPolyData.h"
@@ -383,7 +384,22 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
     }
   });
   ForEachDataSet(transitions, [&](vtkDataSet* poly) { transitionCount += poly->GetNumberOfPoints(); });
+  double tets = 0.0, triple = 0.0;
+  ForEachDataSet(curves, [&](vtkDataSet* poly) {
+    vtkDataArray* all = poly->GetFieldData()->GetArray("Tetrahedra");
+    vtkDataArray* near = poly->GetFieldData()->GetArray("TripleDegenerateTetrahedra");
+    tets += all ? all->GetComponent(0, 0) : 0.0;
+    triple += near ? near->GetComponent(0, 0) : 0.0;
+  });
   std::ostringstream s;
+  if (triple > 0.0)
+  {
+    char line[160];
+    std::snprintf(line, sizeof line,
+      "nearly isotropic:    %.0f of %.0f tetrahedra (%.1f%%), not searched for curves\n", triple,
+      tets, tets > 0.0 ? 100.0 * triple / tets : 0.0);
+    s << line;
+  }
   s << "degenerate curves:   " << count[0] + count[1] << " (" << count[0] << " linear, " << count[1]
     << " planar; " << closed << " closed, " << linked << " with nonzero winding), total length "
     << length << "\n";
