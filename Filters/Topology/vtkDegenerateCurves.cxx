@@ -44,6 +44,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <cmath>
 #include <limits>
@@ -518,6 +519,60 @@ bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, TetMesh&
   return true;
 }
 
+/**
+ * Simulation of genericity: a vertex whose deviator is degenerate to rounding
+ * (constraints of eq. 2.24 at most 1e-10 ||A||^3, i.e. an eigenvalue gap
+ * below about 1e-10 ||A||) gets a traceless perturbation of 1e-6 ||A||, its
+ * direction a hash of the vertex position, so that curves through vertices
+ * or along edges (symmetry axes of a grid, exactly degenerate data) pass
+ * near them instead, where faces see isolated points. The perturbation
+ * depends only on the vertex, so every face, cell and piece sees the same;
+ * curve positions move by about 1e-6 of the field's length scale. The
+ * output tensors are the input's, unperturbed.
+ */
+void PerturbDegenerateVertices(TetMesh& mesh)
+{
+  const vtkIdType n = static_cast<vtkIdType>(mesh.Deviators.size());
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const Matrix3 a = mesh.Deviator(i);
+      const double m = a.norm();
+      if (!(m > 0.0) || !(dg::Constraints(a).norm() <= 1e-10 * m * m * m))
+      {
+        continue;
+      }
+      // splitmix64 of the position's bits: five numbers in [-1, 1).
+      const Vector3 x = mesh.Point(i);
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (int k = 0; k < 3; ++k)
+      {
+        std::uint64_t bits;
+        std::memcpy(&bits, x.data() + k, sizeof bits);
+        h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      }
+      double r[5];
+      for (double& v : r)
+      {
+        h += 0x9e3779b97f4a7c15ull;
+        std::uint64_t z = h;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        z ^= z >> 31;
+        v = double(z >> 11) * 0x1.0p-52 - 1.0;
+      }
+      double* c = mesh.Deviators[i].data();
+      const double e = 1e-6 * m;
+      c[0] += e * (r[0] - r[1]);
+      c[1] += e * (r[1] - r[2]);
+      c[2] += e * (r[2] - r[0]);
+      c[3] += e * r[3];
+      c[4] += e * r[4];
+      c[5] += e * 0.5 * (r[3] - r[4]);
+    }
+  });
+}
+
 /// Builds the tetrahedral mesh of @p input with the tensors @p tensors.
 /// Returns an error message or an empty string.
 std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
@@ -625,6 +680,7 @@ std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
   {
     mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
   }
+  PerturbDegenerateVertices(mesh);
   return {};
 }
 

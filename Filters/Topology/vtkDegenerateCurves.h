@@ -17,7 +17,10 @@
  * one constraint all have one strict sign holds no degenerate point and is
  * culled. On the faces of the remaining tetrahedra the degenerate points are
  * found by Newton's method from Bernstein-Bezier initial guesses; each face is
- * solved once, so neighbouring tetrahedra see the same points. Points are
+ * solved once, so neighbouring tetrahedra see the same points. Vertices
+ * whose tensor is degenerate to rounding are perturbed by 1e-6 of their
+ * deviator (a direction hashed from the position, the same on every piece),
+ * so that curves through vertices or along edges come out whole. Points are
  * joined through the tetrahedra (tracing along the curve tangent where a
  * tetrahedron holds more than two) and the segments assembled into whole
  * curves: loops closed, open curves ending on the boundary.

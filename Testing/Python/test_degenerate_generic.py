@@ -1,0 +1,39 @@
+"""Curves through mesh vertices and along mesh edges (non-generic placements).
+
+The default field of vtkLinearTensorFieldSource, T = [[x, y, 0], [y, -x, 0],
+[0, 0, 1]], is degenerate exactly on the z axis. With an odd number of
+samples the axis is a line of grid vertices and edges, where every face
+around it touches the curve; vtkDegenerateCurves perturbs vertices that are
+degenerate to rounding (by 1e-6 of the deviator), so the curve still comes
+out whole: one open curve from the bottom to the top, within 1e-4 of a cell
+of the axis, on images and on tetrahedral grids, at even and odd sizes.
+"""
+import sys
+
+import numpy as np
+
+import tensorscope
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+failures = 0
+for output in ("image", "tetrahedra"):
+    for n in (10, 11, 21):
+        src = tensorscope.vtkLinearTensorFieldSource()
+        src.SetDimensions(n, n, n)
+        if output == "tetrahedra":
+            src.SetOutputTypeToTetrahedra()
+        dc = tensorscope.vtkDegenerateCurves()
+        dc.SetInputConnection(src.GetOutputPort())
+        dc.Update()
+        out = dc.GetOutput()
+        cell = 1.0 / (n - 1)
+        ok = out.GetNumberOfCells() == 1
+        if ok:
+            p = vtk_to_numpy(out.GetPoints().GetData())
+            closed = out.GetCellData().GetArray("Closed").GetValue(0)
+            ok = (not closed and np.hypot(p[:, 0], p[:, 1]).max() < 1e-4 * cell
+                  and abs(p[:, 2].min() + 0.5) < 1e-9 and abs(p[:, 2].max() - 0.5) < 1e-9)
+        print(("ok   " if ok else "FAIL ") + "%s %d^3: %d curve(s) along the z axis"
+              % (output, n, out.GetNumberOfCells()))
+        failures += not ok
+sys.exit(1 if failures else 0)
