@@ -6,7 +6,8 @@ the piece boundary, with no duplicates.
 Checks: 2 partitions; rank 0 holds all curves, rank 1 none; the number of
 curves, of closed curves and of points equal the serial run; every point of
 the parallel result is within 1e-9 of a serial point and vice versa; the
-piece boundary adds no duplicate points."""
+piece boundary adds no duplicate points. The same counts for an unstructured
+grid of voxels (split by the filter about their centroids)."""
 import builtins
 import os
 import sys
@@ -83,6 +84,23 @@ if parallel.GetNumberOfPoints() and serial.GetNumberOfPoints():
     shared_serial = len(S) - len({tuple(np.round(p, 9)) for p in S})
     print("points shared between curves: parallel %d, serial %d" % (shared, shared_serial))
     check(shared == shared_serial, "duplicate points at the piece boundary")
+
+# The same on an unstructured grid of voxels (Append Datasets keeps each
+# piece's ghost cells): the voxels are split about their centroids, and the
+# split of a face shared by two pieces must agree.
+ug_curves = DegenerateCurves(AppendDatasets(Input=strain))
+ug_curves.UpdatePipeline()
+ug_parallel = servermanager.Fetch(ug_curves, 0)
+from vtkmodules.vtkFiltersCore import vtkAppendFilter
+append = vtkAppendFilter()
+append.SetInputConnection(ros.GetOutputPort())
+dc2 = tensorscope.vtkDegenerateCurves()
+dc2.SetInputConnection(append.GetOutputPort())
+dc2.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+dc2.Update()
+up, us = summary(ug_parallel), summary(dc2.GetOutput(0))
+print("voxels: parallel (curves, loops, points) =", up, " serial =", us)
+check(us[0] > 0 and up == us, "voxels: parallel %s != serial %s" % (up, us))
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)
