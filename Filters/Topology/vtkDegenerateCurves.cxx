@@ -522,11 +522,11 @@ bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, TetMesh&
 /**
  * Simulation of genericity: a vertex whose deviator is degenerate to rounding
  * (constraints of eq. 2.24 at most 1e-10 ||A||^3, i.e. an eigenvalue gap
- * below about 1e-10 ||A||) gets a traceless perturbation of 1e-6 ||A||, its
- * direction a hash of the vertex position, so that curves through vertices
+ * below about 1e-10 ||A||) gets a traceless perturbation of 1e-6 ||A|| in a
+ * fixed generic direction, so that curves through vertices
  * or along edges (symmetry axes of a grid, exactly degenerate data) pass
  * near them instead, where faces see isolated points. The perturbation
- * depends only on the vertex, so every face, cell and piece sees the same;
+ * depends only on the vertex's tensor, so every face, cell and piece sees the same;
  * curve positions move by about 1e-6 of the field's length scale. The
  * output tensors are the input's, unperturbed.
  */
@@ -542,25 +542,11 @@ void PerturbDegenerateVertices(TetMesh& mesh)
       {
         continue;
       }
-      // splitmix64 of the position's bits: five numbers in [-1, 1).
-      const Vector3 x = mesh.Point(i);
-      std::uint64_t h = 0x9e3779b97f4a7c15ull;
-      for (int k = 0; k < 3; ++k)
-      {
-        std::uint64_t bits;
-        std::memcpy(&bits, x.data() + k, sizeof bits);
-        h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-      }
-      double r[5];
-      for (double& v : r)
-      {
-        h += 0x9e3779b97f4a7c15ull;
-        std::uint64_t z = h;
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        z ^= z >> 31;
-        v = double(z >> 11) * 0x1.0p-52 - 1.0;
-      }
+      // One fixed, generic traceless direction for every vertex: along a
+      // degenerate line of vertices the curve is shifted consistently to one
+      // side (per-vertex random directions would make it zig-zag around the
+      // edges at the scale of the perturbation).
+      static const double r[5] = { 0.6180339887, -0.2360679775, 0.4142135624, 0.7320508076, -0.5857864376 };
       double* c = mesh.Deviators[i].data();
       const double e = 1e-6 * m;
       c[0] += e * (r[0] - r[1]);

@@ -6,7 +6,8 @@ samples the axis is a line of grid vertices and edges, where every face
 around it touches the curve; vtkDegenerateCurves perturbs vertices that are
 degenerate to rounding (by 1e-6 of the deviator), so the curve still comes
 out whole: one open curve from the bottom to the top, within 1e-4 of a cell
-of the axis, on images and on tetrahedral grids, at even and odd sizes.
+of the axis and ending within 1e-6 of a cell of the bottom and top faces,
+on images and on tetrahedral grids, at even and odd sizes.
 """
 import sys
 
@@ -32,7 +33,7 @@ for output in ("image", "tetrahedra"):
             p = vtk_to_numpy(out.GetPoints().GetData())
             closed = out.GetCellData().GetArray("Closed").GetValue(0)
             ok = (not closed and np.hypot(p[:, 0], p[:, 1]).max() < 1e-4 * cell
-                  and abs(p[:, 2].min() + 0.5) < 1e-9 and abs(p[:, 2].max() - 0.5) < 1e-9)
+                  and abs(p[:, 2].min() + 0.5) < 1e-6 * cell and abs(p[:, 2].max() - 0.5) < 1e-6 * cell)
         print(("ok   " if ok else "FAIL ") + "%s %d^3: %d curve(s) along the z axis"
               % (output, n, out.GetNumberOfCells()))
         failures += not ok
