@@ -1,5 +1,9 @@
 set(classes
   vtkDegenerateCurves
-  vtkDegenerateCurveTubes)
+  vtkDegenerateCurveTubes
+  vtkNeutralSurface
+  vtkTracelessSurface)
 vtk_module_add_module(TensorScope::FiltersTopology
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES tsTetrahedralMesh.cxx
+  PRIVATE_HEADERS tsTetrahedralMesh.h)

@@ -1,0 +1,587 @@
+/**
+ * @file tsNeutralSurface.h
+ * @brief The neutral surface of a piecewise-linear symmetric tensor field on
+ * tetrahedra (thesis 2.2.1, 6.1.1): the zero set of the deviator's
+ * determinant, a cubic in each tetrahedron, extracted crack-free.
+ *
+ * VTK-free; header-only C++17 on Eigen.
+ *
+ * A deviator A with eigenvalues mu1 >= mu2 >= mu3 (mu1 + mu2 + mu3 = 0) is
+ * neutral when mu2 = 0 (2.2.1), i.e. det(A) = mu1 mu2 mu3 = 0 (away from
+ * isotropic points); det(A) > 0 is linear (mu2 < 0, mode > 0, eq. 2.18) and
+ * det(A) < 0 planar. In a tetrahedron with vertex deviators A_i the field is
+ * A(l) = sum_i l_i A_i (barycentric l), so f(l) = det(A(l)) is a cubic whose
+ * Bernstein-Bezier coefficients are the blossom of det at the vertex
+ * deviators: c_ijk = F(A_i, A_j, A_k) (tsBernstein.h).
+ *
+ * Method, and why. A tetrahedron is culled (it holds no neutral point) by a
+ * Weyl bound on the centroid deviator, then by the signs of its 20 BB
+ * coefficients. A surviving tetrahedron is subdivided regularly, by Level
+ * rounds of the 8-child midpoint split of tsBernstein.h, into 8^Level
+ * sub-tetrahedra on the lattice of step 1/2^Level; the cubic is evaluated
+ * exactly at the lattice points and marching tetrahedra runs on the
+ * sub-tetrahedra, with each crossing of a lattice edge solved on the exact
+ * cubic along that edge (bracketed Illinois iteration to full precision), so
+ * every output vertex lies on the exact surface and only the triangles'
+ * chords deviate from it (O(h^2), h the sub-tetrahedron size).
+ *
+ * The A-patch alternative (subdivide adaptively until each piece is a single
+ * sheet) gives fewer triangles, but adaptivity must agree across faces to be
+ * crack-free, which needs a conforming refinement across tetrahedra. The
+ * regular split needs none: the midpoint split induces on each face the
+ * regular 4^Level triangle tiling whatever the vertex order, and each lattice
+ * point, lattice value and edge root is computed from the data of the
+ * smallest face or edge holding it only, in an order fixed by the vertex
+ * positions (lexicographic), so neighbouring tetrahedra produce bit-identical
+ * points and the surface is merged exactly, without tolerances.
+ */
+#ifndef tsNeutralSurface_h
+#define tsNeutralSurface_h
+
+#include "tsBernstein.h"
+#include "tsDegenerateConstraints.h"
+#include "tsSymmetricTensor.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <vector>
+
+namespace tensorscope
+{
+namespace neutral
+{
+
+using Tensor6 = degenerate::detail::Tensor6; ///< xx, yy, zz, xy, xz, yz
+
+/// Symmetric 3x3 tensor as 6 components (xx, yy, zz, xy, xz, yz).
+inline Tensor6 Components(const Matrix3& t)
+{
+  Tensor6 c;
+  c << t(0, 0), t(1, 1), t(2, 2), 0.5 * (t(0, 1) + t(1, 0)), 0.5 * (t(0, 2) + t(2, 0)),
+    0.5 * (t(1, 2) + t(2, 1));
+  return c;
+}
+
+/// det of a symmetric tensor in 6 components.
+inline double Determinant(const Tensor6& a)
+{
+  return a[0] * a[1] * a[2] + 2.0 * a[3] * a[4] * a[5] - a[0] * a[5] * a[5] - a[1] * a[4] * a[4] -
+    a[2] * a[3] * a[3];
+}
+
+/**
+ * The blossom (symmetric trilinear form, F(A, A, A) = det A) of the
+ * determinant of symmetric tensors: with det = xx yy zz + 2 xy xz yz
+ * - xx yz^2 - yy xz^2 - zz xy^2, each monomial p q r is replaced by the mean
+ * of its 6 assignments of the arguments.
+ */
+inline double DeterminantBlossom(const Tensor6& a, const Tensor6& b, const Tensor6& c)
+{
+  auto s = [&](int p, int q, int r) {
+    return (a[p] * (b[q] * c[r] + b[r] * c[q]) + a[q] * (b[p] * c[r] + b[r] * c[p]) +
+             a[r] * (b[p] * c[q] + b[q] * c[p])) *
+      (1.0 / 6.0);
+  };
+  return s(0, 1, 2) + 2.0 * s(3, 4, 5) - s(0, 5, 5) - s(1, 4, 4) - s(2, 3, 3);
+}
+
+/// Mode (eq. 2.18) of a deviator A: 3 sqrt(6) det(A) / ||A||^3; 0 when A = 0.
+inline double ModeOfDeviator(const Tensor6& a)
+{
+  const double n2 = degenerate::detail::FrobeniusSquared(a);
+  if (!(n2 > 0.0))
+  {
+    return 0.0;
+  }
+  return std::clamp(3.0 * std::sqrt(6.0) * Determinant(a) / (n2 * std::sqrt(n2)), -1.0, 1.0);
+}
+
+/// The 20 BB coefficients of det(A(l)) over a tetrahedron with vertex deviators @p a.
+inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 a[4])
+{
+  using BB = bernstein::CubicTetrahedron;
+  BB::Basis c;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i; j < 4; ++j)
+    {
+      for (int k = j; k < 4; ++k)
+      {
+        c[BB::Index(i, j, k)] = DeterminantBlossom(a[i], a[j], a[k]);
+      }
+    }
+  }
+  return c;
+}
+
+/**
+ * Weyl bound. For l in the tetrahedron, A(l) = A_c + E(l) with A_c the
+ * centroid deviator and ||E(l)||_2 <= r = max_i ||A_i - A_c||_F (convexity),
+ * so |mu2(A(l)) - mu2(A_c)| <= r. And |mu2(A_c)| >= 2 |det A_c| / ||A_c||^2
+ * (|mu1 mu3| <= (mu1^2 + mu3^2)/2 <= ||A_c||^2/2). So when 2 |det A_c| >
+ * r ||A_c||^2, mu2 keeps one strict sign: no neutral point. True when culled.
+ * Scale-invariant; a small relative margin covers rounding; non-finite input
+ * is never culled.
+ */
+inline bool CulledByBound(const Tensor6 a[4])
+{
+  const Tensor6 c = 0.25 * (a[0] + a[1] + a[2] + a[3]);
+  double r2 = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    r2 = std::max(r2, degenerate::detail::FrobeniusSquared(a[i] - c));
+  }
+  const double n2 = degenerate::detail::FrobeniusSquared(c);
+  const double d = Determinant(c);
+  // 2 |d| > r n2  <=>  4 d^2 > r2 n2^2
+  return 4.0 * d * d > r2 * n2 * n2 * (1.0 + 1e-9) + 1e-300;
+}
+
+/// Absolute margin on the BB coefficients of the scaled deviators (largest
+/// entry in [1/2, 1)): culled only when all exceed it with one sign.
+constexpr double BernsteinMargin = 1e-12;
+
+/// True when the BB coefficients of det over the tetrahedron all have one
+/// strict sign: no neutral point (the BB form's convex hull property).
+inline bool CulledByBernstein(const Tensor6 a[4])
+{
+  Eigen::Matrix<double, 6, 4> s;
+  for (int i = 0; i < 4; ++i)
+  {
+    s.col(i) = a[i];
+  }
+  if (!degenerate::detail::ScaleToUnit<4>(s))
+  {
+    return false;
+  }
+  Tensor6 scaled[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    scaled[i] = s.col(i);
+  }
+  const auto c = DeterminantCoefficients(scaled);
+  return c.minCoeff() > BernsteinMargin || c.maxCoeff() < -BernsteinMargin;
+}
+
+/**
+ * The lattice of a tetrahedron split Level times into 8 children (midpoint
+ * subdivision, tsBernstein.h): lattice points (integer barycentric
+ * coordinates summing to N = 2^Level), the unique lattice edges of the
+ * sub-tetrahedra, and the sub-tetrahedra as 4 points and 6 edges.
+ */
+struct Lattice
+{
+  int Level = 0;
+  int N = 1;
+  std::vector<std::array<int, 4>> Points;
+  std::vector<std::array<int, 2>> Edges;
+  std::vector<std::array<int, 4>> Tets;
+  std::vector<std::array<int, 6>> TetEdges; ///< edges 01 02 03 12 13 23
+
+  /// Built once per level (thread-safe).
+  static const Lattice& Get(int level)
+  {
+    static std::array<Lattice, 5> lattices;
+    static std::once_flag once[5];
+    level = std::clamp(level, 0, 4);
+    std::call_once(once[level], [level] { lattices[level] = Build(level); });
+    return lattices[level];
+  }
+
+private:
+  static Lattice Build(int level)
+  {
+    using BB = bernstein::CubicTetrahedron;
+    Lattice lt;
+    lt.Level = level;
+    lt.N = 1 << level;
+    using Coord = std::array<int, 4>;
+    std::map<Coord, int> index;
+    auto pointId = [&](const Coord& c) {
+      auto it = index.find(c);
+      if (it != index.end())
+      {
+        return it->second;
+      }
+      const int id = static_cast<int>(lt.Points.size());
+      index.emplace(c, id);
+      lt.Points.push_back(c);
+      return id;
+    };
+    // Tetrahedra as 4 integer barycentric points, split level times.
+    std::vector<std::array<Coord, 4>> tets(1);
+    for (int v = 0; v < 4; ++v)
+    {
+      tets[0][v] = { 0, 0, 0, 0 };
+      tets[0][v][v] = lt.N;
+    }
+    for (int round = 0; round < level; ++round)
+    {
+      std::vector<std::array<Coord, 4>> next;
+      for (const auto& t : tets)
+      {
+        for (int child = 0; child < BB::NumberOfChildren; ++child)
+        {
+          const BB::Vertices& q = BB::ChildVertices(child);
+          std::array<Coord, 4> c;
+          for (int v = 0; v < 4; ++v)
+          {
+            for (int k = 0; k < 4; ++k)
+            {
+              double s = 0.0;
+              for (int j = 0; j < 4; ++j)
+              {
+                s += q(j, v) * t[j][k];
+              }
+              c[v][k] = static_cast<int>(std::lround(s));
+            }
+          }
+          next.push_back(c);
+        }
+      }
+      tets.swap(next);
+    }
+    std::map<std::array<int, 2>, int> edgeIndex;
+    auto edgeId = [&](int a, int b) {
+      const std::array<int, 2> e = { std::min(a, b), std::max(a, b) };
+      auto it = edgeIndex.find(e);
+      if (it != edgeIndex.end())
+      {
+        return it->second;
+      }
+      const int id = static_cast<int>(lt.Edges.size());
+      edgeIndex.emplace(e, id);
+      lt.Edges.push_back(e);
+      return id;
+    };
+    static const int pairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+    for (const auto& t : tets)
+    {
+      std::array<int, 4> ids;
+      for (int v = 0; v < 4; ++v)
+      {
+        ids[v] = pointId(t[v]);
+      }
+      std::array<int, 6> edges;
+      for (int e = 0; e < 6; ++e)
+      {
+        edges[e] = edgeId(ids[pairs[e][0]], ids[pairs[e][1]]);
+      }
+      lt.Tets.push_back(ids);
+      lt.TetEdges.push_back(edges);
+    }
+    return lt;
+  }
+};
+
+/**
+ * The root t of g(t) = det((1 - t) A + t B) where g(0) and g(1) have
+ * opposite signs (g(0) >= 0 > g(1) or the reverse): bracketed Illinois
+ * (modified false position) iteration with bisection steps, to full double
+ * precision. Deterministic: the same (A, B) give the same bits.
+ *
+ * The result is clamped to [EndMargin, 1 - EndMargin]: a zero at a lattice
+ * point (g = 0 exactly there, which counts as positive) would otherwise put
+ * the crossings of all its edges on the same point and pinch the surface
+ * there; kept a hair inside the edges, they stay distinct and marching
+ * tetrahedra's surface stays a manifold (the error, 1e-9 of an edge, is far
+ * below any tolerance).
+ */
+constexpr double EndMargin = 1e-9;
+
+inline double EdgeRoot(const Tensor6& a, const Tensor6& b, double ga, double gb)
+{
+  auto g = [&](double t) { return Determinant((1.0 - t) * a + t * b); };
+  auto clamp = [](double t) { return std::clamp(t, EndMargin, 1.0 - EndMargin); };
+  if (ga == 0.0)
+  {
+    return EndMargin;
+  }
+  if (gb == 0.0)
+  {
+    return 1.0 - EndMargin;
+  }
+  double lo = 0.0, hi = 1.0, glo = ga, ghi = gb;
+  int side = 0;
+  for (int it = 0; it < 200 && hi - lo > 4e-16; ++it)
+  {
+    double t = (it % 8 == 7) ? 0.5 * (lo + hi) : (lo * ghi - hi * glo) / (ghi - glo);
+    if (!(t > lo && t < hi))
+    {
+      t = 0.5 * (lo + hi);
+      if (!(t > lo && t < hi))
+      {
+        break;
+      }
+    }
+    const double gt = g(t);
+    if (gt == 0.0)
+    {
+      return clamp(t);
+    }
+    if ((gt > 0.0) == (glo > 0.0))
+    {
+      lo = t;
+      glo = gt;
+      if (side == -1)
+      {
+        ghi *= 0.5;
+      }
+      side = -1;
+    }
+    else
+    {
+      hi = t;
+      ghi = gt;
+      if (side == 1)
+      {
+        glo *= 0.5;
+      }
+      side = 1;
+    }
+  }
+  // The end whose (true) value is smaller.
+  return clamp(std::abs(g(lo)) <= std::abs(g(hi)) ? lo : hi);
+}
+
+/// The surface inside one tetrahedron: points (on lattice edges), their
+/// tensors and the gradient of det(A) there, and triangles oriented so that
+/// their normal (right-hand rule) points to the linear side (det A > 0).
+struct TetrahedronSurface
+{
+  std::vector<Vector3> Points;
+  std::vector<Matrix3> Tensors;
+  std::vector<Vector3> Gradients;
+  std::vector<std::array<int, 3>> Triangles;
+
+  void Clear()
+  {
+    this->Points.clear();
+    this->Tensors.clear();
+    this->Gradients.clear();
+    this->Triangles.clear();
+  }
+};
+
+namespace detail
+{
+inline bool Lexicographic(const Vector3& a, const Vector3& b)
+{
+  return a[0] != b[0] ? a[0] < b[0] : a[1] != b[1] ? a[1] < b[1] : a[2] < b[2];
+}
+
+/// tr(adj(A) G): the derivative of det along G, for symmetric 6-component A, G.
+inline double DeterminantDerivative(const Tensor6& a, const Tensor6& g)
+{
+  return 3.0 * DeterminantBlossom(a, a, g);
+}
+} // namespace detail
+
+/**
+ * Per-thread scratch of ExtractInTetrahedron (reuse it across calls).
+ */
+struct Workspace
+{
+  std::vector<Vector3> X;
+  std::vector<Matrix3> T;
+  std::vector<Tensor6> A;
+  std::vector<double> F;
+  std::vector<int> EdgePoint;
+};
+
+/**
+ * The neutral surface inside the tetrahedron with vertices @p p and symmetric
+ * tensors @p t (their deviators are used), with the lattice of @p level.
+ * Appends to @p out (cleared first). Every lattice value and edge root is
+ * computed in an order fixed by the vertex positions, so tetrahedra sharing a
+ * face or an edge produce bit-identical points on it.
+ */
+inline void ExtractInTetrahedron(
+  const Vector3 p[4], const Matrix3 t[4], int level, TetrahedronSurface& out, Workspace& ws)
+{
+  out.Clear();
+  const Lattice& lt = Lattice::Get(level);
+  // Vertices in lexicographic order of position: the canonical order.
+  int order[4] = { 0, 1, 2, 3 };
+  std::sort(order, order + 4, [&](int i, int j) { return detail::Lexicographic(p[i], p[j]); });
+  Tensor6 dev[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    dev[i] = degenerate::detail::DeviatorComponents(t[i]);
+  }
+  const std::size_t np = lt.Points.size();
+  ws.X.resize(np);
+  ws.T.resize(np);
+  ws.A.resize(np);
+  ws.F.resize(np);
+  const double inv = 1.0 / lt.N;
+  int positive = 0;
+  for (std::size_t i = 0; i < np; ++i)
+  {
+    const auto& c = lt.Points[i];
+    Vector3 x = Vector3::Zero();
+    Matrix3 m = Matrix3::Zero();
+    Tensor6 a = Tensor6::Zero();
+    bool first = true;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int v = order[k];
+      if (c[v] == 0)
+      {
+        continue; // only the face/edge holding the point contributes
+      }
+      const double w = c[v] * inv;
+      if (first)
+      {
+        x = w * p[v];
+        m = w * t[v];
+        a = w * dev[v];
+        first = false;
+      }
+      else
+      {
+        x += w * p[v];
+        m += w * t[v];
+        a += w * dev[v];
+      }
+    }
+    ws.X[i] = x;
+    ws.T[i] = m;
+    ws.A[i] = a;
+    ws.F[i] = Determinant(a);
+    positive += ws.F[i] >= 0.0 ? 1 : 0;
+  }
+  if (positive == 0 || positive == static_cast<int>(np))
+  {
+    return;
+  }
+  // The deviator's gradient in this tetrahedron (for the surface gradient).
+  Matrix3 grad[3];
+  {
+    Matrix3 e;
+    Eigen::Matrix<double, 3, 6> rhs;
+    for (int i = 0; i < 3; ++i)
+    {
+      e.row(i) = (p[i + 1] - p[0]).transpose();
+      rhs.row(i) = (dev[i + 1] - dev[0]).transpose();
+    }
+    const Eigen::FullPivLU<Matrix3> lu(e);
+    Eigen::Matrix<double, 3, 6> g = Eigen::Matrix<double, 3, 6>::Zero();
+    if (lu.isInvertible())
+    {
+      g = lu.solve(rhs);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      grad[k] = degenerate::detail::FromComponents(g.row(k).transpose());
+    }
+  }
+  Tensor6 gradComponents[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    gradComponents[k] = Components(grad[k]);
+  }
+
+  ws.EdgePoint.assign(lt.Edges.size(), -1);
+  auto edgePoint = [&](int e) {
+    int& id = ws.EdgePoint[e];
+    if (id >= 0)
+    {
+      return id;
+    }
+    int u = lt.Edges[e][0], v = lt.Edges[e][1];
+    if (detail::Lexicographic(ws.X[v], ws.X[u]))
+    {
+      std::swap(u, v);
+    }
+    const double s = EdgeRoot(ws.A[u], ws.A[v], ws.F[u], ws.F[v]);
+    id = static_cast<int>(out.Points.size());
+    out.Points.push_back((1.0 - s) * ws.X[u] + s * ws.X[v]);
+    out.Tensors.push_back((1.0 - s) * ws.T[u] + s * ws.T[v]);
+    const Tensor6 a = (1.0 - s) * ws.A[u] + s * ws.A[v];
+    out.Gradients.emplace_back(detail::DeterminantDerivative(a, gradComponents[0]),
+      detail::DeterminantDerivative(a, gradComponents[1]),
+      detail::DeterminantDerivative(a, gradComponents[2]));
+    return id;
+  };
+  // Local edge of the sub-tetrahedron between its vertices i < j.
+  static const int edgeOf[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 },
+    { 2, 4, 5, -1 } };
+  for (std::size_t s = 0; s < lt.Tets.size(); ++s)
+  {
+    const auto& tv = lt.Tets[s];
+    const auto& te = lt.TetEdges[s];
+    int pos[4], neg[4], np_ = 0, nn = 0;
+    for (int v = 0; v < 4; ++v)
+    {
+      if (ws.F[tv[v]] >= 0.0)
+      {
+        pos[np_++] = v;
+      }
+      else
+      {
+        neg[nn++] = v;
+      }
+    }
+    if (np_ == 0 || nn == 0)
+    {
+      continue;
+    }
+    // Direction from the planar (negative) to the linear (positive) corners.
+    Vector3 dir = Vector3::Zero();
+    for (int k = 0; k < np_; ++k)
+    {
+      dir += ws.X[tv[pos[k]]] / np_;
+    }
+    for (int k = 0; k < nn; ++k)
+    {
+      dir -= ws.X[tv[neg[k]]] / nn;
+    }
+    auto edge = [&](int a, int b) { return edgePoint(te[edgeOf[a][b]]); };
+    auto emit = [&](int a, int b, int c) {
+      if (a == b || b == c || a == c)
+      {
+        return;
+      }
+      const Vector3 n = (out.Points[b] - out.Points[a]).cross(out.Points[c] - out.Points[a]);
+      if (n.dot(dir) < 0.0)
+      {
+        std::swap(b, c);
+      }
+      out.Triangles.push_back({ a, b, c });
+    };
+    if (np_ == 1 || nn == 1)
+    {
+      const int lone = np_ == 1 ? pos[0] : neg[0];
+      const int* others = np_ == 1 ? neg : pos;
+      emit(edge(lone, others[0]), edge(lone, others[1]), edge(lone, others[2]));
+    }
+    else
+    {
+      // Quad p0n0 - p0n1 - p1n1 - p1n0, split along its shorter diagonal.
+      const int q0 = edge(pos[0], neg[0]), q1 = edge(pos[0], neg[1]), q2 = edge(pos[1], neg[1]),
+                q3 = edge(pos[1], neg[0]);
+      if ((out.Points[q0] - out.Points[q2]).squaredNorm() <=
+        (out.Points[q1] - out.Points[q3]).squaredNorm())
+      {
+        emit(q0, q1, q2);
+        emit(q0, q2, q3);
+      }
+      else
+      {
+        emit(q0, q1, q3);
+        emit(q1, q2, q3);
+      }
+    }
+  }
+}
+
+} // namespace neutral
+} // namespace tensorscope
+
+#endif

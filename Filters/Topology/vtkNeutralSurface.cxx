@@ -1,0 +1,436 @@
+#include "vtkNeutralSurface.h"
+
+#include "tsNeutralSurface.h"
+#include "tsSymmetricTensor.h"
+#include "tsTetrahedralMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+vtkStandardNewMacro(vtkNeutralSurface);
+
+namespace
+{
+using tensorscope::Matrix3;
+using tensorscope::Vector3;
+namespace ns = tensorscope::neutral;
+
+/// What a block of consecutive surviving tetrahedra contributes.
+struct Block
+{
+  std::vector<Vector3> Points;
+  std::vector<Matrix3> Tensors;
+  std::vector<Vector3> Gradients;
+  std::vector<std::array<vtkIdType, 3>> Triangles; // ids into this block's points
+};
+
+/// Ids of the points of @p x merged where their coordinates are equal
+/// (exactly: shared points are computed bit-identically); new ids in order of
+/// first appearance, so the result does not depend on the thread count.
+void MergeExact(const std::vector<Vector3>& x, std::vector<vtkIdType>& merged,
+  std::vector<vtkIdType>& representative)
+{
+  const vtkIdType n = static_cast<vtkIdType>(x.size());
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  auto less = [&](vtkIdType a, vtkIdType b) {
+    const Vector3& p = x[a];
+    const Vector3& q = x[b];
+    if (p[0] != q[0])
+    {
+      return p[0] < q[0];
+    }
+    if (p[1] != q[1])
+    {
+      return p[1] < q[1];
+    }
+    if (p[2] != q[2])
+    {
+      return p[2] < q[2];
+    }
+    return a < b;
+  };
+  vtkSMPTools::Sort(order.begin(), order.end(), less);
+  std::vector<vtkIdType> first(n);
+  for (vtkIdType i = 0; i < n;)
+  {
+    vtkIdType j = i + 1;
+    while (j < n && x[order[j]] == x[order[i]])
+    {
+      ++j;
+    }
+    for (vtkIdType k = i; k < j; ++k)
+    {
+      first[order[k]] = order[i]; // the lowest index: sorted ties by index
+    }
+    i = j;
+  }
+  merged.assign(n, -1);
+  representative.clear();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (first[i] == i)
+    {
+      merged[i] = static_cast<vtkIdType>(representative.size());
+      representative.push_back(i);
+    }
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    merged[i] = merged[first[i]];
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkNeutralSurface::vtkNeutralSurface()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+}
+
+//------------------------------------------------------------------------------
+void vtkNeutralSurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SubdivisionLevel: " << this->SubdivisionLevel << "\n";
+  os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
+  os << indent << "NeutralTolerance: " << this->NeutralTolerance << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkNeutralSurface::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkNeutralSurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Neutral surface: the input must be a vtkDataSet.");
+    return 0;
+  }
+  const bool parallel = tensorscope::IsDistributed(outputVector);
+  vtkDataArray* tensors = nullptr;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  std::string name;
+  std::string problem =
+    tensorscope::CheckTensorInput(this,
+    this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
+    tensors, name);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Neutral surface: " << problem << ".");
+    return 0;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return 1; // an empty piece of a distributed data set
+  }
+
+  tensorscope::TetrahedralMesh mesh;
+  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Neutral surface: " << problem << ".");
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+
+  // Point deviators and the neutral-everywhere check.
+  const vtkIdType n = static_cast<vtkIdType>(mesh.Points.size());
+  std::vector<ns::Tensor6> dev(n);
+  vtkSMPThreadLocal<double> localMode(0.0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double& m = localMode.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      dev[i] = tensorscope::degenerate::detail::DeviatorComponents(mesh.Tensors[i]);
+      m = std::max(m, std::abs(ns::ModeOfDeviator(dev[i])));
+    }
+  });
+  double maxMode = 0.0;
+  for (double m : localMode)
+  {
+    maxMode = std::max(maxMode, m);
+  }
+  if (maxMode <= this->NeutralTolerance)
+  {
+    vtkWarningMacro("Neutral surface: the tensor field " << name
+                                                         << " is neutral everywhere (|mode| <= "
+                                                         << this->NeutralTolerance
+                                                         << "): a neutral volume, no surface.");
+    return 1;
+  }
+
+  // Culling (thesis 6.2 applied to det(A)): chunks of fixed size, survivors
+  // in ascending order whatever the thread count.
+  const vtkIdType tets = mesh.NumberOfTets;
+  const vtkIdType chunk = 1 << 16;
+  const vtkIdType chunks = (tets + chunk - 1) / chunk;
+  std::vector<std::vector<vtkIdType>> chunkSurvivors(chunks);
+  for (vtkIdType c0 = 0; c0 < chunks; c0 += 16)
+  {
+    const vtkIdType c1 = std::min(chunks, c0 + 16);
+    vtkSMPTools::For(c0, c1, 1, [&](vtkIdType begin, vtkIdType end) {
+      ns::Tensor6 a[4];
+      vtkIdType ids[4];
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        auto& survivors = chunkSurvivors[c];
+        const vtkIdType stop = std::min(tets, (c + 1) * chunk);
+        for (vtkIdType t = c * chunk; t < stop; ++t)
+        {
+          if (mesh.Skipped(t))
+          {
+            continue;
+          }
+          mesh.Tet(t, ids);
+          for (int v = 0; v < 4; ++v)
+          {
+            a[v] = dev[ids[v]];
+          }
+          if (ns::CulledByBound(a) || ns::CulledByBernstein(a))
+          {
+            continue;
+          }
+          survivors.push_back(t);
+        }
+      }
+    });
+    this->UpdateProgress(0.05 + 0.45 * double(c1) / double(chunks));
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+  }
+  std::vector<vtkIdType> survivors;
+  for (const auto& s : chunkSurvivors)
+  {
+    survivors.insert(survivors.end(), s.begin(), s.end());
+  }
+  chunkSurvivors.clear();
+  vtkIdType skipped = 0;
+  for (vtkIdType t = 0; t < tets; ++t)
+  {
+    skipped += mesh.Skipped(t) ? 1 : 0;
+  }
+
+  // Extraction in blocks of surviving tetrahedra.
+  const int level = this->SubdivisionLevel;
+  const vtkIdType blockSize = 256;
+  const vtkIdType blocks = (static_cast<vtkIdType>(survivors.size()) + blockSize - 1) / blockSize;
+  std::vector<Block> results(blocks);
+  vtkSMPThreadLocal<ns::Workspace> workspaces;
+  vtkSMPThreadLocal<ns::TetrahedronSurface> pieces;
+  for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
+  {
+    const vtkIdType b1 = std::min(blocks, b0 + 64);
+    vtkSMPTools::For(b0, b1, 1, [&](vtkIdType begin, vtkIdType end) {
+      ns::Workspace& ws = workspaces.Local();
+      ns::TetrahedronSurface& piece = pieces.Local();
+      Vector3 p[4];
+      Matrix3 t[4];
+      vtkIdType ids[4];
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        Block& block = results[b];
+        const vtkIdType stop =
+          std::min(static_cast<vtkIdType>(survivors.size()), (b + 1) * blockSize);
+        for (vtkIdType s = b * blockSize; s < stop; ++s)
+        {
+          mesh.Tet(survivors[s], ids);
+          for (int v = 0; v < 4; ++v)
+          {
+            p[v] = mesh.Points[ids[v]];
+            t[v] = mesh.Tensors[ids[v]];
+          }
+          ns::ExtractInTetrahedron(p, t, level, piece, ws);
+          const vtkIdType offset = static_cast<vtkIdType>(block.Points.size());
+          block.Points.insert(block.Points.end(), piece.Points.begin(), piece.Points.end());
+          block.Tensors.insert(block.Tensors.end(), piece.Tensors.begin(), piece.Tensors.end());
+          block.Gradients.insert(
+            block.Gradients.end(), piece.Gradients.begin(), piece.Gradients.end());
+          for (const auto& tri : piece.Triangles)
+          {
+            block.Triangles.push_back({ offset + tri[0], offset + tri[1], offset + tri[2] });
+          }
+        }
+      }
+    });
+    this->UpdateProgress(0.5 + 0.35 * double(b1) / double(blocks));
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+  }
+
+  // Concatenate in block order and merge the shared points exactly.
+  std::vector<Vector3> rawPoints;
+  std::vector<vtkIdType> blockFirst(blocks + 1, 0);
+  for (vtkIdType b = 0; b < blocks; ++b)
+  {
+    blockFirst[b + 1] = blockFirst[b] + static_cast<vtkIdType>(results[b].Points.size());
+  }
+  rawPoints.reserve(blockFirst.back());
+  for (const Block& block : results)
+  {
+    rawPoints.insert(rawPoints.end(), block.Points.begin(), block.Points.end());
+  }
+  std::vector<vtkIdType> merged, representative;
+  MergeExact(rawPoints, merged, representative);
+  const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
+
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  for (vtkIdType b = 0; b < blocks; ++b)
+  {
+    for (const auto& tri : results[b].Triangles)
+    {
+      const std::array<vtkIdType, 3> m = { merged[blockFirst[b] + tri[0]],
+        merged[blockFirst[b] + tri[1]], merged[blockFirst[b] + tri[2]] };
+      if (m[0] != m[1] && m[1] != m[2] && m[0] != m[2])
+      {
+        triangles.push_back(m);
+      }
+    }
+  }
+  auto rawTensor = [&](vtkIdType raw) -> const Matrix3& {
+    const vtkIdType b = std::upper_bound(blockFirst.begin(), blockFirst.end(), raw) - blockFirst.begin() - 1;
+    return results[b].Tensors[raw - blockFirst[b]];
+  };
+  auto rawGradient = [&](vtkIdType raw) -> const Vector3& {
+    const vtkIdType b = std::upper_bound(blockFirst.begin(), blockFirst.end(), raw) - blockFirst.begin() - 1;
+    return results[b].Gradients[raw - blockFirst[b]];
+  };
+
+  // Output.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(pointCount);
+  auto makeArray = [&](const char* arrayName, int components) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(arrayName);
+    a->SetNumberOfComponents(components);
+    a->SetNumberOfTuples(pointCount);
+    return a;
+  };
+  auto tensorOut = makeArray("Tensor", 9);
+  auto traceOut = makeArray("Trace", 1);
+  auto magnitudeOut = makeArray("Magnitude", 1);
+  auto determinantOut = makeArray("Determinant", 1);
+  auto modeOut = makeArray("Mode", 1);
+  auto deviatorOut = makeArray("DeviatorMagnitude", 1);
+  auto directionOut = makeArray("LinearDirection", 3);
+  vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const vtkIdType r = representative[i];
+      points->SetPoint(i, rawPoints[r].data());
+      const Matrix3& t = rawTensor(r);
+      double t9[9];
+      tensorscope::TensorTo9(t, t9);
+      tensorOut->SetTypedTuple(i, t9);
+      traceOut->SetValue(i, t.trace());
+      magnitudeOut->SetValue(i, t.norm());
+      determinantOut->SetValue(i, t.determinant());
+      const ns::Tensor6 a = tensorscope::degenerate::detail::DeviatorComponents(t);
+      modeOut->SetValue(i, ns::ModeOfDeviator(a));
+      deviatorOut->SetValue(i, std::sqrt(tensorscope::degenerate::detail::FrobeniusSquared(a)));
+      Vector3 g = rawGradient(r);
+      const double gn = g.norm();
+      if (gn > 0.0)
+      {
+        g /= gn;
+      }
+      directionOut->SetTypedTuple(i, g.data());
+    }
+  });
+  vtkNew<vtkCellArray> polys;
+  {
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    const vtkIdType nt = static_cast<vtkIdType>(triangles.size());
+    offsets->SetNumberOfValues(nt + 1);
+    connectivity->SetNumberOfValues(3 * nt);
+    for (vtkIdType k = 0; k < nt; ++k)
+    {
+      offsets->SetValue(k, 3 * k);
+      for (int j = 0; j < 3; ++j)
+      {
+        connectivity->SetValue(3 * k + j, triangles[k][j]);
+      }
+    }
+    offsets->SetValue(nt, 3 * nt);
+    polys->SetData(offsets, connectivity);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(tensorOut);
+  pd->AddArray(magnitudeOut);
+  pd->AddArray(determinantOut);
+  pd->AddArray(modeOut);
+  pd->AddArray(deviatorOut);
+  pd->AddArray(directionOut);
+  pd->SetScalars(traceOut);
+  pd->SetTensors(tensorOut);
+  if (this->ComputeNormals)
+  {
+    // Area-weighted (the cross product's length is twice the area).
+    std::vector<Vector3> normal(pointCount, Vector3::Zero());
+    for (const auto& tri : triangles)
+    {
+      const Vector3& a = rawPoints[representative[tri[0]]];
+      const Vector3& b = rawPoints[representative[tri[1]]];
+      const Vector3& c = rawPoints[representative[tri[2]]];
+      const Vector3 nrm = (b - a).cross(c - a);
+      for (int j = 0; j < 3; ++j)
+      {
+        normal[tri[j]] += nrm;
+      }
+    }
+    auto normals = makeArray("Normals", 3);
+    for (vtkIdType i = 0; i < pointCount; ++i)
+    {
+      Vector3 v = normal[i];
+      const double len = v.norm();
+      v = len > 0.0 ? Vector3(v / len) : Vector3(Eigen::Map<const Vector3>(directionOut->GetPointer(3 * i)));
+      normals->SetTypedTuple(i, v.data());
+    }
+    pd->SetNormals(normals);
+  }
+  auto addCount = [&](const char* arrayName, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(arrayName);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  addCount("Tetrahedra", double(tets - skipped));
+  addCount("CulledTetrahedra", double(tets - skipped - static_cast<vtkIdType>(survivors.size())));
+  this->UpdateProgress(1.0);
+  return 1;
+}

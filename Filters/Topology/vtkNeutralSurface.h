@@ -1,0 +1,104 @@
+/**
+ * @class   vtkNeutralSurface
+ * @brief   the neutral surface of a 3D symmetric tensor field: where its
+ *          deviator's medium eigenvalue vanishes
+ *
+ * vtkNeutralSurface extracts the neutral surface of a tensor field (9- or
+ * 6-component point array, chosen with SetInputArrayToProcess; default the
+ * active point tensors): the set where the deviator A is neutral, i.e. its
+ * medium eigenvalue is zero, equivalently det(A) = 0 (thesis 2.2.1, 6.1.1).
+ * It separates the linear region (det A > 0, mode > 0) from the planar one
+ * (det A < 0, mode < 0). The field is interpolated piecewise linearly on
+ * tetrahedra (structured grids split implicitly into 6 Kuhn tetrahedra per
+ * voxel, other cells tetrahedralized), where det(A) is a cubic.
+ *
+ * Method: a tetrahedron is culled by a Weyl bound on its centroid deviator
+ * and then by the signs of the 20 Bernstein-Bezier coefficients of the cubic;
+ * the others are subdivided regularly (SubdivisionLevel rounds of the 8-child
+ * midpoint split) and the cubic's zero set is extracted by marching
+ * tetrahedra with every crossing solved on the exact cubic along its edge
+ * (tsNeutralSurface.h). Points on shared faces are computed from the face's
+ * data alone, so the surface is crack-free and merged exactly; output
+ * vertices lie on the exact surface, triangles deviate from it by O(h^2)
+ * (h = cell size / 2^SubdivisionLevel).
+ *
+ * Output (vtkPolyData, triangles oriented so that their normals point to the
+ * linear side). Point data: "Tensor" (the interpolated symmetric tensor),
+ * "Trace", "Magnitude" (Frobenius norm), "Determinant" (det T), "Mode"
+ * (eq. 2.18, about 0 on the surface), "DeviatorMagnitude",
+ * "LinearDirection" (the unit gradient of det(A): it points to the linear
+ * side, the planar side is behind it) and, with ComputeNormals, "Normals"
+ * (area-weighted, towards the linear side). "Trace" is the active scalar.
+ * Field data: "Tetrahedra", "CulledTetrahedra".
+ *
+ * A field whose deviator is neutral everywhere (e.g. the rate of strain of a
+ * planar flow) has no neutral surface but a neutral volume: the filter warns
+ * and outputs nothing. Composite inputs are processed block by block; ghost
+ * cells are skipped, so distributed pieces give the serial surface.
+ *
+ * @warning Bad input (no tensor array, a wrong component count, NaN/Inf
+ * tensors, an empty or 2D data set) is rejected with an error.
+ *
+ * @sa vtkTracelessSurface vtkDegenerateCurves vtkTensorInvariants
+ */
+#ifndef vtkNeutralSurface_h
+#define vtkNeutralSurface_h
+
+#include "TensorScopeFiltersTopologyModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class TENSORSCOPEFILTERSTOPOLOGY_EXPORT vtkNeutralSurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkNeutralSurface* New();
+  vtkTypeMacro(vtkNeutralSurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Rounds of midpoint subdivision of each tetrahedron the surface crosses
+   * (each edge split into 2^SubdivisionLevel). 0 is plain marching
+   * tetrahedra on the input cells; 2 keeps the chord error below 1% of the
+   * cell size for surfaces whose curvature radius exceeds about 3 cells.
+   * Default 2.
+   */
+  vtkSetClampMacro(SubdivisionLevel, int, 0, 4);
+  vtkGetMacro(SubdivisionLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Compute area-weighted point normals (pointing to the linear side).
+   * Default on.
+   */
+  vtkSetMacro(ComputeNormals, bool);
+  vtkGetMacro(ComputeNormals, bool);
+  vtkBooleanMacro(ComputeNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The field is reported as neutral everywhere (a warning, empty output)
+   * when |mode| (eq. 2.18) stays below this value at every point. Default 1e-6.
+   */
+  vtkSetClampMacro(NeutralTolerance, double, 0.0, 1.0);
+  vtkGetMacro(NeutralTolerance, double);
+  ///@}
+
+protected:
+  vtkNeutralSurface();
+  ~vtkNeutralSurface() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SubdivisionLevel = 2;
+  bool ComputeNormals = true;
+  double NeutralTolerance = 1e-6;
+
+private:
+  vtkNeutralSurface(const vtkNeutralSurface&) = delete;
+  void operator=(const vtkNeutralSurface&) = delete;
+};
+
+#endif

@@ -1,0 +1,224 @@
+// Unit tests of the neutral-surface core (tsNeutralSurface.h).
+#include "tsNeutralSurface.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <tuple>
+
+namespace
+{
+using tensorscope::Matrix3;
+using tensorscope::Vector3;
+namespace ns = tensorscope::neutral;
+
+Matrix3 RandomSymmetric(std::mt19937& rng)
+{
+  std::normal_distribution<double> g;
+  Matrix3 m;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = i; j < 3; ++j)
+    {
+      m(i, j) = m(j, i) = g(rng);
+    }
+  }
+  return m;
+}
+
+double DetDeviator(const Matrix3& t)
+{
+  return tensorscope::Deviator(t).determinant();
+}
+}
+
+TEST(NeutralCore, BlossomIsTheDeterminantsPolarForm)
+{
+  std::mt19937 rng(1);
+  for (int k = 0; k < 200; ++k)
+  {
+    const ns::Tensor6 a = ns::Components(RandomSymmetric(rng));
+    const ns::Tensor6 b = ns::Components(RandomSymmetric(rng));
+    const ns::Tensor6 c = ns::Components(RandomSymmetric(rng));
+    EXPECT_NEAR(ns::DeterminantBlossom(a, a, a), ns::Determinant(a), 1e-12);
+    EXPECT_NEAR(ns::DeterminantBlossom(a, b, c), ns::DeterminantBlossom(c, a, b), 1e-12);
+    EXPECT_NEAR(ns::DeterminantBlossom(a, b, c), ns::DeterminantBlossom(b, a, c), 1e-12);
+    // det(a + s b) = det a + 3 s F(a, a, b) + 3 s^2 F(a, b, b) + s^3 det b
+    const double s = 0.37;
+    const double expected = ns::Determinant(a) + 3 * s * ns::DeterminantBlossom(a, a, b) +
+      3 * s * s * ns::DeterminantBlossom(a, b, b) + s * s * s * ns::Determinant(b);
+    EXPECT_NEAR(ns::Determinant(a + s * b), expected, 1e-11);
+  }
+}
+
+TEST(NeutralCore, BernsteinCoefficientsEvaluateTheCubic)
+{
+  using BB = tensorscope::bernstein::CubicTetrahedron;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 50; ++k)
+  {
+    Matrix3 t[4];
+    ns::Tensor6 a[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      t[i] = RandomSymmetric(rng);
+      a[i] = tensorscope::degenerate::detail::DeviatorComponents(t[i]);
+    }
+    const BB::Basis c = ns::DeterminantCoefficients(a);
+    BB::Point l(u(rng), u(rng), u(rng), u(rng));
+    l /= l.sum();
+    const Matrix3 tl = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+    EXPECT_NEAR(BB::Evaluate(c, l)(0), DetDeviator(tl), 1e-10);
+  }
+}
+
+TEST(NeutralCore, CullingIsSound)
+{
+  // A culled tetrahedron has no sign change of det(A) at dense samples.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int culled = 0, kept = 0;
+  for (int k = 0; k < 3000; ++k)
+  {
+    const Matrix3 base = RandomSymmetric(rng);
+    const double spread = 0.02 + 0.5 * u(rng);
+    Matrix3 t[4];
+    ns::Tensor6 a[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      t[i] = base + spread * RandomSymmetric(rng);
+      a[i] = tensorscope::degenerate::detail::DeviatorComponents(t[i]);
+    }
+    const bool byBound = ns::CulledByBound(a);
+    const bool byBB = ns::CulledByBernstein(a);
+    if (!byBound && !byBB)
+    {
+      ++kept;
+      continue;
+    }
+    ++culled;
+    int positive = 0, negative = 0;
+    for (int s = 0; s < 200; ++s)
+    {
+      Eigen::Vector4d l(u(rng), u(rng), u(rng), u(rng));
+      l /= l.sum();
+      const double f = DetDeviator(l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3]);
+      (f > 0 ? positive : negative) += 1;
+    }
+    EXPECT_TRUE(positive == 0 || negative == 0) << "culled tetrahedron " << k << " has a crossing";
+  }
+  EXPECT_GT(culled, 1000);
+  EXPECT_GT(kept, 100);
+}
+
+TEST(NeutralCore, LatticeOfTheMidpointSplit)
+{
+  for (int level = 0; level <= 3; ++level)
+  {
+    const ns::Lattice& lt = ns::Lattice::Get(level);
+    const int n = 1 << level;
+    EXPECT_EQ(static_cast<int>(lt.Points.size()), (n + 1) * (n + 2) * (n + 3) / 6);
+    EXPECT_EQ(static_cast<int>(lt.Tets.size()), 1 << (3 * level));
+    // The sub-tetrahedra tile the tetrahedron: volumes (in lattice units) sum to n^3.
+    double volume = 0.0;
+    for (const auto& t : lt.Tets)
+    {
+      Eigen::Matrix3d m;
+      for (int v = 1; v < 4; ++v)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          m(v - 1, k) = lt.Points[t[v]][k] - lt.Points[t[0]][k];
+        }
+      }
+      EXPECT_NEAR(std::abs(m.determinant()), 1.0, 1e-12); // all of the same size
+      volume += std::abs(m.determinant());
+    }
+    EXPECT_NEAR(volume, double(n * n * n), 1e-9);
+  }
+}
+
+TEST(NeutralCore, EdgeRootIsOnTheCubic)
+{
+  std::mt19937 rng(4);
+  int found = 0;
+  for (int k = 0; k < 2000 && found < 200; ++k)
+  {
+    const ns::Tensor6 a = tensorscope::degenerate::detail::DeviatorComponents(RandomSymmetric(rng));
+    const ns::Tensor6 b = tensorscope::degenerate::detail::DeviatorComponents(RandomSymmetric(rng));
+    const double ga = ns::Determinant(a), gb = ns::Determinant(b);
+    if ((ga >= 0) == (gb >= 0))
+    {
+      continue;
+    }
+    ++found;
+    const double t = ns::EdgeRoot(a, b, ga, gb);
+    ASSERT_GE(t, 0.0);
+    ASSERT_LE(t, 1.0);
+    const ns::Tensor6 m = (1 - t) * a + t * b;
+    const double scale = std::pow(tensorscope::degenerate::detail::FrobeniusSquared(a) +
+        tensorscope::degenerate::detail::FrobeniusSquared(b), 1.5);
+    EXPECT_LT(std::abs(ns::Determinant(m)), 1e-13 * scale);
+  }
+  EXPECT_EQ(found, 200);
+}
+
+TEST(NeutralCore, NeighbouringTetrahedraAgreeOnTheirFace)
+{
+  // Two tetrahedra sharing face (p0, p1, p2), listed in different orders:
+  // the surface points on that face are bit-identical.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int tested = 0;
+  for (int k = 0; k < 300; ++k)
+  {
+    Vector3 p[5];
+    Matrix3 t[5];
+    for (int i = 0; i < 5; ++i)
+    {
+      p[i] = Vector3(u(rng), u(rng), u(rng));
+      t[i] = RandomSymmetric(rng);
+    }
+    p[4] = -p[3]; // other side (roughly)
+    const Vector3 pa[4] = { p[0], p[1], p[2], p[3] };
+    const Matrix3 ta[4] = { t[0], t[1], t[2], t[3] };
+    const Vector3 pb[4] = { p[4], p[2], p[0], p[1] };
+    const Matrix3 tb[4] = { t[4], t[2], t[0], t[1] };
+    ns::TetrahedronSurface sa, sb;
+    ns::Workspace ws;
+    ns::ExtractInTetrahedron(pa, ta, 2, sa, ws);
+    ns::ExtractInTetrahedron(pb, tb, 2, sb, ws);
+    const Vector3 normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    auto onFace = [&](const ns::TetrahedronSurface& s) {
+      std::set<std::tuple<double, double, double>> out;
+      for (const Vector3& x : s.Points)
+      {
+        if (std::abs((x - p[0]).dot(normal)) < 1e-12)
+        {
+          out.emplace(x[0], x[1], x[2]);
+        }
+      }
+      return out;
+    };
+    const auto fa = onFace(sa), fb = onFace(sb);
+    EXPECT_EQ(fa, fb);
+    tested += fa.empty() ? 0 : 1;
+    // Every point on the cubic; triangles face the linear side.
+    for (std::size_t i = 0; i < sa.Points.size(); ++i)
+    {
+      EXPECT_LT(std::abs(DetDeviator(sa.Tensors[i])), 1e-10 * std::pow(sa.Tensors[i].norm(), 3) + 1e-14);
+    }
+    for (const auto& tri : sa.Triangles)
+    {
+      const Vector3 n = (sa.Points[tri[1]] - sa.Points[tri[0]]).cross(sa.Points[tri[2]] - sa.Points[tri[0]]);
+      const Vector3 g = sa.Gradients[tri[0]] + sa.Gradients[tri[1]] + sa.Gradients[tri[2]];
+      if (n.norm() > 1e-6 && g.norm() > 1e-6)
+      {
+        EXPECT_GT(n.dot(g), -0.5 * n.norm() * g.norm());
+      }
+    }
+  }
+  EXPECT_GT(tested, 20);
+}
