@@ -416,9 +416,17 @@ int vtkNeutralSurface::RequestData(
     auto normals = makeArray("Normals", 3);
     for (vtkIdType i = 0; i < pointCount; ++i)
     {
+      // Where slivers (a crossing a hair off a lattice point, see
+      // tsNeutralSurface.h EdgeRoot) dominate the average, the exact
+      // direction of the cubic's gradient is used instead.
+      const Vector3 exact(Eigen::Map<const Vector3>(directionOut->GetPointer(3 * i)));
       Vector3 v = normal[i];
       const double len = v.norm();
-      v = len > 0.0 ? Vector3(v / len) : Vector3(Eigen::Map<const Vector3>(directionOut->GetPointer(3 * i)));
+      v = len > 0.0 ? Vector3(v / len) : exact;
+      if (v.dot(exact) < 0.5 && exact.squaredNorm() > 0.0)
+      {
+        v = exact;
+      }
       normals->SetTypedTuple(i, v.data());
     }
     pd->SetNormals(normals);

@@ -254,12 +254,14 @@ int vtkTracelessSurface::RequestData(
   auto determinant = makeArray("Determinant");
   auto mode = makeArray("Mode");
   auto deviator = makeArray("DeviatorMagnitude");
+  auto traceOut = makeArray("Trace");
   vtkSMPTools::For(0, m, [&](vtkIdType begin, vtkIdType end) {
     double c[9];
     for (vtkIdType i = begin; i < end; ++i)
     {
       t9->GetTuple(i, c);
       const tensorscope::Matrix3 t = tensorscope::TensorFrom9(c);
+      traceOut->SetValue(i, t.trace());
       magnitude->SetValue(i, t.norm());
       determinant->SetValue(i, t.determinant());
       const auto a = tensorscope::degenerate::detail::DeviatorComponents(t);
@@ -267,10 +269,8 @@ int vtkTracelessSurface::RequestData(
       deviator->SetValue(i, std::sqrt(tensorscope::degenerate::detail::FrobeniusSquared(a)));
     }
   });
-  if (vtkDataArray* tr = pd->GetArray("Trace"))
-  {
-    tr->SetName("Trace");
-  }
+  pd->RemoveArray("Trace");
+  pd->AddArray(traceOut);
   pd->AddArray(magnitude);
   pd->AddArray(determinant);
   pd->AddArray(deviator);

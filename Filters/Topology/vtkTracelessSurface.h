@@ -47,9 +47,9 @@ public:
   /**
    * The field is reported as traceless everywhere (a warning, empty output)
    * when |trace| <= TraceTolerance * max ||T|| at every point (max over the
-   * whole, possibly distributed, data set). Default 1e-3: the discrete
-   * divergence of a sampled incompressible flow is a truncation error, a few
-   * 1e-4 of the strain at 64^3.
+   * whole, possibly distributed, data set). Default 0.02: the discrete
+   * divergence of a sampled incompressible flow is a truncation error, O(h^2):
+   * for the Sullivan vortex 0.9% of the largest strain at 32^3, 0.2% at 64^3.
    */
   vtkSetClampMacro(TraceTolerance, double, 0.0, 1.0);
   vtkGetMacro(TraceTolerance, double);
@@ -69,7 +69,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double TraceTolerance = 1e-3;
+  double TraceTolerance = 0.02;
   bool ComputeNormals = true;
 
 private:

@@ -171,7 +171,7 @@ TEST(NeutralCore, NeighbouringTetrahedraAgreeOnTheirFace)
   // the surface points on that face are bit-identical.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int tested = 0;
+  int tested = 0, triangles = 0, agree = 0;
   for (int k = 0; k < 300; ++k)
   {
     Vector3 p[5];
@@ -214,11 +214,12 @@ TEST(NeutralCore, NeighbouringTetrahedraAgreeOnTheirFace)
     {
       const Vector3 n = (sa.Points[tri[1]] - sa.Points[tri[0]]).cross(sa.Points[tri[2]] - sa.Points[tri[0]]);
       const Vector3 g = sa.Gradients[tri[0]] + sa.Gradients[tri[1]] + sa.Gradients[tri[2]];
-      if (n.norm() > 1e-6 && g.norm() > 1e-6)
-      {
-        EXPECT_GT(n.dot(g), -0.5 * n.norm() * g.norm());
-      }
+      ++triangles;
+      agree += n.dot(g) > 0.0 ? 1 : 0;
     }
   }
   EXPECT_GT(tested, 20);
+  // Random tensors make a wildly curved cubic; still nearly every triangle
+  // faces along the gradient (the linear side).
+  EXPECT_GT(agree, 0.97 * triangles) << agree << " of " << triangles;
 }

@@ -5,7 +5,8 @@ add_executable(TensorScopeFilterTests
   TestTensorInvariants.cxx
   TestBadInput.cxx
   TestComposite.cxx
-  TestDegenerateCurves.cxx)
+  TestDegenerateCurves.cxx
+  TestSurfaces.cxx)
 target_link_libraries(TensorScopeFilterTests PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

@@ -1,0 +1,531 @@
+// vtkNeutralSurface and vtkTracelessSurface against closed-form surfaces of
+// linear tensor fields (piecewise-linear interpolation reproduces them
+// exactly), on images and on tetrahedra; topology, sides, determinism and
+// bad input.
+#include "tsTestUtilities.h"
+
+#include "vtkABCFlowSource.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkLinearTensorFieldSource.h"
+#include "vtkNeutralSurface.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRateOfStrainTensor.h"
+#include "vtkSMPTools.h"
+#include "vtkSullivanVortexSource.h"
+#include "vtkTracelessSurface.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <vector>
+
+namespace
+{
+using Vec = Eigen::Vector3d;
+using Mat = Eigen::Matrix3d;
+
+/// A linear field T(x) = T0 + x Tx + y Ty + z Tz (row-major 9-vectors).
+struct LinearField
+{
+  std::array<double, 9> T0{}, Tx{}, Ty{}, Tz{};
+  Mat At(const Vec& x) const
+  {
+    Mat m;
+    for (int c = 0; c < 9; ++c)
+    {
+      m(c / 3, c % 3) = T0[c] + x[0] * Tx[c] + x[1] * Ty[c] + x[2] * Tz[c];
+    }
+    return m;
+  }
+  /// det of the deviator (the neutral cubic) and the mode's sign at x.
+  double DetDeviator(const Vec& x) const
+  {
+    const Mat t = At(x);
+    return (t - t.trace() / 3.0 * Mat::Identity()).determinant();
+  }
+  vtkSmartPointer<vtkLinearTensorFieldSource> Source(int dims, double lo, double hi, int type) const
+  {
+    auto s = vtkSmartPointer<vtkLinearTensorFieldSource>::New();
+    s->SetT0(const_cast<double*>(this->T0.data()));
+    s->SetTx(const_cast<double*>(this->Tx.data()));
+    s->SetTy(const_cast<double*>(this->Ty.data()));
+    s->SetTz(const_cast<double*>(this->Tz.data()));
+    s->SetDimensions(dims, dims, dims);
+    s->SetBounds(lo, hi, lo, hi, lo, hi);
+    s->SetOutputType(type);
+    return s;
+  }
+};
+
+std::array<double, 9> Diag(double a, double b, double c)
+{
+  return { a, 0, 0, 0, b, 0, 0, 0, c };
+}
+
+/// Cylinder: deviator [[1, 0, 0], [0, x - 1/2, y], [0, y, -x - 1/2]] plus a
+/// varying isotropic part; det(A) = 1/4 - x^2 - y^2 (linear inside).
+LinearField Cylinder()
+{
+  LinearField f;
+  f.T0 = Diag(1.3, -0.2, -0.2);
+  f.Tx = Diag(0, 1, -1);
+  f.Ty = { 0, 0, 0, 0, 0, 1, 0, 1, 0 };
+  f.Tz = Diag(0.2, 0.2, 0.2);
+  return f;
+}
+
+/// Two planes: deviator diag(1, b, -1 - b), b = 0.8 x + 0.3 y + 0.2 z + 0.05,
+/// det(A) = -b (1 + b): neutral on b = 0 and b = -1, linear between them.
+LinearField TwoPlanes()
+{
+  LinearField f;
+  f.T0 = Diag(1, 0.05, -1.05);
+  f.Tx = Diag(0, 0.8, -0.8);
+  f.Ty = Diag(0, 0.3, -0.3);
+  f.Tz = Diag(0, 0.2, -0.2);
+  return f;
+}
+
+struct MeshTopology
+{
+  vtkIdType Vertices = 0, Edges = 0, Triangles = 0;
+  int Components = 0;
+  int NonManifoldEdges = 0;
+  std::vector<std::array<vtkIdType, 2>> BoundaryEdges;
+  int Euler() const { return int(this->Vertices - this->Edges + this->Triangles); }
+};
+
+std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* pd)
+{
+  std::vector<std::array<vtkIdType, 3>> out;
+  vtkCellArray* polys = pd->GetPolys();
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    EXPECT_EQ(n, 3);
+    out.push_back({ ids[0], ids[1], ids[2] });
+  }
+  return out;
+}
+
+MeshTopology Topology(vtkPolyData* pd)
+{
+  MeshTopology t;
+  const auto tris = Triangles(pd);
+  t.Vertices = pd->GetNumberOfPoints();
+  t.Triangles = static_cast<vtkIdType>(tris.size());
+  std::map<std::array<vtkIdType, 2>, int> edges;
+  std::vector<vtkIdType> parent(t.Vertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<vtkIdType(vtkIdType)> find = [&](vtkIdType i) {
+    return parent[i] == i ? i : parent[i] = find(parent[i]);
+  };
+  for (const auto& tri : tris)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      vtkIdType a = tri[e], b = tri[(e + 1) % 3];
+      parent[find(a)] = find(b);
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      ++edges[{ a, b }];
+    }
+  }
+  t.Edges = static_cast<vtkIdType>(edges.size());
+  for (const auto& e : edges)
+  {
+    if (e.second == 1)
+    {
+      t.BoundaryEdges.push_back(e.first);
+    }
+    else if (e.second > 2)
+    {
+      ++t.NonManifoldEdges;
+    }
+  }
+  for (vtkIdType i = 0; i < t.Vertices; ++i)
+  {
+    t.Components += find(i) == i ? 1 : 0;
+  }
+  return t;
+}
+
+Vec Point(vtkPolyData* pd, vtkIdType i)
+{
+  double p[3];
+  pd->GetPoint(i, p);
+  return Vec(p[0], p[1], p[2]);
+}
+
+/// Largest distance to the exact surface over the vertices, the edge
+/// midpoints and the centroids of the triangles.
+double MaxDistance(vtkPolyData* pd, const std::function<double(const Vec&)>& distance)
+{
+  double worst = 0.0;
+  for (const auto& tri : Triangles(pd))
+  {
+    const Vec a = Point(pd, tri[0]), b = Point(pd, tri[1]), c = Point(pd, tri[2]);
+    const Vec samples[5] = { a, 0.5 * (a + b), 0.5 * (b + c), 0.5 * (a + c), (a + b + c) / 3.0 };
+    for (const Vec& x : samples)
+    {
+      worst = std::max(worst, distance(x));
+    }
+  }
+  return worst;
+}
+
+bool OnBox(const Vec& x, double lo, double hi)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::abs(x[k] - lo) < 1e-9 || std::abs(x[k] - hi) < 1e-9)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Every edge with one triangle lies on the domain's boundary (no cracks).
+void ExpectWatertightInside(vtkPolyData* pd, const MeshTopology& t, double lo, double hi)
+{
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+  int inner = 0;
+  for (const auto& e : t.BoundaryEdges)
+  {
+    inner += OnBox(0.5 * (Point(pd, e[0]) + Point(pd, e[1])), lo, hi) ? 0 : 1;
+  }
+  EXPECT_EQ(inner, 0) << "open edges inside the domain (cracks)";
+}
+
+/// The mode has opposite signs on the two sides: linear (det A > 0) ahead of
+/// "LinearDirection" and of the normals, planar behind.
+void ExpectSides(vtkPolyData* pd, const LinearField& f, double step)
+{
+  vtkDataArray* dir = pd->GetPointData()->GetArray("LinearDirection");
+  vtkDataArray* normals = pd->GetPointData()->GetNormals();
+  ASSERT_NE(dir, nullptr);
+  ASSERT_NE(normals, nullptr);
+  int checked = 0, wrong = 0;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); i += 7)
+  {
+    const Vec x = Point(pd, i);
+    const Vec d(dir->GetTuple3(i));
+    const Vec n(normals->GetTuple3(i));
+    const double ahead = f.DetDeviator(x + step * d), behind = f.DetDeviator(x - step * d);
+    wrong += (ahead > 0.0 && behind < 0.0) ? 0 : 1;
+    wrong += n.dot(d) > 0.5 ? 0 : 1;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  EXPECT_EQ(wrong, 0);
+}
+
+class WarningObserver
+{
+public:
+  WarningObserver()
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
+      static_cast<WarningObserver*>(self)->Messages += text ? static_cast<const char*>(text) : "";
+    });
+  }
+  void Watch(vtkObject* o) { o->AddObserver(vtkCommand::WarningEvent, this->Callback); }
+  std::string Messages;
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+};
+} // namespace
+
+TEST(NeutralSurface, CylinderOnImageAndTetrahedra)
+{
+  const LinearField f = Cylinder();
+  for (int type : { 0, 1 })
+  {
+    auto source = f.Source(21, -1.0, 1.0, type);
+    vtkNew<vtkNeutralSurface> neutral;
+    neutral->SetInputConnection(source->GetOutputPort());
+    ASSERT_EQ(tstest::UpdateAndReport(neutral), 1);
+    vtkPolyData* out = neutral->GetOutput();
+    ASSERT_GT(out->GetNumberOfCells(), 1000);
+    const double cell = 0.1;
+    const double d = MaxDistance(out, [](const Vec& x) { return std::abs(x.head<2>().norm() - 0.5); });
+    EXPECT_LE(d, 0.01 * cell) << "type " << type;
+    const MeshTopology t = Topology(out);
+    EXPECT_EQ(t.Components, 1);
+    EXPECT_EQ(t.Euler(), 0); // an annulus: the cylinder cut by z = +-1
+    ExpectWatertightInside(out, t, -1.0, 1.0);
+    ExpectSides(out, f, 0.02);
+    for (const char* name : { "Tensor", "Trace", "Magnitude", "Determinant", "Mode",
+           "DeviatorMagnitude", "LinearDirection", "Normals" })
+    {
+      EXPECT_NE(out->GetPointData()->GetArray(name), nullptr) << name;
+    }
+    // On the surface: neutral (mode 0), and the interpolated tensor is the field's.
+    vtkDataArray* mode = out->GetPointData()->GetArray("Mode");
+    vtkDataArray* trace = out->GetPointData()->GetArray("Trace");
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); i += 11)
+    {
+      EXPECT_NEAR(mode->GetTuple1(i), 0.0, 1e-6);
+      EXPECT_NEAR(trace->GetTuple1(i), f.At(Point(out, i)).trace(), 1e-6);
+    }
+  }
+}
+
+TEST(NeutralSurface, TwoPlanes)
+{
+  const LinearField f = TwoPlanes();
+  const Vec g(0.8, 0.3, 0.2);
+  for (int type : { 0, 1 })
+  {
+    auto source = f.Source(16, -1.5, 1.5, type);
+    vtkNew<vtkNeutralSurface> neutral;
+    neutral->SetInputConnection(source->GetOutputPort());
+    ASSERT_EQ(tstest::UpdateAndReport(neutral), 1);
+    vtkPolyData* out = neutral->GetOutput();
+    const double cell = 3.0 / 15.0;
+    const double d = MaxDistance(out, [&](const Vec& x) {
+      const double b = g.dot(x) + 0.05;
+      return std::min(std::abs(b), std::abs(b + 1.0)) / g.norm();
+    });
+    EXPECT_LE(d, 0.01 * cell);
+    EXPECT_LE(d, 1e-6); // planes are reproduced exactly (up to the float points of the tetrahedra)
+    const MeshTopology t = Topology(out);
+    EXPECT_EQ(t.Components, 2);
+    EXPECT_EQ(t.Euler(), 2); // two disks
+    ExpectWatertightInside(out, t, -1.5, 1.5);
+    ExpectSides(out, f, 0.05);
+  }
+}
+
+TEST(NeutralSurface, GeneralLinearFieldSeparatesLinearFromPlanar)
+{
+  LinearField f;
+  f.T0 = { 0.4, 0.3, -0.2, 0.3, -0.1, 0.5, -0.2, 0.5, 0.2 };
+  f.Tx = { 0.9, 0.1, 0.0, 0.1, -0.4, 0.2, 0.0, 0.2, 0.3 };
+  f.Ty = { -0.2, 0.6, 0.1, 0.6, 0.5, 0.0, 0.1, 0.0, -0.1 };
+  f.Tz = { 0.1, 0.0, 0.7, 0.0, 0.2, -0.3, 0.7, -0.3, -0.5 };
+  auto source = f.Source(25, -1.0, 1.0, 0);
+  vtkNew<vtkNeutralSurface> neutral;
+  neutral->SetInputConnection(source->GetOutputPort());
+  ASSERT_EQ(tstest::UpdateAndReport(neutral), 1);
+  vtkPolyData* out = neutral->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), 500);
+  // Distance to the exact cubic: |f| / |grad f| (first order, f exact and smooth here).
+  const double cell = 2.0 / 24.0;
+  const double d = MaxDistance(out, [&](const Vec& x) {
+    const double h = 1e-6;
+    Vec grad;
+    for (int k = 0; k < 3; ++k)
+    {
+      Vec e = Vec::Zero();
+      e[k] = h;
+      grad[k] = (f.DetDeviator(x + e) - f.DetDeviator(x - e)) / (2 * h);
+    }
+    return std::abs(f.DetDeviator(x)) / std::max(grad.norm(), 1e-12);
+  });
+  EXPECT_LE(d, 0.01 * cell);
+  const MeshTopology t = Topology(out);
+  ExpectWatertightInside(out, t, -1.0, 1.0);
+  ExpectSides(out, f, 0.01);
+}
+
+TEST(NeutralSurface, SameResultForAnyThreadCount)
+{
+  vtkNew<vtkSullivanVortexSource> vortex;
+  vortex->SetDimensions(32, 32, 32);
+  vtkNew<vtkRateOfStrainTensor> strain;
+  strain->SetInputConnection(vortex->GetOutputPort());
+  strain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  strain->Update();
+  std::vector<vtkSmartPointer<vtkPolyData>> results;
+  for (int threads : { 1, 2 })
+  {
+    EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+    vtkSMPTools::Initialize(threads);
+    vtkNew<vtkNeutralSurface> neutral;
+    neutral->SetInputData(strain->GetOutput());
+    neutral->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+    neutral->Update();
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(neutral->GetOutput());
+    results.push_back(copy);
+  }
+  vtkSMPTools::Initialize(0);
+  ASSERT_GT(results[0]->GetNumberOfCells(), 100);
+  ASSERT_EQ(results[0]->GetNumberOfPoints(), results[1]->GetNumberOfPoints());
+  ASSERT_EQ(results[0]->GetNumberOfCells(), results[1]->GetNumberOfCells());
+  for (vtkIdType i = 0; i < results[0]->GetNumberOfPoints(); ++i)
+  {
+    ASSERT_EQ(Point(results[0], i), Point(results[1], i)) << i; // bit-identical
+  }
+  EXPECT_EQ(Triangles(results[0]), Triangles(results[1]));
+  // A closed-up surface inside the domain: no cracks.
+  double b[6];
+  results[0]->GetBounds(b);
+  const MeshTopology t = Topology(results[0]);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+}
+
+TEST(NeutralSurface, NeutralEverywhereWarnsAndOutputsNothing)
+{
+  // Deviator diag(a, 0, -a): the rate of strain of a planar shear is like this.
+  LinearField f;
+  f.T0 = Diag(1.5, 0.5, -0.5);
+  f.Tx = Diag(1, 0, -1);
+  auto source = f.Source(6, -0.5, 0.5, 0);
+  vtkNew<vtkNeutralSurface> neutral;
+  WarningObserver warnings;
+  warnings.Watch(neutral);
+  neutral->SetInputConnection(source->GetOutputPort());
+  EXPECT_EQ(tstest::UpdateAndReport(neutral), 1);
+  EXPECT_EQ(neutral->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_NE(warnings.Messages.find("neutral everywhere"), std::string::npos) << warnings.Messages;
+}
+
+TEST(TracelessSurface, PlaneOnImageAndTetrahedra)
+{
+  LinearField f = Cylinder(); // trace 0.9 + 0.6 z: traceless on z = -1.5
+  f.T0 = Diag(0.4, 0.1, -0.2);
+  f.Tx = Diag(0.5, 0.2, -0.2);
+  f.Ty = { 0, 0.3, 0, 0.3, -0.3, 0, 0, 0, 0 };
+  f.Tz = Diag(0.2, 0.2, -0.1);
+  // trace = 0.3 + 0.5 x - 0.3 y + 0.3 z
+  const Vec g(0.5, -0.3, 0.3);
+  for (int type : { 0, 1 })
+  {
+    auto source = f.Source(17, -1.0, 1.0, type);
+    vtkNew<vtkTracelessSurface> traceless;
+    traceless->SetInputConnection(source->GetOutputPort());
+    ASSERT_EQ(tstest::UpdateAndReport(traceless), 1);
+    vtkPolyData* out = traceless->GetOutput();
+    ASSERT_GT(out->GetNumberOfCells(), 100);
+    const double d =
+      MaxDistance(out, [&](const Vec& x) { return std::abs(g.dot(x) + 0.3) / g.norm(); });
+    EXPECT_LE(d, 0.01 * 2.0 / 16.0);
+    EXPECT_LE(d, 1e-6);
+    const MeshTopology t = Topology(out);
+    EXPECT_EQ(t.Components, 1);
+    EXPECT_EQ(t.Euler(), 1); // a polygon
+    ExpectWatertightInside(out, t, -1.0, 1.0);
+    vtkPointData* pd = out->GetPointData();
+    ASSERT_NE(pd->GetScalars(), nullptr);
+    EXPECT_STREQ(pd->GetScalars()->GetName(), "Mode");
+    for (const char* name : { "Tensor", "Trace", "Magnitude", "Determinant", "DeviatorMagnitude" })
+    {
+      EXPECT_NE(pd->GetArray(name), nullptr) << name;
+    }
+    // Mode against the exact field at the points.
+    vtkDataArray* mode = pd->GetArray("Mode");
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); i += 5)
+    {
+      const Mat t3 = f.At(Point(out, i));
+      const Mat a = t3 - t3.trace() / 3.0 * Mat::Identity();
+      const double exact = 3.0 * std::sqrt(6.0) * a.determinant() / std::pow(a.norm(), 3);
+      EXPECT_NEAR(mode->GetTuple1(i), exact, 1e-6);
+    }
+  }
+}
+
+TEST(TracelessSurface, DivergenceFreeFlowsWarnAndOutputNothing)
+{
+  vtkNew<vtkABCFlowSource> abc;
+  abc->SetDimensions(24, 24, 24);
+  vtkNew<vtkSullivanVortexSource> sullivan;
+  sullivan->SetDimensions(32, 32, 32);
+  for (vtkAlgorithm* flow : std::initializer_list<vtkAlgorithm*>{ abc, sullivan })
+  {
+    vtkNew<vtkRateOfStrainTensor> strain;
+    strain->SetInputConnection(flow->GetOutputPort());
+    strain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+    vtkNew<vtkTracelessSurface> traceless;
+    WarningObserver warnings;
+    warnings.Watch(traceless);
+    traceless->SetInputConnection(strain->GetOutputPort());
+    traceless->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+    EXPECT_EQ(tstest::UpdateAndReport(traceless), 1);
+    EXPECT_EQ(traceless->GetOutput()->GetNumberOfCells(), 0) << flow->GetClassName();
+    EXPECT_NE(warnings.Messages.find("traceless everywhere"), std::string::npos)
+      << flow->GetClassName() << ": " << warnings.Messages;
+  }
+}
+
+namespace
+{
+vtkSmartPointer<vtkImageData> TensorImage(int nx, int ny, int nz, int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(nx, ny, nz);
+  vtkNew<vtkDoubleArray> a;
+  a->SetName("T");
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    a->SetValue(i, 0.01 * (i % 17) - 0.05);
+  }
+  image->GetPointData()->AddArray(a);
+  return image;
+}
+
+template <typename Filter>
+void ExpectSurfaceFailure(vtkDataObject* input, const char* name, const std::string& expected)
+{
+  vtkNew<Filter> filter;
+  tstest::ErrorObserver errors;
+  errors.Watch(filter);
+  errors.Watch(filter->GetExecutive());
+  filter->SetInputData(input);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+  EXPECT_EQ(tstest::UpdateAndReport(filter), 0) << expected;
+  EXPECT_TRUE(errors.Contains(expected)) << "wanted '" << expected << "' in: " << errors.All();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << "partial output";
+}
+
+template <typename Filter>
+void BadInputCases(const std::string& prefix)
+{
+  auto image = TensorImage(5, 5, 5, 9);
+  ExpectSurfaceFailure<Filter>(image, "Stress", prefix + ": no point data array 'Stress'");
+  auto vectors = TensorImage(5, 5, 5, 3);
+  ExpectSurfaceFailure<Filter>(vectors, "T", "has 3 components; expected 6 or 9");
+  for (double bad :
+    { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    auto nan = TensorImage(5, 5, 5, 6);
+    nan->GetPointData()->GetArray("T")->SetComponent(7, 2, bad);
+    ExpectSurfaceFailure<Filter>(nan, "T", "NaN or Inf values (first at tuple 7)");
+  }
+  vtkNew<vtkUnstructuredGrid> empty;
+  ExpectSurfaceFailure<Filter>(empty, "T", "empty");
+  auto flat = TensorImage(8, 8, 1, 9);
+  ExpectSurfaceFailure<Filter>(flat, "T", "2D grid (dimensions 8 x 8 x 1)");
+}
+} // namespace
+
+TEST(NeutralSurface, BadInput)
+{
+  BadInputCases<vtkNeutralSurface>("Neutral surface");
+}
+
+TEST(TracelessSurface, BadInput)
+{
+  BadInputCases<vtkTracelessSurface>("Traceless surface");
+}
