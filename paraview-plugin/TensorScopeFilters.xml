@@ -387,5 +387,172 @@
       </Hints>
     </SourceProxy>
 
+    <!-- vtkNeutralSurface -->
+    <SourceProxy name="NeutralSurface" class="vtkNeutralSurface"
+                 label="Neutral Surface">
+      <Documentation short_help="Neutral surface of a 3D symmetric tensor field: where the deviator's medium eigenvalue is zero."
+                     long_help="Extracts the surface separating the linear and planar regions of a tensor field: where det(deviator) = 0 (thesis 2.2.1, 6.1.1), crack-free, by Bernstein-Bezier culling and lattice marching tetrahedra on the exact cubic.">
+        Extracts the neutral surface of a tensor field (a 6- or 9-component
+        point array): where the medium eigenvalue of its deviator is zero,
+        i.e. det(deviator) = 0 (thesis 2.2.1, 6.1.1). It separates the
+        linear region (mode &gt; 0) from the planar one (mode &lt; 0). The
+        field is interpolated linearly on tetrahedra (other cells are split
+        first), where det(deviator) is a cubic: tetrahedra are culled by a
+        Weyl bound and by the signs of the cubic's Bernstein-Bezier
+        coefficients, the others subdivided regularly and the cubic's zero
+        set extracted by marching tetrahedra with every crossing solved on
+        the exact cubic. The surface is crack-free across cells and pieces.
+        Point data: "Tensor", "Trace" (active), "Magnitude", "Determinant",
+        "Mode", "DeviatorMagnitude", "LinearDirection" (points to the linear
+        side) and "Normals" (towards the linear side). Show it
+        semi-transparent, colored by Trace or Magnitude, with the degenerate
+        curves (thesis Fig. 6.1c).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"
+                          number_of_components="6,9" />
+        <Documentation>
+          The data set holding the tensor field as point data (any
+          vtkDataSet with 3D cells; composite data is processed block by
+          block).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputTensors"
+                            label="Tensors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The tensor point array (9 components row-major, or 6 components
+          XX, YY, ZZ, XY, YZ, XZ); default the active point tensors, e.g. the
+          RateOfStrain output of Rate Of Strain Tensor.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="SubdivisionLevel"
+                         command="SetSubdivisionLevel"
+                         number_of_elements="1"
+                         default_values="2">
+        <IntRangeDomain name="range" min="0" max="4" />
+        <Documentation>
+          Rounds of midpoint subdivision of each tetrahedron the surface
+          crosses (each edge split into 2^level; default 2). 0 is plain
+          marching tetrahedra on the cells; 2 keeps the surface within 1% of
+          a cell of the exact one where its curvature radius exceeds about 3
+          cells.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeNormals"
+                         command="SetComputeNormals"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Compute point normals, pointing to the linear side (default on).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NeutralTolerance"
+                            command="SetNeutralTolerance"
+                            number_of_elements="1"
+                            default_values="1e-06">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          When |mode| stays below this value at every point the field is
+          neutral everywhere (a neutral volume, e.g. the rate of strain of a
+          planar flow): the filter warns and outputs nothing (default 1e-6).
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- vtkTracelessSurface -->
+    <SourceProxy name="TracelessSurface" class="vtkTracelessSurface"
+                 label="Traceless Surface">
+      <Documentation short_help="Traceless surface of a 3D symmetric tensor field: where its trace is zero, colored by mode."
+                     long_help="Extracts the zero set of the trace of a tensor field (thesis 6.1.1) by contouring, with the interpolated tensor, its magnitude, determinant and mode.">
+        Extracts the surface where the trace of a tensor field (a 6- or
+        9-component point array) is zero (thesis 6.1.1: it separates
+        isotropic expansion from contraction). The trace is linear in each
+        cell, so the surface is a plane in each tetrahedron; it is contoured
+        with VTK (flying edges on images, the linear-grid contour on
+        tetrahedra). Point data: "Tensor", "Trace", "Magnitude",
+        "Determinant", "DeviatorMagnitude" and "Mode" (active: color it by
+        mode). The rate of strain of a divergence-free flow is traceless
+        everywhere: then the filter warns and outputs nothing.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"
+                          number_of_components="6,9" />
+        <Documentation>
+          The data set holding the tensor field as point data (any
+          vtkDataSet with 3D cells; composite data is processed block by
+          block).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputTensors"
+                            label="Tensors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The tensor point array (9 components row-major, or 6 components
+          XX, YY, ZZ, XY, YZ, XZ); default the active point tensors, e.g. the
+          RateOfStrain output of Rate Of Strain Tensor.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TraceTolerance"
+                            command="SetTraceTolerance"
+                            number_of_elements="1"
+                            default_values="0.02">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          When |trace| stays below this fraction of the largest tensor
+          magnitude at every point, the field is traceless everywhere (e.g.
+          the rate of strain of an incompressible flow, whose discrete
+          divergence is only a truncation error): the filter warns and
+          outputs nothing (default 0.02).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ComputeNormals"
+                         command="SetComputeNormals"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Compute point normals (default on).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

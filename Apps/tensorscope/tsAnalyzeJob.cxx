@@ -6,6 +6,10 @@
 #include "vtkABCFlowSource.h"
 #include "vtkBenardConvectionSource.h"
 #include "vtkDegenerateCurves.h"
+#include "vtkNeutralSurface.h"
+#include "vtkTracelessSurface.h"
+#include "vtkTriangle.h"
+#include "vtkCallbackCommand.h"
 #include "vtkRateOfStrainTensor.h"
 #include "vtkSullivanVortexSource.h"
 #include "vtkTensorInvariants.h"
@@ -342,6 +346,40 @@ std::string WriteXML(vtkDataObject* data, const std::string& directory, const st
   return file;
 }
 
+/// Triangles and area of a surface (vtkNeutralSurface/vtkTracelessSurface output), over all blocks.
+std::string SummarizeSurface(vtkDataObject* surface)
+{
+  vtkIdType triangles = 0;
+  double area = 0.0;
+  ForEachDataSet(surface, [&](vtkDataSet* ds) {
+    auto* poly = vtkPolyData::SafeDownCast(ds);
+    if (!poly || !poly->GetPolys())
+    {
+      return;
+    }
+    vtkIdType n;
+    const vtkIdType* ids;
+    double p[3][3];
+    vtkCellArray* polys = poly->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      if (n != 3)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        poly->GetPoint(ids[k], p[k]);
+      }
+      area += vtkTriangle::TriangleArea(p[0], p[1], p[2]);
+      ++triangles;
+    }
+  });
+  std::ostringstream s;
+  s << triangles << " triangles, area " << area;
+  return s.str();
+}
+
 /// Per-type counts of the degenerate curves, over all blocks.
 std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
 {
@@ -645,13 +683,90 @@ int RunAnalyze(const AnalyzeOptions& o)
     curveSummary = "degenerate curves:   skipped (they need point data; the tensors are cell data)\n";
   }
 
-  const std::string summary = Summarize(result, title, array, velocity) + curveSummary;
+  // ---- neutral and traceless surfaces (thesis 2.2.1, 6.1.1)
+  const bool pointTensors = array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  const char* tensorName = velocity ? strain->GetResultArrayName() : array.Name.c_str();
+  vtkNew<vtkNeutralSurface> neutral;
+  vtkNew<vtkTracelessSurface> traceless;
+  std::string surfaceSummary, neutralFile, tracelessFile, warning;
+  vtkNew<vtkCallbackCommand> warnings; // a warning is a result here (e.g. traceless everywhere)
+  warnings->SetClientData(&warning);
+  warnings->SetCallback([](vtkObject*, unsigned long, void* text, void* message) {
+    std::string m = message ? static_cast<const char*>(message) : "";
+    const auto pos = m.find("): ");
+    if (m.rfind("Warning:", 0) == 0 && pos != std::string::npos)
+    {
+      m = m.substr(pos + 3);
+    }
+    while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+    {
+      m.pop_back();
+    }
+    *static_cast<std::string*>(text) = m;
+  });
+  for (int which = 0; which < 2; ++which)
+  {
+    vtkPolyDataAlgorithm* filter = which == 0 ? static_cast<vtkPolyDataAlgorithm*>(neutral)
+                                              : static_cast<vtkPolyDataAlgorithm*>(traceless);
+    const char* label = which == 0 ? "neutral surface:     " : "traceless surface:   ";
+    if (!(which == 0 ? o.Neutral : o.Traceless))
+    {
+      continue;
+    }
+    if (!pointTensors)
+    {
+      surfaceSummary += std::string(label) + "skipped (it needs point data; the tensors are cell data)\n";
+      continue;
+    }
+    filter->SetInputConnection(invariants->GetOutputPort());
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensorName);
+    errors.Watch(filter);
+    filter->AddObserver(vtkCommand::WarningEvent, warnings);
+    warning.clear();
+    progress.Watch(filter, which == 0 ? "neutral surface" : "traceless surface");
+    filter->Update();
+    progress.Done();
+    if (!errors.Empty())
+    {
+      std::cerr << "tensorscope: " << (which == 0 ? "neutral" : "traceless")
+                << " surface failed:\n  " << errors.Text() << "\n";
+      return 1;
+    }
+    const std::string counts = SummarizeSurface(filter->GetOutputDataObject(0));
+    if (!warning.empty() && counts.rfind("0 triangles", 0) == 0)
+    {
+      // e.g. "the tensor field ... is traceless everywhere ...": no file.
+      const auto colon = warning.find(": ");
+      surfaceSummary += std::string(label) + "none (" +
+        (colon == std::string::npos ? warning : warning.substr(colon + 2)) + ")\n";
+      continue;
+    }
+    std::string& file = which == 0 ? neutralFile : tracelessFile;
+    file = WriteXML(filter->GetOutputDataObject(0), o.OutputDirectory,
+      which == 0 ? "neutral-surface" : "traceless-surface", errors, progress, failure);
+    if (file.empty())
+    {
+      std::cerr << "tensorscope: " << failure << "\n";
+      return 1;
+    }
+    surfaceSummary += std::string(label) + counts + "\n";
+  }
+
+  const std::string summary =
+    Summarize(result, title, array, velocity) + curveSummary + surfaceSummary;
   std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
   std::cout << summary << "wrote:               " << dataFile << "\n";
   if (curves)
   {
     std::cout << "wrote:               " << curvesFile << "\n";
     std::cout << "wrote:               " << transitionsFile << "\n";
+  }
+  for (const std::string& file : { neutralFile, tracelessFile })
+  {
+    if (!file.empty())
+    {
+      std::cout << "wrote:               " << file << "\n";
+    }
   }
 
   // ---- picture
@@ -684,6 +799,21 @@ int RunAnalyze(const AnalyzeOptions& o)
       if (!curveFailure.empty())
       {
         std::cerr << "tensorscope: no picture: " << curveFailure << "\n";
+        return 1;
+      }
+      std::cout << "wrote:               " << picture.FileName << "\n";
+    }
+    if (!neutralFile.empty())
+    {
+      picture.FileName = (fs::path(o.OutputDirectory) / "neutral-surface.png").string();
+      picture.Title = title + ": neutral surface" + (curves ? " and degenerate curves" : "") +
+        " of the " + (velocity ? std::string("rate of strain") : "tensor '" + array.Name + "'");
+      const std::string neutralFailure = RenderNeutralSurface(neutral->GetOutputDataObject(0),
+        curves ? degenerate->GetOutputDataObject(0) : nullptr,
+        curves ? degenerate->GetOutputDataObject(1) : nullptr, result, picture);
+      if (!neutralFailure.empty())
+      {
+        std::cerr << "tensorscope: no picture: " << neutralFailure << "\n";
         return 1;
       }
       std::cout << "wrote:               " << picture.FileName << "\n";

@@ -19,13 +19,17 @@ Usage:
 analyze (the default command) computes the rate-of-strain tensor of a velocity
 field (or takes a given 6/9-component tensor field), its eigenvalues,
 eigenvectors and invariants (mode, lune coordinates, LP-type angle,
-discriminant, linear/planar class) and its topology, the degenerate curves
-(classified linear/planar and wedge/trisector, with transition points), writes
-them as VTK XML files, prints a summary and renders two pictures: a slice
-colored by the tensor mode (green linear, gray neutral, red planar) and the
-degenerate curves as tubes (green linear wedge, blue linear trisector, yellow
-planar wedge, red planar trisector). Without options it analyzes the built-in
-Sullivan vortex.
+discriminant, linear/planar class) and its topology: the degenerate curves
+(classified linear/planar and wedge/trisector, with transition points), the
+neutral surface (where the deviator's medium eigenvalue is zero: it separates
+linear from planar regions) and the traceless surface (trace zero; skipped with
+a note when the field is traceless everywhere, as the rate of strain of an
+incompressible flow). It writes them as VTK XML files, prints a summary and
+renders three pictures: a slice colored by the tensor mode (green linear, gray
+neutral, red planar), the degenerate curves as tubes (green linear wedge, blue
+linear trisector, yellow planar wedge, red planar trisector) and the
+semi-transparent neutral surface with the curves (thesis Fig. 6.1c). Without
+options it analyzes the built-in Sullivan vortex.
 
 Input (one of):
   --source NAME     built-in dataset: sullivan (default), twosullivan, abc,
@@ -44,6 +48,8 @@ Options:
   --size WxH        picture size in pixels (default 1024x768)
   --no-picture      do not render (no X display needed)
   --no-curves       skip the degenerate curves
+  --no-neutral      skip the neutral surface (and its picture)
+  --no-traceless    skip the traceless surface
   --min-curve-length F    drop curves shorter than F times the data's
                     bounding-box diagonal (default 0)
   --min-curve-strength F  drop curves whose mean deviator magnitude is below
@@ -55,9 +61,11 @@ Options:
   --version         the version
 
 Outputs in DIR: tensors.<ext> (input, RateOfStrain, Vorticity, Divergence and
-the invariants), degenerate-curves.vtp and transition-points.vtp (.vtm for
-multiblock input), analysis.png, degenerate-curves.png, summary.txt. Rendering needs an X display; on a
-headless machine run it under `xvfb-run -a`.
+the invariants), degenerate-curves.vtp and transition-points.vtp,
+neutral-surface.vtp, traceless-surface.vtp (when the field has one; .vtm for
+multiblock input), analysis.png, degenerate-curves.png, neutral-surface.png,
+summary.txt. Rendering needs an X display; on a headless machine run it under
+`xvfb-run -a`.
 
 Exit status: 0 on success, 1 on a failed analysis, 2 on bad usage or input.
 )";
@@ -192,6 +200,14 @@ ParseResult Parse(int argc, char* argv[])
     else if (arg == "--no-curves")
     {
       o.Curves = false;
+    }
+    else if (arg == "--no-neutral")
+    {
+      o.Neutral = false;
+    }
+    else if (arg == "--no-traceless")
+    {
+      o.Traceless = false;
     }
     else if (arg == "--quiet")
     {

@@ -21,6 +21,8 @@ struct AnalyzeOptions
   std::string OutputDirectory = "tensorscope-output";
   bool Picture = true;
   bool Curves = true;              ///< extract degenerate curves (thesis 6.2)
+  bool Neutral = true;             ///< extract the neutral surface (thesis 2.2.1, 6.1.1)
+  bool Traceless = true;           ///< extract the traceless surface (when there is one)
   double MinCurveLength = 0.0;     ///< drop curves shorter than this fraction of the diagonal
   double MinCurveStrength = 0.0;   ///< drop curves weaker than this fraction of max |dev|
   double TripleThreshold = 1e-3;   ///< near-isotropic fraction (triple-degenerate regions)

@@ -13,6 +13,9 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkCutter.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkNew.h"
@@ -73,6 +76,10 @@ std::string RenderToPNG(vtkRenderer* renderer, const PictureOptions& options)
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
+  if (renderer->GetUseDepthPeeling())
+  {
+    window->SetAlphaBitPlanes(1); // translucent surfaces
+  }
   window->SetSize(options.Size[0], options.Size[1]);
   window->AddRenderer(renderer);
   window->Render();
@@ -229,13 +236,20 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
 std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transitions,
   vtkDataObject* domain, const PictureOptions& options)
 {
+  return RenderNeutralSurface(nullptr, curves, transitions, domain, options);
+}
+
+std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
+  vtkDataObject* transitions, vtkDataObject* domain, const PictureOptions& options)
+{
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
     return "no X display (DISPLAY is unset); run under 'xvfb-run -a' or pass --no-picture";
   }
-  vtkSmartPointer<vtkPolyData> lines = MergedPolyData(curves);
-  vtkSmartPointer<vtkPolyData> points = MergedPolyData(transitions);
+  vtkSmartPointer<vtkPolyData> lines = curves ? MergedPolyData(curves) : vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkPolyData> points =
+    transitions ? MergedPolyData(transitions) : vtkSmartPointer<vtkPolyData>::New();
   double b[6];
   DataBounds(domain, b);
   const double diagonal =
@@ -270,6 +284,101 @@ std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transit
   {
     renderer->AddActor(tubeActor);
   }
+  vtkSmartPointer<vtkPolyData> surface = neutral ? MergedPolyData(neutral) : nullptr;
+  if (surface && surface->GetNumberOfCells() > 0)
+  {
+    // Color: the trace (diverging, symmetric range) unless it is negligible
+    // next to the magnitude, then the magnitude.
+    vtkDataArray* trace = surface->GetPointData()->GetArray("Trace");
+    vtkDataArray* magnitude = surface->GetPointData()->GetArray("Magnitude");
+    double tr[2] = { 0, 0 }, mg[2] = { 0, 1 };
+    if (trace)
+    {
+      trace->GetRange(tr);
+    }
+    if (magnitude)
+    {
+      magnitude->GetRange(mg);
+    }
+    const double traceScale = std::max(std::abs(tr[0]), std::abs(tr[1]));
+    const bool byTrace = trace && traceScale > 0.02 * mg[1];
+    vtkNew<vtkColorTransferFunction> colors;
+    if (byTrace)
+    {
+      colors->AddRGBPoint(-traceScale, 0.23, 0.30, 0.75);
+      colors->AddRGBPoint(0.0, 0.87, 0.87, 0.87);
+      colors->AddRGBPoint(traceScale, 0.71, 0.02, 0.15);
+    }
+    else
+    {
+      colors->AddRGBPoint(mg[0], 0.18, 0.30, 0.62);
+      colors->AddRGBPoint(0.5 * (mg[0] + mg[1]), 0.55, 0.75, 0.85);
+      colors->AddRGBPoint(mg[1], 0.98, 0.92, 0.55);
+    }
+    // Smoke-surface-like opacity: faint where the surface faces the viewer,
+    // denser towards its silhouettes (opacity per point from |n . v|, as an
+    // RGBA color so that the mapper blends it).
+    vtkDataArray* normals = surface->GetPointData()->GetNormals();
+    // The view direction of the camera set below (azimuth 30, elevation 25 from -y).
+    const double az = 30.0 * std::acos(-1.0) / 180.0, el = 25.0 * std::acos(-1.0) / 180.0;
+    const double eye[3] = { std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el) };
+    vtkNew<vtkUnsignedCharArray> rgba;
+    rgba->SetName("Colors");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(surface->GetNumberOfPoints());
+    vtkDataArray* colorBy = byTrace ? trace : magnitude;
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      double rgb[3] = { 0.8, 0.8, 0.8 };
+      if (colorBy)
+      {
+        colors->GetColor(colorBy->GetTuple1(i), rgb);
+      }
+      double facing = 0.5;
+      if (normals)
+      {
+        const double* n = normals->GetTuple3(i);
+        facing = std::abs(n[0] * eye[0] + n[1] * eye[1] + n[2] * eye[2]);
+      }
+      const double alpha = 0.18 + 0.55 * std::pow(1.0 - facing, 2.0);
+      const unsigned char c4[4] = { static_cast<unsigned char>(255 * rgb[0]),
+        static_cast<unsigned char>(255 * rgb[1]), static_cast<unsigned char>(255 * rgb[2]),
+        static_cast<unsigned char>(255 * alpha) };
+      rgba->SetTypedTuple(i, c4);
+    }
+    auto colored = vtkSmartPointer<vtkPolyData>::New();
+    colored->ShallowCopy(surface);
+    colored->GetPointData()->SetScalars(rgba);
+    vtkNew<vtkPolyDataMapper> surfaceMapper;
+    surfaceMapper->SetInputData(colored);
+    surfaceMapper->SetColorModeToDirectScalars();
+    surfaceMapper->ScalarVisibilityOn();
+    vtkNew<vtkActor> surfaceActor;
+    surfaceActor->SetMapper(surfaceMapper);
+    surfaceActor->GetProperty()->SetOpacity(0.999); // translucent pass
+    surfaceActor->GetProperty()->SetSpecular(0.2);
+    surfaceActor->GetProperty()->SetSpecularPower(15);
+    surfaceActor->ForceTranslucentOn();
+    renderer->AddActor(surfaceActor);
+    renderer->SetUseDepthPeeling(1);
+    renderer->SetMaximumNumberOfPeels(8);
+    renderer->SetOcclusionRatio(0.0);
+
+    vtkNew<vtkScalarBarActor> bar;
+    bar->SetLookupTable(colors);
+    bar->SetTitle(byTrace ? "Trace" : "Magnitude");
+    bar->SetNumberOfLabels(5);
+    bar->SetMaximumWidthInPixels(90);
+    bar->SetMaximumHeightInPixels(static_cast<int>(0.45 * options.Size[1]));
+    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar->GetPositionCoordinate()->SetValue(0.89, 0.08);
+    bar->SetWidth(0.09);
+    bar->SetHeight(0.45);
+    bar->GetTitleTextProperty()->SetFontSize(14);
+    bar->GetLabelTextProperty()->SetFontSize(12);
+    bar->UnconstrainedFontSizeOn();
+    renderer->AddViewProp(bar);
+  }
   vtkNew<vtkTextActor> title;
   title->SetInput(options.Title.c_str());
   title->GetTextProperty()->SetFontSize(20);
@@ -277,7 +386,7 @@ std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transit
   title->SetDisplayPosition(16, options.Size[1] - 36);
   renderer->AddViewProp(title);
   const char* names[4] = { "linear wedge", "linear trisector", "planar wedge", "planar trisector" };
-  for (int t = 0; t < 5; ++t)
+  for (int t = 0; t < 5 && lines->GetNumberOfPoints() > 0; ++t)
   {
     vtkNew<vtkTextActor> key;
     double rgb[3] = { 1, 1, 1 };

@@ -1,6 +1,7 @@
 /**
  * @file tsPicture.h
- * @brief The CLI's picture: a slice through the data colored by tensor mode.
+ * @brief The CLI's pictures: a slice through the data colored by tensor mode,
+ * the degenerate curves, the neutral surface with the curves.
  */
 #ifndef tsPicture_h
 #define tsPicture_h
@@ -40,6 +41,18 @@ void DataBounds(vtkDataObject* data, double bounds[6]);
  */
 std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transitions,
   vtkDataObject* domain, const PictureOptions& options);
+
+/**
+ * Renders offscreen the neutral surface @p neutral (vtkNeutralSurface's
+ * output, composite or not) semi-transparent, in the style of thesis Fig.
+ * 6.1c: opacity rising towards the silhouettes like a smoke surface, colored
+ * by "Trace" (diverging, blue contraction, red expansion), or by "Magnitude"
+ * when the trace is negligible (incompressible flows), with a color bar;
+ * with the degenerate curves @p curves and transition points @p transitions
+ * (either may be null) as in RenderDegenerateCurves; writes the PNG.
+ */
+std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
+  vtkDataObject* transitions, vtkDataObject* domain, const PictureOptions& options);
 
 } // namespace tensorscope::cli
 

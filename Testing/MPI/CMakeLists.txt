@@ -4,6 +4,8 @@
 #   MPI.RateOfStrainGhosts  RateOfStrainTensor over 2 pieces == serial at every
 #                           point, the piece boundary plane included (the
 #                           filter's extra ghost level); .pvti round trip
+#   MPI.Surfaces            Neutral/Traceless Surface over 2 pieces == serial
+#                           triangles (ghost cells skipped, no duplicates)
 find_program(TENSORSCOPE_PVBATCH NAMES pvbatch
   HINTS "${ParaView_PREFIX_PATH}/bin" "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}"
   DOC "pvbatch used by the ParaView tests")
@@ -33,6 +35,17 @@ add_test(NAME MPI.DegenerateCurves
           "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_degenerate.py")
 set_tests_properties(MPI.DegenerateCurves PROPERTIES
+  ENVIRONMENT "${_mpi_environment}"
+  LABELS "mpi;paraview"
+  TIMEOUT 600
+  PROCESSORS 2
+  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+
+add_test(NAME MPI.Surfaces
+  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_surfaces.py")
+set_tests_properties(MPI.Surfaces PROPERTIES
   ENVIRONMENT "${_mpi_environment}"
   LABELS "mpi;paraview"
   TIMEOUT 600

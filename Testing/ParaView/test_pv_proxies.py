@@ -29,6 +29,8 @@ PROXIES = {
     ("sources", "LinearTensorField"): ("Linear Tensor Field", "vtkLinearTensorFieldSource"),
     ("filters", "RateOfStrainTensor"): ("Rate Of Strain Tensor", "vtkRateOfStrainTensor"),
     ("filters", "TensorInvariants"): ("Tensor Invariants", "vtkTensorInvariants"),
+    ("filters", "NeutralSurface"): ("Neutral Surface", "vtkNeutralSurface"),
+    ("filters", "TracelessSurface"): ("Traceless Surface", "vtkTracelessSurface"),
 }
 
 pxm = servermanager.ProxyManager()
