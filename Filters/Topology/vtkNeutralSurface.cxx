@@ -49,41 +49,41 @@ struct Block
 void MergeExact(const std::vector<Vector3>& x, std::vector<vtkIdType>& merged,
   std::vector<vtkIdType>& representative)
 {
-  const vtkIdType n = static_cast<vtkIdType>(x.size());
-  std::vector<vtkIdType> order(n);
-  std::iota(order.begin(), order.end(), vtkIdType(0));
-  auto less = [&](vtkIdType a, vtkIdType b) {
-    const Vector3& p = x[a];
-    const Vector3& q = x[b];
-    if (p[0] != q[0])
+  // Sorted by value (coordinates, then index): contiguous keys sort fast.
+  struct Key
+  {
+    double X, Y, Z;
+    vtkIdType Id;
+    bool operator<(const Key& o) const
     {
-      return p[0] < q[0];
+      return X != o.X ? X < o.X : Y != o.Y ? Y < o.Y : Z != o.Z ? Z < o.Z : Id < o.Id;
     }
-    if (p[1] != q[1])
-    {
-      return p[1] < q[1];
-    }
-    if (p[2] != q[2])
-    {
-      return p[2] < q[2];
-    }
-    return a < b;
   };
-  vtkSMPTools::Sort(order.begin(), order.end(), less);
+  const vtkIdType n = static_cast<vtkIdType>(x.size());
+  std::vector<Key> keys(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      keys[i] = { x[i][0], x[i][1], x[i][2], i };
+    }
+  });
+  vtkSMPTools::Sort(keys.begin(), keys.end());
   std::vector<vtkIdType> first(n);
   for (vtkIdType i = 0; i < n;)
   {
     vtkIdType j = i + 1;
-    while (j < n && x[order[j]] == x[order[i]])
+    while (j < n && keys[j].X == keys[i].X && keys[j].Y == keys[i].Y && keys[j].Z == keys[i].Z)
     {
       ++j;
     }
     for (vtkIdType k = i; k < j; ++k)
     {
-      first[order[k]] = order[i]; // the lowest index: sorted ties by index
+      first[keys[k].Id] = keys[i].Id; // the lowest index: ties sorted by index
     }
     i = j;
   }
+  keys.clear();
+  keys.shrink_to_fit();
   merged.assign(n, -1);
   representative.clear();
   for (vtkIdType i = 0; i < n; ++i)
