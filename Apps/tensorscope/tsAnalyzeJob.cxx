@@ -806,8 +806,9 @@ int RunAnalyze(const AnalyzeOptions& o)
     if (!neutralFile.empty())
     {
       picture.FileName = (fs::path(o.OutputDirectory) / "neutral-surface.png").string();
-      picture.Title = title + ": neutral surface" + (curves ? " and degenerate curves" : "") +
-        " of the " + (velocity ? std::string("rate of strain") : "tensor '" + array.Name + "'");
+      // Short: the curves' color key shares the top right corner.
+      picture.Title = title + ": neutral surface" + (curves ? " + degenerate curves" : "") +
+        (velocity ? std::string() : " of '" + array.Name + "'");
       const std::string neutralFailure = RenderNeutralSurface(neutral->GetOutputDataObject(0),
         curves ? degenerate->GetOutputDataObject(0) : nullptr,
         curves ? degenerate->GetOutputDataObject(1) : nullptr, result, picture);

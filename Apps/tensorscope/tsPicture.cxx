@@ -410,7 +410,14 @@ std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
   camera->SetViewUp(0, 0, 1);
   camera->Azimuth(30);
   camera->Elevation(25);
-  renderer->ResetCamera(b);
+  // Without curves the view frames the surface (e.g. the small neutral
+  // pieces around a notch), else the whole domain.
+  double frame[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
+  if (lines->GetNumberOfPoints() == 0 && surface && surface->GetNumberOfCells() > 0)
+  {
+    surface->GetBounds(frame);
+  }
+  renderer->ResetCamera(frame);
   camera->Zoom(1.05);
 
   return RenderToPNG(renderer, options);
