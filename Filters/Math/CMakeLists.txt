@@ -8,6 +8,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsCurveAssembly.h
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
+    tsHyperstreamline.h
     tsSullivanVortex.h
     tsSymmetricTensor.h
     tsTensorInvariants.h)

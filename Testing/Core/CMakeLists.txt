@@ -42,7 +42,8 @@ include(GoogleTest)
 add_executable(TensorScopeCoreTests
   TestCoreTensor.cxx
   TestCoreFlows.cxx
-  TestCoreDegenerate.cxx)
+  TestCoreDegenerate.cxx
+  TestCoreHyperstreamlines.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})

@@ -1,0 +1,604 @@
+/**
+ * @file tsHyperstreamline.h
+ * @brief Hyperstreamlines: lines tangent to one eigenvector field of a 3D
+ * symmetric tensor field (thesis 6.3), and their evenly spaced placement in a
+ * volume (Jobard and Lefer's method adapted to 3D, thesis 5.5.2).
+ *
+ * VTK-free. The field is a callable `bool field(const Vector3& p, Matrix3& t)`
+ * that returns the interpolated tensor at p (false outside the domain). The
+ * lines are integrated on the interpolated tensor, not on interpolated
+ * eigenvectors: every Runge-Kutta stage decomposes the tensor at its own point.
+ *
+ * Integration: the embedded Dormand-Prince 5(4) pair with step-size control
+ * on the local error (in world units), in arc length (the direction field is
+ * unit length). Eigenvectors have no sign: every stage takes the sign closest
+ * to the tangent at the start of the step, and a step whose chord would turn
+ * back (negative dot product with that tangent) is rejected and halved, so
+ * the tangent never reverses between consecutive points.
+ *
+ * Stop criteria, each a StopReason: leaving the domain (the step is halved
+ * down to the minimum step first, so the line ends within a minimum step of
+ * the boundary), a degenerate point (the chosen eigenvalue becomes repeated:
+ * its relative eigenvalue gap, see RelativeGap(), falls below a threshold;
+ * also approached by halving), the maximum length, the maximum number of
+ * steps, the chosen eigenvalue leaving a range, and (evenly spaced placement)
+ * coming closer than a test distance to another line.
+ */
+#ifndef tsHyperstreamline_h
+#define tsHyperstreamline_h
+
+#include "tsSymmetricTensor.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace tensorscope
+{
+namespace hyperstreamline
+{
+
+/// Which eigenvector field a line follows (eigenvalues sorted l1 >= l2 >= l3).
+enum Eigenvector : int
+{
+  Major = 0,
+  Medium = 1,
+  Minor = 2
+};
+
+/// Why a line (one direction of it) ended.
+enum StopReason : int
+{
+  NotIntegrated = 0,   ///< that direction was not traced (or the seed was rejected)
+  OutOfDomain = 1,     ///< reached the boundary of the domain
+  Degenerate = 2,      ///< the chosen eigenvalue became repeated (or the tensor vanished)
+  MaximumLength = 3,   ///< reached the maximum length
+  MaximumSteps = 4,    ///< reached the maximum number of steps
+  EigenvalueRange = 5, ///< the chosen eigenvalue left the allowed range
+  TooClose = 6         ///< came closer than the test distance to another line (or itself)
+};
+
+/// Integration direction relative to the seed's eigenvector (canonical sign).
+enum Direction : int
+{
+  Forward = 0,
+  Backward = 1,
+  Both = 2
+};
+
+/**
+ * The relative gap of eigenvalue @p which of the sorted @p values: its
+ * distance to the nearest other eigenvalue (l1 - l2 for the major, l2 - l3
+ * for the minor, the smaller of both for the medium) over the deviator
+ * magnitude |A| = sqrt(sum (l_i - mean)^2). The discriminant of eq. 2.22 is
+ * the product of the three squared gaps; the gap computed here is the factor
+ * of it that vanishes exactly when the followed eigenvector becomes
+ * undefined (a major line does not care whether l2 = l3). Between 0 (repeated
+ * or zero tensor) and sqrt(3/2).
+ */
+inline double RelativeGap(const Vector3& values, int which)
+{
+  const double mean = values.sum() / 3.0;
+  const double magnitude = std::sqrt((values.array() - mean).square().sum());
+  if (!(magnitude > 0.0))
+  {
+    return 0.0;
+  }
+  const double upper = values[0] - values[1], lower = values[1] - values[2];
+  const double gap = which == Major ? upper : which == Minor ? lower : std::min(upper, lower);
+  return gap / magnitude;
+}
+
+/// Integration parameters (lengths in world units).
+struct Options
+{
+  int Field = Major;
+  double InitialStep = 0.1;
+  double MinimumStep = 1e-3;
+  double MaximumStep = 1.0;
+  /// Largest accepted local error of a step (world units).
+  double Tolerance = 1e-5;
+  /// Largest length of each direction; <= 0: unlimited.
+  double MaximumLength = 0.0;
+  int MaximumNumberOfSteps = 10000;
+  /// Stop where RelativeGap() of the followed eigenvalue is below this.
+  double DegenerateThreshold = 1e-2;
+  bool UseEigenvalueRange = false;
+  double EigenvalueRange[2] = { 0.0, 1.0 };
+  int IntegrationDirection = Both;
+};
+
+/// One point of a line: position, decomposition there, tangent (the followed
+/// eigenvector with the sign of travel along the polyline) and arc length
+/// from the seed (negative on the backward part).
+struct LinePoint
+{
+  Vector3 Position;
+  EigenDecomposition Frame;
+  Vector3 Tangent;
+  double ArcLength = 0.0;
+};
+
+/// A traced line, ordered from its backward end through the seed to its
+/// forward end.
+struct Line
+{
+  std::vector<LinePoint> Points;
+  StopReason BackwardReason = NotIntegrated;
+  StopReason ForwardReason = NotIntegrated;
+  /// False when the seed was outside the domain or degenerate.
+  bool SeedValid = false;
+  double Length() const
+  {
+    return this->Points.empty() ? 0.0 : this->Points.back().ArcLength - this->Points.front().ArcLength;
+  }
+};
+
+/**
+ * Tracer of lines in the field @p F (a callable bool(const Vector3&, Matrix3&)).
+ * Const and reentrant when the field callable is: one Tracer per thread.
+ */
+template <typename F>
+class Tracer
+{
+public:
+  /// Optional stop test: called with each new point and its signed arc length;
+  /// returns true when the line must stop there (TooClose).
+  using StopTest = std::function<bool(const Vector3&, double)>;
+
+  Tracer(F& field, const Options& options)
+    : Field(field)
+    , Opt(options)
+  {
+  }
+
+  /// Evaluates the decomposition at @p p; false outside the domain.
+  bool Sample(const Vector3& p, EigenDecomposition& frame)
+  {
+    Matrix3 t;
+    if (!this->Field(p, t))
+    {
+      return false;
+    }
+    frame = Decompose(t);
+    return true;
+  }
+
+  /// True when @p frame is usable: followed eigenvalue not repeated and in range.
+  StopReason Check(const EigenDecomposition& frame) const
+  {
+    if (!(RelativeGap(frame.Values, this->Opt.Field) >= this->Opt.DegenerateThreshold))
+    {
+      return Degenerate;
+    }
+    if (this->Opt.UseEigenvalueRange)
+    {
+      const double l = frame.Values[this->Opt.Field];
+      if (l < this->Opt.EigenvalueRange[0] || l > this->Opt.EigenvalueRange[1])
+      {
+        return EigenvalueRange;
+      }
+    }
+    return NotIntegrated; // fine
+  }
+
+  /**
+   * The whole line through @p seed. @p stop (may be empty) is consulted at
+   * every new point. Directions follow Options::IntegrationDirection; the
+   * forward direction is the seed's eigenvector with its canonical sign.
+   */
+  Line Trace(const Vector3& seed, const StopTest& stop = StopTest())
+  {
+    Line line;
+    EigenDecomposition frame;
+    if (!this->Sample(seed, frame))
+    {
+      line.BackwardReason = line.ForwardReason = OutOfDomain;
+      return line;
+    }
+    const StopReason bad = this->Check(frame);
+    if (bad != NotIntegrated)
+    {
+      line.BackwardReason = line.ForwardReason = bad;
+      return line;
+    }
+    line.SeedValid = true;
+    const Vector3 e = frame.Vectors.col(this->Opt.Field);
+    std::vector<LinePoint> backward, forward;
+    if (this->Opt.IntegrationDirection != Forward)
+    {
+      line.BackwardReason = this->Integrate(seed, frame, -e, -1.0, backward, stop);
+    }
+    if (this->Opt.IntegrationDirection != Backward)
+    {
+      line.ForwardReason = this->Integrate(seed, frame, e, 1.0, forward, stop);
+    }
+    line.Points.reserve(backward.size() + forward.size() + 1);
+    for (auto it = backward.rbegin(); it != backward.rend(); ++it)
+    {
+      it->Tangent = -it->Tangent; // along the polyline
+      line.Points.push_back(*it);
+    }
+    LinePoint start;
+    start.Position = seed;
+    start.Frame = frame;
+    start.Tangent = e;
+    start.ArcLength = 0.0;
+    line.Points.push_back(start);
+    line.Points.insert(line.Points.end(), forward.begin(), forward.end());
+    return line;
+  }
+
+  /**
+   * One direction from @p seed (decomposition @p seedFrame) starting along
+   * @p direction; appends the new points (not the seed) to @p out, arc
+   * lengths multiplied by @p sign. Dormand-Prince 5(4), first same as last.
+   */
+  StopReason Integrate(const Vector3& seed, const EigenDecomposition& /*seedFrame*/,
+    const Vector3& direction, double sign, std::vector<LinePoint>& out, const StopTest& stop)
+  {
+    // Dormand-Prince coefficients (the stage nodes c follow from the rows of a).
+    static const double a[7][6] = { { 0, 0, 0, 0, 0, 0 }, { 1.0 / 5, 0, 0, 0, 0, 0 },
+      { 3.0 / 40, 9.0 / 40, 0, 0, 0, 0 }, { 44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0 },
+      { 19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0 },
+      { 9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0 },
+      { 35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84 } };
+    // error weights: 5th-order b minus 4th-order b*
+    static const double e[7] = { 71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
+      22.0 / 525, -1.0 / 40 };
+    const Options& o = this->Opt;
+    const double hMin = std::max(o.MinimumStep, 1e-12);
+    const double hMax = std::max(o.MaximumStep, hMin);
+    double h = std::min(std::max(o.InitialStep, hMin), hMax);
+    Vector3 p = seed;
+    Vector3 k[7];
+    k[0] = direction.normalized();
+    double length = 0.0;
+    int steps = 0;
+    EigenDecomposition frames[7];
+    for (;;)
+    {
+      if (steps >= o.MaximumNumberOfSteps)
+      {
+        return MaximumSteps;
+      }
+      bool clipped = false;
+      if (o.MaximumLength > 0.0 && length + h >= o.MaximumLength)
+      {
+        h = o.MaximumLength - length;
+        clipped = true;
+        if (h <= 0.0)
+        {
+          return MaximumLength;
+        }
+      }
+      const Vector3 reference = k[0];
+      // Stages 2..7 (stage 7 at the new point gives the error and the next k1).
+      bool outside = false;
+      Vector3 next = p;
+      for (int s = 1; s < 7 && !outside; ++s)
+      {
+        Vector3 q = p;
+        for (int j = 0; j < s; ++j)
+        {
+          if (a[s][j] != 0.0)
+          {
+            q += h * a[s][j] * k[j];
+          }
+        }
+        if (s == 6)
+        {
+          next = q;
+        }
+        if (!this->Sample(q, frames[s]))
+        {
+          outside = true;
+          break;
+        }
+        Vector3 v = frames[s].Vectors.col(o.Field);
+        k[s] = v.dot(reference) < 0.0 ? Vector3(-v) : v;
+      }
+      if (outside)
+      {
+        if (h > hMin)
+        {
+          h = std::max(hMin, 0.5 * h);
+          continue;
+        }
+        return OutOfDomain;
+      }
+      Vector3 err = Vector3::Zero();
+      for (int s = 0; s < 7; ++s)
+      {
+        err += e[s] * k[s];
+      }
+      const double error = h * err.norm();
+      const bool turnsBack = (next - p).dot(reference) <= 0.0;
+      const StopReason bad = this->Check(frames[6]);
+      if ((error > o.Tolerance || turnsBack || bad != NotIntegrated) && h > hMin)
+      {
+        // Reject: shrink (on the error estimate, or halve to approach a
+        // degenerate point / a turn).
+        double factor = 0.5;
+        if (error > o.Tolerance && !turnsBack && bad == NotIntegrated)
+        {
+          factor = std::max(0.1, 0.9 * std::pow(o.Tolerance / error, 0.2));
+        }
+        h = std::max(hMin, factor * h);
+        continue;
+      }
+      if (turnsBack)
+      {
+        return Degenerate; // the direction field folds back even at the smallest step
+      }
+      if (bad != NotIntegrated)
+      {
+        return bad;
+      }
+      // Accept.
+      length += h;
+      ++steps;
+      p = next;
+      k[0] = k[6];
+      LinePoint point;
+      point.Position = p;
+      point.Frame = frames[6];
+      point.Tangent = k[6];
+      point.ArcLength = sign * length;
+      if (stop && stop(p, point.ArcLength))
+      {
+        return TooClose;
+      }
+      out.push_back(point);
+      if (clipped)
+      {
+        return MaximumLength;
+      }
+      const double grow = error > 0.0 ? 0.9 * std::pow(o.Tolerance / error, 0.2) : 5.0;
+      h = std::min(hMax, std::max(hMin, h * std::min(5.0, std::max(0.2, grow))));
+    }
+  }
+
+private:
+  F& Field;
+  Options Opt;
+};
+
+/**
+ * Uniform grid hash of line points for proximity queries (cells of a given
+ * size; unbounded, keyed by the integer cell coordinates).
+ */
+class PointHash
+{
+public:
+  explicit PointHash(double cell)
+    : Cell(cell > 0.0 ? cell : 1.0)
+  {
+  }
+
+  void Insert(const Vector3& p, int line, double arcLength)
+  {
+    this->Buckets[this->Key(this->Index(p))].push_back(static_cast<int>(this->Points.size()));
+    this->Points.push_back(p);
+    this->Lines.push_back(line);
+    this->Arcs.push_back(arcLength);
+  }
+
+  /// Calls @p visit(position, line, arcLength) for points within @p radius
+  /// (at most the cell size) of @p p until it returns true; returns whether it did.
+  template <typename V>
+  bool AnyWithin(const Vector3& p, double radius, V&& visit) const
+  {
+    const std::array<std::int64_t, 3> c = this->Index(p);
+    const double r2 = radius * radius;
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+    {
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+      {
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+        {
+          auto it = this->Buckets.find(this->Key({ { c[0] + dx, c[1] + dy, c[2] + dz } }));
+          if (it == this->Buckets.end())
+          {
+            continue;
+          }
+          for (int id : it->second)
+          {
+            if ((this->Points[id] - p).squaredNorm() < r2 &&
+              visit(this->Points[id], this->Lines[id], this->Arcs[id]))
+            {
+              return true;
+            }
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  /// Distance from @p p to the nearest stored point, if closer than the cell size.
+  double NearestDistance(const Vector3& p) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    this->AnyWithin(p, this->Cell, [&](const Vector3& q, int, double) {
+      best = std::min(best, (q - p).norm());
+      return false;
+    });
+    return best;
+  }
+
+  std::size_t Size() const { return this->Points.size(); }
+
+private:
+  std::array<std::int64_t, 3> Index(const Vector3& p) const
+  {
+    return { { static_cast<std::int64_t>(std::floor(p[0] / this->Cell)),
+      static_cast<std::int64_t>(std::floor(p[1] / this->Cell)),
+      static_cast<std::int64_t>(std::floor(p[2] / this->Cell)) } };
+  }
+  static std::uint64_t Key(const std::array<std::int64_t, 3>& c)
+  {
+    const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
+    return ((std::uint64_t(c[0]) & m) << 42) | ((std::uint64_t(c[1]) & m) << 21) |
+      (std::uint64_t(c[2]) & m);
+  }
+
+  double Cell;
+  std::unordered_map<std::uint64_t, std::vector<int>> Buckets;
+  std::vector<Vector3> Points;
+  std::vector<int> Lines;
+  std::vector<double> Arcs;
+};
+
+/// Parameters of the evenly spaced placement.
+struct SeedingOptions
+{
+  /// d_sep: the distance between neighbouring lines (world units).
+  double Separation = 0.1;
+  /// d_test / d_sep: a line stops when closer than d_test to another line.
+  double TestRatio = 0.5;
+  /// Bounds (xmin xmax ymin ymax zmin zmax) of the domain, for the lattice
+  /// of fallback seeds that fills regions the candidates did not reach.
+  double Bounds[6] = { 0, 1, 0, 1, 0, 1 };
+  /// Lines shorter than this are discarded (world units).
+  double MinimumLength = 0.0;
+};
+
+/**
+ * Evenly spaced hyperstreamlines in a volume: Jobard and Lefer's method
+ * (1997) adapted to 3D (thesis 5.5.2). Sequential by nature (each line
+ * depends on all lines before it), hence deterministic.
+ *
+ * A uniform grid hash (cells of d_sep) holds the points of the lines traced
+ * so far. A line stops when it comes closer than d_test to another line, or
+ * to a part of itself more than 3 d_sep of arc length away (closed loops).
+ * Lines are processed first in first out: from every point of a line, four
+ * candidate seeds at distance d_sep along plus and minus the two other
+ * eigenvectors are tried; a candidate at least d_sep (up to 1 %) from every
+ * line starts a new line. When the queue runs dry, a lattice of spacing
+ * d_sep over the bounds supplies further candidates (regions that no
+ * candidate reached, e.g. behind degenerate curves), so that no gap wider
+ * than about 2 d_sep remains. @p initialSeeds are tried first (the centre of
+ * the bounds when empty).
+ */
+template <typename F>
+std::vector<Line> EvenlySpacedLines(Tracer<F>& tracer, const SeedingOptions& seeding,
+  const std::vector<Vector3>& initialSeeds, int field,
+  const std::function<bool()>& abort = std::function<bool()>())
+{
+  std::vector<Line> lines;
+  const double dsep = seeding.Separation;
+  const double dtest = seeding.TestRatio * dsep;
+  PointHash hash(dsep);
+  const double loopWindow = 3.0 * dsep;
+  auto isFree = [&](const Vector3& candidate) {
+    return !hash.AnyWithin(candidate, 0.99 * dsep, [](const Vector3&, int, double) { return true; });
+  };
+  // Trace one line from a seed; keep it when long enough.
+  auto tryLine = [&](const Vector3& seed) -> bool {
+    if (!isFree(seed))
+    {
+      return false;
+    }
+    PointHash own(dsep);
+    own.Insert(seed, 0, 0.0);
+    auto stop = [&](const Vector3& p, double s) {
+      if (hash.AnyWithin(p, dtest, [](const Vector3&, int, double) { return true; }))
+      {
+        return true;
+      }
+      if (own.AnyWithin(p, dtest,
+            [&](const Vector3&, int, double arc) { return std::abs(arc - s) > loopWindow; }))
+      {
+        return true;
+      }
+      own.Insert(p, 0, s);
+      return false;
+    };
+    Line line = tracer.Trace(seed, stop);
+    if (!line.SeedValid || line.Points.size() < 2 || line.Length() < seeding.MinimumLength)
+    {
+      return false;
+    }
+    const int id = static_cast<int>(lines.size());
+    for (const LinePoint& q : line.Points)
+    {
+      hash.Insert(q.Position, id, q.ArcLength);
+    }
+    lines.push_back(std::move(line));
+    return true;
+  };
+  const int other1 = field == Major ? Medium : Major;
+  const int other2 = field == Minor ? Medium : Minor;
+  std::size_t processed = 0;
+  auto drain = [&]() {
+    while (processed < lines.size())
+    {
+      if (abort && abort())
+      {
+        return false;
+      }
+      // Copy: tryLine appends to lines (and may reallocate).
+      const std::vector<LinePoint> points = lines[processed].Points;
+      ++processed;
+      for (const LinePoint& q : points)
+      {
+        for (int axis : { other1, other2 })
+        {
+          for (double side : { 1.0, -1.0 })
+          {
+            tryLine(q.Position + side * dsep * q.Frame.Vectors.col(axis));
+          }
+        }
+      }
+    }
+    return true;
+  };
+  std::vector<Vector3> seeds = initialSeeds;
+  const double* b = seeding.Bounds;
+  if (seeds.empty())
+  {
+    seeds.emplace_back(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+  }
+  for (const Vector3& s : seeds)
+  {
+    tryLine(s);
+    if (!drain())
+    {
+      return lines;
+    }
+  }
+  // Fallback lattice (cell centres of spacing d_sep).
+  int n[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    n[i] = std::max(1, static_cast<int>(std::floor((b[2 * i + 1] - b[2 * i]) / dsep)));
+  }
+  for (int kz = 0; kz < n[2]; ++kz)
+  {
+    for (int ky = 0; ky < n[1]; ++ky)
+    {
+      for (int kx = 0; kx < n[0]; ++kx)
+      {
+        const Vector3 s(b[0] + (b[1] - b[0]) * (kx + 0.5) / n[0],
+          b[2] + (b[3] - b[2]) * (ky + 0.5) / n[1], b[4] + (b[5] - b[4]) * (kz + 0.5) / n[2]);
+        if (tryLine(s) && !drain())
+        {
+          return lines;
+        }
+      }
+    }
+  }
+  return lines;
+}
+
+} // namespace hyperstreamline
+} // namespace tensorscope
+
+#endif

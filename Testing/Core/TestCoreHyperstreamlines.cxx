@@ -1,0 +1,418 @@
+// Unit tests of tsHyperstreamline.h: the Dormand-Prince tracer on fields with
+// known eigenvector lines, sign alignment, the stop criteria and the evenly
+// spaced placement (Jobard-Lefer in 3D) on slabs.
+#include "tsHyperstreamline.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace ts = tensorscope;
+namespace hs = tensorscope::hyperstreamline;
+using ts::Matrix3;
+using ts::Vector3;
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+/// Major eigenvector field circular around the z axis: T = v v^T + c e_z e_z^T
+/// with v = (-y, x, 0): eigenvalues r^2 (tangential), c (axial), 0 (radial).
+struct CircularField
+{
+  double C = 0.25;
+  bool operator()(const Vector3& p, Matrix3& t) const
+  {
+    const Vector3 v(-p[1], p[0], 0.0);
+    t = v * v.transpose();
+    t(2, 2) += this->C;
+    return std::abs(p[0]) <= 2.0 && std::abs(p[1]) <= 2.0 && std::abs(p[2]) <= 1.0;
+  }
+};
+
+/// A field in a box whose major eigenvector n(p) = (cos a, sin a, 0) turns
+/// with a = 2x + y: curved lines in every z plane.
+struct TurningField
+{
+  bool operator()(const Vector3& p, Matrix3& t) const
+  {
+    const double a = 2.0 * p[0] + p[1];
+    const Vector3 n(std::cos(a), std::sin(a), 0.0);
+    const Vector3 m(-n[1], n[0], 0.0);
+    t = 3.0 * n * n.transpose() + 2.0 * m * m.transpose();
+    t(2, 2) += 1.0;
+    return p.cwiseAbs().maxCoeff() <= 1.0;
+  }
+};
+
+/// The default field of vtkLinearTensorFieldSource on [-0.5, 0.5]^3:
+/// T = [[x, y, 0], [y, -x, 0], [0, 0, 1]], linear degenerate on the z axis.
+struct LinearField
+{
+  bool operator()(const Vector3& p, Matrix3& t) const
+  {
+    t << p[0], p[1], 0.0, p[1], -p[0], 0.0, 0.0, 0.0, 1.0;
+    return p.cwiseAbs().maxCoeff() <= 0.5;
+  }
+};
+
+/// A slab [0, 2] x [0, 2] x [0, 0.6]; the major eigenvector turns with z
+/// (angle k z) in the xy plane, the minor is e_z.
+struct SlabField
+{
+  double K = 0.0;
+  bool operator()(const Vector3& p, Matrix3& t) const
+  {
+    const double a = this->K * p[2];
+    const Vector3 n(std::cos(a), std::sin(a), 0.0);
+    const Vector3 m(-n[1], n[0], 0.0);
+    t = 3.0 * n * n.transpose() + 2.0 * m * m.transpose();
+    t(2, 2) += 1.0;
+    return p[0] >= 0.0 && p[0] <= 2.0 && p[1] >= 0.0 && p[1] <= 2.0 && p[2] >= 0.0 && p[2] <= 0.6;
+  }
+};
+
+double SegmentDistance(const Vector3& p, const Vector3& a, const Vector3& b)
+{
+  const Vector3 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+/// Distance from @p p to the polyline @p line.
+double LineDistance(const Vector3& p, const hs::Line& line)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.Points.size(); ++i)
+  {
+    best = std::min(best, SegmentDistance(p, line.Points[i].Position, line.Points[i + 1].Position));
+  }
+  if (line.Points.size() == 1)
+  {
+    best = (p - line.Points[0].Position).norm();
+  }
+  return best;
+}
+
+void ExpectNoReversal(const hs::Line& line)
+{
+  for (std::size_t i = 1; i < line.Points.size(); ++i)
+  {
+    const Vector3 chord = line.Points[i].Position - line.Points[i - 1].Position;
+    ASSERT_GT(line.Points[i].Tangent.dot(line.Points[i - 1].Tangent), 0.0) << "tangent flip at " << i;
+    ASSERT_GT(chord.dot(line.Points[i].Tangent), 0.0) << "chord against tangent at " << i;
+    ASSERT_GT(chord.dot(line.Points[i - 1].Tangent), 0.0) << "chord against tangent at " << i;
+  }
+}
+} // namespace
+
+TEST(Hyperstreamline, RelativeGap)
+{
+  EXPECT_DOUBLE_EQ(hs::RelativeGap(Vector3(1, 1, 1), hs::Major), 0.0);
+  EXPECT_DOUBLE_EQ(hs::RelativeGap(Vector3(0, 0, 0), hs::Minor), 0.0);
+  EXPECT_DOUBLE_EQ(hs::RelativeGap(Vector3(2, -1, -1), hs::Minor), 0.0);
+  EXPECT_NEAR(hs::RelativeGap(Vector3(2, -1, -1), hs::Major), 3.0 / std::sqrt(6.0), 1e-15);
+  EXPECT_DOUBLE_EQ(hs::RelativeGap(Vector3(2, -1, -1), hs::Medium), 0.0);
+  EXPECT_NEAR(hs::RelativeGap(Vector3(1, 0, -1), hs::Medium), 1.0 / std::sqrt(2.0), 1e-15);
+}
+
+TEST(Hyperstreamline, CircularFieldFullRevolution)
+{
+  // Cell size h = 0.05: steps from 0.5 h, error per step <= 1e-7 h.
+  const double h = 0.05;
+  CircularField field;
+  hs::Options o;
+  o.Field = hs::Major;
+  o.InitialStep = 0.5 * h;
+  o.MinimumStep = 1e-3 * h;
+  o.MaximumStep = 2.0 * h;
+  o.Tolerance = 1e-7 * h;
+  o.IntegrationDirection = hs::Forward;
+  for (double radius : { 0.7, 1.0, 1.5 })
+  {
+    o.MaximumLength = 2.0 * Pi * radius;
+    hs::Tracer<CircularField> tracer(field, o);
+    const hs::Line line = tracer.Trace(Vector3(radius, 0.0, 0.25));
+    ASSERT_TRUE(line.SeedValid);
+    EXPECT_EQ(line.ForwardReason, hs::MaximumLength);
+    EXPECT_EQ(line.BackwardReason, hs::NotIntegrated);
+    ASSERT_GT(line.Points.size(), 20u);
+    double worst = 0.0, worstZ = 0.0;
+    for (const hs::LinePoint& q : line.Points)
+    {
+      worst = std::max(worst, std::abs(std::hypot(q.Position[0], q.Position[1]) - radius));
+      worstZ = std::max(worstZ, std::abs(q.Position[2] - 0.25));
+      // the stored frame is the decomposition there: the tangent is the major
+      EXPECT_NEAR(std::abs(q.Tangent.dot(q.Frame.Vectors.col(0))), 1.0, 1e-12);
+    }
+    EXPECT_LE(worst, 1e-3 * h) << "radius " << radius;
+    EXPECT_LE(worstZ, 1e-12);
+    // A full revolution ends where it started.
+    EXPECT_LE((line.Points.back().Position - line.Points.front().Position).norm(), 1e-3 * h);
+    EXPECT_NEAR(line.Length(), 2.0 * Pi * radius, 1e-9);
+    ExpectNoReversal(line);
+  }
+}
+
+TEST(Hyperstreamline, BothDirectionsAndOrder)
+{
+  CircularField field;
+  hs::Options o;
+  o.InitialStep = 0.01;
+  o.MaximumStep = 0.05;
+  o.Tolerance = 1e-8;
+  o.MaximumLength = 1.0;
+  hs::Tracer<CircularField> tracer(field, o);
+  const hs::Line line = tracer.Trace(Vector3(1.0, 0.0, 0.0));
+  ASSERT_TRUE(line.SeedValid);
+  EXPECT_EQ(line.ForwardReason, hs::MaximumLength);
+  EXPECT_EQ(line.BackwardReason, hs::MaximumLength);
+  EXPECT_NEAR(line.Length(), 2.0, 1e-9);
+  // arc length increases along the polyline, through 0 at the seed
+  for (std::size_t i = 1; i < line.Points.size(); ++i)
+  {
+    EXPECT_GT(line.Points[i].ArcLength, line.Points[i - 1].ArcLength);
+  }
+  ExpectNoReversal(line);
+}
+
+TEST(Hyperstreamline, NoSignFlips)
+{
+  TurningField field;
+  hs::Options o;
+  o.InitialStep = 0.05;
+  o.MaximumStep = 0.2; // large steps: stages see strongly turned eigenvectors
+  o.Tolerance = 1e-4;
+  for (int f : { hs::Major, hs::Medium })
+  {
+    o.Field = f;
+    hs::Tracer<TurningField> tracer(field, o);
+    for (double y = -0.8; y <= 0.8; y += 0.4)
+    {
+      const hs::Line line = tracer.Trace(Vector3(0.1, y, 0.3));
+      ASSERT_TRUE(line.SeedValid);
+      EXPECT_EQ(line.ForwardReason, hs::OutOfDomain);
+      EXPECT_EQ(line.BackwardReason, hs::OutOfDomain);
+      ExpectNoReversal(line);
+      // Stays tangent to the chosen eigenvector field (up to the tolerance).
+      for (const hs::LinePoint& q : line.Points)
+      {
+        const double a = 2.0 * q.Position[0] + q.Position[1];
+        const Vector3 n = f == hs::Major ? Vector3(std::cos(a), std::sin(a), 0.0)
+                                         : Vector3(-std::sin(a), std::cos(a), 0.0);
+        EXPECT_NEAR(std::abs(q.Tangent.dot(n)), 1.0, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(Hyperstreamline, StopsAtBoundary)
+{
+  LinearField field;
+  hs::Options o;
+  o.Field = hs::Major; // e_z everywhere: straight up and down
+  o.MinimumStep = 1e-4;
+  hs::Tracer<LinearField> tracer(field, o);
+  const hs::Line line = tracer.Trace(Vector3(0.2, 0.1, 0.0));
+  EXPECT_EQ(line.ForwardReason, hs::OutOfDomain);
+  EXPECT_EQ(line.BackwardReason, hs::OutOfDomain);
+  EXPECT_NEAR(line.Points.front().Position[2], -0.5, 1e-4);
+  EXPECT_NEAR(line.Points.back().Position[2], 0.5, 1e-4);
+}
+
+TEST(Hyperstreamline, StopsAtDegenerateCurve)
+{
+  // Medium eigenvector of the linear field: along +-e_x on the positive x
+  // axis (radial), so lines from there run into the degenerate z axis.
+  LinearField field;
+  hs::Options o;
+  o.Field = hs::Medium;
+  o.InitialStep = 0.05;
+  o.MinimumStep = 1e-4;
+  o.MaximumStep = 0.1;
+  o.Tolerance = 1e-6;
+  hs::Tracer<LinearField> tracer(field, o);
+  const double cell = 0.1; // the 11^3 grid of vtkLinearTensorFieldSource
+  for (double z : { -0.3, 0.0, 0.4 })
+  {
+    const hs::Line line = tracer.Trace(Vector3(0.3, 0.0, z));
+    ASSERT_TRUE(line.SeedValid);
+    const bool backwardIn = line.Points.front().Position[0] < 0.3;
+    const hs::LinePoint& inner = backwardIn ? line.Points.front() : line.Points.back();
+    const hs::StopReason innerReason = backwardIn ? line.BackwardReason : line.ForwardReason;
+    EXPECT_EQ(innerReason, hs::Degenerate);
+    EXPECT_LE(std::hypot(inner.Position[0], inner.Position[1]), cell);
+    EXPECT_NEAR(inner.Position[2], z, 1e-12);
+    ExpectNoReversal(line);
+  }
+  // A seed on the axis itself is rejected as degenerate.
+  const hs::Line onAxis = tracer.Trace(Vector3(0.0, 0.0, 0.1));
+  EXPECT_FALSE(onAxis.SeedValid);
+  EXPECT_EQ(onAxis.ForwardReason, hs::Degenerate);
+}
+
+TEST(Hyperstreamline, BadSeedsAndZeroTensors)
+{
+  LinearField field;
+  hs::Options o;
+  hs::Tracer<LinearField> tracer(field, o);
+  const hs::Line outside = tracer.Trace(Vector3(2.0, 0.0, 0.0));
+  EXPECT_FALSE(outside.SeedValid);
+  EXPECT_TRUE(outside.Points.empty());
+  EXPECT_EQ(outside.ForwardReason, hs::OutOfDomain);
+  auto zero = [](const Vector3&, Matrix3& t) {
+    t.setZero();
+    return true;
+  };
+  hs::Tracer<decltype(zero)> zeroTracer(zero, o);
+  const hs::Line z = zeroTracer.Trace(Vector3(0.0, 0.0, 0.0));
+  EXPECT_FALSE(z.SeedValid);
+  EXPECT_EQ(z.ForwardReason, hs::Degenerate);
+  // A field that becomes zero halfway: the line stops (degenerate) before.
+  auto half = [](const Vector3& p, Matrix3& t) {
+    t.setZero();
+    if (p[0] < 0.5)
+    {
+      t.diagonal() << 3.0, 2.0, 1.0;
+    }
+    return std::abs(p[0]) <= 1.0;
+  };
+  hs::Tracer<decltype(half)> halfTracer(half, o);
+  const hs::Line hl = halfTracer.Trace(Vector3(0.0, 0.0, 0.0));
+  EXPECT_EQ(hl.ForwardReason, hs::Degenerate);
+  EXPECT_EQ(hl.BackwardReason, hs::OutOfDomain);
+  EXPECT_LT(hl.Points.back().Position[0], 0.5);
+  EXPECT_GT(hl.Points.back().Position[0], 0.49);
+}
+
+TEST(Hyperstreamline, EigenvalueRangeAndLimits)
+{
+  // The medium eigenvalue of the linear field is r: stop where r > 0.2.
+  LinearField field;
+  hs::Options o;
+  o.Field = hs::Medium;
+  o.UseEigenvalueRange = true;
+  o.EigenvalueRange[0] = 0.05;
+  o.EigenvalueRange[1] = 0.2;
+  o.MinimumStep = 1e-5;
+  hs::Tracer<LinearField> tracer(field, o);
+  const hs::Line line = tracer.Trace(Vector3(0.1, 0.0, 0.0));
+  EXPECT_EQ(line.ForwardReason, hs::EigenvalueRange);
+  EXPECT_EQ(line.BackwardReason, hs::EigenvalueRange);
+  EXPECT_NEAR(line.Points.front().Frame.Values[1], 0.05, 1e-3);
+  EXPECT_NEAR(line.Points.back().Frame.Values[1], 0.2, 1e-3);
+  o.UseEigenvalueRange = false;
+  o.MaximumNumberOfSteps = 3;
+  o.MaximumStep = 0.01;
+  o.InitialStep = 0.01;
+  hs::Tracer<LinearField> limited(field, o);
+  const hs::Line few = limited.Trace(Vector3(0.1, 0.0, 0.0));
+  EXPECT_EQ(few.ForwardReason, hs::MaximumSteps);
+  EXPECT_EQ(few.Points.size(), 7u);
+}
+
+namespace
+{
+/// Minimum distance between different lines and the largest distance from a
+/// probe point of the slab interior to the nearest line.
+void SlabStatistics(const std::vector<hs::Line>& lines, double& minSeparation, double& maxGap)
+{
+  minSeparation = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    for (std::size_t j = 0; j < lines.size(); ++j)
+    {
+      if (i == j)
+      {
+        continue;
+      }
+      for (const hs::LinePoint& q : lines[i].Points)
+      {
+        minSeparation = std::min(minSeparation, LineDistance(q.Position, lines[j]));
+      }
+    }
+  }
+  maxGap = 0.0;
+  for (double z = 0.05; z < 0.6; z += 0.1)
+  {
+    for (double y = 0.05; y < 2.0; y += 0.1)
+    {
+      for (double x = 0.05; x < 2.0; x += 0.1)
+      {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const hs::Line& line : lines)
+        {
+          nearest = std::min(nearest, LineDistance(Vector3(x, y, z), line));
+        }
+        maxGap = std::max(maxGap, 2.0 * nearest); // diameter of the empty ball
+      }
+    }
+  }
+}
+} // namespace
+
+TEST(Hyperstreamline, EvenlySpacedSlab)
+{
+  for (double k : { 0.0, 2.0 })
+  {
+    SlabField field;
+    field.K = k;
+    hs::Options o;
+    o.InitialStep = 0.05;
+    o.MaximumStep = 0.05; // at most d_test / 2
+    o.MinimumStep = 1e-4;
+    o.Tolerance = 1e-6;
+    hs::Tracer<SlabField> tracer(field, o);
+    hs::SeedingOptions seeding;
+    seeding.Separation = 0.2;
+    seeding.TestRatio = 0.5;
+    const double bounds[6] = { 0, 2, 0, 2, 0, 0.6 };
+    std::copy(bounds, bounds + 6, seeding.Bounds);
+    const std::vector<hs::Line> lines =
+      hs::EvenlySpacedLines(tracer, seeding, std::vector<Vector3>(), hs::Major);
+    ASSERT_GT(lines.size(), 10u);
+    double minSeparation = 0.0, maxGap = 0.0;
+    SlabStatistics(lines, minSeparation, maxGap);
+    EXPECT_GE(minSeparation, 0.5 * seeding.Separation) << "k " << k;
+    EXPECT_LE(maxGap, 2.0 * seeding.Separation) << "k " << k;
+    for (const hs::Line& line : lines)
+    {
+      ExpectNoReversal(line);
+    }
+    // Deterministic.
+    const std::vector<hs::Line> again =
+      hs::EvenlySpacedLines(tracer, seeding, std::vector<Vector3>(), hs::Major);
+    ASSERT_EQ(again.size(), lines.size());
+    for (std::size_t i = 0; i < lines.size(); ++i)
+    {
+      ASSERT_EQ(again[i].Points.size(), lines[i].Points.size());
+      EXPECT_EQ(again[i].Points.back().Position, lines[i].Points.back().Position);
+    }
+  }
+}
+
+TEST(Hyperstreamline, EvenlySpacedClosedLoops)
+{
+  // Circular lines: every loop closes on itself (TooClose) instead of
+  // winding around forever.
+  CircularField field;
+  hs::Options o;
+  o.InitialStep = 0.05;
+  o.MaximumStep = 0.1;
+  o.Tolerance = 1e-6;
+  o.MaximumNumberOfSteps = 100000;
+  hs::Tracer<CircularField> tracer(field, o);
+  hs::SeedingOptions seeding;
+  seeding.Separation = 0.25;
+  const double bounds[6] = { -1.5, 1.5, -1.5, 1.5, -0.25, 0.25 };
+  std::copy(bounds, bounds + 6, seeding.Bounds);
+  const std::vector<hs::Line> lines =
+    hs::EvenlySpacedLines(tracer, seeding, { Vector3(1.0, 0.0, 0.0) }, hs::Major);
+  ASSERT_GT(lines.size(), 3u);
+  EXPECT_EQ(lines[0].ForwardReason, hs::TooClose);
+  EXPECT_LT(lines[0].Length(), 2.0 * Pi * 1.0 + 0.25);
+}
