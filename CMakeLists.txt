@@ -72,7 +72,7 @@ vtk_module_find_modules(_tensorscope_module_files "${CMAKE_CURRENT_SOURCE_DIR}/F
 vtk_module_scan(
   MODULE_FILES        ${_tensorscope_module_files}
   REQUEST_MODULES     TensorScope::Math TensorScope::FiltersCore TensorScope::FiltersSources
-                      TensorScope::FiltersTopology
+                      TensorScope::FiltersTopology TensorScope::FiltersStreamlines
   PROVIDES_MODULES    TENSORSCOPE_MODULES
   WANT_BY_DEFAULT     ON
   ENABLE_TESTS        OFF

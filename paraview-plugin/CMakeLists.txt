@@ -4,4 +4,5 @@ paraview_add_plugin(TensorScope
   VERSION            "${PROJECT_VERSION}"
   MODULES            TensorScope::FiltersCore TensorScope::FiltersSources
                      TensorScope::FiltersTopology
+                     TensorScope::FiltersStreamlines
   SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml)

@@ -5,9 +5,11 @@ add_executable(TensorScopeFilterTests
   TestTensorInvariants.cxx
   TestBadInput.cxx
   TestComposite.cxx
-  TestDegenerateCurves.cxx)
+  TestDegenerateCurves.cxx
+  TestHyperstreamlines.cxx)
 target_link_libraries(TensorScopeFilterTests PRIVATE
-  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology TensorScope::Math
+  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology TensorScope::FiltersStreamlines
+  TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral
   GTest::gtest GTest::gtest_main)

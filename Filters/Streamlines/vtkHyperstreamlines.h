@@ -1,0 +1,231 @@
+/**
+ * @class   vtkHyperstreamlines
+ * @brief   lines tangent to the major, medium or minor eigenvector field of a 3D tensor field
+ *
+ * vtkHyperstreamlines traces hyperstreamlines (thesis 6.3): curves tangent to
+ * one eigenvector field (EigenvectorField: MAJOR, MEDIUM or MINOR; eigenvalues
+ * sorted l1 >= l2 >= l3) of a symmetric tensor field given as a 9- or
+ * 6-component point array (6: ParaView's XX, YY, ZZ, XY, YZ, XZ) on any
+ * vtkDataSet with 3D cells (SetInputArrayToProcess(0, ...); default the
+ * active point tensors, else the first 9- or 6-component point array).
+ *
+ * Integration (tsHyperstreamline.h): the embedded Dormand-Prince 5(4)
+ * Runge-Kutta pair with error control, in arc length, on the interpolated
+ * tensor (each stage decomposes the tensor interpolated at its point;
+ * trilinear on vtkImageData, the cells' own interpolation elsewhere, cells
+ * found with a vtkStaticCellLocator). Eigenvectors have no sign: every stage
+ * takes the sign closest to the current tangent, and the tangent never
+ * reverses between consecutive points. Lengths (StepSize, MinimumStep,
+ * MaximumStep, Tolerance) are in units of the mean cell size (field data
+ * "CellSize" of the output). A line ends at the boundary, at a degenerate
+ * point (the relative gap of the followed eigenvalue to its nearest
+ * neighbour, over the deviator magnitude, below DegenerateThreshold: the
+ * factor of the discriminant of eq. 2.22 that vanishes when that eigenvalue
+ * is repeated; zero tensors are degenerate), at MaximumLength, after
+ * MaximumNumberOfSteps, when the eigenvalue leaves EigenvalueRange (with
+ * UseEigenvalueRange on), or, with evenly spaced seeding, closer than the test
+ * distance to another line.
+ *
+ * Seeds (SeedingMode): SOURCE, the points of a data set on input port 1
+ * (SetSourceConnection), traced in parallel with vtkSMPTools, output in seed
+ * order and bit-identical for any number of threads; or EVENLY_SPACED, the
+ * method of Jobard and Lefer adapted to volumes (thesis 5.5.2): lines at
+ * SeparationDistance from each other, candidates at that distance along the
+ * two other eigenvectors of the lines already traced, a line stopping closer
+ * than TestDistanceRatio x SeparationDistance to another. Evenly spaced
+ * placement is sequential (each line depends on all before it); the points of
+ * a connected source are its first seeds (else the centre of the bounds).
+ *
+ * Output: one polyline per line (ordered from its backward to its forward
+ * end), point data "Eigenvalues" (l1, l2, l3), "Tangent" (the followed
+ * eigenvector, oriented along the polyline), "TransverseEigenvector1" and
+ * "TransverseEigenvector2" (the two other eigenvectors, in the order major,
+ * medium, minor, with signs continuous along the line and (Tangent, T1, T2) a
+ * right-handed frame: the cross-sections of vtkHyperstreamlineTubes),
+ * "TransverseEigenvalues" (their eigenvalues), "ArcLength" (signed, 0 at the
+ * seed); cell data "SeedId", "EigenvectorField" (0 major, 1 medium, 2 minor),
+ * "StopReasonBackward", "StopReasonForward" (StopReasons values) and
+ * "Length"; field data "EigenvectorField", "CellSize", "SeparationDistance"
+ * and "RejectedSeeds" (seeds outside the domain or degenerate). Composite
+ * input is processed block by block.
+ *
+ * @warning Bad input (no tensor array, a wrong component count, cell data,
+ * NaN/Inf tensors, a tensor field that is zero everywhere, an empty or 2D data
+ * set, source seeding without a source, or no seed inside the domain) is
+ * rejected with an error and an empty output.
+ *
+ * @sa vtkHyperstreamlineTubes vtkTensorInvariants vtkDegenerateCurves
+ */
+#ifndef vtkHyperstreamlines_h
+#define vtkHyperstreamlines_h
+
+#include "TensorScopeFiltersStreamlinesModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class TENSORSCOPEFILTERSSTREAMLINES_EXPORT vtkHyperstreamlines : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkHyperstreamlines* New();
+  vtkTypeMacro(vtkHyperstreamlines, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum EigenvectorFields
+  {
+    MAJOR = 0,
+    MEDIUM = 1,
+    MINOR = 2
+  };
+  enum SeedingModes
+  {
+    SOURCE = 0,
+    EVENLY_SPACED = 1
+  };
+  enum IntegrationDirections
+  {
+    FORWARD = 0,
+    BACKWARD = 1,
+    BOTH = 2
+  };
+  /// Values of the "StopReasonBackward" / "StopReasonForward" cell arrays.
+  enum StopReasons
+  {
+    NOT_INTEGRATED = 0,
+    OUT_OF_DOMAIN = 1,
+    DEGENERATE = 2,
+    MAXIMUM_LENGTH = 3,
+    MAXIMUM_STEPS = 4,
+    EIGENVALUE_RANGE = 5,
+    TOO_CLOSE = 6
+  };
+
+  /// The seeds (points of any data set) for SeedingMode SOURCE.
+  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSourceData(vtkDataObject* seeds) { this->SetInputData(1, seeds); }
+
+  ///@{
+  /** The eigenvector field followed: MAJOR (default), MEDIUM or MINOR. */
+  vtkSetClampMacro(EigenvectorField, int, MAJOR, MINOR);
+  vtkGetMacro(EigenvectorField, int);
+  void SetEigenvectorFieldToMajor() { this->SetEigenvectorField(MAJOR); }
+  void SetEigenvectorFieldToMedium() { this->SetEigenvectorField(MEDIUM); }
+  void SetEigenvectorFieldToMinor() { this->SetEigenvectorField(MINOR); }
+  ///@}
+
+  ///@{
+  /** SOURCE (the points of input 1) or EVENLY_SPACED (default). */
+  vtkSetClampMacro(SeedingMode, int, SOURCE, EVENLY_SPACED);
+  vtkGetMacro(SeedingMode, int);
+  void SetSeedingModeToSource() { this->SetSeedingMode(SOURCE); }
+  void SetSeedingModeToEvenlySpaced() { this->SetSeedingMode(EVENLY_SPACED); }
+  ///@}
+
+  ///@{
+  /**
+   * d_sep of evenly spaced seeding, in world units; 0 (the default) means
+   * 1/20 of the input's bounding-box diagonal.
+   */
+  vtkSetClampMacro(SeparationDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SeparationDistance, double);
+  ///@}
+
+  ///@{
+  /** d_test / d_sep of evenly spaced seeding, in (0, 1]. Default 0.5. */
+  vtkSetClampMacro(TestDistanceRatio, double, 0.01, 1.0);
+  vtkGetMacro(TestDistanceRatio, double);
+  ///@}
+
+  ///@{
+  /** Initial step, in cell sizes. Default 0.5. */
+  vtkSetClampMacro(StepSize, double, 1e-6, VTK_DOUBLE_MAX);
+  vtkGetMacro(StepSize, double);
+  ///@}
+
+  ///@{
+  /** Smallest step, in cell sizes (lines end within it of the boundary). Default 0.01. */
+  vtkSetClampMacro(MinimumStep, double, 1e-9, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest step, in cell sizes. Default 1. Evenly spaced seeding also caps
+   * it at half the test distance.
+   */
+  vtkSetClampMacro(MaximumStep, double, 1e-9, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumStep, double);
+  ///@}
+
+  ///@{
+  /** Largest local error of a step, in cell sizes. Default 1e-4. */
+  vtkSetClampMacro(Tolerance, double, 1e-14, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /** Largest length of each direction of a line, in world units; 0 (default): unlimited. */
+  vtkSetClampMacro(MaximumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumLength, double);
+  ///@}
+
+  ///@{
+  /** Largest number of steps of each direction of a line. Default 10000. */
+  vtkSetClampMacro(MaximumNumberOfSteps, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Lines stop where the gap between the followed eigenvalue and its nearest
+   * neighbour, over the deviator magnitude, is below this. Default 0.01.
+   */
+  vtkSetClampMacro(DegenerateThreshold, double, 0.0, 1.0);
+  vtkGetMacro(DegenerateThreshold, double);
+  ///@}
+
+  ///@{
+  /** Stop lines where the followed eigenvalue leaves EigenvalueRange. Default off. */
+  vtkSetMacro(UseEigenvalueRange, bool);
+  vtkGetMacro(UseEigenvalueRange, bool);
+  vtkBooleanMacro(UseEigenvalueRange, bool);
+  ///@}
+
+  ///@{
+  /** The allowed range of the followed eigenvalue. Default [0, 1]. */
+  vtkSetVector2Macro(EigenvalueRange, double);
+  vtkGetVector2Macro(EigenvalueRange, double);
+  ///@}
+
+  ///@{
+  /** FORWARD, BACKWARD or BOTH (default) from each seed. */
+  vtkSetClampMacro(IntegrationDirection, int, FORWARD, BOTH);
+  vtkGetMacro(IntegrationDirection, int);
+  ///@}
+
+protected:
+  vtkHyperstreamlines();
+  ~vtkHyperstreamlines() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int EigenvectorField = MAJOR;
+  int SeedingMode = EVENLY_SPACED;
+  double SeparationDistance = 0.0;
+  double TestDistanceRatio = 0.5;
+  double StepSize = 0.5;
+  double MinimumStep = 0.01;
+  double MaximumStep = 1.0;
+  double Tolerance = 1e-4;
+  double MaximumLength = 0.0;
+  int MaximumNumberOfSteps = 10000;
+  double DegenerateThreshold = 0.01;
+  bool UseEigenvalueRange = false;
+  double EigenvalueRange[2] = { 0.0, 1.0 };
+  int IntegrationDirection = BOTH;
+
+private:
+  vtkHyperstreamlines(const vtkHyperstreamlines&) = delete;
+  void operator=(const vtkHyperstreamlines&) = delete;
+};
+
+#endif
