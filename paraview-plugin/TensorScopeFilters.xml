@@ -392,5 +392,350 @@
       </Hints>
     </SourceProxy>
 
+    <!-- ================================================================ -->
+    <SourceProxy name="Hyperstreamlines" class="vtkHyperstreamlines"
+                 label="Hyperstreamlines">
+      <Documentation short_help="Lines tangent to the major, medium or minor eigenvector field of a 3D tensor field, from seeds or evenly spaced."
+                     long_help="Traces hyperstreamlines (thesis 6.3) along one eigenvector field with an adaptive Runge-Kutta scheme on the interpolated tensor; seeds from a point source or evenly spaced in the volume (Jobard-Lefer, thesis 5.5.2).">
+          Traces hyperstreamlines: curves tangent to the major,
+          medium or minor eigenvector field of a symmetric tensor
+          field (a 6- or 9-component point array; eigenvalues
+          sorted l1 >= l2 >= l3). The embedded Dormand-Prince 5(4)
+          Runge-Kutta pair with error control integrates on the
+          interpolated tensor; eigenvectors have no sign, so every
+          stage takes the sign closest to the current direction
+          and the tangent never reverses. Lines end at the
+          boundary, at degenerate points (the followed eigenvalue
+          repeated), at the maximum length or number of steps, or
+          when the eigenvalue leaves a range. Seeds are the points
+          of the Source input, traced in parallel, or evenly
+          spaced lines (Jobard and Lefer adapted to volumes,
+          thesis 5.5.2; sequential). Output: polylines with point
+          data Eigenvalues, Tangent, TransverseEigenvector1/2 and
+          TransverseEigenvalues (the two other eigenvectors and
+          eigenvalues, the cross-sections of Hyperstreamline
+          Tubes) and ArcLength; cell data SeedId,
+          EigenvectorField, StopReasonBackward, StopReasonForward
+          (0 not integrated, 1 out of domain, 2 degenerate, 3
+          maximum length, 4 maximum steps, 5 eigenvalue range, 6
+          too close) and Length.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"
+                          number_of_components="6,9" />
+        <Documentation>
+          The data set holding the tensor field as point data (any
+          vtkDataSet with 3D cells; composite data is processed
+          block by block).
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Source" port_index="1" command="SetInputConnection"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional: a data set whose points are the seeds (Seeding
+          Mode Source); with Evenly Spaced seeding its points are
+          the first seeds tried.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputTensors"
+                            label="Tensors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The tensor point array (9 components row-major, or 6
+          components XX, YY, ZZ, XY, YZ, XZ); default the active
+          point tensors, else the first 6- or 9-component point
+          array.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="EigenvectorField"
+                         command="SetEigenvectorField"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Major" />
+          <Entry value="1" text="Medium" />
+          <Entry value="2" text="Minor" />
+        </EnumerationDomain>
+        <Documentation>
+          The eigenvector field the lines follow: Major (default),
+          Medium or Minor.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SeedingMode"
+                         command="SetSeedingMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Source" />
+          <Entry value="1" text="Evenly Spaced" />
+        </EnumerationDomain>
+        <Documentation>
+          Source: one line through every point of the Source input
+          (in parallel). Evenly Spaced (default): lines at
+          Separation Distance from each other filling the volume,
+          candidates placed along the two other eigenvectors of
+          the lines already traced (sequential).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeparationDistance"
+                            command="SetSeparationDistance"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Distance between neighbouring evenly spaced lines, in
+          world units; 0 (the default) means 1/20 of the input's
+          bounding-box diagonal.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TestDistanceRatio"
+                            command="SetTestDistanceRatio"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>
+          An evenly spaced line stops when it comes closer than
+          this fraction of Separation Distance to another line
+          (default 0.5).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StepSize"
+                            command="SetStepSize"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="1e-06" />
+        <Documentation>
+          Initial integration step, in cell sizes (default 0.5).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumStep"
+                            command="SetMinimumStep"
+                            number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="1e-09" />
+        <Documentation>
+          Smallest step, in cell sizes (default 0.01): lines end
+          within it of the boundary and of degenerate points.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumStep"
+                            command="SetMaximumStep"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-09" />
+        <Documentation>
+          Largest step, in cell sizes (default 1); Evenly Spaced
+          seeding also caps it at half the test distance.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Tolerance"
+                            command="SetTolerance"
+                            number_of_elements="1"
+                            default_values="0.0001">
+        <DoubleRangeDomain name="range" min="1e-14" max="1" />
+        <Documentation>
+          Largest local error of a step, in cell sizes (default
+          1e-4).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumLength"
+                            command="SetMaximumLength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Largest length of each direction of a line, in world
+          units; 0 (the default) means unlimited.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfSteps"
+                         command="SetMaximumNumberOfSteps"
+                         number_of_elements="1"
+                         default_values="10000">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>
+          Largest number of steps of each direction of a line
+          (default 10000).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DegenerateThreshold"
+                            command="SetDegenerateThreshold"
+                            number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Lines stop where the gap between the followed eigenvalue
+          and its nearest neighbour, divided by the deviator
+          magnitude, is below this (default 0.01): the factor of
+          the discriminant (eq. 2.22) that vanishes where that
+          eigenvalue is repeated.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseEigenvalueRange"
+                         command="SetUseEigenvalueRange"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Stop lines where the followed eigenvalue leaves
+          Eigenvalue Range (default off).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EigenvalueRange"
+                            command="SetEigenvalueRange"
+                            number_of_elements="2"
+                            default_values="0 1">
+        <Documentation>
+          The allowed range of the followed eigenvalue when Use
+          Eigenvalue Range is on (default 0 1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="IntegrationDirection"
+                         command="SetIntegrationDirection"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Forward" />
+          <Entry value="1" text="Backward" />
+          <Entry value="2" text="Both" />
+        </EnumerationDomain>
+        <Documentation>
+          Trace forward (along the seed's eigenvector with its
+          canonical sign), backward, or both (default).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="HyperstreamlineTubes" class="vtkHyperstreamlineTubes"
+                 label="Hyperstreamline Tubes">
+      <Documentation short_help="Square streamtubes or elliptical hyperstreamline tubes around hyperstreamlines."
+                     long_help="Sweeps square cross-sections whose faces follow the two other eigenvectors (thesis 5.5.2), or ellipses scaled by the two other eigenvalues (Delmarcelle-Hesselink), along the output of Hyperstreamlines.">
+          Builds tubes around the lines of Hyperstreamlines with
+          point normals: Square streamtubes whose four faces are
+          normal to the two other eigenvectors (thesis 5.5.2), or
+          Elliptical hyperstreamline tubes whose semi-axes along
+          the two other eigenvectors are scaled by the absolute
+          values of their eigenvalues (Delmarcelle and Hesselink).
+          Optionally tapered towards the line ends. The lines'
+          point and cell arrays are passed on, so the tubes can be
+          colored by Eigenvalues.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The output of Hyperstreamlines.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="TubeShape"
+                         command="SetTubeShape"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Square" />
+          <Entry value="1" text="Elliptical" />
+        </EnumerationDomain>
+        <Documentation>
+          Square (default) or Elliptical cross-sections.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Radius"
+                            command="SetRadius"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Half-width of the tubes (the largest semi-axis of
+          elliptical ones) in world units; 0 (the default) means
+          0.3 times the lines' separation distance, or 0.005 of
+          the bounding-box diagonal when the lines were seeded
+          from a source.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSides"
+                         command="SetNumberOfSides"
+                         number_of_elements="1"
+                         default_values="12">
+        <IntRangeDomain name="range" min="3" max="256" />
+        <Documentation>
+          Vertices of elliptical cross-sections (default 12).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumRadiusFactor"
+                            command="SetMinimumRadiusFactor"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Smallest semi-axis of elliptical tubes relative to
+          Radius (default 0.1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Tapering"
+                         command="SetTapering"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Narrow the tubes towards both line ends (default off).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TaperLength"
+                            command="SetTaperLength"
+                            number_of_elements="1"
+                            default_values="10">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Length of the tapered ends, in radii (default 10).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Capping"
+                         command="SetCapping"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Close the tube ends (default on).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -9,6 +9,7 @@ target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersCore
   TensorScope::FiltersSources
   TensorScope::FiltersTopology
+  TensorScope::FiltersStreamlines
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
   VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage

@@ -6,6 +6,7 @@
 #include "vtkABCFlowSource.h"
 #include "vtkBenardConvectionSource.h"
 #include "vtkDegenerateCurves.h"
+#include "vtkHyperstreamlines.h"
 #include "vtkRateOfStrainTensor.h"
 #include "vtkSullivanVortexSource.h"
 #include "vtkTensorInvariants.h"
@@ -661,13 +662,68 @@ int RunAnalyze(const AnalyzeOptions& o)
     curveSummary = "degenerate curves:   skipped (they need point data; the tensors are cell data)\n";
   }
 
-  const std::string summary = Summarize(result, title, array, velocity) + curveSummary;
+  // ---- hyperstreamlines (thesis 6.3), evenly spaced (thesis 5.5.2)
+  static const char* fieldNames[3] = { "major", "medium", "minor" };
+  vtkNew<vtkHyperstreamlines> hyper;
+  std::string hyperSummary, hyperFile;
+  const bool lines =
+    o.Hyperstreamlines >= 0 && array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (lines)
+  {
+    hyper->SetInputConnection(invariants->GetOutputPort());
+    hyper->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      velocity ? strain->GetResultArrayName() : array.Name.c_str());
+    hyper->SetEigenvectorField(o.Hyperstreamlines);
+    hyper->SetSeedingModeToEvenlySpaced();
+    double b[6];
+    DataBounds(result, b);
+    const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
+      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+    hyper->SetSeparationDistance(o.Separation * diagonal);
+    errors.Watch(hyper);
+    progress.Watch(hyper, "hyperstreamlines");
+    hyper->Update();
+    progress.Done();
+    if (!errors.Empty())
+    {
+      std::cerr << "tensorscope: hyperstreamlines failed:\n  " << errors.Text() << "\n";
+      return 1;
+    }
+    hyperFile = WriteXML(hyper->GetOutputDataObject(0), o.OutputDirectory, "hyperstreamlines",
+      errors, progress, failure);
+    if (hyperFile.empty())
+    {
+      std::cerr << "tensorscope: " << failure << "\n";
+      return 1;
+    }
+    vtkIdType count = 0, points = 0;
+    ForEachDataSet(hyper->GetOutputDataObject(0), [&](vtkDataSet* poly) {
+      count += poly->GetNumberOfCells();
+      points += poly->GetNumberOfPoints();
+    });
+    std::ostringstream line;
+    line << "hyperstreamlines:    " << count << " " << fieldNames[o.Hyperstreamlines]
+         << " eigenvector lines, " << points << " points, separation " << o.Separation
+         << " of the diagonal\n";
+    hyperSummary = line.str();
+  }
+  else if (o.Hyperstreamlines >= 0)
+  {
+    hyperSummary = "hyperstreamlines:    skipped (they need point data; the tensors are cell data)\n";
+  }
+
+  const std::string summary =
+    Summarize(result, title, array, velocity) + curveSummary + hyperSummary;
   std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
   std::cout << summary << "wrote:               " << dataFile << "\n";
   if (curves)
   {
     std::cout << "wrote:               " << curvesFile << "\n";
     std::cout << "wrote:               " << transitionsFile << "\n";
+  }
+  if (lines)
+  {
+    std::cout << "wrote:               " << hyperFile << "\n";
   }
 
   // ---- picture
@@ -700,6 +756,21 @@ int RunAnalyze(const AnalyzeOptions& o)
       if (!curveFailure.empty())
       {
         std::cerr << "tensorscope: no picture: " << curveFailure << "\n";
+        return 1;
+      }
+      std::cout << "wrote:               " << picture.FileName << "\n";
+    }
+    if (lines)
+    {
+      picture.FileName = (fs::path(o.OutputDirectory) / "hyperstreamlines.png").string();
+      picture.Title = title + ": " + fieldNames[o.Hyperstreamlines] +
+        " hyperstreamlines of the " +
+        (velocity ? std::string("rate of strain") : "tensor '" + array.Name + "'");
+      const std::string lineFailure =
+        RenderHyperstreamlines(hyper->GetOutputDataObject(0), result, o.Hyperstreamlines, picture);
+      if (!lineFailure.empty())
+      {
+        std::cerr << "tensorscope: no picture: " << lineFailure << "\n";
         return 1;
       }
       std::cout << "wrote:               " << picture.FileName << "\n";

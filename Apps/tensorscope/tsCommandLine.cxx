@@ -50,13 +50,20 @@ Options:
                     F times its maximum (default 0)
   --triple-threshold F    deviator magnitude (relative to its maximum) below
                     which a region counts as triple degenerate (default 1e-3)
+  --hyperstreamlines FIELD  trace evenly spaced hyperstreamlines of the
+                    major, medium or minor eigenvector field (thesis 6.3,
+                    5.5.2); off by default
+  --separation F    their spacing, F times the bounding-box diagonal
+                    (default 0.05)
   --quiet           no progress bar
   -h, --help        this text
   --version         the version
 
 Outputs in DIR: tensors.<ext> (input, RateOfStrain, Vorticity, Divergence and
 the invariants), degenerate-curves.vtp and transition-points.vtp (.vtm for
-multiblock input), analysis.png, degenerate-curves.png, summary.txt. Rendering needs an X display; on a
+multiblock input), analysis.png, degenerate-curves.png, summary.txt; with
+--hyperstreamlines also hyperstreamlines.vtp and hyperstreamlines.png (square
+streamtubes colored by the followed eigenvalue). Rendering needs an X display; on a
 headless machine run it under `xvfb-run -a`.
 
 Exit status: 0 on success, 1 on a failed analysis, 2 on bad usage or input.
@@ -188,6 +195,28 @@ ParseResult Parse(int argc, char* argv[])
       }
       (arg == "--min-curve-length" ? o.MinCurveLength
         : arg == "--min-curve-strength" ? o.MinCurveStrength : o.TripleThreshold) = f;
+    }
+    else if (arg == "--hyperstreamlines")
+    {
+      if (!value(v) || (v != "major" && v != "medium" && v != "minor"))
+      {
+        return Fail("--hyperstreamlines needs major, medium or minor");
+      }
+      o.Hyperstreamlines = v == "major" ? 0 : v == "medium" ? 1 : 2;
+    }
+    else if (arg == "--separation")
+    {
+      char* end = nullptr;
+      double f = -1.0;
+      if (value(v))
+      {
+        f = std::strtod(v.c_str(), &end);
+      }
+      if (v.empty() || !end || *end || !(f >= 0.005 && f <= 0.5))
+      {
+        return Fail("--separation needs a fraction between 0.005 and 0.5");
+      }
+      o.Separation = f;
     }
     else if (arg == "--no-curves")
     {

@@ -24,6 +24,8 @@ struct AnalyzeOptions
   double MinCurveLength = 0.0;     ///< drop curves shorter than this fraction of the diagonal
   double MinCurveStrength = 0.0;   ///< drop curves weaker than this fraction of max |dev|
   double TripleThreshold = 1e-3;   ///< near-isotropic fraction (triple-degenerate regions)
+  int Hyperstreamlines = -1;       ///< eigenvector field to trace (0 major, 1 medium, 2 minor); -1 off
+  double Separation = 0.05;        ///< evenly spaced hyperstreamlines: d_sep / bounding-box diagonal
   std::array<int, 2> PictureSize = { { 1024, 768 } };
   char SliceNormal = 'y';          ///< axis normal to the picture's slice
   bool Quiet = false;

@@ -2,6 +2,9 @@
 
 #include "vtkDegenerateCurveTubes.h"
 #include "vtkDegenerateCurves.h"
+#include "vtkHyperstreamlineTubes.h"
+#include "vtkLookupTable.h"
+#include "vtkPointData.h"
 
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
@@ -304,6 +307,99 @@ std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transit
   renderer->ResetCamera(b);
   camera->Zoom(1.05);
 
+  return RenderToPNG(renderer, options);
+}
+
+//------------------------------------------------------------------------------
+std::string RenderHyperstreamlines(vtkDataObject* lines, vtkDataObject* domain, int field,
+  const PictureOptions& options)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return "no X display (DISPLAY is unset); run under 'xvfb-run -a' or pass --no-picture";
+  }
+  vtkSmartPointer<vtkPolyData> merged = MergedPolyData(lines);
+  double b[6];
+  DataBounds(domain, b);
+
+  vtkNew<vtkHyperstreamlineTubes> tubes;
+  tubes->SetInputData(merged);
+  tubes->SetTubeShapeToSquare();
+  tubes->Update();
+  vtkPolyData* surface = tubes->GetOutput();
+  // Color by the followed eigenvalue.
+  double range[2] = { 0.0, 1.0 };
+  if (vtkDataArray* values = surface->GetPointData()->GetArray("Eigenvalues"))
+  {
+    values->GetRange(range, field);
+  }
+  if (!(range[1] > range[0]))
+  {
+    range[1] = range[0] + 1.0;
+  }
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.667, 0.0);
+  lut->SetTableRange(range);
+  lut->SetVectorModeToComponent();
+  lut->SetVectorComponent(field);
+  lut->Build();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(surface);
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Eigenvalues");
+  mapper->SetLookupTable(lut);
+  mapper->SetScalarRange(range);
+  mapper->SetColorModeToMapScalars();
+  mapper->ScalarVisibilityOn();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(0.3);
+  actor->GetProperty()->SetSpecularPower(20);
+
+  vtkNew<vtkOutlineFilter> outline;
+  outline->SetInputData(domain);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputConnection(outline->GetOutputPort());
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  outlineActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+  outlineActor->GetProperty()->SetLineWidth(1.5);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.11, 0.13, 0.17);
+  renderer->AddActor(outlineActor);
+  if (surface->GetNumberOfPoints() > 0)
+  {
+    renderer->AddActor(actor);
+  }
+  vtkNew<vtkTextActor> title;
+  title->SetInput(options.Title.c_str());
+  title->GetTextProperty()->SetFontSize(20);
+  title->GetTextProperty()->SetColor(1, 1, 1);
+  title->SetDisplayPosition(16, options.Size[1] - 36);
+  renderer->AddViewProp(title);
+  static const char* names[3] = { "major eigenvalue", "medium eigenvalue", "minor eigenvalue" };
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle(names[std::min(std::max(field, 0), 2)]);
+  bar->SetNumberOfLabels(5);
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.5);
+  bar->SetPosition(0.9, 0.25);
+  bar->GetTitleTextProperty()->SetFontSize(14);
+  bar->GetLabelTextProperty()->SetFontSize(12);
+  renderer->AddViewProp(bar);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0], center[1] - 1.0, center[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->Azimuth(options.Azimuth);
+  camera->Elevation(options.Elevation);
+  renderer->ResetCamera(b);
+  camera->Zoom(1.05);
   return RenderToPNG(renderer, options);
 }
 

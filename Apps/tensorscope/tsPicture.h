@@ -19,6 +19,8 @@ struct PictureOptions
   std::string Title;         ///< text at the top
   std::array<int, 2> Size = { { 1024, 768 } };
   char SliceNormal = 'y';    ///< axis normal to the slice through the centre
+  double Azimuth = 30.0;     ///< oblique views (curves, hyperstreamlines): camera azimuth
+  double Elevation = 25.0;   ///< and elevation, degrees
 };
 
 /**
@@ -40,6 +42,15 @@ void DataBounds(vtkDataObject* data, double bounds[6]);
  */
 std::string RenderDegenerateCurves(vtkDataObject* curves, vtkDataObject* transitions,
   vtkDataObject* domain, const PictureOptions& options);
+
+/**
+ * Renders offscreen the hyperstreamlines @p lines (vtkHyperstreamlines'
+ * output, composite or not) as square streamtubes (vtkHyperstreamlineTubes)
+ * colored by the followed eigenvalue (component @p field of "Eigenvalues"),
+ * with a color bar, inside the outline of @p domain; writes the PNG.
+ */
+std::string RenderHyperstreamlines(vtkDataObject* lines, vtkDataObject* domain, int field,
+  const PictureOptions& options);
 
 } // namespace tensorscope::cli
 

@@ -12,3 +12,9 @@ target_link_libraries(BenchDegenerateCurves PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchDegenerateCurves PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+
+add_executable(BenchHyperstreamlines BenchHyperstreamlines.cxx)
+target_link_libraries(BenchHyperstreamlines PRIVATE
+  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
+  VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
+target_compile_options(BenchHyperstreamlines PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

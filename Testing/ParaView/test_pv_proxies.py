@@ -29,6 +29,8 @@ PROXIES = {
     ("sources", "LinearTensorField"): ("Linear Tensor Field", "vtkLinearTensorFieldSource"),
     ("filters", "RateOfStrainTensor"): ("Rate Of Strain Tensor", "vtkRateOfStrainTensor"),
     ("filters", "TensorInvariants"): ("Tensor Invariants", "vtkTensorInvariants"),
+    ("filters", "Hyperstreamlines"): ("Hyperstreamlines", "vtkHyperstreamlines"),
+    ("filters", "HyperstreamlineTubes"): ("Hyperstreamline Tubes", "vtkHyperstreamlineTubes"),
 }
 
 pxm = servermanager.ProxyManager()
