@@ -681,7 +681,7 @@
         <Documentation>
           Half-width of the tubes (the largest semi-axis of
           elliptical ones) in world units; 0 (the default) means
-          0.3 times the lines' separation distance, or 0.005 of
+          0.2 times the lines' separation distance, or 0.005 of
           the bounding-box diagonal when the lines were seeded
           from a source.
         </Documentation>

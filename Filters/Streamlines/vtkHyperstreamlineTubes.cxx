@@ -76,7 +76,7 @@ int vtkHyperstreamlineTubes::RequestData(
   {
     vtkDataArray* separation = input->GetFieldData()->GetArray("SeparationDistance");
     const double d = separation ? separation->GetComponent(0, 0) : 0.0;
-    radius = d > 0.0 ? 0.3 * d : 0.005 * (input->GetLength() > 0 ? input->GetLength() : 1.0);
+    radius = d > 0.0 ? 0.2 * d : 0.005 * (input->GetLength() > 0 ? input->GetLength() : 1.0);
   }
   double maxLambda = 0.0;
   for (vtkIdType i = 0; i < lambda->GetNumberOfTuples(); ++i)

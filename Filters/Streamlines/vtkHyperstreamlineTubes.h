@@ -60,7 +60,7 @@ public:
   ///@{
   /**
    * Half-width of the tubes (the largest semi-axis of elliptical ones), in
-   * world units; 0 (the default) means 0.3 times the lines' separation
+   * world units; 0 (the default) means 0.2 times the lines' separation
    * distance (field data "SeparationDistance" of vtkHyperstreamlines) or,
    * without one, 0.005 of the bounding-box diagonal.
    */

@@ -11,3 +11,7 @@ tensorscope_add_python_test(NAME CLI.Picture SCRIPT test_cli_picture.py LABELS r
 tensorscope_add_python_test(NAME Python.DegenerateCurvesSullivan SCRIPT test_degenerate_sullivan.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesWinding SCRIPT test_degenerate_winding.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesRegion SCRIPT test_degenerate_region.py)
+tensorscope_add_python_test(NAME Python.HyperstreamlinesImages SCRIPT test_hyperstreamlines_pictures.py
+  ARGS images LABELS rendering)
+tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hyperstreamlines_pictures.py
+  ARGS notch LABELS "rendering;data")
