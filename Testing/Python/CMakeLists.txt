@@ -14,4 +14,4 @@ tensorscope_add_python_test(NAME Python.DegenerateCurvesRegion SCRIPT test_degen
 tensorscope_add_python_test(NAME Python.HyperstreamlinesImages SCRIPT test_hyperstreamlines_pictures.py
   ARGS images LABELS rendering)
 tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hyperstreamlines_pictures.py
-  ARGS notch LABELS "rendering;data")
+  ARGS notch LABELS rendering data)

@@ -31,6 +31,10 @@ def usage():
     check(rc == 2 and "--source needs one of" in err, err)
     rc, _, err = run("--dims", "two")
     check(rc == 2 and "--dims needs an integer" in err, err)
+    rc, _, err = run("--hyperstreamlines", "diagonal")
+    check(rc == 2 and "--hyperstreamlines needs major, medium or minor" in err, err)
+    rc, _, err = run("--separation", "2")
+    check(rc == 2 and "--separation needs a fraction" in err, err)
 
 
 def errors():
@@ -92,6 +96,21 @@ def sources():
         check("degenerate curves:" in out and "transition points:" in out, out)
         for f in ("degenerate-curves.vtp", "transition-points.vtp"):
             check(os.path.exists(os.path.join(out_dir, f)), name + " lacks " + f)
+        check(not os.path.exists(os.path.join(out_dir, "hyperstreamlines.vtp")),
+              name + ": hyperstreamlines written without --hyperstreamlines")
+    # --hyperstreamlines: evenly spaced lines in hyperstreamlines.vtp.
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    out_dir = os.path.join(TEMP, "cli-hyperstreamlines")
+    rc, out, err = run("--dims", "16", "--out", out_dir, "--no-picture", "--no-curves",
+                       "--hyperstreamlines", "minor", "--separation", "0.1")
+    check(rc == 0 and "hyperstreamlines:" in out and "minor eigenvector lines" in out, out + err)
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(os.path.join(out_dir, "hyperstreamlines.vtp"))
+    r.Update()
+    lines = r.GetOutput()
+    check(lines.GetNumberOfCells() > 5, "hyperstreamlines: %d lines" % lines.GetNumberOfCells())
+    field = lines.GetCellData().GetArray("EigenvectorField")
+    check(field is not None and field.GetRange() == (2.0, 2.0), "hyperstreamlines: not minor")
 
 
 def realdata():
