@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <vector>
 
@@ -150,6 +151,8 @@ TEST(Hyperstreamline, CircularFieldFullRevolution)
       EXPECT_NEAR(std::abs(q.Tangent.dot(q.Frame.Vectors.col(0))), 1.0, 1e-12);
     }
     EXPECT_LE(worst, 1e-3 * h) << "radius " << radius;
+    std::cout << "radius " << radius << ": largest deviation " << worst / h << " cell sizes over "
+              << line.Points.size() << " points\n";
     EXPECT_LE(worstZ, 1e-12);
     // A full revolution ends where it started.
     EXPECT_LE((line.Points.back().Position - line.Points.front().Position).norm(), 1e-3 * h);
@@ -377,6 +380,9 @@ TEST(Hyperstreamline, EvenlySpacedSlab)
     ASSERT_GT(lines.size(), 10u);
     double minSeparation = 0.0, maxGap = 0.0;
     SlabStatistics(lines, minSeparation, maxGap);
+    std::cout << "slab k=" << k << ": " << lines.size() << " lines, minimum separation "
+              << minSeparation / seeding.Separation << " d_sep, largest gap "
+              << maxGap / seeding.Separation << " d_sep\n";
     EXPECT_GE(minSeparation, 0.5 * seeding.Separation) << "k " << k;
     EXPECT_LE(maxGap, 2.0 * seeding.Separation) << "k " << k;
     for (const hs::Line& line : lines)

@@ -30,6 +30,7 @@
 
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <functional>
 #include <limits>
 
@@ -199,6 +200,8 @@ TEST(Hyperstreamlines, CircularFieldOnAnImage)
       worst = std::max(worst, std::abs(std::hypot(p[0], p[1]) - radii[which]));
     }
     EXPECT_LE(worst, 1e-3 * h) << "radius " << radii[which];
+    std::cout << "radius " << radii[which] << ": largest deviation " << worst / h
+              << " cell sizes over " << one->GetNumberOfPoints() << " points\n";
     double a[3], b[3];
     one->GetPoint(0, a);
     one->GetPoint(one->GetNumberOfPoints() - 1, b);
