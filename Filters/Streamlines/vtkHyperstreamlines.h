@@ -52,7 +52,9 @@
  * @warning Bad input (no tensor array, a wrong component count, cell data,
  * NaN/Inf tensors, a tensor field that is zero everywhere, an empty or 2D data
  * set, source seeding without a source, or no seed inside the domain) is
- * rejected with an error and an empty output.
+ * rejected with an error and an empty output. In a distributed pipeline each
+ * piece traces its own lines, which end at the piece boundary (they are not
+ * continued across pieces).
  *
  * @sa vtkHyperstreamlineTubes vtkTensorInvariants vtkDegenerateCurves
  */
