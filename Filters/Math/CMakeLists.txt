@@ -9,6 +9,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
     tsNeutralSurface.h
+    tsHyperstreamline.h
     tsSullivanVortex.h
     tsSymmetricTensor.h
     tsTensorInvariants.h)

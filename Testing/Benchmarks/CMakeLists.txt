@@ -18,3 +18,8 @@ target_link_libraries(BenchSurfaces PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchSurfaces PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchHyperstreamlines BenchHyperstreamlines.cxx)
+target_link_libraries(BenchHyperstreamlines PRIVATE
+  TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
+  VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
+target_compile_options(BenchHyperstreamlines PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -43,7 +43,8 @@ add_executable(TensorScopeCoreTests
   TestCoreTensor.cxx
   TestCoreFlows.cxx
   TestCoreDegenerate.cxx
-  TestCoreNeutral.cxx)
+  TestCoreNeutral.cxx
+  TestCoreHyperstreamlines.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})

@@ -31,6 +31,8 @@ PROXIES = {
     ("filters", "TensorInvariants"): ("Tensor Invariants", "vtkTensorInvariants"),
     ("filters", "NeutralSurface"): ("Neutral Surface", "vtkNeutralSurface"),
     ("filters", "TracelessSurface"): ("Traceless Surface", "vtkTracelessSurface"),
+    ("filters", "Hyperstreamlines"): ("Hyperstreamlines", "vtkHyperstreamlines"),
+    ("filters", "HyperstreamlineTubes"): ("Hyperstreamline Tubes", "vtkHyperstreamlineTubes"),
 }
 
 pxm = servermanager.ProxyManager()
