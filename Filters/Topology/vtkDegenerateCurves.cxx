@@ -914,7 +914,8 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
   std::vector<std::vector<Vector3>> facePoints(faces.size()); // barycentric
-  vtkSMPTools::For(0, static_cast<vtkIdType>(faces.size()), [&](vtkIdType begin, vtkIdType end) {
+  // Small grains: the cost per face varies a lot (most have no point).
+  vtkSMPTools::For(0, static_cast<vtkIdType>(faces.size()), 256, [&](vtkIdType begin, vtkIdType end) {
     Matrix3 t[3];
     for (vtkIdType f = begin; f < end; ++f)
     {
@@ -970,7 +971,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
       std::lower_bound(faces.begin(), faces.end(), face) - faces.begin());
   };
   vtkSMPThreadLocal<std::vector<std::pair<std::int64_t, std::int64_t>>> localSegments;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(survivors.size()), [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, static_cast<vtkIdType>(survivors.size()), 256, [&](vtkIdType begin, vtkIdType end) {
     auto& segments = localSegments.Local();
     std::vector<vtkIdType> ids;
     std::vector<Vector3> positions;
@@ -1169,9 +1170,32 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   auto transitionLp = makeInt("LinearPlanar");
   auto transitionEigen = makeArray("NonDegenerateEigenvector", 3);
 
+  // Transition points of every curve, in parallel: between neighbours whose
+  // wedge/trisector type differs.
+  std::vector<std::vector<std::pair<std::size_t, Vector3>>> curveTransitions(curves.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(curves.size()), 16, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      const auto& curve = curves[k];
+      const std::size_t n = curve.Points.size();
+      const std::size_t pairs = n < 2 ? 0 : (curve.Closed ? n : n - 1);
+      for (std::size_t i = 0; i < pairs; ++i)
+      {
+        const std::int64_t a = curve.Points[i], b = curve.Points[(i + 1) % n];
+        if ((info[a].Delta > 0.0) != (info[b].Delta > 0.0))
+        {
+          curveTransitions[k].emplace_back(i,
+            dg::TransitionPoint(position(a), position(b), tensorscope::Deviator(tensor(a)),
+              tensorscope::Deviator(tensor(b)), gradient(a)));
+        }
+      }
+    }
+  });
+
   int curveId = 0;
-  for (const auto& curve : curves)
+  for (std::size_t k = 0; k < curves.size(); ++k)
   {
+    const auto& curve = curves[k];
     const std::size_t n = curve.Points.size();
     if (n < 2)
     {
@@ -1196,23 +1220,16 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     }
     const bool curveLinear = 2 * linear >= int(n);
 
-    // Transition points: between neighbours whose wedge/trisector type differs.
+    // Transition points (computed above).
     int transitions = 0;
-    const std::size_t pairs = curve.Closed ? n : n - 1;
-    for (std::size_t i = 0; i < pairs; ++i)
+    for (const auto& [i, x] : curveTransitions[k])
     {
-      const std::int64_t a = curve.Points[i], b = curve.Points[(i + 1) % n];
-      if ((info[a].Delta > 0.0) != (info[b].Delta > 0.0))
-      {
-        const Vector3 x = dg::TransitionPoint(position(a), position(b),
-          tensorscope::Deviator(tensor(a)), tensorscope::Deviator(tensor(b)), gradient(a));
-        const vtkIdType tp = transitionPoints->InsertNextPoint(x.data());
-        transitionVerts->InsertNextCell(1, &tp);
-        transitionCurve->InsertNextValue(curveId);
-        transitionLp->InsertNextValue(curveLinear ? 0 : 1);
-        transitionEigen->InsertNextTuple(info[a].NonDegenerate.data());
-        ++transitions;
-      }
+      const vtkIdType tp = transitionPoints->InsertNextPoint(x.data());
+      transitionVerts->InsertNextCell(1, &tp);
+      transitionCurve->InsertNextValue(curveId);
+      transitionLp->InsertNextValue(curveLinear ? 0 : 1);
+      transitionEigen->InsertNextTuple(info[curve.Points[i]].NonDegenerate.data());
+      ++transitions;
     }
 
     // Winding of the non-degenerate eigenvector field along a loop (eq. 5.3).
