@@ -2,22 +2,29 @@
 
 #include "tsFilterSupport.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkDataArray.h"
+#include "vtkCellType.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMultiProcessController.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkRectilinearGrid.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -27,36 +34,245 @@
 
 namespace tensorscope
 {
-
-double TetrahedralMesh::CellSize() const
+namespace
 {
-  if (this->Points.empty())
+/// The point coordinates of @p geometry into @p mesh: for image data its
+/// origin and axes (index to position), otherwise every point (in parallel,
+/// point sets read through their typed arrays).
+void FillPoints(vtkDataSet* geometry, TetrahedralMesh& mesh)
+{
+  const vtkIdType n = geometry->GetNumberOfPoints();
+  if (auto* image = vtkImageData::SafeDownCast(geometry))
   {
-    return 0.0;
+    int extent[6];
+    image->GetExtent(extent);
+    const Eigen::Map<const Vector3> spacing(image->GetSpacing());
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> direction(
+      image->GetDirectionMatrix()->GetData());
+    mesh.ImageAxes = direction * spacing.asDiagonal();
+    mesh.ImageOrigin = Eigen::Map<const Vector3>(image->GetOrigin()) +
+      mesh.ImageAxes * Vector3(extent[0], extent[2], extent[4]);
+    return;
   }
-  Vector3 lo = this->Points[0], hi = this->Points[0];
-  for (const Vector3& p : this->Points)
+  std::vector<Vector3>& points = mesh.Points;
+  points.resize(n);
+  if (auto* set = vtkPointSet::SafeDownCast(geometry))
   {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  if (this->Structured)
-  {
-    // The largest spacing along any axis.
-    double h = 0.0;
-    for (int a = 0; a < 3; ++a)
+    if (vtkPoints* p = set->GetPoints())
     {
-      if (this->Dims[a] > 1)
+      auto fill = [&](auto* array) {
+        const auto range = vtk::DataArrayTupleRange<3>(array);
+        vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            const auto x = range[i];
+            points[i] = Vector3(x[0], x[1], x[2]);
+          }
+        });
+      };
+      if (auto* d = vtkDoubleArray::FastDownCast(p->GetData()))
       {
-        h = std::max(h, (hi[a] - lo[a]) / double(this->Dims[a] - 1));
+        fill(d);
       }
+      else if (auto* f = vtkFloatArray::FastDownCast(p->GetData()))
+      {
+        fill(f);
+      }
+      else
+      {
+        fill(p->GetData());
+      }
+      return;
     }
-    return h;
   }
-  return (hi - lo).norm() / std::cbrt(std::max(1.0, double(this->NumberOfTets) / 6.0));
+  geometry->GetPoint(0, points[0].data()); // builds any lazy structure first
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      geometry->GetPoint(i, points[i].data());
+    }
+  });
 }
 
-std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh)
+/// The deviators of the symmetric parts of @p tensors into @p deviators (in
+/// parallel), with each thread's largest Frobenius norm in @p localMax.
+void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& deviators,
+  vtkSMPThreadLocal<double>& localMax)
+{
+  const int nc = tensors->GetNumberOfComponents();
+  auto fill = [&](auto* array) {
+    const auto range = vtk::DataArrayTupleRange(array);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(deviators.size()), [&](vtkIdType begin, vtkIdType end) {
+      double c[9];
+      double& m = localMax.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const auto tuple = range[i];
+        std::copy(tuple.begin(), tuple.end(), c);
+        const Matrix3 d =
+          Deviator(SymmetricPart(TensorFromComponents(c, nc)));
+        deviators[i] = { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
+        m = std::max(m, d.norm());
+      }
+    });
+  };
+  if (auto* d = vtkDoubleArray::FastDownCast(tensors))
+  {
+    fill(d);
+  }
+  else if (auto* f = vtkFloatArray::FastDownCast(tensors))
+  {
+    fill(f);
+  }
+  else
+  {
+    fill(tensors);
+  }
+}
+
+/// The faces of the linear 3D cells, as vertex cycles (-1: a triangle).
+struct CellFaces
+{
+  int Count;
+  int Corners;
+  int Face[6][4];
+};
+const CellFaces* FacesOf(int type)
+{
+  static const CellFaces hexahedron = { 6, 8,
+    { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 }, { 0, 3, 2, 1 }, { 4, 5, 6, 7 } } };
+  static const CellFaces voxel = { 6, 8,
+    { { 0, 2, 6, 4 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 }, { 0, 1, 3, 2 }, { 4, 5, 7, 6 } } };
+  static const CellFaces wedge = { 5, 6,
+    { { 0, 1, 2, -1 }, { 3, 4, 5, -1 }, { 0, 1, 4, 3 }, { 1, 2, 5, 4 }, { 2, 0, 3, 5 } } };
+  static const CellFaces pyramid = { 5, 5,
+    { { 0, 1, 2, 3 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } } };
+  switch (type)
+  {
+    case VTK_HEXAHEDRON:
+      return &hexahedron;
+    case VTK_VOXEL:
+      return &voxel;
+    case VTK_WEDGE:
+      return &wedge;
+    case VTK_PYRAMID:
+      return &pyramid;
+    default:
+      return nullptr;
+  }
+}
+
+/**
+ * Tetrahedra of a grid of linear cells (tetrahedra, hexahedra, voxels,
+ * wedges, pyramids; only their corner points are used, as VTK's linear cells
+ * do): tetrahedra as they are; every other cell is split into the tetrahedra
+ * joining its centroid (a new point, tensor the mean of the corners) to its
+ * faces, quadrilaterals cut along the diagonal through their corner that is
+ * first in the lexicographic order of the positions. The cut depends only on
+ * the face, so neighbouring cells (also on other pieces) agree. False (and
+ * nothing done) when another cell type is present.
+ */
+bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, TetrahedralMesh& mesh)
+{
+  vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
+  for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+  {
+    if (types->GetValue(i) != VTK_TETRA && !FacesOf(types->GetValue(i)))
+    {
+      return false;
+    }
+  }
+  const vtkIdType n = grid->GetNumberOfPoints();
+  const int nc = tensors->GetNumberOfComponents();
+  vtkNew<vtkDoubleArray> extended; // input tensors, then the centroids'
+  extended->SetNumberOfComponents(nc);
+  extended->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double c[9];
+    tensors->GetTuple(i, c);
+    extended->SetTypedTuple(i, c);
+  }
+  std::vector<Vector3> points(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    grid->GetPoint(i, points[i].data());
+  }
+  auto before = [&](vtkIdType a, vtkIdType b) {
+    return std::lexicographical_compare(
+      points[a].data(), points[a].data() + 3, points[b].data(), points[b].data() + 3);
+  };
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < grid->GetNumberOfCells(); ++cell)
+  {
+    grid->GetCellPoints(cell, ids);
+    const int type = grid->GetCellType(cell);
+    if (type == VTK_TETRA)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        mesh.Connectivity.push_back(ids->GetId(v));
+      }
+      mesh.TetToCell.push_back(cell);
+      continue;
+    }
+    const CellFaces* faces = FacesOf(type);
+    const vtkIdType centroid = static_cast<vtkIdType>(points.size());
+    Vector3 x = Vector3::Zero();
+    double mean[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+    for (int v = 0; v < faces->Corners; ++v)
+    {
+      const vtkIdType id = ids->GetId(v);
+      x += points[id];
+      double c[9];
+      tensors->GetTuple(id, c);
+      for (int k = 0; k < nc; ++k)
+      {
+        mean[k] += c[k] / faces->Corners;
+      }
+    }
+    points.push_back(x / faces->Corners);
+    extended->InsertNextTypedTuple(mean);
+    auto tet = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+      mesh.Connectivity.insert(mesh.Connectivity.end(), { a, b, c, centroid });
+      mesh.TetToCell.push_back(cell);
+    };
+    for (int f = 0; f < faces->Count; ++f)
+    {
+      const int* q = faces->Face[f];
+      const vtkIdType a = ids->GetId(q[0]), b = ids->GetId(q[1]), c = ids->GetId(q[2]);
+      if (q[3] < 0)
+      {
+        tet(a, b, c);
+        continue;
+      }
+      const vtkIdType d = ids->GetId(q[3]);
+      vtkIdType first = a;
+      for (vtkIdType v : { b, c, d })
+      {
+        first = before(v, first) ? v : first;
+      }
+      if (first == a || first == c)
+      {
+        tet(a, b, c);
+        tet(a, c, d);
+      }
+      else
+      {
+        tet(b, c, d);
+        tet(b, d, a);
+      }
+    }
+  }
+  mesh.NumberOfTets = static_cast<vtkIdType>(mesh.TetToCell.size());
+  mesh.Points = std::move(points);
+  mesh.TensorArray = extended;
+  return true;
+}
+} // namespace
+
+std::string BuildTetrahedralMesh(
+  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh, bool storeTensors)
 {
   int extent[6] = { 0, -1, 0, -1, 0, -1 };
   bool structured = false;
@@ -84,9 +300,9 @@ std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, Tetra
     for (int a = 0; a < 3; ++a)
     {
       mesh.Dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+      mesh.Origin[a] = extent[2 * a];
     }
-    mesh.NumberOfTets = 6 * std::max<vtkIdType>(0, mesh.Dims[0] - 1) *
-      std::max<vtkIdType>(0, mesh.Dims[1] - 1) * std::max<vtkIdType>(0, mesh.Dims[2] - 1);
+    mesh.NumberOfTets = 6 * (mesh.Dims[0] - 1) * (mesh.Dims[1] - 1) * (mesh.Dims[2] - 1);
   }
   else
   {
@@ -100,25 +316,22 @@ std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, Tetra
         allTets = allTets && types->GetValue(i) == VTK_TETRA;
       }
     }
-    if (!allTets)
+    const bool split = !allTets && grid && SplitLinearCells(grid, tensors, mesh);
+    if (!allTets && !split)
     {
       vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(input->NewInstance());
       copy->CopyStructure(input);
       vtkSmartPointer<vtkDataArray> named = vtk::TakeSmartPointer(tensors->NewInstance());
       named->ShallowCopy(tensors);
-      named->SetName("tsTetrahedralMesh_Tensor");
+      named->SetName("vtkDegenerateCurves_Tensor");
       copy->GetPointData()->AddArray(named);
-      if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
-      {
-        copy->GetCellData()->AddArray(ghosts);
-      }
       vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
       tetrahedralize->SetInputData(copy);
       tetrahedralize->TetrahedraOnlyOn();
       tetrahedralize->Update();
       tetrahedralized = tetrahedralize->GetOutput();
       grid = tetrahedralized;
-      meshTensors = grid->GetPointData()->GetArray("tsTetrahedralMesh_Tensor");
+      meshTensors = grid->GetPointData()->GetArray("vtkDegenerateCurves_Tensor");
       if (!meshTensors)
       {
         return "tetrahedralization lost the tensor array";
@@ -126,6 +339,10 @@ std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, Tetra
     }
     mesh.Grid = grid;
     geometry = grid;
+  }
+  if (mesh.Grid && mesh.TetToCell.empty())
+  {
+    vtkUnstructuredGrid* grid = mesh.Grid;
     mesh.NumberOfTets = grid->GetNumberOfCells();
     mesh.Connectivity.resize(4 * mesh.NumberOfTets);
     vtkDataArray* connectivity = grid->GetCells()->GetConnectivityArray();
@@ -137,6 +354,8 @@ std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, Tetra
     });
   }
 
+  // Cells another piece owns (ghosts) are skipped; tetrahedra map to the
+  // cells of `geometry` (TetMesh::Cell).
   if (vtkUnsignedCharArray* ghosts = geometry->GetCellGhostArray())
   {
     mesh.SkipCell.resize(geometry->GetNumberOfCells());
@@ -146,31 +365,58 @@ std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, Tetra
     }
   }
 
-  const vtkIdType n = geometry->GetNumberOfPoints();
-  mesh.Points.resize(n);
-  mesh.Tensors.resize(n);
-  if (n == 0)
+  if (!mesh.TensorArray)
   {
-    return {};
+    mesh.TensorArray = meshTensors;
+    FillPoints(geometry, mesh);
+  } // else: SplitLinearCells set both, with the cells' centroids appended
+  mesh.Deviators.resize(mesh.TensorArray->GetNumberOfTuples());
+  vtkSMPThreadLocal<double> localMax(0.0);
+  FillDeviators(mesh.TensorArray, mesh.Deviators, localMax);
+  for (double m : localMax)
+  {
+    mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
   }
-  const int nc = meshTensors->GetNumberOfComponents();
-  double first[3];
-  geometry->GetPoint(0, first); // builds any lazy structure first
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double c[9], p[3];
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      meshTensors->GetTuple(i, c);
-      geometry->GetPoint(i, p);
-      mesh.Points[i] = Vector3(p[0], p[1], p[2]);
-      mesh.Tensors[i] = SymmetricPart(TensorFromComponents(c, nc));
-    }
-  });
+  if (storeTensors)
+  {
+    mesh.Tensors.resize(mesh.Deviators.size());
+    vtkSMPTools::For(0, mesh.NumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        mesh.Tensors[i] = mesh.Tensor(i);
+      }
+    });
+  }
   return {};
 }
 
+double TetrahedralMesh::CellSize() const
+{
+  const TetrahedralMesh& mesh = *this;
+  Vector3 lo = mesh.Point(0), hi = lo;
+  auto add = [&](const Vector3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  if (mesh.Points.empty())
+  {
+    // image data: the corners
+    for (int c = 0; c < 8; ++c)
+    {
+      add(mesh.Point(((c & 1) ? mesh.Dims[0] - 1 : 0) +
+        mesh.Dims[0] * (((c & 2) ? mesh.Dims[1] - 1 : 0) + mesh.Dims[1] * ((c & 4) ? mesh.Dims[2] - 1 : 0))));
+    }
+  }
+  for (const Vector3& p : mesh.Points)
+  {
+    add(p);
+  }
+  return (hi - lo).norm() / std::cbrt(std::max(1.0, double(mesh.NumberOfTets) / 6.0));
+}
+
 std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
-  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name)
+  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
+  const char* what)
 {
   const int allowed[] = { 9, 6, 0 };
   tensors = ResolveInputArray(self, 0, selected, input, allowed, association, name);
@@ -186,7 +432,7 @@ std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int ass
   if (problem.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
     problem = "the tensor array " + name +
-      " is cell data; the surface needs point data (use vtkCellDataToPointData)";
+      " is cell data; " + what + " point data (use vtkCellDataToPointData)";
   }
   if (problem.empty())
   {

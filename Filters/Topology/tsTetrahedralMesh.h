@@ -1,61 +1,90 @@
 /**
  * @file tsTetrahedralMesh.h
  * @brief (private to TensorScope::FiltersTopology) The piecewise-linear
- * tetrahedral view of a data set with a tensor point array, shared by the
- * surface filters (vtkNeutralSurface).
- *
- * Structured data (images, rectilinear and structured grids) is split
- * implicitly: every voxel into the six tetrahedra of the Kuhn (Freudenthal)
- * triangulation around its main diagonal, which is translation invariant, so
- * neighbouring voxels and neighbouring pieces of a distributed grid share
- * their faces exactly. Unstructured tetrahedral grids are used as they are;
- * other data sets are tetrahedralized by vtkDataSetTriangleFilter. Cells
- * marked as duplicate ghosts are flagged so that a piece skips what another
- * piece owns. (vtkDegenerateCurves has the same split inline.)
+ * tetrahedral view of a data set with a tensor point array, shared by
+ * vtkDegenerateCurves and vtkNeutralSurface, and the input checks of those
+ * filters.
  */
 #ifndef tsTetrahedralMesh_h
 #define tsTetrahedralMesh_h
 
 #include "tsSymmetricTensor.h"
 
+#include "vtkDataArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
+#include "vtkUnstructuredGrid.h"
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 class vtkAlgorithm;
-class vtkDataArray;
 class vtkDataSet;
 class vtkInformationVector;
-class vtkUnstructuredGrid;
 
 namespace tensorscope
 {
 
+/**
+ * The tetrahedra the field is interpolated on. Structured data (images,
+ * rectilinear and structured grids) is split implicitly: every voxel into the
+ * six tetrahedra of the Kuhn (Freudenthal) triangulation around its main
+ * diagonal, which is translation invariant, so neighbouring voxels and
+ * neighbouring pieces of a distributed grid share their faces exactly.
+ * Unstructured tetrahedral grids are used as they are; linear hexahedra,
+ * voxels, wedges and pyramids are split about their centroids (quadrilateral
+ * faces cut by a rule that depends only on the face); other data sets are
+ * tetrahedralized by vtkDataSetTriangleFilter.
+ */
 struct TetrahedralMesh
 {
-  vtkSmartPointer<vtkUnstructuredGrid> Grid; ///< explicit tetrahedra (unstructured input)
+  // explicit tetrahedra
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
   std::vector<vtkIdType> Connectivity;
-  bool Structured = false; ///< implicit Kuhn tetrahedra of a structured grid
+  // implicit (structured) tetrahedra
+  bool Structured = false;
   vtkIdType Dims[3] = { 0, 0, 0 };
+  vtkIdType Origin[3] = { 0, 0, 0 }; // global index of the first point (extent minimum)
 
   vtkIdType NumberOfTets = 0;
-  std::vector<Vector3> Points;
-  std::vector<Matrix3> Tensors;        ///< symmetric part of the input tensors
-  std::vector<unsigned char> SkipCell; ///< per input cell: a ghost another piece owns
+  std::vector<Vector3> Points; // empty for image data (computed by Point)
+  std::vector<std::array<double, 6>> Deviators; // xx yy zz xy xz yz: what topology is computed on
+  // image data: point = ImageOrigin + ImageAxes * index
+  Vector3 ImageOrigin = Vector3::Zero();
+  Matrix3 ImageAxes = Matrix3::Identity();
 
-  /// The 4 point ids of tetrahedron @p t.
+  Vector3 Point(vtkIdType id) const
+  {
+    if (!this->Points.empty())
+    {
+      return this->Points[id];
+    }
+    const Vector3 ijk(double(id % this->Dims[0]), double((id / this->Dims[0]) % this->Dims[1]),
+      double(id / (this->Dims[0] * this->Dims[1])));
+    return this->ImageOrigin + this->ImageAxes * ijk;
+  }
+  Matrix3 Deviator(vtkIdType id) const
+  {
+    const double* c = this->Deviators[id].data();
+    Matrix3 m;
+    m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+    return m;
+  }
+  vtkSmartPointer<vtkDataArray> TensorArray; // the input tensors on Points
+  std::vector<unsigned char> SkipCell; // per input cell: ghost (another piece owns it)
+  double MaxDeviator = 0.0;
+
   void Tet(vtkIdType t, vtkIdType ids[4]) const
   {
     if (!this->Structured)
     {
-      for (int v = 0; v < 4; ++v)
-      {
-        ids[v] = this->Connectivity[4 * t + v];
-      }
+      std::copy_n(this->Connectivity.data() + 4 * t, 4, ids);
       return;
     }
+    // Kuhn triangulation: permutation p of the axes; the path 0 -> e_p0 ->
+    // e_p0 + e_p1 -> (1,1,1) through the voxel.
     static const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
       { 2, 0, 1 }, { 2, 1, 0 } };
     const vtkIdType voxel = t / 6;
@@ -71,29 +100,82 @@ struct TetrahedralMesh
     }
   }
 
-  /// The input cell a tetrahedron comes from.
-  vtkIdType Cell(vtkIdType t) const { return this->Structured ? t / 6 : t; }
+  /// The symmetric part of the input tensor at point @p id.
+  Matrix3 Tensor(vtkIdType id) const
+  {
+    double c[9];
+    this->TensorArray->GetTuple(id, c);
+    return SymmetricPart(
+      TensorFromComponents(c, this->TensorArray->GetNumberOfComponents()));
+  }
 
-  /// True when tetrahedron @p t belongs to a ghost cell.
+  /// Structured: the first point of voxel @p v, and the offset of its corner
+  /// @p c (bits: +x, +y, +z) from it.
+  vtkIdType VoxelOrigin(vtkIdType v) const
+  {
+    const vtkIdType cx = this->Dims[0] - 1, cy = this->Dims[1] - 1;
+    return v % cx + this->Dims[0] * ((v / cx) % cy + this->Dims[1] * (v / (cx * cy)));
+  }
+  vtkIdType CornerOffset(int c) const
+  {
+    return (c & 1) + this->Dims[0] * (((c >> 1) & 1) + this->Dims[1] * ((c >> 2) & 1));
+  }
+
+  /// The input cell a tetrahedron comes from (for ghost skipping).
+  vtkIdType Cell(vtkIdType t) const
+  {
+    return this->Structured ? t / 6 : (this->TetToCell.empty() ? t : this->TetToCell[t]);
+  }
+  std::vector<vtkIdType> TetToCell; // explicit tetrahedra of split cells
+
+  /// True when tetrahedron @p t belongs to a ghost cell (another piece owns it).
   bool Skipped(vtkIdType t) const { return !this->SkipCell.empty() && this->SkipCell[this->Cell(t)]; }
 
-  /// A typical edge length (bounding-box diagonal over the cube root of the voxel count).
+  /// Points of the mesh (the input's, then the centroids of split cells).
+  vtkIdType NumberOfPoints() const { return static_cast<vtkIdType>(this->Deviators.size()); }
+
+  /// Symmetric parts of the input tensors per point, filled only when
+  /// BuildTetrahedralMesh is asked to (for filters that read them often).
+  std::vector<Matrix3> Tensors;
+
+  /// A typical edge length: the bounding-box diagonal over the cube root of
+  /// the voxel count.
   double CellSize() const;
+
+  /// A key of a point that is the same on every piece of a distributed grid.
+  std::int64_t GlobalKey(vtkIdType id) const
+  {
+    if (!this->Structured)
+    {
+      return id;
+    }
+    const vtkIdType i = id % this->Dims[0], j = (id / this->Dims[0]) % this->Dims[1],
+                    k = id / (this->Dims[0] * this->Dims[1]);
+    // Wide enough for any grid that fits in memory.
+    return ((k + this->Origin[2]) * 2097152 + (j + this->Origin[1])) * 2097152 + (i + this->Origin[0]);
+  }
 };
 
-/// Builds the tetrahedral view of @p input with the (9- or 6-component) point
-/// tensors @p tensors. Returns an error message, or an empty string.
-std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh);
+/**
+ * Builds the tetrahedral view of @p input with the (9- or 6-component) point
+ * tensors @p tensors: points, deviators (and, with @p storeTensors, the
+ * symmetric tensors), ghost flags and the largest deviator norm. Returns an
+ * error message, or an empty string.
+ */
+std::string BuildTetrahedralMesh(
+  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh, bool storeTensors = false);
 
 /**
  * The checks of a tensor-field filter's input (tsFilterSupport.h): a
  * non-empty volumetric data set with a finite 9- or 6-component point tensor
  * array (input array 0 of @p self). An empty piece of a distributed data set
- * passes when @p emptyPieceAllowed. Sets @p tensors and @p name; returns an
- * error message or an empty string.
+ * passes when @p emptyPieceAllowed. @p what names the result in the message
+ * for cell data (e.g. "the surface needs"). Sets @p tensors and @p name;
+ * returns an error message or an empty string.
  */
 std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
-  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name);
+  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
+  const char* what = "the filter needs");
 
 /// True when the pipeline asks for one of several pieces under an MPI
 /// controller with several processes (a serial pipeline inside an MPI program

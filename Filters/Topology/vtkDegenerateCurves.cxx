@@ -1,5 +1,7 @@
 #include "vtkDegenerateCurves.h"
 
+#include "tsTetrahedralMesh.h"
+
 #include "tsCurveAssembly.h"
 #include "tsDegenerateCurves.h"
 #include "tsFilterSupport.h"
@@ -59,118 +61,7 @@ using tensorscope::Matrix3;
 using tensorscope::Vector3;
 namespace dg = tensorscope::degenerate;
 
-/**
- * The tetrahedra the field is interpolated on. Structured data (images,
- * rectilinear and structured grids) is split implicitly: every voxel into the
- * six tetrahedra of the Kuhn (Freudenthal) triangulation around its main
- * diagonal, which is translation invariant, so neighbouring voxels and
- * neighbouring pieces of a distributed grid share their faces exactly.
- * Unstructured tetrahedral grids are used as they are; other data sets are
- * tetrahedralized by vtkDataSetTriangleFilter.
- */
-struct TetMesh
-{
-  // explicit tetrahedra
-  vtkSmartPointer<vtkUnstructuredGrid> Grid;
-  std::vector<vtkIdType> Connectivity;
-  // implicit (structured) tetrahedra
-  bool Structured = false;
-  vtkIdType Dims[3] = { 0, 0, 0 };
-  vtkIdType Origin[3] = { 0, 0, 0 }; // global index of the first point (extent minimum)
-
-  vtkIdType NumberOfTets = 0;
-  std::vector<Vector3> Points; // empty for image data (computed by Point)
-  std::vector<std::array<double, 6>> Deviators; // xx yy zz xy xz yz: what topology is computed on
-  // image data: point = ImageOrigin + ImageAxes * index
-  Vector3 ImageOrigin = Vector3::Zero();
-  Matrix3 ImageAxes = Matrix3::Identity();
-
-  Vector3 Point(vtkIdType id) const
-  {
-    if (!this->Points.empty())
-    {
-      return this->Points[id];
-    }
-    const Vector3 ijk(double(id % this->Dims[0]), double((id / this->Dims[0]) % this->Dims[1]),
-      double(id / (this->Dims[0] * this->Dims[1])));
-    return this->ImageOrigin + this->ImageAxes * ijk;
-  }
-  Matrix3 Deviator(vtkIdType id) const
-  {
-    const double* c = this->Deviators[id].data();
-    Matrix3 m;
-    m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
-    return m;
-  }
-  vtkSmartPointer<vtkDataArray> TensorArray; // the input tensors on Points
-  std::vector<unsigned char> SkipCell; // per input cell: ghost (another piece owns it)
-  double MaxDeviator = 0.0;
-
-  void Tet(vtkIdType t, vtkIdType ids[4]) const
-  {
-    if (!this->Structured)
-    {
-      std::copy_n(this->Connectivity.data() + 4 * t, 4, ids);
-      return;
-    }
-    // Kuhn triangulation: permutation p of the axes; the path 0 -> e_p0 ->
-    // e_p0 + e_p1 -> (1,1,1) through the voxel.
-    static const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
-      { 2, 0, 1 }, { 2, 1, 0 } };
-    const vtkIdType voxel = t / 6;
-    const int* p = permutations[t % 6];
-    const vtkIdType cx = this->Dims[0] - 1, cy = this->Dims[1] - 1;
-    vtkIdType ijk[3] = { voxel % cx, (voxel / cx) % cy, voxel / (cx * cy) };
-    auto id = [&](const vtkIdType* c) { return c[0] + this->Dims[0] * (c[1] + this->Dims[1] * c[2]); };
-    ids[0] = id(ijk);
-    for (int step = 0; step < 3; ++step)
-    {
-      ++ijk[p[step]];
-      ids[step + 1] = id(ijk);
-    }
-  }
-
-  /// The symmetric part of the input tensor at point @p id.
-  Matrix3 Tensor(vtkIdType id) const
-  {
-    double c[9];
-    this->TensorArray->GetTuple(id, c);
-    return tensorscope::SymmetricPart(
-      tensorscope::TensorFromComponents(c, this->TensorArray->GetNumberOfComponents()));
-  }
-
-  /// Structured: the first point of voxel @p v, and the offset of its corner
-  /// @p c (bits: +x, +y, +z) from it.
-  vtkIdType VoxelOrigin(vtkIdType v) const
-  {
-    const vtkIdType cx = this->Dims[0] - 1, cy = this->Dims[1] - 1;
-    return v % cx + this->Dims[0] * ((v / cx) % cy + this->Dims[1] * (v / (cx * cy)));
-  }
-  vtkIdType CornerOffset(int c) const
-  {
-    return (c & 1) + this->Dims[0] * (((c >> 1) & 1) + this->Dims[1] * ((c >> 2) & 1));
-  }
-
-  /// The input cell a tetrahedron comes from (for ghost skipping).
-  vtkIdType Cell(vtkIdType t) const
-  {
-    return this->Structured ? t / 6 : (this->TetToCell.empty() ? t : this->TetToCell[t]);
-  }
-  std::vector<vtkIdType> TetToCell; // explicit tetrahedra of split cells
-
-  /// A key of a point that is the same on every piece of a distributed grid.
-  std::int64_t GlobalKey(vtkIdType id) const
-  {
-    if (!this->Structured)
-    {
-      return id;
-    }
-    const vtkIdType i = id % this->Dims[0], j = (id / this->Dims[0]) % this->Dims[1],
-                    k = id / (this->Dims[0] * this->Dims[1]);
-    // Wide enough for any grid that fits in memory.
-    return ((k + this->Origin[2]) * 2097152 + (j + this->Origin[1])) * 2097152 + (i + this->Origin[0]);
-  }
-};
+using TetMesh = tensorscope::TetrahedralMesh;
 
 /// The faces of a tetrahedron, as ids into its 4 vertices.
 constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
@@ -285,240 +176,6 @@ int vtkDegenerateCurves::FillInputPortInformation(int, vtkInformation* info)
 
 namespace
 {
-/// The point coordinates of @p geometry into @p mesh: for image data its
-/// origin and axes (index to position), otherwise every point (in parallel,
-/// point sets read through their typed arrays).
-void FillPoints(vtkDataSet* geometry, TetMesh& mesh)
-{
-  const vtkIdType n = geometry->GetNumberOfPoints();
-  if (auto* image = vtkImageData::SafeDownCast(geometry))
-  {
-    int extent[6];
-    image->GetExtent(extent);
-    const Eigen::Map<const Vector3> spacing(image->GetSpacing());
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> direction(
-      image->GetDirectionMatrix()->GetData());
-    mesh.ImageAxes = direction * spacing.asDiagonal();
-    mesh.ImageOrigin = Eigen::Map<const Vector3>(image->GetOrigin()) +
-      mesh.ImageAxes * Vector3(extent[0], extent[2], extent[4]);
-    return;
-  }
-  std::vector<Vector3>& points = mesh.Points;
-  points.resize(n);
-  if (auto* set = vtkPointSet::SafeDownCast(geometry))
-  {
-    if (vtkPoints* p = set->GetPoints())
-    {
-      auto fill = [&](auto* array) {
-        const auto range = vtk::DataArrayTupleRange<3>(array);
-        vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-          for (vtkIdType i = begin; i < end; ++i)
-          {
-            const auto x = range[i];
-            points[i] = Vector3(x[0], x[1], x[2]);
-          }
-        });
-      };
-      if (auto* d = vtkDoubleArray::FastDownCast(p->GetData()))
-      {
-        fill(d);
-      }
-      else if (auto* f = vtkFloatArray::FastDownCast(p->GetData()))
-      {
-        fill(f);
-      }
-      else
-      {
-        fill(p->GetData());
-      }
-      return;
-    }
-  }
-  geometry->GetPoint(0, points[0].data()); // builds any lazy structure first
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      geometry->GetPoint(i, points[i].data());
-    }
-  });
-}
-
-/// The deviators of the symmetric parts of @p tensors into @p deviators (in
-/// parallel), with each thread's largest Frobenius norm in @p localMax.
-void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& deviators,
-  vtkSMPThreadLocal<double>& localMax)
-{
-  const int nc = tensors->GetNumberOfComponents();
-  auto fill = [&](auto* array) {
-    const auto range = vtk::DataArrayTupleRange(array);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(deviators.size()), [&](vtkIdType begin, vtkIdType end) {
-      double c[9];
-      double& m = localMax.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const auto tuple = range[i];
-        std::copy(tuple.begin(), tuple.end(), c);
-        const Matrix3 d =
-          tensorscope::Deviator(tensorscope::SymmetricPart(tensorscope::TensorFromComponents(c, nc)));
-        deviators[i] = { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
-        m = std::max(m, d.norm());
-      }
-    });
-  };
-  if (auto* d = vtkDoubleArray::FastDownCast(tensors))
-  {
-    fill(d);
-  }
-  else if (auto* f = vtkFloatArray::FastDownCast(tensors))
-  {
-    fill(f);
-  }
-  else
-  {
-    fill(tensors);
-  }
-}
-
-/// The faces of the linear 3D cells, as vertex cycles (-1: a triangle).
-struct CellFaces
-{
-  int Count;
-  int Corners;
-  int Face[6][4];
-};
-const CellFaces* FacesOf(int type)
-{
-  static const CellFaces hexahedron = { 6, 8,
-    { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 }, { 0, 3, 2, 1 }, { 4, 5, 6, 7 } } };
-  static const CellFaces voxel = { 6, 8,
-    { { 0, 2, 6, 4 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 }, { 0, 1, 3, 2 }, { 4, 5, 7, 6 } } };
-  static const CellFaces wedge = { 5, 6,
-    { { 0, 1, 2, -1 }, { 3, 4, 5, -1 }, { 0, 1, 4, 3 }, { 1, 2, 5, 4 }, { 2, 0, 3, 5 } } };
-  static const CellFaces pyramid = { 5, 5,
-    { { 0, 1, 2, 3 }, { 0, 1, 4, -1 }, { 1, 2, 4, -1 }, { 2, 3, 4, -1 }, { 3, 0, 4, -1 } } };
-  switch (type)
-  {
-    case VTK_HEXAHEDRON:
-      return &hexahedron;
-    case VTK_VOXEL:
-      return &voxel;
-    case VTK_WEDGE:
-      return &wedge;
-    case VTK_PYRAMID:
-      return &pyramid;
-    default:
-      return nullptr;
-  }
-}
-
-/**
- * Tetrahedra of a grid of linear cells (tetrahedra, hexahedra, voxels,
- * wedges, pyramids; only their corner points are used, as VTK's linear cells
- * do): tetrahedra as they are; every other cell is split into the tetrahedra
- * joining its centroid (a new point, tensor the mean of the corners) to its
- * faces, quadrilaterals cut along the diagonal through their corner that is
- * first in the lexicographic order of the positions. The cut depends only on
- * the face, so neighbouring cells (also on other pieces) agree. False (and
- * nothing done) when another cell type is present.
- */
-bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, TetMesh& mesh)
-{
-  vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
-  for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
-  {
-    if (types->GetValue(i) != VTK_TETRA && !FacesOf(types->GetValue(i)))
-    {
-      return false;
-    }
-  }
-  const vtkIdType n = grid->GetNumberOfPoints();
-  const int nc = tensors->GetNumberOfComponents();
-  vtkNew<vtkDoubleArray> extended; // input tensors, then the centroids'
-  extended->SetNumberOfComponents(nc);
-  extended->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double c[9];
-    tensors->GetTuple(i, c);
-    extended->SetTypedTuple(i, c);
-  }
-  std::vector<Vector3> points(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    grid->GetPoint(i, points[i].data());
-  }
-  auto before = [&](vtkIdType a, vtkIdType b) {
-    return std::lexicographical_compare(
-      points[a].data(), points[a].data() + 3, points[b].data(), points[b].data() + 3);
-  };
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType cell = 0; cell < grid->GetNumberOfCells(); ++cell)
-  {
-    grid->GetCellPoints(cell, ids);
-    const int type = grid->GetCellType(cell);
-    if (type == VTK_TETRA)
-    {
-      for (int v = 0; v < 4; ++v)
-      {
-        mesh.Connectivity.push_back(ids->GetId(v));
-      }
-      mesh.TetToCell.push_back(cell);
-      continue;
-    }
-    const CellFaces* faces = FacesOf(type);
-    const vtkIdType centroid = static_cast<vtkIdType>(points.size());
-    Vector3 x = Vector3::Zero();
-    double mean[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
-    for (int v = 0; v < faces->Corners; ++v)
-    {
-      const vtkIdType id = ids->GetId(v);
-      x += points[id];
-      double c[9];
-      tensors->GetTuple(id, c);
-      for (int k = 0; k < nc; ++k)
-      {
-        mean[k] += c[k] / faces->Corners;
-      }
-    }
-    points.push_back(x / faces->Corners);
-    extended->InsertNextTypedTuple(mean);
-    auto tet = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
-      mesh.Connectivity.insert(mesh.Connectivity.end(), { a, b, c, centroid });
-      mesh.TetToCell.push_back(cell);
-    };
-    for (int f = 0; f < faces->Count; ++f)
-    {
-      const int* q = faces->Face[f];
-      const vtkIdType a = ids->GetId(q[0]), b = ids->GetId(q[1]), c = ids->GetId(q[2]);
-      if (q[3] < 0)
-      {
-        tet(a, b, c);
-        continue;
-      }
-      const vtkIdType d = ids->GetId(q[3]);
-      vtkIdType first = a;
-      for (vtkIdType v : { b, c, d })
-      {
-        first = before(v, first) ? v : first;
-      }
-      if (first == a || first == c)
-      {
-        tet(a, b, c);
-        tet(a, c, d);
-      }
-      else
-      {
-        tet(b, c, d);
-        tet(b, d, a);
-      }
-    }
-  }
-  mesh.NumberOfTets = static_cast<vtkIdType>(mesh.TetToCell.size());
-  mesh.Points = std::move(points);
-  mesh.TensorArray = extended;
-  return true;
-}
-
 /**
  * Simulation of genericity: a vertex whose deviator is degenerate to rounding
  * (constraints of eq. 2.24 at most 1e-10 ||A||^3, i.e. an eigenvalue gap
@@ -557,141 +214,6 @@ void PerturbDegenerateVertices(TetMesh& mesh)
       c[5] += e * 0.5 * (r[3] - r[4]);
     }
   });
-}
-
-/// Builds the tetrahedral mesh of @p input with the tensors @p tensors.
-/// Returns an error message or an empty string.
-std::string BuildMesh(vtkDataSet* input, vtkDataArray* tensors, TetMesh& mesh)
-{
-  int extent[6] = { 0, -1, 0, -1, 0, -1 };
-  bool structured = false;
-  if (auto* image = vtkImageData::SafeDownCast(input))
-  {
-    image->GetExtent(extent);
-    structured = true;
-  }
-  else if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
-  {
-    rect->GetExtent(extent);
-    structured = true;
-  }
-  else if (auto* sgrid = vtkStructuredGrid::SafeDownCast(input))
-  {
-    sgrid->GetExtent(extent);
-    structured = true;
-  }
-  vtkDataSet* geometry = input;
-  vtkDataArray* meshTensors = tensors;
-  vtkSmartPointer<vtkUnstructuredGrid> tetrahedralized;
-  if (structured)
-  {
-    mesh.Structured = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      mesh.Dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-      mesh.Origin[a] = extent[2 * a];
-    }
-    mesh.NumberOfTets = 6 * (mesh.Dims[0] - 1) * (mesh.Dims[1] - 1) * (mesh.Dims[2] - 1);
-  }
-  else
-  {
-    auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
-    bool allTets = grid != nullptr;
-    if (grid)
-    {
-      vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
-      for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
-      {
-        allTets = allTets && types->GetValue(i) == VTK_TETRA;
-      }
-    }
-    const bool split = !allTets && grid && SplitLinearCells(grid, tensors, mesh);
-    if (!allTets && !split)
-    {
-      vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(input->NewInstance());
-      copy->CopyStructure(input);
-      vtkSmartPointer<vtkDataArray> named = vtk::TakeSmartPointer(tensors->NewInstance());
-      named->ShallowCopy(tensors);
-      named->SetName("vtkDegenerateCurves_Tensor");
-      copy->GetPointData()->AddArray(named);
-      vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
-      tetrahedralize->SetInputData(copy);
-      tetrahedralize->TetrahedraOnlyOn();
-      tetrahedralize->Update();
-      tetrahedralized = tetrahedralize->GetOutput();
-      grid = tetrahedralized;
-      meshTensors = grid->GetPointData()->GetArray("vtkDegenerateCurves_Tensor");
-      if (!meshTensors)
-      {
-        return "tetrahedralization lost the tensor array";
-      }
-    }
-    mesh.Grid = grid;
-    geometry = grid;
-  }
-  if (mesh.Grid && mesh.TetToCell.empty())
-  {
-    vtkUnstructuredGrid* grid = mesh.Grid;
-    mesh.NumberOfTets = grid->GetNumberOfCells();
-    mesh.Connectivity.resize(4 * mesh.NumberOfTets);
-    vtkDataArray* connectivity = grid->GetCells()->GetConnectivityArray();
-    vtkSMPTools::For(0, 4 * mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        mesh.Connectivity[i] = static_cast<vtkIdType>(connectivity->GetComponent(i, 0));
-      }
-    });
-  }
-
-  // Cells another piece owns (ghosts) are skipped; tetrahedra map to the
-  // cells of `geometry` (TetMesh::Cell).
-  if (vtkUnsignedCharArray* ghosts = geometry->GetCellGhostArray())
-  {
-    mesh.SkipCell.resize(geometry->GetNumberOfCells());
-    for (vtkIdType c = 0; c < geometry->GetNumberOfCells(); ++c)
-    {
-      mesh.SkipCell[c] = (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
-    }
-  }
-
-  if (!mesh.TensorArray)
-  {
-    mesh.TensorArray = meshTensors;
-    FillPoints(geometry, mesh);
-  } // else: SplitLinearCells set both, with the cells' centroids appended
-  mesh.Deviators.resize(mesh.TensorArray->GetNumberOfTuples());
-  vtkSMPThreadLocal<double> localMax(0.0);
-  FillDeviators(mesh.TensorArray, mesh.Deviators, localMax);
-  for (double m : localMax)
-  {
-    mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
-  }
-  PerturbDegenerateVertices(mesh);
-  return {};
-}
-
-/// A typical edge length of the mesh (for merge tolerances).
-double CellSize(const TetMesh& mesh)
-{
-  Vector3 lo = mesh.Point(0), hi = lo;
-  auto add = [&](const Vector3& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  };
-  if (mesh.Points.empty())
-  {
-    // image data: the corners
-    for (int c = 0; c < 8; ++c)
-    {
-      add(mesh.Point(((c & 1) ? mesh.Dims[0] - 1 : 0) +
-        mesh.Dims[0] * (((c & 2) ? mesh.Dims[1] - 1 : 0) + mesh.Dims[1] * ((c & 4) ? mesh.Dims[2] - 1 : 0))));
-    }
-  }
-  for (const Vector3& p : mesh.Points)
-  {
-    add(p);
-  }
-  return (hi - lo).norm() / std::cbrt(std::max(1.0, double(mesh.NumberOfTets) / 6.0));
 }
 
 /// Merges points closer than @p tolerance; returns old -> new ids and the
@@ -1332,31 +854,13 @@ int vtkDegenerateCurves::RequestData(
   const bool parallel = controller && controller->GetNumberOfProcesses() > 1 && pieces > 1;
 
   // ---- validate (an empty piece of a distributed data set is fine)
-  const int allowed[] = { 9, 6, 0 };
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
-  vtkDataArray* tensors = tensorscope::ResolveInputArray(this, 0,
-    this->GetInputArrayToProcess(0, inputVector, association), input, allowed, association, name);
+  vtkDataArray* tensors = nullptr;
   const bool emptyPiece = parallel && input->GetNumberOfPoints() == 0;
-  std::string problem = emptyPiece ? std::string() : tensorscope::CheckNotEmpty(input);
-  if (problem.empty() && !emptyPiece)
-  {
-    problem =
-      tensorscope::CheckArray(tensors, name, tensorscope::AssociationName(association), allowed);
-    if (problem.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-    {
-      problem = "the tensor array " + name +
-        " is cell data; degenerate curves need point data (use vtkCellDataToPointData)";
-    }
-    if (problem.empty())
-    {
-      problem = tensorscope::CheckVolumetric(input);
-    }
-    if (problem.empty())
-    {
-      problem = tensorscope::CheckFinite(tensors, name);
-    }
-  }
+  std::string problem = tensorscope::CheckTensorInput(this,
+    this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
+    tensors, name, "degenerate curves need");
   if (!problem.empty())
   {
     vtkErrorMacro("Degenerate curves: " << problem << ".");
@@ -1368,15 +872,16 @@ int vtkDegenerateCurves::RequestData(
   double maxDeviator = 0.0, cellSize = 0.0;
   if (!emptyPiece)
   {
-    problem = BuildMesh(input, tensors, mesh);
+    problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh);
     if (!problem.empty())
     {
       vtkErrorMacro("Degenerate curves: " << problem << ".");
       return 0;
     }
+    PerturbDegenerateVertices(mesh);
     this->UpdateProgress(0.1);
     maxDeviator = mesh.MaxDeviator;
-    cellSize = CellSize(mesh);
+    cellSize = mesh.CellSize();
   }
   if (parallel)
   {

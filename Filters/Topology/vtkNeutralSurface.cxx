@@ -142,7 +142,7 @@ int vtkNeutralSurface::RequestData(
   std::string problem =
     tensorscope::CheckTensorInput(this,
     this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
-    tensors, name);
+    tensors, name, "the surface needs");
   if (!problem.empty())
   {
     vtkErrorMacro("Neutral surface: " << problem << ".");
@@ -154,7 +154,7 @@ int vtkNeutralSurface::RequestData(
   }
 
   tensorscope::TetrahedralMesh mesh;
-  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh);
+  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh, true);
   if (!problem.empty())
   {
     vtkErrorMacro("Neutral surface: " << problem << ".");
@@ -163,7 +163,7 @@ int vtkNeutralSurface::RequestData(
   this->UpdateProgress(0.05);
 
   // Point deviators and the neutral-everywhere check.
-  const vtkIdType n = static_cast<vtkIdType>(mesh.Points.size());
+  const vtkIdType n = mesh.NumberOfPoints();
   std::vector<ns::Tensor6> dev(n);
   vtkSMPThreadLocal<double> localMode(0.0);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
@@ -267,7 +267,7 @@ int vtkNeutralSurface::RequestData(
           mesh.Tet(survivors[s], ids);
           for (int v = 0; v < 4; ++v)
           {
-            p[v] = mesh.Points[ids[v]];
+            p[v] = mesh.Point(ids[v]);
             t[v] = mesh.Tensors[ids[v]];
           }
           ns::ExtractInTetrahedron(p, t, level, piece, ws);

@@ -74,7 +74,7 @@ int vtkTracelessSurface::RequestData(
   const std::string problem =
     tensorscope::CheckTensorInput(this,
     this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
-    tensors, name);
+    tensors, name, "the surface needs");
   if (!problem.empty())
   {
     vtkErrorMacro("Traceless surface: " << problem << ".");
