@@ -23,6 +23,9 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkCellType.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkIdList.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkPolyData.h"
@@ -490,6 +493,50 @@ vtkSmartPointer<vtkAlgorithm> MakeSource(const AnalyzeOptions& o, std::string& t
   return source;
 }
 
+/// Per point of @p ds: 1 when a cell interpolates it. Cells listing more
+/// ids than their linear type has (e.g. 20-node hexahedra stored as
+/// VTK_HEXAHEDRON) use only their corners, as VTK does; points of no cell
+/// count as unused. Data sets without explicit cells use every point.
+std::vector<char> CornerPoints(vtkDataSet* ds)
+{
+  const vtkIdType n = ds->GetNumberOfPoints();
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(ds);
+  if (!grid || grid->GetNumberOfCells() == 0)
+  {
+    return std::vector<char>(n, 1);
+  }
+  std::vector<char> used(n, 0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    vtkIdType corners = ids->GetNumberOfIds();
+    switch (grid->GetCellType(c))
+    {
+      case VTK_TETRA:
+        corners = 4;
+        break;
+      case VTK_HEXAHEDRON:
+      case VTK_VOXEL:
+        corners = 8;
+        break;
+      case VTK_WEDGE:
+        corners = 6;
+        break;
+      case VTK_PYRAMID:
+        corners = 5;
+        break;
+      default:
+        break;
+    }
+    for (vtkIdType k = 0; k < std::min(corners, ids->GetNumberOfIds()); ++k)
+    {
+      used[ids->GetId(k)] = 1;
+    }
+  }
+  return used;
+}
+
 /// Summary statistics over all blocks.
 std::string Summarize(vtkDataObject* result, const std::string& title, const ArrayChoice& input,
   bool velocity)
@@ -512,9 +559,16 @@ std::string Summarize(vtkDataObject* result, const std::string& title, const Arr
     }
     ++blocks;
     const vtkIdType n = mode->GetNumberOfTuples();
-    points += n;
+    const std::vector<char> used = input.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS
+      ? CornerPoints(ds)
+      : std::vector<char>(n, 1);
     for (vtkIdType i = 0; i < n; ++i)
     {
+      if (!used[i])
+      {
+        continue; // e.g. a mid-side node the linear cells do not interpolate
+      }
+      ++points;
       const int c = static_cast<int>(cls->GetComponent(i, 0));
       counts[c < 0 || c > 2 ? 0 : c]++;
       modeMin = std::min(modeMin, mode->GetComponent(i, 0));

@@ -147,6 +147,23 @@ def realdata():
     # (curves skipped: this test is about reading; see the curve tests)
     rc, out, err = run("--input", notch, "--out", out_dir, "--no-picture", "--no-curves")
     check(rc == 0 and "Nodal Stress (tensor, point data)" in out, out + err)
+    # Its cells list 20 (15) node ids but are VTK_HEXAHEDRON (VTK_WEDGE): the
+    # statistics count only the corners, which the cells interpolate (the
+    # mid-side nodes hold zero stress).
+    from vtkmodules.vtkIOLegacy import vtkDataSetReader
+    from vtkmodules.vtkCommonCore import vtkIdList
+    reader = vtkDataSetReader()
+    reader.SetFileName(notch)
+    reader.Update()
+    grid = reader.GetOutput()
+    corners = set()
+    ids = vtkIdList()
+    for c in range(grid.GetNumberOfCells()):
+        grid.GetCellPoints(c, ids)
+        k = {12: 8, 13: 6, 10: 4, 14: 5}.get(grid.GetCellType(c), ids.GetNumberOfIds())
+        corners.update(ids.GetId(m) for m in range(k))
+    check("samples:             %d\n" % len(corners) in out and len(corners) < grid.GetNumberOfPoints(),
+          "notch: %d corner nodes expected in the summary:\n%s" % (len(corners), out))
     rc, out, err = run("--input", office, "--array", "scalars", "--no-picture", "--out", out_dir)
     check(rc == 2 and "has 1 components" in err, err)
 
