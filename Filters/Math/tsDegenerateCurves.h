@@ -37,6 +37,9 @@ namespace detail
 
 /// Tolerance in barycentric coordinates for points on the boundary of a face.
 constexpr double BoundaryTolerance = 1e-9;
+/// Face points this close to an edge (barycentric) are moved onto it when the
+/// edge's own solution is a degenerate point (curves crossing mesh edges).
+constexpr double EdgeSnapTolerance = 1e-5;
 
 /// Accepts a solution of the constraints at the (scaled) deviator @p a with
 /// residual @p f: relative to ||a||^3, with an absolute floor for points where
@@ -374,6 +377,30 @@ private:
         b[v] = 1.0;
       }
     }
+    else if (b.minCoeff() <= EdgeSnapTolerance)
+    {
+      // Within Newton's accuracy of an edge: if the curve crosses the edge
+      // itself (the edge's own 1D solution, near this one, satisfies the
+      // strict test), take that point, which every face around the edge
+      // finds identically; otherwise keep the face point.
+      Eigen::Index z = 0;
+      b.minCoeff(&z);
+      const int zi = static_cast<int>(z), i = (zi + 1) % 3, j = (zi + 2) % 3;
+      const double s = b[j] / (b[i] + b[j]);
+      double wi = 0.0, wj = 0.0;
+      if (SolveOnEdge(this->T[i], this->T[j], s, wi, wj) && wi > tol && wj > tol &&
+        std::abs(wj - s) <= 100.0 * EdgeSnapTolerance)
+      {
+        Vector3 e = Vector3::Zero();
+        e[i] = wi;
+        e[j] = wj;
+        const Matrix3 ae = this->A0 + e[1] * this->E1 + e[2] * this->E2;
+        if (Converged(Constraints(ae), ae))
+        {
+          b = e;
+        }
+      }
+    }
     found = b;
     if (std::none_of(this->Points.begin(), this->Points.end(),
           [&](const Vector3& o) { return (o - b).cwiseAbs().maxCoeff() < 1e-7; }))
@@ -408,7 +435,10 @@ private:
  * are put on the edge and solved there in 1D (detail::SolveOnEdge), points
  * within 1e-9 of two edges are put on the vertex, so that points on edges and
  * vertices depend only on those tensors and come out the same from every face
- * sharing them. Duplicates (1e-7 apart in the barycentrics) are merged; two
+ * sharing them. Points within 1e-5 of an edge are moved onto it when the
+ * edge's own 1D solution nearby passes the strict test (a curve crossing the
+ * edge: Newton on the face may stop 1e-7 beside it, differently per face).
+ * Duplicates (1e-7 apart in the barycentrics) are merged; two
  * piercings closer than a leaf whose guess converges to one of them are
  * reported as one. Returns barycentric coordinates (b0, b1, b2), sum 1, sorted
  * lexicographically. A triangle whose deviators all vanish (isotropic) gives

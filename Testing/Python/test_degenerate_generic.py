@@ -7,7 +7,10 @@ around it touches the curve; vtkDegenerateCurves perturbs vertices that are
 degenerate to rounding (by 1e-6 of the deviator), so the curve still comes
 out whole: one open curve from the bottom to the top, within 1e-4 of a cell
 of the axis and ending within 1e-6 of a cell of the bottom and top faces,
-on images and on tetrahedral grids, at even and odd sizes.
+on images and on tetrahedral grids, at even and odd sizes. And the Benard
+flow's lines, which cross a mesh edge at every grid plane, give no curves of
+zero length (face points within a Newton tolerance of an edge are moved onto
+it when the edge's own solution is degenerate).
 """
 import sys
 
@@ -37,4 +40,26 @@ for output in ("image", "tetrahedra"):
         print(("ok   " if ok else "FAIL ") + "%s %d^3: %d curve(s) along the z axis"
               % (output, n, out.GetNumberOfCells()))
         failures += not ok
+# The Benard rolls' degenerate lines run along y at the roll boundaries,
+# through the centres of voxel faces, i.e. across the faces' diagonals (mesh
+# edges) at every grid plane. Every face around such an edge meets the curve
+# at one point, which the face solver must take from the edge itself: points
+# 1e-7 beside it, differently per face, left clusters of unmerged points and
+# 77 curves of zero length at 48^3.
+src = tensorscope.vtkBenardConvectionSource()
+src.SetDimensions(48, 48, 48)
+ros = tensorscope.vtkRateOfStrainTensor()
+ros.SetInputConnection(src.GetOutputPort())
+dc = tensorscope.vtkDegenerateCurves()
+dc.SetInputConnection(ros.GetOutputPort())
+dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+dc.Update()
+out = dc.GetOutput()
+cell = np.linalg.norm(src.GetOutput().GetSpacing())
+lengths = vtk_to_numpy(out.GetCellData().GetArray("Length"))
+short = int((lengths < 1e-3 * cell).sum())
+ok = out.GetNumberOfCells() > 0 and short == 0
+print(("ok   " if ok else "FAIL ") + "Benard 48^3: %d curves, %d shorter than 1e-3 cell"
+      % (out.GetNumberOfCells(), short))
+failures += not ok
 sys.exit(1 if failures else 0)
