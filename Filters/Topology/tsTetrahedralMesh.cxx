@@ -272,7 +272,7 @@ bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, Tetrahed
 } // namespace
 
 std::string BuildTetrahedralMesh(
-  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh, bool storeTensors)
+  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh)
 {
   int extent[6] = { 0, -1, 0, -1, 0, -1 };
   bool structured = false;
@@ -376,16 +376,6 @@ std::string BuildTetrahedralMesh(
   for (double m : localMax)
   {
     mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
-  }
-  if (storeTensors)
-  {
-    mesh.Tensors.resize(mesh.Deviators.size());
-    vtkSMPTools::For(0, mesh.NumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        mesh.Tensors[i] = mesh.Tensor(i);
-      }
-    });
   }
   return {};
 }

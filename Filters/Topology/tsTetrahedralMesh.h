@@ -134,10 +134,6 @@ struct TetrahedralMesh
   /// Points of the mesh (the input's, then the centroids of split cells).
   vtkIdType NumberOfPoints() const { return static_cast<vtkIdType>(this->Deviators.size()); }
 
-  /// Symmetric parts of the input tensors per point, filled only when
-  /// BuildTetrahedralMesh is asked to (for filters that read them often).
-  std::vector<Matrix3> Tensors;
-
   /// A typical edge length: the bounding-box diagonal over the cube root of
   /// the voxel count.
   double CellSize() const;
@@ -158,12 +154,11 @@ struct TetrahedralMesh
 
 /**
  * Builds the tetrahedral view of @p input with the (9- or 6-component) point
- * tensors @p tensors: points, deviators (and, with @p storeTensors, the
- * symmetric tensors), ghost flags and the largest deviator norm. Returns an
- * error message, or an empty string.
+ * tensors @p tensors: points, deviators, ghost flags and the largest
+ * deviator norm (the tensors themselves are read through Tensor()). Returns
+ * an error message, or an empty string.
  */
-std::string BuildTetrahedralMesh(
-  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh, bool storeTensors = false);
+std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh);
 
 /**
  * The checks of a tensor-field filter's input (tsFilterSupport.h): a

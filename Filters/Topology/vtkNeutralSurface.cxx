@@ -154,7 +154,7 @@ int vtkNeutralSurface::RequestData(
   }
 
   tensorscope::TetrahedralMesh mesh;
-  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh, true);
+  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh);
   if (!problem.empty())
   {
     vtkErrorMacro("Neutral surface: " << problem << ".");
@@ -164,14 +164,14 @@ int vtkNeutralSurface::RequestData(
 
   // Point deviators and the neutral-everywhere check.
   const vtkIdType n = mesh.NumberOfPoints();
-  std::vector<ns::Tensor6> dev(n);
+  // The mesh's deviators (xx, yy, zz, xy, xz, yz, as ns::Tensor6).
+  auto dev = [&](vtkIdType i) { return Eigen::Map<const ns::Tensor6>(mesh.Deviators[i].data()); };
   vtkSMPThreadLocal<double> localMode(0.0);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     double& m = localMode.Local();
     for (vtkIdType i = begin; i < end; ++i)
     {
-      dev[i] = tensorscope::degenerate::detail::DeviatorComponents(mesh.Tensors[i]);
-      m = std::max(m, std::abs(ns::ModeOfDeviator(dev[i])));
+      m = std::max(m, std::abs(ns::ModeOfDeviator(dev(i))));
     }
   });
   double maxMode = 0.0;
@@ -213,7 +213,7 @@ int vtkNeutralSurface::RequestData(
           mesh.Tet(t, ids);
           for (int v = 0; v < 4; ++v)
           {
-            a[v] = dev[ids[v]];
+            a[v] = dev(ids[v]);
           }
           if (ns::CulledByBound(a) || ns::CulledByBernstein(a))
           {
@@ -268,7 +268,7 @@ int vtkNeutralSurface::RequestData(
           for (int v = 0; v < 4; ++v)
           {
             p[v] = mesh.Point(ids[v]);
-            t[v] = mesh.Tensors[ids[v]];
+            t[v] = mesh.Tensor(ids[v]);
           }
           ns::ExtractInTetrahedron(p, t, level, piece, ws);
           const vtkIdType offset = static_cast<vtkIdType>(block.Points.size());
