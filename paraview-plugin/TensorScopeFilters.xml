@@ -479,6 +479,19 @@
           planar flow): the filter warns and outputs nothing (default 1e-6).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumStrength"
+                            command="SetMinimumStrength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Skip tetrahedra whose vertices all have a deviator magnitude below
+          this fraction of the largest over the data (default 0: the whole
+          surface). Real flows are neutral somewhere wherever their strain is
+          weak; a value like 0.05 keeps the surface where the linear/planar
+          type matters.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

@@ -791,6 +791,10 @@ int RunAnalyze(const AnalyzeOptions& o)
     }
     filter->SetInputConnection(invariants->GetOutputPort());
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensorName);
+    if (which == 0)
+    {
+      neutral->SetMinimumStrength(o.MinNeutralStrength);
+    }
     errors.Watch(filter);
     filter->AddObserver(vtkCommand::WarningEvent, warnings);
     warning.clear();

@@ -54,6 +54,9 @@ Options:
                     bounding-box diagonal (default 0)
   --min-curve-strength F  drop curves whose mean deviator magnitude is below
                     F times its maximum (default 0)
+  --min-neutral-strength F  keep the neutral surface only in cells with a
+                    deviator magnitude of at least F times its maximum
+                    (default 0: all of it)
   --triple-threshold F    deviator magnitude (relative to its maximum) below
                     which a region counts as triple degenerate (default 1e-3)
   --hyperstreamlines FIELD  trace evenly spaced hyperstreamlines of the
@@ -189,7 +192,7 @@ ParseResult Parse(int argc, char* argv[])
       o.Picture = false;
     }
     else if (arg == "--min-curve-length" || arg == "--min-curve-strength" ||
-      arg == "--triple-threshold")
+      arg == "--min-neutral-strength" || arg == "--triple-threshold")
     {
       char* end = nullptr;
       double f = -1.0;
@@ -201,8 +204,10 @@ ParseResult Parse(int argc, char* argv[])
       {
         return Fail(arg + " needs a fraction between 0 and 1");
       }
-      (arg == "--min-curve-length" ? o.MinCurveLength
-        : arg == "--min-curve-strength" ? o.MinCurveStrength : o.TripleThreshold) = f;
+      (arg == "--min-curve-length"       ? o.MinCurveLength
+          : arg == "--min-curve-strength"  ? o.MinCurveStrength
+          : arg == "--min-neutral-strength" ? o.MinNeutralStrength
+                                            : o.TripleThreshold) = f;
     }
     else if (arg == "--hyperstreamlines")
     {

@@ -5,6 +5,8 @@
 #include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -115,6 +117,7 @@ void vtkNeutralSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SubdivisionLevel: " << this->SubdivisionLevel << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
   os << indent << "NeutralTolerance: " << this->NeutralTolerance << "\n";
+  os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -148,8 +151,21 @@ int vtkNeutralSurface::RequestData(
     vtkErrorMacro("Neutral surface: " << problem << ".");
     return 0;
   }
+  // The largest deviator over all pieces (only needed for MinimumStrength;
+  // every piece takes part in the reduction, empty ones too).
+  auto globalMax = [&](double local) {
+    if (parallel && this->MinimumStrength > 0.0)
+    {
+      double global = 0.0;
+      vtkMultiProcessController::GetGlobalController()->AllReduce(
+        &local, &global, 1, vtkCommunicator::MAX_OP);
+      return global;
+    }
+    return local;
+  };
   if (input->GetNumberOfPoints() == 0)
   {
+    globalMax(0.0);
     return 1; // an empty piece of a distributed data set
   }
 
@@ -161,6 +177,8 @@ int vtkNeutralSurface::RequestData(
     return 0;
   }
   this->UpdateProgress(0.05);
+  const double strength = this->MinimumStrength * globalMax(mesh.MaxDeviator);
+  const double strength2 = strength * strength;
 
   // Point deviators and the neutral-everywhere check.
   const vtkIdType n = mesh.NumberOfPoints();
@@ -211,11 +229,13 @@ int vtkNeutralSurface::RequestData(
             continue;
           }
           mesh.Tet(t, ids);
+          double strongest2 = 0.0;
           for (int v = 0; v < 4; ++v)
           {
             a[v] = dev(ids[v]);
+            strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
           }
-          if (ns::CulledByBound(a) || ns::CulledByBernstein(a))
+          if (strongest2 < strength2 || ns::CulledByBound(a) || ns::CulledByBernstein(a))
           {
             continue;
           }

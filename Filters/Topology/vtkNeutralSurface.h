@@ -85,6 +85,19 @@ public:
   vtkGetMacro(NeutralTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * Tetrahedra whose vertices all have a deviator magnitude below this
+   * fraction of the largest over the data (all pieces) are skipped: the
+   * surface is kept only where the field is strong enough for its
+   * linear/planar type to matter (real flows are neutral somewhere almost
+   * everywhere their strain is weak). The surface then ends at holes whose
+   * rims are the same on every piece. Default 0 (the whole surface).
+   */
+  vtkSetClampMacro(MinimumStrength, double, 0.0, 1.0);
+  vtkGetMacro(MinimumStrength, double);
+  ///@}
+
 protected:
   vtkNeutralSurface();
   ~vtkNeutralSurface() override = default;
@@ -95,6 +108,7 @@ protected:
   int SubdivisionLevel = 2;
   bool ComputeNormals = true;
   double NeutralTolerance = 1e-6;
+  double MinimumStrength = 0.0;
 
 private:
   vtkNeutralSurface(const vtkNeutralSurface&) = delete;

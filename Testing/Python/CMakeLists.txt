@@ -16,3 +16,4 @@ tensorscope_add_python_test(NAME Python.HyperstreamlinesImages SCRIPT test_hyper
   ARGS images LABELS rendering)
 tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hyperstreamlines_pictures.py
   ARGS notch LABELS rendering data)
+tensorscope_add_python_test(NAME Python.NeutralSurfaceStrength SCRIPT test_neutral_strength.py)

@@ -35,6 +35,8 @@ def usage():
     check(rc == 2 and "--hyperstreamlines needs major, medium or minor" in err, err)
     rc, _, err = run("--separation", "2")
     check(rc == 2 and "--separation needs a fraction" in err, err)
+    rc, _, err = run("--min-neutral-strength", "1.5")
+    check(rc == 2 and "--min-neutral-strength needs a fraction" in err, err)
 
 
 def errors():
