@@ -86,6 +86,27 @@ ns.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
 ns.Update()
 compare("neutral", neutral, ns.GetOutput())
 
+# With MinimumStrength the threshold is relative to the largest deviator over
+# all pieces: the same part of the surface as in one process (the tornado's
+# strain is strongest in one corner, so the pieces' own maxima differ).
+TDIMS = [24, 24, 24]
+tornado_strain = RateOfStrainTensor(Tornado(Dimensions=TDIMS))
+strong = NeutralSurface(tornado_strain, MinimumStrength=0.3)
+strong.UpdatePipeline()
+tsrc = tensorscope.vtkTornadoSource()
+tsrc.SetDimensions(*TDIMS)
+tros = tensorscope.vtkRateOfStrainTensor()
+tros.SetInputConnection(tsrc.GetOutputPort())
+tns = tensorscope.vtkNeutralSurface()
+tns.SetInputConnection(tros.GetOutputPort())
+tns.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+tns.Update()
+whole = tns.GetOutput().GetNumberOfCells()
+tns.SetMinimumStrength(0.3)
+tns.Update()
+check(0 < tns.GetOutput().GetNumberOfCells() < whole, "MinimumStrength 0.3 keeps a part of the surface")
+compare("tornado neutral, MinimumStrength 0.3", strong, tns.GetOutput())
+
 # Traceless: empty (with a warning) for the divergence-free vortex ...
 traceless = TracelessSurface(strain)
 traceless.UpdatePipeline()
