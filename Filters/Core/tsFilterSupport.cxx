@@ -10,9 +10,12 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -230,6 +233,45 @@ std::string CheckFinite(vtkDataArray* array, const std::string& name)
   msg << "input array " << name << " has " << count.load()
       << " tuple(s) with NaN or Inf values (first at tuple " << first.load() << ")";
   return msg.str();
+}
+
+std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
+  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
+  const char* what)
+{
+  const int allowed[] = { 9, 6, 0 };
+  tensors = ResolveInputArray(self, 0, selected, input, allowed, association, name);
+  if (emptyPieceAllowed && input->GetNumberOfPoints() == 0)
+  {
+    return {};
+  }
+  std::string problem = CheckNotEmpty(input);
+  if (problem.empty())
+  {
+    problem = CheckArray(tensors, name, AssociationName(association), allowed);
+  }
+  if (problem.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    problem = "the tensor array " + name +
+      " is cell data; " + what + " point data (use vtkCellDataToPointData)";
+  }
+  if (problem.empty())
+  {
+    problem = CheckVolumetric(input);
+  }
+  if (problem.empty())
+  {
+    problem = CheckFinite(tensors, name);
+  }
+  return problem;
+}
+
+bool IsDistributed(vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int pieces = outputVector->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  return controller && controller->GetNumberOfProcesses() > 1 && pieces > 1;
 }
 
 } // namespace tensorscope

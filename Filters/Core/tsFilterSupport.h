@@ -17,6 +17,7 @@
 class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
+class vtkInformationVector;
 
 namespace tensorscope
 {
@@ -55,6 +56,23 @@ TENSORSCOPEFILTERSCORE_EXPORT std::string CheckArray(vtkDataArray* array, const 
 
 /// Error if @p array holds NaN or Inf values; names how many and the first.
 TENSORSCOPEFILTERSCORE_EXPORT std::string CheckFinite(vtkDataArray* array, const std::string& name);
+
+/**
+ * The checks of a tensor-field filter's input (tsFilterSupport.h): a
+ * non-empty volumetric data set with a finite 9- or 6-component point tensor
+ * array (input array 0 of @p self). An empty piece of a distributed data set
+ * passes when @p emptyPieceAllowed. @p what names the result in the message
+ * for cell data (e.g. "the surface needs"). Sets @p tensors and @p name;
+ * returns an error message or an empty string.
+ */
+TENSORSCOPEFILTERSCORE_EXPORT std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
+  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
+  const char* what = "the filter needs");
+
+/// True when the pipeline asks for one of several pieces under an MPI
+/// controller with several processes (a serial pipeline inside an MPI program
+/// must not enter collectives).
+TENSORSCOPEFILTERSCORE_EXPORT bool IsDistributed(vtkInformationVector* outputVector);
 
 } // namespace tensorscope
 

@@ -407,30 +407,13 @@ int vtkHyperstreamlines::RequestData(
   }
 
   // ---- validate
-  const int allowed[] = { 9, 6, 0 };
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
-  vtkDataArray* tensors = tensorscope::ResolveInputArray(this, 0,
-    this->GetInputArrayToProcess(0, inputVector, association), input, allowed, association, name);
-  std::string problem = tensorscope::CheckNotEmpty(input);
-  if (problem.empty())
-  {
-    problem =
-      tensorscope::CheckArray(tensors, name, tensorscope::AssociationName(association), allowed);
-  }
-  if (problem.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    problem = "the tensor array " + name +
-      " is cell data; hyperstreamlines need point data (use vtkCellDataToPointData)";
-  }
-  if (problem.empty())
-  {
-    problem = tensorscope::CheckVolumetric(input);
-  }
-  if (problem.empty())
-  {
-    problem = tensorscope::CheckFinite(tensors, name);
-  }
+  vtkDataArray* tensors = nullptr;
+  // (selected first: it sets association)
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
+  std::string problem = tensorscope::CheckTensorInput(this, selected, association, input, false,
+    tensors, name, "hyperstreamlines need");
   if (problem.empty())
   {
     double largest = 0.0;

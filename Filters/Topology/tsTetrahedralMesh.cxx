@@ -404,43 +404,4 @@ double TetrahedralMesh::CellSize() const
   return (hi - lo).norm() / std::cbrt(std::max(1.0, double(mesh.NumberOfTets) / 6.0));
 }
 
-std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
-  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
-  const char* what)
-{
-  const int allowed[] = { 9, 6, 0 };
-  tensors = ResolveInputArray(self, 0, selected, input, allowed, association, name);
-  if (emptyPieceAllowed && input->GetNumberOfPoints() == 0)
-  {
-    return {};
-  }
-  std::string problem = CheckNotEmpty(input);
-  if (problem.empty())
-  {
-    problem = CheckArray(tensors, name, AssociationName(association), allowed);
-  }
-  if (problem.empty() && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    problem = "the tensor array " + name +
-      " is cell data; " + what + " point data (use vtkCellDataToPointData)";
-  }
-  if (problem.empty())
-  {
-    problem = CheckVolumetric(input);
-  }
-  if (problem.empty())
-  {
-    problem = CheckFinite(tensors, name);
-  }
-  return problem;
-}
-
-bool IsDistributed(vtkInformationVector* outputVector)
-{
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int pieces = outputVector->GetInformationObject(0)->Get(
-    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-  return controller && controller->GetNumberOfProcesses() > 1 && pieces > 1;
-}
-
 } // namespace tensorscope

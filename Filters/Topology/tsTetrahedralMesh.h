@@ -2,8 +2,7 @@
  * @file tsTetrahedralMesh.h
  * @brief (private to TensorScope::FiltersTopology) The piecewise-linear
  * tetrahedral view of a data set with a tensor point array, shared by
- * vtkDegenerateCurves and vtkNeutralSurface, and the input checks of those
- * filters.
+ * vtkDegenerateCurves and vtkNeutralSurface.
  */
 #ifndef tsTetrahedralMesh_h
 #define tsTetrahedralMesh_h
@@ -20,9 +19,7 @@
 #include <string>
 #include <vector>
 
-class vtkAlgorithm;
 class vtkDataSet;
-class vtkInformationVector;
 
 namespace tensorscope
 {
@@ -159,23 +156,6 @@ struct TetrahedralMesh
  * an error message, or an empty string.
  */
 std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh);
-
-/**
- * The checks of a tensor-field filter's input (tsFilterSupport.h): a
- * non-empty volumetric data set with a finite 9- or 6-component point tensor
- * array (input array 0 of @p self). An empty piece of a distributed data set
- * passes when @p emptyPieceAllowed. @p what names the result in the message
- * for cell data (e.g. "the surface needs"). Sets @p tensors and @p name;
- * returns an error message or an empty string.
- */
-std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
-  vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
-  const char* what = "the filter needs");
-
-/// True when the pipeline asks for one of several pieces under an MPI
-/// controller with several processes (a serial pipeline inside an MPI program
-/// must not enter collectives).
-bool IsDistributed(vtkInformationVector* outputVector);
 
 } // namespace tensorscope
 

@@ -849,17 +849,16 @@ int vtkDegenerateCurves::RequestData(
   // Distributed when the pipeline asks for one of several pieces (a serial
   // pipeline inside an MPI program must not enter collectives).
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int pieces = outputVector->GetInformationObject(0)->Get(
-    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-  const bool parallel = controller && controller->GetNumberOfProcesses() > 1 && pieces > 1;
+  const bool parallel = tensorscope::IsDistributed(outputVector);
 
   // ---- validate (an empty piece of a distributed data set is fine)
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
   vtkDataArray* tensors = nullptr;
   const bool emptyPiece = parallel && input->GetNumberOfPoints() == 0;
-  std::string problem = tensorscope::CheckTensorInput(this,
-    this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
+  // (selected first: it sets association)
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
+  std::string problem = tensorscope::CheckTensorInput(this, selected, association, input, parallel,
     tensors, name, "degenerate curves need");
   if (!problem.empty())
   {

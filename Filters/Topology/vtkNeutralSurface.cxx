@@ -2,6 +2,7 @@
 
 #include "tsNeutralSurface.h"
 #include "tsSymmetricTensor.h"
+#include "tsFilterSupport.h"
 #include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
@@ -142,9 +143,9 @@ int vtkNeutralSurface::RequestData(
   vtkDataArray* tensors = nullptr;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
-  std::string problem =
-    tensorscope::CheckTensorInput(this,
-    this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
+  // (selected first: it sets association)
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
+  std::string problem = tensorscope::CheckTensorInput(this, selected, association, input, parallel,
     tensors, name, "the surface needs");
   if (!problem.empty())
   {

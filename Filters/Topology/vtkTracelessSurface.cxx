@@ -2,7 +2,7 @@
 
 #include "tsNeutralSurface.h"
 #include "tsSymmetricTensor.h"
-#include "tsTetrahedralMesh.h"
+#include "tsFilterSupport.h"
 
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
@@ -71,9 +71,9 @@ int vtkTracelessSurface::RequestData(
   vtkDataArray* tensors = nullptr;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
-  const std::string problem =
-    tensorscope::CheckTensorInput(this,
-    this->GetInputArrayToProcess(0, inputVector, association), association, input, parallel,
+  // (selected first: it sets association)
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
+  const std::string problem = tensorscope::CheckTensorInput(this, selected, association, input, parallel,
     tensors, name, "the surface needs");
   if (!problem.empty())
   {
