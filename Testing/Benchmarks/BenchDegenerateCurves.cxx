@@ -15,6 +15,8 @@
 #include "vtkSullivanVortexSource.h"
 #include "vtkTornadoSource.h"
 
+#include "tsBenchmarkFlows.h"
+
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -22,32 +24,6 @@
 
 namespace
 {
-/// The rate of strain of a flow at n^3 (computed once per flow and size).
-vtkDataSet* Strain(int flow, int n)
-{
-  static std::map<std::pair<int, int>, vtkSmartPointer<vtkDataSet>> cache;
-  auto& entry = cache[{ flow, n }];
-  if (!entry)
-  {
-    vtkSmartPointer<vtkAnalyticFlowSource> source;
-    if (flow == 0)
-    {
-      source = vtkSmartPointer<vtkSullivanVortexSource>::New();
-    }
-    else
-    {
-      source = vtkSmartPointer<vtkTornadoSource>::New();
-    }
-    source->SetDimensions(n, n, n);
-    vtkNew<vtkRateOfStrainTensor> strain;
-    strain->SetInputConnection(source->GetOutputPort());
-    strain->Update();
-    entry = vtk::TakeSmartPointer(strain->GetOutput()->NewInstance());
-    entry->ShallowCopy(strain->GetOutput());
-  }
-  return entry;
-}
-
 double Field(vtkPolyData* curves, const char* name)
 {
   vtkDataArray* a = curves->GetFieldData()->GetArray(name);
@@ -59,7 +35,7 @@ void DegenerateCurves(benchmark::State& state)
   const int flow = static_cast<int>(state.range(0));
   const int n = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
-  vtkDataSet* input = Strain(flow, n);
+  vtkDataSet* input = tsbench::FlowStrain(flow, n);
   vtkSMPTools::Initialize(threads);
   vtkSmartPointer<vtkPolyData> curves;
   for (auto _ : state)

@@ -13,28 +13,12 @@
 #include "vtkSmartPointer.h"
 #include "vtkTornadoSource.h"
 
+#include "tsBenchmarkFlows.h"
+
 #include <benchmark/benchmark.h>
 
 namespace
 {
-vtkDataSet* Strain(int n)
-{
-  static vtkSmartPointer<vtkDataSet> cached;
-  static int cachedN = 0;
-  if (!cached || cachedN != n)
-  {
-    vtkNew<vtkTornadoSource> source;
-    source->SetDimensions(n, n, n);
-    vtkNew<vtkRateOfStrainTensor> strain;
-    strain->SetInputConnection(source->GetOutputPort());
-    strain->Update();
-    cached = vtk::TakeSmartPointer(strain->GetOutput()->NewInstance());
-    cached->ShallowCopy(strain->GetOutput());
-    cachedN = n;
-  }
-  return cached;
-}
-
 vtkSmartPointer<vtkPolyData> Seeds(vtkDataSet* field, int count)
 {
   double b[6];
@@ -63,7 +47,7 @@ void Hyperstreamlines(benchmark::State& state)
   const int n = static_cast<int>(state.range(0));
   const int count = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
-  vtkDataSet* input = Strain(n);
+  vtkDataSet* input = tsbench::FlowStrain(1, n);
   auto seeds = Seeds(input, count);
   vtkSMPTools::Initialize(threads);
   vtkSmartPointer<vtkPolyData> lines;

@@ -22,6 +22,8 @@
 #include "vtkTornadoSource.h"
 #include "vtkTracelessSurface.h"
 
+#include "tsBenchmarkFlows.h"
+
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -37,21 +39,9 @@ vtkDataSet* Strain(int flow, int n)
   auto& entry = cache[{ flow, n }];
   if (!entry)
   {
-    vtkSmartPointer<vtkAnalyticFlowSource> source;
-    if (flow == 0)
-    {
-      source = vtkSmartPointer<vtkSullivanVortexSource>::New();
-    }
-    else
-    {
-      source = vtkSmartPointer<vtkTornadoSource>::New();
-    }
-    source->SetDimensions(n, n, n);
-    vtkNew<vtkRateOfStrainTensor> strain;
-    strain->SetInputConnection(source->GetOutputPort());
-    strain->Update();
-    entry = vtk::TakeSmartPointer(strain->GetOutput()->NewInstance());
-    entry->ShallowCopy(strain->GetOutput());
+    vtkDataSet* strain = tsbench::FlowStrain(flow, n);
+    entry = vtk::TakeSmartPointer(strain->NewInstance());
+    entry->ShallowCopy(strain);
     vtkDataArray* s = entry->GetPointData()->GetArray("RateOfStrain");
     double range[2];
     s->GetRange(range, -1);
