@@ -100,6 +100,31 @@ std::string RenderToPNG(vtkRenderer* renderer, const PictureOptions& options)
   return {};
 }
 
+/// A renderer with the pictures' background, the outline of @p domain (gray
+/// @p gray, @p width pixels) and the title of @p options.
+vtkSmartPointer<vtkRenderer> NewScene(
+  vtkDataObject* domain, const PictureOptions& options, double gray, double width)
+{
+  vtkNew<vtkOutlineFilter> outline;
+  outline->SetInputData(domain);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputConnection(outline->GetOutputPort());
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  outlineActor->GetProperty()->SetColor(gray, gray, gray);
+  outlineActor->GetProperty()->SetLineWidth(width);
+  vtkNew<vtkTextActor> title;
+  title->SetInput(options.Title.c_str());
+  title->GetTextProperty()->SetFontSize(20);
+  title->GetTextProperty()->SetColor(1, 1, 1);
+  title->SetDisplayPosition(16, options.Size[1] - 36);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(0.11, 0.13, 0.17);
+  renderer->AddActor(outlineActor);
+  renderer->AddViewProp(title);
+  return renderer;
+}
+
 }
 
 void DataBounds(vtkDataObject* data, double b[6])
@@ -155,14 +180,6 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   sliceActor->GetProperty()->SetAmbient(0.3);
   sliceActor->GetProperty()->SetDiffuse(0.7);
 
-  vtkNew<vtkOutlineFilter> outline;
-  outline->SetInputData(data);
-  vtkNew<vtkPolyDataMapper> outlineMapper;
-  outlineMapper->SetInputConnection(outline->GetOutputPort());
-  vtkNew<vtkActor> outlineActor;
-  outlineActor->SetMapper(outlineMapper);
-  outlineActor->GetProperty()->SetColor(0.9, 0.9, 0.9);
-  outlineActor->GetProperty()->SetLineWidth(2.0);
 
   vtkNew<vtkScalarBarActor> legend;
   legend->SetLookupTable(colors);
@@ -176,23 +193,15 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   legend->GetTitleTextProperty()->SetFontSize(18);
   legend->GetLabelTextProperty()->SetFontSize(14);
 
-  vtkNew<vtkTextActor> title;
-  title->SetInput(options.Title.c_str());
-  title->GetTextProperty()->SetFontSize(20);
-  title->GetTextProperty()->SetColor(1, 1, 1);
-  title->SetDisplayPosition(16, options.Size[1] - 36);
   vtkNew<vtkTextActor> key;
   key->SetInput("green: linear (+1)   gray: neutral (0)   red: planar (-1)");
   key->GetTextProperty()->SetFontSize(15);
   key->GetTextProperty()->SetColor(0.85, 0.85, 0.85);
   key->SetDisplayPosition(16, 14);
 
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.11, 0.13, 0.17);
+  vtkSmartPointer<vtkRenderer> renderer = NewScene(data, options, 0.9, 2.0);
   renderer->AddActor(sliceActor);
-  renderer->AddActor(outlineActor);
   renderer->AddViewProp(legend);
-  renderer->AddViewProp(title);
   renderer->AddViewProp(key);
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -271,18 +280,8 @@ std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
   tubeActor->GetProperty()->SetSpecular(0.3);
   tubeActor->GetProperty()->SetSpecularPower(20);
 
-  vtkNew<vtkOutlineFilter> outline;
-  outline->SetInputData(domain);
-  vtkNew<vtkPolyDataMapper> outlineMapper;
-  outlineMapper->SetInputConnection(outline->GetOutputPort());
-  vtkNew<vtkActor> outlineActor;
-  outlineActor->SetMapper(outlineMapper);
-  outlineActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
-  outlineActor->GetProperty()->SetLineWidth(1.5);
 
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.11, 0.13, 0.17);
-  renderer->AddActor(outlineActor);
+  vtkSmartPointer<vtkRenderer> renderer = NewScene(domain, options, 0.85, 1.5);
   if (lines->GetNumberOfPoints() > 0)
   {
     renderer->AddActor(tubeActor);
@@ -382,12 +381,6 @@ std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
     bar->UnconstrainedFontSizeOn();
     renderer->AddViewProp(bar);
   }
-  vtkNew<vtkTextActor> title;
-  title->SetInput(options.Title.c_str());
-  title->GetTextProperty()->SetFontSize(20);
-  title->GetTextProperty()->SetColor(1, 1, 1);
-  title->SetDisplayPosition(16, options.Size[1] - 36);
-  renderer->AddViewProp(title);
   const char* names[4] = { "linear wedge", "linear trisector", "planar wedge", "planar trisector" };
   for (int t = 0; t < 5 && lines->GetNumberOfPoints() > 0; ++t)
   {
@@ -473,28 +466,12 @@ std::string RenderHyperstreamlines(vtkDataObject* lines, vtkDataObject* domain, 
   actor->GetProperty()->SetSpecular(0.3);
   actor->GetProperty()->SetSpecularPower(20);
 
-  vtkNew<vtkOutlineFilter> outline;
-  outline->SetInputData(domain);
-  vtkNew<vtkPolyDataMapper> outlineMapper;
-  outlineMapper->SetInputConnection(outline->GetOutputPort());
-  vtkNew<vtkActor> outlineActor;
-  outlineActor->SetMapper(outlineMapper);
-  outlineActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
-  outlineActor->GetProperty()->SetLineWidth(1.5);
 
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.11, 0.13, 0.17);
-  renderer->AddActor(outlineActor);
+  vtkSmartPointer<vtkRenderer> renderer = NewScene(domain, options, 0.85, 1.5);
   if (surface->GetNumberOfPoints() > 0)
   {
     renderer->AddActor(actor);
   }
-  vtkNew<vtkTextActor> title;
-  title->SetInput(options.Title.c_str());
-  title->GetTextProperty()->SetFontSize(20);
-  title->GetTextProperty()->SetColor(1, 1, 1);
-  title->SetDisplayPosition(16, options.Size[1] - 36);
-  renderer->AddViewProp(title);
   static const char* names[3] = { "major eigenvalue", "medium eigenvalue", "minor eigenvalue" };
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
