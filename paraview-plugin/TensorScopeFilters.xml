@@ -598,7 +598,13 @@
           EigenvectorField, StopReasonBackward, StopReasonForward
           (0 not integrated, 1 out of domain, 2 degenerate, 3
           maximum length, 4 maximum steps, 5 eigenvalue range, 6
-          too close) and Length.
+          too close, 7 piece boundary) and Length. Under MPI, lines
+          from the Source seeds are handed over between the pieces
+          (two ghost layers are requested) and equal the lines of
+          one process; each rank outputs the parts it traced.
+          Evenly spaced seeding is sequential: under MPI each piece
+          places its own lines, which stop at the other pieces'
+          cells (reason 7).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -61,7 +61,9 @@ enum StopReason : int
   MaximumLength = 3,   ///< reached the maximum length
   MaximumSteps = 4,    ///< reached the maximum number of steps
   EigenvalueRange = 5, ///< the chosen eigenvalue left the allowed range
-  TooClose = 6         ///< came closer than the test distance to another line (or itself)
+  TooClose = 6,        ///< came closer than the test distance to another line (or itself)
+  HandedOver = 7       ///< entered a region this tracer does not own (a distributed
+                       ///< data set's ghost cells): continued by its owner
 };
 
 /// Integration direction relative to the seed's eigenvector (canonical sign).
@@ -141,6 +143,20 @@ struct Line
 };
 
 /**
+ * Where one direction of a line stands after an accepted step: enough to
+ * continue it elsewhere (on the piece of a distributed data set that owns the
+ * next region) exactly as the same tracer would have gone on.
+ */
+struct IntegrationState
+{
+  Vector3 Position = Vector3::Zero();  ///< the last accepted point
+  Vector3 Direction = Vector3::Zero(); ///< unit tangent there, in the sense of travel
+  double Step = 0.0;                   ///< the step to try next (world units)
+  double Length = 0.0;                 ///< arc length integrated so far (unsigned)
+  int Steps = 0;                       ///< accepted steps so far
+};
+
+/**
  * Tracer of lines in the field @p F (a callable bool(const Vector3&, Matrix3&)).
  * Const and reentrant when the field callable is: one Tracer per thread.
  */
@@ -151,12 +167,18 @@ public:
   /// Optional stop test: called with each new point and its signed arc length;
   /// returns true when the line must stop there (TooClose).
   using StopTest = std::function<bool(const Vector3&, double)>;
+  /// Optional ownership test: true when a point lies where another tracer
+  /// must continue (ghost cells of a distributed piece). Checked at the seed
+  /// and before every step; a line stops there with HandedOver.
+  using LeaveTest = std::function<bool(const Vector3&)>;
 
   Tracer(F& field, const Options& options)
     : Field(field)
     , Opt(options)
   {
   }
+
+  void SetLeaveTest(const LeaveTest& leave) { this->Leave = leave; }
 
   /// Evaluates the decomposition at @p p; false outside the domain.
   bool Sample(const Vector3& p, EigenDecomposition& frame)
@@ -192,8 +214,10 @@ public:
    * The whole line through @p seed. @p stop (may be empty) is consulted at
    * every new point. Directions follow Options::IntegrationDirection; the
    * forward direction is the seed's eigenvector with its canonical sign.
+   * @p ends, when given, receives the states where the backward (ends[0])
+   * and forward (ends[1]) directions stopped (to continue them elsewhere).
    */
-  Line Trace(const Vector3& seed, const StopTest& stop = StopTest())
+  Line Trace(const Vector3& seed, const StopTest& stop = StopTest(), IntegrationState* ends = nullptr)
   {
     Line line;
     EigenDecomposition frame;
@@ -208,16 +232,27 @@ public:
       line.BackwardReason = line.ForwardReason = bad;
       return line;
     }
+    if (this->Leave && this->Leave(seed))
+    {
+      line.BackwardReason = line.ForwardReason = HandedOver;
+      return line;
+    }
     line.SeedValid = true;
     const Vector3 e = frame.Vectors.col(this->Opt.Field);
     std::vector<LinePoint> backward, forward;
+    IntegrationState states[2] = { this->Start(seed, -e), this->Start(seed, e) };
     if (this->Opt.IntegrationDirection != Forward)
     {
-      line.BackwardReason = this->Integrate(seed, frame, -e, -1.0, backward, stop);
+      line.BackwardReason = this->Continue(states[0], -1.0, backward, stop);
     }
     if (this->Opt.IntegrationDirection != Backward)
     {
-      line.ForwardReason = this->Integrate(seed, frame, e, 1.0, forward, stop);
+      line.ForwardReason = this->Continue(states[1], 1.0, forward, stop);
+    }
+    if (ends)
+    {
+      ends[0] = states[0];
+      ends[1] = states[1];
     }
     line.Points.reserve(backward.size() + forward.size() + 1);
     for (auto it = backward.rbegin(); it != backward.rend(); ++it)
@@ -235,13 +270,26 @@ public:
     return line;
   }
 
+  /// The state of a direction that has not taken a step yet.
+  IntegrationState Start(const Vector3& seed, const Vector3& direction) const
+  {
+    const double hMin = std::max(this->Opt.MinimumStep, 1e-12);
+    const double hMax = std::max(this->Opt.MaximumStep, hMin);
+    IntegrationState state;
+    state.Position = seed;
+    state.Direction = direction.normalized();
+    state.Step = std::min(std::max(this->Opt.InitialStep, hMin), hMax);
+    return state;
+  }
+
   /**
-   * One direction from @p seed (decomposition @p seedFrame) starting along
-   * @p direction; appends the new points (not the seed) to @p out, arc
-   * lengths multiplied by @p sign. Dormand-Prince 5(4), first same as last.
+   * Goes on from @p state (updated to the last accepted point) and appends
+   * the new points to @p out: Dormand-Prince 5(4), first same as last. A
+   * line continued from the state another tracer stopped at (HandedOver)
+   * takes the same steps that tracer would have taken.
    */
-  StopReason Integrate(const Vector3& seed, const EigenDecomposition& /*seedFrame*/,
-    const Vector3& direction, double sign, std::vector<LinePoint>& out, const StopTest& stop)
+  StopReason Continue(
+    IntegrationState& state, double sign, std::vector<LinePoint>& out, const StopTest& stop)
   {
     // Dormand-Prince coefficients (the stage nodes c follow from the rows of a).
     static const double a[7][6] = { { 0, 0, 0, 0, 0, 0 }, { 1.0 / 5, 0, 0, 0, 0, 0 },
@@ -255,17 +303,33 @@ public:
     const Options& o = this->Opt;
     const double hMin = std::max(o.MinimumStep, 1e-12);
     const double hMax = std::max(o.MaximumStep, hMin);
-    double h = std::min(std::max(o.InitialStep, hMin), hMax);
-    Vector3 p = seed;
+    double h = std::min(std::max(state.Step, hMin), hMax);
+    Vector3 p = state.Position;
     Vector3 k[7];
-    k[0] = direction.normalized();
-    double length = 0.0;
-    int steps = 0;
+    k[0] = state.Direction;
+    double length = state.Length;
+    int steps = state.Steps;
+    // The step tried when the domain's edge was first met (kept in the state
+    // so that a continuation elsewhere starts with it, not the halved one).
+    double hBeforeEdge = -1.0;
     EigenDecomposition frames[7];
+    auto save = [&](double next) {
+      state.Position = p;
+      state.Direction = k[0];
+      state.Step = next;
+      state.Length = length;
+      state.Steps = steps;
+    };
     for (;;)
     {
+      if (this->Leave && this->Leave(p))
+      {
+        save(h);
+        return HandedOver;
+      }
       if (steps >= o.MaximumNumberOfSteps)
       {
+        save(h);
         return MaximumSteps;
       }
       bool clipped = false;
@@ -275,6 +339,7 @@ public:
         clipped = true;
         if (h <= 0.0)
         {
+          save(hMin);
           return MaximumLength;
         }
       }
@@ -306,11 +371,16 @@ public:
       }
       if (outside)
       {
+        if (hBeforeEdge < 0.0)
+        {
+          hBeforeEdge = h;
+        }
         if (h > hMin)
         {
           h = std::max(hMin, 0.5 * h);
           continue;
         }
+        save(hBeforeEdge);
         return OutOfDomain;
       }
       Vector3 err = Vector3::Zero();
@@ -335,10 +405,12 @@ public:
       }
       if (turnsBack)
       {
+        save(h);
         return Degenerate; // the direction field folds back even at the smallest step
       }
       if (bad != NotIntegrated)
       {
+        save(h);
         return bad;
       }
       // Accept.
@@ -346,6 +418,7 @@ public:
       ++steps;
       p = next;
       k[0] = k[6];
+      hBeforeEdge = -1.0;
       LinePoint point;
       point.Position = p;
       point.Frame = frames[6];
@@ -353,21 +426,24 @@ public:
       point.ArcLength = sign * length;
       if (stop && stop(p, point.ArcLength))
       {
+        save(h);
         return TooClose;
       }
       out.push_back(point);
+      const double grow = error > 0.0 ? 0.9 * std::pow(o.Tolerance / error, 0.2) : 5.0;
+      h = std::min(hMax, std::max(hMin, h * std::min(5.0, std::max(0.2, grow))));
+      save(h);
       if (clipped)
       {
         return MaximumLength;
       }
-      const double grow = error > 0.0 ? 0.9 * std::pow(o.Tolerance / error, 0.2) : 5.0;
-      h = std::min(hMax, std::max(hMin, h * std::min(5.0, std::max(0.2, grow))));
     }
   }
 
 private:
   F& Field;
   Options Opt;
+  LeaveTest Leave;
 };
 
 /**

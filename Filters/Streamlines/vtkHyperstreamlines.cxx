@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -18,6 +19,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -26,10 +28,14 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -103,20 +109,30 @@ struct TensorValues
   static Matrix3 ToMatrix(const double s[6]) { return tensorscope::TensorFrom6(s); }
 };
 
+/// True for the cells of a piece that another piece owns.
+inline bool IsGhost(const unsigned char* ghosts, vtkIdType cell)
+{
+  return ghosts && (ghosts[cell] & vtkDataSetAttributes::DUPLICATECELL);
+}
+
 /// Trilinear interpolation on an axis-aligned vtkImageData (thread-safe).
 struct ImageField
 {
   const TensorValues* Tensors = nullptr;
-  double Origin[3], Spacing[3];
+  const unsigned char* Ghosts = nullptr; ///< cell ghost flags (distributed pieces)
+  double Origin[3], Spacing[3]; ///< of the whole image (vtkImageData's origin)
+  int First[3];                 ///< the first index of this piece's extent
   int Dims[3];
   void Reset() {}
-  bool operator()(const Vector3& p, Matrix3& t) const
+  /// The cell holding @p p (lower corner @p i0, local coordinates @p f); false outside.
+  bool Locate(const Vector3& p, int i0[3], double f[3]) const
   {
-    int i0[3];
-    double f[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double u = (p[a] - this->Origin[a]) / this->Spacing[a];
+      // Index space of the whole image, then of this piece: subtracting the
+      // integer First is exact, so every piece interpolates bit for bit as
+      // one process does (lines handed over between pieces take the same steps).
+      const double u = (p[a] - this->Origin[a]) / this->Spacing[a] - this->First[a];
       const double n = this->Dims[a] - 1;
       if (!(u >= -1e-9 && u <= n + 1e-9)) // also rejects NaN
       {
@@ -126,6 +142,16 @@ struct ImageField
       i = std::min(std::max(i, 0), this->Dims[a] - 2);
       i0[a] = i;
       f[a] = std::min(std::max(u - i, 0.0), 1.0);
+    }
+    return true;
+  }
+  bool operator()(const Vector3& p, Matrix3& t) const
+  {
+    int i0[3];
+    double f[3];
+    if (!this->Locate(p, i0, f))
+    {
+      return false;
     }
     double acc[6] = { 0, 0, 0, 0, 0, 0 };
     const vtkIdType sx = 1, sy = this->Dims[0], sz = vtkIdType(this->Dims[0]) * this->Dims[1];
@@ -142,6 +168,26 @@ struct ImageField
     }
     t = TensorValues::ToMatrix(acc);
     return true;
+  }
+  /// In a cell of this piece (ghost cells included).
+  bool Inside(const Vector3& p) const
+  {
+    int i0[3];
+    double f[3];
+    return this->Locate(p, i0, f);
+  }
+  /// In a cell this piece owns (not a ghost cell).
+  bool Owned(const Vector3& p) const
+  {
+    int i0[3];
+    double f[3];
+    if (!this->Locate(p, i0, f))
+    {
+      return false;
+    }
+    const vtkIdType cell =
+      i0[0] + vtkIdType(this->Dims[0] - 1) * (i0[1] + vtkIdType(this->Dims[1] - 1) * i0[2]);
+    return !IsGhost(this->Ghosts, cell);
   }
 };
 
@@ -175,6 +221,7 @@ struct CellField
   vtkDataSet* Input = nullptr;
   vtkStaticCellLocator* Locator = nullptr;
   const TensorValues* Tensors = nullptr;
+  const unsigned char* Ghosts = nullptr; ///< cell ghost flags (distributed pieces)
   vtkNew<vtkGenericCell> Cell;
   vtkIdType Last = -1;
   std::vector<double> Weights;
@@ -187,30 +234,28 @@ struct CellField
     this->Weights.assign(std::max(8, input->GetMaxCellSize()) + 8, 0.0);
   }
   void Reset() { this->Last = -1; }
-  bool operator()(const Vector3& p, Matrix3& t)
+  /// The cell holding @p p (this->Cell, weights in this->Weights); -1 outside.
+  vtkIdType Locate(const Vector3& p)
   {
     double x[3] = { p[0], p[1], p[2] }, closest[3], pcoords[3], dist2 = 0.0;
     int subId = 0;
-    bool found = false;
     if (!p.allFinite())
     {
-      return false;
+      return -1;
     }
     if (this->Last >= 0 &&
       this->Cell->EvaluatePosition(x, closest, subId, pcoords, dist2, this->Weights.data()) == 1)
     {
-      found = true;
+      return this->Last;
     }
-    if (!found)
+    this->Last = this->Locator->FindCell(x, 0.0, this->Cell, subId, pcoords, this->Weights.data());
+    return this->Last;
+  }
+  bool operator()(const Vector3& p, Matrix3& t)
+  {
+    if (this->Locate(p) < 0)
     {
-      const vtkIdType id =
-        this->Locator->FindCell(x, 0.0, this->Cell, subId, pcoords, this->Weights.data());
-      if (id < 0)
-      {
-        this->Last = -1;
-        return false;
-      }
-      this->Last = id;
+      return false;
     }
     double acc[6] = { 0, 0, 0, 0, 0, 0 };
     const int n = std::min<int>(InterpolatedPoints(this->Cell), this->Cell->GetNumberOfPoints());
@@ -220,6 +265,12 @@ struct CellField
     }
     t = TensorValues::ToMatrix(acc);
     return true;
+  }
+  bool Inside(const Vector3& p) { return this->Locate(p) >= 0; }
+  bool Owned(const Vector3& p)
+  {
+    const vtkIdType cell = this->Locate(p);
+    return cell >= 0 && !IsGhost(this->Ghosts, cell);
   }
 };
 
@@ -244,17 +295,27 @@ double CellSize(vtkDataSet* input)
   return size > 0.0 ? size : 1.0;
 }
 
+/// One output polyline: a whole line, or (distributed) the part of a line
+/// that one piece traced, with the whole line's stop reasons and length.
+struct OutputLine
+{
+  const std::vector<hs::LinePoint>* Points = nullptr;
+  vtkIdType Seed = -1;
+  int BackwardReason = hs::NotIntegrated;
+  int ForwardReason = hs::NotIntegrated;
+  double Length = 0.0;
+};
+
 /// The output of all lines, in order.
-void BuildOutput(const std::vector<hs::Line>& lines, const std::vector<vtkIdType>& seedIds,
-  int field, vtkPolyData* output)
+void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* output)
 {
   vtkIdType total = 0;
   vtkIdType kept = 0;
-  for (const hs::Line& l : lines)
+  for (const OutputLine& l : lines)
   {
-    if (l.Points.size() >= 2)
+    if (l.Points->size() >= 2)
     {
-      total += static_cast<vtkIdType>(l.Points.size());
+      total += static_cast<vtkIdType>(l.Points->size());
       ++kept;
     }
   }
@@ -294,18 +355,18 @@ void BuildOutput(const std::vector<hs::Line>& lines, const std::vector<vtkIdType
   const int o1 = field == hs::Major ? hs::Medium : hs::Major;
   const int o2 = field == hs::Minor ? hs::Medium : hs::Minor;
   vtkIdType next = 0, cell = 0;
-  for (std::size_t li = 0; li < lines.size(); ++li)
+  for (const OutputLine& l : lines)
   {
-    const hs::Line& l = lines[li];
-    if (l.Points.size() < 2)
+    const std::vector<hs::LinePoint>& linePoints = *l.Points;
+    if (linePoints.size() < 2)
     {
       continue;
     }
-    cells->InsertNextCell(static_cast<vtkIdType>(l.Points.size()));
+    cells->InsertNextCell(static_cast<vtkIdType>(linePoints.size()));
     Vector3 previous1 = Vector3::Zero();
-    for (std::size_t i = 0; i < l.Points.size(); ++i, ++next)
+    for (std::size_t i = 0; i < linePoints.size(); ++i, ++next)
     {
-      const hs::LinePoint& q = l.Points[i];
+      const hs::LinePoint& q = linePoints[i];
       cells->InsertCellPoint(next);
       points->SetPoint(next, q.Position.data());
       values->SetTuple(next, q.Frame.Values.data());
@@ -323,11 +384,11 @@ void BuildOutput(const std::vector<hs::Line>& lines, const std::vector<vtkIdType
       tvalues->SetTuple2(next, q.Frame.Values[o1], q.Frame.Values[o2]);
       arc->SetValue(next, q.ArcLength);
     }
-    seedArray->SetValue(cell, seedIds[li]);
+    seedArray->SetValue(cell, l.Seed);
     fieldArray->SetValue(cell, field);
     backward->SetValue(cell, l.BackwardReason);
     forward->SetValue(cell, l.ForwardReason);
-    length->SetValue(cell, l.Length());
+    length->SetValue(cell, l.Length);
     ++cell;
   }
   output->SetPoints(points);
@@ -345,6 +406,337 @@ void BuildOutput(const std::vector<hs::Line>& lines, const std::vector<vtkIdType
   output->GetCellData()->AddArray(backward);
   output->GetCellData()->AddArray(forward);
   output->GetCellData()->AddArray(length);
+}
+
+/// @p local from every rank, concatenated in rank order.
+std::vector<double> AllGatherDoubles(vtkMultiProcessController* c, const std::vector<double>& local)
+{
+  const int size = c->GetNumberOfProcesses();
+  long long mine = static_cast<long long>(local.size());
+  std::vector<long long> counts(size, 0);
+  c->AllGather(&mine, counts.data(), 1);
+  std::vector<vtkIdType> lengths(size), offsets(size);
+  vtkIdType total = 0;
+  for (int k = 0; k < size; ++k)
+  {
+    offsets[k] = total;
+    lengths[k] = static_cast<vtkIdType>(counts[k]);
+    total += lengths[k];
+  }
+  std::vector<double> all(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)), 0.0);
+  const double none = 0.0;
+  c->AllGatherV(local.empty() ? &none : local.data(), all.data(), static_cast<vtkIdType>(mine),
+    lengths.data(), offsets.data());
+  all.resize(static_cast<std::size_t>(total));
+  return all;
+}
+
+/// The part of a line one piece traced, in the order of the arc length.
+struct Segment
+{
+  vtkIdType Seed = -1;
+  std::vector<hs::LinePoint> Points;
+};
+
+/// One direction of a line to be continued on another piece.
+struct Pending
+{
+  vtkIdType Seed = -1;
+  int Forward = 1; ///< 1 forward, 0 backward
+  int Edge = 0;    ///< 0: entered a ghost cell (its owner goes on); 1: met the piece's edge
+  int From = 0;    ///< the rank where it stopped
+  hs::IntegrationState State;
+
+  static constexpr int Size = 13;
+  void Pack(std::vector<double>& out) const
+  {
+    const hs::IntegrationState& st = this->State;
+    const double v[Size] = { double(this->Seed), double(this->Forward), double(this->Edge),
+      double(this->From), st.Position[0], st.Position[1], st.Position[2], st.Direction[0],
+      st.Direction[1], st.Direction[2], st.Step, st.Length, double(st.Steps) };
+    out.insert(out.end(), v, v + Size);
+  }
+  static Pending Unpack(const double* v)
+  {
+    Pending q;
+    q.Seed = static_cast<vtkIdType>(v[0]);
+    q.Forward = static_cast<int>(v[1]);
+    q.Edge = static_cast<int>(v[2]);
+    q.From = static_cast<int>(v[3]);
+    q.State.Position = Vector3(v[4], v[5], v[6]);
+    q.State.Direction = Vector3(v[7], v[8], v[9]);
+    q.State.Step = v[10];
+    q.State.Length = v[11];
+    q.State.Steps = static_cast<int>(v[12]);
+    return q;
+  }
+};
+
+/// What the pieces traced together, as seen by one rank.
+struct DistributedLines
+{
+  std::vector<Segment> Segments;                ///< this rank's parts, by seed and arc length
+  std::vector<int> BackwardReason, ForwardReason; ///< per seed, over all ranks
+  std::vector<double> Length;                   ///< per seed, over all ranks
+  vtkIdType Seeds = 0, Outside = 0, Degenerate = 0;
+};
+
+/**
+ * Lines from source seeds on a distributed data set, identical to the lines
+ * of one process. Every rank gets every seed; the lowest rank owning a seed
+ * (a non-ghost cell holds it) traces it until the line enters a ghost cell
+ * (another rank's cell) or meets the edge of the piece. The rank owning the
+ * point where it stopped (or, at a piece edge, any other rank holding it)
+ * goes on from the exact integration state (tsHyperstreamline.h Continue),
+ * so the steps are those of one process; rounds of exchange go on until no
+ * line is left to continue. Stop reasons and lengths are reduced per line.
+ * @p withField(body) calls body(field) with a field of this piece
+ * (interpolation, Inside(p), Owned(p)); @p hasData false for an empty piece.
+ */
+template <typename WithField>
+void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, bool hasData,
+  const WithField& withField, const hs::Options& options, DistributedLines& result)
+{
+  const int rank = controller->GetLocalProcessId();
+  std::vector<double> localSeeds;
+  if (seeds)
+  {
+    for (vtkIdType i = 0; i < seeds->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      seeds->GetPoint(i, x);
+      localSeeds.insert(localSeeds.end(), x, x + 3);
+    }
+  }
+  const std::vector<double> all = AllGatherDoubles(controller, localSeeds);
+  const vtkIdType n = static_cast<vtkIdType>(all.size() / 3);
+  result.Seeds = n;
+  result.BackwardReason.assign(n, hs::NotIntegrated);
+  result.ForwardReason.assign(n, hs::NotIntegrated);
+  result.Length.assign(n, 0.0);
+  if (n == 0)
+  {
+    return;
+  }
+  auto seedPoint = [&](vtkIdType i) { return Vector3(all[3 * i], all[3 * i + 1], all[3 * i + 2]); };
+
+  // Lowest claiming rank wins (claims computed in parallel, reduced with MIN).
+  auto claim = [&](vtkIdType count, const auto& claims) {
+    std::vector<int> mine(count, INT_MAX), owner(count, INT_MAX);
+    if (hasData && count > 0)
+    {
+      vtkSMPTools::For(0, count, [&](vtkIdType first, vtkIdType last) {
+        withField([&](auto& field) {
+          for (vtkIdType i = first; i < last; ++i)
+          {
+            mine[i] = claims(field, i) ? rank : INT_MAX;
+          }
+        });
+      });
+    }
+    if (count > 0)
+    {
+      controller->AllReduce(mine.data(), owner.data(), count, vtkCommunicator::MIN_OP);
+    }
+    return owner;
+  };
+  const std::vector<int> seedOwner =
+    claim(n, [&](auto& field, vtkIdType i) { return field.Owned(seedPoint(i)); });
+
+  std::vector<int> backward(n, hs::NotIntegrated), forward(n, hs::NotIntegrated);
+  std::vector<double> lowArc(n, std::numeric_limits<double>::infinity());
+  std::vector<double> highArc(n, -std::numeric_limits<double>::infinity());
+  std::vector<Pending> pending;
+  vtkIdType degenerate = 0;
+  auto setReason = [&](vtkIdType seed, int isForward, int reason) {
+    (isForward ? forward : backward)[seed] = reason;
+  };
+  auto keep = [&](Segment&& segment) {
+    for (const hs::LinePoint& q : segment.Points)
+    {
+      lowArc[segment.Seed] = std::min(lowArc[segment.Seed], q.ArcLength);
+      highArc[segment.Seed] = std::max(highArc[segment.Seed], q.ArcLength);
+    }
+    if (segment.Points.size() >= 2)
+    {
+      result.Segments.push_back(std::move(segment));
+    }
+  };
+  // What a direction that stopped here with @p reason becomes.
+  auto stopped = [&](vtkIdType seed, int isForward, hs::StopReason reason,
+                   const hs::IntegrationState& state, bool progressed) {
+    if (reason == hs::HandedOver || (reason == hs::OutOfDomain && progressed))
+    {
+      Pending q;
+      q.Seed = seed;
+      q.Forward = isForward;
+      q.Edge = reason == hs::OutOfDomain ? 1 : 0;
+      q.From = rank;
+      q.State = state;
+      pending.push_back(q);
+    }
+    else
+    {
+      setReason(seed, isForward, reason);
+    }
+  };
+
+  // The seeds this rank owns.
+  {
+    std::vector<vtkIdType> mine;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (seedOwner[i] == rank)
+      {
+        mine.push_back(i);
+      }
+    }
+    const vtkIdType m = static_cast<vtkIdType>(mine.size());
+    std::vector<hs::Line> lines(m);
+    std::vector<std::array<hs::IntegrationState, 2>> ends(m);
+    vtkSMPTools::For(0, m, [&](vtkIdType first, vtkIdType last) {
+      withField([&](auto& field) {
+        hs::Tracer<std::remove_reference_t<decltype(field)>> tracer(field, options);
+        tracer.SetLeaveTest([&field](const Vector3& p) { return !field.Owned(p); });
+        for (vtkIdType k = first; k < last; ++k)
+        {
+          field.Reset();
+          lines[k] = tracer.Trace(seedPoint(mine[k]), {}, ends[k].data());
+        }
+      });
+    });
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      const vtkIdType seed = mine[k];
+      hs::Line& line = lines[k];
+      if (!line.SeedValid)
+      {
+        ++degenerate;
+        setReason(seed, 0, line.BackwardReason);
+        setReason(seed, 1, line.ForwardReason);
+        continue;
+      }
+      if (options.IntegrationDirection != hs::Forward)
+      {
+        stopped(seed, 0, line.BackwardReason, ends[k][0], true);
+      }
+      if (options.IntegrationDirection != hs::Backward)
+      {
+        stopped(seed, 1, line.ForwardReason, ends[k][1], true);
+      }
+      Segment segment;
+      segment.Seed = seed;
+      segment.Points = std::move(line.Points);
+      keep(std::move(segment));
+    }
+  }
+
+  // Rounds of hand-over until no line is left to continue.
+  for (int round = 0;; ++round)
+  {
+    std::vector<double> packed;
+    for (const Pending& q : pending)
+    {
+      q.Pack(packed);
+    }
+    pending.clear();
+    const std::vector<double> gathered = AllGatherDoubles(controller, packed);
+    const vtkIdType count = static_cast<vtkIdType>(gathered.size() / Pending::Size);
+    if (count == 0)
+    {
+      break;
+    }
+    std::vector<Pending> items(count);
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      items[j] = Pending::Unpack(gathered.data() + j * Pending::Size);
+    }
+    const std::vector<int> owner = claim(count, [&](auto& field, vtkIdType j) {
+      const Pending& q = items[j];
+      return q.Edge ? (q.From != rank && field.Inside(q.State.Position))
+                    : field.Owned(q.State.Position);
+    });
+    std::vector<vtkIdType> mine;
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      if (owner[j] == rank)
+      {
+        mine.push_back(j);
+      }
+      else if (owner[j] == INT_MAX && items[j].From == rank)
+      {
+        // Nobody holds the point: the line has reached the domain's boundary.
+        setReason(items[j].Seed, items[j].Forward, hs::OutOfDomain);
+      }
+    }
+    const vtkIdType m = static_cast<vtkIdType>(mine.size());
+    std::vector<Segment> parts(m);
+    std::vector<hs::StopReason> reasons(m, hs::NotIntegrated);
+    std::vector<hs::IntegrationState> states(m);
+    std::vector<int> progressed(m, 0);
+    vtkSMPTools::For(0, m, [&](vtkIdType first, vtkIdType last) {
+      withField([&](auto& field) {
+        hs::Tracer<std::remove_reference_t<decltype(field)>> tracer(field, options);
+        tracer.SetLeaveTest([&field](const Vector3& p) { return !field.Owned(p); });
+        for (vtkIdType k = first; k < last; ++k)
+        {
+          const Pending& q = items[mine[k]];
+          const double sign = q.Forward ? 1.0 : -1.0;
+          field.Reset();
+          hs::LinePoint start;
+          start.Position = q.State.Position;
+          tracer.Sample(start.Position, start.Frame);
+          start.Tangent = q.State.Direction;
+          start.ArcLength = sign * q.State.Length;
+          std::vector<hs::LinePoint> points{ start };
+          states[k] = q.State;
+          reasons[k] = tracer.Continue(states[k], sign, points, {});
+          progressed[k] = states[k].Steps > q.State.Steps;
+          if (!q.Forward)
+          {
+            std::reverse(points.begin(), points.end());
+            for (hs::LinePoint& point : points)
+            {
+              point.Tangent = -point.Tangent;
+            }
+          }
+          parts[k].Seed = q.Seed;
+          parts[k].Points = std::move(points);
+        }
+      });
+    });
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      const Pending& q = items[mine[k]];
+      stopped(q.Seed, q.Forward, reasons[k], states[k], progressed[k] != 0);
+      keep(std::move(parts[k]));
+    }
+    if (round > 100000)
+    {
+      break; // cannot happen: every hand-over follows progress along a line
+    }
+  }
+
+  // Per line over all ranks: stop reasons (set by the one rank where each
+  // direction ended) and arc-length extent.
+  controller->AllReduce(backward.data(), result.BackwardReason.data(), n, vtkCommunicator::MAX_OP);
+  controller->AllReduce(forward.data(), result.ForwardReason.data(), n, vtkCommunicator::MAX_OP);
+  std::vector<double> low(n), high(n);
+  controller->AllReduce(lowArc.data(), low.data(), n, vtkCommunicator::MIN_OP);
+  controller->AllReduce(highArc.data(), high.data(), n, vtkCommunicator::MAX_OP);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    result.Length[i] = high[i] > low[i] ? high[i] - low[i] : 0.0;
+  }
+  long long localDegenerate = degenerate, totalDegenerate = 0;
+  controller->AllReduce(&localDegenerate, &totalDegenerate, 1, vtkCommunicator::SUM_OP);
+  result.Degenerate = static_cast<vtkIdType>(totalDegenerate);
+  result.Outside = static_cast<vtkIdType>(std::count(seedOwner.begin(), seedOwner.end(), INT_MAX));
+  std::stable_sort(result.Segments.begin(), result.Segments.end(),
+    [](const Segment& a, const Segment& b) {
+      return a.Seed != b.Seed ? a.Seed < b.Seed
+                              : a.Points.front().ArcLength < b.Points.front().ArcLength;
+    });
 }
 } // namespace
 
@@ -392,6 +784,21 @@ int vtkHyperstreamlines::FillInputPortInformation(int port, vtkInformation* info
 }
 
 //------------------------------------------------------------------------------
+int vtkHyperstreamlines::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // In a distributed pipeline a line is handed to the piece owning the cell it
+  // enters; two ghost layers hold the Runge-Kutta stages of a step (up to one
+  // cell long by default) taken from the last owned cell.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int ghosts =
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + 2);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkHyperstreamlines::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -405,35 +812,61 @@ int vtkHyperstreamlines::RequestData(
     vtkErrorMacro("Hyperstreamlines: the input must be a vtkDataSet.");
     return 0;
   }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = tensorscope::IsDistributed(outputVector);
+  const bool hasData = input->GetNumberOfPoints() > 0;
 
-  // ---- validate
+  // ---- validate (in a distributed pipeline every rank learns whether any
+  // rank rejected its piece, and all return together)
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
   vtkDataArray* tensors = nullptr;
   // (selected first: it sets association)
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
-  std::string problem = tensorscope::CheckTensorInput(this, selected, association, input, false,
-    tensors, name, "hyperstreamlines need");
-  if (problem.empty())
+  std::string problem = tensorscope::CheckTensorInput(this, selected, association, input,
+    distributed, tensors, name, "hyperstreamlines need");
+  double largest = 0.0;
+  if (problem.empty() && tensors)
   {
-    double largest = 0.0;
     for (int c = 0; c < tensors->GetNumberOfComponents(); ++c)
     {
       const double* r = tensors->GetRange(c);
       largest = std::max({ largest, std::abs(r[0]), std::abs(r[1]) });
     }
-    if (largest == 0.0)
-    {
-      problem = "the tensor array " + name +
-        " is zero everywhere; it has no eigenvectors to follow";
-    }
   }
-  if (problem.empty() && this->SeedingMode == SOURCE && !seeds)
+  auto anyRank = [&](bool local) {
+    int mine = local ? 1 : 0, any = mine;
+    if (distributed)
+    {
+      controller->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
+    }
+    return any != 0;
+  };
+  if (anyRank(!problem.empty()))
+  {
+    if (problem.empty())
+    {
+      problem = "another piece of the distributed input was rejected (see its error)";
+    }
+    vtkErrorMacro("Hyperstreamlines: " << problem << ".");
+    return 0;
+  }
+  if (distributed)
+  {
+    double global = largest;
+    controller->AllReduce(&largest, &global, 1, vtkCommunicator::MAX_OP);
+    largest = global;
+  }
+  if (largest == 0.0)
+  {
+    problem = "the tensor array " + name + " is zero everywhere; it has no eigenvectors to follow";
+  }
+  else if (this->SeedingMode == SOURCE && !seeds)
   {
     problem = "SeedingMode is Source but no seed source is connected to input port 1 "
               "(SetSourceConnection), or choose EvenlySpaced seeding";
   }
-  if (problem.empty() && this->SeedingMode == SOURCE && seeds->GetNumberOfPoints() == 0)
+  else if (!distributed && this->SeedingMode == SOURCE && seeds->GetNumberOfPoints() == 0)
   {
     problem = "the seed source has no points";
   }
@@ -445,11 +878,60 @@ int vtkHyperstreamlines::RequestData(
 
   // ---- interpolation
   TensorValues values;
-  values.Init(tensors);
-  const double cellSize = CellSize(input);
-  double bounds[6];
-  input->GetBounds(bounds);
-  const double diagonal = input->GetLength();
+  if (hasData)
+  {
+    values.Init(tensors);
+  }
+  double bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  if (hasData)
+  {
+    input->GetBounds(bounds);
+  }
+  const unsigned char* ghosts = nullptr;
+  if (vtkUnsignedCharArray* g = hasData ? input->GetCellGhostArray() : nullptr)
+  {
+    ghosts = g->GetPointer(0);
+  }
+  auto* image = vtkImageData::SafeDownCast(input);
+  double cellSize = hasData ? CellSize(input) : 1.0;
+  double wholeBounds[6]; // of all pieces
+  std::copy(bounds, bounds + 6, wholeBounds);
+  double diagonal = hasData ? input->GetLength() : 0.0;
+  if (distributed)
+  {
+    // The whole data set's cell size and diagonal (the units of the step
+    // lengths and the default separation), as one process would see them.
+    const double lowest = -std::numeric_limits<double>::infinity();
+    double local[8], global[8];
+    for (int a = 0; a < 3; ++a)
+    {
+      local[2 * a] = hasData ? -bounds[2 * a] : lowest;
+      local[2 * a + 1] = hasData ? bounds[2 * a + 1] : lowest;
+    }
+    local[6] = hasData && image ? cellSize : 0.0;
+    long long owned = 0, allOwned = 0;
+    for (vtkIdType c = 0; hasData && c < input->GetNumberOfCells(); ++c)
+    {
+      owned += IsGhost(ghosts, c) ? 0 : 1;
+    }
+    controller->AllReduce(local, global, 7, vtkCommunicator::MAX_OP);
+    controller->AllReduce(&owned, &allOwned, 1, vtkCommunicator::SUM_OP);
+    const double dx = global[1] + global[0], dy = global[3] + global[2], dz = global[5] + global[4];
+    for (int a = 0; a < 3; ++a)
+    {
+      wholeBounds[2 * a] = -global[2 * a];
+      wholeBounds[2 * a + 1] = global[2 * a + 1];
+    }
+    diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (global[6] > 0.0)
+    {
+      cellSize = global[6]; // image spacing, the same on every piece
+    }
+    else if (allOwned > 0 && dx * dy * dz > 0.0)
+    {
+      cellSize = std::cbrt(dx * dy * dz / double(allOwned));
+    }
+  }
   const double separation =
     this->SeparationDistance > 0.0 ? this->SeparationDistance : diagonal / 20.0;
 
@@ -474,16 +956,15 @@ int vtkHyperstreamlines::RequestData(
     options.InitialStep = std::min(options.InitialStep, options.MaximumStep);
   }
 
-  auto* image = vtkImageData::SafeDownCast(input);
   bool axisAligned = false;
-  if (image)
+  if (image && hasData)
   {
     vtkMatrix3x3* direction = image->GetDirectionMatrix();
     axisAligned = direction->IsIdentity() && image->GetSpacing()[0] > 0 &&
       image->GetSpacing()[1] > 0 && image->GetSpacing()[2] > 0;
   }
   vtkSmartPointer<vtkStaticCellLocator> locator;
-  if (!axisAligned)
+  if (hasData && !axisAligned)
   {
     locator = vtkSmartPointer<vtkStaticCellLocator>::New();
     locator->SetDataSet(input);
@@ -494,7 +975,7 @@ int vtkHyperstreamlines::RequestData(
   this->UpdateProgress(0.05);
 
   std::vector<hs::Line> lines;
-  std::vector<vtkIdType> seedIds;
+  std::vector<OutputLine> outputLines;
   vtkIdType rejected = 0;
   // Runs @p body with a field callable (image fast path or cells).
   auto withField = [&](auto&& body) {
@@ -502,6 +983,7 @@ int vtkHyperstreamlines::RequestData(
     {
       ImageField field;
       field.Tensors = &values;
+      field.Ghosts = ghosts;
       image->GetOrigin(field.Origin);
       image->GetSpacing(field.Spacing);
       image->GetDimensions(field.Dims);
@@ -509,7 +991,7 @@ int vtkHyperstreamlines::RequestData(
       image->GetExtent(extent);
       for (int a = 0; a < 3; ++a)
       {
-        field.Origin[a] += extent[2 * a] * field.Spacing[a];
+        field.First[a] = extent[2 * a];
       }
       body(field);
     }
@@ -517,15 +999,60 @@ int vtkHyperstreamlines::RequestData(
     {
       CellField field;
       field.Init(input, locator, &values);
+      field.Ghosts = ghosts;
       body(field);
     }
   };
+  auto reportSeeds = [&](vtkIdType n, vtkIdType outsideCount) {
+    if (outsideCount == n)
+    {
+      vtkErrorMacro("Hyperstreamlines: none of the " << n
+                                                     << " seeds lies inside the domain (bounds "
+                                                     << wholeBounds[0] << " " << wholeBounds[1]
+                                                     << ", " << wholeBounds[2] << " "
+                                                     << wholeBounds[3] << ", " << wholeBounds[4]
+                                                     << " " << wholeBounds[5] << ").");
+      return false;
+    }
+    if (rejected > 0)
+    {
+      vtkWarningMacro("Hyperstreamlines: " << rejected << " of " << n
+                                           << " seeds were outside the domain (" << outsideCount
+                                           << ") or at degenerate points; they start no line.");
+    }
+    return true;
+  };
 
-  if (this->SeedingMode == SOURCE)
+  DistributedLines distributedLines;
+  if (this->SeedingMode == SOURCE && distributed)
+  {
+    TraceDistributed(controller, seeds, hasData, withField, options, distributedLines);
+    const vtkIdType n = distributedLines.Seeds;
+    if (n == 0)
+    {
+      vtkErrorMacro("Hyperstreamlines: the seed source has no points (on any piece).");
+      return 0;
+    }
+    rejected = distributedLines.Outside + distributedLines.Degenerate;
+    if (!reportSeeds(n, distributedLines.Outside))
+    {
+      return 0;
+    }
+    for (const Segment& segment : distributedLines.Segments)
+    {
+      OutputLine l;
+      l.Points = &segment.Points;
+      l.Seed = segment.Seed;
+      l.BackwardReason = distributedLines.BackwardReason[segment.Seed];
+      l.ForwardReason = distributedLines.ForwardReason[segment.Seed];
+      l.Length = distributedLines.Length[segment.Seed];
+      outputLines.push_back(l);
+    }
+  }
+  else if (this->SeedingMode == SOURCE)
   {
     const vtkIdType n = seeds->GetNumberOfPoints();
     lines.resize(n);
-    seedIds.resize(n);
     std::vector<unsigned char> outside(n, 0);
     const vtkIdType batch = 2048;
     bool aborted = false;
@@ -541,7 +1068,6 @@ int vtkHyperstreamlines::RequestData(
             seeds->GetPoint(i, x);
             field.Reset();
             lines[i] = tracer.Trace(Vector3(x[0], x[1], x[2]));
-            seedIds[i] = i;
             outside[i] = lines[i].SeedValid ? 0 : (lines[i].ForwardReason == hs::OutOfDomain ? 1 : 2);
           }
         });
@@ -559,24 +1085,25 @@ int vtkHyperstreamlines::RequestData(
       rejected += outside[i] != 0;
       outsideCount += outside[i] == 1;
     }
-    if (outsideCount == n)
+    if (!reportSeeds(n, outsideCount))
     {
-      vtkErrorMacro("Hyperstreamlines: none of the " << n
-                                                     << " seeds lies inside the domain (bounds "
-                                                     << bounds[0] << " " << bounds[1] << ", "
-                                                     << bounds[2] << " " << bounds[3] << ", "
-                                                     << bounds[4] << " " << bounds[5] << ").");
       return 0;
     }
-    if (rejected > 0)
+    for (vtkIdType i = 0; i < n; ++i)
     {
-      vtkWarningMacro("Hyperstreamlines: " << rejected << " of " << n
-                                           << " seeds were outside the domain (" << outsideCount
-                                           << ") or at degenerate points; they start no line.");
+      OutputLine l;
+      l.Points = &lines[i].Points;
+      l.Seed = i;
+      l.BackwardReason = lines[i].BackwardReason;
+      l.ForwardReason = lines[i].ForwardReason;
+      l.Length = lines[i].Length();
+      outputLines.push_back(l);
     }
   }
-  else
+  else if (hasData)
   {
+    // Evenly spaced: sequential, each piece on its own (a distributed piece
+    // places lines in the cells it owns; they stop at its ghost cells).
     hs::SeedingOptions seeding;
     seeding.Separation = separation;
     seeding.TestRatio = this->TestDistanceRatio;
@@ -602,16 +1129,28 @@ int vtkHyperstreamlines::RequestData(
     };
     withField([&](auto& field) {
       hs::Tracer<std::remove_reference_t<decltype(field)>> tracer(field, options);
+      if (distributed && ghosts)
+      {
+        tracer.SetLeaveTest([&field](const Vector3& p) { return !field.Owned(p); });
+      }
       lines = hs::EvenlySpacedLines(tracer, seeding, initial, this->EigenvectorField, abort);
     });
     if (this->GetAbortExecute())
     {
       return 1;
     }
-    seedIds.assign(lines.size(), -1);
+    for (const hs::Line& line : lines)
+    {
+      OutputLine l;
+      l.Points = &line.Points;
+      l.BackwardReason = line.BackwardReason;
+      l.ForwardReason = line.ForwardReason;
+      l.Length = line.Length();
+      outputLines.push_back(l);
+    }
   }
 
-  BuildOutput(lines, seedIds, this->EigenvectorField, output);
+  BuildOutput(outputLines, this->EigenvectorField, output);
   auto addValue = [&](const char* n, double value) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(n);

@@ -49,12 +49,25 @@
  * and "RejectedSeeds" (seeds outside the domain or degenerate). Composite
  * input is processed block by block.
  *
+ * Distributed pipelines (pvbatch or pvserver under MPI): the filter asks
+ * for two ghost layers. With SOURCE seeding the lines are those of one
+ * process: the seeds of all pieces are gathered, the lowest rank owning a
+ * seed's cell traces it, and a line entering another rank's cells is
+ * continued there from its exact integration state (the same steps as in
+ * one process), in rounds of exchange until every line has ended. Each rank
+ * outputs the parts of lines it traced (polylines in the order of SeedId and
+ * ArcLength; a hand-over point ends one part and starts the next), with the
+ * whole line's stop reasons and Length; lengths in cell sizes refer to the
+ * whole data set.
+ *
  * @warning Bad input (no tensor array, a wrong component count, cell data,
  * NaN/Inf tensors, a tensor field that is zero everywhere, an empty or 2D data
  * set, source seeding without a source, or no seed inside the domain) is
- * rejected with an error and an empty output. In a distributed pipeline each
- * piece traces its own lines, which end at the piece boundary (they are not
- * continued across pieces).
+ * rejected with an error and an empty output (on every rank of a distributed
+ * pipeline). EVENLY_SPACED seeding is sequential by nature: in a distributed
+ * pipeline each piece places evenly spaced lines in the cells it owns, which
+ * stop at its ghost cells (stop reason PIECE_BOUNDARY); the separation is
+ * kept within each piece, not across piece boundaries.
  *
  * @sa vtkHyperstreamlineTubes vtkTensorInvariants vtkDegenerateCurves
  */
@@ -97,7 +110,8 @@ public:
     MAXIMUM_LENGTH = 3,
     MAXIMUM_STEPS = 4,
     EIGENVALUE_RANGE = 5,
-    TOO_CLOSE = 6
+    TOO_CLOSE = 6,
+    PIECE_BOUNDARY = 7
   };
 
   /// The seeds (points of any data set) for SeedingMode SOURCE.
@@ -208,6 +222,7 @@ protected:
   ~vtkHyperstreamlines() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int EigenvectorField = MAJOR;

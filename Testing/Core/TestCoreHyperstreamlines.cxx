@@ -422,3 +422,54 @@ TEST(Hyperstreamline, EvenlySpacedClosedLoops)
   EXPECT_EQ(lines[0].ForwardReason, hs::TooClose);
   EXPECT_LT(lines[0].Length(), 2.0 * Pi * 1.0 + 0.25);
 }
+
+// A line handed over between tracers that own complementary half spaces (as
+// the pieces of a distributed data set do) takes exactly the steps of one
+// tracer that owns everything: same points, bit for bit, and the same stop.
+TEST(Hyperstreamline, HandOverContinuesExactly)
+{
+  TurningField field;
+  hs::Options o;
+  o.InitialStep = 0.02;
+  o.MaximumStep = 0.02;
+  o.Tolerance = 1e-7;
+  o.MaximumLength = 3.0;
+  o.IntegrationDirection = hs::Forward;
+  hs::Tracer<TurningField> whole(field, o);
+  const Vector3 seed(0.05, 0.1, 0.3);
+  const hs::Line serial = whole.Trace(seed);
+  ASSERT_TRUE(serial.SeedValid);
+  ASSERT_GT(serial.Points.size(), 20u);
+
+  // Tracer k owns the slabs where floor(4 x + 3 y) has parity k.
+  auto owner = [](const Vector3& p) { return int(std::floor(4.0 * p[0] + 3.0 * p[1])) & 1; };
+  hs::Tracer<TurningField> part0(field, o), part1(field, o);
+  part0.SetLeaveTest([&](const Vector3& p) { return owner(p) != 0; });
+  part1.SetLeaveTest([&](const Vector3& p) { return owner(p) != 1; });
+  hs::Tracer<TurningField>* parts[2] = { &part0, &part1 };
+  ASSERT_EQ(owner(seed), 0);
+  hs::IntegrationState ends[2];
+  hs::Line first = part0.Trace(seed, hs::Tracer<TurningField>::StopTest(), ends);
+  ASSERT_TRUE(first.SeedValid);
+  std::vector<hs::LinePoint> points = first.Points;
+  hs::StopReason reason = first.ForwardReason;
+  hs::IntegrationState state = ends[1];
+  int handovers = 0;
+  while (reason == hs::HandedOver && handovers < 1000)
+  {
+    ++handovers;
+    reason = parts[owner(state.Position)]->Continue(state, 1.0, points, {});
+  }
+  EXPECT_GE(handovers, 3);
+  EXPECT_EQ(reason, serial.ForwardReason);
+  ASSERT_EQ(points.size(), serial.Points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    EXPECT_EQ(points[i].Position, serial.Points[i].Position) << "point " << i;
+    EXPECT_EQ(points[i].ArcLength, serial.Points[i].ArcLength) << "point " << i;
+  }
+  // A seed in a region the tracer does not own starts no line.
+  const hs::Line foreign = part1.Trace(seed);
+  EXPECT_FALSE(foreign.SeedValid);
+  EXPECT_EQ(foreign.ForwardReason, hs::HandedOver);
+}

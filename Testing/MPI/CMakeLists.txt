@@ -6,6 +6,8 @@
 #                           filter's extra ghost level); .pvti round trip
 #   MPI.Surfaces            Neutral/Traceless Surface over 2 pieces == serial
 #                           triangles (ghost cells skipped, no duplicates)
+#   MPI.Hyperstreamlines    lines handed over between the pieces == serial
+#                           lines (bit for bit on image data), seeds on rank 0
 find_program(TENSORSCOPE_PVBATCH NAMES pvbatch
   HINTS "${ParaView_PREFIX_PATH}/bin" "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}"
   DOC "pvbatch used by the ParaView tests")
@@ -46,6 +48,17 @@ add_test(NAME MPI.Surfaces
           "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_surfaces.py")
 set_tests_properties(MPI.Surfaces PROPERTIES
+  ENVIRONMENT "${_mpi_environment}"
+  LABELS "mpi;paraview"
+  TIMEOUT 600
+  PROCESSORS 2
+  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+
+add_test(NAME MPI.Hyperstreamlines
+  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_hyperstreamlines.py")
+set_tests_properties(MPI.Hyperstreamlines PROPERTIES
   ENVIRONMENT "${_mpi_environment}"
   LABELS "mpi;paraview"
   TIMEOUT 600
