@@ -314,6 +314,22 @@
           data's maximum are dropped (default 0).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumGap"
+                            command="SetMaximumGap"
+                            number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Largest gap, in cell sizes, closed between two curve ends (default
+          2; 0 turns it off). The extraction works cell by cell and can miss a
+          crossing where the field is nearly isotropic inside a cell or placed
+          non-generically, breaking a curve into pieces that end inside the
+          domain; two such ends of the same linear/planar type, mutually
+          closest, are joined. Pieces shorter than the gap with both ends
+          inside are removed. Cell data JoinedGaps; field data JoinedGaps,
+          RemovedFragments and DanglingEnds.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

@@ -426,12 +426,16 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
     }
   });
   ForEachDataSet(transitions, [&](vtkDataSet* poly) { transitionCount += poly->GetNumberOfPoints(); });
-  double tets = 0.0, triple = 0.0;
+  double tets = 0.0, triple = 0.0, joined = 0.0, dangling = 0.0;
   ForEachDataSet(curves, [&](vtkDataSet* poly) {
-    vtkDataArray* all = poly->GetFieldData()->GetArray("Tetrahedra");
-    vtkDataArray* near = poly->GetFieldData()->GetArray("TripleDegenerateTetrahedra");
-    tets += all ? all->GetComponent(0, 0) : 0.0;
-    triple += near ? near->GetComponent(0, 0) : 0.0;
+    auto value = [&](const char* name) {
+      vtkDataArray* a = poly->GetFieldData()->GetArray(name);
+      return a ? a->GetComponent(0, 0) : 0.0;
+    };
+    tets += value("Tetrahedra");
+    triple += value("TripleDegenerateTetrahedra");
+    joined += value("JoinedGaps");
+    dangling += value("DanglingEnds");
   });
   std::ostringstream s;
   if (triple > 0.0)
@@ -446,6 +450,7 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
     << " planar; " << closed << " closed, " << linked << " with nonzero winding), total length "
     << length << "\n";
   s << "transition points:   " << transitionCount << "\n";
+  s << "curve gaps joined:   " << joined << " (ends left inside the domain: " << dangling << ")\n";
   s << list.str();
   if (count[0] + count[1] > listed)
   {
@@ -727,6 +732,7 @@ int RunAnalyze(const AnalyzeOptions& o)
       (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
     degenerate->SetMinimumLength(o.MinCurveLength * diagonal);
     degenerate->SetMinimumStrength(o.MinCurveStrength);
+    degenerate->SetMaximumGap(o.MaxCurveGap);
     degenerate->SetTripleDegenerateThreshold(o.TripleThreshold);
     errors.Watch(degenerate);
     progress.Watch(degenerate, "degenerate curves");

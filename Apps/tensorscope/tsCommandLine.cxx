@@ -54,6 +54,8 @@ Options:
                     bounding-box diagonal (default 0)
   --min-curve-strength F  drop curves whose mean deviator magnitude is below
                     F times its maximum (default 0)
+  --max-curve-gap F       join curve ends inside the domain across gaps of up
+                    to F cell sizes (default 2; 0: off)
   --min-neutral-strength F  keep the neutral surface only in cells with a
                     deviator magnitude of at least F times its maximum
                     (default 0: all of it)
@@ -208,6 +210,20 @@ ParseResult Parse(int argc, char* argv[])
           : arg == "--min-curve-strength"  ? o.MinCurveStrength
           : arg == "--min-neutral-strength" ? o.MinNeutralStrength
                                             : o.TripleThreshold) = f;
+    }
+    else if (arg == "--max-curve-gap")
+    {
+      char* end = nullptr;
+      double f = -1.0;
+      if (value(v))
+      {
+        f = std::strtod(v.c_str(), &end);
+      }
+      if (v.empty() || !end || *end || !(f >= 0.0 && f <= 1e6))
+      {
+        return Fail(arg + " needs a number of cell sizes >= 0");
+      }
+      o.MaxCurveGap = f;
     }
     else if (arg == "--hyperstreamlines")
     {

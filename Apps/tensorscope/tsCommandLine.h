@@ -25,6 +25,7 @@ struct AnalyzeOptions
   bool Traceless = true;           ///< extract the traceless surface (when there is one)
   double MinCurveLength = 0.0;     ///< drop curves shorter than this fraction of the diagonal
   double MinCurveStrength = 0.0;   ///< drop curves weaker than this fraction of max |dev|
+  double MaxCurveGap = 2.0;        ///< join curve ends across gaps of up to this many cells
   double MinNeutralStrength = 0.0; ///< neutral surface only where |dev| reaches this fraction
   double TripleThreshold = 1e-3;   ///< near-isotropic fraction (triple-degenerate regions)
   int Hyperstreamlines = -1;       ///< eigenvector field to trace (0 major, 1 medium, 2 minor); -1 off

@@ -9,6 +9,12 @@
  * points. The result is deterministic: curves are ordered by their smallest
  * start id and traversed from it.
  *
+ * GapJoins closes the gaps that a cell-wise extraction leaves in a curve
+ * where it misses a crossing (near nearly isotropic spots, non-generic
+ * placements): degenerate curves of a generic field are closed or end on the
+ * boundary (thesis 2.2.2), so two open-curve ends inside the domain that are
+ * mutually close and of the same kind are one curve broken apart.
+ *
  * LineFieldWinding measures how often an unoriented direction field (an
  * eigenvector field, defined up to sign) turns along a closed curve, in units
  * of pi: the vectors are projected onto the plane that best fits the curve
@@ -135,6 +141,116 @@ inline std::vector<AssembledCurve> AssembleCurves(
     }
   }
   return curves;
+}
+
+/**
+ * Segments joining ends of the open @p curves across gaps. An end qualifies
+ * when @p endInside(id) (it lies inside the searched domain, not on its
+ * boundary) and no other curve ends there (not a junction). Two qualifying
+ * ends of equal @p kind(id) closer than @p maxGap are candidates; they are
+ * taken greedily by increasing distance (ties by ids: deterministic), each end
+ * at most once. The two ends of one curve close it only when the curve has at
+ * least 4 points and is longer than twice the gap (not a speck).
+ * @p position(id) returns an Eigen::Vector3d.
+ */
+template <typename Position, typename EndInside, typename Kind>
+std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
+  const std::vector<AssembledCurve>& curves, const Position& position, const EndInside& endInside,
+  const Kind& kind, double maxGap)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> joins;
+  if (!(maxGap > 0.0))
+  {
+    return joins;
+  }
+  struct End
+  {
+    std::int64_t Id;
+    std::size_t Curve;
+    double X;
+  };
+  std::vector<End> ends;
+  std::vector<std::int64_t> all;
+  for (const AssembledCurve& c : curves)
+  {
+    if (!c.Closed && c.Points.size() >= 2)
+    {
+      all.push_back(c.Points.front());
+      all.push_back(c.Points.back());
+    }
+  }
+  std::sort(all.begin(), all.end());
+  auto endsAt = [&](std::int64_t id) {
+    return std::upper_bound(all.begin(), all.end(), id) - std::lower_bound(all.begin(), all.end(), id);
+  };
+  std::vector<double> lengths(curves.size(), 0.0);
+  for (std::size_t k = 0; k < curves.size(); ++k)
+  {
+    const AssembledCurve& c = curves[k];
+    if (c.Closed || c.Points.size() < 2)
+    {
+      continue;
+    }
+    for (std::size_t i = 0; i + 1 < c.Points.size(); ++i)
+    {
+      lengths[k] += (position(c.Points[i + 1]) - position(c.Points[i])).norm();
+    }
+    for (std::int64_t id : { c.Points.front(), c.Points.back() })
+    {
+      if (endInside(id) && endsAt(id) == 1)
+      {
+        ends.push_back({ id, k, position(id)[0] });
+      }
+    }
+  }
+  std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) {
+    return a.X != b.X ? a.X < b.X : a.Id < b.Id;
+  });
+  struct Candidate
+  {
+    double Distance;
+    std::size_t A, B;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t a = 0; a < ends.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < ends.size() && ends[b].X - ends[a].X <= maxGap; ++b)
+    {
+      if (kind(ends[a].Id) != kind(ends[b].Id))
+      {
+        continue;
+      }
+      const double d = (position(ends[b].Id) - position(ends[a].Id)).norm();
+      if (d > maxGap)
+      {
+        continue;
+      }
+      if (ends[a].Curve == ends[b].Curve &&
+        (curves[ends[a].Curve].Points.size() < 4 || lengths[ends[a].Curve] <= 2.0 * d))
+      {
+        continue;
+      }
+      candidates.push_back({ d, a, b });
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [&](const Candidate& p, const Candidate& q) {
+    if (p.Distance != q.Distance)
+    {
+      return p.Distance < q.Distance;
+    }
+    const auto pk = std::minmax(ends[p.A].Id, ends[p.B].Id), qk = std::minmax(ends[q.A].Id, ends[q.B].Id);
+    return pk < qk;
+  });
+  std::vector<char> taken(ends.size(), 0);
+  for (const Candidate& c : candidates)
+  {
+    if (!taken[c.A] && !taken[c.B])
+    {
+      taken[c.A] = taken[c.B] = 1;
+      joins.emplace_back(ends[c.A].Id, ends[c.B].Id);
+    }
+  }
+  return joins;
 }
 
 /**

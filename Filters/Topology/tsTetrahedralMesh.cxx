@@ -380,10 +380,11 @@ std::string BuildTetrahedralMesh(
   return {};
 }
 
-double TetrahedralMesh::CellSize() const
+void TetrahedralMesh::Bounds(Vector3& lo, Vector3& hi) const
 {
   const TetrahedralMesh& mesh = *this;
-  Vector3 lo = mesh.Point(0), hi = lo;
+  lo = mesh.Point(0);
+  hi = lo;
   auto add = [&](const Vector3& p) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
@@ -401,7 +402,32 @@ double TetrahedralMesh::CellSize() const
   {
     add(p);
   }
-  return (hi - lo).norm() / std::cbrt(std::max(1.0, double(mesh.NumberOfTets) / 6.0));
+}
+
+vtkIdType TetrahedralMesh::NumberOfOwnedTets() const
+{
+  if (this->SkipCell.empty())
+  {
+    return this->NumberOfTets;
+  }
+  vtkIdType owned = 0;
+  for (vtkIdType t = 0; t < this->NumberOfTets; ++t)
+  {
+    owned += this->Skipped(t) ? 0 : 1;
+  }
+  return owned;
+}
+
+double TetrahedralMesh::CellSize(const Vector3& lo, const Vector3& hi, vtkIdType tets)
+{
+  return (hi - lo).norm() / std::cbrt(std::max(1.0, double(tets) / 6.0));
+}
+
+double TetrahedralMesh::CellSize() const
+{
+  Vector3 lo, hi;
+  this->Bounds(lo, hi);
+  return CellSize(lo, hi, this->NumberOfTets);
 }
 
 } // namespace tensorscope

@@ -132,8 +132,14 @@ struct TetrahedralMesh
   vtkIdType NumberOfPoints() const { return static_cast<vtkIdType>(this->Deviators.size()); }
 
   /// A typical edge length: the bounding-box diagonal over the cube root of
-  /// the voxel count.
+  /// the voxel count (tetrahedra / 6).
   double CellSize() const;
+  /// The same for a box and a number of tetrahedra (of a whole distributed data set).
+  static double CellSize(const Vector3& lo, const Vector3& hi, vtkIdType tets);
+  /// The bounding box of the points.
+  void Bounds(Vector3& lo, Vector3& hi) const;
+  /// Tetrahedra not in ghost cells.
+  vtkIdType NumberOfOwnedTets() const;
 
   /// A key of a point that is the same on every piece of a distributed grid.
   std::int64_t GlobalKey(vtkIdType id) const

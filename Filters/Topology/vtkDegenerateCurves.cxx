@@ -110,6 +110,9 @@ struct Soup
   std::vector<Matrix3> Tensors;
   std::vector<std::array<Matrix3, 3>> Gradients;
   std::vector<std::pair<std::int64_t, std::int64_t>> Segments;
+  /// Per point: 1 when every face holding it is shared by two searched
+  /// tetrahedra (a curve ending there ends inside the searched domain).
+  std::vector<unsigned char> Interior;
 };
 } // namespace
 
@@ -129,6 +132,7 @@ void vtkDegenerateCurves::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TripleDegenerateThreshold: " << this->TripleDegenerateThreshold << "\n";
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
+  os << indent << "MaximumGap: " << this->MaximumGap << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -158,6 +162,21 @@ vtkLookupTable* vtkDegenerateCurves::NewDegenerateTypeLookupTable()
     table->SetAnnotation(vtkVariant(t), names[t]);
   }
   return table;
+}
+
+//------------------------------------------------------------------------------
+int vtkDegenerateCurves::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // One ghost layer: a distributed piece then sees whether the faces on its
+  // boundary are shared with searched tetrahedra of the neighbouring piece
+  // (where curve ends may be joined, see MaximumGap), as one process does.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int ghosts =
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + 1);
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -261,17 +280,19 @@ void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
   const int rank = controller->GetLocalProcessId();
   const int ranks = controller->GetNumberOfProcesses();
   vtkNew<vtkDoubleArray> points;
-  points->SetNumberOfComponents(39); // 3 position + 9 tensor + 27 gradient
+  constexpr int width = 40; // 3 position + 9 tensor + 27 gradient + interior flag
+  points->SetNumberOfComponents(width);
   points->SetNumberOfTuples(static_cast<vtkIdType>(soup.Positions.size()));
   for (std::size_t i = 0; i < soup.Positions.size(); ++i)
   {
-    double* r = points->GetPointer(39 * static_cast<vtkIdType>(i));
+    double* r = points->GetPointer(width * static_cast<vtkIdType>(i));
     std::copy_n(soup.Positions[i].data(), 3, r);
     std::copy_n(soup.Tensors[i].data(), 9, r + 3);
     for (int k = 0; k < 3; ++k)
     {
       std::copy_n(soup.Gradients[i][k].data(), 9, r + 12 + 9 * k);
     }
+    r[39] = soup.Interior[i];
   }
   vtkNew<vtkIdTypeArray> segments;
   segments->SetNumberOfComponents(2);
@@ -293,13 +314,15 @@ void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
   {
     return;
   }
-  const vtkIdType totalPoints = allPoints->GetNumberOfValues() / 39;
+  const vtkIdType totalPoints = allPoints->GetNumberOfValues() / width;
   soup.Positions.resize(totalPoints);
   soup.Tensors.resize(totalPoints);
   soup.Gradients.resize(totalPoints);
+  soup.Interior.resize(totalPoints);
   for (vtkIdType i = 0; i < totalPoints; ++i)
   {
-    const double* r = allPoints->GetPointer(39 * i);
+    const double* r = allPoints->GetPointer(width * i);
+    soup.Interior[i] = r[39] != 0.0 ? 1 : 0;
     soup.Positions[i] = Vector3(r[0], r[1], r[2]);
     soup.Tensors[i] = Eigen::Map<const Matrix3>(r + 3);
     for (int k = 0; k < 3; ++k)
@@ -331,6 +354,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
   const double tripleThreshold = self->GetTripleDegenerateThreshold() * maxDeviator;
   const int level = self->GetMaximumSubdivisionLevel();
   vtkSMPThreadLocal<std::vector<vtkIdType>> localSurvivors;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> localGhostSurvivors;
   vtkSMPThreadLocal<std::vector<vtkIdType>> localTriple;
   vtkSMPThreadLocal<vtkIdType> localSkipped(0);
   // Structured meshes are culled a voxel at a time first: the linear field
@@ -346,6 +370,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
     const vtkIdType stop = std::min(items, start + chunk);
     vtkSMPTools::For(start, stop, [&](vtkIdType begin, vtkIdType end) {
       auto& survivors = localSurvivors.Local();
+      auto& ghostSurvivors = localGhostSurvivors.Local();
       auto& triple = localTriple.Local();
       vtkIdType& skipped = localSkipped.Local();
       Matrix3 t[4];
@@ -353,10 +378,13 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
       double voxel[6 * 8];
       for (vtkIdType item = begin; item < end; ++item)
       {
-        if (!mesh.SkipCell.empty() && mesh.SkipCell[mesh.Cell(item * tetsPerItem)])
+        // A ghost (another piece owns it) is not searched; it is culled like
+        // the others only to tell which faces of this piece's tetrahedra are
+        // shared with a searched tetrahedron (the ends of curves, below).
+        const bool ghost = !mesh.SkipCell.empty() && mesh.SkipCell[mesh.Cell(item * tetsPerItem)];
+        if (ghost)
         {
-          skipped += tetsPerItem; // a ghost: another piece owns it
-          continue;
+          skipped += tetsPerItem;
         }
         if (mesh.Structured)
         {
@@ -386,11 +414,14 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
           }
           if (nearlyIsotropic)
           {
-            triple.push_back(k);
+            if (!ghost)
+            {
+              triple.push_back(k);
+            }
           }
           else if (dg::TetrahedronMayBeDegenerate(t, level))
           {
-            survivors.push_back(k);
+            (ghost ? ghostSurvivors : survivors).push_back(k);
           }
         }
       }
@@ -434,7 +465,43 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
     }
   }
   std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  // The faces of the ghost tetrahedra that would be searched: in a
+  // distributed data set with a ghost layer, each face of this piece is then
+  // seen as one process sees it.
+  std::vector<Face> ghostFaces;
+  for (auto& g : localGhostSurvivors)
+  {
+    for (vtkIdType k : g)
+    {
+      vtkIdType ids[4];
+      mesh.Tet(k, ids);
+      for (int f = 0; f < 4; ++f)
+      {
+        ghostFaces.push_back(CanonicalFace(mesh, ids, f));
+      }
+    }
+  }
+  std::sort(ghostFaces.begin(), ghostFaces.end());
+  // Whether two searched tetrahedra share each face (if not, it lies on the
+  // boundary of the domain, of the nearly isotropic region, of the culled
+  // tetrahedra, or of a piece without ghost cells).
+  std::vector<unsigned char> faceShared;
+  {
+    std::size_t unique = 0;
+    for (std::size_t i = 0; i < faces.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < faces.size() && faces[j] == faces[i])
+      {
+        ++j;
+      }
+      faceShared.push_back(
+        j - i >= 2 || std::binary_search(ghostFaces.begin(), ghostFaces.end(), faces[i]) ? 1 : 0);
+      faces[unique++] = faces[i];
+      i = j;
+    }
+    faces.resize(unique);
+  }
   std::vector<std::vector<Vector3>> facePoints(faces.size()); // barycentric
   // Small grains: the cost per face varies a lot (most have no point).
   vtkSMPTools::For(0, static_cast<vtkIdType>(faces.size()), 256, [&](vtkIdType begin, vtkIdType end) {
@@ -558,6 +625,17 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
   soup.Positions.resize(pointCount);
   soup.Tensors.resize(pointCount);
   soup.Gradients.resize(pointCount);
+  soup.Interior.assign(pointCount, 1);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (!faceShared[f])
+    {
+      for (vtkIdType r = faceFirst[f]; r < faceFirst[f + 1]; ++r)
+      {
+        soup.Interior[merged[r]] = 0;
+      }
+    }
+  }
   vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
     Vector3 p[4];
     Matrix3 t[4];
@@ -622,6 +700,15 @@ void BuildRegion(const TetMesh& mesh, const std::vector<vtkIdType>& tets, vtkUns
 }
 
 
+/// A one-value field data array of @p data.
+void AddFieldValue(vtkDataObject* data, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->GetFieldData()->AddArray(a);
+}
+
 /// All pieces' points merged, curves assembled, classified and written out.
 void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
   double cellSize, vtkPolyData* curvesOut, vtkPolyData* transitionsOut)
@@ -637,8 +724,6 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   {
     segments.emplace_back(merged[s.first], merged[s.second]);
   }
-  const std::vector<tensorscope::AssembledCurve> curves =
-    tensorscope::AssembleCurves(std::move(segments));
   auto position = [&](std::int64_t id) -> const Vector3& { return raw.Positions[representative[id]]; };
   auto tensor = [&](std::int64_t id) -> const Matrix3& { return raw.Tensors[representative[id]]; };
   auto gradient = [&](std::int64_t id) { return raw.Gradients[representative[id]].data(); };
@@ -651,6 +736,61 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       info[i] = dg::Classify(tensorscope::Deviator(tensor(i)), gradient(i));
     }
   });
+
+  // Curves, with the gaps a cell-wise extraction leaves closed (GapJoins in
+  // tsCurveAssembly.h): an end lies inside the searched domain when every
+  // face holding its point is shared by two searched tetrahedra (each piece
+  // that found the point checks the faces of its own tetrahedra, with its
+  // ghost cells as neighbours; all must agree).
+  std::vector<unsigned char> interior(pointCount, raw.Interior.empty() ? 0 : 1);
+  for (std::size_t r = 0; r < merged.size() && !raw.Interior.empty(); ++r)
+  {
+    interior[merged[r]] &= raw.Interior[r];
+  }
+  std::vector<tensorscope::AssembledCurve> curves = tensorscope::AssembleCurves(segments);
+  const auto joins = tensorscope::GapJoins(
+    curves, position, [&](std::int64_t id) { return interior[id] != 0; },
+    [&](std::int64_t id) { return info[id].Linear ? 0 : 1; }, self->GetMaximumGap() * cellSize);
+  std::vector<std::pair<std::int64_t, std::int64_t>> joinKeys;
+  if (!joins.empty())
+  {
+    segments.insert(segments.end(), joins.begin(), joins.end());
+    curves = tensorscope::AssembleCurves(std::move(segments));
+    for (const auto& j : joins)
+    {
+      joinKeys.emplace_back(std::min(j.first, j.second), std::max(j.first, j.second));
+    }
+    std::sort(joinKeys.begin(), joinKeys.end());
+  }
+  auto isJoin = [&](std::int64_t a, std::int64_t b) {
+    const std::pair<std::int64_t, std::int64_t> key(std::min(a, b), std::max(a, b));
+    return std::binary_search(joinKeys.begin(), joinKeys.end(), key);
+  };
+  // Ends still inside the domain after joining (not junctions).
+  std::vector<unsigned char> dangling(pointCount, 0);
+  {
+    std::vector<std::int64_t> ends;
+    for (const auto& c : curves)
+    {
+      if (!c.Closed && c.Points.size() >= 2)
+      {
+        ends.push_back(c.Points.front());
+        ends.push_back(c.Points.back());
+      }
+    }
+    std::sort(ends.begin(), ends.end());
+    for (std::size_t i = 0; i < ends.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < ends.size() && ends[j] == ends[i])
+      {
+        ++j;
+      }
+      dangling[ends[i]] = (j - i == 1 && interior[ends[i]]) ? 1 : 0;
+      i = j;
+    }
+  }
+  long long danglingEnds = 0, fragments = 0;
 
   // Output arrays.
   vtkNew<vtkPoints> points;
@@ -684,6 +824,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   auto transitionsCountOut = makeInt("NumberOfTransitionPoints");
   auto meanStrengthOut = makeArray("MeanStrength", 1);
   auto windingOut = makeInt("Winding");
+  auto joinedOut = makeInt("JoinedGaps");
 
   vtkNew<vtkPoints> transitionPoints;
   transitionPoints->SetDataTypeToDouble();
@@ -724,7 +865,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       continue;
     }
     double length = 0.0, strength = 0.0;
-    int linear = 0;
+    int linear = 0, joined = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
       const std::int64_t id = curve.Points[i];
@@ -733,9 +874,23 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       if (i + 1 < n || curve.Closed)
       {
         length += (position(curve.Points[(i + 1) % n]) - position(id)).norm();
+        joined += joinKeys.empty() ? 0 : (isJoin(id, curve.Points[(i + 1) % n]) ? 1 : 0);
       }
     }
     strength /= double(n);
+    if (!curve.Closed && dangling[curve.Points.front()] && dangling[curve.Points.back()] &&
+      length < self->GetMaximumGap() * cellSize)
+    {
+      // A fragment shorter than a gap, inside the domain at both ends: what
+      // the cells resolve of a loop smaller than a cell (often two crossings
+      // of one face, seen from both sides as the same segment).
+      ++fragments;
+      continue;
+    }
+    if (!curve.Closed)
+    {
+      danglingEnds += dangling[curve.Points.front()] + dangling[curve.Points.back()];
+    }
     if (length < self->GetMinimumLength() || strength < self->GetMinimumStrength() * maxDeviator)
     {
       continue;
@@ -806,6 +961,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     transitionsCountOut->InsertNextValue(transitions);
     meanStrengthOut->InsertNextValue(strength);
     windingOut->InsertNextValue(winding);
+    joinedOut->InsertNextValue(joined);
     ++curveId;
   }
 
@@ -821,10 +977,14 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   pd->SetTensors(tensorOut);
   vtkCellData* cd = curvesOut->GetCellData();
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ curveIdOut, closedOut, curveLpOut,
-         lengthOut, transitionsCountOut, meanStrengthOut, windingOut })
+         lengthOut, transitionsCountOut, meanStrengthOut, windingOut, joinedOut })
   {
     cd->AddArray(a);
   }
+  // Before the length / strength filters: what the extraction left.
+  AddFieldValue(curvesOut, "JoinedGaps", double(joins.size()));
+  AddFieldValue(curvesOut, "RemovedFragments", double(fragments));
+  AddFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
   transitionsOut->SetPoints(transitionPoints);
   transitionsOut->SetVerts(transitionVerts);
   transitionsOut->GetPointData()->AddArray(transitionCurve);
@@ -884,10 +1044,27 @@ int vtkDegenerateCurves::RequestData(
   }
   if (parallel)
   {
-    double local[2] = { maxDeviator, cellSize }, global[2] = { 0.0, 0.0 };
-    controller->AllReduce(local, global, 2, vtkCommunicator::MAX_OP);
+    // The largest deviator and the cell size of the whole data set (its box
+    // and its tetrahedra, ghosts not counted), as one process computes them.
+    const double none = -std::numeric_limits<double>::infinity();
+    double local[7] = { maxDeviator, none, none, none, none, none, none }, global[7];
+    long long owned = 0, allOwned = 0;
+    if (!emptyPiece)
+    {
+      Vector3 lo, hi;
+      mesh.Bounds(lo, hi);
+      for (int a = 0; a < 3; ++a)
+      {
+        local[1 + a] = -lo[a];
+        local[4 + a] = hi[a];
+      }
+      owned = mesh.NumberOfOwnedTets();
+    }
+    controller->AllReduce(local, global, 7, vtkCommunicator::MAX_OP);
+    controller->AllReduce(&owned, &allOwned, 1, vtkCommunicator::SUM_OP);
     maxDeviator = global[0];
-    cellSize = global[1];
+    cellSize = TetMesh::CellSize(Vector3(-global[1], -global[2], -global[3]),
+      Vector3(global[4], global[5], global[6]), static_cast<vtkIdType>(allOwned));
   }
 
   // ---- culling, face points, segments; the nearly isotropic region
@@ -902,7 +1079,9 @@ int vtkDegenerateCurves::RequestData(
   vtkIdType triple = static_cast<vtkIdType>(tripleTets.size());
   if (parallel)
   {
-    vtkIdType local[3] = { mesh.NumberOfTets, culled, triple }, global[3] = { 0, 0, 0 };
+    // (ghost tetrahedra are counted by the piece that owns them)
+    vtkIdType local[3] = { emptyPiece ? 0 : mesh.NumberOfOwnedTets(), culled, triple },
+              global[3] = { 0, 0, 0 };
     controller->AllReduce(local, global, 3, vtkCommunicator::SUM_OP);
     mesh.NumberOfTets = global[0];
     culled = global[1];
@@ -914,15 +1093,9 @@ int vtkDegenerateCurves::RequestData(
     }
   }
   AssembleOutput(this, soup, maxDeviator, cellSize, curvesOut, transitionsOut);
-  auto addCount = [&](const char* n, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(n);
-    a->InsertNextValue(value);
-    curvesOut->GetFieldData()->AddArray(a);
-  };
-  addCount("Tetrahedra", double(mesh.NumberOfTets));
-  addCount("CulledTetrahedra", double(culled));
-  addCount("TripleDegenerateTetrahedra", double(triple));
+  AddFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
+  AddFieldValue(curvesOut, "CulledTetrahedra", double(culled));
+  AddFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));
   this->UpdateProgress(1.0);
   return 1;
 }

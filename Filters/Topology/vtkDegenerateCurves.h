@@ -34,10 +34,10 @@
  * colors of thesis 6.3: LINEAR_WEDGE (green), LINEAR_TRISECTOR (blue),
  * PLANAR_WEDGE (yellow), PLANAR_TRISECTOR (red); see GetDegenerateTypeColor()
  * and NewDegenerateTypeLookupTable(). Cell data (per curve): "CurveId",
- * "Closed", "LinearPlanar", "Length", "NumberOfTransitionPoints", "MeanStrength"
- * and "Winding": for closed curves the winding, in units of pi, of the
+ * "Closed", "LinearPlanar", "Length", "NumberOfTransitionPoints", "MeanStrength",
+ * "Winding": for closed curves the winding, in units of pi, of the
  * non-degenerate eigenvector field along the curve (eq. 5.3: d_w - d_t of the
- * curves linked to it); 0 for open curves.
+ * curves linked to it); 0 for open curves; and "JoinedGaps" (see MaximumGap).
  *
  * Output 1 (vtkPolyData, vertices): the transition points, where the
  * wedge/trisector type changes along a curve, i.e. where the degenerate plane
@@ -127,18 +127,41 @@ public:
   vtkGetMacro(MinimumStrength, double);
   ///@}
 
+  ///@{
+  /**
+   * Largest gap, in cell sizes, that is closed between two curve ends. The
+   * extraction works cell by cell and can miss a crossing where the field is
+   * nearly isotropic inside a cell or placed non-generically, leaving a curve
+   * broken into open pieces whose ends lie inside the domain; degenerate
+   * curves of a generic field are closed or end on the boundary (thesis
+   * 2.2.2). Two such ends (inside the searched domain, not junctions, both
+   * linear or both planar) are joined by a segment when they are the closest
+   * remaining pair and at most this far apart; the two ends of one curve only
+   * when it is longer than twice the gap. Open pieces shorter than the gap
+   * with both ends inside the domain (what the cells resolve of a loop
+   * smaller than a cell) are removed. Cell data "JoinedGaps" counts the joins
+   * on each curve; field data "JoinedGaps", "RemovedFragments" and
+   * "DanglingEnds" (ends of output curves still inside the domain) the
+   * totals. 0 disables both. Default 2.
+   */
+  vtkSetClampMacro(MaximumGap, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumGap, double);
+  ///@}
+
 protected:
   vtkDegenerateCurves();
   ~vtkDegenerateCurves() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int MaximumSubdivisionLevel = 3;
   double TripleDegenerateThreshold = 1e-3;
   double MinimumLength = 0.0;
   double MinimumStrength = 0.0;
+  double MaximumGap = 2.0;
 
 private:
   vtkDegenerateCurves(const vtkDegenerateCurves&) = delete;

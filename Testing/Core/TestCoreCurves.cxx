@@ -54,6 +54,67 @@ TEST(CurveAssembly, Deterministic)
   EXPECT_EQ(a[0].Points, b[0].Points);
 }
 
+// A circle of 40 points cut into arcs by missing segments: the gaps inside
+// the domain are closed (one loop again); ends on the boundary, ends of the
+// other kind, junctions and the two ends of a speck are left alone.
+TEST(CurveAssembly, GapJoinsCloseBrokenCurves)
+{
+  std::vector<Eigen::Vector3d> x;
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < 40; ++i)
+  {
+    x.emplace_back(std::cos(2 * pi * i / 40), std::sin(2 * pi * i / 40), 0.0);
+  }
+  const double step = 2 * std::sin(pi / 40); // distance of neighbours
+  std::vector<std::pair<std::int64_t, std::int64_t>> s;
+  for (int i = 0; i < 40; ++i)
+  {
+    if (i != 9 && i != 29) // two gaps: 9-10 and 29-30
+    {
+      s.emplace_back(i, (i + 1) % 40);
+    }
+  }
+  auto position = [&](std::int64_t id) { return x[id]; };
+  auto inside = [](std::int64_t) { return true; };
+  auto sameKind = [](std::int64_t) { return 0; };
+  auto broken = AssembleCurves(s);
+  ASSERT_EQ(broken.size(), 2u);
+  auto joins = tensorscope::GapJoins(broken, position, inside, sameKind, 1.5 * step);
+  ASSERT_EQ(joins.size(), 2u);
+  auto t = s;
+  t.insert(t.end(), joins.begin(), joins.end());
+  auto whole = AssembleCurves(t);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_TRUE(whole[0].Closed);
+  EXPECT_EQ(whole[0].Points.size(), 40u);
+  // Gaps wider than the limit stay open.
+  EXPECT_TRUE(tensorscope::GapJoins(broken, position, inside, sameKind, 0.9 * step).empty());
+  // An end on the boundary is not joined (the other gap still is).
+  auto notTen = [](std::int64_t id) { return id != 10; };
+  joins = tensorscope::GapJoins(broken, position, notTen, sameKind, 1.5 * step);
+  ASSERT_EQ(joins.size(), 1u);
+  EXPECT_EQ(std::minmax(joins[0].first, joins[0].second), std::minmax<std::int64_t>(29, 30));
+  // Ends of different kinds (linear / planar) are not joined.
+  auto kind = [](std::int64_t id) { return id >= 10 && id <= 29 ? 1 : 0; };
+  EXPECT_TRUE(tensorscope::GapJoins(broken, position, inside, kind, 1.5 * step).empty());
+  // One arc alone closes on itself when long enough; a 3-point speck does not.
+  std::vector<std::pair<std::int64_t, std::int64_t>> arc;
+  for (int i = 0; i < 39; ++i)
+  {
+    arc.emplace_back(i, i + 1);
+  }
+  EXPECT_EQ(tensorscope::GapJoins(AssembleCurves(arc), position, inside, sameKind, 1.5 * step).size(), 1u);
+  EXPECT_TRUE(tensorscope::GapJoins(AssembleCurves({ { 0, 1 }, { 1, 2 } }), position, inside, sameKind, 10.0).empty());
+  // A junction (three curves end at 0) is not an end.
+  auto y = AssembleCurves({ { 0, 1 }, { 0, 2 }, { 0, 3 } });
+  auto joinsY = tensorscope::GapJoins(y, position, inside, sameKind, 10.0);
+  for (const auto& j : joinsY)
+  {
+    EXPECT_NE(j.first, 0);
+    EXPECT_NE(j.second, 0);
+  }
+}
+
 TEST(LineFieldWinding, KnownWindings)
 {
   const double pi = 3.14159265358979323846;

@@ -71,7 +71,7 @@ T.check(worst == 0.0, "Sullivan: curve points differ by %g" % worst)
 
 # XML defaults equal the C++ defaults, and every property reaches the VTK object.
 props = {"MaximumSubdivisionLevel": 5, "TripleDegenerateThreshold": 0.01, "MinimumLength": 0.25,
-         "MinimumStrength": 0.125}
+         "MinimumStrength": 0.125, "MaximumGap": 1.5}
 cpp = tensorscope.vtkDegenerateCurves()
 for name in props:
     T.check(abs(curves.GetPropertyValue(name) - getattr(cpp, "Get" + name)()) < 1e-15,

@@ -12,6 +12,7 @@ tensorscope_add_python_test(NAME Python.DegenerateCurvesSullivan SCRIPT test_deg
 tensorscope_add_python_test(NAME Python.DegenerateCurvesWinding SCRIPT test_degenerate_winding.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesRegion SCRIPT test_degenerate_region.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesGeneric SCRIPT test_degenerate_generic.py)
+tensorscope_add_python_test(NAME Python.DegenerateCurvesGaps SCRIPT test_degenerate_gaps.py)
 tensorscope_add_python_test(NAME Python.HyperstreamlinesImages SCRIPT test_hyperstreamlines_pictures.py
   ARGS images LABELS rendering)
 tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hyperstreamlines_pictures.py

@@ -1,0 +1,95 @@
+"""Python.DegenerateCurvesGaps: closing the gaps that the cell-wise extraction
+leaves in degenerate curves (vtkDegenerateCurves.MaximumGap).
+
+Degenerate curves of a generic field are closed or end on the boundary
+(thesis 2.2.2); missed crossings at nearly isotropic spots and non-generic
+placements break them into open pieces whose ends lie inside the domain. For
+the four analytic flows the number of such ends ("DanglingEnds") must fall to
+at most a fifth (Sullivan, tornado, Benard) or a third (ABC) of what it is
+without joining, joins are reported on the curves, no output segment (joins
+included) is longer than MaximumGap cells, and joining adds no points. A
+linear field whose single curve is whole is left exactly as it is.
+"""
+import sys
+
+import numpy as np
+
+import tensorscope
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkSMPTools
+
+vtkSMPTools.SetBackend("STDThread")
+failures = []
+
+
+def check(ok, message):
+    print(("ok   " if ok else "FAIL ") + message)
+    if not ok:
+        failures.append(message)
+
+
+def curves(source, gap, array="RateOfStrain"):
+    dc = tensorscope.vtkDegenerateCurves()
+    if array:
+        ros = tensorscope.vtkRateOfStrainTensor()
+        ros.SetInputConnection(source.GetOutputPort())
+        dc.SetInputConnection(ros.GetOutputPort())
+        dc.SetInputArrayToProcess(0, 0, 0, 0, array)
+    else:
+        dc.SetInputConnection(source.GetOutputPort())
+    dc.SetMaximumGap(gap)
+    dc.Update()
+    return dc.GetOutput()
+
+
+def field(out, name):
+    return out.GetFieldData().GetArray(name).GetValue(0)
+
+
+def cell_size(source):
+    source.Update()
+    b = source.GetOutput().GetBounds()
+    n = source.GetOutput().GetNumberOfCells()
+    return float(np.linalg.norm([b[1] - b[0], b[3] - b[2], b[5] - b[4]]) / np.cbrt(n))
+
+
+for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64, 0.2),
+                               ("tornado", tensorscope.vtkTornadoSource, 64, 0.2),
+                               ("ABC", tensorscope.vtkABCFlowSource, 48, 0.34),
+                               ("Benard", tensorscope.vtkBenardConvectionSource, 48, 0.2)):
+    src = cls()
+    src.SetDimensions(n, n, n)
+    h = cell_size(src)
+    raw, joined = curves(src, 0.0), curves(src, 2.0)
+    before, after = field(raw, "DanglingEnds"), field(joined, "DanglingEnds")
+    joins = field(joined, "JoinedGaps")
+    print("%s %d^3: %d curves, %d dangling ends -> %d curves, %d dangling ends (%d gaps joined, %d fragments removed)"
+          % (name, n, raw.GetNumberOfCells(), before, joined.GetNumberOfCells(), after, joins,
+             field(joined, "RemovedFragments")))
+    check(before > 0 and after <= fraction * before, "%s: dangling ends %d -> %d (limit %.0f%%)"
+          % (name, before, after, 100 * fraction))
+    check(joins > 0 and vtk_to_numpy(joined.GetCellData().GetArray("JoinedGaps")).sum() <= joins,
+          "%s: joins reported on the curves" % name)
+    check(joined.GetNumberOfPoints() <= raw.GetNumberOfPoints(), "%s: joining adds no points" % name)
+    # Every segment of the output is at most a gap long (joins included).
+    p = vtk_to_numpy(joined.GetPoints().GetData())
+    off = vtk_to_numpy(joined.GetLines().GetOffsetsArray())
+    con = vtk_to_numpy(joined.GetLines().GetConnectivityArray())
+    longest = 0.0
+    for c in range(joined.GetNumberOfCells()):
+        ids = con[off[c]:off[c + 1]]
+        d = np.linalg.norm(np.diff(p[ids], axis=0), axis=1)
+        longest = max(longest, float(d.max()) / h if len(d) else 0.0)
+    check(longest <= 2.0 + 1e-9, "%s: longest segment %.2f cells (<= 2)" % (name, longest))
+
+# A whole curve is left alone: the z axis of the linear field.
+lin = tensorscope.vtkLinearTensorFieldSource()
+lin.SetDimensions(12, 12, 12)
+a, b = curves(lin, 0.0, None), curves(lin, 2.0, None)
+check(field(b, "JoinedGaps") == 0 and field(b, "DanglingEnds") == 0 and a.GetNumberOfCells() == b.GetNumberOfCells() == 1
+      and np.array_equal(vtk_to_numpy(a.GetPoints().GetData()), vtk_to_numpy(b.GetPoints().GetData())),
+      "linear field: the axis curve unchanged, nothing joined, no dangling end")
+
+if failures:
+    print("%d failure(s)" % len(failures))
+    sys.exit(1)
