@@ -20,47 +20,22 @@ endif ()
 
 set(_mpi_environment ${TENSORSCOPE_TEST_ENVIRONMENT}
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-add_test(NAME MPI.RateOfStrainGhosts
-  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
-          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_rate_of_strain.py")
-set_tests_properties(MPI.RateOfStrainGhosts PROPERTIES
-  ENVIRONMENT "${_mpi_environment}"
-  LABELS "mpi;paraview"
-  SKIP_RETURN_CODE 125
-  TIMEOUT 600
-  PROCESSORS 2
-  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+# tensorscope_add_mpi_test(<name> <script.py>): pvbatch on 2 ranks.
+function (tensorscope_add_mpi_test name script)
+  add_test(NAME "${name}"
+    COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+            "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  set_tests_properties("${name}" PROPERTIES
+    ENVIRONMENT "${_mpi_environment}"
+    LABELS "mpi;paraview"
+    SKIP_RETURN_CODE 125
+    TIMEOUT 600
+    PROCESSORS 2
+    REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+endfunction ()
 
-add_test(NAME MPI.DegenerateCurves
-  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
-          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_degenerate.py")
-set_tests_properties(MPI.DegenerateCurves PROPERTIES
-  ENVIRONMENT "${_mpi_environment}"
-  LABELS "mpi;paraview"
-  TIMEOUT 600
-  PROCESSORS 2
-  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
-
-add_test(NAME MPI.Surfaces
-  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
-          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_surfaces.py")
-set_tests_properties(MPI.Surfaces PROPERTIES
-  ENVIRONMENT "${_mpi_environment}"
-  LABELS "mpi;paraview"
-  TIMEOUT 600
-  PROCESSORS 2
-  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
-
-add_test(NAME MPI.Hyperstreamlines
-  COMMAND "${TENSORSCOPE_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-          "${TENSORSCOPE_PVBATCH}" --force-offscreen-rendering
-          "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_hyperstreamlines.py")
-set_tests_properties(MPI.Hyperstreamlines PROPERTIES
-  ENVIRONMENT "${_mpi_environment}"
-  LABELS "mpi;paraview"
-  TIMEOUT 600
-  PROCESSORS 2
-  REQUIRED_FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/TensorScope/TensorScope.so")
+tensorscope_add_mpi_test(MPI.RateOfStrainGhosts test_mpi_rate_of_strain.py)
+tensorscope_add_mpi_test(MPI.DegenerateCurves test_mpi_degenerate.py)
+tensorscope_add_mpi_test(MPI.Surfaces test_mpi_surfaces.py)
+tensorscope_add_mpi_test(MPI.Hyperstreamlines test_mpi_hyperstreamlines.py)

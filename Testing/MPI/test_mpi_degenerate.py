@@ -20,20 +20,9 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import tensorscope
 
-failures = []
+from tsmpi import check, finish, start  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL: " + message)
-
-
-LoadPlugin(os.environ["TENSORSCOPE_PLUGIN"], remote=False, ns=globals())
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-if ranks != 2:
-    print("FAIL: expected 2 ranks (mpirun -np 2), got %d" % ranks)
-    sys.exit(1)
+ranks = start(globals())
 
 DIMS = [32, 32, 24]
 vortex = SullivanVortex(Dimensions=DIMS)
@@ -101,7 +90,4 @@ dc2.Update()
 up, us = summary(ug_parallel), summary(dc2.GetOutput(0))
 print("voxels: parallel (curves, loops, points) =", up, " serial =", us)
 check(us[0] > 0 and up == us, "voxels: parallel %s != serial %s" % (up, us))
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("MPI.DegenerateCurves OK")
+finish("MPI.DegenerateCurves")

@@ -23,20 +23,9 @@ from vtkmodules.vtkFiltersSources import vtkLineSource
 
 import tensorscope
 
-failures = []
+from tsmpi import check, finish, start  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL: " + message)
-
-
-LoadPlugin(os.environ["TENSORSCOPE_PLUGIN"], remote=False, ns=globals())
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-if ranks != 2:
-    print("FAIL: expected 2 ranks (mpirun -np 2), got %d" % ranks)
-    sys.exit(1)
+ranks = start(globals())
 
 DIMS = [28, 28, 20]
 P1, P2, SEEDS = [-2.6, -2.2, 0.6], [2.3, 2.7, 2.6], 24
@@ -193,7 +182,4 @@ bad.Tensors = ["CELLS", "RateOfStrain"]
 bad.UpdatePipeline()
 check(bad.GetDataInformation().GetNumberOfCells() == 0, "cell-data tensors: output not empty")
 
-if failures:
-    print("%d failure(s)" % len(failures))
-    sys.exit(1)
-print("MPI.Hyperstreamlines: OK")
+finish("MPI.Hyperstreamlines")

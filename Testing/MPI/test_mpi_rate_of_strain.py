@@ -37,27 +37,9 @@ from vtkmodules.vtkIOXML import vtkXMLPImageDataReader
 
 import tensorscope
 
-failures = []
+from tsmpi import check, finish, start  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL: " + message)
-
-
-plugin = os.environ.get("TENSORSCOPE_PLUGIN")
-if not plugin or not os.path.exists(plugin):
-    print("TENSORSCOPE_PLUGIN not set or missing: %r" % plugin)
-    sys.exit(1)
-LoadPlugin(plugin, remote=False, ns=globals())
-
-pm = servermanager.vtkProcessModule.GetProcessModule()
-ranks = pm.GetNumberOfLocalPartitions()
-print("partitions (MPI ranks): %d" % ranks)
-if ranks != 2:
-    print("FAIL: expected 2 ranks (mpirun -np 2), got %d" % ranks)
-    sys.exit(1)
+ranks = start(globals())
 
 ARRAYS = ("RateOfStrain", "Vorticity", "Divergence")
 
@@ -236,7 +218,4 @@ for a in ARRAYS:
     print(".pvti read back, %-12s: max |file - serial| / max = %.3g" % (a, d))
     check(d <= 1e-12, ".pvti: %s differs from serial by %.3g" % (a, d))
 
-if failures:
-    print("MPI.RateOfStrainGhosts: %d checks failed" % len(failures))
-    sys.exit(1)
-print("MPI.RateOfStrainGhosts: all checks passed")
+finish("MPI.RateOfStrainGhosts")

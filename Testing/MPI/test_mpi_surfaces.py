@@ -15,20 +15,9 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import tensorscope
 
-failures = []
+from tsmpi import check, finish, start  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL: " + message)
-
-
-LoadPlugin(os.environ["TENSORSCOPE_PLUGIN"], remote=False, ns=globals())
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-if ranks != 2:
-    print("FAIL: expected 2 ranks (mpirun -np 2), got %d" % ranks)
-    sys.exit(1)
+ranks = start(globals())
 
 
 def triangles(polydata):
@@ -127,7 +116,4 @@ ts.SetInputConnection(lin.GetOutputPort())
 ts.Update()
 compare("traceless", plane, ts.GetOutput())
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("MPI.Surfaces OK")
+finish("MPI.Surfaces")
