@@ -12,5 +12,6 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsHyperstreamline.h
     tsSullivanVortex.h
     tsSymmetricTensor.h
+    tsTensorGlyphs.h
     tsTensorInvariants.h)
 vtk_module_link(TensorScope::Math INTERFACE Eigen3::Eigen)
