@@ -349,6 +349,31 @@ inline int GlyphBand(const GlyphShape& g, const Vector3& q, double bandWidth)
   return 0;
 }
 
+/// Colors of the glyphs (RGB in [0, 1]): linear, planar, neutral and how much
+/// of white the body holds (the bands are saturated).
+struct GlyphPalette
+{
+  Vector3 Linear = Vector3(0.13, 0.70, 0.20);
+  Vector3 Planar = Vector3(0.85, 0.16, 0.12);
+  Vector3 Neutral = Vector3(0.55, 0.55, 0.55);
+  double Lightness = 0.45;
+};
+
+/// Body color: the neutral color blended towards the linear or planar one.
+inline Vector3 GlyphBodyColor(const GlyphShape& g, const GlyphPalette& p)
+{
+  const double w = std::abs(g.ColorBlend);
+  const Vector3 side = g.ColorBlend < 0.0 ? p.Linear : p.Planar;
+  const Vector3 c = (1.0 - w) * p.Neutral + w * side;
+  return (1.0 - p.Lightness) * c + p.Lightness * Vector3::Ones();
+}
+
+/// Color of a point with band value @p band (GlyphBand).
+inline Vector3 GlyphPointColor(const GlyphShape& g, const GlyphPalette& p, int band)
+{
+  return band < 0 ? p.Linear : (band > 0 ? p.Planar : GlyphBodyColor(g, p));
+}
+
 /// The shared (theta, phi) sphere grid: unit directions, theta (around z) in
 /// [0, 2 pi) with @p thetaResolution columns, phi in [0, pi] with
 /// @p phiResolution + 1 rows (the poles repeated per column, so every
