@@ -73,7 +73,7 @@ struct GlyphOptions
   /// Use the deviator (the trace removed, Fig. 6.6 row 4) instead of the tensor.
   bool Traceless = true;
   /// Profile roundness beta of the traceless superquadric (the rounding of its
-  /// edges); also the sharpness of Box glyphs' edges is EdgeSharpness / 3.
+  /// edges); also the sharpness of Box glyphs' edges is EdgeSharpness / 2.
   double EdgeSharpness = 0.3;
   /// Kindlmann's sharpness gamma (Superquadric glyphs).
   double Gamma = 3.0;
@@ -95,8 +95,8 @@ struct GlyphOptions
 /// One glyph: frame, radii, exponents and color parameters.
 struct GlyphShape
 {
-  /// False when the glyph has no size (zero tensor or zero deviator with
-  /// ScaleByMagnitude) or the tensor is not finite: no glyph is drawn.
+  /// False when the glyph has no shape (zero tensor, or zero deviator when
+  /// the trace is removed) or the tensor is not finite: no glyph is drawn.
   bool Valid = false;
   /// Columns: local x, y, z axes (a rotation, det = +1); local z is the axis.
   Matrix3 Frame = Matrix3::Identity();
@@ -165,9 +165,9 @@ constexpr double GlyphMinimumExponent = 0.05;
 
 /**
  * The glyph of tensor @p t (any 3x3; its symmetric part is used). Not valid
- * for non-finite tensors and for zero (used) tensors under ScaleByMagnitude.
- * Without ScaleByMagnitude a zero tensor gives a sphere of radius
- * ScaleFactor * MinimumRadius.
+ * for non-finite tensors and for zero (used) tensors: the zero tensor, and
+ * isotropic tensors when the trace is removed. An isotropic tensor with its
+ * trace is a sphere.
  */
 inline GlyphShape ComputeGlyph(const Matrix3& t, const GlyphOptions& o)
 {
@@ -196,12 +196,12 @@ inline GlyphShape ComputeGlyph(const Matrix3& t, const GlyphOptions& o)
       size = std::min(size, o.MaxRadius);
     }
   }
-  if (!(size > 0.0) || !std::isfinite(size))
+  if (!(largest > 0.0) || !(size > 0.0) || !std::isfinite(size))
   {
-    return g;
+    return g; // zero (used) tensor: no shape to show
   }
   const double minRadius = std::clamp(o.MinimumRadius, 1e-3, 1.0);
-  Vector3 rel = largest > 0.0 ? Vector3(absMu / largest) : Vector3::Ones();
+  Vector3 rel = absMu / largest;
   for (int i = 0; i < 3; ++i)
   {
     rel[i] = std::max(rel[i], minRadius);
@@ -264,7 +264,7 @@ inline GlyphShape ComputeGlyph(const Matrix3& t, const GlyphOptions& o)
       break;
     case GlyphType::Box:
       axis = 2;
-      alpha = beta = std::max(GlyphMinimumExponent, beta0 / 3.0);
+      alpha = beta = std::max(GlyphMinimumExponent, beta0 / 2.0);
       break;
   }
   g.Alpha = std::clamp(alpha, GlyphMinimumExponent, 1.0);

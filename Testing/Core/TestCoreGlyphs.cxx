@@ -343,8 +343,8 @@ TEST(GlyphCore, SpecialTensors)
   Matrix3 inf = Matrix3::Identity();
   inf(2, 2) = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(ts::ComputeGlyph(inf, o).Valid);
-  // Without magnitude scaling: an isotropic tensor is a sphere-like glyph
-  // of equal radii and no bands; the zero tensor is not drawn as a point.
+  // Without magnitude scaling: an isotropic tensor (with its trace) is a
+  // sphere of radius ScaleFactor without bands; the zero tensor has no glyph.
   ts::GlyphOptions fixed = Options(ts::GlyphType::Ellipsoid, false);
   fixed.ScaleByMagnitude = false;
   ts::GlyphShape g = ts::ComputeGlyph(2.0 * Matrix3::Identity(), fixed);
@@ -352,9 +352,7 @@ TEST(GlyphCore, SpecialTensors)
   EXPECT_NEAR(g.Radii[0], 1.0, 1e-12);
   EXPECT_NEAR(g.Radii[2], 1.0, 1e-12);
   EXPECT_EQ(g.LinearBand + g.PlanarBand, 0.0);
-  g = ts::ComputeGlyph(Matrix3::Zero(), fixed);
-  ASSERT_TRUE(g.Valid);
-  EXPECT_NEAR(g.Radii.maxCoeff(), 1.0, 1e-12);
+  EXPECT_FALSE(ts::ComputeGlyph(Matrix3::Zero(), fixed).Valid);
   // Clamping: the largest radius is at most MaxRadius.
   ts::GlyphOptions clamped = o;
   clamped.ClampScaling = true;

@@ -277,10 +277,10 @@ TEST(Glyphs, ZeroDegenerateAndNaNTensors)
   }
   EXPECT_EQ(first, (std::set<int>{ -1, 0 }));
   EXPECT_EQ(second, (std::set<int>{ 0, 1 }));
-  // Without magnitude scaling (and with the trace) the zero and isotropic tensors get glyphs.
+  // With the trace, the isotropic tensor gets a glyph (a sphere); the zero tensor never.
   f->ScaleByMagnitudeOff();
   f->TracelessOff();
-  EXPECT_EQ(RunGlyphs(pd, f)->GetNumberOfPoints(), 4 * ppg);
+  EXPECT_EQ(RunGlyphs(pd, f)->GetNumberOfPoints(), 3 * ppg);
 }
 
 TEST(Glyphs, BadInputMissingArray)
