@@ -48,7 +48,7 @@ set(_tensorscope_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
   FiltersCore FiltersGeneral FiltersGeometry FiltersExtraction FiltersModeling FiltersSources
   IOCore IOLegacy IOXML IOParallelXML IOExodus IOImage ImagingCore
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  RenderingCore RenderingOpenGL2 glew RenderingFreeType RenderingAnnotation InteractionStyle
   ParallelCore)
 if (TENSORSCOPE_USE_PARAVIEW)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
@@ -69,11 +69,13 @@ endif ()
 # VTK modules
 set(TENSORSCOPE_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TensorScope")
 vtk_module_find_modules(_tensorscope_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+vtk_module_find_modules(_tensorscope_rendering_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+list(APPEND _tensorscope_module_files ${_tensorscope_rendering_module_files})
 vtk_module_scan(
   MODULE_FILES        ${_tensorscope_module_files}
   REQUEST_MODULES     TensorScope::Math TensorScope::FiltersCore TensorScope::FiltersSources
                       TensorScope::FiltersTopology TensorScope::FiltersStreamlines
-                      TensorScope::FiltersGlyphs
+                      TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
   PROVIDES_MODULES    TENSORSCOPE_MODULES
   WANT_BY_DEFAULT     ON
   ENABLE_TESTS        OFF

@@ -27,10 +27,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <numeric>
 #include <random>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 vtkStandardNewMacro(vtkTracelessSuperquadricGlyphs);
 
@@ -155,12 +160,38 @@ void vtkTracelessSuperquadricGlyphs::SampleIds(vtkIdType n, std::vector<vtkIdTyp
 
 namespace
 {
+/// Asks Linux for transparent huge pages on a big output array, which is
+/// written once: with 4 KiB pages its first-touch page faults took ~20% of
+/// the time for GB-sized outputs (and serialise the threads).
+void AdviseHugePages(vtkDataArray* a)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const std::uintptr_t bytes =
+    static_cast<std::uintptr_t>(a->GetNumberOfValues()) * a->GetDataTypeSize();
+  const std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if (bytes < 4 * huge)
+  {
+    return;
+  }
+  const auto begin = reinterpret_cast<std::uintptr_t>(a->GetVoidPointer(0));
+  const std::uintptr_t lo = (begin + huge - 1) & ~(huge - 1);
+  const std::uintptr_t hi = (begin + bytes) & ~(huge - 1);
+  if (hi > lo)
+  {
+    madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  }
+#else
+  (void)a;
+#endif
+}
+
 vtkSmartPointer<vtkFloatArray> NewFloats(const char* name, int components, vtkIdType n)
 {
   auto a = vtkSmartPointer<vtkFloatArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(components);
   a->SetNumberOfTuples(n);
+  AdviseHugePages(a);
   return a;
 }
 } // namespace
@@ -291,6 +322,12 @@ int vtkTracelessSuperquadricGlyphs::RequestData(
   }
   offsets->SetNumberOfTuples(numberOfTriangles + 1);
   connectivity->SetNumberOfTuples(3 * numberOfTriangles);
+  for (vtkDataArray* a : { points->GetData(), static_cast<vtkDataArray*>(colors.Get()),
+         static_cast<vtkDataArray*>(bands.Get()), static_cast<vtkDataArray*>(inputIds.Get()),
+         static_cast<vtkDataArray*>(tensorClass.Get()), offsets.Get(), connectivity.Get() })
+  {
+    AdviseHugePages(a);
+  }
   vtkTypeInt32* off32 = use64 ? nullptr : vtkTypeInt32Array::SafeDownCast(offsets)->GetPointer(0);
   vtkTypeInt32* con32 =
     use64 ? nullptr : vtkTypeInt32Array::SafeDownCast(connectivity)->GetPointer(0);
@@ -311,6 +348,10 @@ int vtkTracelessSuperquadricGlyphs::RequestData(
     const vtkIdType stop = std::min(numberOfGlyphs, start + chunk);
     vtkSMPTools::For(start, stop, [&](vtkIdType begin, vtkIdType end) {
       double center[3];
+      const std::size_t nu = grid.Unique.size();
+      std::vector<ts::Vector3> uq(nu), un(nu);
+      std::vector<std::array<unsigned char, 3>> ucolor(nu);
+      std::vector<signed char> uband(nu);
       for (vtkIdType gi = begin; gi < end; ++gi)
       {
         const vtkIdType k = glyphOf[gi];
@@ -318,11 +359,36 @@ int vtkTracelessSuperquadricGlyphs::RequestData(
         input->GetPoint(ids[k], center);
         const ts::Vector3 c(center[0], center[1], center[2]);
         const vtkIdType base = gi * ppg;
-        const ts::Vector3 body = ts::GlyphBodyColor(g, palette);
+        // The distinct |directions| first (octant symmetry of the glyph):
+        // scaled local point, unit local-frame normal direction, band, color.
+        for (std::size_t u = 0; u < nu; ++u)
+        {
+          const ts::Vector3 q = ts::SuperquadricPoint(grid.Unique[u], g.Alpha, g.Beta);
+          uq[u] = q.cwiseProduct(g.Radii);
+          if (doNormals)
+          {
+            const ts::Vector3 n =
+              ts::SuperquadricGradient(q, g.Alpha, g.Beta).cwiseQuotient(g.Radii);
+            const double len = n.norm();
+            un[u] = len > 0.0 ? ts::Vector3(n / len) : ts::Vector3::UnitZ();
+          }
+          if (doColors)
+          {
+            const int band = ts::GlyphBand(g, q, bandWidth);
+            const ts::Vector3 rgb = ts::GlyphPointColor(g, palette, band);
+            for (int j = 0; j < 3; ++j)
+            {
+              ucolor[u][j] =
+                static_cast<unsigned char>(std::lround(255.0 * std::clamp(rgb[j], 0.0, 1.0)));
+            }
+            uband[u] = static_cast<signed char>(band);
+          }
+        }
         for (vtkIdType v = 0; v < ppg; ++v)
         {
-          const ts::Vector3 q = ts::SuperquadricPoint(grid.Directions[v], g.Alpha, g.Beta);
-          const ts::Vector3 p = c + g.Frame * q.cwiseProduct(g.Radii);
+          const int u = grid.Canonical[v];
+          const ts::Vector3& sign = grid.Signs[v];
+          const ts::Vector3 p = c + g.Frame * sign.cwiseProduct(uq[u]);
           if (pf)
           {
             float* out = pf + 3 * (base + v);
@@ -336,10 +402,7 @@ int vtkTracelessSuperquadricGlyphs::RequestData(
           }
           if (doNormals)
           {
-            ts::Vector3 n =
-              g.Frame * ts::SuperquadricGradient(q, g.Alpha, g.Beta).cwiseQuotient(g.Radii);
-            const double len = n.norm();
-            n = len > 0.0 ? ts::Vector3(n / len) : ts::Vector3(g.Frame.col(2));
+            const ts::Vector3 n = g.Frame * sign.cwiseProduct(un[u]);
             float* out = normals->GetPointer(3 * (base + v));
             out[0] = float(n[0]);
             out[1] = float(n[1]);
@@ -347,14 +410,8 @@ int vtkTracelessSuperquadricGlyphs::RequestData(
           }
           if (doColors)
           {
-            const int band = ts::GlyphBand(g, q, bandWidth);
-            const ts::Vector3 rgb = band == 0 ? body : ts::GlyphPointColor(g, palette, band);
-            unsigned char* out = colors->GetPointer(3 * (base + v));
-            for (int j = 0; j < 3; ++j)
-            {
-              out[j] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(rgb[j], 0.0, 1.0)));
-            }
-            bands->SetValue(base + v, static_cast<signed char>(band));
+            std::copy_n(ucolor[u].data(), 3, colors->GetPointer(3 * (base + v)));
+            bands->SetValue(base + v, uband[u]);
           }
         }
         if (copy)

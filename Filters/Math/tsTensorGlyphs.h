@@ -52,6 +52,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <vector>
 
 namespace tensorscope
@@ -385,6 +386,13 @@ struct GlyphGrid
   std::vector<std::array<int, 3>> Triangles;
   int ThetaResolution = 0;
   int PhiResolution = 0;
+  /// Octant symmetry: Directions[v] = Signs[v] * Unique[Canonical[v]]
+  /// (componentwise, exactly), Unique holding the distinct |directions|. Since
+  /// a glyph is symmetric under reflections of its local axes, the points and
+  /// normals of the Unique directions give all others by sign flips.
+  std::vector<Vector3> Unique;
+  std::vector<int> Canonical;
+  std::vector<Vector3> Signs;
 };
 
 inline GlyphGrid MakeGlyphGrid(int thetaResolution, int phiResolution)
@@ -404,6 +412,26 @@ inline GlyphGrid MakeGlyphGrid(int thetaResolution, int phiResolution)
       grid.Directions.emplace_back(
         std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta), std::cos(phi));
     }
+  }
+  // Distinct |directions| (to 1e-12: mirrored angles round differently).
+  std::map<std::array<long long, 3>, int> seen;
+  grid.Canonical.resize(grid.Directions.size());
+  grid.Signs.resize(grid.Directions.size());
+  for (std::size_t v = 0; v < grid.Directions.size(); ++v)
+  {
+    const Vector3 d = grid.Directions[v];
+    const Vector3 a = d.cwiseAbs();
+    const std::array<long long, 3> key = { std::llround(a[0] * 1e12), std::llround(a[1] * 1e12),
+      std::llround(a[2] * 1e12) };
+    auto found = seen.find(key);
+    if (found == seen.end())
+    {
+      found = seen.emplace(key, static_cast<int>(grid.Unique.size())).first;
+      grid.Unique.push_back(a);
+    }
+    grid.Canonical[v] = found->second;
+    grid.Signs[v] = Vector3(d[0] < 0.0 ? -1.0 : 1.0, d[1] < 0.0 ? -1.0 : 1.0, d[2] < 0.0 ? -1.0 : 1.0);
+    grid.Directions[v] = grid.Signs[v].cwiseProduct(grid.Unique[found->second]);
   }
   auto id = [&](int i, int j) { return j * thetaResolution + (i % thetaResolution); };
   for (int j = 0; j < phiResolution; ++j)

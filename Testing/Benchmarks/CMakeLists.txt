@@ -23,3 +23,9 @@ target_link_libraries(BenchHyperstreamlines PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchHyperstreamlines PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchGlyphs BenchGlyphs.cxx)
+target_link_libraries(BenchGlyphs PRIVATE
+  TensorScope::FiltersGlyphs
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore VTK::FiltersSources
+  benchmark::benchmark)
+target_compile_options(BenchGlyphs PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -19,3 +19,4 @@ tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hypers
 tensorscope_add_python_test(NAME Python.NeutralSurfaceStrength SCRIPT test_neutral_strength.py)
 tensorscope_add_python_test(NAME Python.GlyphsFigure66 SCRIPT test_glyphs.py ARGS table LABELS rendering)
 tensorscope_add_python_test(NAME Python.GlyphsNotch SCRIPT test_glyphs.py ARGS notch LABELS rendering data)
+tensorscope_add_python_test(NAME Python.GlyphMapperFigure66 SCRIPT test_glyphs.py ARGS mapper LABELS rendering)
