@@ -29,3 +29,9 @@ target_link_libraries(BenchGlyphs PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore VTK::FiltersSources
   benchmark::benchmark)
 target_compile_options(BenchGlyphs PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchGlyphMapper BenchGlyphMapper.cxx)
+target_link_libraries(BenchGlyphMapper PRIVATE
+  TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore VTK::RenderingOpenGL2
+  benchmark::benchmark)
+target_compile_options(BenchGlyphMapper PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
