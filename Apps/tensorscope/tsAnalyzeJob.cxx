@@ -11,6 +11,9 @@
 #include "vtkTriangle.h"
 #include "vtkCallbackCommand.h"
 #include "vtkHyperstreamlines.h"
+#include "vtkTracelessSuperquadricGlyphs.h"
+#include "vtkCompositeDataProbeFilter.h"
+#include "vtkPlaneSource.h"
 #include "vtkRateOfStrainTensor.h"
 #include "vtkSullivanVortexSource.h"
 #include "vtkTensorInvariants.h"
@@ -877,8 +880,84 @@ int RunAnalyze(const AnalyzeOptions& o)
     hyperSummary = "hyperstreamlines:    skipped (they need point data; the tensors are cell data)\n";
   }
 
+  // ---- traceless superquadric glyphs (thesis 6.3) on a regular grid of the
+  // slice through the centre (vertical for the default normal y, Fig. 6.1b)
+  vtkNew<vtkTracelessSuperquadricGlyphs> glyphs;
+  std::string glyphSummary, glyphFile;
+  const bool drawGlyphs = o.Glyphs && pointTensors;
+  if (drawGlyphs)
+  {
+    double b[6];
+    DataBounds(result, b);
+    const int axis = o.SliceNormal == 'x' ? 0 : (o.SliceNormal == 'z' ? 2 : 1);
+    const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
+    const double eu = b[2 * u + 1] - b[2 * u], ev = b[2 * v + 1] - b[2 * v];
+    const int nu = 24;
+    const int nv = std::clamp(static_cast<int>(std::lround(nu * ev / std::max(eu, 1e-300))), 4, 48);
+    const double spacing = std::min(eu / nu, ev / nv);
+    // Glyph centres at the cell centres of an nu x nv grid on the slice.
+    double origin[3], p1[3], p2[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      origin[a] = p1[a] = p2[a] = 0.5 * (b[2 * a] + b[2 * a + 1]);
+    }
+    origin[u] = p2[u] = b[2 * u] + 0.5 * eu / nu;
+    p1[u] = b[2 * u + 1] - 0.5 * eu / nu;
+    origin[v] = p1[v] = b[2 * v] + 0.5 * ev / nv;
+    p2[v] = b[2 * v + 1] - 0.5 * ev / nv;
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(origin);
+    plane->SetPoint1(p1);
+    plane->SetPoint2(p2);
+    plane->SetResolution(nu - 1, nv - 1);
+    vtkNew<vtkCompositeDataProbeFilter> probe;
+    probe->SetInputConnection(plane->GetOutputPort());
+    probe->SetSourceConnection(invariants->GetOutputPort());
+    probe->Update();
+    glyphs->SetInputConnection(probe->GetOutputPort());
+    glyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensorName);
+    // One size (0.45 of the grid spacing) so that shape and orientation read
+    // everywhere; points of the slice outside the data have zero tensors and
+    // no glyph.
+    glyphs->ScaleByMagnitudeOff();
+    glyphs->SetScaleFactor(0.45 * spacing);
+    glyphs->SetThetaResolution(24);
+    glyphs->SetPhiResolution(12);
+    errors.Watch(glyphs);
+    progress.Watch(glyphs, "glyphs");
+    glyphs->Update();
+    progress.Done();
+    if (!errors.Empty())
+    {
+      std::cerr << "tensorscope: glyphs failed:\n  " << errors.Text() << "\n";
+      return 1;
+    }
+    glyphFile = WriteXML(glyphs->GetOutputDataObject(0), o.OutputDirectory, "glyphs", errors,
+      progress, failure);
+    if (glyphFile.empty())
+    {
+      std::cerr << "tensorscope: " << failure << "\n";
+      return 1;
+    }
+    const vtkIdType perGlyph = 24 * 13;
+    vtkIdType classes[3] = { 0, 0, 0 };
+    vtkDataSet* out = vtkDataSet::SafeDownCast(glyphs->GetOutputDataObject(0));
+    if (vtkDataArray* c = out ? out->GetPointData()->GetArray("TensorClass") : nullptr)
+    {
+      for (vtkIdType i = 0; i < c->GetNumberOfTuples(); i += perGlyph)
+      {
+        ++classes[std::clamp(static_cast<int>(c->GetTuple1(i)), 0, 2)];
+      }
+    }
+    std::ostringstream line;
+    line << "glyphs:              " << (out ? out->GetNumberOfPoints() / perGlyph : 0)
+         << " traceless superquadric glyphs on the slice normal to " << o.SliceNormal << " ("
+         << classes[1] << " linear, " << classes[2] << " planar, " << classes[0] << " neutral)\n";
+    glyphSummary = line.str();
+  }
+
   const std::string summary = Summarize(result, title, array, velocity) + curveSummary +
-    surfaceSummary + hyperSummary;
+    surfaceSummary + hyperSummary + glyphSummary;
   std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
   std::cout << summary << "wrote:               " << dataFile << "\n";
   if (curves)
@@ -896,6 +975,10 @@ int RunAnalyze(const AnalyzeOptions& o)
   if (lines)
   {
     std::cout << "wrote:               " << hyperFile << "\n";
+  }
+  if (drawGlyphs)
+  {
+    std::cout << "wrote:               " << glyphFile << "\n";
   }
 
   // ---- picture
@@ -959,6 +1042,18 @@ int RunAnalyze(const AnalyzeOptions& o)
       if (!lineFailure.empty())
       {
         std::cerr << "tensorscope: no picture: " << lineFailure << "\n";
+        return 1;
+      }
+      std::cout << "wrote:               " << picture.FileName << "\n";
+    }
+    if (drawGlyphs)
+    {
+      picture.FileName = (fs::path(o.OutputDirectory) / "glyphs.png").string();
+      picture.Title = title + ": traceless superquadric glyphs, slice normal to " + o.SliceNormal;
+      const std::string glyphFailure = RenderGlyphs(glyphs->GetOutputDataObject(0), result, picture);
+      if (!glyphFailure.empty())
+      {
+        std::cerr << "tensorscope: no picture: " << glyphFailure << "\n";
         return 1;
       }
       std::cout << "wrote:               " << picture.FileName << "\n";

@@ -50,6 +50,8 @@ Options:
   --no-curves       skip the degenerate curves
   --no-neutral      skip the neutral surface (and its picture)
   --no-traceless    skip the traceless surface
+  --no-glyphs       skip the traceless superquadric glyphs on the slice
+                    (glyphs.vtp, glyphs.png; thesis 6.3, Fig. 6.1b)
   --min-curve-length F    drop curves shorter than F times the data's
                     bounding-box diagonal (default 0)
   --min-curve-strength F  drop curves whose mean deviator magnitude is below
@@ -242,6 +244,10 @@ ParseResult Parse(int argc, char* argv[])
     else if (arg == "--no-traceless")
     {
       o.Traceless = false;
+    }
+    else if (arg == "--no-glyphs")
+    {
+      o.Glyphs = false;
     }
     else if (arg == "--quiet")
     {

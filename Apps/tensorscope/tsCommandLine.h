@@ -29,6 +29,7 @@ struct AnalyzeOptions
   double TripleThreshold = 1e-3;   ///< near-isotropic fraction (triple-degenerate regions)
   int Hyperstreamlines = -1;       ///< eigenvector field to trace (0 major, 1 medium, 2 minor); -1 off
   double Separation = 0.05;        ///< evenly spaced hyperstreamlines: d_sep / bounding-box diagonal
+  bool Glyphs = true;              ///< traceless superquadric glyphs on the slice (thesis 6.3, Fig. 6.1b)
   std::array<int, 2> PictureSize = { { 1024, 768 } };
   char SliceNormal = 'y';          ///< axis normal to the picture's slice
   bool Quiet = false;

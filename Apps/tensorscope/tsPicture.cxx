@@ -497,3 +497,54 @@ std::string RenderHyperstreamlines(vtkDataObject* lines, vtkDataObject* domain, 
 }
 
 } // namespace tensorscope::cli
+
+namespace tensorscope::cli
+{
+
+std::string RenderGlyphs(vtkDataObject* glyphs, vtkDataObject* domain, const PictureOptions& options)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return "no X display (DISPLAY is unset); run under 'xvfb-run -a' or pass --no-picture";
+  }
+  vtkSmartPointer<vtkPolyData> merged = MergedPolyData(glyphs);
+  double b[6];
+  DataBounds(domain, b);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(merged);
+  mapper->SetColorModeToDirectScalars(); // GlyphColors
+  mapper->ScalarVisibilityOn();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(0.25);
+  actor->GetProperty()->SetSpecularPower(30);
+  vtkSmartPointer<vtkRenderer> renderer = NewScene(domain, options, 0.85, 1.5);
+  if (merged->GetNumberOfPoints() > 0)
+  {
+    renderer->AddActor(actor);
+  }
+  // Color key: the glyph classes (Fig. 6.6 caption).
+  vtkNew<vtkTextActor> key;
+  key->SetInput("green: linear   red: planar   gray: neutral");
+  key->GetTextProperty()->SetFontSize(16);
+  key->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
+  key->SetDisplayPosition(16, 16);
+  renderer->AddViewProp(key);
+  // Look along the slice normal (the slice fills the picture), z or y up.
+  const int axis = options.SliceNormal == 'x' ? 0 : (options.SliceNormal == 'z' ? 2 : 1);
+  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double position[3] = { center[0], center[1], center[2] };
+  position[axis] -= 1.0;
+  camera->SetFocalPoint(center);
+  camera->SetPosition(position);
+  camera->SetViewUp(0, axis == 2 ? 1 : 0, axis == 2 ? 0 : 1);
+  double sliceBounds[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };
+  sliceBounds[2 * axis] = sliceBounds[2 * axis + 1] = center[axis];
+  renderer->ResetCamera(sliceBounds);
+  camera->Zoom(1.1);
+  return RenderToPNG(renderer, options);
+}
+
+} // namespace tensorscope::cli

@@ -65,6 +65,14 @@ std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
 std::string RenderHyperstreamlines(vtkDataObject* lines, vtkDataObject* domain, int field,
   const PictureOptions& options);
 
+/**
+ * Renders offscreen the tensor glyphs @p glyphs (vtkTracelessSuperquadricGlyphs'
+ * output with its GlyphColors) on the slice through the centre of @p domain
+ * normal to SliceNormal, seen along the normal as in thesis Fig. 6.1b, with a
+ * color key (green linear, red planar, gray neutral); writes the PNG.
+ */
+std::string RenderGlyphs(vtkDataObject* glyphs, vtkDataObject* domain, const PictureOptions& options);
+
 } // namespace tensorscope::cli
 
 #endif

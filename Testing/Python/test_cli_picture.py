@@ -2,7 +2,8 @@
 Testing/Data/Baseline: the mode slice (TestCLIAnalyze.png) and the degenerate
 curves as tubes with transition points (TestCLIDegenerateCurves.png) and the
 semi-transparent neutral surface with the curves (TestCLINeutralSurface.png,
-thesis Fig. 6.1c). Needs
+thesis Fig. 6.1c) and the traceless superquadric glyphs on the vertical slice
+(TestCLIGlyphs.png, thesis Fig. 6.1b). Needs
 an X server (run the suite under xvfb-run). On a mismatch the new image is
 left in TENSORSCOPE_TEMP."""
 import os
@@ -35,7 +36,8 @@ def read(path):
 failed = []
 for picture, baseline_name in (("analysis.png", "TestCLIAnalyze.png"),
                                ("degenerate-curves.png", "TestCLIDegenerateCurves.png"),
-                               ("neutral-surface.png", "TestCLINeutralSurface.png")):
+                               ("neutral-surface.png", "TestCLINeutralSurface.png"),
+                               ("glyphs.png", "TestCLIGlyphs.png")):
     image = os.path.join(out_dir, picture)
     baseline = os.path.join(BASELINES, baseline_name)
     if not os.path.exists(baseline):
