@@ -14,6 +14,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkCellData.h"
 #include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -324,4 +325,20 @@ TEST(Glyphs, BadInputCellData)
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Stress");
   EXPECT_EQ(tstest::UpdateAndReport(filter), 0);
   EXPECT_TRUE(errors.Contains("cell data")) << errors.All();
+}
+
+TEST(Glyphs, CompositeBlockByBlock)
+{
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, RandomTensors(10, 9, 3));
+  mb->SetBlock(1, RandomTensors(7, 6, 5));
+  vtkNew<vtkTracelessSuperquadricGlyphs> f;
+  f->SetInputData(mb);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Stress");
+  f->Update();
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  ASSERT_EQ(out->GetNumberOfBlocks(), 2u);
+  EXPECT_EQ(vtkPolyData::SafeDownCast(out->GetBlock(0))->GetNumberOfPoints(), 10 * 16 * 9);
+  EXPECT_EQ(vtkPolyData::SafeDownCast(out->GetBlock(1))->GetNumberOfPoints(), 7 * 16 * 9);
 }

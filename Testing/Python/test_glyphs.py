@@ -213,6 +213,24 @@ def test_mapper():
     image = os.path.join(TEMP, "TestGlyphMapperFigure66.png")
     snapshot(renderer, image)
     compare(image, "TestGlyphMapperFigure66.png", failed)
+    # Bad input: a missing array is an error, nothing is drawn, no crash.
+    errors = []
+    from vtkmodules.vtkCommonCore import vtkCommand
+    bad = tensorscope.vtkTracelessGlyphMapper()
+    bad.AddObserver(vtkCommand.ErrorEvent, lambda obj, ev, *a: errors.append(ev))
+    bad.SetInputData(table_row(COLUMNS))
+    bad.SetInputArrayToProcess(0, 0, 0, 0, "NoSuchArray")
+    actor = colored_actor(bad)
+    r = vtkRenderer()
+    r.AddActor(actor)
+    w = vtkRenderWindow()
+    w.SetOffScreenRendering(1)
+    w.SetSize(64, 64)
+    w.AddRenderer(r)
+    w.Render()
+    w.Finalize()
+    if not errors or bad.GetNumberOfGlyphs() != 0:
+        failed.append("mapper with a missing array: %d errors, %d glyphs" % (len(errors), bad.GetNumberOfGlyphs()))
     # The same picture as the filter's.
     reference = os.path.join(TEMP, "TestGlyphsFigure66.png")
     if not os.path.exists(reference):
