@@ -8,6 +8,7 @@ EXPECTED = [
     "vtkAnalyticFlowSource", "vtkSullivanVortexSource", "vtkABCFlowSource",
     "vtkTornadoSource", "vtkBenardConvectionSource", "vtkLinearTensorFieldSource",
     "vtkDegenerateCurves", "vtkDegenerateCurveTubes",
+    "vtkTracelessSuperquadricGlyphs", "vtkTracelessGlyphMapper",
 ]
 missing = [name for name in EXPECTED if not hasattr(tensorscope, name)]
 if missing:
