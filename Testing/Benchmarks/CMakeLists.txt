@@ -23,3 +23,15 @@ target_link_libraries(BenchHyperstreamlines PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchHyperstreamlines PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchGlyphs BenchGlyphs.cxx)
+target_link_libraries(BenchGlyphs PRIVATE
+  TensorScope::FiltersGlyphs
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore VTK::FiltersSources
+  benchmark::benchmark)
+target_compile_options(BenchGlyphs PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchGlyphMapper BenchGlyphMapper.cxx)
+target_link_libraries(BenchGlyphMapper PRIVATE
+  TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore VTK::RenderingOpenGL2
+  benchmark::benchmark)
+target_compile_options(BenchGlyphMapper PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
