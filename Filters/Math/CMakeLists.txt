@@ -9,8 +9,15 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
     tsNeutralSurface.h
+    tsNRoSy.h
+    tsNRoSyBasisField.h
+    tsNRoSySeparatrices.h
+    tsNRoSySingularities.h
+    tsNRoSyStreamlines.h
+    tsProceduralMeshes.h
     tsHyperstreamline.h
     tsSullivanVortex.h
     tsSymmetricTensor.h
-    tsTensorInvariants.h)
+    tsTensorInvariants.h
+    tsTriangleMesh.h)
 vtk_module_link(TensorScope::Math INTERFACE Eigen3::Eigen)

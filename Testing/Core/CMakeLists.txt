@@ -44,7 +44,8 @@ add_executable(TensorScopeCoreTests
   TestCoreFlows.cxx
   TestCoreDegenerate.cxx
   TestCoreNeutral.cxx
-  TestCoreHyperstreamlines.cxx)
+  TestCoreHyperstreamlines.cxx
+  TestCoreNRoSy.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})
