@@ -19,3 +19,17 @@ include(GoogleTest)
 gtest_discover_tests(TensorScopeFilterTests
   TEST_PREFIX "Filters."
   PROPERTIES LABELS "cxx")
+
+# N-RoSy LIC (thesis 4.1, 4.2): vtkNRoSyLIC2D and its regression image.
+add_executable(TensorScopeNRoSyLICTests TestNRoSyLIC.cxx)
+target_link_libraries(TensorScopeNRoSyLICTests PRIVATE
+  TensorScope::FiltersNRoSyLIC TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOImage
+  GTest::gtest GTest::gtest_main)
+target_compile_options(TensorScopeNRoSyLICTests PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+target_compile_definitions(TensorScopeNRoSyLICTests PRIVATE
+  TENSORSCOPE_BASELINE_DIR="${TENSORSCOPE_BASELINE_DIR}"
+  TENSORSCOPE_TEST_TEMP="${TENSORSCOPE_TEST_TEMP}")
+gtest_discover_tests(TensorScopeNRoSyLICTests
+  TEST_PREFIX "Filters."
+  PROPERTIES LABELS "cxx")

@@ -1,0 +1,4 @@
+set(classes
+  vtkNRoSyLIC2D)
+vtk_module_add_module(TensorScope::FiltersNRoSyLIC
+  CLASSES ${classes})
