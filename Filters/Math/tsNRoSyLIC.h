@@ -91,6 +91,10 @@ struct RoSyLICParameters
   double ContrastEnhancement = 1.4; ///< s of P = s sqrt(M)(P - mu) + mu
   double Mean = 0.5;                ///< mu
   bool Intermediates = false;       ///< keep I_k, I'_k, I, I', weights
+  /// Fast LIC (Stalling and Hege): one long streamline serves every pixel it
+  /// crosses (each gets the box average centred at the sample in it, averaged
+  /// over its hits), in fixed tiles of FastLICTileRows rows.
+  bool FastLIC = false;
   int Threads = 1;                  ///< for the std::thread loop (core only)
 };
 
@@ -289,6 +293,134 @@ inline void VectorLICRows(const float* v, int width, int height, float c, float 
   }
 }
 
+/// Rows per tile of the fast LIC (fixed: results do not depend on threads).
+constexpr int FastLICTileRows = 32;
+
+/// Number of fast-LIC tiles of an image of @p height rows.
+inline int FastLICTiles(int height)
+{
+  return (height + FastLICTileRows - 1) / FastLICTileRows;
+}
+
+/// Fast box-kernel LIC (Stalling and Hege 1995) of the unit field @p v
+/// rotated by (c, s), for tiles [t0, t1): from every pixel of the tile not
+/// yet hit, one streamline of K + E samples each way (K the kernel's half
+/// length in samples, E = 2K), whose running box averages are deposited in
+/// the tile's pixels that its samples within E of the seed fall in.
+inline void VectorFastLICTiles(const float* v, int width, int height, float c, float s, const RoSyNoise& noise,
+  double kernelLength, double step, int t0, int t1, float* out)
+{
+  const int K = std::max(0, static_cast<int>(std::floor(0.5 * kernelLength / step)));
+  const int E = std::max(1, 2 * K);
+  const float h = static_cast<float>(step);
+  auto field = [&](float x, float y, float& ox, float& oy) {
+    float ux, uy;
+    detail::Bilinear2(v, width, x, y, ux, uy);
+    const float rx = c * ux - s * uy, ry = s * ux + c * uy;
+    const float len2 = rx * rx + ry * ry;
+    if (!(len2 > 1e-12f))
+    {
+      return false;
+    }
+    const float inv = 1.0f / std::sqrt(len2);
+    ox = rx * inv;
+    oy = ry * inv;
+    return true;
+  };
+  const int half = K + E;
+  std::vector<float> bx(half), by(half), bv(half), fx(half), fy(half), fv(half);
+  std::vector<float> X(2 * half + 1), Y(2 * half + 1), P(2 * half + 2);
+  // Traces up to `half` samples in direction dir; returns how many.
+  auto trace = [&](int x, int y, float dir, float* ox, float* oy, float* ov) {
+    float px = static_cast<float>(x), py = static_cast<float>(y);
+    const float hh = dir * h;
+    int count = 0;
+    for (; count < half; ++count)
+    {
+      float ax = 0.0f, ay = 0.0f, qx = 0.0f, qy = 0.0f;
+      if (!detail::Inside(px, py, width, height) || !field(px, py, ax, ay))
+      {
+        break;
+      }
+      const float mx = px + 0.5f * hh * ax, my = py + 0.5f * hh * ay;
+      if (!detail::Inside(mx, my, width, height) || !field(mx, my, qx, qy))
+      {
+        break;
+      }
+      px += hh * qx;
+      py += hh * qy;
+      if (!(px >= 0.0f && py >= 0.0f && px <= width - 1 && py <= height - 1))
+      {
+        break;
+      }
+      ox[count] = px;
+      oy[count] = py;
+      ov[count] = noise.At(px, py);
+    }
+    return count;
+  };
+  for (int t = t0; t < t1; ++t)
+  {
+    const int ya = t * FastLICTileRows, yb = std::min(height, ya + FastLICTileRows);
+    std::vector<float> sum(static_cast<size_t>(yb - ya) * width, 0.0f);
+    std::vector<int> hits(sum.size(), 0);
+    for (int y = ya; y < yb; ++y)
+    {
+      for (int x = 0; x < width; ++x)
+      {
+        if (hits[static_cast<size_t>(y - ya) * width + x] > 0)
+        {
+          continue;
+        }
+        const int nb = trace(x, y, -1.0f, bx.data(), by.data(), bv.data());
+        const int nf = trace(x, y, 1.0f, fx.data(), fy.data(), fv.data());
+        const int len = nb + nf + 1, centre = nb;
+        P[0] = 0.0f;
+        for (int j = 0; j < len; ++j)
+        {
+          float val;
+          if (j < nb)
+          {
+            X[j] = bx[nb - 1 - j];
+            Y[j] = by[nb - 1 - j];
+            val = bv[nb - 1 - j];
+          }
+          else if (j == nb)
+          {
+            X[j] = static_cast<float>(x);
+            Y[j] = static_cast<float>(y);
+            val = noise.At(X[j], Y[j]);
+          }
+          else
+          {
+            X[j] = fx[j - nb - 1];
+            Y[j] = fy[j - nb - 1];
+            val = fv[j - nb - 1];
+          }
+          P[j + 1] = P[j] + val;
+        }
+        const int ja = std::max(0, centre - E), jb = std::min(len - 1, centre + E);
+        for (int j = ja; j <= jb; ++j)
+        {
+          const int qx = static_cast<int>(std::lround(X[j])), qy = static_cast<int>(std::lround(Y[j]));
+          if (qy < ya || qy >= yb || qx < 0 || qx >= width)
+          {
+            continue;
+          }
+          const int lo = std::max(0, j - K), hi = std::min(len - 1, j + K);
+          const size_t q = static_cast<size_t>(qy - ya) * width + qx;
+          sum[q] += (P[hi + 1] - P[lo]) / (hi - lo + 1);
+          ++hits[q];
+        }
+      }
+    }
+    for (size_t i = 0; i < sum.size(); ++i)
+    {
+      out[static_cast<size_t>(ya) * width + i] = sum[i] / hits[i];
+    }
+  }
+}
+
 /// Runs f(y0, y1) over row blocks on @p threads std::threads (1: inline).
 template <class F>
 void ForRows(int height, int threads, F&& f)
@@ -380,9 +512,19 @@ RoSyLICResult NRoSyLIC(const RoSyImage& f, const RoSyLICParameters& prm, const R
       // V_k is V_0 rotated by 2k pi/N (4.1.1.1).
       const float c = static_cast<float>(std::cos(RoSyTwoPi * k / n));
       const float s = static_cast<float>(std::sin(RoSyTwoPi * k / n));
-      rows(f.Height, [&](int y0, int y1) {
-        VectorLICRows(v0.data(), f.Width, f.Height, c, s, noise, prm.KernelLength, prm.StepSize, y0, y1, img.data());
-      });
+      if (prm.FastLIC)
+      {
+        rows(FastLICTiles(f.Height), [&](int t0, int t1) {
+          VectorFastLICTiles(
+            v0.data(), f.Width, f.Height, c, s, noise, prm.KernelLength, prm.StepSize, t0, t1, img.data());
+        });
+      }
+      else
+      {
+        rows(f.Height, [&](int y0, int y1) {
+          VectorLICRows(v0.data(), f.Width, f.Height, c, s, noise, prm.KernelLength, prm.StepSize, y0, y1, img.data());
+        });
+      }
       for (size_t i = 0; i < np; ++i)
       {
         sum[i] += img[i];

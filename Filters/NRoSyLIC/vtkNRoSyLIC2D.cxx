@@ -47,6 +47,7 @@ void vtkNRoSyLIC2D::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ContrastEnhancement: " << this->ContrastEnhancement << "\n";
   os << indent << "OutputIntermediates: " << this->OutputIntermediates << "\n";
   os << indent << "Naive: " << this->Naive << "\n";
+  os << indent << "FastLIC: " << this->FastLIC << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
 }
 
@@ -321,6 +322,7 @@ int vtkNRoSyLIC2D::RequestData(
   prm.ContrastCorrection = this->ContrastCorrection;
   prm.ContrastEnhancement = this->ContrastEnhancement;
   prm.Intermediates = this->OutputIntermediates && !this->Naive;
+  prm.FastLIC = this->FastLIC;
   const int m = ts::MemberFieldCount(n);
   SMPRows rows;
   rows.Passes = this->Naive ? 1 : 2 * m;

@@ -142,6 +142,18 @@ public:
 
   ///@{
   /**
+   * Fast LIC (Stalling and Hege): every traced streamline serves all pixels
+   * it crosses instead of one, which the decomposition into plain member
+   * vector fields allows; about 4x faster, slightly smoother images. Ignored
+   * with Naive. Default off (one kernel per pixel, as in the thesis).
+   */
+  vtkSetMacro(FastLIC, bool);
+  vtkGetMacro(FastLIC, bool);
+  vtkBooleanMacro(FastLIC, bool);
+  ///@}
+
+  ///@{
+  /**
    * Output image size (Resolution x Resolution pixels) for triangle-mesh
    * input. Ignored for image input. Default 512.
    */
@@ -167,6 +179,7 @@ protected:
   double ContrastEnhancement = 1.4;
   bool OutputIntermediates = false;
   bool Naive = false;
+  bool FastLIC = false;
   int Resolution = 512;
 
 private:

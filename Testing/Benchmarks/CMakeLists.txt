@@ -23,3 +23,9 @@ target_link_libraries(BenchHyperstreamlines PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchHyperstreamlines PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+
+add_executable(BenchNRoSyLIC BenchNRoSyLIC.cxx)
+target_link_libraries(BenchNRoSyLIC PRIVATE
+  TensorScope::FiltersNRoSyLIC TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel benchmark::benchmark)
+target_compile_options(BenchNRoSyLIC PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

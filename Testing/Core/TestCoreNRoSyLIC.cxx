@@ -432,3 +432,30 @@ TEST(NRoSyLIC, BadAndSingularFields)
     }
   }
 }
+
+TEST(NRoSyLIC, FastLICAgreesWithPerPixelKernels)
+{
+  // Streamline reuse: same statistics as per-pixel kernels, strongly
+  // correlated images, and tiles fixed so that threads do not matter.
+  ts::RoSyImage f = ConstantField(128, 4, 0.3);
+  for (size_t i = 0; i < f.W.size(); ++i)
+  {
+    const float x = static_cast<float>(i % 128), y = static_cast<float>(i / 128);
+    f.W[i] = std::complex<float>(x - 40.5f, y - 60.5f) * std::complex<float>(x - 90.5f, -(y - 70.5f));
+  }
+  ts::RoSyLICParameters p = Plain();
+  const ts::RoSyLICResult slow = ts::NRoSyLIC(f, p);
+  p.FastLIC = true;
+  const ts::RoSyLICResult fast = ts::NRoSyLIC(f, p);
+  const Moments a = MomentsOf(Interior(slow.Final, 128, 12)), b = MomentsOf(Interior(fast.Final, 128, 12));
+  EXPECT_NEAR(b.Mean, 0.5, 0.01);
+  EXPECT_NEAR(b.Std / a.Std, 1.0, 0.25);
+  double cov = 0.0;
+  for (size_t i = 0; i < f.W.size(); ++i)
+  {
+    cov += (slow.Final[i] - a.Mean) * (fast.Final[i] - b.Mean) / f.W.size();
+  }
+  EXPECT_GT(cov / (a.Std * b.Std), 0.6);
+  p.Threads = 3;
+  EXPECT_EQ(ts::NRoSyLIC(f, p).Final, fast.Final);
+}
