@@ -31,6 +31,10 @@
  * per pixel (one per member direction there), and at every integration step
  * the member of the interpolated N-RoSy closest to the previous direction.
  *
+ * Optionally (RoSyLICParameters::FastLIC) each member field is convolved with
+ * the fast LIC of Stalling and Hege (one long streamline serves every pixel
+ * it crosses), which the decomposition into plain vector fields permits.
+ *
  * Both integrate with the midpoint rule (RK2) at a fixed step in pixels,
  * interpolate bilinearly, sample the noise at the nearest texel, and stop at
  * the image border or at a zero vector. Rows are independent: any split
