@@ -14,3 +14,8 @@ configure_file(tensorscope/__init__.py.in
   "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/__init__.py" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/__init__.py"
   DESTINATION "${TENSORSCOPE_PYTHON_SITE}/tensorscope" COMPONENT python)
+# N-RoSy LIC on surfaces for pvbatch / pvpython scripts (thesis 4.1.3).
+configure_file(tensorscope/nrosy_surface_lic.py
+  "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/nrosy_surface_lic.py" COPYONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/nrosy_surface_lic.py"
+  DESTINATION "${TENSORSCOPE_PYTHON_SITE}/tensorscope" COMPONENT python)
