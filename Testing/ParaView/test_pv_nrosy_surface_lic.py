@@ -9,6 +9,9 @@ tensorscope.nrosy_surface_lic, one GPU Surface LIC render per member field.
   - I and I' differ only near their breaking lines: where the weight of I is
     near 1 the final image follows I, where it is near 0 it follows I';
   - bad input: N <= 0, a missing array, a zero field raise ValueError.
+With the argument "bunny": a 4-RoSy on the bunny of TENSORSCOPE_DATA
+(meshes/bunny.off; the tangent part of a fixed direction) against
+TestNRoSySurfaceLICBunny4.png; exit code 125 (skip) without the data.
 """
 import os
 import sys
@@ -72,6 +75,38 @@ def torus(nu=120, nv=48, R=1.0, r=0.4):
     return with_member(mesh, np.cos(twist)[:, None] * along + np.sin(twist)[:, None] * around)
 
 
+def read_off(path):
+    """Triangles of an OFF file."""
+    with open(path) as f:
+        words = [w for line in f for w in line.split("#")[0].split()]
+    if words[0] != "OFF":
+        raise ValueError("%s is not an OFF file" % path)
+    nv, nf = int(words[1]), int(words[2])
+    xyz = np.array(words[4:4 + 3 * nv], dtype=float).reshape(nv, 3)
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=True))
+    cells = vtkCellArray()
+    i = 4 + 3 * nv
+    for _ in range(nf):
+        k = int(words[i])
+        cells.InsertNextCell(k, [int(w) for w in words[i + 1:i + 1 + k]])
+        i += 1 + k
+    mesh = vtkPolyData()
+    mesh.SetPoints(points)
+    mesh.SetPolys(cells)
+    return mesh
+
+
+def bunny():
+    path = os.path.join(os.environ.get("TENSORSCOPE_DATA", ""), "meshes", "bunny.off")
+    if not os.path.exists(path):
+        print("no %s: skipped" % path)
+        sys.exit(tspv.SKIP)
+    mesh = read_off(path)
+    # The member vector: a fixed direction (its tangent part is taken).
+    return with_member(mesh, np.tile([1.0, 0.35, 0.2], (mesh.GetNumberOfPoints(), 1)))
+
+
 def read_png(path):
     r = vtkPNGReader()
     r.SetFileName(path)
@@ -87,8 +122,12 @@ def tilt(view):
     cam.OrthogonalizeViewUp()
 
 
-for name, mesh, n, camera in (("TestNRoSySurfaceLICSphere3.png", sphere(), 3, None),
-                              ("TestNRoSySurfaceLICTorus6.png", torus(), 6, tilt)):
+if len(sys.argv) > 1 and sys.argv[1] == "bunny":
+    cases = (("TestNRoSySurfaceLICBunny4.png", bunny(), 4, None),)
+else:
+    cases = (("TestNRoSySurfaceLICSphere3.png", sphere(), 3, None),
+             ("TestNRoSySurfaceLICTorus6.png", torus(), 6, tilt))
+for name, mesh, n, camera in cases:
     inter = {}
     out = os.path.join(TEMP, name)
     image = nrosy_surface_lic(mesh, "member", n, size=(400, 400), camera=camera, png=out, intermediates=inter)
@@ -124,7 +163,7 @@ for name, mesh, n, camera in (("TestNRoSySurfaceLICSphere3.png", sphere(), 3, No
     T.check(diff.mean() < 0.02 and (diff > 0.25).mean() < 0.01,
             "%s differs from the baseline (mean %.4f); new image %s" % (name, diff.mean(), out))
 
-for what, mesh, array, n in (("N = 0", sphere(), "member", 0), ("missing array", sphere(), "nope", 3),
+for what, mesh, array, n in () if len(cases) == 1 else (("N = 0", sphere(), "member", 0), ("missing array", sphere(), "nope", 3),
                              ("zero field", with_member(sphere(), np.zeros((sphere().GetNumberOfPoints(), 3))),
                               "member", 3)):
     try:
