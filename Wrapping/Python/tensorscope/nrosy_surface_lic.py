@@ -27,6 +27,7 @@ LIC's noise is not centred on 1/2), times diffuse lighting.
 vectors (tangent to the surface; the length is ignored). Needs ParaView
 (paraview.simple), e.g. under pvbatch or pvpython.
 """
+import atexit
 import math
 
 import numpy as np
@@ -35,6 +36,21 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+
+_VIEW = None
+
+
+def release():
+    """Deletes the render view kept between calls (also done at exit)."""
+    global _VIEW
+    if _VIEW is not None:
+        from paraview.simple import Delete
+        Delete(_VIEW)
+        _VIEW = None
+
+
+atexit.register(release)
 
 
 def member_fields(points, normals, member, n, right, up):
@@ -102,7 +118,12 @@ def nrosy_surface_lic(mesh, array, n, size=(512, 512), steps=40, step_size=0.4, 
     if not np.any(np.linalg.norm(member, axis=1) > 0):
         raise ValueError("the field %r is zero everywhere" % (array,))
 
-    view = CreateView("RenderView")
+    global _VIEW
+    if _VIEW is None:
+        # One view for all calls: creating a render window again after
+        # deleting one aborts now and then in X (GLX under xvfb).
+        _VIEW = CreateView("RenderView")
+    view = _VIEW
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 0
     view.Background = [0, 0, 0]
@@ -187,7 +208,6 @@ def nrosy_surface_lic(mesh, array, n, size=(512, 512), steps=40, step_size=0.4, 
             out.append(capture()[..., 0])
     Delete(display)
     Delete(source)
-    Delete(view)
 
     I = np.mean(images, axis=0)
     Ip = np.mean(shifted, axis=0)
