@@ -6,5 +6,6 @@ paraview_add_plugin(TensorScope
                      TensorScope::FiltersTopology
                      TensorScope::FiltersStreamlines
                      TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
+                     TensorScope::FiltersNRoSyLIC
   SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml
-                     TensorScopeGlyphs.xml)
+                     TensorScopeGlyphs.xml TensorScopeNRoSyLIC.xml)

@@ -35,3 +35,9 @@ target_link_libraries(BenchGlyphMapper PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore VTK::RenderingOpenGL2
   benchmark::benchmark)
 target_compile_options(BenchGlyphMapper PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+
+add_executable(BenchNRoSyLIC BenchNRoSyLIC.cxx)
+target_link_libraries(BenchNRoSyLIC PRIVATE
+  TensorScope::FiltersNRoSyLIC TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel benchmark::benchmark)
+target_compile_options(BenchNRoSyLIC PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -46,7 +46,9 @@ add_executable(TensorScopeCoreTests
   TestCoreNeutral.cxx
   TestCoreHyperstreamlines.cxx
   TestCoreCurves.cxx
-  TestCoreGlyphs.cxx)
+  TestCoreGlyphs.cxx
+  TestCoreNRoSy.cxx
+  TestCoreNRoSyLIC.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})

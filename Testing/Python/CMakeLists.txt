@@ -21,3 +21,5 @@ tensorscope_add_python_test(NAME Python.NeutralSurfaceStrength SCRIPT test_neutr
 tensorscope_add_python_test(NAME Python.GlyphsFigure66 SCRIPT test_glyphs.py ARGS table LABELS rendering)
 tensorscope_add_python_test(NAME Python.GlyphsNotch SCRIPT test_glyphs.py ARGS notch LABELS rendering data)
 tensorscope_add_python_test(NAME Python.GlyphMapperFigure66 SCRIPT test_glyphs.py ARGS mapper LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS filter)
+tensorscope_add_python_test(NAME CLI.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS cli)
