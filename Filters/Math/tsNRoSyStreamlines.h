@@ -181,7 +181,7 @@ public:
         s.Termination = RoSyTermination::Length;
         return s;
       }
-      Eigen::Vector3d d;
+      Eigen::Vector3d d = prev;
       if (!Direction(t, Barycentric(Mesh, t, p), prev, sign, o.MinimumStrength, d))
       {
         s.Termination = RoSyTermination::WeakField;
@@ -198,7 +198,7 @@ public:
       const double h = std::min(o.StepLength, o.MaximumLength - s.Length);
       if (Walk(tm, pm, dm, 0.5 * h))
       {
-        Eigen::Vector3d d2;
+        Eigen::Vector3d d2 = dm;
         if (Direction(tm, Barycentric(Mesh, tm, pm), dm, sign, o.MinimumStrength, d2))
         {
           // Bring d2 back to the plane of t by the inverse of the walk's

@@ -7,9 +7,11 @@ add_executable(TensorScopeFilterTests
   TestComposite.cxx
   TestDegenerateCurves.cxx
   TestSurfaces.cxx
-  TestHyperstreamlines.cxx)
+  TestHyperstreamlines.cxx
+  TestNRoSy.cxx)
 target_link_libraries(TensorScopeFilterTests PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology TensorScope::FiltersStreamlines
+  TensorScope::FiltersNRoSy
   TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral
