@@ -82,24 +82,28 @@ struct RoSyConnection
 
   /// Frames from the mesh's vertex normals: E1 is the coordinate axis least
   /// aligned with the normal, projected onto the tangent plane.
-  void Build(const TriangleMesh& mesh)
+  template <class For = SerialFor>
+  void Build(const TriangleMesh& mesh, const For& parallelFor = For())
   {
     const int np = mesh.NumberOfPoints();
     E1.resize(np);
     E2.resize(np);
     Normal = mesh.VertexNormals;
-    for (int v = 0; v < np; ++v)
-    {
-      const Eigen::Vector3d& n = Normal[v];
-      int axis = 0;
-      n.cwiseAbs().minCoeff(&axis);
-      Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
-      E1[v] = (a - a.dot(n) * n).normalized();
-      E2[v] = n.cross(E1[v]);
-    }
+    parallelFor(0, np, [&](int begin, int end) {
+      for (int v = begin; v < end; ++v)
+      {
+        const Eigen::Vector3d& n = Normal[v];
+        int axis = 0;
+        n.cwiseAbs().minCoeff(&axis);
+        Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
+        E1[v] = (a - a.dot(n) * n).normalized();
+        E2[v] = n.cross(E1[v]);
+      }
+    });
     const int ne = mesh.NumberOfEdges();
     EdgeAngle.resize(ne);
-    for (int i = 0; i < ne; ++i)
+    parallelFor(0, ne, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
     {
       const int a = mesh.Edges[i][0], b = mesh.Edges[i][1];
       const Eigen::Vector3d d = mesh.Points[b] - mesh.Points[a];
@@ -117,6 +121,7 @@ struct RoSyConnection
         EdgeAngle[i] = std::atan2(e.dot(E2[b]), e.dot(E1[b]));
       }
     }
+    });
   }
 
   /// 2D coordinates of the tangent part of @p v at vertex @p i.

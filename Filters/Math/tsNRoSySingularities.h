@@ -46,15 +46,15 @@ struct RoSySingularity
   Eigen::Vector3d F1 = Eigen::Vector3d::UnitX(), F2 = Eigen::Vector3d::UnitY();
 };
 
-/// Per-edge integer turns j (see the file comment).
-inline void EdgeTurns(
-  const TriangleMesh& mesh, const RoSyConnection& frames, const RoSyField& field, std::vector<int>& turns, int begin, int end)
+/// Per-edge integer turns j (see the file comment) of edges [begin, end),
+/// from the representation angles @p psi (arg of each vertex's w).
+inline void EdgeTurns(const TriangleMesh& mesh, const RoSyConnection& frames, const std::vector<double>& psi, int n,
+  std::vector<int>& turns, int begin, int end)
 {
   for (int i = begin; i < end; ++i)
   {
     const int a = mesh.Edges[i][0], b = mesh.Edges[i][1];
-    const double d = std::arg(field.W[b]) - std::arg(field.W[a]) - field.N * frames.EdgeAngle[i];
-    turns[i] = TurnsOf(d);
+    turns[i] = TurnsOf(psi[b] - psi[a] - n * frames.EdgeAngle[i]);
   }
 }
 
@@ -128,31 +128,42 @@ inline void LocateSingularity(const TriangleMesh& mesh, const RoSyConnection& fr
 
 /// All singular triangles (k != 0) in triangle order. Optionally returns
 /// the index numerator of every triangle.
-inline std::vector<RoSySingularity> FindSingularities(const TriangleMesh& mesh, const RoSyConnection& frames,
-  const RoSyField& field, std::vector<int>* triangleIndex = nullptr)
+/// @p parallelFor as in TriangleMesh::Build; the output does not depend on it.
+template <class For = SerialFor>
+std::vector<RoSySingularity> FindSingularities(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RoSyField& field, std::vector<int>* triangleIndex = nullptr, const For& parallelFor = For())
 {
-  std::vector<int> turns(mesh.NumberOfEdges());
-  EdgeTurns(mesh, frames, field, turns, 0, mesh.NumberOfEdges());
+  const int np = mesh.NumberOfPoints(), ne = mesh.NumberOfEdges(), nt = mesh.NumberOfTriangles();
+  std::vector<double> psi(np);
+  parallelFor(0, np, [&](int b, int e) {
+    for (int v = b; v < e; ++v)
+      psi[v] = std::arg(field.W[v]);
+  });
+  std::vector<int> turns(ne);
+  parallelFor(0, ne, [&](int b, int e) { EdgeTurns(mesh, frames, psi, field.N, turns, b, e); });
+  std::vector<int> k(nt);
+  parallelFor(0, nt, [&](int b, int e) {
+    for (int t = b; t < e; ++t)
+      k[t] = TriangleIndex(mesh, frames, turns, field.N, t);
+  });
   std::vector<RoSySingularity> out;
-  if (triangleIndex)
+  for (int t = 0; t < nt; ++t)
   {
-    triangleIndex->assign(mesh.NumberOfTriangles(), 0);
-  }
-  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-  {
-    const int k = TriangleIndex(mesh, frames, turns, field.N, t);
-    if (triangleIndex)
-    {
-      (*triangleIndex)[t] = k;
-    }
-    if (k != 0)
+    if (k[t] != 0)
     {
       RoSySingularity s;
       s.Triangle = t;
-      s.IndexNumerator = k;
-      LocateSingularity(mesh, frames, field, s);
+      s.IndexNumerator = k[t];
       out.push_back(s);
     }
+  }
+  parallelFor(0, static_cast<int>(out.size()), [&](int b, int e) {
+    for (int i = b; i < e; ++i)
+      LocateSingularity(mesh, frames, field, out[i]);
+  });
+  if (triangleIndex)
+  {
+    triangleIndex->swap(k);
   }
   return out;
 }

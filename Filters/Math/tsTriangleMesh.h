@@ -23,6 +23,17 @@
 namespace ts
 {
 
+/// Runs f(begin, end) once: the default "parallel for" of the core.
+struct SerialFor
+{
+  template <class F>
+  void operator()(int begin, int end, F&& f) const
+  {
+    if (begin < end)
+      f(begin, end);
+  }
+};
+
 /// A triangle mesh with its connectivity. Fill @c Points and @c Triangles,
 /// then call Build(); it returns an empty string or a sentence naming what
 /// is wrong (non-manifold edge, inconsistent orientation, degenerate
@@ -58,8 +69,11 @@ struct TriangleMesh
 
   /// Builds the connectivity and normals; @p relativeAreaTolerance: a
   /// triangle whose area is below it times the squared mean edge length is
-  /// degenerate.
-  std::string Build(double relativeAreaTolerance = 1e-12);
+  /// degenerate. @p parallelFor(begin, end, f) runs f(b, e) over sub-ranges
+  /// (SerialFor, or e.g. a vtkSMPTools wrapper); the result does not depend
+  /// on it.
+  template <class For = SerialFor>
+  std::string Build(double relativeAreaTolerance = 1e-12, const For& parallelFor = For());
 
   Eigen::Vector3d Centroid(int t) const
   {
@@ -77,7 +91,8 @@ struct TriangleMesh
   }
 };
 
-inline std::string TriangleMesh::Build(double relativeAreaTolerance)
+template <class For>
+std::string TriangleMesh::Build(double relativeAreaTolerance, const For& parallelFor)
 {
   const int nt = NumberOfTriangles();
   const int np = NumberOfPoints();
@@ -93,7 +108,8 @@ inline std::string TriangleMesh::Build(double relativeAreaTolerance)
   {
     return "the mesh has no triangles";
   }
-  std::vector<char> used(np, 0);
+  // Corners by vertex (CSR): counts, offsets, lists.
+  std::vector<int> cornerStart(static_cast<size_t>(np) + 1, 0);
   for (int t = 0; t < nt; ++t)
   {
     const auto& c = Triangles[t];
@@ -103,106 +119,133 @@ inline std::string TriangleMesh::Build(double relativeAreaTolerance)
       {
         return "triangle " + std::to_string(t) + " has a vertex index out of range";
       }
-      used[c[k]] = 1;
+      ++cornerStart[c[k] + 1];
     }
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
     {
       return "triangle " + std::to_string(t) + " is degenerate (a repeated vertex)";
     }
   }
-  for (char u : used)
+  for (int v = 0; v < np; ++v)
   {
-    NumberOfUsedVertices += u;
+    NumberOfUsedVertices += cornerStart[v + 1] > 0 ? 1 : 0;
+    cornerStart[v + 1] += cornerStart[v];
+  }
+  std::vector<int> corners(static_cast<size_t>(nt) * 3);
+  {
+    std::vector<int> fill(cornerStart.begin(), cornerStart.end() - 1);
+    for (int t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        corners[fill[Triangles[t][k]]++] = 3 * t + k;
   }
 
-  // Half-edges sorted by their undirected key: pairs of matching edges.
-  struct HalfEdge
-  {
-    std::uint64_t Key;
-    int Triangle;
-    int Edge;
-  };
-  std::vector<HalfEdge> half(static_cast<size_t>(nt) * 3);
+  // Edges: the half-edge (a -> b) of corner 3t+e is matched at its lower
+  // vertex min(a, b) against the other half-edges stored there.
+  std::vector<int> heStart(static_cast<size_t>(np) + 1, 0);
   for (int t = 0; t < nt; ++t)
-  {
     for (int e = 0; e < 3; ++e)
-    {
-      const int a = Triangles[t][e], b = Triangles[t][(e + 1) % 3];
-      const std::uint64_t lo = static_cast<std::uint64_t>(std::min(a, b));
-      const std::uint64_t hi = static_cast<std::uint64_t>(std::max(a, b));
-      half[3 * t + e] = { (lo << 32) | hi, t, e };
-    }
-  }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.Key < y.Key || (x.Key == y.Key && (x.Triangle < y.Triangle || (x.Triangle == y.Triangle && x.Edge < y.Edge)));
-  });
-  for (size_t i = 0; i < half.size();)
+      ++heStart[std::min(Triangles[t][e], Triangles[t][(e + 1) % 3]) + 1];
+  for (int v = 0; v < np; ++v)
+    heStart[v + 1] += heStart[v];
+  // (higher vertex, half-edge) pairs, bucketed by the lower vertex.
+  std::vector<std::pair<int, int>> he(static_cast<size_t>(nt) * 3);
   {
-    size_t j = i + 1;
-    while (j < half.size() && half[j].Key == half[i].Key)
-    {
-      ++j;
-    }
-    const int a = static_cast<int>(half[i].Key >> 32), b = static_cast<int>(half[i].Key & 0xffffffffu);
-    if (j - i > 2)
-    {
-      return "the mesh is not manifold: edge (" + std::to_string(a) + ", " + std::to_string(b) + ") has " +
-        std::to_string(j - i) + " triangles";
-    }
-    const int id = static_cast<int>(Edges.size());
-    Edges.push_back({ a, b });
-    EdgeId[half[i].Triangle][half[i].Edge] = id;
-    if (j - i == 2)
-    {
-      const HalfEdge& h0 = half[i];
-      const HalfEdge& h1 = half[i + 1];
-      if (Triangles[h0.Triangle][h0.Edge] == Triangles[h1.Triangle][h1.Edge])
+    std::vector<int> fill(heStart.begin(), heStart.end() - 1);
+    for (int t = 0; t < nt; ++t)
+      for (int e = 0; e < 3; ++e)
       {
-        return "the triangles are not consistently oriented: triangles " + std::to_string(h0.Triangle) + " and " +
-          std::to_string(h1.Triangle) + " run along edge (" + std::to_string(a) + ", " + std::to_string(b) +
-          ") in the same direction";
+        const int a = Triangles[t][e], b = Triangles[t][(e + 1) % 3];
+        he[fill[std::min(a, b)]++] = { std::max(a, b), 3 * t + e };
       }
-      EdgeId[h1.Triangle][h1.Edge] = id;
-      Neighbour[h0.Triangle][h0.Edge] = h1.Triangle;
-      Neighbour[h1.Triangle][h1.Edge] = h0.Triangle;
-    }
-    else
+  }
+  Edges.reserve(static_cast<size_t>(nt) * 3 / 2 + 16);
+  for (int v = 0; v < np; ++v)
+  {
+    // Buckets are small: sort by the higher vertex, then group.
+    std::sort(he.begin() + heStart[v], he.begin() + heStart[v + 1]);
+    for (int i = heStart[v]; i < heStart[v + 1];)
     {
-      ++NumberOfBoundaryEdges;
+      const int b = he[i].first;
+      int j = i + 1;
+      while (j < heStart[v + 1] && he[j].first == b)
+        ++j;
+      if (j - i > 2)
+      {
+        return "the mesh is not manifold: edge (" + std::to_string(v) + ", " + std::to_string(b) + ") has " +
+          std::to_string(j - i) + " triangles";
+      }
+      const int id = static_cast<int>(Edges.size());
+      Edges.push_back({ v, b });
+      const int t0 = he[i].second / 3, e0 = he[i].second % 3;
+      EdgeId[t0][e0] = id;
+      if (j - i == 2)
+      {
+        const int t1 = he[i + 1].second / 3, e1 = he[i + 1].second % 3;
+        if (Triangles[t0][e0] == Triangles[t1][e1])
+        {
+          return "the triangles are not consistently oriented: triangles " + std::to_string(t0) + " and " +
+            std::to_string(t1) + " run along edge (" + std::to_string(v) + ", " + std::to_string(b) +
+            ") in the same direction";
+        }
+        EdgeId[t1][e1] = id;
+        Neighbour[t0][e0] = t1;
+        Neighbour[t1][e1] = t0;
+      }
+      else
+      {
+        ++NumberOfBoundaryEdges;
+      }
+      i = j;
     }
-    i = j;
   }
 
   const double h = MeanEdgeLength();
   const double minArea = relativeAreaTolerance * h * h;
+  parallelFor(0, nt, [&](int begin, int end) {
+    for (int t = begin; t < end; ++t)
+    {
+      const auto& c = Triangles[t];
+      const Eigen::Vector3d n = (Points[c[1]] - Points[c[0]]).cross(Points[c[2]] - Points[c[0]]);
+      const double area = 0.5 * n.norm();
+      FaceAreas[t] = area;
+      FaceNormals[t] = area > 0.0 ? Eigen::Vector3d(n / (2.0 * area)) : Eigen::Vector3d::Zero();
+    }
+  });
   for (int t = 0; t < nt; ++t)
   {
-    const auto& c = Triangles[t];
-    const Eigen::Vector3d n = (Points[c[1]] - Points[c[0]]).cross(Points[c[2]] - Points[c[0]]);
-    const double area = 0.5 * n.norm();
-    if (!(area > minArea))
+    if (!(FaceAreas[t] > minArea))
     {
       return "triangle " + std::to_string(t) + " is degenerate (zero area)";
     }
-    FaceAreas[t] = area;
-    FaceNormals[t] = n / (2.0 * area);
-    // Angle-weighted vertex normals.
-    for (int k = 0; k < 3; ++k)
-    {
-      const Eigen::Vector3d u = (Points[c[(k + 1) % 3]] - Points[c[k]]).normalized();
-      const Eigen::Vector3d v = (Points[c[(k + 2) % 3]] - Points[c[k]]).normalized();
-      const double angle = std::atan2(u.cross(v).norm(), u.dot(v));
-      VertexNormals[c[k]] += angle * FaceNormals[t];
-    }
   }
+  // Angle-weighted vertex normals (area weighting folds the projected
+  // one-rings of some real meshes, e.g. the cow, breaking the discrete
+  // Gauss-Bonnet property that Poincare-Hopf relies on).
+  std::vector<char> bad(np, 0);
+  parallelFor(0, np, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v)
+    {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int i = cornerStart[v]; i < cornerStart[v + 1]; ++i)
+      {
+        const int t = corners[i] / 3, k = corners[i] % 3;
+        const auto& c = Triangles[t];
+        const Eigen::Vector3d u = Points[c[(k + 1) % 3]] - Points[c[k]];
+        const Eigen::Vector3d w = Points[c[(k + 2) % 3]] - Points[c[k]];
+        sum += std::atan2(u.cross(w).norm(), u.dot(w)) * FaceNormals[t];
+      }
+      const double len = sum.norm();
+      const bool used = cornerStart[v + 1] > cornerStart[v];
+      bad[v] = used && !(len > 1e-300);
+      VertexNormals[v] = used && len > 1e-300 ? Eigen::Vector3d(sum / len) : Eigen::Vector3d(0, 0, 1);
+    }
+  });
   for (int v = 0; v < np; ++v)
   {
-    const double len = VertexNormals[v].norm();
-    if (used[v] && !(len > 1e-300))
+    if (bad[v])
     {
       return "vertex " + std::to_string(v) + " has no defined normal (opposite triangles cancel)";
     }
-    VertexNormals[v] = used[v] ? Eigen::Vector3d(VertexNormals[v] / len) : Eigen::Vector3d(0, 0, 1);
   }
   return {};
 }

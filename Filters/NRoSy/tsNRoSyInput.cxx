@@ -14,6 +14,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
+#include "vtkSMPTools.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
@@ -24,6 +25,16 @@
 
 namespace tensorscope
 {
+
+void SMPFor::operator()(int begin, int end, const std::function<void(int, int)>& f) const
+{
+  vtkSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });
+}
+
+std::vector<ts::RoSySingularity> FindSingularitiesParallel(const NRoSyInput& in)
+{
+  return ts::FindSingularities(in.Mesh, in.Frames, in.Field, nullptr, SMPFor());
+}
 
 std::string MeshFromPolyData(vtkPolyData* input, ts::TriangleMesh& mesh)
 {
@@ -69,7 +80,7 @@ std::string MeshFromPolyData(vtkPolyData* input, ts::TriangleMesh& mesh)
     }
     mesh.Triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
   }
-  return mesh.Build();
+  return mesh.Build(1e-12, SMPFor());
 }
 
 std::string ResolveOrder(int order, vtkDataObject* input, int& n)
@@ -128,7 +139,7 @@ std::string PrepareNRoSyInput(
     return problem;
   }
   out.ArrayName = name;
-  out.Frames.Build(out.Mesh);
+  out.Frames.Build(out.Mesh, SMPFor());
   std::vector<Eigen::Vector3d> members(out.Mesh.NumberOfPoints());
   out.ZeroVectors = 0;
   for (int i = 0; i < out.Mesh.NumberOfPoints(); ++i)

@@ -17,6 +17,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ class vtkPolyData;
 
 namespace tensorscope
 {
+
+/// The core's "parallel for" on vtkSMPTools.
+struct TENSORSCOPEFILTERSNROSY_EXPORT SMPFor
+{
+  void operator()(int begin, int end, const std::function<void(int, int)>& f) const;
+};
 
 /// A checked N-RoSy input.
 struct NRoSyInput

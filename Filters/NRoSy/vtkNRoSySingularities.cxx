@@ -21,40 +21,6 @@
 
 vtkStandardNewMacro(vtkNRoSySingularities);
 
-namespace tensorscope
-{
-/// Singularities with the triangle pass in parallel (deterministic: the
-/// output is in triangle order).
-std::vector<ts::RoSySingularity> FindSingularitiesParallel(const NRoSyInput& in)
-{
-  const ts::TriangleMesh& mesh = in.Mesh;
-  std::vector<int> turns(mesh.NumberOfEdges());
-  vtkSMPTools::For(0, mesh.NumberOfEdges(), 4096, [&](vtkIdType b, vtkIdType e) {
-    ts::EdgeTurns(mesh, in.Frames, in.Field, turns, static_cast<int>(b), static_cast<int>(e));
-  });
-  std::vector<int> k(mesh.NumberOfTriangles());
-  vtkSMPTools::For(0, mesh.NumberOfTriangles(), 4096, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType t = b; t < e; ++t)
-      k[t] = ts::TriangleIndex(mesh, in.Frames, turns, in.Field.N, static_cast<int>(t));
-  });
-  std::vector<ts::RoSySingularity> out;
-  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-  {
-    if (k[t] != 0)
-    {
-      ts::RoSySingularity s;
-      s.Triangle = t;
-      s.IndexNumerator = k[t];
-      out.push_back(s);
-    }
-  }
-  vtkSMPTools::For(0, static_cast<vtkIdType>(out.size()), 256, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-      ts::LocateSingularity(mesh, in.Frames, in.Field, out[i]);
-  });
-  return out;
-}
-} // namespace tensorscope
 
 //------------------------------------------------------------------------------
 vtkNRoSySingularities::vtkNRoSySingularities()

@@ -23,3 +23,8 @@ target_link_libraries(BenchHyperstreamlines PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchHyperstreamlines PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchNRoSy BenchNRoSy.cxx)
+target_link_libraries(BenchNRoSy PRIVATE
+  TensorScope::FiltersNRoSy TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel benchmark::benchmark)
+target_compile_options(BenchNRoSy PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
