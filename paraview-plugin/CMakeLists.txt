@@ -5,4 +5,6 @@ paraview_add_plugin(TensorScope
   MODULES            TensorScope::FiltersCore TensorScope::FiltersSources
                      TensorScope::FiltersTopology
                      TensorScope::FiltersStreamlines
-  SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml)
+                     TensorScope::FiltersNRoSy
+  SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml
+                     TensorScopeNRoSy.xml)

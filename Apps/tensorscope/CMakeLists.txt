@@ -4,12 +4,14 @@ add_executable(tensorscope
   tsCommandLine.cxx
   tsAnalyzeJob.cxx
   tsProgressBar.cxx
-  tsPicture.cxx)
+  tsPicture.cxx
+  tsRoSyJob.cxx)
 target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersCore
   TensorScope::FiltersSources
   TensorScope::FiltersTopology
   TensorScope::FiltersStreamlines
+  TensorScope::FiltersNRoSy
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
   VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage

@@ -1,11 +1,13 @@
 // tensorscope: the TensorScope command-line program (see `tensorscope --help`).
 #include "tsAnalyzeJob.h"
 #include "tsCommandLine.h"
+#include "tsRoSyJob.h"
 
 #include "vtkSMPTools.h"
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 int main(int argc, char* argv[])
 {
@@ -14,6 +16,10 @@ int main(int argc, char* argv[])
   if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
   {
     vtkSMPTools::SetBackend("STDThread");
+  }
+  if (argc > 1 && std::string(argv[1]) == "rosy")
+  {
+    return tensorscope::cli::RunRoSy(argc - 1, argv + 1); // N-RoSy fields (tsRoSyJob.cxx)
   }
   const tensorscope::cli::ParseResult parsed = tensorscope::cli::Parse(argc, argv);
   if (parsed.What == tensorscope::cli::ParseResult::Action::Exit)

@@ -17,3 +17,5 @@ tensorscope_add_python_test(NAME Python.HyperstreamlinesImages SCRIPT test_hyper
 tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hyperstreamlines_pictures.py
   ARGS notch LABELS rendering data)
 tensorscope_add_python_test(NAME Python.NeutralSurfaceStrength SCRIPT test_neutral_strength.py)
+tensorscope_add_python_test(NAME Python.NRoSy SCRIPT test_nrosy.py ARGS pipeline)
+tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS image LABELS rendering)
