@@ -13,7 +13,7 @@ target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersStreamlines
   TensorScope::FiltersNRoSy
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources
   VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::RenderingAnnotation VTK::InteractionStyle)

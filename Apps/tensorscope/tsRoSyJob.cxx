@@ -5,6 +5,7 @@
 #include "vtkActor.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkGlyph3D.h"
 #include "vtkNRoSyBasisField.h"

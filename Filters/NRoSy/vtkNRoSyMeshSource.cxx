@@ -109,13 +109,6 @@ int vtkNRoSyMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
   }
   output->SetPoints(points);
   output->SetPolys(polys);
-  vtkNew<vtkDoubleArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(mesh.NumberOfPoints());
-  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
-    normals->SetTuple(i, mesh.VertexNormals[i].data());
-  output->GetPointData()->SetNormals(normals);
   if (platonic)
   {
     poly.Mesh = mesh;

@@ -119,6 +119,23 @@ int vtkNRoSySingularities::RequestData(
   vtkNew<vtkIntArray> boundary;
   boundary->SetName("BoundaryEdges");
   boundary->InsertNextValue(in.Mesh.NumberOfBoundaryEdges);
+  // The transport's own Euler characteristic: minus the sum of the triangle
+  // holonomy integers. It equals chi on every closed mesh whose one-rings
+  // project onto their vertices' tangent planes without folding; the index
+  // sum is always N times it.
+  int holonomy = 0;
+  for (int t = 0; t < in.Mesh.NumberOfTriangles(); ++t)
+    holonomy += ts::TriangleHolonomyTurns(in.Mesh, in.Frames, t);
+  if (in.Mesh.IsClosed() && -holonomy != in.Mesh.EulerCharacteristic())
+  {
+    vtkWarningMacro("N-RoSy singularities: the discrete transport of this mesh has total curvature 2 pi x "
+      << -holonomy << " instead of 2 pi x chi = 2 pi x " << in.Mesh.EulerCharacteristic()
+      << " (vertex normals fold some one-rings); the indices sum to N x " << -holonomy << ".");
+  }
+  vtkNew<vtkIntArray> transportChi;
+  transportChi->SetName("TransportEulerCharacteristic");
+  transportChi->InsertNextValue(-holonomy);
+  output->GetFieldData()->AddArray(transportChi);
   vtkNew<vtkIntArray> zeros;
   zeros->SetName("ZeroVectors");
   zeros->InsertNextValue(in.ZeroVectors);

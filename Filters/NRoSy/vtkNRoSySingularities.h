@@ -20,7 +20,10 @@
  * IndexNumerator (k), Order (N), Sign (-1, +1), TriangleId and Jacobian (the
  * 2x2 linearization of the representation field in the triangle's frame,
  * row-major); field data IndexSum, IndexNumeratorSum, EulerCharacteristic,
- * BoundaryEdges, ZeroVectors and RoSyOrder.
+ * TransportEulerCharacteristic (minus the sum of the triangles' holonomy
+ * integers: the index sum is always N times it, and it equals chi on closed
+ * meshes whose one-rings project onto their tangent planes without folding;
+ * a warning says when it does not), BoundaryEdges, ZeroVectors and RoSyOrder.
  *
  * @warning On meshes with boundary the indices of the interior triangles are
  * computed the same way; their sum then also depends on the field along the

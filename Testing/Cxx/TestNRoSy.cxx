@@ -281,6 +281,7 @@ TEST(NRoSyFilters, SharedMeshes)
       auto s = Singularities(vtkPolyData::SafeDownCast(proj->GetOutput()), "RoSyField", 0);
       EXPECT_EQ(FieldInt(s, "EulerCharacteristic"), chi) << name;
       EXPECT_EQ(FieldInt(s, "BoundaryEdges"), 0) << name;
+      EXPECT_EQ(FieldInt(s, "TransportEulerCharacteristic"), chi) << name;
       EXPECT_EQ(FieldInt(s, "IndexNumeratorSum"), n * chi) << name << " N=" << n;
     }
   }

@@ -19,3 +19,4 @@ tensorscope_add_python_test(NAME Python.HyperstreamlinesNotch SCRIPT test_hypers
 tensorscope_add_python_test(NAME Python.NeutralSurfaceStrength SCRIPT test_neutral_strength.py)
 tensorscope_add_python_test(NAME Python.NRoSy SCRIPT test_nrosy.py ARGS pipeline)
 tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS image LABELS rendering)
+tensorscope_add_python_test(NAME CLI.RoSy SCRIPT test_nrosy.py ARGS cli)

@@ -9,6 +9,8 @@
             singularities, separatrices and glyphs against
             Testing/Data/Baseline/TestNRoSySphere.png (the new image is left
             in TENSORSCOPE_TEMP on a mismatch). Needs an X server.
+  cli       `tensorscope rosy` on the cube's natural field and a designed
+            plane: counts printed, files written, bad options refused.
 """
 import math
 import os
@@ -251,9 +253,35 @@ def image():
         check(False, "image differs from its baseline by %g; see %s" % (error, kept))
 
 
+def cli():
+    """`tensorscope rosy`: the cube's natural field and a designed plane."""
+    import subprocess
+    exe = os.environ.get("TENSORSCOPE_CLI")
+    if not exe:
+        sys.exit(SKIP)
+    out_dir = os.path.join(os.environ["TENSORSCOPE_TEMP"], "rosy-cli")
+    os.makedirs(out_dir, exist_ok=True)
+    r = subprocess.run([exe, "rosy", "--mesh", "cube", "--resolution", "2", "--field", "natural",
+                        "--output-dir", out_dir], capture_output=True, text=True)
+    print(r.stdout, r.stderr)
+    check(r.returncode == 0, "cube: exit code %d" % r.returncode)
+    check("singularities: 8, index sum 8/4" in r.stdout, "cube: wrong singularities line")
+    for f in ("field.vtp", "singularities.vtp", "separatrices.vtp"):
+        check(os.path.exists(os.path.join(out_dir, f)), "cube: %s not written" % f)
+    r = subprocess.run([exe, "rosy", "--mesh", "plane", "--resolution", "24", "--field", "design", "--order", "3",
+                        "--element", "0.1,-0.2,-1,0.3,0.5", "--streamlines", "--output-dir", out_dir],
+                       capture_output=True, text=True)
+    print(r.stdout, r.stderr)
+    check(r.returncode == 0, "plane: exit code %d" % r.returncode)
+    check("singularities: 1, index sum -1/3" in r.stdout and "separatrices: 8" in r.stdout,
+          "plane: wrong singularity / separatrix lines")
+    r = subprocess.run([exe, "rosy", "--order", "0"], capture_output=True, text=True)
+    check(r.returncode == 2 and "--order must be" in r.stderr, "--order 0 not refused")
+
+
 if __name__ == "__main__":
     mode = sys.argv[1] if len(sys.argv) > 1 else "pipeline"
-    {"pipeline": pipeline, "image": image}[mode]()
+    {"pipeline": pipeline, "image": image, "cli": cli}[mode]()
     if failures:
         print("%d failure(s)" % len(failures))
         sys.exit(1)
