@@ -120,8 +120,11 @@ void Render(vtkPolyData* field, vtkPolyData* glyphs, vtkPolyData* sing, vtkPolyD
     add(g->GetOutput(), sign > 0 ? 0.85 : 0.1, 0.15, sign > 0 ? 0.1 : 0.85, 1);
   }
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(2.2, -3.0, 2.0);
-  camera->SetFocalPoint(0, 0, 0);
+  double b[6];
+  field->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  camera->SetPosition(c[0] + 2.2, c[1] - 3.0, c[2] + 2.0);
+  camera->SetFocalPoint(c);
   camera->SetViewUp(0, 0, 1);
   renderer->ResetCamera();
   camera->Zoom(1.2);
