@@ -9,6 +9,7 @@
 #include "tsTriangleMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkNRoSyBasisField.h"
@@ -111,6 +112,38 @@ void Singularities(benchmark::State& state)
   state.counters["threads"] = threads;
 }
 
+/// The index computation alone (the field changes, the mesh stays): mesh,
+/// edge map, normals, frames and transport prepared once.
+void SingularitiesOnPreparedMesh(benchmark::State& state)
+{
+  vtkPolyData* field = Bunny();
+  if (!field)
+  {
+    state.SkipWithError("bunny.off not found (TENSORSCOPE_DATA)");
+    return;
+  }
+  static tensorscope::NRoSyInput in;
+  if (in.Mesh.NumberOfTriangles() == 0)
+  {
+    tensorscope::MeshFromPolyData(field, in.Mesh);
+    in.Frames.Build(in.Mesh, tensorscope::SMPFor());
+    vtkDataArray* a = field->GetPointData()->GetArray("RoSyField");
+    std::vector<Eigen::Vector3d> m(in.Mesh.NumberOfPoints());
+    for (int i = 0; i < in.Mesh.NumberOfPoints(); ++i)
+      a->GetTuple(i, m[i].data());
+    in.Field.FromMembers(in.Frames, m, 4);
+  }
+  const int threads = static_cast<int>(state.range(0));
+  vtkSMPTools::Initialize(threads);
+  size_t count = 0;
+  for (auto _ : state)
+  {
+    count = tensorscope::FindSingularitiesParallel(in).size();
+  }
+  state.counters["singularities"] = static_cast<double>(count);
+  state.counters["threads"] = threads;
+}
+
 void Separatrices(benchmark::State& state)
 {
   vtkPolyData* field = Bunny();
@@ -140,6 +173,7 @@ void Separatrices(benchmark::State& state)
 } // namespace
 
 BENCHMARK(Singularities)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(SingularitiesOnPreparedMesh)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(Separatrices)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 int main(int argc, char** argv)
