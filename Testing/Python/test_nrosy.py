@@ -97,6 +97,25 @@ def pipeline():
                 want = 2 * (n + 1) if n % 2 else n + 1
                 check(lines.GetNumberOfLines() == want,
                       "N=%d: %d separatrices, expected %d" % (n, lines.GetNumberOfLines(), want))
+    # Image data input (design mode): the field as a point array of the image.
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    img = vtkImageData()
+    img.SetDimensions(21, 21, 1)
+    img.SetOrigin(-1, -1, 0)
+    img.SetSpacing(0.1, 0.1, 1)
+    design = tensorscope.vtkNRoSyBasisField()
+    design.SetInputData(img)
+    design.SetOrder(2)
+    design.AddElement(0, 0, 0, 0.5, 0)  # regular element: direction 0.5 rad
+    design.Update()
+    out = design.GetOutput()
+    check(out.IsA("vtkImageData"), "image in, %s out" % out.GetClassName())
+    arr = out.GetPointData().GetArray("RoSyField")
+    check(arr is not None and arr.GetNumberOfTuples() == 441, "image: no RoSyField")
+    if arr is not None:
+        x, y, z = arr.GetTuple3(100)
+        check(abs(math.atan2(y, x) - 0.5) < 1e-12 and abs(math.hypot(x, y) - 1) < 1e-12 and z == 0,
+              "image: regular element direction %g" % math.atan2(y, x))
     for kind, chi in (("sphere", 2), ("torus", 0), ("genus2", -2), ("two-cubes", 2)):
         m = mesh(kind)
         add_vectors(m, lambda p: (math.sin(3 * p[1]) + p[2], math.cos(2 * p[2]) - p[0], math.sin(2.5 * p[0] + 1)))
