@@ -2,8 +2,8 @@
  * @class   vtkNRoSyGlyphs
  * @brief   N line segments or arrows per sample point showing an N-RoSy field
  *
- * Same input as vtkNRoSySingularities (a triangle surface, or any vtkPolyData
- * whose points carry the field when SurfaceFrames is off). At every Stride-th
+ * Same input as vtkNRoSySingularities (a triangle surface with the field as a
+ * 3-component point array, Order or field data "RoSyOrder"). At every Stride-th
  * point the N member vectors (thesis eq. 3.1) are drawn as line segments
  * from the point (or as arrows with two short head strokes), tangent to the
  * surface, of length Scale x (mean edge length) x (R / largest R when

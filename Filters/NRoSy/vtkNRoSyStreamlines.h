@@ -13,8 +13,9 @@
  * seeds at triangle centroids in a fixed order, curves stop near nearly
  * parallel curves; deterministic.
  *
- * Output: polylines with cell arrays SeedId and Family (the member index at
- * the seed); field data RoSyOrder.
+ * Output: polylines with cell arrays SeedId (the seed point, or the seed
+ * triangle of evenly spaced lines) and Family (the member index at the seed;
+ * 0 for evenly spaced lines); field data RoSyOrder.
  *
  * @sa vtkNRoSySeparatrices
  */
