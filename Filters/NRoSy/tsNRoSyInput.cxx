@@ -117,10 +117,18 @@ std::string PrepareNRoSyInput(
   {
     return problem;
   }
-  problem = MeshFromPolyData(input, out.Mesh);
-  if (!problem.empty())
+  const bool reuse = out.MeshReady && input && input->GetPoints() == out.PointsObject &&
+    input->GetPolys() == out.PolysObject && input->GetPoints()->GetMTime() == out.PointsTime &&
+    input->GetPolys()->GetMTime() == out.PolysTime && input->GetNumberOfVerts() == 0 &&
+    input->GetNumberOfLines() == 0 && input->GetNumberOfStrips() == 0;
+  if (!reuse)
   {
-    return problem;
+    out.MeshReady = false;
+    problem = MeshFromPolyData(input, out.Mesh);
+    if (!problem.empty())
+    {
+      return problem;
+    }
   }
   static const int three[] = { 3, 0 };
   std::string name;
@@ -139,7 +147,15 @@ std::string PrepareNRoSyInput(
     return problem;
   }
   out.ArrayName = name;
-  out.Frames.Build(out.Mesh, SMPFor());
+  if (!reuse)
+  {
+    out.Frames.Build(out.Mesh, SMPFor());
+    out.PointsObject = input->GetPoints();
+    out.PolysObject = input->GetPolys();
+    out.PointsTime = input->GetPoints()->GetMTime();
+    out.PolysTime = input->GetPolys()->GetMTime();
+    out.MeshReady = true;
+  }
   std::vector<Eigen::Vector3d> members(out.Mesh.NumberOfPoints());
   out.ZeroVectors = 0;
   for (int i = 0; i < out.Mesh.NumberOfPoints(); ++i)

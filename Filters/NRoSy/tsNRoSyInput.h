@@ -44,6 +44,13 @@ struct NRoSyInput
   ts::RoSyField Field;
   int ZeroVectors = 0;
   std::string ArrayName;
+  /// The surface Mesh and Frames were built from (PrepareNRoSyInput reuses
+  /// them while the input's points and triangles are the same objects with
+  /// the same modification times).
+  const void* PointsObject = nullptr;
+  const void* PolysObject = nullptr;
+  unsigned long long PointsTime = 0, PolysTime = 0;
+  bool MeshReady = false;
 };
 
 /// The triangles of @p input as a ts::TriangleMesh (built). Errors: no
@@ -59,7 +66,8 @@ TENSORSCOPEFILTERSNROSY_EXPORT std::string ResolveOrder(int order, vtkDataObject
  * Mesh, frames and field of input array 0 of @p self (@p selected: what
  * GetInputArrayToProcess returned, with its @p association) (a finite 3-component
  * point array of member vectors): MeshFromPolyData, ResolveOrder, array
- * checks. Zero vectors are allowed (counted in ZeroVectors): their
+ * checks; the mesh and frames of a previous call on @p out are reused when
+ * the surface is unchanged (see NRoSyInput). Zero vectors are allowed (counted in ZeroVectors): their
  * representation vector is 0 and their angle counts as 0.
  */
 TENSORSCOPEFILTERSNROSY_EXPORT std::string PrepareNRoSyInput(vtkAlgorithm* self, vtkDataArray* selected,

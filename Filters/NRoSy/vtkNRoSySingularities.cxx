@@ -21,11 +21,24 @@
 
 vtkStandardNewMacro(vtkNRoSySingularities);
 
+class vtkNRoSySingularitiesInternals
+{
+public:
+  tensorscope::NRoSyInput Prepared;
+};
+
 
 //------------------------------------------------------------------------------
 vtkNRoSySingularities::vtkNRoSySingularities()
+  : Internals(new vtkNRoSySingularitiesInternals)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+//------------------------------------------------------------------------------
+vtkNRoSySingularities::~vtkNRoSySingularities()
+{
+  delete this->Internals;
 }
 
 //------------------------------------------------------------------------------
@@ -51,7 +64,7 @@ int vtkNRoSySingularities::RequestData(
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   // (selected first: it sets association)
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
-  tensorscope::NRoSyInput in;
+  tensorscope::NRoSyInput& in = this->Internals->Prepared;
   const std::string problem = tensorscope::PrepareNRoSyInput(this, selected, association, input, this->Order, in);
   if (!problem.empty())
   {

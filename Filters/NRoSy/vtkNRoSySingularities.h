@@ -25,6 +25,10 @@
  * meshes whose one-rings project onto their tangent planes without folding;
  * a warning says when it does not), BoundaryEdges, ZeroVectors and RoSyOrder.
  *
+ * The prepared mesh (checks, edge map, normals, frames) is kept and reused
+ * while the input's points and triangles are the same, unmodified objects:
+ * a new field on the same surface costs only the index computation.
+ *
  * @warning On meshes with boundary the indices of the interior triangles are
  * computed the same way; their sum then also depends on the field along the
  * boundary and is not chi in general. Zero member vectors count as angle 0
@@ -37,6 +41,8 @@
 
 #include "TensorScopeFiltersNRoSyModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkNRoSySingularitiesInternals;
 
 class TENSORSCOPEFILTERSNROSY_EXPORT vtkNRoSySingularities : public vtkPolyDataAlgorithm
 {
@@ -53,7 +59,7 @@ public:
 
 protected:
   vtkNRoSySingularities();
-  ~vtkNRoSySingularities() override = default;
+  ~vtkNRoSySingularities() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -61,6 +67,9 @@ protected:
   int Order = 0;
 
 private:
+  // The prepared mesh (edge map, normals, frames), reused while the input
+  // surface is unchanged (only the field changes, e.g. during design).
+  vtkNRoSySingularitiesInternals* Internals;
   vtkNRoSySingularities(const vtkNRoSySingularities&) = delete;
   void operator=(const vtkNRoSySingularities&) = delete;
 };

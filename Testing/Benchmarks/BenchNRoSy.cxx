@@ -112,6 +112,34 @@ void Singularities(benchmark::State& state)
   state.counters["threads"] = threads;
 }
 
+/// A new field on the same surface, same filter: the filter reuses its
+/// prepared mesh (edge map, normals, frames).
+void SingularitiesNewField(benchmark::State& state)
+{
+  vtkPolyData* field = Bunny();
+  if (!field)
+  {
+    state.SkipWithError("bunny.off not found (TENSORSCOPE_DATA)");
+    return;
+  }
+  const int threads = static_cast<int>(state.range(0));
+  vtkSMPTools::Initialize(threads);
+  vtkNew<vtkNRoSySingularities> f;
+  f->SetInputData(field);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  f->Update(); // prepares the mesh
+  vtkDataArray* a = field->GetPointData()->GetArray("RoSyField");
+  vtkIdType count = 0;
+  for (auto _ : state)
+  {
+    a->Modified(); // a "new" field
+    f->Update();
+    count = f->GetOutput()->GetNumberOfPoints();
+  }
+  state.counters["singularities"] = static_cast<double>(count);
+  state.counters["threads"] = threads;
+}
+
 /// The index computation alone (the field changes, the mesh stays): mesh,
 /// edge map, normals, frames and transport prepared once.
 void SingularitiesOnPreparedMesh(benchmark::State& state)
@@ -173,6 +201,7 @@ void Separatrices(benchmark::State& state)
 } // namespace
 
 BENCHMARK(Singularities)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(SingularitiesNewField)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(SingularitiesOnPreparedMesh)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(Separatrices)->ArgNames({ "threads" })->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 

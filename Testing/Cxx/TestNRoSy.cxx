@@ -432,3 +432,52 @@ TEST(NRoSyFilters, ZeroVectorsAreCounted)
   EXPECT_EQ(FieldInt(f->GetOutput(), "ZeroVectors"), 10);
   EXPECT_EQ(FieldInt(f->GetOutput(), "IndexNumeratorSum"), 6);
 }
+
+// The prepared mesh is reused while the surface is unchanged: a new field on
+// the same points and triangles, then moved points, give what a fresh
+// filter gives.
+TEST(NRoSyFilters, PreparedMeshIsReusedOnlyForTheSameSurface)
+{
+  auto sphere = WithVectors(Mesh(vtkNRoSyMeshSource::SPHERE, 3));
+  vtkNew<vtkNRoSySingularities> reused;
+  reused->SetInputData(sphere);
+  reused->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "V");
+  reused->SetOrder(2);
+  ASSERT_EQ(tstest::UpdateAndReport(reused), 1);
+  auto compare = [&](const char* what) {
+    auto fresh = Singularities(sphere, "V", 2);
+    vtkPolyData* a = reused->GetOutput();
+    ASSERT_EQ(a->GetNumberOfPoints(), fresh->GetNumberOfPoints()) << what;
+    for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+    {
+      double p[3], q[3];
+      a->GetPoint(i, p);
+      fresh->GetPoint(i, q);
+      EXPECT_EQ(p[0], q[0]) << what;
+      EXPECT_EQ(p[1], q[1]) << what;
+      EXPECT_EQ(p[2], q[2]) << what;
+    }
+    EXPECT_EQ(FieldInt(a, "IndexNumeratorSum"), 4) << what;
+  };
+  compare("first run");
+  vtkDataArray* v = sphere->GetPointData()->GetArray("V");
+  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+  {
+    double t[3];
+    v->GetTuple(i, t);
+    v->SetTuple3(i, t[1], -t[0] + 0.3, t[2]);
+  }
+  v->Modified();
+  ASSERT_EQ(tstest::UpdateAndReport(reused), 1);
+  compare("new field");
+  vtkPoints* pts = sphere->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    pts->SetPoint(i, 1.5 * p[0], p[1], 0.7 * p[2]);
+  }
+  pts->Modified();
+  ASSERT_EQ(tstest::UpdateAndReport(reused), 1);
+  compare("moved points");
+}
