@@ -76,7 +76,7 @@ vtk_module_scan(
   REQUEST_MODULES     TensorScope::Math TensorScope::FiltersCore TensorScope::FiltersSources
                       TensorScope::FiltersTopology TensorScope::FiltersStreamlines
                       TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
-                      TensorScope::FiltersNRoSyLIC
+                      TensorScope::FiltersNRoSyLIC TensorScope::FiltersNRoSy
   PROVIDES_MODULES    TENSORSCOPE_MODULES
   WANT_BY_DEFAULT     ON
   ENABLE_TESTS        OFF

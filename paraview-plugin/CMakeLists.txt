@@ -6,6 +6,6 @@ paraview_add_plugin(TensorScope
                      TensorScope::FiltersTopology
                      TensorScope::FiltersStreamlines
                      TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
-                     TensorScope::FiltersNRoSyLIC
+                     TensorScope::FiltersNRoSyLIC TensorScope::FiltersNRoSy
   SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml
-                     TensorScopeGlyphs.xml TensorScopeNRoSyLIC.xml)
+                     TensorScopeGlyphs.xml TensorScopeNRoSyLIC.xml TensorScopeNRoSy.xml)

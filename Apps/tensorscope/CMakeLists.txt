@@ -5,7 +5,8 @@ add_executable(tensorscope
   tsAnalyzeJob.cxx
   tsProgressBar.cxx
   tsPicture.cxx
-  tsLicCommand.cxx)
+  tsLicCommand.cxx
+  tsRoSyJob.cxx)
 target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersCore
   TensorScope::FiltersSources
@@ -13,6 +14,7 @@ target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersStreamlines
   TensorScope::FiltersGlyphs
   TensorScope::FiltersNRoSyLIC
+  TensorScope::FiltersNRoSy
   TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources

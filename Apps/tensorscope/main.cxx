@@ -2,6 +2,7 @@
 #include "tsAnalyzeJob.h"
 #include "tsCommandLine.h"
 #include "tsLicCommand.h"
+#include "tsRoSyJob.h"
 
 #include "vtkSMPTools.h"
 
@@ -20,6 +21,10 @@ int main(int argc, char* argv[])
   if (argc > 1 && std::string(argv[1]) == "lic")
   {
     return tensorscope::cli::RunLic(argc - 1, argv + 1); // tsLicCommand.h
+  }
+  if (argc > 1 && std::string(argv[1]) == "rosy")
+  {
+    return tensorscope::cli::RunRoSy(argc - 1, argv + 1); // N-RoSy fields (tsRoSyJob.cxx)
   }
   const tensorscope::cli::ParseResult parsed = tensorscope::cli::Parse(argc, argv);
   if (parsed.What == tensorscope::cli::ParseResult::Action::Exit)

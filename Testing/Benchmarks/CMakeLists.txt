@@ -41,3 +41,8 @@ target_link_libraries(BenchNRoSyLIC PRIVATE
   TensorScope::FiltersNRoSyLIC TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel benchmark::benchmark)
 target_compile_options(BenchNRoSyLIC PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+add_executable(BenchNRoSy BenchNRoSy.cxx)
+target_link_libraries(BenchNRoSy PRIVATE
+  TensorScope::FiltersNRoSy TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel benchmark::benchmark)
+target_compile_options(BenchNRoSy PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -8,9 +8,11 @@ add_executable(TensorScopeFilterTests
   TestDegenerateCurves.cxx
   TestSurfaces.cxx
   TestHyperstreamlines.cxx
-  TestGlyphs.cxx)
+  TestGlyphs.cxx
+  TestNRoSy.cxx)
 target_link_libraries(TensorScopeFilterTests PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology TensorScope::FiltersStreamlines TensorScope::FiltersGlyphs
+  TensorScope::FiltersNRoSy
   TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral
