@@ -19,9 +19,10 @@ target_link_libraries(TensorScopeFilterTests PRIVATE
   GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeFilterTests PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
 include(GoogleTest)
+# (one variable: a list-valued ENVIRONMENT does not survive gtest_discover_tests)
 gtest_discover_tests(TensorScopeFilterTests
   TEST_PREFIX "Filters."
-  PROPERTIES LABELS "cxx")
+  PROPERTIES LABELS "cxx" ENVIRONMENT "TENSORSCOPE_DATA=${TENSORSCOPE_SHARED_DATA}")
 
 # N-RoSy LIC (thesis 4.1, 4.2): vtkNRoSyLIC2D and its regression image.
 add_executable(TensorScopeNRoSyLICTests TestNRoSyLIC.cxx)
