@@ -45,7 +45,8 @@ add_executable(TensorScopeCoreTests
   TestCoreDegenerate.cxx
   TestCoreNeutral.cxx
   TestCoreHyperstreamlines.cxx
-  TestCoreNRoSy.cxx)
+  TestCoreNRoSy.cxx
+  TestCoreNRoSyDesign.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})

@@ -1,0 +1,458 @@
+/**
+ * @file tsNRoSyRelaxation.h
+ * @brief N-RoSy field design by relaxation (thesis 3.3.1, eq. 3.15-3.16):
+ * the discrete Laplace equation on the representation vectors with parallel
+ * transport, hard and soft constraints (directions at vertices, first-order
+ * singular elements around triangles), global or local (inside a region with
+ * the field fixed outside). VTK-free C++17 on Eigen, header-only.
+ *
+ * The unknowns are the complex representation vectors w_i of tsNRoSy.h (in
+ * the vertex frames of a RoSyConnection). Transport along edge (a, b) turns
+ * a representation vector by N delta_ab (RoSyConnection::EdgeAngle, eq. 3.16).
+ *
+ * Two formulations (RelaxationOptions::Solver):
+ *  - LDLT (default): the minimiser of the discrete Dirichlet energy
+ *      E(w) = sum_edges c_ab |w_b - e^{i N delta_ab} w_a|^2
+ *    with symmetric edge weights c_ab (the two mean-value weights of the edge
+ *    averaged, or clamped cotangent weights). Its normal equations are a
+ *    Hermitian connection Laplacian; with at least one constraint per
+ *    connected free region it is positive definite, so Eigen's sparse
+ *    Cholesky (SimplicialLDLT, complex, AMD ordering) solves it directly.
+ *    Row i of the normal equations is eq. 3.15 with the weights
+ *    c_ij / sum_j c_ij. Measured (Testing/Benchmarks/BenchNRoSyDesign.cxx):
+ *    several times faster than BiCGSTAB to the same residual, and it needs
+ *    no tolerance.
+ *  - BiCGSTAB: eq. 3.15 literally (row-normalised mean-value coordinates,
+ *    not symmetric), as in the thesis, with Eigen's BiCGSTAB and a diagonal
+ *    preconditioner; initial guess: the input field where given.
+ *
+ * Constraints reproduce exactly: constrained vertices are not unknowns.
+ * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.
+ */
+#ifndef tsNRoSyRelaxation_h
+#define tsNRoSyRelaxation_h
+
+#include "tsNRoSy.h"
+#include "tsTriangleMesh.h"
+
+#include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <cmath>
+#include <complex>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace ts
+{
+
+/// Edge weights of the Laplacian.
+enum class RelaxationWeights
+{
+  MeanValue, ///< mean-value coordinates (thesis), symmetrised for LDLT
+  Cotangent  ///< cotangent weights, clamped at a small positive value
+};
+
+enum class RelaxationSolver
+{
+  LDLT,    ///< symmetric energy, sparse Cholesky (default)
+  BiCGSTAB ///< eq. 3.15 literally, iterative
+};
+
+struct RelaxationOptions
+{
+  int N = 4;
+  RelaxationWeights Weights = RelaxationWeights::MeanValue;
+  RelaxationSolver Solver = RelaxationSolver::LDLT;
+  double Tolerance = 1e-10; ///< BiCGSTAB only
+  int MaximumIterations = 5000; ///< BiCGSTAB only
+};
+
+/// A constraint on one vertex: its representation vector. Weight <= 0: hard
+/// (reproduced exactly); > 0: soft with that weight (relative to the
+/// Laplacian's diagonal at the vertex).
+struct RelaxationConstraint
+{
+  int Vertex = -1;
+  std::complex<double> Value{ 1.0, 0.0 };
+  double Weight = 0.0;
+};
+
+/// Representation vector at vertex @p v of a first-order (or any order)
+/// singular element of order @p order centred at @p centre: e^{i(L alpha +
+/// N theta0)} with alpha the angle of (x_v - centre) in the frame of v.
+inline std::complex<double> SingularElementValue(const TriangleMesh& mesh, const RoSyConnection& frames, int v,
+  const Eigen::Vector3d& centre, int order, int n, double theta0)
+{
+  const Eigen::Vector2d d = frames.ToFrame(v, mesh.Points[v] - centre);
+  const double alpha = std::atan2(d.y(), d.x());
+  return std::polar(1.0, order * alpha + n * theta0);
+}
+
+/// Hard constraints making triangle @p t a singular element of order
+/// @p order (index order/N; first order: +-1) about its centroid.
+inline std::vector<RelaxationConstraint> SingularElementConstraints(
+  const TriangleMesh& mesh, const RoSyConnection& frames, int t, int order, int n, double theta0 = 0.0)
+{
+  std::vector<RelaxationConstraint> out;
+  const Eigen::Vector3d c = mesh.Centroid(t);
+  for (int k = 0; k < 3; ++k)
+  {
+    const int v = mesh.Triangles[t][k];
+    out.push_back({ v, SingularElementValue(mesh, frames, v, c, order, n, theta0), 0.0 });
+  }
+  return out;
+}
+
+/// Relaxation on one mesh. Weights are computed once; Solve() may be called
+/// repeatedly with other constraints or regions.
+class RoSyRelaxation
+{
+public:
+  /// @p edgeAngle: transport angles (default: frames.EdgeAngle); a modified
+  /// connection (tsGeometryAwareNRoSy.h) is passed here.
+  RoSyRelaxation(const TriangleMesh& mesh, const RoSyConnection& frames, const RelaxationOptions& options,
+    const std::vector<double>* edgeAngle = nullptr)
+    : Mesh(mesh)
+    , Frames(frames)
+    , Options(options)
+    , EdgeAngle(edgeAngle ? *edgeAngle : frames.EdgeAngle)
+  {
+    this->ComputeWeights();
+  }
+
+  /// Solves for the field. @p constraints: hard/soft constraints. @p freeMask
+  /// (optional, one char per vertex): local relaxation, only vertices with a
+  /// non-zero entry are unknowns; all others keep their value in @p initial
+  /// (required then). Without @p freeMask every unconstrained vertex is an
+  /// unknown. Returns "" or a sentence naming the problem; @p out is only
+  /// written on success.
+  std::string Solve(const std::vector<RelaxationConstraint>& constraints, RoSyField& out,
+    const std::vector<char>* freeMask = nullptr, const RoSyField* initial = nullptr) const
+  {
+    const int np = this->Mesh.NumberOfPoints();
+    const int n = this->Options.N;
+    if (n < 1)
+    {
+      return "the symmetry order N must be at least 1";
+    }
+    if (freeMask && (!initial || static_cast<int>(initial->W.size()) != np ||
+                      static_cast<int>(freeMask->size()) != np))
+    {
+      return "local relaxation needs a region mask and an input field with one value per vertex";
+    }
+    // Vertex state: 0 fixed (initial or unused), 1 free, 2 hard-constrained.
+    std::vector<std::complex<double>> value(np, { 0.0, 0.0 });
+    std::vector<char> state(np, 0);
+    std::vector<double> softWeight(np, 0.0);
+    std::vector<std::complex<double>> softValue(np, { 0.0, 0.0 });
+    std::vector<char> used(np, 0);
+    for (const auto& c : this->Mesh.Triangles)
+    {
+      used[c[0]] = used[c[1]] = used[c[2]] = 1;
+    }
+    for (int v = 0; v < np; ++v)
+    {
+      if (initial && static_cast<int>(initial->W.size()) == np)
+      {
+        value[v] = initial->W[v];
+      }
+      state[v] = used[v] && (!freeMask || (*freeMask)[v]) ? 1 : 0;
+    }
+    for (const RelaxationConstraint& c : constraints)
+    {
+      if (c.Vertex < 0 || c.Vertex >= np || !used[c.Vertex])
+      {
+        return "constraint at vertex " + std::to_string(c.Vertex) + " is not a vertex of the mesh";
+      }
+      if (!std::isfinite(c.Value.real()) || !std::isfinite(c.Value.imag()))
+      {
+        return "constraint at vertex " + std::to_string(c.Vertex) + " has a non-finite value";
+      }
+      if (c.Weight > 0.0)
+      {
+        softWeight[c.Vertex] += c.Weight;
+        softValue[c.Vertex] += c.Weight * c.Value;
+      }
+      else
+      {
+        state[c.Vertex] = 2;
+        value[c.Vertex] = c.Value;
+      }
+    }
+    // Every free vertex must reach a fixed or soft-constrained vertex through
+    // free vertices; otherwise its component is undetermined.
+    {
+      std::vector<char> reached(np, 0);
+      std::deque<int> queue;
+      for (int v = 0; v < np; ++v)
+      {
+        if (used[v] && (state[v] != 1 || softWeight[v] > 0.0))
+        {
+          reached[v] = 1;
+          queue.push_back(v);
+        }
+      }
+      while (!queue.empty())
+      {
+        const int v = queue.front();
+        queue.pop_front();
+        for (int e : this->VertexEdges[v])
+        {
+          const int o = this->Mesh.Edges[e][0] == v ? this->Mesh.Edges[e][1] : this->Mesh.Edges[e][0];
+          if (!reached[o] && state[o] == 1)
+          {
+            reached[o] = 1;
+            queue.push_back(o);
+          }
+        }
+      }
+      int unreached = 0, first = -1;
+      for (int v = 0; v < np; ++v)
+      {
+        if (state[v] == 1 && !reached[v])
+        {
+          first = first < 0 ? v : first;
+          ++unreached;
+        }
+      }
+      if (unreached > 0)
+      {
+        return "the constraints do not reach " + std::to_string(unreached) +
+          " vertices (e.g. vertex " + std::to_string(first) +
+          "): a connected component of the free region has no constraint";
+      }
+    }
+    std::vector<int> unknown(np, -1);
+    int nu = 0;
+    for (int v = 0; v < np; ++v)
+    {
+      if (state[v] == 1)
+      {
+        unknown[v] = nu++;
+      }
+    }
+    out.N = n;
+    out.W = value;
+    if (nu == 0)
+    {
+      return {};
+    }
+    // Normalise soft weights by the Laplacian diagonal so that weight 1 means
+    // "as strong as the neighbours".
+    using C = std::complex<double>;
+    std::vector<Eigen::Triplet<C>> triplets;
+    triplets.reserve(static_cast<size_t>(nu) * 7);
+    Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nu);
+    const bool ldlt = this->Options.Solver == RelaxationSolver::LDLT;
+    for (int v = 0; v < np; ++v)
+    {
+      const int row = unknown[v];
+      if (row < 0)
+      {
+        continue;
+      }
+      double diag = 0.0;
+      for (int e : this->VertexEdges[v])
+      {
+        diag += ldlt ? this->SymWeight[e] : this->DirWeight(e, v);
+      }
+      const double lambda = softWeight[v] * diag;
+      const double scale = ldlt ? 1.0 : 1.0 / (diag + lambda);
+      triplets.emplace_back(row, row, (diag + lambda) * scale);
+      if (softWeight[v] > 0.0)
+      {
+        rhs[row] += (softValue[v] / softWeight[v]) * lambda * scale;
+      }
+      for (int e : this->VertexEdges[v])
+      {
+        const int a = this->Mesh.Edges[e][0], b = this->Mesh.Edges[e][1];
+        const int o = a == v ? b : a;
+        // T_vo: from o to v: a -> b turns by e^{i N delta}.
+        const C t = std::polar(1.0, (v == b ? 1.0 : -1.0) * n * this->EdgeAngle[e]);
+        const double w = (ldlt ? this->SymWeight[e] : this->DirWeight(e, v)) * scale;
+        if (unknown[o] >= 0)
+        {
+          if (!ldlt || unknown[o] < row)
+          {
+            triplets.emplace_back(row, unknown[o], -w * t);
+          }
+        }
+        else
+        {
+          rhs[row] += w * t * value[o];
+        }
+      }
+    }
+    Eigen::SparseMatrix<C> A(nu, nu);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::VectorXcd x;
+    if (ldlt)
+    {
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
+      solver.compute(A);
+      if (solver.info() != Eigen::Success)
+      {
+        return "the relaxation system could not be factorised (is every free region constrained?)";
+      }
+      x = solver.solve(rhs);
+      this->LastIterations = 1;
+    }
+    else
+    {
+      Eigen::BiCGSTAB<Eigen::SparseMatrix<C, Eigen::RowMajor>> solver;
+      Eigen::SparseMatrix<C, Eigen::RowMajor> Ar = A;
+      solver.setTolerance(this->Options.Tolerance);
+      solver.setMaxIterations(this->Options.MaximumIterations);
+      solver.compute(Ar);
+      Eigen::VectorXcd guess(nu);
+      for (int v = 0; v < np; ++v)
+      {
+        if (unknown[v] >= 0)
+        {
+          guess[unknown[v]] = value[v];
+        }
+      }
+      x = solver.solveWithGuess(rhs, guess);
+      this->LastIterations = static_cast<int>(solver.iterations());
+      if (solver.info() != Eigen::Success)
+      {
+        return "BiCGSTAB did not converge (" + std::to_string(solver.iterations()) + " iterations, error " +
+          std::to_string(solver.error()) + ")";
+      }
+    }
+    if (!x.allFinite())
+    {
+      return "the relaxation produced non-finite values";
+    }
+    for (int v = 0; v < np; ++v)
+    {
+      if (unknown[v] >= 0)
+      {
+        out.W[v] = x[unknown[v]];
+      }
+    }
+    return {};
+  }
+
+  /// Iterations of the last solve (1 for LDLT).
+  int Iterations() const { return this->LastIterations; }
+  const std::vector<double>& EdgeWeights() const { return this->SymWeight; }
+  const std::vector<std::vector<int>>& EdgesOfVertices() const { return this->VertexEdges; }
+
+private:
+  void ComputeWeights()
+  {
+    const int ne = this->Mesh.NumberOfEdges();
+    const int np = this->Mesh.NumberOfPoints();
+    this->SymWeight.assign(ne, 0.0);
+    this->WeightLow.assign(ne, 0.0);
+    this->WeightHigh.assign(ne, 0.0);
+    this->VertexEdges.assign(np, {});
+    for (int e = 0; e < ne; ++e)
+    {
+      this->VertexEdges[this->Mesh.Edges[e][0]].push_back(e);
+      this->VertexEdges[this->Mesh.Edges[e][1]].push_back(e);
+    }
+    for (int t = 0; t < this->Mesh.NumberOfTriangles(); ++t)
+    {
+      const auto& c = this->Mesh.Triangles[t];
+      double angle[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d u = this->Mesh.Points[c[(k + 1) % 3]] - this->Mesh.Points[c[k]];
+        const Eigen::Vector3d v = this->Mesh.Points[c[(k + 2) % 3]] - this->Mesh.Points[c[k]];
+        angle[k] = std::atan2(u.cross(v).norm(), u.dot(v));
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const int e = this->Mesh.EdgeId[t][k];
+        const int i = c[k], j = c[(k + 1) % 3];
+        if (this->Options.Weights == RelaxationWeights::MeanValue)
+        {
+          // Mean-value coordinates (Floater): at i, tan(alpha/2) / |x_i - x_j|
+          // for each triangle at the edge, alpha the angle at i.
+          const double len = (this->Mesh.Points[j] - this->Mesh.Points[i]).norm();
+          const double wi = std::tan(0.5 * angle[k]) / len;
+          const double wj = std::tan(0.5 * angle[(k + 1) % 3]) / len;
+          (i < j ? this->WeightLow[e] : this->WeightHigh[e]) += wi;
+          (i < j ? this->WeightHigh[e] : this->WeightLow[e]) += wj;
+          this->SymWeight[e] += 0.5 * (wi + wj);
+        }
+        else
+        {
+          // Cotangent of the angle opposite the edge, halved.
+          const double w = 0.5 / std::tan(angle[(k + 2) % 3]);
+          this->SymWeight[e] += w;
+          this->WeightLow[e] += w;
+          this->WeightHigh[e] += w;
+        }
+      }
+    }
+    if (this->Options.Weights == RelaxationWeights::Cotangent)
+    {
+      for (int e = 0; e < ne; ++e)
+      {
+        this->SymWeight[e] = std::max(this->SymWeight[e], 1e-6);
+        this->WeightLow[e] = this->WeightHigh[e] = this->SymWeight[e];
+      }
+    }
+  }
+
+  /// Weight of edge @p e in the row of vertex @p v (eq. 3.15, not symmetric).
+  double DirWeight(int e, int v) const
+  {
+    return this->Mesh.Edges[e][0] == v ? this->WeightLow[e] : this->WeightHigh[e];
+  }
+
+  const TriangleMesh& Mesh;
+  const RoSyConnection& Frames;
+  RelaxationOptions Options;
+  std::vector<double> EdgeAngle;
+  std::vector<double> SymWeight, WeightLow, WeightHigh;
+  std::vector<std::vector<int>> VertexEdges;
+  mutable int LastIterations = 0;
+};
+
+/// Mesh connectivity check for the design filters: closed (if required),
+/// one connected component. Returns "" or the problem.
+inline std::string CheckDesignMesh(const TriangleMesh& mesh, bool requireClosed)
+{
+  if (requireClosed && !mesh.IsClosed())
+  {
+    return "the mesh is open (" + std::to_string(mesh.NumberOfBoundaryEdges) +
+      " boundary edges) but a closed surface is required";
+  }
+  const int nt = mesh.NumberOfTriangles();
+  std::vector<char> seen(nt, 0);
+  std::deque<int> queue{ 0 };
+  seen[0] = 1;
+  int count = 1;
+  while (!queue.empty())
+  {
+    const int t = queue.front();
+    queue.pop_front();
+    for (int o : mesh.Neighbour[t])
+    {
+      if (o >= 0 && !seen[o])
+      {
+        seen[o] = 1;
+        ++count;
+        queue.push_back(o);
+      }
+    }
+  }
+  if (count != nt)
+  {
+    return "the mesh has more than one connected component (" + std::to_string(nt - count) +
+      " of its triangles are not connected to triangle 0)";
+  }
+  return {};
+}
+
+} // namespace ts
+
+#endif

@@ -1,0 +1,387 @@
+// Unit tests of the VTK-free N-RoSy design core (thesis 3.3-3.4):
+// tsNRoSyRelaxation.h, tsCurvatureTensor.h, tsNRoSyTopologyEdit.h,
+// tsGeometryAwareNRoSy.h.
+#include "tsCurvatureTensor.h"
+#include "tsNRoSy.h"
+#include "tsNRoSyBasisField.h"
+#include "tsNRoSyRelaxation.h"
+#include "tsNRoSySingularities.h"
+#include "tsProceduralMeshes.h"
+#include "tsTriangleMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+namespace
+{
+using ts::RoSyPi;
+
+// Open cylinder about the z axis, radius r, height h, nu x nv vertices,
+// quads split along alternating diagonals.
+ts::TriangleMesh MakeCylinder(int nu, int nv, double r, double h)
+{
+  ts::TriangleMesh m;
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      // Rows offset by half a step: near-equilateral triangles.
+      const double u = ts::RoSyTwoPi * (i + 0.5 * (j % 2)) / nu;
+      m.Points.emplace_back(r * std::cos(u), r * std::sin(u), h * j / (nv - 1));
+    }
+  }
+  auto id = [&](int i, int j) { return j * nu + (i + nu) % nu; };
+  for (int j = 0; j + 1 < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      if (j % 2 == 0)
+      {
+        m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i, j + 1) });
+        m.Triangles.push_back({ id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+      else
+      {
+        m.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+        m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      }
+    }
+  }
+  return m;
+}
+
+ts::TriangleMesh Built(ts::TriangleMesh m)
+{
+  const std::string err = m.Build();
+  EXPECT_EQ(err, "");
+  return m;
+}
+
+int IndexSum(const std::vector<ts::RoSySingularity>& s)
+{
+  int sum = 0;
+  for (const auto& x : s)
+  {
+    sum += x.IndexNumerator;
+  }
+  return sum;
+}
+
+// --- relaxation -----------------------------------------------------------
+
+TEST(NRoSyRelaxation, ConstantFieldOnPlaneStaysConstant)
+{
+  const ts::TriangleMesh mesh = Built(ts::MakePlane(16, 2.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  for (int n : { 1, 2, 4, 6 })
+  {
+    for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB })
+    {
+      ts::RelaxationOptions opt;
+      opt.N = n;
+      opt.Solver = solver;
+      ts::RoSyRelaxation relax(mesh, frames, opt);
+      const std::complex<double> c = std::polar(1.0, n * 0.3);
+      std::vector<ts::RelaxationConstraint> cons{ { 0, c, 0.0 }, { 100, c, 0.0 }, { 250, c, 1.0 } };
+      ts::RoSyField field;
+      ASSERT_EQ(relax.Solve(cons, field), "");
+      double maxDev = 0.0;
+      for (const auto& w : field.W)
+      {
+        maxDev = std::max(maxDev, std::abs(w - c));
+      }
+      EXPECT_LT(maxDev, 1e-8) << "N=" << n;
+      EXPECT_TRUE(ts::FindSingularities(mesh, frames, field).empty());
+    }
+  }
+}
+
+TEST(NRoSyRelaxation, ConstraintsReproducedExactly)
+{
+  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> vert(0, mesh.NumberOfPoints() - 1);
+  std::uniform_real_distribution<double> ang(-RoSyPi, RoSyPi);
+  for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB })
+  {
+    ts::RelaxationOptions opt;
+    opt.N = 4;
+    opt.Solver = solver;
+    ts::RoSyRelaxation relax(mesh, frames, opt);
+    std::vector<ts::RelaxationConstraint> cons;
+    for (int i = 0; i < 5; ++i)
+    {
+      cons.push_back({ vert(rng), std::polar(1.0 + i, ang(rng)), 0.0 });
+    }
+    ts::RoSyField field;
+    ASSERT_EQ(relax.Solve(cons, field), "");
+    for (const auto& c : cons)
+    {
+      EXPECT_EQ(field.W[c.Vertex], c.Value);
+    }
+  }
+}
+
+TEST(NRoSyRelaxation, SphereSingularitiesSumToTwo)
+{
+  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  for (int n = 1; n <= 6; ++n)
+  {
+    ts::RelaxationOptions opt;
+    opt.N = n;
+    ts::RoSyRelaxation relax(mesh, frames, opt);
+    std::vector<ts::RelaxationConstraint> cons{ { 0, { 1.0, 0.0 }, 0.0 }, { 300, { 0.0, 1.0 }, 0.0 } };
+    ts::RoSyField field;
+    ASSERT_EQ(relax.Solve(cons, field), "");
+    const auto sing = ts::FindSingularities(mesh, frames, field);
+    EXPECT_FALSE(sing.empty());
+    EXPECT_EQ(IndexSum(sing), 2 * n) << "N=" << n; // sum k/N = chi = 2
+  }
+}
+
+TEST(NRoSyRelaxation, SingularElementConstraintGivesItsIndex)
+{
+  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  for (int order : { 1, -1 })
+  {
+    ts::RelaxationOptions opt;
+    opt.N = 4;
+    ts::RoSyRelaxation relax(mesh, frames, opt);
+    const int t = 123;
+    auto cons = ts::SingularElementConstraints(mesh, frames, t, order, 4, 0.2);
+    ts::RoSyField field;
+    ASSERT_EQ(relax.Solve(cons, field), "");
+    std::vector<int> index;
+    const auto sing = ts::FindSingularities(mesh, frames, field, &index);
+    EXPECT_EQ(index[t], order);
+    EXPECT_EQ(IndexSum(sing), 8);
+  }
+}
+
+TEST(NRoSyRelaxation, LocalRelaxationKeepsOutsideBitForBit)
+{
+  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  ts::RelaxationOptions opt;
+  opt.N = 4;
+  ts::RoSyRelaxation relax(mesh, frames, opt);
+  ts::RoSyField initial;
+  initial.N = 4;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ang(-RoSyPi, RoSyPi);
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    initial.W.push_back(std::polar(1.0, ang(rng)));
+  }
+  std::vector<char> mask(mesh.NumberOfPoints(), 0);
+  int nfree = 0;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (mesh.Points[v].z() > 0.5)
+    {
+      mask[v] = 1;
+      ++nfree;
+    }
+  }
+  ASSERT_GT(nfree, 10);
+  ts::RoSyField field;
+  ASSERT_EQ(relax.Solve({}, field, &mask, &initial), "");
+  int changed = 0;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (!mask[v])
+    {
+      EXPECT_EQ(field.W[v], initial.W[v]);
+    }
+    else
+    {
+      changed += field.W[v] != initial.W[v];
+    }
+  }
+  EXPECT_EQ(changed, nfree);
+  // The harmonic interior is smoother than the random input.
+  auto roughness = [&](const ts::RoSyField& f) {
+    double s = 0.0;
+    for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      const int a = mesh.Edges[e][0], b = mesh.Edges[e][1];
+      if (mask[a] && mask[b])
+      {
+        s += std::norm(f.W[b] - std::polar(1.0, 4 * frames.EdgeAngle[e]) * f.W[a]);
+      }
+    }
+    return s;
+  };
+  EXPECT_LT(roughness(field), 0.2 * roughness(initial));
+}
+
+TEST(NRoSyRelaxation, UnreachableConstraintsAreReported)
+{
+  // Two spheres in one mesh, a constraint on the first only.
+  ts::TriangleMesh a = ts::MakeSphere(2, 1.0);
+  const ts::TriangleMesh b = ts::MakeSphere(2, 1.0);
+  const int off = a.NumberOfPoints();
+  for (const auto& p : b.Points)
+  {
+    a.Points.push_back(p + Eigen::Vector3d(3, 0, 0));
+  }
+  for (const auto& t : b.Triangles)
+  {
+    a.Triangles.push_back({ t[0] + off, t[1] + off, t[2] + off });
+  }
+  const ts::TriangleMesh mesh = Built(a);
+  EXPECT_NE(ts::CheckDesignMesh(mesh, true).find("connected component"), std::string::npos);
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  ts::RelaxationOptions opt;
+  ts::RoSyRelaxation relax(mesh, frames, opt);
+  ts::RoSyField field;
+  const std::string err = relax.Solve({ { 0, { 1.0, 0.0 }, 0.0 } }, field);
+  EXPECT_NE(err.find("do not reach"), std::string::npos) << err;
+  EXPECT_TRUE(field.W.empty()); // not written
+  EXPECT_NE(relax.Solve({}, field).find("do not reach"), std::string::npos);
+  EXPECT_NE(relax.Solve({ { -3, { 1.0, 0.0 }, 0.0 } }, field).find("not a vertex"), std::string::npos);
+  // Open mesh where a closed one is required.
+  const ts::TriangleMesh plane = Built(ts::MakePlane(4, 1.0));
+  EXPECT_NE(ts::CheckDesignMesh(plane, true).find("open"), std::string::npos);
+  EXPECT_EQ(ts::CheckDesignMesh(plane, false), "");
+}
+
+// --- curvature ------------------------------------------------------------
+
+double AngleBetweenLines(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const double c = std::abs(a.normalized().dot(b.normalized()));
+  return std::acos(std::min(1.0, c)) * 180.0 / RoSyPi;
+}
+
+TEST(CurvatureTensor, Sphere)
+{
+  for (double radius : { 0.5, 2.0 })
+  {
+    const ts::TriangleMesh mesh = Built(ts::MakeSphere(4, radius));
+    ts::RoSyConnection frames;
+    frames.Build(mesh);
+    const auto curv = ts::ComputeCurvature(mesh, frames);
+    double maxErr = 0.0;
+    for (const auto& c : curv)
+    {
+      maxErr = std::max({ maxErr, std::abs(c.Kappa1 * radius - 1.0), std::abs(c.Kappa2 * radius - 1.0) });
+      EXPECT_EQ(ts::ClassifyCurvature(c.Rho, c.Phi, 1e-3), ts::SurfaceClass::Elliptic);
+      EXPECT_NEAR(c.Phi, RoSyPi / 2, 0.05);
+    }
+    EXPECT_LT(maxErr, 0.02) << "radius " << radius;
+  }
+}
+
+TEST(CurvatureTensor, Cylinder)
+{
+  const double r = 0.5;
+  const ts::TriangleMesh mesh = Built(MakeCylinder(64, 60, r, 3.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  const auto curv = ts::ComputeCurvature(mesh, frames);
+  double maxErr1 = 0.0, maxErr2 = 0.0, maxAngle = 0.0;
+  int count = 0;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& p = mesh.Points[v];
+    if (p.z() < 0.3 || p.z() > 2.7)
+    {
+      continue;
+    }
+    ++count;
+    const auto& c = curv[v];
+    maxErr1 = std::max(maxErr1, std::abs(c.Kappa1 * r - 1.0));
+    maxErr2 = std::max(maxErr2, std::abs(c.Kappa2 * r));
+    // Maximum curvature direction: around the axis.
+    maxAngle = std::max(maxAngle, AngleBetweenLines(c.E1, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
+    EXPECT_EQ(ts::ClassifyCurvature(c.Rho, c.Phi, 1e-3), ts::SurfaceClass::Cylindrical);
+    EXPECT_NEAR(c.Phi, RoSyPi / 4, 0.03);
+  }
+  EXPECT_GT(count, 1000);
+  EXPECT_LT(maxErr1, 0.02);
+  EXPECT_LT(maxErr2, 0.02);
+  EXPECT_LT(maxAngle, 5.0);
+}
+
+TEST(CurvatureTensor, Torus)
+{
+  const double R = 1.0, r = 0.4;
+  const ts::TriangleMesh mesh = Built(ts::MakeTorus(160, 64, R, r));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  const auto curv = ts::ComputeCurvature(mesh, frames);
+  double maxErr = 0.0, maxAngle = 0.0;
+  int hyperbolic = 0, elliptic = 0;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& p = mesh.Points[v];
+    const double rxy = std::hypot(p.x(), p.y());
+    const double cosv = (rxy - R) / r;
+    const double k1 = 1.0 / r, k2 = cosv / (R + r * cosv);
+    const auto& c = curv[v];
+    // Relative to the largest curvature (k2 passes through 0).
+    maxErr = std::max({ maxErr, std::abs(c.Kappa1 - k1) / k1, std::abs(c.Kappa2 - k2) / k1 });
+    // kappa1 = 1/r along the tube circle: perpendicular to the parallel.
+    maxAngle = std::max(maxAngle, AngleBetweenLines(c.E2, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
+    const auto cls = ts::ClassifyCurvature(c.Rho, c.Phi, 1e-3);
+    hyperbolic += cls == ts::SurfaceClass::Hyperbolic;
+    elliptic += cls == ts::SurfaceClass::Elliptic;
+  }
+  EXPECT_LT(maxErr, 0.02);
+  EXPECT_LT(maxAngle, 5.0);
+  // phi = atan((k1 + k2)/(k1 - k2)): inner equator k2 = -1/0.6: hyperbolic;
+  // outer k2 = 1/1.4: phi ~ 1.04 cylindrical-ish; no elliptic points.
+  EXPECT_GT(hyperbolic, 0);
+  EXPECT_EQ(elliptic, 0);
+}
+
+TEST(CurvatureTensor, ClassificationThresholds)
+{
+  double rho, phi;
+  ts::CurvatureRhoPhi(1.0, 1.0, rho, phi);
+  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Elliptic);
+  ts::CurvatureRhoPhi(1.0, 0.0, rho, phi);
+  EXPECT_NEAR(phi, RoSyPi / 4, 1e-12);
+  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Cylindrical);
+  ts::CurvatureRhoPhi(0.0, -1.0, rho, phi);
+  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Cylindrical);
+  ts::CurvatureRhoPhi(1.0, -1.0, rho, phi);
+  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Hyperbolic);
+  ts::CurvatureRhoPhi(-1.0, -1.0, rho, phi);
+  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Elliptic);
+  ts::CurvatureRhoPhi(0.01, 0.0, rho, phi);
+  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Planar);
+}
+
+TEST(CurvatureTensor, PrincipalCrossFieldOnCylinderIsSmooth)
+{
+  const ts::TriangleMesh mesh = Built(MakeCylinder(48, 40, 0.5, 2.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  const auto curv = ts::ComputeCurvature(mesh, frames);
+  for (int n : { 2, 4 })
+  {
+    ts::RoSyField f;
+    f.N = n;
+    for (const auto& c : curv)
+    {
+      f.W.push_back(ts::PrincipalRepresentation(c, n, false));
+    }
+    EXPECT_TRUE(ts::FindSingularities(mesh, frames, f).empty());
+  }
+}
+
+} // namespace
