@@ -81,28 +81,26 @@ struct RelaxationConstraint
   double Weight = 0.0;
 };
 
-/// Representation vector at vertex @p v of a first-order (or any order)
-/// singular element of order @p order centred at @p centre: e^{i(L alpha +
-/// N theta0)} with alpha the angle of (x_v - centre) in the frame of v.
-inline std::complex<double> SingularElementValue(const TriangleMesh& mesh, const RoSyConnection& frames, int v,
-  const Eigen::Vector3d& centre, int order, int n, double theta0)
-{
-  const Eigen::Vector2d d = frames.ToFrame(v, mesh.Points[v] - centre);
-  const double alpha = std::atan2(d.y(), d.x());
-  return std::polar(1.0, order * alpha + n * theta0);
-}
-
 /// Hard constraints making triangle @p t a singular element of order
-/// @p order (index order/N; first order: +-1) about its centroid.
+/// @p order (index order/N; first order: +-1) about its centroid: the value
+/// e^{i(L alpha + N theta0)} with alpha the angle of (x_v - centroid) in
+/// the face frame of @p t (RoSyConnection::FaceFrame), carried to the frame
+/// of each corner by the vertex-to-face rotation (so that the element does
+/// not depend on how the vertex frames happen to be turned).
 inline std::vector<RelaxationConstraint> SingularElementConstraints(
   const TriangleMesh& mesh, const RoSyConnection& frames, int t, int order, int n, double theta0 = 0.0)
 {
   std::vector<RelaxationConstraint> out;
   const Eigen::Vector3d c = mesh.Centroid(t);
+  Eigen::Vector3d f1, f2;
+  RoSyConnection::FaceFrame(mesh, t, f1, f2);
   for (int k = 0; k < 3; ++k)
   {
     const int v = mesh.Triangles[t][k];
-    out.push_back({ v, SingularElementValue(mesh, frames, v, c, order, n, theta0), 0.0 });
+    const Eigen::Vector3d d = mesh.Points[v] - c;
+    const double alpha = std::atan2(d.dot(f2), d.dot(f1));
+    const double toFace = frames.VertexToFaceAngle(mesh, t, v);
+    out.push_back({ v, std::polar(1.0, order * alpha + n * theta0 - n * toFace), 0.0 });
   }
   return out;
 }

@@ -6,12 +6,14 @@
 #include "tsNRoSyBasisField.h"
 #include "tsNRoSyRelaxation.h"
 #include "tsNRoSySingularities.h"
+#include "tsNRoSyTopologyEdit.h"
 #include "tsProceduralMeshes.h"
 #include "tsTriangleMesh.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -382,6 +384,148 @@ TEST(CurvatureTensor, PrincipalCrossFieldOnCylinderIsSmooth)
     }
     EXPECT_TRUE(ts::FindSingularities(mesh, frames, f).empty());
   }
+}
+
+// --- topology editing -----------------------------------------------------
+
+struct EditFixture
+{
+  ts::TriangleMesh Mesh;
+  ts::RoSyConnection Frames;
+  ts::RoSyField Field;
+  int Plus = -1, Minus = -1;
+};
+
+// A 4-RoSy on a sphere relaxed from a +1 and a -1 singular element close
+// together and a direction far away.
+EditFixture MakeEditFixture(int n = 4)
+{
+  EditFixture f;
+  f.Mesh = Built(ts::MakeSphere(4, 1.0));
+  f.Frames.Build(f.Mesh);
+  f.Plus = ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0.0, 0.0, 1.0));
+  f.Minus = ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0.35, 0.0, 1.0).normalized());
+  ts::RelaxationOptions opt;
+  opt.N = n;
+  ts::RoSyRelaxation relax(f.Mesh, f.Frames, opt);
+  auto cons = ts::SingularElementConstraints(f.Mesh, f.Frames, f.Plus, 1, n);
+  auto minus = ts::SingularElementConstraints(f.Mesh, f.Frames, f.Minus, -1, n);
+  cons.insert(cons.end(), minus.begin(), minus.end());
+  cons.push_back({ ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0, 0, -1)) >= 0 ? f.Mesh.Triangles[ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0, 0, -1))][0] : 0, { 1.0, 0.0 }, 0.0 });
+  EXPECT_EQ(relax.Solve(cons, f.Field), "");
+  return f;
+}
+
+TEST(NRoSyTopologyEdit, CancellationRemovesExactlyThePair)
+{
+  for (int n : { 1, 4, 6 })
+  {
+    EditFixture f = MakeEditFixture(n);
+    std::vector<int> index;
+    const auto before = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+    ASSERT_EQ(index[f.Plus], 1);
+    ASSERT_EQ(index[f.Minus], -1);
+    ASSERT_EQ(IndexSum(before), 2 * n);
+    ts::TopologyEditOptions opt;
+    opt.Relaxation.N = n;
+    ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
+    ASSERT_TRUE(res.Success) << res.Message;
+    const auto after = ts::FindSingularities(f.Mesh, f.Frames, f.Field);
+    ASSERT_EQ(after.size() + 2, before.size()) << "N=" << n;
+    EXPECT_EQ(IndexSum(after), 2 * n); // Poincare-Hopf
+    size_t j = 0;
+    for (const auto& s : before)
+    {
+      if (s.Triangle == f.Plus || s.Triangle == f.Minus)
+      {
+        continue;
+      }
+      ASSERT_LT(j, after.size());
+      EXPECT_EQ(after[j].Triangle, s.Triangle); // same triangle: within one
+      EXPECT_EQ(after[j].IndexNumerator, s.IndexNumerator);
+      ++j;
+    }
+  }
+}
+
+TEST(NRoSyTopologyEdit, MovementMovesExactlyOneSingularity)
+{
+  EditFixture f = MakeEditFixture(4);
+  std::vector<int> index;
+  const auto before = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+  ts::TopologyEditOptions opt;
+  ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+  const Eigen::Vector3d target = Eigen::Vector3d(-0.3, 0.4, 1.0).normalized();
+  const int targetTriangle = ts::NearestTriangle(f.Mesh, target);
+  const auto res = editor.Move(f.Field, f.Plus, target);
+  ASSERT_TRUE(res.Success) << res.Message;
+  std::vector<int> after;
+  const auto sAfter = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &after);
+  EXPECT_EQ(sAfter.size(), before.size());
+  EXPECT_EQ(IndexSum(sAfter), 8);
+  EXPECT_EQ(after[f.Plus], 0);
+  int arrived = 0, changed = 0;
+  for (int t = 0; t < f.Mesh.NumberOfTriangles(); ++t)
+  {
+    if (after[t] != index[t])
+    {
+      ++changed;
+      if (t != f.Plus)
+      {
+        EXPECT_EQ(after[t], 1);
+        EXPECT_TRUE(ts::TrianglesTouch(f.Mesh, t, targetTriangle));
+        ++arrived;
+      }
+    }
+  }
+  EXPECT_EQ(arrived, 1);
+  EXPECT_EQ(changed, 2);
+  // The moved singularity lies within one triangle of the target.
+  const int moved = ts::NearestSingularity(sAfter, target);
+  EXPECT_LT((sAfter[moved].Position - target).norm(), 3.0 * f.Mesh.MeanEdgeLength());
+}
+
+TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
+{
+  EditFixture f = MakeEditFixture(4);
+  const ts::RoSyField original = f.Field;
+  std::vector<int> index;
+  const auto sings = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+  int otherPlus = -1;
+  for (const auto& s : sings)
+  {
+    if (s.IndexNumerator == 1 && s.Triangle != f.Plus)
+    {
+      otherPlus = s.Triangle;
+    }
+  }
+  ASSERT_GE(otherPlus, 0);
+  {
+    ts::TopologyEditOptions opt;
+    ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    // Two positive singularities cannot cancel.
+    auto res = editor.CancelPair(f.Field, f.Plus, otherPlus);
+    EXPECT_FALSE(res.Success);
+    EXPECT_NE(res.Message.find("+1/N and a -1/N"), std::string::npos) << res.Message;
+    // Moving a regular triangle.
+    res = editor.Move(f.Field, 0 == f.Plus ? 1 : (index[0] == 0 ? 0 : 2), Eigen::Vector3d(1, 0, 0));
+    EXPECT_FALSE(res.Success);
+  }
+  {
+    // A region without interior vertices: the solve and the verification run
+    // and fail for every region tried.
+    ts::TopologyEditOptions opt;
+    opt.MinimumRings = 0;
+    opt.MaximumRings = 0;
+    ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
+    EXPECT_FALSE(res.Success);
+    EXPECT_NE(res.Message.find("unchanged"), std::string::npos) << res.Message;
+  }
+  ASSERT_EQ(f.Field.W.size(), original.W.size());
+  EXPECT_EQ(f.Field.N, original.N);
+  EXPECT_EQ(0, std::memcmp(f.Field.W.data(), original.W.data(), sizeof(std::complex<double>) * original.W.size()));
 }
 
 } // namespace
