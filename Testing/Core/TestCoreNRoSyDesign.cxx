@@ -2,6 +2,7 @@
 // tsNRoSyRelaxation.h, tsCurvatureTensor.h, tsNRoSyTopologyEdit.h,
 // tsGeometryAwareNRoSy.h.
 #include "tsCurvatureTensor.h"
+#include "tsGeometryAwareNRoSy.h"
 #include "tsNRoSy.h"
 #include "tsNRoSyBasisField.h"
 #include "tsNRoSyRelaxation.h"
@@ -13,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -526,6 +529,138 @@ TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
   ASSERT_EQ(f.Field.W.size(), original.W.size());
   EXPECT_EQ(f.Field.N, original.N);
   EXPECT_EQ(0, std::memcmp(f.Field.W.data(), original.W.data(), sizeof(std::complex<double>) * original.W.size()));
+}
+
+// --- geometry-aware fields (thesis 3.4) --------------------------------------
+
+// Minimal .off reader (triangles only) for the shared meshes.
+bool ReadOff(const std::string& path, ts::TriangleMesh& m)
+{
+  std::ifstream in(path);
+  std::string head;
+  int nv = 0, nf = 0, ne = 0;
+  if (!(in >> head >> nv >> nf >> ne) || head != "OFF")
+  {
+    return false;
+  }
+  for (int i = 0; i < nv; ++i)
+  {
+    double x, y, z;
+    in >> x >> y >> z;
+    m.Points.emplace_back(x, y, z);
+  }
+  for (int i = 0; i < nf; ++i)
+  {
+    int k, a, b, c;
+    in >> k >> a >> b >> c;
+    if (k != 3)
+    {
+      return false;
+    }
+    m.Triangles.push_back({ a, b, c });
+  }
+  return static_cast<bool>(in);
+}
+
+struct GeometryCase
+{
+  const char* File;
+  int N;
+  bool Full; // all criteria of the issue are met (see README: known misses)
+};
+
+TEST(GeometryAwareNRoSy, SharedMeshes)
+{
+  const char* data = std::getenv("TENSORSCOPE_DATA");
+  if (!data || !std::ifstream(std::string(data) + "/meshes/bumpy.off"))
+  {
+    GTEST_SKIP() << "TENSORSCOPE_DATA/meshes not available";
+  }
+  const GeometryCase cases[] = { { "bumpy.off", 4, true }, { "bumpy.off", 6, true }, { "eight.off", 4, true },
+    { "eight.off", 6, true }, { "bunny.off", 4, false }, { "cow.off", 6, false } };
+  for (const auto& c : cases)
+  {
+    ts::TriangleMesh mesh;
+    ASSERT_TRUE(ReadOff(std::string(data) + "/meshes/" + c.File, mesh)) << c.File;
+    ASSERT_EQ(mesh.Build(), "");
+    ts::RoSyConnection frames;
+    frames.Build(mesh);
+    ts::GeometryAwareOptions opt;
+    opt.N = c.N;
+    const auto res = ts::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(res.Error, "") << c.File;
+    const auto sings = ts::FindSingularities(mesh, frames, res.Final);
+    EXPECT_EQ(IndexSum(sings), c.N * mesh.EulerCharacteristic()) << c.File << " N=" << c.N;
+    EXPECT_LT(res.FinalSingularities, res.InitialSingularities) << c.File << " N=" << c.N;
+    EXPECT_GT(res.Collapses, 0);
+    if (c.Full)
+    {
+      EXPECT_GE(res.MinimumFinalDistance, res.SingularityDistance) << c.File << " N=" << c.N;
+      double dev = 0.0;
+      int count = 0;
+      for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+      {
+        if (res.Constrained[v])
+        {
+          dev += std::abs(std::arg(res.Final.W[v] / res.ConstraintValue[v])) / c.N;
+          ++count;
+        }
+      }
+      ASSERT_GT(count, 0);
+      EXPECT_LT(dev / count * 180.0 / RoSyPi, 10.0) << c.File << " N=" << c.N;
+    }
+  }
+}
+
+TEST(GeometryAwareNRoSy, CurvatureConnectionHasTheTargetHolonomy)
+{
+  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  std::vector<double> target(mesh.NumberOfTriangles(), 0.0);
+  std::vector<int> tris;
+  for (int sx : { -1, 1 })
+  {
+    for (int sy : { -1, 1 })
+    {
+      for (int sz : { -1, 1 })
+      {
+        const int t = ts::NearestTriangle(mesh, Eigen::Vector3d(sx, sy, sz).normalized());
+        tris.push_back(t);
+        target[t] = ts::RoSyTwoPi / 4; // K-bar: 2 pi k / N with k = 1, N = 4
+      }
+    }
+  }
+  const auto conn = ts::ConnectionForCurvature(mesh, frames, target);
+  const auto h = ts::TriangleHolonomy(mesh, conn);
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    EXPECT_NEAR(h[t], target[t], 1e-9);
+  }
+  ts::RelaxationOptions opt;
+  opt.N = 4;
+  ts::RoSyRelaxation relax(mesh, frames, opt, &conn);
+  ts::RoSyField field;
+  ASSERT_EQ(relax.Solve({ { 0, { 1.0, 0.0 }, 0.0 } }, field), "");
+  // The field behaves as if all curvature sat at the 8 triangles: exactly
+  // one +1/4 singularity in each (a cube's corners).
+  const auto sings = ts::FindSingularities(mesh, frames, field);
+  ASSERT_EQ(sings.size(), 8u);
+  for (const auto& s : sings)
+  {
+    EXPECT_EQ(s.IndexNumerator, 1);
+    EXPECT_NE(std::find(tris.begin(), tris.end(), s.Triangle), tris.end());
+  }
+}
+
+TEST(GeometryAwareNRoSy, OpenOrDisconnectedMeshIsRefused)
+{
+  const ts::TriangleMesh plane = Built(ts::MakePlane(8, 1.0));
+  ts::RoSyConnection frames;
+  frames.Build(plane);
+  const auto res = ts::GeometryAwareField(plane, frames, ts::GeometryAwareOptions());
+  EXPECT_NE(res.Error.find("open"), std::string::npos) << res.Error;
+  EXPECT_TRUE(res.Final.W.empty());
 }
 
 } // namespace
