@@ -73,7 +73,7 @@ vtk_module_scan(
   MODULE_FILES        ${_tensorscope_module_files}
   REQUEST_MODULES     TensorScope::Math TensorScope::FiltersCore TensorScope::FiltersSources
                       TensorScope::FiltersTopology TensorScope::FiltersStreamlines
-                      TensorScope::FiltersNRoSy
+                      TensorScope::FiltersNRoSy TensorScope::FiltersNRoSyDesign
   PROVIDES_MODULES    TENSORSCOPE_MODULES
   WANT_BY_DEFAULT     ON
   ENABLE_TESTS        OFF

@@ -21,3 +21,15 @@ include(GoogleTest)
 gtest_discover_tests(TensorScopeFilterTests
   TEST_PREFIX "Filters."
   PROPERTIES LABELS "cxx")
+
+# N-RoSy design filters (Filters/NRoSyDesign), a separate executable.
+add_executable(TensorScopeNRoSyDesignTests TestNRoSyDesign.cxx)
+target_link_libraries(TensorScopeNRoSyDesignTests PRIVATE
+  TensorScope::FiltersNRoSyDesign TensorScope::FiltersNRoSy TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonTransforms
+  VTK::FiltersCore VTK::FiltersGeneral
+  GTest::gtest GTest::gtest_main)
+target_compile_options(TensorScopeNRoSyDesignTests PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+gtest_discover_tests(TensorScopeNRoSyDesignTests
+  TEST_PREFIX "Filters."
+  PROPERTIES LABELS "cxx" ENVIRONMENT "TENSORSCOPE_DATA=${TENSORSCOPE_SHARED_DATA}")

@@ -1,0 +1,9 @@
+set(classes
+  vtkCurvatureTensor
+  vtkGeometryAwareNRoSy
+  vtkNRoSyRelaxation
+  vtkNRoSyTopologyEditor)
+vtk_module_add_module(TensorScope::FiltersNRoSyDesign
+  CLASSES ${classes}
+  SOURCES tsNRoSyDesignOutput.cxx
+  NOWRAP_HEADERS tsNRoSyDesignOutput.h)

@@ -1,0 +1,37 @@
+/**
+ * @file tsNRoSyDesignOutput.h
+ * @brief Output helpers of the N-RoSy design filters: a field (representation
+ * vectors) as a 3-component point array of member vectors (length: the
+ * strength |w|, the convention of Filters/NRoSy), and scalar field data.
+ */
+#ifndef tsNRoSyDesignOutput_h
+#define tsNRoSyDesignOutput_h
+
+#include "TensorScopeFiltersNRoSyDesignModule.h"
+
+#include "tsNRoSy.h"
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkDataObject;
+class vtkDoubleArray;
+
+namespace tensorscope
+{
+
+/// Member vector 0 of every vertex of @p field as a point array @p name;
+/// unit length when @p normalize.
+TENSORSCOPEFILTERSNROSYDESIGN_EXPORT vtkSmartPointer<vtkDoubleArray> FieldToArray(
+  const ts::RoSyConnection& frames, const ts::RoSyField& field, const std::string& name, bool normalize);
+
+/// One-value field data arrays.
+TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldValue(vtkDataObject* out, const std::string& name, double v);
+TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldInt(vtkDataObject* out, const std::string& name, int v);
+TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldString(
+  vtkDataObject* out, const std::string& name, const std::string& v);
+
+} // namespace tensorscope
+
+#endif

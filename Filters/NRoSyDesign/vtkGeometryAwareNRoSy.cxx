@@ -1,0 +1,104 @@
+#include "vtkGeometryAwareNRoSy.h"
+
+#include "tsGeometryAwareNRoSy.h"
+#include "tsNRoSyDesignOutput.h"
+#include "tsNRoSyInput.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+vtkStandardNewMacro(vtkGeometryAwareNRoSy);
+
+//------------------------------------------------------------------------------
+void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Order: " << this->Order << "\n";
+  os << indent << "StrongAreaFraction: " << this->StrongAreaFraction << "\n";
+  os << indent << "SingularityDistance: " << this->SingularityDistance << "\n";
+  os << indent << "CurvatureSmoothing: " << this->CurvatureSmoothing << "\n";
+  os << indent << "CancelClosePairs: " << this->CancelClosePairs << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkGeometryAwareNRoSy::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkGeometryAwareNRoSy::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  ts::TriangleMesh mesh;
+  std::string problem = tensorscope::MeshFromPolyData(input, mesh);
+  if (problem.empty())
+  {
+    problem = ts::CheckDesignMesh(mesh, true);
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Geometry-aware N-RoSy: " << problem << ".");
+    return 0;
+  }
+  ts::RoSyConnection frames;
+  frames.Build(mesh);
+  ts::GeometryAwareOptions opt;
+  opt.N = this->Order;
+  opt.StrongAreaFraction = this->StrongAreaFraction;
+  opt.SingularityDistance = this->SingularityDistance;
+  opt.CurvatureSmoothing = this->CurvatureSmoothing;
+  opt.CancelClosePairs = this->CancelClosePairs;
+  this->UpdateProgress(0.1);
+  const ts::GeometryAwareResult res = ts::GeometryAwareField(mesh, frames, opt);
+  if (!res.Error.empty())
+  {
+    vtkErrorMacro("Geometry-aware N-RoSy: " << res.Error << ".");
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+  output->ShallowCopy(input);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(tensorscope::FieldToArray(frames, res.Final, "RoSyField", true));
+  pd->AddArray(tensorscope::FieldToArray(frames, res.Initial, "InitialRoSyField", true));
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkNew<vtkIntArray> mask;
+  mask->SetName("ConstraintMask");
+  mask->SetNumberOfTuples(np);
+  vtkNew<vtkIntArray> region;
+  region->SetName("RelaxationRegion");
+  region->SetNumberOfTuples(np);
+  ts::RoSyField cons;
+  cons.N = this->Order;
+  cons.W = res.ConstraintValue;
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    mask->SetValue(v, res.Constrained[v]);
+    region->SetValue(v, res.Region[v]);
+  }
+  pd->AddArray(mask);
+  pd->AddArray(region);
+  pd->AddArray(tensorscope::FieldToArray(frames, cons, "ConstraintVectors", true));
+  pd->SetActiveVectors("RoSyField");
+  tensorscope::SetRoSyOrder(output, this->Order);
+  tensorscope::AddFieldInt(output, "InitialSingularities", res.InitialSingularities);
+  tensorscope::AddFieldInt(output, "FinalSingularities", res.FinalSingularities);
+  tensorscope::AddFieldInt(output, "Collapses", res.Collapses);
+  tensorscope::AddFieldValue(output, "SingularityDistance", res.SingularityDistance);
+  tensorscope::AddFieldValue(output, "MinimumSingularityDistance", res.MinimumFinalDistance);
+  tensorscope::AddFieldInt(output, "UsedGlobalSolve", res.UsedGlobalSolve ? 1 : 0);
+  if (!res.Note.empty())
+  {
+    vtkDebugMacro("Geometry-aware N-RoSy: " << res.Note);
+  }
+  return 1;
+}

@@ -1,0 +1,91 @@
+/**
+ * @class   vtkGeometryAwareNRoSy
+ * @brief   automatic geometry-aware N-RoSy field with singularity clustering (thesis 3.4)
+ *
+ * Input: a closed, connected vtkPolyData of triangles. The pipeline of
+ * tsGeometryAwareNRoSy.h: directional constraints at the strongly curved
+ * (largest rho over StrongAreaFraction = 35% of the area) cylindrical
+ * vertices (maximum direction where phi > 0, minimum where phi < 0); an
+ * initial field relaxed under a connection whose triangle holonomies are a
+ * smoothed Gauss curvature K-bar (CurvatureSmoothing diffusion steps);
+ * the singularity graph (dual of the geodesic Voronoi diagram of the
+ * singularities) with edge collapses in order of length while shorter than
+ * SingularityDistance (d_sing; 0 = 0.1 x bounding-box diagonal); K-bar from
+ * the collapsed nodes and a local re-solve around them (global fallback with
+ * soft constraints when the local one leaves singularities closer than
+ * d_sing). Any N (4 and 6 are the thesis' cases).
+ *
+ * Output: the input with point arrays "RoSyField" (final, unit length),
+ * "InitialRoSyField", "ConstraintMask" (1 at constrained vertices),
+ * "ConstraintVectors", "RelaxationRegion" (re-solved vertices); field data
+ * RoSyOrder, InitialSingularities, FinalSingularities, Collapses,
+ * SingularityDistance, MinimumSingularityDistance, UsedGlobalSolve.
+ *
+ * Errors: open meshes, several connected components, non-manifold,
+ * degenerate triangles.
+ *
+ * @sa vtkCurvatureTensor vtkNRoSyRelaxation
+ */
+#ifndef vtkGeometryAwareNRoSy_h
+#define vtkGeometryAwareNRoSy_h
+
+#include "TensorScopeFiltersNRoSyDesignModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class TENSORSCOPEFILTERSNROSYDESIGN_EXPORT vtkGeometryAwareNRoSy : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkGeometryAwareNRoSy* New();
+  vtkTypeMacro(vtkGeometryAwareNRoSy, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Order N. Default 4. */
+  vtkSetClampMacro(Order, int, 1, 64);
+  vtkGetMacro(Order, int);
+  ///@}
+
+  ///@{
+  /** Fraction of the area labelled strongly curved. Default 0.35. */
+  vtkSetClampMacro(StrongAreaFraction, double, 0.0, 1.0);
+  vtkGetMacro(StrongAreaFraction, double);
+  ///@}
+
+  ///@{
+  /** d_sing; 0 (default): 0.1 x the bounding-box diagonal. */
+  vtkSetClampMacro(SingularityDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SingularityDistance, double);
+  ///@}
+
+  ///@{
+  /** Diffusion steps of the initial K-bar. Default 10. */
+  vtkSetClampMacro(CurvatureSmoothing, int, 0, 100000);
+  vtkGetMacro(CurvatureSmoothing, int);
+  ///@}
+
+  ///@{
+  /** Cancel remaining close +-1/N pairs with the topology editor (slow). Default off. */
+  vtkSetMacro(CancelClosePairs, bool);
+  vtkGetMacro(CancelClosePairs, bool);
+  vtkBooleanMacro(CancelClosePairs, bool);
+  ///@}
+
+protected:
+  vtkGeometryAwareNRoSy() = default;
+  ~vtkGeometryAwareNRoSy() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Order = 4;
+  double StrongAreaFraction = 0.35;
+  double SingularityDistance = 0.0;
+  int CurvatureSmoothing = 10;
+  bool CancelClosePairs = false;
+
+private:
+  vtkGeometryAwareNRoSy(const vtkGeometryAwareNRoSy&) = delete;
+  void operator=(const vtkGeometryAwareNRoSy&) = delete;
+};
+
+#endif

@@ -1,0 +1,160 @@
+// Benchmarks of N-RoSy field design (thesis 3.3): relaxation (eq. 3.15-3.16)
+// on the bunny of ../shared/data/meshes midpoint-subdivided to ~2.2e5 and
+// ~8.9e5 vertices (the subdivision levels nearest 1e5 and 1e6 from above /
+// below: 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices), with the LDLT
+// (default) and BiCGSTAB solvers, and one pair-cancellation edit.
+// Run by hand: TENSORSCOPE_DATA=/path/to/data build/bin/BenchNRoSyDesign
+// (without the data the bunny is replaced by an icosphere of similar size).
+#include "tsNRoSyRelaxation.h"
+#include "tsNRoSySingularities.h"
+#include "tsNRoSyTopologyEdit.h"
+#include "tsProceduralMeshes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace
+{
+
+ts::TriangleMesh Bunny(int levels)
+{
+  ts::TriangleMesh m;
+  const char* data = std::getenv("TENSORSCOPE_DATA");
+  std::ifstream in(std::string(data ? data : "") + "/meshes/bunny.off");
+  std::string head;
+  int nv = 0, nf = 0, ne = 0;
+  if (data && in >> head >> nv >> nf >> ne)
+  {
+    for (int i = 0; i < nv; ++i)
+    {
+      double x, y, z;
+      in >> x >> y >> z;
+      m.Points.emplace_back(x, y, z);
+    }
+    for (int i = 0; i < nf; ++i)
+    {
+      int k, a, b, c;
+      in >> k >> a >> b >> c;
+      m.Triangles.push_back({ a, b, c });
+    }
+  }
+  else
+  {
+    m = ts::MakeSphere(4, 1.0);
+  }
+  for (int l = 0; l < levels; ++l)
+  {
+    ts::SubdivideMidpoint(m);
+  }
+  m.Build();
+  return m;
+}
+
+struct Cached
+{
+  ts::TriangleMesh Mesh;
+  ts::RoSyConnection Frames;
+};
+
+Cached& Get(int levels)
+{
+  static std::map<int, std::unique_ptr<Cached>> cache;
+  auto& c = cache[levels];
+  if (!c)
+  {
+    c = std::make_unique<Cached>();
+    c->Mesh = Bunny(levels);
+    c->Frames.Build(c->Mesh);
+  }
+  return *c;
+}
+
+std::vector<ts::RelaxationConstraint> SomeConstraints(const ts::TriangleMesh& m, int n)
+{
+  std::vector<ts::RelaxationConstraint> cons;
+  for (int i = 0; i < 10; ++i)
+  {
+    cons.push_back({ static_cast<int>((static_cast<long>(i) * 7919 * 104729) % m.NumberOfPoints()),
+      std::polar(1.0, n * 0.37 * i), 0.0 });
+  }
+  return cons;
+}
+
+void BM_Relaxation(benchmark::State& state)
+{
+  Cached& c = Get(static_cast<int>(state.range(0)));
+  ts::RelaxationOptions opt;
+  opt.N = 4;
+  opt.Solver = state.range(1) ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::LDLT;
+  opt.Tolerance = 1e-8;
+  ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+  const auto cons = SomeConstraints(c.Mesh, 4);
+  ts::RoSyField field;
+  for (auto _ : state)
+  {
+    const std::string err = relax.Solve(cons, field);
+    if (!err.empty())
+    {
+      state.SkipWithError(err.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(field.W.data());
+  }
+  state.counters["vertices"] = c.Mesh.NumberOfPoints();
+  state.counters["iterations"] = relax.Iterations();
+}
+BENCHMARK(BM_Relaxation)
+  ->ArgNames({ "subdiv", "bicgstab" })
+  ->Args({ 3, 0 })
+  ->Args({ 3, 1 })
+  ->Args({ 4, 0 })
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1);
+
+// One cancellation edit on the 2.2e5-vertex bunny: a +1 and a -1 element
+// designed close together, cancelled.
+void BM_Cancellation(benchmark::State& state)
+{
+  Cached& c = Get(3);
+  ts::RelaxationOptions opt;
+  opt.N = 4;
+  ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+  const int a = c.Mesh.NumberOfTriangles() / 3;
+  // A triangle a few rings away from a.
+  int b = a;
+  for (int step = 0; step < 6; ++step)
+  {
+    b = c.Mesh.Neighbour[b][step % 3] >= 0 ? c.Mesh.Neighbour[b][step % 3] : b;
+  }
+  auto cons = ts::SingularElementConstraints(c.Mesh, c.Frames, a, 1, 4);
+  const auto minus = ts::SingularElementConstraints(c.Mesh, c.Frames, b, -1, 4);
+  cons.insert(cons.end(), minus.begin(), minus.end());
+  ts::RoSyField designed;
+  relax.Solve(cons, designed);
+  ts::TopologyEditOptions eopt;
+  ts::RoSyTopologyEditor editor(c.Mesh, c.Frames, eopt);
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    ts::RoSyField field = designed;
+    state.ResumeTiming();
+    const auto res = editor.CancelPair(field, a, b);
+    if (!res.Success)
+    {
+      state.SkipWithError(res.Message.c_str());
+      break;
+    }
+    state.counters["region_triangles"] = res.RegionTriangles;
+  }
+  state.counters["vertices"] = c.Mesh.NumberOfPoints();
+}
+BENCHMARK(BM_Cancellation)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+} // namespace
+
+BENCHMARK_MAIN();

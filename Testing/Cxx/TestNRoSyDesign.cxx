@@ -1,0 +1,454 @@
+// Filter tests of Filters/NRoSyDesign (thesis 3.3-3.4): vtkNRoSyRelaxation,
+// vtkCurvatureTensor, vtkNRoSyTopologyEditor, vtkGeometryAwareNRoSy, with
+// one test per bad-input case.
+#include "tsTestUtilities.h"
+
+#include "vtkCurvatureTensor.h"
+#include "vtkGeometryAwareNRoSy.h"
+#include "vtkNRoSyMeshSource.h"
+#include "vtkNRoSyRelaxation.h"
+#include "vtkNRoSySingularities.h"
+#include "vtkNRoSyTopologyEditor.h"
+
+#include "tsNRoSyInput.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
+namespace
+{
+
+vtkSmartPointer<vtkPolyData> Mesh(int type, int resolution)
+{
+  vtkNew<vtkNRoSyMeshSource> src;
+  src->SetMeshType(type);
+  src->SetResolution(resolution);
+  src->Update();
+  vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(src->GetOutput());
+  return out;
+}
+
+void AddConstraints(vtkPolyData* pd, const std::vector<vtkIdType>& ids, const double dir[3])
+{
+  vtkNew<vtkIntArray> mask;
+  mask->SetName("ConstraintMask");
+  mask->SetNumberOfTuples(pd->GetNumberOfPoints());
+  mask->Fill(0);
+  vtkNew<vtkDoubleArray> vec;
+  vec->SetName("ConstraintVectors");
+  vec->SetNumberOfComponents(3);
+  vec->SetNumberOfTuples(pd->GetNumberOfPoints());
+  vec->Fill(0.0);
+  for (vtkIdType id : ids)
+  {
+    mask->SetValue(id, 1);
+    vec->SetTuple(id, dir);
+  }
+  pd->GetPointData()->AddArray(mask);
+  pd->GetPointData()->AddArray(vec);
+}
+
+template <typename F>
+void ExpectFailure(F* f, const std::string& expected)
+{
+  tstest::ErrorObserver errors;
+  errors.Watch(f);
+  errors.Watch(f->GetExecutive());
+  EXPECT_EQ(tstest::UpdateAndReport(f), 0) << expected;
+  EXPECT_TRUE(errors.Contains(expected)) << "wanted '" << expected << "' in: " << errors.All();
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0) << "partial output";
+}
+
+int SingularityCount(vtkPolyData* field, int& indexSum)
+{
+  vtkNew<vtkNRoSySingularities> s;
+  s->SetInputData(field);
+  s->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  s->Update();
+  indexSum = vtkArrayDownCast<vtkIntArray>(s->GetOutput()->GetFieldData()->GetArray("IndexNumeratorSum"))->GetValue(0);
+  return static_cast<int>(s->GetOutput()->GetNumberOfPoints());
+}
+
+TEST(NRoSyDesignFilters, RelaxationPlaneConstantAndConstraintsExact)
+{
+  auto plane = Mesh(vtkNRoSyMeshSource::PLANE, 12);
+  const double dir[3] = { std::cos(0.4), std::sin(0.4), 0.0 };
+  AddConstraints(plane, { 0, 40 }, dir);
+  vtkNew<vtkNRoSyRelaxation> relax;
+  relax->SetInputData(plane);
+  relax->SetOrder(4);
+  relax->Update();
+  vtkDataArray* f = relax->GetOutput()->GetPointData()->GetArray("RoSyField");
+  ASSERT_NE(f, nullptr);
+  double maxDev = 0.0;
+  for (vtkIdType v = 0; v < f->GetNumberOfTuples(); ++v)
+  {
+    double x[3];
+    f->GetTuple(v, x);
+    // Any member of the 4-RoSy: the angle of x mod pi/2 equals 0.4.
+    const double a = std::remainder(std::atan2(x[1], x[0]) - 0.4, 0.5 * 3.14159265358979323846);
+    maxDev = std::max(maxDev, std::abs(a));
+    EXPECT_NEAR(std::hypot(x[0], x[1]), 1.0, 1e-9);
+  }
+  EXPECT_LT(maxDev, 1e-9);
+  EXPECT_EQ(vtkArrayDownCast<vtkIntArray>(relax->GetOutput()->GetFieldData()->GetArray("RoSyOrder"))->GetValue(0), 4);
+}
+
+TEST(NRoSyDesignFilters, RelaxationSphereIndexSumAndSingularElements)
+{
+  auto sphere = Mesh(vtkNRoSyMeshSource::SPHERE, 3);
+  const double dir[3] = { 0.0, 0.0, 1.0 };
+  AddConstraints(sphere, { 5 }, dir); // vertex 5 is not at a pole of z
+  for (int n : { 1, 4, 6 })
+  {
+    vtkNew<vtkNRoSyRelaxation> relax;
+    relax->SetInputData(sphere);
+    relax->SetOrder(n);
+    relax->AddSingularElement(100, 1, 0.0);
+    relax->AddSingularElement(400, -1, 0.0);
+    relax->Update();
+    int sum = 0;
+    EXPECT_GT(SingularityCount(relax->GetOutput(), sum), 0);
+    EXPECT_EQ(sum, 2 * n); // sum of k/N = chi = 2
+  }
+}
+
+TEST(NRoSyDesignFilters, RelaxationLocalKeepsOutside)
+{
+  auto sphere = Mesh(vtkNRoSyMeshSource::SPHERE, 3);
+  const double dir[3] = { 1.0, 0.0, 0.0 };
+  AddConstraints(sphere, { 7 }, dir);
+  vtkNew<vtkNRoSyRelaxation> first;
+  first->SetInputData(sphere);
+  first->Update();
+  vtkNew<vtkPolyData> withRegion;
+  withRegion->DeepCopy(first->GetOutput());
+  vtkNew<vtkIntArray> region;
+  region->SetName("RelaxationRegion");
+  region->SetNumberOfTuples(withRegion->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < withRegion->GetNumberOfPoints(); ++v)
+  {
+    region->SetValue(v, withRegion->GetPoint(v)[2] > 0.6 ? 1 : 0);
+  }
+  withRegion->GetPointData()->AddArray(region);
+  withRegion->GetPointData()->RemoveArray("ConstraintMask");
+  vtkNew<vtkNRoSyRelaxation> local;
+  local->SetInputData(withRegion);
+  local->LocalRelaxationOn();
+  local->Update();
+  vtkDataArray* a = withRegion->GetPointData()->GetArray("RoSyField");
+  vtkDataArray* b = local->GetOutput()->GetPointData()->GetArray("RoSyField");
+  ASSERT_NE(b, nullptr);
+  for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+  {
+    if (!region->GetValue(v))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        EXPECT_NEAR(a->GetComponent(v, c), b->GetComponent(v, c), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(NRoSyDesignFilters, BadInputRelaxation)
+{
+  const double dir[3] = { 1.0, 0.0, 0.0 };
+  {
+    // No constraint.
+    vtkNew<vtkNRoSyRelaxation> f;
+    f->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
+    ExpectFailure(f.Get(), "no constraint");
+  }
+  {
+    // Disconnected components, constraint on one: unreachable.
+    auto a = Mesh(vtkNRoSyMeshSource::SPHERE, 2);
+    auto b = Mesh(vtkNRoSyMeshSource::SPHERE, 2);
+    vtkNew<vtkTransform> t;
+    t->Translate(3, 0, 0);
+    vtkNew<vtkTransformPolyDataFilter> tf;
+    tf->SetInputData(b);
+    tf->SetTransform(t);
+    vtkNew<vtkAppendPolyData> app;
+    app->AddInputData(a);
+    app->AddInputConnection(tf->GetOutputPort());
+    app->Update();
+    vtkNew<vtkPolyData> two;
+    two->DeepCopy(app->GetOutput());
+    AddConstraints(two, { 0 }, dir);
+    vtkNew<vtkNRoSyRelaxation> f;
+    f->SetInputData(two);
+    ExpectFailure(f.Get(), "do not reach");
+  }
+  {
+    // Degenerate triangle.
+    vtkNew<vtkPolyData> pd;
+    vtkNew<vtkPoints> pts;
+    pts->InsertNextPoint(0, 0, 0);
+    pts->InsertNextPoint(1, 0, 0);
+    pts->InsertNextPoint(2, 0, 0);
+    pts->InsertNextPoint(0, 1, 0);
+    vtkNew<vtkCellArray> tris;
+    const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 1, 3 };
+    tris->InsertNextCell(3, t1);
+    tris->InsertNextCell(3, t0);
+    pd->SetPoints(pts);
+    pd->SetPolys(tris);
+    AddConstraints(pd, { 0 }, dir);
+    vtkNew<vtkNRoSyRelaxation> f;
+    f->SetInputData(pd);
+    ExpectFailure(f.Get(), "degenerate");
+  }
+  {
+    // Singular element outside the mesh.
+    vtkNew<vtkNRoSyRelaxation> f;
+    f->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
+    f->AddSingularElement(1000000, 1, 0.0);
+    ExpectFailure(f.Get(), "not in the mesh");
+  }
+  {
+    // Constraint vector normal to the surface.
+    auto s = Mesh(vtkNRoSyMeshSource::PLANE, 4);
+    const double normal[3] = { 0.0, 0.0, 1.0 };
+    AddConstraints(s, { 3 }, normal);
+    vtkNew<vtkNRoSyRelaxation> f;
+    f->SetInputData(s);
+    ExpectFailure(f.Get(), "normal to the surface");
+  }
+}
+
+TEST(NRoSyDesignFilters, CurvatureTensorSphere)
+{
+  auto sphere = Mesh(vtkNRoSyMeshSource::SPHERE, 4);
+  vtkNew<vtkCurvatureTensor> c;
+  c->SetInputData(sphere);
+  c->SetOutputRoSyOrder(4);
+  c->SmoothRoSyFieldOn();
+  c->Update();
+  vtkPointData* pd = c->GetOutput()->GetPointData();
+  vtkDataArray* k = pd->GetArray("PrincipalCurvatures");
+  vtkDataArray* cls = pd->GetArray("SurfaceClass");
+  ASSERT_NE(k, nullptr);
+  ASSERT_NE(cls, nullptr);
+  ASSERT_NE(pd->GetArray("RoSyField"), nullptr);
+  for (vtkIdType v = 0; v < k->GetNumberOfTuples(); ++v)
+  {
+    EXPECT_NEAR(k->GetComponent(v, 0), 1.0, 0.02);
+    EXPECT_NEAR(k->GetComponent(v, 1), 1.0, 0.02);
+    EXPECT_EQ(cls->GetComponent(v, 0), 1.0); // elliptic
+  }
+  int sum = 0;
+  SingularityCount(c->GetOutput(), sum);
+  EXPECT_EQ(sum, 8);
+}
+
+TEST(NRoSyDesignFilters, BadInputCurvature)
+{
+  vtkNew<vtkCurvatureTensor> c;
+  c->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
+  c->SetOutputRoSyOrder(3);
+  ExpectFailure(c.Get(), "OutputRoSyOrder");
+  vtkNew<vtkCurvatureTensor> e;
+  e->SetInputData(vtkNew<vtkPolyData>().Get());
+  ExpectFailure(e.Get(), "Curvature tensor");
+}
+
+// A 4-RoSy on a sphere with a designed +1/-1 pair close together.
+vtkSmartPointer<vtkPolyData> PairField(vtkIdType& plus, vtkIdType& minus)
+{
+  auto sphere = Mesh(vtkNRoSyMeshSource::SPHERE, 4);
+  ts::TriangleMesh m;
+  EXPECT_EQ(tensorscope::MeshFromPolyData(sphere, m), "");
+  // Triangles near (0,0,1) and (0.35,0,1)/|.|.
+  auto nearest = [&](Eigen::Vector3d p) {
+    p.normalize();
+    int best = 0;
+    for (int t = 0; t < m.NumberOfTriangles(); ++t)
+    {
+      if ((m.Centroid(t) - p).norm() < (m.Centroid(best) - p).norm())
+      {
+        best = t;
+      }
+    }
+    return best;
+  };
+  plus = nearest(Eigen::Vector3d(0, 0, 1));
+  minus = nearest(Eigen::Vector3d(0.35, 0, 1));
+  const double dir[3] = { 1.0, 0.0, 0.0 };
+  AddConstraints(sphere, { m.Triangles[nearest(Eigen::Vector3d(0, 0, -1))][0] }, dir);
+  vtkNew<vtkNRoSyRelaxation> relax;
+  relax->SetInputData(sphere);
+  relax->AddSingularElement(plus, 1, 0.0);
+  relax->AddSingularElement(minus, -1, 0.0);
+  relax->Update();
+  vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(relax->GetOutput());
+  out->GetPointData()->RemoveArray("ConstraintMask");
+  return out;
+}
+
+TEST(NRoSyDesignFilters, TopologyEditorCancelsByPosition)
+{
+  vtkIdType plus, minus;
+  auto field = PairField(plus, minus);
+  int sumBefore = 0;
+  const int before = SingularityCount(field, sumBefore);
+  vtkNew<vtkNRoSyTopologyEditor> ed;
+  ed->SetInputData(field);
+  ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ed->SelectByPositionOn();
+  ed->SetPositionA(0, 0, 1);
+  ed->SetPositionB(Eigen::Vector3d(0.35, 0, 1).normalized().data());
+  ed->Update();
+  vtkPolyData* out = ed->GetOutput();
+  EXPECT_EQ(vtkArrayDownCast<vtkIntArray>(out->GetFieldData()->GetArray("EditSucceeded"))->GetValue(0), 1);
+  int sumAfter = 0;
+  EXPECT_EQ(SingularityCount(out, sumAfter), before - 2);
+  EXPECT_EQ(sumAfter, sumBefore);
+  EXPECT_EQ(sumAfter, 8);
+}
+
+TEST(NRoSyDesignFilters, TopologyEditorMoves)
+{
+  vtkIdType plus, minus;
+  auto field = PairField(plus, minus);
+  int sumBefore = 0;
+  const int before = SingularityCount(field, sumBefore);
+  vtkNew<vtkNRoSyTopologyEditor> ed;
+  ed->SetInputData(field);
+  ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ed->SetOperationToMove();
+  ed->SelectByPositionOn();
+  ed->SetPositionA(0, 0, 1);
+  const Eigen::Vector3d target = Eigen::Vector3d(-0.3, 0.4, 1.0).normalized();
+  ed->SetTarget(target.data());
+  ed->Update();
+  vtkPolyData* out = ed->GetOutput();
+  ASSERT_EQ(vtkArrayDownCast<vtkIntArray>(out->GetFieldData()->GetArray("EditSucceeded"))->GetValue(0), 1);
+  int sumAfter = 0;
+  EXPECT_EQ(SingularityCount(out, sumAfter), before);
+  EXPECT_EQ(sumAfter, 8);
+  vtkNew<vtkNRoSySingularities> s;
+  s->SetInputData(out);
+  s->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  s->Update();
+  double best = 1e300;
+  for (vtkIdType i = 0; i < s->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    best = std::min(best, (Eigen::Vector3d(s->GetOutput()->GetPoint(i)) - target).norm());
+  }
+  EXPECT_LT(best, 0.15); // mean edge length ~0.077: within one triangle
+}
+
+TEST(NRoSyDesignFilters, TopologyEditorFailureRestoresInput)
+{
+  vtkIdType plus, minus;
+  auto field = PairField(plus, minus);
+  vtkNew<vtkNRoSyTopologyEditor> ed;
+  ed->SetInputData(field);
+  ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ed->SetMinimumRings(0);
+  ed->SetMaximumRings(0); // no interior vertex: every attempt fails verification
+  ed->SelectByPositionOn();
+  ed->SetPositionA(0, 0, 1);
+  ed->SetPositionB(Eigen::Vector3d(0.35, 0, 1).normalized().data());
+  ed->Update();
+  vtkPolyData* out = ed->GetOutput();
+  EXPECT_EQ(vtkArrayDownCast<vtkIntArray>(out->GetFieldData()->GetArray("EditSucceeded"))->GetValue(0), 0);
+  vtkDataArray* a = field->GetPointData()->GetArray("RoSyField");
+  vtkDataArray* b = out->GetPointData()->GetArray("RoSyField");
+  ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
+  for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double x = a->GetComponent(v, c), y = b->GetComponent(v, c);
+      EXPECT_EQ(std::memcmp(&x, &y, sizeof(double)), 0);
+    }
+  }
+}
+
+TEST(NRoSyDesignFilters, BadInputTopologyEditor)
+{
+  vtkIdType plus, minus;
+  auto field = PairField(plus, minus);
+  vtkNew<vtkNRoSyTopologyEditor> ed;
+  ed->SetInputData(field);
+  ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ed->SetSingularityIds(0, 100000);
+  ExpectFailure(ed.Get(), "out of range");
+  vtkNew<vtkNRoSyTopologyEditor> none;
+  none->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
+  none->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ExpectFailure(none.Get(), "N-RoSy topology editor");
+}
+
+TEST(NRoSyDesignFilters, GeometryAwareBumpy)
+{
+  const char* data = std::getenv("TENSORSCOPE_DATA");
+  const std::string path = std::string(data ? data : "") + "/meshes/bumpy.off";
+  if (!data || !std::ifstream(path))
+  {
+    GTEST_SKIP() << "no " << path;
+  }
+  std::string err;
+  auto mesh = tensorscope::ReadSurfaceMesh(path, err);
+  ASSERT_TRUE(mesh) << err;
+  for (int n : { 4, 6 })
+  {
+    vtkNew<vtkGeometryAwareNRoSy> g;
+    g->SetInputData(mesh);
+    g->SetOrder(n);
+    g->Update();
+    vtkFieldData* fd = g->GetOutput()->GetFieldData();
+    const int initial = vtkArrayDownCast<vtkIntArray>(fd->GetArray("InitialSingularities"))->GetValue(0);
+    const int final = vtkArrayDownCast<vtkIntArray>(fd->GetArray("FinalSingularities"))->GetValue(0);
+    EXPECT_LT(final, initial);
+    EXPECT_GE(fd->GetArray("MinimumSingularityDistance")->GetComponent(0, 0),
+      fd->GetArray("SingularityDistance")->GetComponent(0, 0));
+    int sum = 0;
+    SingularityCount(g->GetOutput(), sum);
+    EXPECT_EQ(sum, 2 * n);
+  }
+}
+
+TEST(NRoSyDesignFilters, BadInputGeometryAware)
+{
+  vtkNew<vtkGeometryAwareNRoSy> open;
+  open->SetInputData(Mesh(vtkNRoSyMeshSource::PLANE, 6));
+  ExpectFailure(open.Get(), "open");
+  auto a = Mesh(vtkNRoSyMeshSource::SPHERE, 2);
+  vtkNew<vtkTransform> t;
+  t->Translate(3, 0, 0);
+  vtkNew<vtkTransformPolyDataFilter> tf;
+  tf->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
+  tf->SetTransform(t);
+  vtkNew<vtkAppendPolyData> app;
+  app->AddInputData(a);
+  app->AddInputConnection(tf->GetOutputPort());
+  vtkNew<vtkGeometryAwareNRoSy> two;
+  two->SetInputConnection(app->GetOutputPort());
+  ExpectFailure(two.Get(), "connected component");
+}
+
+} // namespace
