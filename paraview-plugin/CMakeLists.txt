@@ -6,5 +6,7 @@ paraview_add_plugin(TensorScope
                      TensorScope::FiltersTopology
                      TensorScope::FiltersStreamlines
                      TensorScope::FiltersNRoSy
+                     TensorScope::FiltersNRoSyDesign
   SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml
-                     TensorScopeNRoSy.xml)
+                     TensorScopeNRoSy.xml
+                     TensorScopeNRoSyDesign.xml)

@@ -5,13 +5,15 @@ add_executable(tensorscope
   tsAnalyzeJob.cxx
   tsProgressBar.cxx
   tsPicture.cxx
-  tsRoSyJob.cxx)
+  tsRoSyJob.cxx
+  tsRoSyDesignJob.cxx)
 target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersCore
   TensorScope::FiltersSources
   TensorScope::FiltersTopology
   TensorScope::FiltersStreamlines
   TensorScope::FiltersNRoSy
+  TensorScope::FiltersNRoSyDesign
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
   VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage

@@ -1,6 +1,7 @@
 // tensorscope: the TensorScope command-line program (see `tensorscope --help`).
 #include "tsAnalyzeJob.h"
 #include "tsCommandLine.h"
+#include "tsRoSyDesignJob.h"
 #include "tsRoSyJob.h"
 
 #include "vtkSMPTools.h"
@@ -16,6 +17,10 @@ int main(int argc, char* argv[])
   if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
   {
     vtkSMPTools::SetBackend("STDThread");
+  }
+  if (argc > 1 && std::string(argv[1]) == "rosy-design")
+  {
+    return tensorscope::cli::RunRoSyDesign(argc - 1, argv + 1); // N-RoSy design (tsRoSyDesignJob.cxx)
   }
   if (argc > 1 && std::string(argv[1]) == "rosy")
   {

@@ -28,3 +28,9 @@ target_link_libraries(BenchNRoSy PRIVATE
   TensorScope::FiltersNRoSy TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel benchmark::benchmark)
 target_compile_options(BenchNRoSy PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+
+# N-RoSy design (VTK-free core): relaxation on the subdivided bunny, one
+# cancellation edit. TENSORSCOPE_DATA=... build/bin/BenchNRoSyDesign
+add_executable(BenchNRoSyDesign BenchNRoSyDesign.cxx)
+target_link_libraries(BenchNRoSyDesign PRIVATE TensorScope::Math benchmark::benchmark)
+target_compile_options(BenchNRoSyDesign PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -1,0 +1,352 @@
+<ServerManagerConfiguration>
+  <!--
+    TensorScope N-RoSy field design on surfaces (thesis 3.3-3.4): relaxation,
+    curvature tensor, topology editing, geometry-aware fields. One proxy per
+    VTK class of Filters/NRoSyDesign; every property mirrors a Set method
+    with the class' default.
+  -->
+  <ProxyGroup name="filters">
+    <!-- ================================================================ -->
+    <SourceProxy name="NRoSyRelaxation" class="vtkNRoSyRelaxation" label="N-RoSy Relaxation">
+      <Documentation short_help="Smooth N-RoSy field on a surface from constraints: discrete Laplace equation with parallel transport (eq. 3.15-3.16)."
+                     long_help="Direction constraints from point arrays ConstraintMask / ConstraintVectors (optional ConstraintWeight: soft), first-order singular elements around triangles; global or local relaxation.">
+        Solves the discrete Laplace equation on the representation
+        vectors with the transport rotation by N times the edge angle
+        (eq. 3.15-3.16): symmetrised mean-value weights and sparse
+        Cholesky (LDLT) by default, or eq. 3.15 with BiCGSTAB. Hard
+        constraints are reproduced exactly. Output point array RoSyField
+        (member vectors) and field data RoSyOrder.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"
+                          number_of_components="3" optional="1" />
+        <Documentation>
+          A vtkPolyData surface of triangles with the constraint arrays.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectConstraintVectors"
+                            label="Constraint Vectors"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          3-component point array of constraint vectors (default
+          ConstraintVectors): a member of the constrained N-RoSy at every
+          vertex where ConstraintMask is non-zero.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Order" command="SetOrder"
+                         number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>
+          Order N of the field. Default 4.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Solver" command="SetSolver"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LDLT" />
+          <Entry value="1" text="BiCGSTAB" />
+        </EnumerationDomain>
+        <Documentation>
+          LDLT (default): Dirichlet energy, sparse Cholesky, the fastest.
+          BiCGSTAB: eq. 3.15 literally (row-normalised mean-value weights).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Weights" command="SetWeights"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mean value" />
+          <Entry value="1" text="Cotangent" />
+        </EnumerationDomain>
+        <Documentation>
+          Edge weights: mean-value coordinates (default, the thesis) or
+          cotangent weights (clamped positive).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance"
+                            number_of_elements="1" default_values="1e-10">
+        <Documentation>
+          Relative residual of BiCGSTAB. Default 1e-10.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NormalizeOutput" command="SetNormalizeOutput"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Unit-length output vectors (default off: length = strength |w|).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LocalRelaxation" command="SetLocalRelaxation"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Relax only the vertices where RegionArrayName is non-zero; the
+          input field (point array RoSyField) is kept elsewhere. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ConstraintMaskArrayName" command="SetConstraintMaskArrayName"
+                            number_of_elements="1" default_values="ConstraintMask">
+        <Documentation>
+          Point array marking constrained vertices (non-zero). Default ConstraintMask.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ConstraintWeightArrayName" command="SetConstraintWeightArrayName"
+                            number_of_elements="1" default_values="ConstraintWeight">
+        <Documentation>
+          Optional point array: weight greater than 0 makes a constraint soft. Default ConstraintWeight.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="RegionArrayName" command="SetRegionArrayName"
+                            number_of_elements="1" default_values="RelaxationRegion">
+        <Documentation>
+          Point array of the local relaxation region. Default RelaxationRegion.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName"
+                            number_of_elements="1" default_values="RoSyField">
+        <Documentation>
+          Name of the output point array. Default RoSyField.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SingularElements" command="AddSingularElement"
+                            clean_command="RemoveAllSingularElements"
+                            repeat_command="1"
+                            number_of_elements_per_command="3"
+                            use_index="0"
+                            number_of_elements="0">
+        <Documentation>
+          Singular elements, three numbers each: triangle id, order (+1
+          or -1), phase in radians. Default none.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="CurvatureTensor" class="vtkCurvatureTensor" label="Curvature Tensor">
+      <Documentation short_help="Curvature tensor of a triangle mesh (Meyer et al.), principal curvatures and directions, (rho, phi, theta) of eq. 3.17 and the classification of Fig. 3.9."
+                     long_help="Optional 2-RoSy of principal directions or 4-RoSy cross field, optionally smoothed.">
+        Point arrays CurvatureTensor, PrincipalCurvatures, Maximum/MinimumDirection,
+        MeanCurvature, GaussCurvature, Rho, Phi, Theta, SurfaceClass
+        (0 planar, 1 elliptic, 2 hyperbolic, 3 cylindrical); with
+        OutputRoSyOrder 2 or 4 also RoSyField.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          A vtkPolyData surface of triangles.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="PlanarThreshold" command="SetPlanarThreshold"
+                            number_of_elements="1" default_values="0">
+        <Documentation>
+          delta of Fig. 3.9: rho below it is planar. Default 0: 0.1 / bounding-box diagonal.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OutputRoSyOrder" command="SetOutputRoSyOrder"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="2" text="2-RoSy (principal lines)" />
+          <Entry value="4" text="4-RoSy (cross field)" />
+        </EnumerationDomain>
+        <Documentation>
+          N-RoSy of the principal directions to output. Default none.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SmoothRoSyField" command="SetSmoothRoSyField"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Smooth the principal N-RoSy globally by relaxation with soft constraints weighted by anisotropy. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingWeight" command="SetSmoothingWeight"
+                            number_of_elements="1" default_values="0.1">
+        <Documentation>
+          Soft-constraint weight of the smoothing. Default 0.1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="NRoSyTopologyEditor" class="vtkNRoSyTopologyEditor" label="N-RoSy Topology Editor">
+      <Documentation short_help="Cancel a +1/N, -1/N singularity pair or move a singularity (thesis 3.3.2)."
+                     long_help="Local re-solve in a region around the pair, verified with the exact singularity extraction; failed edits leave the field unchanged.">
+        Field data EditSucceeded, EditMessage, EditRegionTriangles.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3" />
+        <Documentation>
+          A triangle surface with an N-RoSy field (3-component point array of member vectors).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputVectors"
+                            label="Field"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The field to edit (member vectors).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Operation" command="SetOperation"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Cancel pair" />
+          <Entry value="1" text="Move" />
+        </EnumerationDomain>
+        <Documentation>
+          Cancel a pair (default) or move one singularity to Target.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Order" command="SetOrder"
+                         number_of_elements="1" default_values="0">
+        <Documentation>
+          Order N; 0 (default) takes field data RoSyOrder.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SingularityIds" command="SetSingularityIds"
+                         number_of_elements="2" default_values="0 1">
+        <Documentation>
+          Ids of the singularities (order of N-RoSy Singularities' output). Default 0 1.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SelectByPosition" command="SetSelectByPosition"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Choose the singularities nearest to PositionA / PositionB instead of by id. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PositionA" command="SetPositionA"
+                            number_of_elements="3" default_values="0 0 0">
+        <Documentation>
+          Position selecting the first singularity. Default 0 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PositionB" command="SetPositionB"
+                            number_of_elements="3" default_values="0 0 0">
+        <Documentation>
+          Position selecting the second singularity. Default 0 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Target" command="SetTarget"
+                            number_of_elements="3" default_values="0 0 0">
+        <Documentation>
+          Target point of a move. Default 0 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MinimumRings" command="SetMinimumRings"
+                         number_of_elements="1" default_values="1">
+        <Documentation>
+          Smallest region: rings of triangles around the path. Default 1.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumRings" command="SetMaximumRings"
+                         number_of_elements="1" default_values="8">
+        <Documentation>
+          Largest region tried. Default 8.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="GeometryAwareNRoSy" class="vtkGeometryAwareNRoSy" label="Geometry-Aware N-RoSy">
+      <Documentation short_help="Automatic curvature-aligned N-RoSy field with singularity clustering (thesis 3.4)."
+                     long_help="Constraints from strongly curved cylindrical regions, K-bar connection, singularity graph edge collapses below d_sing, local re-solve.">
+        Point arrays RoSyField, InitialRoSyField, ConstraintMask,
+        ConstraintVectors, RelaxationRegion; field data RoSyOrder,
+        InitialSingularities, FinalSingularities, Collapses,
+        SingularityDistance, MinimumSingularityDistance, UsedGlobalSolve.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          A closed, connected triangle surface.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Order" command="SetOrder"
+                         number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>
+          Order N (4 and 6 in the thesis). Default 4.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StrongAreaFraction" command="SetStrongAreaFraction"
+                            number_of_elements="1" default_values="0.35">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Fraction of the area (largest rho) labelled strongly curved. Default 0.35.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SingularityDistance" command="SetSingularityDistance"
+                            number_of_elements="1" default_values="0">
+        <Documentation>
+          d_sing: singularity-graph edges shorter than this are collapsed. Default 0: 0.1 x bounding-box diagonal.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CurvatureSmoothing" command="SetCurvatureSmoothing"
+                         number_of_elements="1" default_values="10">
+        <Documentation>
+          Diffusion steps of the initial smoothed Gauss curvature K-bar. Default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CancelClosePairs" command="SetCancelClosePairs"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Cancel remaining +-1/N pairs closer than d_sing with the topology editor (slow). Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
