@@ -125,10 +125,12 @@ int vtkCurvatureTensor::RequestData(
       std::vector<ts::RelaxationConstraint> cons;
       for (vtkIdType v = 0; v < np; ++v)
       {
+        // Umbilic / flat vertices keep a small weight (1e-3) so that the
+        // solve stays anchored on a sphere.
         const double a = maxAniso > 0.0 ? (curv[v].Kappa1 - curv[v].Kappa2) / maxAniso : 0.0;
-        if (a > 1e-6 && curv[v].Area > 0.0)
+        if (curv[v].Area > 0.0)
         {
-          cons.push_back({ static_cast<int>(v), field.W[v], this->SmoothingWeight * a });
+          cons.push_back({ static_cast<int>(v), field.W[v], this->SmoothingWeight * std::max(a, 1e-3) });
         }
       }
       ts::RelaxationOptions opt;

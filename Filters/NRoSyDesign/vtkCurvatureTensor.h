@@ -21,8 +21,8 @@
  *    both, Hertzmann-Zorin), unit length; field data RoSyOrder. With
  *    SmoothRoSyField the N-RoSy is relaxed globally (tsNRoSyRelaxation.h)
  *    with every vertex a soft constraint of weight SmoothingWeight times its
- *    anisotropy (|k1 - k2| over the largest), so umbilic and flat regions
- *    follow their neighbours.
+ *    anisotropy (|k1 - k2| over the largest, at least 1e-3), so umbilic and
+ *    flat regions follow their neighbours.
  *
  * Errors: no triangles, non-manifold, inconsistently oriented, degenerate
  * triangles.

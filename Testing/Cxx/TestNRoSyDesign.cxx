@@ -209,7 +209,7 @@ TEST(NRoSyDesignFilters, BadInputRelaxation)
     pts->InsertNextPoint(2, 0, 0);
     pts->InsertNextPoint(0, 1, 0);
     vtkNew<vtkCellArray> tris;
-    const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 1, 3 };
+    const vtkIdType t0[3] = { 1, 0, 2 }, t1[3] = { 0, 1, 3 };
     tris->InsertNextCell(3, t1);
     tris->InsertNextCell(3, t0);
     pd->SetPoints(pts);
