@@ -59,10 +59,12 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="LDLT" />
           <Entry value="1" text="BiCGSTAB" />
+          <Entry value="2" text="Conjugate gradients" />
         </EnumerationDomain>
         <Documentation>
-          LDLT (default): Dirichlet energy, sparse Cholesky, the fastest.
+          LDLT (default): Dirichlet energy, sparse Cholesky, exact.
           BiCGSTAB: eq. 3.15 literally (row-normalised mean-value weights).
+          Conjugate gradients: the LDLT system iteratively, fastest on large meshes.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Weights" command="SetWeights"
@@ -79,7 +81,7 @@
       <DoubleVectorProperty name="Tolerance" command="SetTolerance"
                             number_of_elements="1" default_values="1e-10">
         <Documentation>
-          Relative residual of BiCGSTAB. Default 1e-10.
+          Relative residual of BiCGSTAB and conjugate gradients. Default 1e-10.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NormalizeOutput" command="SetNormalizeOutput"

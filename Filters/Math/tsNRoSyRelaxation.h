@@ -19,12 +19,16 @@
  *    connected free region it is positive definite, so Eigen's sparse
  *    Cholesky (SimplicialLDLT, complex, AMD ordering) solves it directly.
  *    Row i of the normal equations is eq. 3.15 with the weights
- *    c_ij / sum_j c_ij. Measured (Testing/Benchmarks/BenchNRoSyDesign.cxx):
- *    several times faster than BiCGSTAB to the same residual, and it needs
- *    no tolerance.
+ *    c_ij / sum_j c_ij. Exact (no tolerance) and robust; see
+ *    Testing/Benchmarks/BenchNRoSyDesign.cxx and README for the timings
+ *    against BiCGSTAB and CG.
  *  - BiCGSTAB: eq. 3.15 literally (row-normalised mean-value coordinates,
  *    not symmetric), as in the thesis, with Eigen's BiCGSTAB and a diagonal
  *    preconditioner; initial guess: the input field where given.
+ *  - ConjugateGradient: the symmetric system of LDLT with Eigen's CG and a
+ *    diagonal preconditioner (initial guess as for BiCGSTAB): no fill-in,
+ *    the fastest on large meshes and with a good initial guess (local
+ *    relaxation); residual Tolerance, not exact.
  *
  * Constraints reproduce exactly: constrained vertices are not unknowns.
  * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.
@@ -37,6 +41,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -58,8 +63,9 @@ enum class RelaxationWeights
 
 enum class RelaxationSolver
 {
-  LDLT,    ///< symmetric energy, sparse Cholesky (default)
-  BiCGSTAB ///< eq. 3.15 literally, iterative
+  LDLT,              ///< symmetric energy, sparse Cholesky (default)
+  BiCGSTAB,          ///< eq. 3.15 literally, iterative
+  ConjugateGradient  ///< symmetric energy, CG with a diagonal preconditioner
 };
 
 struct RelaxationOptions
@@ -67,8 +73,8 @@ struct RelaxationOptions
   int N = 4;
   RelaxationWeights Weights = RelaxationWeights::MeanValue;
   RelaxationSolver Solver = RelaxationSolver::LDLT;
-  double Tolerance = 1e-10; ///< BiCGSTAB only
-  int MaximumIterations = 5000; ///< BiCGSTAB only
+  double Tolerance = 1e-10; ///< iterative solvers only
+  int MaximumIterations = 20000; ///< iterative solvers only
 };
 
 /// A constraint on one vertex: its representation vector. Weight <= 0: hard
@@ -245,7 +251,9 @@ public:
     std::vector<Eigen::Triplet<C>> triplets;
     triplets.reserve(static_cast<size_t>(nu) * 7);
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nu);
-    const bool ldlt = this->Options.Solver == RelaxationSolver::LDLT;
+    // The symmetric (Hermitian) energy: LDLT and CG; only the lower triangle
+    // is stored.
+    const bool ldlt = this->Options.Solver != RelaxationSolver::BiCGSTAB;
     for (int v = 0; v < np; ++v)
     {
       const int row = unknown[v];
@@ -288,7 +296,29 @@ public:
     Eigen::SparseMatrix<C> A(nu, nu);
     A.setFromTriplets(triplets.begin(), triplets.end());
     Eigen::VectorXcd x;
-    if (ldlt)
+    Eigen::VectorXcd guess(nu);
+    for (int v = 0; v < np; ++v)
+    {
+      if (unknown[v] >= 0)
+      {
+        guess[unknown[v]] = value[v];
+      }
+    }
+    if (this->Options.Solver == RelaxationSolver::ConjugateGradient)
+    {
+      Eigen::ConjugateGradient<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
+      solver.setTolerance(this->Options.Tolerance);
+      solver.setMaxIterations(this->Options.MaximumIterations);
+      solver.compute(A);
+      x = solver.solveWithGuess(rhs, guess);
+      this->LastIterations = static_cast<int>(solver.iterations());
+      if (solver.info() != Eigen::Success)
+      {
+        return "conjugate gradients did not converge (" + std::to_string(solver.iterations()) + " iterations, error " +
+          std::to_string(solver.error()) + ")";
+      }
+    }
+    else if (ldlt)
     {
       Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
       solver.compute(A);
@@ -306,14 +336,6 @@ public:
       solver.setTolerance(this->Options.Tolerance);
       solver.setMaxIterations(this->Options.MaximumIterations);
       solver.compute(Ar);
-      Eigen::VectorXcd guess(nu);
-      for (int v = 0; v < np; ++v)
-      {
-        if (unknown[v] >= 0)
-        {
-          guess[unknown[v]] = value[v];
-        }
-      }
       x = solver.solveWithGuess(rhs, guess);
       this->LastIterations = static_cast<int>(solver.iterations());
       if (solver.info() != Eigen::Success)

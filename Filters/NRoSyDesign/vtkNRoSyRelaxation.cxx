@@ -27,7 +27,8 @@ void vtkNRoSyRelaxation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Order: " << this->Order << "\n";
-  os << indent << "Solver: " << (this->Solver == LDLT ? "LDLT" : "BiCGSTAB") << "\n";
+  os << indent << "Solver: " << (this->Solver == LDLT ? "LDLT" : (this->Solver == BICGSTAB ? "BiCGSTAB" : "CG"))
+     << "\n";
   os << indent << "Weights: " << (this->Weights == MEAN_VALUE ? "mean value" : "cotangent") << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "NormalizeOutput: " << this->NormalizeOutput << "\n";
@@ -171,7 +172,8 @@ int vtkNRoSyRelaxation::RequestData(
 
   ts::RelaxationOptions opt;
   opt.N = n;
-  opt.Solver = this->Solver == LDLT ? ts::RelaxationSolver::LDLT : ts::RelaxationSolver::BiCGSTAB;
+  opt.Solver = this->Solver == LDLT ? ts::RelaxationSolver::LDLT
+    : (this->Solver == BICGSTAB ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::ConjugateGradient);
   opt.Weights = this->Weights == MEAN_VALUE ? ts::RelaxationWeights::MeanValue : ts::RelaxationWeights::Cotangent;
   opt.Tolerance = this->Tolerance;
   ts::RoSyRelaxation relax(mesh, frames, opt);

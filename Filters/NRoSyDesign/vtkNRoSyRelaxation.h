@@ -55,7 +55,8 @@ public:
   enum SolverType
   {
     LDLT = 0,
-    BICGSTAB = 1
+    BICGSTAB = 1,
+    CONJUGATE_GRADIENT = 2
   };
   enum WeightType
   {
@@ -70,8 +71,9 @@ public:
   ///@}
 
   ///@{
-  /** Solver: LDLT (default) or BICGSTAB. */
-  vtkSetClampMacro(Solver, int, LDLT, BICGSTAB);
+  /** Solver: LDLT (default, exact), BICGSTAB (eq. 3.15 literally) or
+   *  CONJUGATE_GRADIENT (the LDLT system, iterative, fastest on large meshes). */
+  vtkSetClampMacro(Solver, int, LDLT, CONJUGATE_GRADIENT);
   vtkGetMacro(Solver, int);
   ///@}
 
@@ -82,7 +84,7 @@ public:
   ///@}
 
   ///@{
-  /** Relative residual of BiCGSTAB. Default 1e-10. */
+  /** Relative residual of BiCGSTAB and CG. Default 1e-10. */
   vtkSetClampMacro(Tolerance, double, 1e-16, 1.0);
   vtkGetMacro(Tolerance, double);
   ///@}

@@ -1,7 +1,7 @@
 // Benchmarks of N-RoSy field design (thesis 3.3): relaxation (eq. 3.15-3.16)
-// on the bunny of ../shared/data/meshes midpoint-subdivided to ~2.2e5 and
-// ~8.9e5 vertices (the subdivision levels nearest 1e5 and 1e6 from above /
-// below: 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices), with the LDLT
+// on the bunny of ../shared/data/meshes midpoint-subdivided to 5.6e4, 2.2e5
+// and 8.9e5 vertices (midpoint levels bracketing 1e5 and nearest 1e6:
+// 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices), with the LDLT
 // (default) and BiCGSTAB solvers, and one pair-cancellation edit.
 // Run by hand: TENSORSCOPE_DATA=/path/to/data build/bin/BenchNRoSyDesign
 // (without the data the bunny is replaced by an icosphere of similar size).
@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -90,7 +91,8 @@ void BM_Relaxation(benchmark::State& state)
   Cached& c = Get(static_cast<int>(state.range(0)));
   ts::RelaxationOptions opt;
   opt.N = 4;
-  opt.Solver = state.range(1) ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::LDLT;
+  opt.Solver = state.range(1) == 0 ? ts::RelaxationSolver::LDLT
+    : (state.range(1) == 1 ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::ConjugateGradient);
   opt.Tolerance = 1e-8;
   ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
   const auto cons = SomeConstraints(c.Mesh, 4);
@@ -109,10 +111,14 @@ void BM_Relaxation(benchmark::State& state)
   state.counters["iterations"] = relax.Iterations();
 }
 BENCHMARK(BM_Relaxation)
-  ->ArgNames({ "subdiv", "bicgstab" })
+  ->ArgNames({ "subdiv", "solver" }) // solver 0 LDLT, 1 BiCGSTAB, 2 CG
+  ->Args({ 2, 0 })
+  ->Args({ 2, 2 })
   ->Args({ 3, 0 })
   ->Args({ 3, 1 })
+  ->Args({ 3, 2 })
   ->Args({ 4, 0 })
+  ->Args({ 4, 2 })
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1);
 
@@ -125,11 +131,27 @@ void BM_Cancellation(benchmark::State& state)
   opt.N = 4;
   ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
   const int a = c.Mesh.NumberOfTriangles() / 3;
-  // A triangle a few rings away from a.
+  // A triangle 6 steps away from a (breadth-first over the triangle adjacency).
   int b = a;
-  for (int step = 0; step < 6; ++step)
   {
-    b = c.Mesh.Neighbour[b][step % 3] >= 0 ? c.Mesh.Neighbour[b][step % 3] : b;
+    std::vector<int> depth(c.Mesh.NumberOfTriangles(), -1);
+    std::vector<int> queue{ a };
+    depth[a] = 0;
+    for (size_t i = 0; i < queue.size() && depth[b] < 6; ++i)
+    {
+      for (int o : c.Mesh.Neighbour[queue[i]])
+      {
+        if (o >= 0 && depth[o] < 0)
+        {
+          depth[o] = depth[queue[i]] + 1;
+          queue.push_back(o);
+          if (depth[o] == 6 && depth[b] < 6)
+          {
+            b = o;
+          }
+        }
+      }
+    }
   }
   auto cons = ts::SingularElementConstraints(c.Mesh, c.Frames, a, 1, 4);
   const auto minus = ts::SingularElementConstraints(c.Mesh, c.Frames, b, -1, 4);

@@ -84,7 +84,7 @@ TEST(NRoSyRelaxation, ConstantFieldOnPlaneStaysConstant)
   frames.Build(mesh);
   for (int n : { 1, 2, 4, 6 })
   {
-    for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB })
+    for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB, ts::RelaxationSolver::ConjugateGradient })
     {
       ts::RelaxationOptions opt;
       opt.N = n;
@@ -113,7 +113,7 @@ TEST(NRoSyRelaxation, ConstraintsReproducedExactly)
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> vert(0, mesh.NumberOfPoints() - 1);
   std::uniform_real_distribution<double> ang(-RoSyPi, RoSyPi);
-  for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB })
+  for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB, ts::RelaxationSolver::ConjugateGradient })
   {
     ts::RelaxationOptions opt;
     opt.N = 4;
