@@ -426,8 +426,8 @@ private:
         moved = t;
         continue;
       }
-      problem = "triangle " + std::to_string(t) + " would change its index from " + std::to_string(before[t]) +
-        " to " + std::to_string(after[t]);
+      problem = "triangle " + std::to_string(t) + " would have index " + std::to_string(after[t]) +
+        "/N instead of " + std::to_string(expected) + "/N";
       return false;
     }
     if (target >= 0 && moved < 0)

@@ -122,40 +122,32 @@ BENCHMARK(BM_Relaxation)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1);
 
-// One cancellation edit on the 2.2e5-vertex bunny: a +1 and a -1 element
-// designed close together, cancelled.
+// One cancellation edit on an icosphere of 4.1e4 / 1.6e5 vertices (subdivision
+// 6 / 7): a +1/4 and a -1/4 singular element designed 0.1 apart near the north
+// pole, a direction at the south pole, relaxed; the pair is cancelled. (On
+// the bunny the relaxed fields' pairs sit in clusters of singularities; see
+// README.)
 void BM_Cancellation(benchmark::State& state)
 {
-  Cached& c = Get(3);
+  static std::map<int, std::unique_ptr<Cached>> spheres;
+  auto& cs = spheres[static_cast<int>(state.range(0))];
+  if (!cs)
+  {
+    cs = std::make_unique<Cached>();
+    cs->Mesh = ts::MakeSphere(static_cast<int>(state.range(0)), 1.0);
+    cs->Mesh.Build();
+    cs->Frames.Build(cs->Mesh);
+  }
+  Cached& c = *cs;
   ts::RelaxationOptions opt;
   opt.N = 4;
   ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
-  const int a = c.Mesh.NumberOfTriangles() / 3;
-  // A triangle 6 steps away from a (breadth-first over the triangle adjacency).
-  int b = a;
-  {
-    std::vector<int> depth(c.Mesh.NumberOfTriangles(), -1);
-    std::vector<int> queue{ a };
-    depth[a] = 0;
-    for (size_t i = 0; i < queue.size() && depth[b] < 6; ++i)
-    {
-      for (int o : c.Mesh.Neighbour[queue[i]])
-      {
-        if (o >= 0 && depth[o] < 0)
-        {
-          depth[o] = depth[queue[i]] + 1;
-          queue.push_back(o);
-          if (depth[o] == 6 && depth[b] < 6)
-          {
-            b = o;
-          }
-        }
-      }
-    }
-  }
+  const int a = ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, 1));
+  const int b = ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0.1, 0, 1).normalized());
   auto cons = ts::SingularElementConstraints(c.Mesh, c.Frames, a, 1, 4);
   const auto minus = ts::SingularElementConstraints(c.Mesh, c.Frames, b, -1, 4);
   cons.insert(cons.end(), minus.begin(), minus.end());
+  cons.push_back({ c.Mesh.Triangles[ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, -1))][0], { 1.0, 0.0 }, 0.0 });
   ts::RoSyField designed;
   relax.Solve(cons, designed);
   ts::TopologyEditOptions eopt;
@@ -175,7 +167,7 @@ void BM_Cancellation(benchmark::State& state)
   }
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
 }
-BENCHMARK(BM_Cancellation)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Cancellation)->ArgName("sphere_level")->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace
 
