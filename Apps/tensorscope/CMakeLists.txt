@@ -14,6 +14,7 @@ target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersStreamlines
   TensorScope::FiltersNRoSy
   TensorScope::FiltersNRoSyDesign
+  TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
   VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage
