@@ -77,6 +77,7 @@ vtk_module_scan(
                       TensorScope::FiltersTopology TensorScope::FiltersStreamlines
                       TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
                       TensorScope::FiltersNRoSyLIC TensorScope::FiltersNRoSy
+                      TensorScope::FiltersNRoSyDesign
   PROVIDES_MODULES    TENSORSCOPE_MODULES
   WANT_BY_DEFAULT     ON
   ENABLE_TESTS        OFF

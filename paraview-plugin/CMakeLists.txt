@@ -7,5 +7,7 @@ paraview_add_plugin(TensorScope
                      TensorScope::FiltersStreamlines
                      TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
                      TensorScope::FiltersNRoSyLIC TensorScope::FiltersNRoSy
+                     TensorScope::FiltersNRoSyDesign
   SERVER_MANAGER_XML TensorScopeFilters.xml TensorScopeSources.xml
-                     TensorScopeGlyphs.xml TensorScopeNRoSyLIC.xml TensorScopeNRoSy.xml)
+                     TensorScopeGlyphs.xml TensorScopeNRoSyLIC.xml TensorScopeNRoSy.xml
+                     TensorScopeNRoSyDesign.xml)

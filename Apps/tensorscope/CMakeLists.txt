@@ -6,7 +6,8 @@ add_executable(tensorscope
   tsProgressBar.cxx
   tsPicture.cxx
   tsLicCommand.cxx
-  tsRoSyJob.cxx)
+  tsRoSyJob.cxx
+  tsRoSyDesignJob.cxx)
 target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersCore
   TensorScope::FiltersSources
@@ -15,6 +16,7 @@ target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersGlyphs
   TensorScope::FiltersNRoSyLIC
   TensorScope::FiltersNRoSy
+  TensorScope::FiltersNRoSyDesign
   TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources

@@ -2,6 +2,7 @@
 #include "tsAnalyzeJob.h"
 #include "tsCommandLine.h"
 #include "tsLicCommand.h"
+#include "tsRoSyDesignJob.h"
 #include "tsRoSyJob.h"
 
 #include "vtkSMPTools.h"
@@ -21,6 +22,10 @@ int main(int argc, char* argv[])
   if (argc > 1 && std::string(argv[1]) == "lic")
   {
     return tensorscope::cli::RunLic(argc - 1, argv + 1); // tsLicCommand.h
+  }
+  if (argc > 1 && std::string(argv[1]) == "rosy-design")
+  {
+    return tensorscope::cli::RunRoSyDesign(argc - 1, argv + 1); // N-RoSy design (tsRoSyDesignJob.cxx)
   }
   if (argc > 1 && std::string(argv[1]) == "rosy")
   {

@@ -48,7 +48,8 @@ add_executable(TensorScopeCoreTests
   TestCoreCurves.cxx
   TestCoreGlyphs.cxx
   TestCoreNRoSy.cxx
-  TestCoreNRoSyLIC.cxx)
+  TestCoreNRoSyLIC.cxx
+  TestCoreNRoSyDesign.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})

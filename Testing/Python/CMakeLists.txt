@@ -25,4 +25,6 @@ tensorscope_add_python_test(NAME Python.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS f
 tensorscope_add_python_test(NAME CLI.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS cli)
 tensorscope_add_python_test(NAME Python.NRoSy SCRIPT test_nrosy.py ARGS pipeline)
 tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS image LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSyDesign SCRIPT test_nrosy_design.py ARGS relaxation)
+tensorscope_add_python_test(NAME Python.NRoSyDesignGeometry SCRIPT test_nrosy_design.py ARGS geometry LABELS data)
 tensorscope_add_python_test(NAME CLI.RoSy SCRIPT test_nrosy.py ARGS cli)

@@ -1,0 +1,174 @@
+// Benchmarks of N-RoSy field design (thesis 3.3): relaxation (eq. 3.15-3.16)
+// on the bunny of ../shared/data/meshes midpoint-subdivided to 5.6e4, 2.2e5
+// and 8.9e5 vertices (midpoint levels bracketing 1e5 and nearest 1e6:
+// 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices), with the LDLT
+// (default) and BiCGSTAB solvers, and one pair-cancellation edit.
+// Run by hand: TENSORSCOPE_DATA=/path/to/data build/bin/BenchNRoSyDesign
+// (without the data the bunny is replaced by an icosphere of similar size).
+#include "tsNRoSyRelaxation.h"
+#include "tsNRoSySingularities.h"
+#include "tsNRoSyTopologyEdit.h"
+#include "tsProceduralMeshes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+ts::TriangleMesh Bunny(int levels)
+{
+  ts::TriangleMesh m;
+  const char* data = std::getenv("TENSORSCOPE_DATA");
+  std::ifstream in(std::string(data ? data : "") + "/meshes/bunny.off");
+  std::string head;
+  int nv = 0, nf = 0, ne = 0;
+  if (data && in >> head >> nv >> nf >> ne)
+  {
+    for (int i = 0; i < nv; ++i)
+    {
+      double x, y, z;
+      in >> x >> y >> z;
+      m.Points.emplace_back(x, y, z);
+    }
+    for (int i = 0; i < nf; ++i)
+    {
+      int k, a, b, c;
+      in >> k >> a >> b >> c;
+      m.Triangles.push_back({ a, b, c });
+    }
+  }
+  else
+  {
+    m = ts::MakeSphere(4, 1.0);
+  }
+  for (int l = 0; l < levels; ++l)
+  {
+    ts::SubdivideMidpoint(m);
+  }
+  m.Build();
+  return m;
+}
+
+struct Cached
+{
+  ts::TriangleMesh Mesh;
+  ts::RoSyConnection Frames;
+};
+
+Cached& Get(int levels)
+{
+  static std::map<int, std::unique_ptr<Cached>> cache;
+  auto& c = cache[levels];
+  if (!c)
+  {
+    c = std::make_unique<Cached>();
+    c->Mesh = Bunny(levels);
+    c->Frames.Build(c->Mesh);
+  }
+  return *c;
+}
+
+std::vector<ts::RelaxationConstraint> SomeConstraints(const ts::TriangleMesh& m, int n)
+{
+  std::vector<ts::RelaxationConstraint> cons;
+  for (int i = 0; i < 10; ++i)
+  {
+    cons.push_back({ static_cast<int>((static_cast<long>(i) * 7919 * 104729) % m.NumberOfPoints()),
+      std::polar(1.0, n * 0.37 * i), 0.0 });
+  }
+  return cons;
+}
+
+void BM_Relaxation(benchmark::State& state)
+{
+  Cached& c = Get(static_cast<int>(state.range(0)));
+  ts::RelaxationOptions opt;
+  opt.N = 4;
+  opt.Solver = state.range(1) == 0 ? ts::RelaxationSolver::LDLT
+    : (state.range(1) == 1 ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::ConjugateGradient);
+  opt.Tolerance = 1e-8;
+  ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+  const auto cons = SomeConstraints(c.Mesh, 4);
+  ts::RoSyField field;
+  for (auto _ : state)
+  {
+    const std::string err = relax.Solve(cons, field);
+    if (!err.empty())
+    {
+      state.SkipWithError(err.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(field.W.data());
+  }
+  state.counters["vertices"] = c.Mesh.NumberOfPoints();
+  state.counters["iterations"] = relax.Iterations();
+}
+BENCHMARK(BM_Relaxation)
+  ->ArgNames({ "subdiv", "solver" }) // solver 0 LDLT, 1 BiCGSTAB, 2 CG
+  ->Args({ 2, 0 })
+  ->Args({ 2, 2 })
+  ->Args({ 3, 0 })
+  ->Args({ 3, 1 })
+  ->Args({ 3, 2 })
+  ->Args({ 4, 0 })
+  ->Args({ 4, 2 })
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1);
+
+// One cancellation edit on an icosphere of 4.1e4 / 1.6e5 vertices (subdivision
+// 6 / 7): a +1/4 and a -1/4 singular element designed 0.1 apart near the north
+// pole, a direction at the south pole, relaxed; the pair is cancelled. (On
+// the bunny the relaxed fields' pairs sit in clusters of singularities; see
+// README.)
+void BM_Cancellation(benchmark::State& state)
+{
+  static std::map<int, std::unique_ptr<Cached>> spheres;
+  auto& cs = spheres[static_cast<int>(state.range(0))];
+  if (!cs)
+  {
+    cs = std::make_unique<Cached>();
+    cs->Mesh = ts::MakeSphere(static_cast<int>(state.range(0)), 1.0);
+    cs->Mesh.Build();
+    cs->Frames.Build(cs->Mesh);
+  }
+  Cached& c = *cs;
+  ts::RelaxationOptions opt;
+  opt.N = 4;
+  ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+  const int a = ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, 1));
+  const int b = ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0.1, 0, 1).normalized());
+  auto cons = ts::SingularElementConstraints(c.Mesh, c.Frames, a, 1, 4);
+  const auto minus = ts::SingularElementConstraints(c.Mesh, c.Frames, b, -1, 4);
+  cons.insert(cons.end(), minus.begin(), minus.end());
+  cons.push_back({ c.Mesh.Triangles[ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, -1))][0], { 1.0, 0.0 }, 0.0 });
+  ts::RoSyField designed;
+  relax.Solve(cons, designed);
+  ts::TopologyEditOptions eopt;
+  ts::RoSyTopologyEditor editor(c.Mesh, c.Frames, eopt);
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    ts::RoSyField field = designed;
+    state.ResumeTiming();
+    const auto res = editor.CancelPair(field, a, b);
+    if (!res.Success)
+    {
+      state.SkipWithError(res.Message.c_str());
+      break;
+    }
+    state.counters["region_triangles"] = res.RegionTriangles;
+  }
+  state.counters["vertices"] = c.Mesh.NumberOfPoints();
+}
+BENCHMARK(BM_Cancellation)->ArgName("sphere_level")->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+} // namespace
+
+BENCHMARK_MAIN();
