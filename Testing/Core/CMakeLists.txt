@@ -53,14 +53,22 @@ add_executable(TensorScopeCoreTests
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})
+# Real meshes for the tests that use them (they skip when the folder is
+# absent); TENSORSCOPE_DATA in the environment overrides it.
+if (NOT DEFINED TENSORSCOPE_SHARED_DATA)
+  set(TENSORSCOPE_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
+endif ()
+target_compile_definitions(TensorScopeCoreTests PRIVATE
+  TENSORSCOPE_SHARED_DATA_DIR="${TENSORSCOPE_SHARED_DATA}")
 
 set(_core_test_properties LABELS "core" TIMEOUT 600)
 if (DEFINED TENSORSCOPE_CORE_TEST_SCALE)
   list(APPEND _core_test_properties
     ENVIRONMENT "TENSORSCOPE_CORE_TEST_SCALE=${TENSORSCOPE_CORE_TEST_SCALE}")
 endif ()
-# The tests read no data files, so TENSORSCOPE_TEST_ENVIRONMENT is not needed
-# (and a list-valued ENVIRONMENT does not survive gtest_discover_tests).
+# The data folder is compiled in (above), so TENSORSCOPE_TEST_ENVIRONMENT is
+# not needed (and a list-valued ENVIRONMENT does not survive
+# gtest_discover_tests).
 gtest_discover_tests(TensorScopeCoreTests
   TEST_PREFIX "Core."
   DISCOVERY_TIMEOUT 120

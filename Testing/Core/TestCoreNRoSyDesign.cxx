@@ -571,8 +571,10 @@ struct GeometryCase
 
 TEST(GeometryAwareNRoSy, SharedMeshes)
 {
-  const char* data = std::getenv("TENSORSCOPE_DATA");
-  if (!data || !std::ifstream(std::string(data) + "/meshes/bumpy.off"))
+  const char* env = std::getenv("TENSORSCOPE_DATA");
+  const std::string dataDir = env ? env : TENSORSCOPE_SHARED_DATA_DIR;
+  const char* data = dataDir.c_str();
+  if (!std::ifstream(dataDir + "/meshes/bumpy.off"))
   {
     GTEST_SKIP() << "TENSORSCOPE_DATA/meshes not available";
   }
