@@ -144,6 +144,39 @@ inline std::vector<AssembledCurve> AssembleCurves(
 }
 
 /**
+ * The points where exactly one open curve of @p curves ends (an end, not a
+ * junction where several meet), ascending.
+ */
+inline std::vector<std::int64_t> SingleEnds(const std::vector<AssembledCurve>& curves)
+{
+  std::vector<std::int64_t> all;
+  for (const AssembledCurve& c : curves)
+  {
+    if (!c.Closed && c.Points.size() >= 2)
+    {
+      all.push_back(c.Points.front());
+      all.push_back(c.Points.back());
+    }
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<std::int64_t> single;
+  for (std::size_t i = 0; i < all.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < all.size() && all[j] == all[i])
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      single.push_back(all[i]);
+    }
+    i = j;
+  }
+  return single;
+}
+
+/**
  * Segments joining ends of the open @p curves across gaps. An end qualifies
  * when @p endInside(id) (it lies inside the searched domain, not on its
  * boundary) and no other curve ends there (not a junction). Two qualifying
@@ -170,19 +203,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
     double X;
   };
   std::vector<End> ends;
-  std::vector<std::int64_t> all;
-  for (const AssembledCurve& c : curves)
-  {
-    if (!c.Closed && c.Points.size() >= 2)
-    {
-      all.push_back(c.Points.front());
-      all.push_back(c.Points.back());
-    }
-  }
-  std::sort(all.begin(), all.end());
-  auto endsAt = [&](std::int64_t id) {
-    return std::upper_bound(all.begin(), all.end(), id) - std::lower_bound(all.begin(), all.end(), id);
-  };
+  const std::vector<std::int64_t> single = SingleEnds(curves);
   std::vector<double> lengths(curves.size(), 0.0);
   for (std::size_t k = 0; k < curves.size(); ++k)
   {
@@ -197,7 +218,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
     }
     for (std::int64_t id : { c.Points.front(), c.Points.back() })
     {
-      if (endInside(id) && endsAt(id) == 1)
+      if (endInside(id) && std::binary_search(single.begin(), single.end(), id))
       {
         ends.push_back({ id, k, position(id)[0] });
       }

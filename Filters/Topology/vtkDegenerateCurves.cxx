@@ -768,27 +768,9 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   };
   // Ends still inside the domain after joining (not junctions).
   std::vector<unsigned char> dangling(pointCount, 0);
+  for (std::int64_t id : tensorscope::SingleEnds(curves))
   {
-    std::vector<std::int64_t> ends;
-    for (const auto& c : curves)
-    {
-      if (!c.Closed && c.Points.size() >= 2)
-      {
-        ends.push_back(c.Points.front());
-        ends.push_back(c.Points.back());
-      }
-    }
-    std::sort(ends.begin(), ends.end());
-    for (std::size_t i = 0; i < ends.size();)
-    {
-      std::size_t j = i + 1;
-      while (j < ends.size() && ends[j] == ends[i])
-      {
-        ++j;
-      }
-      dangling[ends[i]] = (j - i == 1 && interior[ends[i]]) ? 1 : 0;
-      i = j;
-    }
+    dangling[id] = interior[id];
   }
   long long danglingEnds = 0, fragments = 0;
 
