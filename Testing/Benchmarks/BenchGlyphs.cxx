@@ -24,37 +24,11 @@
 #include <random>
 #include <utility>
 
+#include "tsBenchmarkTensors.h"
+
 namespace
 {
-/// n random symmetric tensors (Gaussian components) at random points in a box.
-vtkPolyData* Tensors(vtkIdType n)
-{
-  static std::map<vtkIdType, vtkSmartPointer<vtkPolyData>> cache;
-  auto& pd = cache[n];
-  if (!pd)
-  {
-    std::mt19937_64 rng(42);
-    std::normal_distribution<double> g(0.0, 1.0);
-    std::uniform_real_distribution<double> u(0.0, 100.0);
-    pd = vtkSmartPointer<vtkPolyData>::New();
-    vtkNew<vtkPoints> points;
-    points->SetNumberOfPoints(n);
-    vtkNew<vtkDoubleArray> t;
-    t->SetName("Tensor");
-    t->SetNumberOfComponents(9);
-    t->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      points->SetPoint(i, u(rng), u(rng), u(rng));
-      const double a = g(rng), b = g(rng), c = g(rng), d = g(rng), e = g(rng), f = g(rng);
-      const double m[9] = { a, d, f, d, b, e, f, e, c };
-      t->SetTuple(i, m);
-    }
-    pd->SetPoints(points);
-    pd->GetPointData()->SetTensors(t);
-  }
-  return pd;
-}
+using tsbench::RandomTensorPoints;
 
 /// Seconds and output KiB of the last run of each method, per (n, resolution).
 std::map<std::pair<vtkIdType, int>, std::pair<double, double>> Ours, Theirs;
@@ -77,7 +51,7 @@ void TracelessGlyphs(benchmark::State& state)
   const vtkIdType n = state.range(0);
   const int res = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
-  vtkPolyData* input = Tensors(n);
+  vtkPolyData* input = RandomTensorPoints(n);
   vtkSMPTools::Initialize(threads);
   double seconds = 0.0, kib = 0.0, points = 0.0;
   for (auto _ : state)
@@ -109,7 +83,7 @@ void VTKTensorGlyph(benchmark::State& state)
 {
   const vtkIdType n = state.range(0);
   const int res = static_cast<int>(state.range(1));
-  vtkPolyData* input = Tensors(n);
+  vtkPolyData* input = RandomTensorPoints(n);
   double seconds = 0.0, kib = 0.0, points = 0.0;
   for (auto _ : state)
   {
