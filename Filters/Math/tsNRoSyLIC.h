@@ -236,6 +236,27 @@ inline bool Inside(float x, float y, int width, int height)
 {
   return x >= 0.0f && y >= 0.0f && x < width - 1 && y < height - 1;
 }
+
+/// One midpoint (RK2) step of signed length @p hh pixels along @p field
+/// from (px, py); false (position unspecified) when the field is undefined
+/// or the step leaves the image.
+template <typename Field>
+inline bool MidpointStep(Field& field, float& px, float& py, float hh, int width, int height)
+{
+  float ax = 0.0f, ay = 0.0f, bx = 0.0f, by = 0.0f;
+  if (!Inside(px, py, width, height) || !field(px, py, ax, ay))
+  {
+    return false;
+  }
+  const float mx = px + 0.5f * hh * ax, my = py + 0.5f * hh * ay;
+  if (!Inside(mx, my, width, height) || !field(mx, my, bx, by))
+  {
+    return false;
+  }
+  px += hh * bx;
+  py += hh * by;
+  return px >= 0.0f && py >= 0.0f && px <= width - 1 && py <= height - 1;
+}
 } // namespace detail
 
 /// Box-kernel LIC of the unit vector field @p v (interleaved, e.g. from
@@ -270,24 +291,8 @@ inline void VectorLICRows(const float* v, int width, int height, float c, float 
       {
         float px = static_cast<float>(x), py = static_cast<float>(y);
         const float hh = dir * h;
-        for (int k = 0; k < steps; ++k)
+        for (int k = 0; k < steps && detail::MidpointStep(field, px, py, hh, width, height); ++k)
         {
-          float ax = 0.0f, ay = 0.0f, bx = 0.0f, by = 0.0f;
-          if (!detail::Inside(px, py, width, height) || !field(px, py, ax, ay))
-          {
-            break;
-          }
-          const float mx = px + 0.5f * hh * ax, my = py + 0.5f * hh * ay;
-          if (!detail::Inside(mx, my, width, height) || !field(mx, my, bx, by))
-          {
-            break;
-          }
-          px += hh * bx;
-          py += hh * by;
-          if (!(px >= 0.0f && py >= 0.0f && px <= width - 1 && py <= height - 1))
-          {
-            break;
-          }
           sum += noise.At(px, py);
           ++count;
         }
@@ -339,24 +344,8 @@ inline void VectorFastLICTiles(const float* v, int width, int height, float c, f
     float px = static_cast<float>(x), py = static_cast<float>(y);
     const float hh = dir * h;
     int count = 0;
-    for (; count < half; ++count)
+    for (; count < half && detail::MidpointStep(field, px, py, hh, width, height); ++count)
     {
-      float ax = 0.0f, ay = 0.0f, qx = 0.0f, qy = 0.0f;
-      if (!detail::Inside(px, py, width, height) || !field(px, py, ax, ay))
-      {
-        break;
-      }
-      const float mx = px + 0.5f * hh * ax, my = py + 0.5f * hh * ay;
-      if (!detail::Inside(mx, my, width, height) || !field(mx, my, qx, qy))
-      {
-        break;
-      }
-      px += hh * qx;
-      py += hh * qy;
-      if (!(px >= 0.0f && py >= 0.0f && px <= width - 1 && py <= height - 1))
-      {
-        break;
-      }
       ox[count] = px;
       oy[count] = py;
       ov[count] = noise.At(px, py);
