@@ -161,7 +161,7 @@ int RunLic(int argc, char* argv[])
   }
 
   vtkSmartPointer<vtkDataObject> data;
-  std::vector<ts::PixelSingularity> singularities;
+  std::vector<tensorscope::PixelSingularity> singularities;
   if (input.empty())
   {
     const int n = order != 0 ? order : 4;
@@ -170,8 +170,8 @@ int RunLic(int argc, char* argv[])
       std::cerr << "tensorscope lic: the order N must be positive (got " << n << ")\n";
       return 2;
     }
-    const std::vector<ts::RoSyDesignElement> design = ts::Figure41Design();
-    const ts::RoSyImage f = ts::SampleBasisField(design, n, size);
+    const std::vector<tensorscope::RoSyDesignElement> design = tensorscope::Figure41Design();
+    const tensorscope::RoSyImage f = tensorscope::SampleBasisField(design, n, size);
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->SetDimensions(size, size, 1);
     image->SetOrigin(-1.0, -1.0, 0.0);
@@ -182,7 +182,7 @@ int RunLic(int argc, char* argv[])
     v->SetNumberOfTuples(static_cast<vtkIdType>(f.W.size()));
     for (size_t i = 0; i < f.W.size(); ++i)
     {
-      const Eigen::Vector2d m = ts::MemberOf(std::complex<double>(f.W[i].real(), f.W[i].imag()), n, 0);
+      const Eigen::Vector2d m = tensorscope::MemberOf(std::complex<double>(f.W[i].real(), f.W[i].imag()), n, 0);
       v->SetTuple3(static_cast<vtkIdType>(i), m.x(), m.y(), 0.0);
     }
     image->GetPointData()->SetVectors(v);
@@ -190,7 +190,7 @@ int RunLic(int argc, char* argv[])
     order = n;
     if (overlay)
     {
-      singularities = ts::BasisFieldSingularities(design, n, size);
+      singularities = tensorscope::BasisFieldSingularities(design, n, size);
     }
   }
   else
@@ -238,7 +238,7 @@ int RunLic(int argc, char* argv[])
   int dims[3];
   out->GetDimensions(dims);
   const std::vector<float> lic01(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfTuples());
-  const std::vector<uint8_t> rgb = ts::LICPicture(lic01, dims[0], dims[1], singularities, std::max(3.0, size / 64.0));
+  const std::vector<uint8_t> rgb = tensorscope::LICPicture(lic01, dims[0], dims[1], singularities, std::max(3.0, size / 64.0));
   vtkNew<vtkImageData> picture;
   picture->SetDimensions(dims[0], dims[1], 1);
   picture->AllocateScalars(VTK_UNSIGNED_CHAR, 3);

@@ -40,7 +40,7 @@
 #include <complex>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// Classification of Fig. 3.9 (values stored in the VTK arrays).
@@ -228,6 +228,6 @@ inline std::complex<double> PrincipalRepresentation(const CurvatureAtVertex& c, 
   return std::polar(r, n * c.Theta);
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

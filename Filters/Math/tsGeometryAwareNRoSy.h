@@ -67,7 +67,7 @@
 #include <string>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 struct GeometryAwareOptions
@@ -660,6 +660,6 @@ inline GeometryAwareResult GeometryAwareField(
   return res;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

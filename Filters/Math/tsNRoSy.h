@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 constexpr double RoSyPi = 3.14159265358979323846;
@@ -202,6 +202,6 @@ inline std::complex<double> Interpolate(const std::array<std::complex<double>, 3
   return l[0] * w[0] + l[1] * w[1] + l[2] * w[2];
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

@@ -15,7 +15,7 @@
 #include <complex>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// A design element of eq. 3.14.
@@ -118,6 +118,6 @@ inline Eigen::Vector3d SpatialDesignVector(const std::vector<SpatialDesignElemen
   return v;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

@@ -56,7 +56,7 @@
 #include <thread>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// A planar N-RoSy field on a regular grid: representation vectors, row-major.
@@ -725,6 +725,6 @@ inline std::vector<float> StructureCoherence(const std::vector<float>& img, int 
   return out;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

@@ -22,7 +22,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// A singularity in pixel coordinates.
@@ -150,6 +150,6 @@ inline std::vector<uint8_t> LICPicture(const std::vector<float>& lic, int width,
   return rgb;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

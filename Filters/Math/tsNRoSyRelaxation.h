@@ -51,7 +51,7 @@
 #include <string>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// Edge weights of the Laplacian.
@@ -473,6 +473,6 @@ inline std::string CheckDesignMesh(const TriangleMesh& mesh, bool requireClosed)
   return {};
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

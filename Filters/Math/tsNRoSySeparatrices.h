@@ -28,7 +28,7 @@
 #include <complex>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 struct RoSySeparatrixDirection
@@ -200,6 +200,6 @@ inline std::vector<RoSySeparatrix> TraceSeparatrices(const TriangleMesh& mesh, c
   return out;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

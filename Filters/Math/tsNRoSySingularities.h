@@ -30,7 +30,7 @@
 #include <complex>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// A singular triangle.
@@ -168,6 +168,6 @@ std::vector<RoSySingularity> FindSingularities(const TriangleMesh& mesh, const R
   return out;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

@@ -22,7 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 struct RoSyStreamlineOptions
@@ -349,6 +349,6 @@ inline std::vector<RoSyFamilyLine> EvenlySpacedStreamlines(
   return lines;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

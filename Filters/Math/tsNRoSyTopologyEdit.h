@@ -46,7 +46,7 @@
 #include <string>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 struct TopologyEditOptions
@@ -449,6 +449,6 @@ private:
   std::vector<std::vector<int>> VertexTriangles;
 };
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

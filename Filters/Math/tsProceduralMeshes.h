@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// Square [-size/2, size/2]^2 in the z = 0 plane, @p n x @p n quads split
@@ -465,6 +465,6 @@ inline TriangleMesh MakeSphere(int levels, double radius)
   return m;
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

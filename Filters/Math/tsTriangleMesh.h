@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-namespace ts
+namespace tensorscope
 {
 
 /// Runs f(begin, end) once: the default "parallel for" of the core.
@@ -316,6 +316,6 @@ inline void SubdivideMidpoint(TriangleMesh& mesh, bool projectToSphere = false, 
   mesh.Triangles.swap(tris);
 }
 
-} // namespace ts
+} // namespace tensorscope
 
 #endif

@@ -31,12 +31,12 @@ void SMPFor::operator()(int begin, int end, const std::function<void(int, int)>&
   vtkSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });
 }
 
-std::vector<ts::RoSySingularity> FindSingularitiesParallel(const NRoSyInput& in)
+std::vector<tensorscope::RoSySingularity> FindSingularitiesParallel(const NRoSyInput& in)
 {
-  return ts::FindSingularities(in.Mesh, in.Frames, in.Field, nullptr, SMPFor());
+  return tensorscope::FindSingularities(in.Mesh, in.Frames, in.Field, nullptr, SMPFor());
 }
 
-std::string MeshFromPolyData(vtkPolyData* input, ts::TriangleMesh& mesh)
+std::string MeshFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh)
 {
   if (!input || input->GetNumberOfPoints() == 0)
   {

@@ -1,7 +1,7 @@
 /**
  * @file tsNRoSyInput.h
  * @brief The shared input side of the N-RoSy filters: a vtkPolyData
- * triangle surface to a ts::TriangleMesh (with its checks), the field (a
+ * triangle surface to a tensorscope::TriangleMesh (with its checks), the field (a
  * 3-component point array of member vectors) to representation vectors, the
  * order N (property or field data "RoSyOrder"), and a reader for the mesh
  * formats of the test data (.off, .obj, .vtp, .vtk).
@@ -39,9 +39,9 @@ struct TENSORSCOPEFILTERSNROSY_EXPORT SMPFor
 /// A checked N-RoSy input.
 struct NRoSyInput
 {
-  ts::TriangleMesh Mesh;
-  ts::RoSyConnection Frames;
-  ts::RoSyField Field;
+  tensorscope::TriangleMesh Mesh;
+  tensorscope::RoSyConnection Frames;
+  tensorscope::RoSyField Field;
   int ZeroVectors = 0;
   std::string ArrayName;
   /// The surface Mesh and Frames were built from (PrepareNRoSyInput reuses
@@ -53,10 +53,10 @@ struct NRoSyInput
   bool MeshReady = false;
 };
 
-/// The triangles of @p input as a ts::TriangleMesh (built). Errors: no
+/// The triangles of @p input as a tensorscope::TriangleMesh (built). Errors: no
 /// points, cells other than triangles (vertices and lines are not allowed
 /// either), non-manifold edges, inconsistent orientation, degenerate triangles.
-TENSORSCOPEFILTERSNROSY_EXPORT std::string MeshFromPolyData(vtkPolyData* input, ts::TriangleMesh& mesh);
+TENSORSCOPEFILTERSNROSY_EXPORT std::string MeshFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh);
 
 /// The order N: @p order when > 0; 0 means field data "RoSyOrder" of
 /// @p input; error when neither gives N >= 1.
@@ -81,7 +81,7 @@ TENSORSCOPEFILTERSNROSY_EXPORT vtkSmartPointer<vtkPolyData> ReadSurfaceMesh(
 
 /// The singular triangles of @p in (vtkSMPTools over edges, triangles and
 /// singularities; in triangle order for any thread count).
-TENSORSCOPEFILTERSNROSY_EXPORT std::vector<ts::RoSySingularity> FindSingularitiesParallel(const NRoSyInput& in);
+TENSORSCOPEFILTERSNROSY_EXPORT std::vector<tensorscope::RoSySingularity> FindSingularitiesParallel(const NRoSyInput& in);
 
 /// Adds field data "RoSyOrder" = @p n to @p output.
 TENSORSCOPEFILTERSNROSY_EXPORT void SetRoSyOrder(vtkDataObject* output, int n);

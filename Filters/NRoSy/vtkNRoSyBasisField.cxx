@@ -90,7 +90,7 @@ int vtkNRoSyBasisField::RequestData(
     }
   }
   vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
-  ts::TriangleMesh mesh;
+  tensorscope::TriangleMesh mesh;
   vtkDataArray* source = nullptr;
   std::string name;
   if (problem.empty() && this->Mode == PROJECT)
@@ -133,10 +133,10 @@ int vtkNRoSyBasisField::RequestData(
   field->SetNumberOfTuples(np);
   if (this->Mode == DESIGN)
   {
-    std::vector<ts::RoSyDesignElement> el;
+    std::vector<tensorscope::RoSyDesignElement> el;
     for (size_t i = 0; i + 4 < this->Elements.size(); i += 5)
     {
-      ts::RoSyDesignElement e;
+      tensorscope::RoSyDesignElement e;
       e.Center = Eigen::Vector2d(this->Elements[i], this->Elements[i + 1]);
       e.Order = static_cast<int>(this->Elements[i + 2]);
       e.Phase = this->Elements[i + 3];
@@ -147,14 +147,14 @@ int vtkNRoSyBasisField::RequestData(
     {
       double p[3];
       input->GetPoint(i, p);
-      const std::complex<double> w = ts::BasisFieldRepresentation(el, n, Eigen::Vector2d(p[0], p[1]));
-      const Eigen::Vector2d m = ts::MemberOf(w, n, 0);
+      const std::complex<double> w = tensorscope::BasisFieldRepresentation(el, n, Eigen::Vector2d(p[0], p[1]));
+      const Eigen::Vector2d m = tensorscope::MemberOf(w, n, 0);
       field->SetTuple3(i, m.x(), m.y(), 0.0);
     }
   }
   else
   {
-    ts::RoSyConnection frames;
+    tensorscope::RoSyConnection frames;
     frames.Build(mesh);
     const int nc = source->GetNumberOfComponents();
     for (vtkIdType i = 0; i < np; ++i)
@@ -165,7 +165,7 @@ int vtkNRoSyBasisField::RequestData(
       const int vi = static_cast<int>(i);
       if (nc == 3)
       {
-        w = ts::ProjectVector(frames, vi, Eigen::Vector3d(v[0], v[1], v[2]), n);
+        w = tensorscope::ProjectVector(frames, vi, Eigen::Vector3d(v[0], v[1], v[2]), n);
       }
       else
       {
@@ -174,9 +174,9 @@ int vtkNRoSyBasisField::RequestData(
           T << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
         else // XX, YY, ZZ, XY, YZ, XZ
           T << v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2];
-        w = ts::ProjectTensor(frames, vi, T, n);
+        w = tensorscope::ProjectTensor(frames, vi, T, n);
       }
-      const Eigen::Vector3d m = frames.FromFrame(vi, ts::MemberOf(w, n, 0));
+      const Eigen::Vector3d m = frames.FromFrame(vi, tensorscope::MemberOf(w, n, 0));
       field->SetTuple3(i, m.x(), m.y(), m.z());
     }
   }

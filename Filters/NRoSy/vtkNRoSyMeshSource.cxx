@@ -61,31 +61,31 @@ int vtkNRoSyMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   const int r = this->Resolution;
-  ts::TriangleMesh mesh;
-  ts::Polyhedron poly;
+  tensorscope::TriangleMesh mesh;
+  tensorscope::Polyhedron poly;
   bool platonic = false;
   switch (this->MeshType)
   {
     case PLANE:
-      mesh = ts::MakePlane(r > 0 ? r : 16);
+      mesh = tensorscope::MakePlane(r > 0 ? r : 16);
       break;
     case DISK:
-      mesh = ts::MakeDisk(std::max(1, r));
+      mesh = tensorscope::MakeDisk(std::max(1, r));
       break;
     case SPHERE:
-      mesh = ts::MakeSphere(r);
+      mesh = tensorscope::MakeSphere(r);
       break;
     case TORUS:
-      mesh = ts::MakeTorus(4 * std::max(2, r), 2 * std::max(2, r));
+      mesh = tensorscope::MakeTorus(4 * std::max(2, r), 2 * std::max(2, r));
       break;
     case GENUS2:
-      mesh = ts::MakeGenus2(std::max(1, r));
+      mesh = tensorscope::MakeGenus2(std::max(1, r));
       break;
     case TWO_CUBES:
-      mesh = ts::MakeTwoCubes(std::max(1, r));
+      mesh = tensorscope::MakeTwoCubes(std::max(1, r));
       break;
     default:
-      poly = ts::MakePlatonic(static_cast<ts::PlatonicSolid>(this->MeshType - TETRAHEDRON), r);
+      poly = tensorscope::MakePlatonic(static_cast<tensorscope::PlatonicSolid>(this->MeshType - TETRAHEDRON), r);
       mesh = poly.Mesh;
       platonic = true;
       break;
@@ -112,7 +112,7 @@ int vtkNRoSyMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
   if (platonic)
   {
     poly.Mesh = mesh;
-    const std::vector<Eigen::Vector3d> f = ts::NaturalField(poly);
+    const std::vector<Eigen::Vector3d> f = tensorscope::NaturalField(poly);
     vtkNew<vtkDoubleArray> field;
     field->SetName("NaturalField");
     field->SetNumberOfComponents(3);
@@ -121,7 +121,7 @@ int vtkNRoSyMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
       field->SetTuple(i, f[i].data());
     output->GetPointData()->AddArray(field);
     output->GetPointData()->SetActiveVectors("NaturalField");
-    tensorscope::SetRoSyOrder(output, ts::NaturalOrder(static_cast<ts::PlatonicSolid>(this->MeshType - TETRAHEDRON)));
+    tensorscope::SetRoSyOrder(output, tensorscope::NaturalOrder(static_cast<tensorscope::PlatonicSolid>(this->MeshType - TETRAHEDRON)));
   }
   vtkNew<vtkIntArray> chi;
   chi->SetName("EulerCharacteristic");

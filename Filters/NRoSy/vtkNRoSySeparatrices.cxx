@@ -61,17 +61,17 @@ int vtkNRoSySeparatrices::RequestData(
     vtkErrorMacro("N-RoSy separatrices: " << problem << ".");
     return 0;
   }
-  const std::vector<ts::RoSySingularity> sing = tensorscope::FindSingularitiesParallel(in);
+  const std::vector<tensorscope::RoSySingularity> sing = tensorscope::FindSingularitiesParallel(in);
   const double h = in.Mesh.MeanEdgeLength();
-  ts::RoSyStreamlineOptions o;
+  tensorscope::RoSyStreamlineOptions o;
   o.StepLength = this->StepLength * h;
   o.MaximumSteps = this->MaximumNumberOfSteps;
   o.MaximumLength = this->MaximumLength * input->GetLength();
   // Per singularity, in parallel; concatenated in singularity order.
-  std::vector<std::vector<ts::RoSySeparatrix>> per(sing.size());
+  std::vector<std::vector<tensorscope::RoSySeparatrix>> per(sing.size());
   vtkSMPTools::For(0, static_cast<vtkIdType>(sing.size()), 1, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
-      per[i] = ts::TraceSeparatrices(in.Mesh, in.Frames, in.Field, sing, this->SeedOffset * h, o,
+      per[i] = tensorscope::TraceSeparatrices(in.Mesh, in.Frames, in.Field, sing, this->SeedOffset * h, o,
         static_cast<int>(i), static_cast<int>(i + 1));
   });
 
@@ -90,7 +90,7 @@ int vtkNRoSySeparatrices::RequestData(
   length->SetName("Length");
   for (size_t i = 0; i < per.size(); ++i)
   {
-    for (const ts::RoSySeparatrix& s : per[i])
+    for (const tensorscope::RoSySeparatrix& s : per[i])
     {
       if (s.Incoming && !this->IncludeIncoming)
         continue;

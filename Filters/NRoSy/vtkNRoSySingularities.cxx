@@ -76,7 +76,7 @@ int vtkNRoSySingularities::RequestData(
     vtkWarningMacro("N-RoSy singularities: " << in.ZeroVectors
                                              << " vertices have zero-length vectors; their angle counts as 0.");
   }
-  const std::vector<ts::RoSySingularity> sing = tensorscope::FindSingularitiesParallel(in);
+  const std::vector<tensorscope::RoSySingularity> sing = tensorscope::FindSingularitiesParallel(in);
   this->UpdateProgress(0.9);
 
   const int n = in.Field.N;
@@ -97,7 +97,7 @@ int vtkNRoSySingularities::RequestData(
   jac->SetName("Jacobian");
   jac->SetNumberOfComponents(4);
   int sum = 0;
-  for (const ts::RoSySingularity& s : sing)
+  for (const tensorscope::RoSySingularity& s : sing)
   {
     const vtkIdType id = points->InsertNextPoint(s.Position.data());
     verts->InsertNextCell(1, &id);
@@ -138,7 +138,7 @@ int vtkNRoSySingularities::RequestData(
   // sum is always N times it.
   int holonomy = 0;
   for (int t = 0; t < in.Mesh.NumberOfTriangles(); ++t)
-    holonomy += ts::TriangleHolonomyTurns(in.Mesh, in.Frames, t);
+    holonomy += tensorscope::TriangleHolonomyTurns(in.Mesh, in.Frames, t);
   if (in.Mesh.IsClosed() && -holonomy != in.Mesh.EulerCharacteristic())
   {
     vtkWarningMacro("N-RoSy singularities: the discrete transport of this mesh has total curvature 2 pi x "

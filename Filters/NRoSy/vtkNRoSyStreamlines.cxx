@@ -80,7 +80,7 @@ int vtkNRoSyStreamlines::RequestData(
   }
   const double h = in.Mesh.MeanEdgeLength();
   const double diagonal = input->GetLength();
-  ts::RoSyStreamlineOptions o;
+  tensorscope::RoSyStreamlineOptions o;
   o.StepLength = this->StepLength * h;
   o.MaximumSteps = this->MaximumNumberOfSteps;
   o.MaximumLength = this->MaximumLength * diagonal;
@@ -104,11 +104,11 @@ int vtkNRoSyStreamlines::RequestData(
   };
   if (even)
   {
-    ts::RoSyEvenlySpacedOptions eo;
+    tensorscope::RoSyEvenlySpacedOptions eo;
     eo.Separation = this->SeparationDistance * diagonal;
     eo.TestRatio = this->TestDistanceRatio;
     eo.Line = o;
-    for (const auto& l : ts::EvenlySpacedStreamlines(in.Mesh, in.Frames, in.Field, eo))
+    for (const auto& l : tensorscope::EvenlySpacedStreamlines(in.Mesh, in.Frames, in.Field, eo))
       add(l.Points, l.Seed, 0);
   }
   else
@@ -116,7 +116,7 @@ int vtkNRoSyStreamlines::RequestData(
     vtkNew<vtkStaticCellLocator> locator;
     locator->SetDataSet(input);
     locator->BuildLocator();
-    ts::RoSyTracer tracer(in.Mesh, in.Frames, in.Field);
+    tensorscope::RoSyTracer tracer(in.Mesh, in.Frames, in.Field);
     const int families = n % 2 == 0 ? n / 2 : n;
     for (vtkIdType s = 0; s < seeds->GetNumberOfPoints(); ++s)
     {
@@ -129,15 +129,15 @@ int vtkNRoSyStreamlines::RequestData(
         continue;
       const int t = static_cast<int>(cell);
       const Eigen::Vector3d p(closest[0], closest[1], closest[2]);
-      const std::complex<double> w = tracer.Value(t, ts::Barycentric(in.Mesh, t, p));
+      const std::complex<double> w = tracer.Value(t, tensorscope::Barycentric(in.Mesh, t, p));
       Eigen::Vector3d f1, f2;
-      ts::RoSyConnection::FaceFrame(in.Mesh, t, f1, f2);
+      tensorscope::RoSyConnection::FaceFrame(in.Mesh, t, f1, f2);
       for (int k = 0; k < families; ++k)
       {
-        const double theta = (std::arg(w) + ts::RoSyTwoPi * k) / n;
+        const double theta = (std::arg(w) + tensorscope::RoSyTwoPi * k) / n;
         const Eigen::Vector3d m = std::cos(theta) * f1 + std::sin(theta) * f2;
-        const ts::RoSyStreamline fwd = tracer.Trace(t, p, m, 1.0, o);
-        const ts::RoSyStreamline bwd = tracer.Trace(t, p, -m, n % 2 == 0 ? 1.0 : -1.0, o);
+        const tensorscope::RoSyStreamline fwd = tracer.Trace(t, p, m, 1.0, o);
+        const tensorscope::RoSyStreamline bwd = tracer.Trace(t, p, -m, n % 2 == 0 ? 1.0 : -1.0, o);
         std::vector<Eigen::Vector3d> pts(bwd.Points.rbegin(), bwd.Points.rend());
         pts.insert(pts.end(), fwd.Points.begin() + 1, fwd.Points.end());
         add(pts, s, k);

@@ -11,7 +11,7 @@ namespace tensorscope
 {
 
 vtkSmartPointer<vtkDoubleArray> FieldToArray(
-  const ts::RoSyConnection& frames, const ts::RoSyField& field, const std::string& name, bool normalize)
+  const tensorscope::RoSyConnection& frames, const tensorscope::RoSyField& field, const std::string& name, bool normalize)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
   a->SetName(name.c_str());
@@ -24,7 +24,7 @@ vtkSmartPointer<vtkDoubleArray> FieldToArray(
     {
       w /= std::abs(w);
     }
-    const Eigen::Vector3d m = frames.FromFrame(static_cast<int>(v), ts::MemberOf(w, field.N, 0));
+    const Eigen::Vector3d m = frames.FromFrame(static_cast<int>(v), tensorscope::MemberOf(w, field.N, 0));
     a->SetTuple3(static_cast<vtkIdType>(v), m.x(), m.y(), m.z());
   }
   return a;

@@ -24,7 +24,7 @@ namespace tensorscope
 /// Member vector 0 of every vertex of @p field as a point array @p name;
 /// unit length when @p normalize.
 TENSORSCOPEFILTERSNROSYDESIGN_EXPORT vtkSmartPointer<vtkDoubleArray> FieldToArray(
-  const ts::RoSyConnection& frames, const ts::RoSyField& field, const std::string& name, bool normalize);
+  const tensorscope::RoSyConnection& frames, const tensorscope::RoSyField& field, const std::string& name, bool normalize);
 
 /// One-value field data arrays.
 TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldValue(vtkDataObject* out, const std::string& name, double v);

@@ -44,16 +44,16 @@ int vtkCurvatureTensor::RequestData(
     vtkErrorMacro("Curvature tensor: OutputRoSyOrder must be 0, 2 or 4, not " << this->OutputRoSyOrder << ".");
     return 0;
   }
-  ts::TriangleMesh mesh;
+  tensorscope::TriangleMesh mesh;
   const std::string problem = tensorscope::MeshFromPolyData(input, mesh);
   if (!problem.empty())
   {
     vtkErrorMacro("Curvature tensor: " << problem << ".");
     return 0;
   }
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  const std::vector<ts::CurvatureAtVertex> curv = ts::ComputeCurvature(mesh, frames);
+  const std::vector<tensorscope::CurvatureAtVertex> curv = tensorscope::ComputeCurvature(mesh, frames);
   this->UpdateProgress(0.5);
   double bounds[6];
   input->GetBounds(bounds);
@@ -94,7 +94,7 @@ int vtkCurvatureTensor::RequestData(
     rho->SetValue(v, c.Rho);
     phi->SetValue(v, c.Phi);
     theta->SetValue(v, c.Theta);
-    cls->SetValue(v, c.Area > 0.0 ? static_cast<int>(ts::ClassifyCurvature(c.Rho, c.Phi, delta)) : 0);
+    cls->SetValue(v, c.Area > 0.0 ? static_cast<int>(tensorscope::ClassifyCurvature(c.Rho, c.Phi, delta)) : 0);
   }
   output->ShallowCopy(input);
   vtkPointData* opd = output->GetPointData();
@@ -109,11 +109,11 @@ int vtkCurvatureTensor::RequestData(
   if (this->OutputRoSyOrder != 0)
   {
     const int n = this->OutputRoSyOrder;
-    ts::RoSyField field;
+    tensorscope::RoSyField field;
     field.N = n;
     for (const auto& c : curv)
     {
-      field.W.push_back(ts::PrincipalRepresentation(c, n, false));
+      field.W.push_back(tensorscope::PrincipalRepresentation(c, n, false));
     }
     if (this->SmoothRoSyField)
     {
@@ -122,7 +122,7 @@ int vtkCurvatureTensor::RequestData(
       {
         maxAniso = std::max(maxAniso, c.Kappa1 - c.Kappa2);
       }
-      std::vector<ts::RelaxationConstraint> cons;
+      std::vector<tensorscope::RelaxationConstraint> cons;
       for (vtkIdType v = 0; v < np; ++v)
       {
         // Umbilic / flat vertices keep a small weight (1e-3) so that the
@@ -133,10 +133,10 @@ int vtkCurvatureTensor::RequestData(
           cons.push_back({ static_cast<int>(v), field.W[v], this->SmoothingWeight * std::max(a, 1e-3) });
         }
       }
-      ts::RelaxationOptions opt;
+      tensorscope::RelaxationOptions opt;
       opt.N = n;
-      ts::RoSyRelaxation relax(mesh, frames, opt);
-      ts::RoSyField smooth;
+      tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+      tensorscope::RoSyField smooth;
       const std::string err = cons.empty() ? std::string("the surface has no anisotropic vertex")
                                            : relax.Solve(cons, smooth);
       if (!err.empty())

@@ -39,27 +39,27 @@ int vtkGeometryAwareNRoSy::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  ts::TriangleMesh mesh;
+  tensorscope::TriangleMesh mesh;
   std::string problem = tensorscope::MeshFromPolyData(input, mesh);
   if (problem.empty())
   {
-    problem = ts::CheckDesignMesh(mesh, true);
+    problem = tensorscope::CheckDesignMesh(mesh, true);
   }
   if (!problem.empty())
   {
     vtkErrorMacro("Geometry-aware N-RoSy: " << problem << ".");
     return 0;
   }
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  ts::GeometryAwareOptions opt;
+  tensorscope::GeometryAwareOptions opt;
   opt.N = this->Order;
   opt.StrongAreaFraction = this->StrongAreaFraction;
   opt.SingularityDistance = this->SingularityDistance;
   opt.CurvatureSmoothing = this->CurvatureSmoothing;
   opt.CancelClosePairs = this->CancelClosePairs;
   this->UpdateProgress(0.1);
-  const ts::GeometryAwareResult res = ts::GeometryAwareField(mesh, frames, opt);
+  const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
   if (!res.Error.empty())
   {
     vtkErrorMacro("Geometry-aware N-RoSy: " << res.Error << ".");
@@ -77,7 +77,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   vtkNew<vtkIntArray> region;
   region->SetName("RelaxationRegion");
   region->SetNumberOfTuples(np);
-  ts::RoSyField cons;
+  tensorscope::RoSyField cons;
   cons.N = this->Order;
   cons.W = res.ConstraintValue;
   for (vtkIdType v = 0; v < np; ++v)

@@ -75,20 +75,20 @@ int vtkNRoSyRelaxation::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  ts::TriangleMesh mesh;
+  tensorscope::TriangleMesh mesh;
   std::string problem = tensorscope::MeshFromPolyData(input, mesh);
   if (!problem.empty())
   {
     vtkErrorMacro("N-RoSy relaxation: " << problem << ".");
     return 0;
   }
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
   const int n = this->Order;
   const vtkIdType np = input->GetNumberOfPoints();
   vtkPointData* pd = input->GetPointData();
 
-  std::vector<ts::RelaxationConstraint> cons;
+  std::vector<tensorscope::RelaxationConstraint> cons;
   vtkDataArray* mask = pd->GetArray(this->ConstraintMaskArrayName.c_str());
   if (mask)
   {
@@ -118,7 +118,7 @@ int vtkNRoSyRelaxation::RequestData(
         return 0;
       }
       const double w = weight ? weight->GetComponent(v, 0) : 0.0;
-      cons.push_back({ static_cast<int>(v), ts::RepresentationOf(c * (vec.norm() / c.norm()), n), w > 0.0 ? w : 0.0 });
+      cons.push_back({ static_cast<int>(v), tensorscope::RepresentationOf(c * (vec.norm() / c.norm()), n), w > 0.0 ? w : 0.0 });
     }
   }
   for (const auto& e : this->Elements)
@@ -134,12 +134,12 @@ int vtkNRoSyRelaxation::RequestData(
       vtkErrorMacro("N-RoSy relaxation: singular elements are first order (+1 or -1), not " << e.Order << ".");
       return 0;
     }
-    const auto c = ts::SingularElementConstraints(mesh, frames, static_cast<int>(e.Triangle), e.Order, n, e.Angle);
+    const auto c = tensorscope::SingularElementConstraints(mesh, frames, static_cast<int>(e.Triangle), e.Order, n, e.Angle);
     cons.insert(cons.end(), c.begin(), c.end());
   }
 
   std::vector<char> region;
-  ts::RoSyField initial;
+  tensorscope::RoSyField initial;
   if (this->LocalRelaxation)
   {
     vtkDataArray* reg = pd->GetArray(this->RegionArrayName.c_str());
@@ -170,14 +170,14 @@ int vtkNRoSyRelaxation::RequestData(
   }
   this->UpdateProgress(0.2);
 
-  ts::RelaxationOptions opt;
+  tensorscope::RelaxationOptions opt;
   opt.N = n;
-  opt.Solver = this->Solver == LDLT ? ts::RelaxationSolver::LDLT
-    : (this->Solver == BICGSTAB ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::ConjugateGradient);
-  opt.Weights = this->Weights == MEAN_VALUE ? ts::RelaxationWeights::MeanValue : ts::RelaxationWeights::Cotangent;
+  opt.Solver = this->Solver == LDLT ? tensorscope::RelaxationSolver::LDLT
+    : (this->Solver == BICGSTAB ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
+  opt.Weights = this->Weights == MEAN_VALUE ? tensorscope::RelaxationWeights::MeanValue : tensorscope::RelaxationWeights::Cotangent;
   opt.Tolerance = this->Tolerance;
-  ts::RoSyRelaxation relax(mesh, frames, opt);
-  ts::RoSyField result;
+  tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+  tensorscope::RoSyField result;
   problem = relax.Solve(cons, result, this->LocalRelaxation ? &region : nullptr,
     this->LocalRelaxation ? &initial : nullptr);
   if (!problem.empty())

@@ -64,7 +64,7 @@ int vtkNRoSyTopologyEditor::RequestData(
                                                            << this->MaximumRings << ").");
     return 0;
   }
-  const auto sings = ts::FindSingularities(in.Mesh, in.Frames, in.Field);
+  const auto sings = tensorscope::FindSingularities(in.Mesh, in.Frames, in.Field);
   const int ns = static_cast<int>(sings.size());
   if (ns == 0)
   {
@@ -74,8 +74,8 @@ int vtkNRoSyTopologyEditor::RequestData(
   int ids[2] = { this->SingularityIds[0], this->SingularityIds[1] };
   if (this->SelectByPosition)
   {
-    ids[0] = ts::NearestSingularity(sings, Eigen::Vector3d(this->PositionA));
-    ids[1] = ts::NearestSingularity(sings, Eigen::Vector3d(this->PositionB));
+    ids[0] = tensorscope::NearestSingularity(sings, Eigen::Vector3d(this->PositionA));
+    ids[1] = tensorscope::NearestSingularity(sings, Eigen::Vector3d(this->PositionB));
   }
   const int needed = this->Operation == CANCEL_PAIR ? 2 : 1;
   for (int k = 0; k < needed; ++k)
@@ -87,13 +87,13 @@ int vtkNRoSyTopologyEditor::RequestData(
       return 0;
     }
   }
-  ts::TopologyEditOptions opt;
+  tensorscope::TopologyEditOptions opt;
   opt.MinimumRings = this->MinimumRings;
   opt.MaximumRings = this->MaximumRings;
   opt.Relaxation.N = in.Field.N;
-  ts::RoSyTopologyEditor editor(in.Mesh, in.Frames, opt);
-  ts::RoSyField field = in.Field;
-  const ts::TopologyEditResult res = this->Operation == CANCEL_PAIR
+  tensorscope::RoSyTopologyEditor editor(in.Mesh, in.Frames, opt);
+  tensorscope::RoSyField field = in.Field;
+  const tensorscope::TopologyEditResult res = this->Operation == CANCEL_PAIR
     ? editor.CancelPair(field, sings[ids[0]].Triangle, sings[ids[1]].Triangle)
     : editor.Move(field, sings[ids[0]].Triangle, Eigen::Vector3d(this->Target));
   this->UpdateProgress(0.9);

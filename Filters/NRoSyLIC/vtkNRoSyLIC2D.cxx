@@ -134,7 +134,7 @@ vtkSmartPointer<vtkFloatArray> FloatArray(const char* name, const std::vector<fl
 
 /// Representation vectors of a planar mesh rasterized onto the image
 /// (linear interpolation over each triangle, eq. 3.1); mask 1 inside.
-std::string RasterizeMesh(vtkPolyData* mesh, vtkDataArray* vectors, int n, int res, ts::RoSyImage& field,
+std::string RasterizeMesh(vtkPolyData* mesh, vtkDataArray* vectors, int n, int res, tensorscope::RoSyImage& field,
   std::vector<char>& mask, double origin[3], double& spacing)
 {
   if (!mesh->GetPolys() || mesh->GetPolys()->GetNumberOfCells() == 0)
@@ -167,7 +167,7 @@ std::string RasterizeMesh(vtkPolyData* mesh, vtkDataArray* vectors, int n, int r
   std::vector<std::complex<double>> w(np);
   for (vtkIdType i = 0; i < np; ++i)
   {
-    w[i] = ts::RepresentationOf(Eigen::Vector2d(vectors->GetComponent(i, 0), vectors->GetComponent(i, 1)), n);
+    w[i] = tensorscope::RepresentationOf(Eigen::Vector2d(vectors->GetComponent(i, 0), vectors->GetComponent(i, 1)), n);
   }
   vtkCellArray* polys = mesh->GetPolys();
   vtkIdType npts = 0;
@@ -268,7 +268,7 @@ int vtkNRoSyLIC2D::RequestData(
     problem = "the order N must be positive (got " + std::to_string(n) + ")";
   }
 
-  ts::RoSyImage field;
+  tensorscope::RoSyImage field;
   std::vector<char> mask;
   double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
   int dims[3] = { 0, 0, 1 };
@@ -306,7 +306,7 @@ int vtkNRoSyLIC2D::RequestData(
   }
   if (problem.empty())
   {
-    problem = ts::CheckRoSyImage(field);
+    problem = tensorscope::CheckRoSyImage(field);
   }
   if (!problem.empty())
   {
@@ -314,7 +314,7 @@ int vtkNRoSyLIC2D::RequestData(
     return 0;
   }
 
-  ts::RoSyLICParameters prm;
+  tensorscope::RoSyLICParameters prm;
   prm.KernelLength = this->KernelLength;
   prm.StepSize = this->StepSize;
   prm.NoiseResolution = this->NoiseResolution;
@@ -323,21 +323,21 @@ int vtkNRoSyLIC2D::RequestData(
   prm.ContrastEnhancement = this->ContrastEnhancement;
   prm.Intermediates = this->OutputIntermediates && !this->Naive;
   prm.FastLIC = this->FastLIC;
-  const int m = ts::MemberFieldCount(n);
+  const int m = tensorscope::MemberFieldCount(n);
   SMPRows rows;
   rows.Passes = this->Naive ? 1 : 2 * m;
   rows.Progress = [this](double f) {
     this->UpdateProgress(f);
     return !this->CheckAbort();
   };
-  ts::RoSyLICResult result;
+  tensorscope::RoSyLICResult result;
   if (this->Naive)
   {
-    result.Final = ts::NaiveNRoSyLIC(field, prm, rows);
+    result.Final = tensorscope::NaiveNRoSyLIC(field, prm, rows);
   }
   else
   {
-    result = ts::NRoSyLIC(field, prm, rows);
+    result = tensorscope::NRoSyLIC(field, prm, rows);
   }
   if (rows.Aborted)
   {

@@ -43,11 +43,11 @@ vtkPolyData* Bunny()
   auto bunny = tensorscope::ReadSurfaceMesh(path, error);
   if (!bunny)
     return nullptr;
-  ts::TriangleMesh mesh;
+  tensorscope::TriangleMesh mesh;
   if (!tensorscope::MeshFromPolyData(bunny, mesh).empty())
     return nullptr;
   for (int l = 0; l < 4; ++l)
-    ts::SubdivideMidpoint(mesh);
+    tensorscope::SubdivideMidpoint(mesh);
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

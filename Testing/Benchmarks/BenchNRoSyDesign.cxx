@@ -22,9 +22,9 @@
 namespace
 {
 
-ts::TriangleMesh Bunny(int levels)
+tensorscope::TriangleMesh Bunny(int levels)
 {
-  ts::TriangleMesh m;
+  tensorscope::TriangleMesh m;
   const char* data = std::getenv("TENSORSCOPE_DATA");
   std::ifstream in(std::string(data ? data : "") + "/meshes/bunny.off");
   std::string head;
@@ -46,11 +46,11 @@ ts::TriangleMesh Bunny(int levels)
   }
   else
   {
-    m = ts::MakeSphere(4, 1.0);
+    m = tensorscope::MakeSphere(4, 1.0);
   }
   for (int l = 0; l < levels; ++l)
   {
-    ts::SubdivideMidpoint(m);
+    tensorscope::SubdivideMidpoint(m);
   }
   m.Build();
   return m;
@@ -58,8 +58,8 @@ ts::TriangleMesh Bunny(int levels)
 
 struct Cached
 {
-  ts::TriangleMesh Mesh;
-  ts::RoSyConnection Frames;
+  tensorscope::TriangleMesh Mesh;
+  tensorscope::RoSyConnection Frames;
 };
 
 Cached& Get(int levels)
@@ -75,9 +75,9 @@ Cached& Get(int levels)
   return *c;
 }
 
-std::vector<ts::RelaxationConstraint> SomeConstraints(const ts::TriangleMesh& m, int n)
+std::vector<tensorscope::RelaxationConstraint> SomeConstraints(const tensorscope::TriangleMesh& m, int n)
 {
-  std::vector<ts::RelaxationConstraint> cons;
+  std::vector<tensorscope::RelaxationConstraint> cons;
   for (int i = 0; i < 10; ++i)
   {
     cons.push_back({ static_cast<int>((static_cast<long>(i) * 7919 * 104729) % m.NumberOfPoints()),
@@ -89,14 +89,14 @@ std::vector<ts::RelaxationConstraint> SomeConstraints(const ts::TriangleMesh& m,
 void BM_Relaxation(benchmark::State& state)
 {
   Cached& c = Get(static_cast<int>(state.range(0)));
-  ts::RelaxationOptions opt;
+  tensorscope::RelaxationOptions opt;
   opt.N = 4;
-  opt.Solver = state.range(1) == 0 ? ts::RelaxationSolver::LDLT
-    : (state.range(1) == 1 ? ts::RelaxationSolver::BiCGSTAB : ts::RelaxationSolver::ConjugateGradient);
+  opt.Solver = state.range(1) == 0 ? tensorscope::RelaxationSolver::LDLT
+    : (state.range(1) == 1 ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
   opt.Tolerance = 1e-8;
-  ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+  tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
   const auto cons = SomeConstraints(c.Mesh, 4);
-  ts::RoSyField field;
+  tensorscope::RoSyField field;
   for (auto _ : state)
   {
     const std::string err = relax.Solve(cons, field);
@@ -134,28 +134,28 @@ void BM_Cancellation(benchmark::State& state)
   if (!cs)
   {
     cs = std::make_unique<Cached>();
-    cs->Mesh = ts::MakeSphere(static_cast<int>(state.range(0)), 1.0);
+    cs->Mesh = tensorscope::MakeSphere(static_cast<int>(state.range(0)), 1.0);
     cs->Mesh.Build();
     cs->Frames.Build(cs->Mesh);
   }
   Cached& c = *cs;
-  ts::RelaxationOptions opt;
+  tensorscope::RelaxationOptions opt;
   opt.N = 4;
-  ts::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
-  const int a = ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, 1));
-  const int b = ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0.1, 0, 1).normalized());
-  auto cons = ts::SingularElementConstraints(c.Mesh, c.Frames, a, 1, 4);
-  const auto minus = ts::SingularElementConstraints(c.Mesh, c.Frames, b, -1, 4);
+  tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+  const int a = tensorscope::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, 1));
+  const int b = tensorscope::NearestTriangle(c.Mesh, Eigen::Vector3d(0.1, 0, 1).normalized());
+  auto cons = tensorscope::SingularElementConstraints(c.Mesh, c.Frames, a, 1, 4);
+  const auto minus = tensorscope::SingularElementConstraints(c.Mesh, c.Frames, b, -1, 4);
   cons.insert(cons.end(), minus.begin(), minus.end());
-  cons.push_back({ c.Mesh.Triangles[ts::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, -1))][0], { 1.0, 0.0 }, 0.0 });
-  ts::RoSyField designed;
+  cons.push_back({ c.Mesh.Triangles[tensorscope::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, -1))][0], { 1.0, 0.0 }, 0.0 });
+  tensorscope::RoSyField designed;
   relax.Solve(cons, designed);
-  ts::TopologyEditOptions eopt;
-  ts::RoSyTopologyEditor editor(c.Mesh, c.Frames, eopt);
+  tensorscope::TopologyEditOptions eopt;
+  tensorscope::RoSyTopologyEditor editor(c.Mesh, c.Frames, eopt);
   for (auto _ : state)
   {
     state.PauseTiming();
-    ts::RoSyField field = designed;
+    tensorscope::RoSyField field = designed;
     state.ResumeTiming();
     const auto res = editor.CancelPair(field, a, b);
     if (!res.Success)

@@ -37,7 +37,7 @@ vtkSmartPointer<vtkImageData> Field(int n, int size)
   auto& image = cache[{ n, size }];
   if (!image)
   {
-    const ts::RoSyImage f = ts::SampleBasisField(ts::Figure41Design(), n, size);
+    const tensorscope::RoSyImage f = tensorscope::SampleBasisField(tensorscope::Figure41Design(), n, size);
     image = vtkSmartPointer<vtkImageData>::New();
     image->SetDimensions(size, size, 1);
     image->SetOrigin(-1, -1, 0);
@@ -48,7 +48,7 @@ vtkSmartPointer<vtkImageData> Field(int n, int size)
     v->SetNumberOfTuples(size * size);
     for (int i = 0; i < size * size; ++i)
     {
-      const Eigen::Vector2d m = ts::MemberOf(std::complex<double>(f.W[i].real(), f.W[i].imag()), n, 0);
+      const Eigen::Vector2d m = tensorscope::MemberOf(std::complex<double>(f.W[i].real(), f.W[i].imag()), n, 0);
       v->SetTuple3(i, m.x(), m.y(), 0);
     }
     image->GetPointData()->SetVectors(v);

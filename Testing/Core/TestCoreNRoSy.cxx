@@ -16,26 +16,26 @@
 
 namespace
 {
-using ts::RoSyPi;
+using tensorscope::RoSyPi;
 
 struct NamedMesh
 {
   std::string Name;
-  ts::TriangleMesh Mesh;
+  tensorscope::TriangleMesh Mesh;
   int Chi;
 };
 
 std::vector<NamedMesh> ClosedMeshes()
 {
   std::vector<NamedMesh> out;
-  out.push_back({ "sphere", ts::MakeSphere(3), 2 });
-  out.push_back({ "torus", ts::MakeTorus(), 0 });
-  out.push_back({ "genus2", ts::MakeGenus2(), -2 });
-  out.push_back({ "two-cubes", ts::MakeTwoCubes(), 2 });
-  for (auto s : { ts::PlatonicSolid::Tetrahedron, ts::PlatonicSolid::Cube, ts::PlatonicSolid::Octahedron,
-         ts::PlatonicSolid::Icosahedron, ts::PlatonicSolid::Dodecahedron })
+  out.push_back({ "sphere", tensorscope::MakeSphere(3), 2 });
+  out.push_back({ "torus", tensorscope::MakeTorus(), 0 });
+  out.push_back({ "genus2", tensorscope::MakeGenus2(), -2 });
+  out.push_back({ "two-cubes", tensorscope::MakeTwoCubes(), 2 });
+  for (auto s : { tensorscope::PlatonicSolid::Tetrahedron, tensorscope::PlatonicSolid::Cube, tensorscope::PlatonicSolid::Octahedron,
+         tensorscope::PlatonicSolid::Icosahedron, tensorscope::PlatonicSolid::Dodecahedron })
   {
-    out.push_back({ "platonic" + std::to_string(static_cast<int>(s)), ts::MakePlatonic(s, 2).Mesh, 2 });
+    out.push_back({ "platonic" + std::to_string(static_cast<int>(s)), tensorscope::MakePlatonic(s, 2).Mesh, 2 });
   }
   for (auto& m : out)
   {
@@ -70,7 +70,7 @@ struct RandomSmooth
   double P[4];
 };
 
-int IndexSum(const std::vector<ts::RoSySingularity>& s)
+int IndexSum(const std::vector<tensorscope::RoSySingularity>& s)
 {
   int sum = 0;
   for (const auto& x : s)
@@ -81,63 +81,63 @@ int IndexSum(const std::vector<ts::RoSySingularity>& s)
 
 TEST(NRoSy, WrapAndRoots)
 {
-  EXPECT_DOUBLE_EQ(ts::WrapAngle(RoSyPi), RoSyPi);
-  EXPECT_DOUBLE_EQ(ts::WrapAngle(-RoSyPi), RoSyPi);
-  EXPECT_NEAR(ts::WrapAngle(3 * RoSyPi + 0.25), -RoSyPi + 0.25, 1e-12);
+  EXPECT_DOUBLE_EQ(tensorscope::WrapAngle(RoSyPi), RoSyPi);
+  EXPECT_DOUBLE_EQ(tensorscope::WrapAngle(-RoSyPi), RoSyPi);
+  EXPECT_NEAR(tensorscope::WrapAngle(3 * RoSyPi + 0.25), -RoSyPi + 0.25, 1e-12);
   for (int n = 1; n <= 6; ++n)
   {
     const Eigen::Vector2d m(std::cos(0.3), std::sin(0.3));
-    const std::complex<double> w = ts::RepresentationOf(2.0 * m, n);
+    const std::complex<double> w = tensorscope::RepresentationOf(2.0 * m, n);
     EXPECT_NEAR(std::abs(w), 2.0, 1e-12);
     // Every member has the same representation vector (eq. 3.2).
     for (int k = 0; k < n; ++k)
     {
-      const Eigen::Vector2d mk = ts::MemberOf(w, n, k);
-      EXPECT_NEAR(std::abs(ts::RepresentationOf(mk, n) - w), 0.0, 1e-12);
+      const Eigen::Vector2d mk = tensorscope::MemberOf(w, n, k);
+      EXPECT_NEAR(std::abs(tensorscope::RepresentationOf(mk, n) - w), 0.0, 1e-12);
     }
     // One member is the original.
     double best = 1e9;
     for (int k = 0; k < n; ++k)
-      best = std::min(best, (ts::MemberOf(w, n, k) - 2.0 * m).norm());
+      best = std::min(best, (tensorscope::MemberOf(w, n, k) - 2.0 * m).norm());
     EXPECT_LT(best, 1e-12);
   }
 }
 
 TEST(NRoSy, MeshChecks)
 {
-  ts::TriangleMesh sphere = ts::MakeSphere(2);
+  tensorscope::TriangleMesh sphere = tensorscope::MakeSphere(2);
   ASSERT_EQ(sphere.Build(), "");
   EXPECT_EQ(sphere.EulerCharacteristic(), 2);
   EXPECT_TRUE(sphere.IsClosed());
-  ts::TriangleMesh plane = ts::MakePlane(4);
+  tensorscope::TriangleMesh plane = tensorscope::MakePlane(4);
   ASSERT_EQ(plane.Build(), "");
   EXPECT_EQ(plane.EulerCharacteristic(), 1);
   EXPECT_EQ(plane.NumberOfBoundaryEdges, 16);
-  ts::TriangleMesh disk = ts::MakeDisk(5);
+  tensorscope::TriangleMesh disk = tensorscope::MakeDisk(5);
   ASSERT_EQ(disk.Build(), "");
   EXPECT_EQ(disk.EulerCharacteristic(), 1);
-  ts::TriangleMesh torus = ts::MakeTorus();
+  tensorscope::TriangleMesh torus = tensorscope::MakeTorus();
   ASSERT_EQ(torus.Build(), "");
   EXPECT_EQ(torus.EulerCharacteristic(), 0);
-  ts::TriangleMesh g2 = ts::MakeGenus2();
+  tensorscope::TriangleMesh g2 = tensorscope::MakeGenus2();
   ASSERT_EQ(g2.Build(), "");
   EXPECT_EQ(g2.EulerCharacteristic(), -2);
-  ts::TriangleMesh two = ts::MakeTwoCubes();
+  tensorscope::TriangleMesh two = tensorscope::MakeTwoCubes();
   ASSERT_EQ(two.Build(), "");
   EXPECT_EQ(two.EulerCharacteristic(), 2);
 
   // Non-manifold edge: three triangles on one edge.
-  ts::TriangleMesh bad;
+  tensorscope::TriangleMesh bad;
   bad.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } };
   bad.Triangles = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } };
   EXPECT_NE(bad.Build().find("not manifold"), std::string::npos);
   // Degenerate (collinear) triangle.
-  ts::TriangleMesh flat;
+  tensorscope::TriangleMesh flat;
   flat.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
   flat.Triangles = { { 0, 1, 2 } };
   EXPECT_NE(flat.Build().find("degenerate"), std::string::npos);
   // Inconsistent orientation.
-  ts::TriangleMesh flip;
+  tensorscope::TriangleMesh flip;
   flip.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 } };
   flip.Triangles = { { 0, 1, 2 }, { 0, 1, 3 } };
   EXPECT_NE(flip.Build().find("oriented"), std::string::npos);
@@ -146,9 +146,9 @@ TEST(NRoSy, MeshChecks)
 // Transport is antisymmetric and a planar mesh has no holonomy.
 TEST(NRoSy, TransportOnPlaneIsTrivial)
 {
-  ts::TriangleMesh plane = ts::MakePlane(6);
+  tensorscope::TriangleMesh plane = tensorscope::MakePlane(6);
   ASSERT_EQ(plane.Build(), "");
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(plane);
   for (double a : frames.EdgeAngle)
     EXPECT_EQ(a, 0.0);
@@ -160,11 +160,11 @@ TEST(NRoSy, HolonomyIsGaussBonnet)
 {
   for (auto& m : ClosedMeshes())
   {
-    ts::RoSyConnection frames;
+    tensorscope::RoSyConnection frames;
     frames.Build(m.Mesh);
     int sum = 0;
     for (int t = 0; t < m.Mesh.NumberOfTriangles(); ++t)
-      sum += ts::TriangleHolonomyTurns(m.Mesh, frames, t);
+      sum += tensorscope::TriangleHolonomyTurns(m.Mesh, frames, t);
     EXPECT_EQ(sum, -m.Chi) << m.Name;
   }
 }
@@ -175,7 +175,7 @@ TEST(NRoSy, PoincareHopfRandomAndDesigned)
 {
   for (auto& m : ClosedMeshes())
   {
-    ts::RoSyConnection frames;
+    tensorscope::RoSyConnection frames;
     frames.Build(m.Mesh);
     for (int n = 1; n <= 6; ++n)
     {
@@ -185,13 +185,13 @@ TEST(NRoSy, PoincareHopfRandomAndDesigned)
         std::vector<Eigen::Vector3d> members(m.Mesh.NumberOfPoints());
         for (int v = 0; v < m.Mesh.NumberOfPoints(); ++v)
           members[v] = f(m.Mesh.Points[v]);
-        ts::RoSyField field;
+        tensorscope::RoSyField field;
         field.FromMembers(frames, members, n);
-        const auto s = ts::FindSingularities(m.Mesh, frames, field);
+        const auto s = tensorscope::FindSingularities(m.Mesh, frames, field);
         EXPECT_EQ(IndexSum(s), n * m.Chi) << m.Name << " N=" << n << " seed=" << seed;
       }
       // Designed: a source, a rotation and a saddle element in 3D.
-      std::vector<ts::SpatialDesignElement> el(3);
+      std::vector<tensorscope::SpatialDesignElement> el(3);
       el[0].Center = m.Mesh.Points[0];
       el[0].A = Eigen::Matrix3d::Identity();
       el[0].Falloff = 1.0;
@@ -201,12 +201,12 @@ TEST(NRoSy, PoincareHopfRandomAndDesigned)
       el[2].Center = Eigen::Vector3d(0.3, -0.2, 0.1);
       el[2].A = Eigen::Vector3d(1, -1, 0.5).asDiagonal();
       el[2].B = Eigen::Vector3d(0.1, 0.2, 0.3);
-      ts::RoSyField field;
+      tensorscope::RoSyField field;
       field.N = n;
       field.W.resize(m.Mesh.NumberOfPoints());
       for (int v = 0; v < m.Mesh.NumberOfPoints(); ++v)
-        field.W[v] = ts::ProjectVector(frames, v, ts::SpatialDesignVector(el, m.Mesh.Points[v]), n);
-      EXPECT_EQ(IndexSum(ts::FindSingularities(m.Mesh, frames, field)), n * m.Chi) << m.Name << " N=" << n;
+        field.W[v] = tensorscope::ProjectVector(frames, v, tensorscope::SpatialDesignVector(el, m.Mesh.Points[v]), n);
+      EXPECT_EQ(IndexSum(tensorscope::FindSingularities(m.Mesh, frames, field)), n * m.Chi) << m.Name << " N=" << n;
       // A 2-tensor projected as 2- and 4-RoSy.
       if (n == 2 || n == 4)
       {
@@ -215,9 +215,9 @@ TEST(NRoSy, PoincareHopfRandomAndDesigned)
           const Eigen::Vector3d x = m.Mesh.Points[v];
           Eigen::Matrix3d T;
           T << x.x() * x.x(), x.y(), 0.3, x.y(), -x.z(), x.x(), 0.3, x.x(), x.y() * x.z();
-          field.W[v] = ts::ProjectTensor(frames, v, T, n);
+          field.W[v] = tensorscope::ProjectTensor(frames, v, T, n);
         }
-        EXPECT_EQ(IndexSum(ts::FindSingularities(m.Mesh, frames, field)), n * m.Chi) << m.Name << " tensor N=" << n;
+        EXPECT_EQ(IndexSum(tensorscope::FindSingularities(m.Mesh, frames, field)), n * m.Chi) << m.Name << " tensor N=" << n;
       }
     }
   }
@@ -227,9 +227,9 @@ TEST(NRoSy, PoincareHopfRandomAndDesigned)
 // triangle containing its centre, index L/N; regular elements give none.
 TEST(NRoSy, BasisFieldSingularities)
 {
-  ts::TriangleMesh plane = ts::MakePlane(40, 2.0);
+  tensorscope::TriangleMesh plane = tensorscope::MakePlane(40, 2.0);
   ASSERT_EQ(plane.Build(), "");
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(plane);
   const double h = 2.0 / 40;
   for (int n = 1; n <= 6; ++n)
@@ -242,7 +242,7 @@ TEST(NRoSy, BasisFieldSingularities)
       // neighbourhoods of the elements are checked then).
       for (int config = 0; config < 2; ++config)
       {
-        std::vector<ts::RoSyDesignElement> el(config == 0 ? 1 : 2);
+        std::vector<tensorscope::RoSyDesignElement> el(config == 0 ? 1 : 2);
         el[0].Center = Eigen::Vector2d(-0.41, 0.33);
         el[0].Order = L;
         el[0].Phase = 0.2;
@@ -254,12 +254,12 @@ TEST(NRoSy, BasisFieldSingularities)
           el[1].Phase = -0.4;
           el[1].Falloff = 20.0;
         }
-        ts::RoSyField field;
+        tensorscope::RoSyField field;
         field.N = n;
         field.W.resize(plane.NumberOfPoints());
         for (int v = 0; v < plane.NumberOfPoints(); ++v)
-          field.W[v] = ts::BasisFieldRepresentation(el, n, plane.Points[v].head<2>());
-        const auto s = ts::FindSingularities(plane, frames, field);
+          field.W[v] = tensorscope::BasisFieldRepresentation(el, n, plane.Points[v].head<2>());
+        const auto s = tensorscope::FindSingularities(plane, frames, field);
         // Higher orders spread over a few triangles at the centre: their
         // numerators add up to L. First order: one triangle, holding the
         // centre.
@@ -276,7 +276,7 @@ TEST(NRoSy, BasisFieldSingularities)
               if (std::abs(e.Order) == 1)
               {
                 const Eigen::Vector3d bc =
-                  ts::Barycentric(plane, x.Triangle, Eigen::Vector3d(e.Center.x(), e.Center.y(), 0));
+                  tensorscope::Barycentric(plane, x.Triangle, Eigen::Vector3d(e.Center.x(), e.Center.y(), 0));
                 EXPECT_GE(bc.minCoeff(), -1e-9);
               }
             }
@@ -296,33 +296,33 @@ TEST(NRoSy, BasisFieldSingularities)
     }
   }
   // A single regular element: no singularity.
-  std::vector<ts::RoSyDesignElement> reg(1);
+  std::vector<tensorscope::RoSyDesignElement> reg(1);
   reg[0].Phase = 0.4;
   reg[0].Falloff = 3.0;
-  ts::RoSyField field;
+  tensorscope::RoSyField field;
   field.N = 4;
   field.W.resize(plane.NumberOfPoints());
   for (int v = 0; v < plane.NumberOfPoints(); ++v)
-    field.W[v] = ts::BasisFieldRepresentation(reg, 4, plane.Points[v].head<2>());
-  EXPECT_TRUE(ts::FindSingularities(plane, frames, field).empty());
+    field.W[v] = tensorscope::BasisFieldRepresentation(reg, 4, plane.Points[v].head<2>());
+  EXPECT_TRUE(tensorscope::FindSingularities(plane, frames, field).empty());
 }
 
 // Linear representation field: the located zero is exact.
 TEST(NRoSy, LinearZeroLocation)
 {
-  ts::TriangleMesh plane = ts::MakePlane(10, 2.0);
+  tensorscope::TriangleMesh plane = tensorscope::MakePlane(10, 2.0);
   ASSERT_EQ(plane.Build(), "");
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(plane);
   const Eigen::Vector2d c(0.123, -0.0456);
-  ts::RoSyField field;
+  tensorscope::RoSyField field;
   field.N = 3;
   for (const auto& p : plane.Points)
   {
     const Eigen::Vector2d d = p.head<2>() - c;
     field.W.emplace_back(0.7 * d.x() + 0.2 * d.y(), -0.1 * d.x() - 0.9 * d.y());
   }
-  const auto s = ts::FindSingularities(plane, frames, field);
+  const auto s = tensorscope::FindSingularities(plane, frames, field);
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(s[0].IndexNumerator, -1);
   EXPECT_NEAR((s[0].Position.head<2>() - c).norm(), 0.0, 1e-12);
@@ -340,18 +340,18 @@ TEST(NRoSy, LinearZeroLocation)
 // 1/N, in a triangle at the corner.
 TEST(NRoSy, PlatonicNaturalFields)
 {
-  for (auto solid : { ts::PlatonicSolid::Tetrahedron, ts::PlatonicSolid::Cube, ts::PlatonicSolid::Octahedron,
-         ts::PlatonicSolid::Icosahedron, ts::PlatonicSolid::Dodecahedron })
+  for (auto solid : { tensorscope::PlatonicSolid::Tetrahedron, tensorscope::PlatonicSolid::Cube, tensorscope::PlatonicSolid::Octahedron,
+         tensorscope::PlatonicSolid::Icosahedron, tensorscope::PlatonicSolid::Dodecahedron })
   {
     for (int levels : { 1, 2 })
     {
-      ts::Polyhedron p = ts::MakePlatonic(solid, levels);
+      tensorscope::Polyhedron p = tensorscope::MakePlatonic(solid, levels);
       ASSERT_EQ(p.Mesh.Build(), "");
-      ts::RoSyConnection frames;
+      tensorscope::RoSyConnection frames;
       frames.Build(p.Mesh);
-      ts::RoSyField field;
-      field.FromMembers(frames, ts::NaturalField(p), ts::NaturalOrder(solid));
-      const auto s = ts::FindSingularities(p.Mesh, frames, field);
+      tensorscope::RoSyField field;
+      field.FromMembers(frames, tensorscope::NaturalField(p), tensorscope::NaturalOrder(solid));
+      const auto s = tensorscope::FindSingularities(p.Mesh, frames, field);
       ASSERT_EQ(static_cast<int>(s.size()), p.Corners) << static_cast<int>(solid) << " level " << levels;
       std::vector<int> hit(p.Corners, 0);
       for (const auto& x : s)
@@ -380,7 +380,7 @@ TEST(NRoSy, SeparatrixDirections)
   {
     Eigen::Matrix2d ds;
     ds << 1, 0, 0, -1;
-    const auto dirs = ts::SeparatrixDirections(ds, n);
+    const auto dirs = tensorscope::SeparatrixDirections(ds, n);
     int out = 0, in = 0;
     for (const auto& d : dirs)
     {
@@ -396,7 +396,7 @@ TEST(NRoSy, SeparatrixDirections)
     // General field: every direction solves eq. 3.9/3.13 and none is missed.
     Eigen::Matrix2d g;
     g << 0.3, 1.1, 0.7, -0.4;
-    const auto gd = ts::SeparatrixDirections(g, n);
+    const auto gd = tensorscope::SeparatrixDirections(g, n);
     auto f = [&](double th) {
       const Eigen::Vector2d dv = g * Eigen::Vector2d(std::cos(th), std::sin(th));
       return std::sin(n * th) * dv.x() - std::cos(n * th) * dv.y(); // eq. 3.10
@@ -415,7 +415,7 @@ TEST(NRoSy, SeparatrixDirections)
         }
         const double th = 0.5 * (a + b);
         const Eigen::Vector2d dv = g * Eigen::Vector2d(std::cos(th), std::sin(th));
-        const bool incoming = std::abs(ts::WrapAngle(std::atan2(dv.y(), dv.x()) - n * th)) > RoSyPi / 2;
+        const bool incoming = std::abs(tensorscope::WrapAngle(std::atan2(dv.y(), dv.x()) - n * th)) > RoSyPi / 2;
         if (!(incoming && n % 2 == 0))
           brute.push_back(th);
       }
@@ -431,27 +431,27 @@ TEST(NRoSy, SeparatrixDirections)
 // hyperbola.
 TEST(NRoSy, TracedSeparatricesStayOnRays)
 {
-  ts::TriangleMesh plane = ts::MakePlane(30, 2.0);
+  tensorscope::TriangleMesh plane = tensorscope::MakePlane(30, 2.0);
   ASSERT_EQ(plane.Build(), "");
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(plane);
   const Eigen::Vector2d c(0.0123, -0.0371);
   for (int n = 1; n <= 5; ++n)
   {
-    ts::RoSyField field;
+    tensorscope::RoSyField field;
     field.N = n;
     for (const auto& p : plane.Points)
     {
       const Eigen::Vector2d d = p.head<2>() - c;
       field.W.emplace_back(d.x(), -d.y());
     }
-    const auto s = ts::FindSingularities(plane, frames, field);
+    const auto s = tensorscope::FindSingularities(plane, frames, field);
     ASSERT_EQ(s.size(), 1u);
     EXPECT_EQ(s[0].IndexNumerator, -1);
-    ts::RoSyStreamlineOptions o;
+    tensorscope::RoSyStreamlineOptions o;
     o.StepLength = 0.01;
     o.MaximumLength = 0.8;
-    const auto seps = ts::TraceSeparatrices(plane, frames, field, s, 0.02, o);
+    const auto seps = tensorscope::TraceSeparatrices(plane, frames, field, s, 0.02, o);
     EXPECT_EQ(static_cast<int>(seps.size()), n % 2 ? 2 * (n + 1) : n + 1);
     for (const auto& sp : seps)
     {
@@ -470,18 +470,18 @@ TEST(NRoSy, TracedSeparatricesStayOnRays)
     }
   }
   // N = 1 saddle w = (x, -y): streamlines are the hyperbolas x y = const.
-  ts::RoSyField saddle;
+  tensorscope::RoSyField saddle;
   saddle.N = 1;
   for (const auto& p : plane.Points)
     saddle.W.emplace_back(p.x(), -p.y());
-  ts::RoSyTracer tracer(plane, frames, saddle);
-  ts::RoSyStreamlineOptions o;
+  tensorscope::RoSyTracer tracer(plane, frames, saddle);
+  tensorscope::RoSyStreamlineOptions o;
   o.StepLength = 0.002;
   o.MaximumLength = 0.6;
   Eigen::Vector3d start(0.2, 0.5, 0.0);
   int t = 0;
   for (; t < plane.NumberOfTriangles(); ++t)
-    if (ts::Barycentric(plane, t, start).minCoeff() >= 0)
+    if (tensorscope::Barycentric(plane, t, start).minCoeff() >= 0)
       break;
   const auto line = tracer.Trace(t, start, Eigen::Vector3d(1, -0.5, 0), 1.0, o);
   EXPECT_GT(line.Length, 0.55);
@@ -492,20 +492,20 @@ TEST(NRoSy, TracedSeparatricesStayOnRays)
 // Evenly spaced streamlines cover a sphere and keep their distance.
 TEST(NRoSy, EvenlySpacedStreamlines)
 {
-  ts::TriangleMesh sphere = ts::MakeSphere(3);
+  tensorscope::TriangleMesh sphere = tensorscope::MakeSphere(3);
   ASSERT_EQ(sphere.Build(), "");
-  ts::RoSyConnection frames;
+  tensorscope::RoSyConnection frames;
   frames.Build(sphere);
-  ts::RoSyField field;
+  tensorscope::RoSyField field;
   std::vector<Eigen::Vector3d> m(sphere.NumberOfPoints());
   for (int v = 0; v < sphere.NumberOfPoints(); ++v)
     m[v] = Eigen::Vector3d(0, 0, 1).cross(sphere.Points[v]) + Eigen::Vector3d(0.3, 0, 0);
   field.FromMembers(frames, m, 4);
-  ts::RoSyEvenlySpacedOptions o;
+  tensorscope::RoSyEvenlySpacedOptions o;
   o.Separation = 0.15;
   o.Line.StepLength = 0.02;
   o.Line.MaximumSteps = 400;
-  const auto lines = ts::EvenlySpacedStreamlines(sphere, frames, field, o);
+  const auto lines = tensorscope::EvenlySpacedStreamlines(sphere, frames, field, o);
   EXPECT_GT(lines.size(), 20u);
   size_t points = 0;
   for (const auto& l : lines)

@@ -22,19 +22,19 @@
 
 namespace
 {
-using ts::RoSyPi;
+using tensorscope::RoSyPi;
 
 // Open cylinder about the z axis, radius r, height h, nu x nv vertices,
 // quads split along alternating diagonals.
-ts::TriangleMesh MakeCylinder(int nu, int nv, double r, double h)
+tensorscope::TriangleMesh MakeCylinder(int nu, int nv, double r, double h)
 {
-  ts::TriangleMesh m;
+  tensorscope::TriangleMesh m;
   for (int j = 0; j < nv; ++j)
   {
     for (int i = 0; i < nu; ++i)
     {
       // Rows offset by half a step: near-equilateral triangles.
-      const double u = ts::RoSyTwoPi * (i + 0.5 * (j % 2)) / nu;
+      const double u = tensorscope::RoSyTwoPi * (i + 0.5 * (j % 2)) / nu;
       m.Points.emplace_back(r * std::cos(u), r * std::sin(u), h * j / (nv - 1));
     }
   }
@@ -58,14 +58,14 @@ ts::TriangleMesh MakeCylinder(int nu, int nv, double r, double h)
   return m;
 }
 
-ts::TriangleMesh Built(ts::TriangleMesh m)
+tensorscope::TriangleMesh Built(tensorscope::TriangleMesh m)
 {
   const std::string err = m.Build();
   EXPECT_EQ(err, "");
   return m;
 }
 
-int IndexSum(const std::vector<ts::RoSySingularity>& s)
+int IndexSum(const std::vector<tensorscope::RoSySingularity>& s)
 {
   int sum = 0;
   for (const auto& x : s)
@@ -79,20 +79,20 @@ int IndexSum(const std::vector<ts::RoSySingularity>& s)
 
 TEST(NRoSyRelaxation, ConstantFieldOnPlaneStaysConstant)
 {
-  const ts::TriangleMesh mesh = Built(ts::MakePlane(16, 2.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakePlane(16, 2.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
   for (int n : { 1, 2, 4, 6 })
   {
-    for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB, ts::RelaxationSolver::ConjugateGradient })
+    for (auto solver : { tensorscope::RelaxationSolver::LDLT, tensorscope::RelaxationSolver::BiCGSTAB, tensorscope::RelaxationSolver::ConjugateGradient })
     {
-      ts::RelaxationOptions opt;
+      tensorscope::RelaxationOptions opt;
       opt.N = n;
       opt.Solver = solver;
-      ts::RoSyRelaxation relax(mesh, frames, opt);
+      tensorscope::RoSyRelaxation relax(mesh, frames, opt);
       const std::complex<double> c = std::polar(1.0, n * 0.3);
-      std::vector<ts::RelaxationConstraint> cons{ { 0, c, 0.0 }, { 100, c, 0.0 }, { 250, c, 1.0 } };
-      ts::RoSyField field;
+      std::vector<tensorscope::RelaxationConstraint> cons{ { 0, c, 0.0 }, { 100, c, 0.0 }, { 250, c, 1.0 } };
+      tensorscope::RoSyField field;
       ASSERT_EQ(relax.Solve(cons, field), "");
       double maxDev = 0.0;
       for (const auto& w : field.W)
@@ -100,31 +100,31 @@ TEST(NRoSyRelaxation, ConstantFieldOnPlaneStaysConstant)
         maxDev = std::max(maxDev, std::abs(w - c));
       }
       EXPECT_LT(maxDev, 1e-8) << "N=" << n;
-      EXPECT_TRUE(ts::FindSingularities(mesh, frames, field).empty());
+      EXPECT_TRUE(tensorscope::FindSingularities(mesh, frames, field).empty());
     }
   }
 }
 
 TEST(NRoSyRelaxation, ConstraintsReproducedExactly)
 {
-  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(3, 1.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> vert(0, mesh.NumberOfPoints() - 1);
   std::uniform_real_distribution<double> ang(-RoSyPi, RoSyPi);
-  for (auto solver : { ts::RelaxationSolver::LDLT, ts::RelaxationSolver::BiCGSTAB, ts::RelaxationSolver::ConjugateGradient })
+  for (auto solver : { tensorscope::RelaxationSolver::LDLT, tensorscope::RelaxationSolver::BiCGSTAB, tensorscope::RelaxationSolver::ConjugateGradient })
   {
-    ts::RelaxationOptions opt;
+    tensorscope::RelaxationOptions opt;
     opt.N = 4;
     opt.Solver = solver;
-    ts::RoSyRelaxation relax(mesh, frames, opt);
-    std::vector<ts::RelaxationConstraint> cons;
+    tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+    std::vector<tensorscope::RelaxationConstraint> cons;
     for (int i = 0; i < 5; ++i)
     {
       cons.push_back({ vert(rng), std::polar(1.0 + i, ang(rng)), 0.0 });
     }
-    ts::RoSyField field;
+    tensorscope::RoSyField field;
     ASSERT_EQ(relax.Solve(cons, field), "");
     for (const auto& c : cons)
     {
@@ -135,18 +135,18 @@ TEST(NRoSyRelaxation, ConstraintsReproducedExactly)
 
 TEST(NRoSyRelaxation, SphereSingularitiesSumToTwo)
 {
-  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(3, 1.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
   for (int n = 1; n <= 6; ++n)
   {
-    ts::RelaxationOptions opt;
+    tensorscope::RelaxationOptions opt;
     opt.N = n;
-    ts::RoSyRelaxation relax(mesh, frames, opt);
-    std::vector<ts::RelaxationConstraint> cons{ { 0, { 1.0, 0.0 }, 0.0 }, { 300, { 0.0, 1.0 }, 0.0 } };
-    ts::RoSyField field;
+    tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+    std::vector<tensorscope::RelaxationConstraint> cons{ { 0, { 1.0, 0.0 }, 0.0 }, { 300, { 0.0, 1.0 }, 0.0 } };
+    tensorscope::RoSyField field;
     ASSERT_EQ(relax.Solve(cons, field), "");
-    const auto sing = ts::FindSingularities(mesh, frames, field);
+    const auto sing = tensorscope::FindSingularities(mesh, frames, field);
     EXPECT_FALSE(sing.empty());
     EXPECT_EQ(IndexSum(sing), 2 * n) << "N=" << n; // sum k/N = chi = 2
   }
@@ -154,20 +154,20 @@ TEST(NRoSyRelaxation, SphereSingularitiesSumToTwo)
 
 TEST(NRoSyRelaxation, SingularElementConstraintGivesItsIndex)
 {
-  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(3, 1.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
   for (int order : { 1, -1 })
   {
-    ts::RelaxationOptions opt;
+    tensorscope::RelaxationOptions opt;
     opt.N = 4;
-    ts::RoSyRelaxation relax(mesh, frames, opt);
+    tensorscope::RoSyRelaxation relax(mesh, frames, opt);
     const int t = 123;
-    auto cons = ts::SingularElementConstraints(mesh, frames, t, order, 4, 0.2);
-    ts::RoSyField field;
+    auto cons = tensorscope::SingularElementConstraints(mesh, frames, t, order, 4, 0.2);
+    tensorscope::RoSyField field;
     ASSERT_EQ(relax.Solve(cons, field), "");
     std::vector<int> index;
-    const auto sing = ts::FindSingularities(mesh, frames, field, &index);
+    const auto sing = tensorscope::FindSingularities(mesh, frames, field, &index);
     EXPECT_EQ(index[t], order);
     EXPECT_EQ(IndexSum(sing), 8);
   }
@@ -175,13 +175,13 @@ TEST(NRoSyRelaxation, SingularElementConstraintGivesItsIndex)
 
 TEST(NRoSyRelaxation, LocalRelaxationKeepsOutsideBitForBit)
 {
-  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(3, 1.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  ts::RelaxationOptions opt;
+  tensorscope::RelaxationOptions opt;
   opt.N = 4;
-  ts::RoSyRelaxation relax(mesh, frames, opt);
-  ts::RoSyField initial;
+  tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+  tensorscope::RoSyField initial;
   initial.N = 4;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> ang(-RoSyPi, RoSyPi);
@@ -200,7 +200,7 @@ TEST(NRoSyRelaxation, LocalRelaxationKeepsOutsideBitForBit)
     }
   }
   ASSERT_GT(nfree, 10);
-  ts::RoSyField field;
+  tensorscope::RoSyField field;
   ASSERT_EQ(relax.Solve({}, field, &mask, &initial), "");
   int changed = 0;
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
@@ -216,7 +216,7 @@ TEST(NRoSyRelaxation, LocalRelaxationKeepsOutsideBitForBit)
   }
   EXPECT_EQ(changed, nfree);
   // The harmonic interior is smoother than the random input.
-  auto roughness = [&](const ts::RoSyField& f) {
+  auto roughness = [&](const tensorscope::RoSyField& f) {
     double s = 0.0;
     for (int e = 0; e < mesh.NumberOfEdges(); ++e)
     {
@@ -234,8 +234,8 @@ TEST(NRoSyRelaxation, LocalRelaxationKeepsOutsideBitForBit)
 TEST(NRoSyRelaxation, UnreachableConstraintsAreReported)
 {
   // Two spheres in one mesh, a constraint on the first only.
-  ts::TriangleMesh a = ts::MakeSphere(2, 1.0);
-  const ts::TriangleMesh b = ts::MakeSphere(2, 1.0);
+  tensorscope::TriangleMesh a = tensorscope::MakeSphere(2, 1.0);
+  const tensorscope::TriangleMesh b = tensorscope::MakeSphere(2, 1.0);
   const int off = a.NumberOfPoints();
   for (const auto& p : b.Points)
   {
@@ -245,22 +245,22 @@ TEST(NRoSyRelaxation, UnreachableConstraintsAreReported)
   {
     a.Triangles.push_back({ t[0] + off, t[1] + off, t[2] + off });
   }
-  const ts::TriangleMesh mesh = Built(a);
-  EXPECT_NE(ts::CheckDesignMesh(mesh, true).find("connected component"), std::string::npos);
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(a);
+  EXPECT_NE(tensorscope::CheckDesignMesh(mesh, true).find("connected component"), std::string::npos);
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  ts::RelaxationOptions opt;
-  ts::RoSyRelaxation relax(mesh, frames, opt);
-  ts::RoSyField field;
+  tensorscope::RelaxationOptions opt;
+  tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+  tensorscope::RoSyField field;
   const std::string err = relax.Solve({ { 0, { 1.0, 0.0 }, 0.0 } }, field);
   EXPECT_NE(err.find("do not reach"), std::string::npos) << err;
   EXPECT_TRUE(field.W.empty()); // not written
   EXPECT_NE(relax.Solve({}, field).find("do not reach"), std::string::npos);
   EXPECT_NE(relax.Solve({ { -3, { 1.0, 0.0 }, 0.0 } }, field).find("not a vertex"), std::string::npos);
   // Open mesh where a closed one is required.
-  const ts::TriangleMesh plane = Built(ts::MakePlane(4, 1.0));
-  EXPECT_NE(ts::CheckDesignMesh(plane, true).find("open"), std::string::npos);
-  EXPECT_EQ(ts::CheckDesignMesh(plane, false), "");
+  const tensorscope::TriangleMesh plane = Built(tensorscope::MakePlane(4, 1.0));
+  EXPECT_NE(tensorscope::CheckDesignMesh(plane, true).find("open"), std::string::npos);
+  EXPECT_EQ(tensorscope::CheckDesignMesh(plane, false), "");
 }
 
 // --- curvature ------------------------------------------------------------
@@ -275,15 +275,15 @@ TEST(CurvatureTensor, Sphere)
 {
   for (double radius : { 0.5, 2.0 })
   {
-    const ts::TriangleMesh mesh = Built(ts::MakeSphere(4, radius));
-    ts::RoSyConnection frames;
+    const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, radius));
+    tensorscope::RoSyConnection frames;
     frames.Build(mesh);
-    const auto curv = ts::ComputeCurvature(mesh, frames);
+    const auto curv = tensorscope::ComputeCurvature(mesh, frames);
     double maxErr = 0.0;
     for (const auto& c : curv)
     {
       maxErr = std::max({ maxErr, std::abs(c.Kappa1 * radius - 1.0), std::abs(c.Kappa2 * radius - 1.0) });
-      EXPECT_EQ(ts::ClassifyCurvature(c.Rho, c.Phi, 1e-3), ts::SurfaceClass::Elliptic);
+      EXPECT_EQ(tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3), tensorscope::SurfaceClass::Elliptic);
       EXPECT_NEAR(c.Phi, RoSyPi / 2, 0.05);
     }
     EXPECT_LT(maxErr, 0.02) << "radius " << radius;
@@ -293,10 +293,10 @@ TEST(CurvatureTensor, Sphere)
 TEST(CurvatureTensor, Cylinder)
 {
   const double r = 0.5;
-  const ts::TriangleMesh mesh = Built(MakeCylinder(64, 60, r, 3.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(MakeCylinder(64, 60, r, 3.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  const auto curv = ts::ComputeCurvature(mesh, frames);
+  const auto curv = tensorscope::ComputeCurvature(mesh, frames);
   double maxErr1 = 0.0, maxErr2 = 0.0, maxAngle = 0.0;
   int count = 0;
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
@@ -312,7 +312,7 @@ TEST(CurvatureTensor, Cylinder)
     maxErr2 = std::max(maxErr2, std::abs(c.Kappa2 * r));
     // Maximum curvature direction: around the axis.
     maxAngle = std::max(maxAngle, AngleBetweenLines(c.E1, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
-    EXPECT_EQ(ts::ClassifyCurvature(c.Rho, c.Phi, 1e-3), ts::SurfaceClass::Cylindrical);
+    EXPECT_EQ(tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3), tensorscope::SurfaceClass::Cylindrical);
     EXPECT_NEAR(c.Phi, RoSyPi / 4, 0.03);
   }
   EXPECT_GT(count, 1000);
@@ -324,10 +324,10 @@ TEST(CurvatureTensor, Cylinder)
 TEST(CurvatureTensor, Torus)
 {
   const double R = 1.0, r = 0.4;
-  const ts::TriangleMesh mesh = Built(ts::MakeTorus(160, 64, R, r));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeTorus(160, 64, R, r));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  const auto curv = ts::ComputeCurvature(mesh, frames);
+  const auto curv = tensorscope::ComputeCurvature(mesh, frames);
   double maxErr = 0.0, maxAngle = 0.0;
   int hyperbolic = 0, elliptic = 0;
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
@@ -341,9 +341,9 @@ TEST(CurvatureTensor, Torus)
     maxErr = std::max({ maxErr, std::abs(c.Kappa1 - k1) / k1, std::abs(c.Kappa2 - k2) / k1 });
     // kappa1 = 1/r along the tube circle: perpendicular to the parallel.
     maxAngle = std::max(maxAngle, AngleBetweenLines(c.E2, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
-    const auto cls = ts::ClassifyCurvature(c.Rho, c.Phi, 1e-3);
-    hyperbolic += cls == ts::SurfaceClass::Hyperbolic;
-    elliptic += cls == ts::SurfaceClass::Elliptic;
+    const auto cls = tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3);
+    hyperbolic += cls == tensorscope::SurfaceClass::Hyperbolic;
+    elliptic += cls == tensorscope::SurfaceClass::Elliptic;
   }
   EXPECT_LT(maxErr, 0.02);
   EXPECT_LT(maxAngle, 5.0);
@@ -356,36 +356,36 @@ TEST(CurvatureTensor, Torus)
 TEST(CurvatureTensor, ClassificationThresholds)
 {
   double rho, phi;
-  ts::CurvatureRhoPhi(1.0, 1.0, rho, phi);
-  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Elliptic);
-  ts::CurvatureRhoPhi(1.0, 0.0, rho, phi);
+  tensorscope::CurvatureRhoPhi(1.0, 1.0, rho, phi);
+  EXPECT_EQ(tensorscope::ClassifyCurvature(rho, phi, 0.1), tensorscope::SurfaceClass::Elliptic);
+  tensorscope::CurvatureRhoPhi(1.0, 0.0, rho, phi);
   EXPECT_NEAR(phi, RoSyPi / 4, 1e-12);
-  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Cylindrical);
-  ts::CurvatureRhoPhi(0.0, -1.0, rho, phi);
-  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Cylindrical);
-  ts::CurvatureRhoPhi(1.0, -1.0, rho, phi);
-  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Hyperbolic);
-  ts::CurvatureRhoPhi(-1.0, -1.0, rho, phi);
-  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Elliptic);
-  ts::CurvatureRhoPhi(0.01, 0.0, rho, phi);
-  EXPECT_EQ(ts::ClassifyCurvature(rho, phi, 0.1), ts::SurfaceClass::Planar);
+  EXPECT_EQ(tensorscope::ClassifyCurvature(rho, phi, 0.1), tensorscope::SurfaceClass::Cylindrical);
+  tensorscope::CurvatureRhoPhi(0.0, -1.0, rho, phi);
+  EXPECT_EQ(tensorscope::ClassifyCurvature(rho, phi, 0.1), tensorscope::SurfaceClass::Cylindrical);
+  tensorscope::CurvatureRhoPhi(1.0, -1.0, rho, phi);
+  EXPECT_EQ(tensorscope::ClassifyCurvature(rho, phi, 0.1), tensorscope::SurfaceClass::Hyperbolic);
+  tensorscope::CurvatureRhoPhi(-1.0, -1.0, rho, phi);
+  EXPECT_EQ(tensorscope::ClassifyCurvature(rho, phi, 0.1), tensorscope::SurfaceClass::Elliptic);
+  tensorscope::CurvatureRhoPhi(0.01, 0.0, rho, phi);
+  EXPECT_EQ(tensorscope::ClassifyCurvature(rho, phi, 0.1), tensorscope::SurfaceClass::Planar);
 }
 
 TEST(CurvatureTensor, PrincipalCrossFieldOnCylinderIsSmooth)
 {
-  const ts::TriangleMesh mesh = Built(MakeCylinder(48, 40, 0.5, 2.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(MakeCylinder(48, 40, 0.5, 2.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  const auto curv = ts::ComputeCurvature(mesh, frames);
+  const auto curv = tensorscope::ComputeCurvature(mesh, frames);
   for (int n : { 2, 4 })
   {
-    ts::RoSyField f;
+    tensorscope::RoSyField f;
     f.N = n;
     for (const auto& c : curv)
     {
-      f.W.push_back(ts::PrincipalRepresentation(c, n, false));
+      f.W.push_back(tensorscope::PrincipalRepresentation(c, n, false));
     }
-    EXPECT_TRUE(ts::FindSingularities(mesh, frames, f).empty());
+    EXPECT_TRUE(tensorscope::FindSingularities(mesh, frames, f).empty());
   }
 }
 
@@ -393,9 +393,9 @@ TEST(CurvatureTensor, PrincipalCrossFieldOnCylinderIsSmooth)
 
 struct EditFixture
 {
-  ts::TriangleMesh Mesh;
-  ts::RoSyConnection Frames;
-  ts::RoSyField Field;
+  tensorscope::TriangleMesh Mesh;
+  tensorscope::RoSyConnection Frames;
+  tensorscope::RoSyField Field;
   int Plus = -1, Minus = -1;
 };
 
@@ -404,17 +404,17 @@ struct EditFixture
 EditFixture MakeEditFixture(int n = 4)
 {
   EditFixture f;
-  f.Mesh = Built(ts::MakeSphere(4, 1.0));
+  f.Mesh = Built(tensorscope::MakeSphere(4, 1.0));
   f.Frames.Build(f.Mesh);
-  f.Plus = ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0.0, 0.0, 1.0));
-  f.Minus = ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0.35, 0.0, 1.0).normalized());
-  ts::RelaxationOptions opt;
+  f.Plus = tensorscope::NearestTriangle(f.Mesh, Eigen::Vector3d(0.0, 0.0, 1.0));
+  f.Minus = tensorscope::NearestTriangle(f.Mesh, Eigen::Vector3d(0.35, 0.0, 1.0).normalized());
+  tensorscope::RelaxationOptions opt;
   opt.N = n;
-  ts::RoSyRelaxation relax(f.Mesh, f.Frames, opt);
-  auto cons = ts::SingularElementConstraints(f.Mesh, f.Frames, f.Plus, 1, n);
-  auto minus = ts::SingularElementConstraints(f.Mesh, f.Frames, f.Minus, -1, n);
+  tensorscope::RoSyRelaxation relax(f.Mesh, f.Frames, opt);
+  auto cons = tensorscope::SingularElementConstraints(f.Mesh, f.Frames, f.Plus, 1, n);
+  auto minus = tensorscope::SingularElementConstraints(f.Mesh, f.Frames, f.Minus, -1, n);
   cons.insert(cons.end(), minus.begin(), minus.end());
-  cons.push_back({ ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0, 0, -1)) >= 0 ? f.Mesh.Triangles[ts::NearestTriangle(f.Mesh, Eigen::Vector3d(0, 0, -1))][0] : 0, { 1.0, 0.0 }, 0.0 });
+  cons.push_back({ tensorscope::NearestTriangle(f.Mesh, Eigen::Vector3d(0, 0, -1)) >= 0 ? f.Mesh.Triangles[tensorscope::NearestTriangle(f.Mesh, Eigen::Vector3d(0, 0, -1))][0] : 0, { 1.0, 0.0 }, 0.0 });
   EXPECT_EQ(relax.Solve(cons, f.Field), "");
   return f;
 }
@@ -425,16 +425,16 @@ TEST(NRoSyTopologyEdit, CancellationRemovesExactlyThePair)
   {
     EditFixture f = MakeEditFixture(n);
     std::vector<int> index;
-    const auto before = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+    const auto before = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
     ASSERT_EQ(index[f.Plus], 1);
     ASSERT_EQ(index[f.Minus], -1);
     ASSERT_EQ(IndexSum(before), 2 * n);
-    ts::TopologyEditOptions opt;
+    tensorscope::TopologyEditOptions opt;
     opt.Relaxation.N = n;
-    ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
     const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
     ASSERT_TRUE(res.Success) << res.Message;
-    const auto after = ts::FindSingularities(f.Mesh, f.Frames, f.Field);
+    const auto after = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field);
     ASSERT_EQ(after.size() + 2, before.size()) << "N=" << n;
     EXPECT_EQ(IndexSum(after), 2 * n); // Poincare-Hopf
     size_t j = 0;
@@ -456,15 +456,15 @@ TEST(NRoSyTopologyEdit, MovementMovesExactlyOneSingularity)
 {
   EditFixture f = MakeEditFixture(4);
   std::vector<int> index;
-  const auto before = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
-  ts::TopologyEditOptions opt;
-  ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+  const auto before = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+  tensorscope::TopologyEditOptions opt;
+  tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
   const Eigen::Vector3d target = Eigen::Vector3d(-0.3, 0.4, 1.0).normalized();
-  const int targetTriangle = ts::NearestTriangle(f.Mesh, target);
+  const int targetTriangle = tensorscope::NearestTriangle(f.Mesh, target);
   const auto res = editor.Move(f.Field, f.Plus, target);
   ASSERT_TRUE(res.Success) << res.Message;
   std::vector<int> after;
-  const auto sAfter = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &after);
+  const auto sAfter = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &after);
   EXPECT_EQ(sAfter.size(), before.size());
   EXPECT_EQ(IndexSum(sAfter), 8);
   EXPECT_EQ(after[f.Plus], 0);
@@ -477,7 +477,7 @@ TEST(NRoSyTopologyEdit, MovementMovesExactlyOneSingularity)
       if (t != f.Plus)
       {
         EXPECT_EQ(after[t], 1);
-        EXPECT_TRUE(ts::TrianglesTouch(f.Mesh, t, targetTriangle));
+        EXPECT_TRUE(tensorscope::TrianglesTouch(f.Mesh, t, targetTriangle));
         ++arrived;
       }
     }
@@ -485,16 +485,16 @@ TEST(NRoSyTopologyEdit, MovementMovesExactlyOneSingularity)
   EXPECT_EQ(arrived, 1);
   EXPECT_EQ(changed, 2);
   // The moved singularity lies within one triangle of the target.
-  const int moved = ts::NearestSingularity(sAfter, target);
+  const int moved = tensorscope::NearestSingularity(sAfter, target);
   EXPECT_LT((sAfter[moved].Position - target).norm(), 3.0 * f.Mesh.MeanEdgeLength());
 }
 
 TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
 {
   EditFixture f = MakeEditFixture(4);
-  const ts::RoSyField original = f.Field;
+  const tensorscope::RoSyField original = f.Field;
   std::vector<int> index;
-  const auto sings = ts::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+  const auto sings = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
   int otherPlus = -1;
   for (const auto& s : sings)
   {
@@ -505,8 +505,8 @@ TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
   }
   ASSERT_GE(otherPlus, 0);
   {
-    ts::TopologyEditOptions opt;
-    ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    tensorscope::TopologyEditOptions opt;
+    tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
     // Two positive singularities cannot cancel.
     auto res = editor.CancelPair(f.Field, f.Plus, otherPlus);
     EXPECT_FALSE(res.Success);
@@ -518,10 +518,10 @@ TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
   {
     // A region without interior vertices: the solve and the verification run
     // and fail for every region tried.
-    ts::TopologyEditOptions opt;
+    tensorscope::TopologyEditOptions opt;
     opt.MinimumRings = 0;
     opt.MaximumRings = 0;
-    ts::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
     const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
     EXPECT_FALSE(res.Success);
     EXPECT_NE(res.Message.find("unchanged"), std::string::npos) << res.Message;
@@ -534,7 +534,7 @@ TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
 // --- geometry-aware fields (thesis 3.4) --------------------------------------
 
 // Minimal .off reader (triangles only) for the shared meshes.
-bool ReadOff(const std::string& path, ts::TriangleMesh& m)
+bool ReadOff(const std::string& path, tensorscope::TriangleMesh& m)
 {
   std::ifstream in(path);
   std::string head;
@@ -582,16 +582,16 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     { "eight.off", 6, true }, { "bunny.off", 4, false }, { "cow.off", 6, false } };
   for (const auto& c : cases)
   {
-    ts::TriangleMesh mesh;
+    tensorscope::TriangleMesh mesh;
     ASSERT_TRUE(ReadOff(std::string(data) + "/meshes/" + c.File, mesh)) << c.File;
     ASSERT_EQ(mesh.Build(), "");
-    ts::RoSyConnection frames;
+    tensorscope::RoSyConnection frames;
     frames.Build(mesh);
-    ts::GeometryAwareOptions opt;
+    tensorscope::GeometryAwareOptions opt;
     opt.N = c.N;
-    const auto res = ts::GeometryAwareField(mesh, frames, opt);
+    const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
     ASSERT_EQ(res.Error, "") << c.File;
-    const auto sings = ts::FindSingularities(mesh, frames, res.Final);
+    const auto sings = tensorscope::FindSingularities(mesh, frames, res.Final);
     EXPECT_EQ(IndexSum(sings), c.N * mesh.EulerCharacteristic()) << c.File << " N=" << c.N;
     EXPECT_LT(res.FinalSingularities, res.InitialSingularities) << c.File << " N=" << c.N;
     EXPECT_GT(res.Collapses, 0);
@@ -616,8 +616,8 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
 
 TEST(GeometryAwareNRoSy, CurvatureConnectionHasTheTargetHolonomy)
 {
-  const ts::TriangleMesh mesh = Built(ts::MakeSphere(3, 1.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(3, 1.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(mesh);
   std::vector<double> target(mesh.NumberOfTriangles(), 0.0);
   std::vector<int> tris;
@@ -627,26 +627,26 @@ TEST(GeometryAwareNRoSy, CurvatureConnectionHasTheTargetHolonomy)
     {
       for (int sz : { -1, 1 })
       {
-        const int t = ts::NearestTriangle(mesh, Eigen::Vector3d(sx, sy, sz).normalized());
+        const int t = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(sx, sy, sz).normalized());
         tris.push_back(t);
-        target[t] = ts::RoSyTwoPi / 4; // K-bar: 2 pi k / N with k = 1, N = 4
+        target[t] = tensorscope::RoSyTwoPi / 4; // K-bar: 2 pi k / N with k = 1, N = 4
       }
     }
   }
-  const auto conn = ts::ConnectionForCurvature(mesh, frames, target);
-  const auto h = ts::TriangleHolonomy(mesh, conn);
+  const auto conn = tensorscope::ConnectionForCurvature(mesh, frames, target);
+  const auto h = tensorscope::TriangleHolonomy(mesh, conn);
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     EXPECT_NEAR(h[t], target[t], 1e-9);
   }
-  ts::RelaxationOptions opt;
+  tensorscope::RelaxationOptions opt;
   opt.N = 4;
-  ts::RoSyRelaxation relax(mesh, frames, opt, &conn);
-  ts::RoSyField field;
+  tensorscope::RoSyRelaxation relax(mesh, frames, opt, &conn);
+  tensorscope::RoSyField field;
   ASSERT_EQ(relax.Solve({ { 0, { 1.0, 0.0 }, 0.0 } }, field), "");
   // The field behaves as if all curvature sat at the 8 triangles: exactly
   // one +1/4 singularity in each (a cube's corners).
-  const auto sings = ts::FindSingularities(mesh, frames, field);
+  const auto sings = tensorscope::FindSingularities(mesh, frames, field);
   ASSERT_EQ(sings.size(), 8u);
   for (const auto& s : sings)
   {
@@ -657,10 +657,10 @@ TEST(GeometryAwareNRoSy, CurvatureConnectionHasTheTargetHolonomy)
 
 TEST(GeometryAwareNRoSy, OpenOrDisconnectedMeshIsRefused)
 {
-  const ts::TriangleMesh plane = Built(ts::MakePlane(8, 1.0));
-  ts::RoSyConnection frames;
+  const tensorscope::TriangleMesh plane = Built(tensorscope::MakePlane(8, 1.0));
+  tensorscope::RoSyConnection frames;
   frames.Build(plane);
-  const auto res = ts::GeometryAwareField(plane, frames, ts::GeometryAwareOptions());
+  const auto res = tensorscope::GeometryAwareField(plane, frames, tensorscope::GeometryAwareOptions());
   EXPECT_NE(res.Error.find("open"), std::string::npos) << res.Error;
   EXPECT_TRUE(res.Final.W.empty());
 }

@@ -12,11 +12,11 @@
 
 namespace
 {
-using ts::RoSyPi;
+using tensorscope::RoSyPi;
 
-ts::RoSyImage ConstantField(int size, int n, double memberAngle)
+tensorscope::RoSyImage ConstantField(int size, int n, double memberAngle)
 {
-  ts::RoSyImage f;
+  tensorscope::RoSyImage f;
   f.Width = f.Height = size;
   f.N = n;
   f.W.assign(static_cast<size_t>(size) * size, std::polar(1.0f, static_cast<float>(n * memberAngle)));
@@ -67,9 +67,9 @@ std::vector<float> Interior(const std::vector<float>& img, int size, int margin)
   return out;
 }
 
-ts::RoSyLICParameters Plain(double kernel = 20.0)
+tensorscope::RoSyLICParameters Plain(double kernel = 20.0)
 {
-  ts::RoSyLICParameters p;
+  tensorscope::RoSyLICParameters p;
   p.KernelLength = kernel;
   p.StepSize = 1.0;
   p.ContrastCorrection = false;
@@ -84,7 +84,7 @@ TEST(NRoSyLIC, DecompositionBreakingAngleRule)
   // the member within (0, 2pi/N] (phi = pi/N); both are members of S.
   for (int n = 1; n <= 6; ++n)
   {
-    ts::RoSyImage f;
+    tensorscope::RoSyImage f;
     f.Width = 64;
     f.Height = 1;
     f.N = n;
@@ -96,8 +96,8 @@ TEST(NRoSyLIC, DecompositionBreakingAngleRule)
     // +-pi/N): the positive one is taken.
     f.W.push_back(std::complex<float>(-1.0f, 0.0f));
     f.Width = 65;
-    const std::vector<float> v = ts::DecomposeMemberField(f, 0.0);
-    const std::vector<float> vs = ts::DecomposeMemberField(f, RoSyPi / n);
+    const std::vector<float> v = tensorscope::DecomposeMemberField(f, 0.0);
+    const std::vector<float> vs = tensorscope::DecomposeMemberField(f, RoSyPi / n);
     for (int i = 0; i < f.Width; ++i)
     {
       const double a = std::atan2(v[2 * i + 1], v[2 * i]);
@@ -105,13 +105,13 @@ TEST(NRoSyLIC, DecompositionBreakingAngleRule)
       EXPECT_NEAR(std::hypot(v[2 * i], v[2 * i + 1]), 1.0, 1e-6);
       EXPECT_GT(a, -RoSyPi / n - 1e-6);
       EXPECT_LE(a, RoSyPi / n + 1e-6);
-      const double as0 = ts::WrapAngle(as - RoSyPi / n);
+      const double as0 = tensorscope::WrapAngle(as - RoSyPi / n);
       EXPECT_GT(as0, -RoSyPi / n - 1e-6);
       EXPECT_LE(as0, RoSyPi / n + 1e-6);
       // Members of S: N a = arg w (mod 2 pi).
       const double argw = std::arg(f.W[i]);
-      EXPECT_NEAR(std::abs(ts::WrapAngle(n * a - argw)), 0.0, 1e-4) << "n=" << n << " i=" << i;
-      EXPECT_NEAR(std::abs(ts::WrapAngle(n * as - argw)), 0.0, 1e-4) << "n=" << n << " i=" << i;
+      EXPECT_NEAR(std::abs(tensorscope::WrapAngle(n * a - argw)), 0.0, 1e-4) << "n=" << n << " i=" << i;
+      EXPECT_NEAR(std::abs(tensorscope::WrapAngle(n * as - argw)), 0.0, 1e-4) << "n=" << n << " i=" << i;
     }
     EXPECT_NEAR(std::atan2(v[2 * 64 + 1], v[2 * 64]), RoSyPi / n, 1e-6) << "tie rule, n=" << n;
   }
@@ -123,7 +123,7 @@ TEST(NRoSyLIC, ConstantFieldStatistics)
   double lastStd = 1.0;
   for (double kernel : { 4.0, 10.0, 20.0, 40.0 })
   {
-    const ts::RoSyLICResult r = ts::NRoSyLIC(ConstantField(160, 1, 0.3), Plain(kernel));
+    const tensorscope::RoSyLICResult r = tensorscope::NRoSyLIC(ConstantField(160, 1, 0.3), Plain(kernel));
     const Moments m = MomentsOf(Interior(r.Final, 160, 20));
     std::printf("kernel %4.0f px: mean %.4f sigma %.4f skew %.3f excess kurtosis %.3f\n", kernel, m.Mean, m.Std, m.Skew,
       m.ExcessKurtosis);
@@ -145,11 +145,11 @@ TEST(NRoSyLIC, BlendingShrinksStdAndCorrectionRestoresIt)
   // members of N = 3 and M = 3, as N = 3.)
   for (int n : { 3, 4 })
   {
-    const int m = ts::MemberFieldCount(n);
+    const int m = tensorscope::MemberFieldCount(n);
     // Two member lines share the centre pixel, 1 of ~L: kernels of 40
     // pixels keep that correlation near 1/40.
-    const ts::RoSyImage f = ConstantField(128, n, 0.3);
-    const ts::RoSyLICResult r = ts::NRoSyLIC(f, Plain(40.0));
+    const tensorscope::RoSyImage f = ConstantField(128, n, 0.3);
+    const tensorscope::RoSyLICResult r = tensorscope::NRoSyLIC(f, Plain(40.0));
     ASSERT_EQ(static_cast<int>(r.Members.size()), m);
     double memberStd = 0.0;
     for (const auto& img : r.Members)
@@ -160,11 +160,11 @@ TEST(NRoSyLIC, BlendingShrinksStdAndCorrectionRestoresIt)
     EXPECT_NEAR(blended.Std * std::sqrt(double(m)) / memberStd, 1.0, 0.1) << "n=" << n;
     EXPECT_NEAR(blended.Mean, 0.5, 0.01);
 
-    ts::RoSyLICParameters corrected = Plain(40.0);
+    tensorscope::RoSyLICParameters corrected = Plain(40.0);
     corrected.Intermediates = false;
     corrected.ContrastCorrection = true;
     corrected.ContrastEnhancement = 1.0;
-    const Moments c = MomentsOf(Interior(ts::NRoSyLIC(f, corrected).Final, 128, 20));
+    const Moments c = MomentsOf(Interior(tensorscope::NRoSyLIC(f, corrected).Final, 128, 20));
     std::printf("N=%d M=%d: sigma(I_k)=%.4f sigma(I) sqrt(M)/sigma(I_k)=%.3f corrected/sigma(I_k)=%.3f\n", n, m,
       memberStd, blended.Std * std::sqrt(double(m)) / memberStd, c.Std / memberStd);
     EXPECT_NEAR(c.Std / memberStd, 1.0, 0.05) << "n=" << n;
@@ -175,7 +175,7 @@ TEST(NRoSyLIC, BlendingShrinksStdAndCorrectionRestoresIt)
     corrected.ContrastEnhancement = 1.4;
     for (float& p : enhanced)
     {
-      p = ts::CorrectContrast(p, m, corrected);
+      p = tensorscope::CorrectContrast(p, m, corrected);
     }
     EXPECT_NEAR(MomentsOf(Interior(enhanced, 128, 20)).Std / memberStd, 1.4, 0.1) << "enhancement, n=" << n;
   }
@@ -184,7 +184,7 @@ TEST(NRoSyLIC, BlendingShrinksStdAndCorrectionRestoresIt)
 TEST(NRoSyLIC, OrderOneIsVectorLIC)
 {
   // N = 1: one member field, no breaking line, I = I' = vector LIC.
-  ts::RoSyImage f;
+  tensorscope::RoSyImage f;
   f.Width = 96;
   f.Height = 80;
   f.N = 1;
@@ -201,13 +201,13 @@ TEST(NRoSyLIC, OrderOneIsVectorLIC)
       v.push_back(w.imag() / r);
     }
   }
-  ASSERT_TRUE(ts::CheckRoSyImage(f).empty());
-  ts::RoSyLICParameters p = Plain();
-  const ts::RoSyLICResult r = ts::NRoSyLIC(f, p);
-  ts::RoSyNoise noise;
+  ASSERT_TRUE(tensorscope::CheckRoSyImage(f).empty());
+  tensorscope::RoSyLICParameters p = Plain();
+  const tensorscope::RoSyLICResult r = tensorscope::NRoSyLIC(f, p);
+  tensorscope::RoSyNoise noise;
   noise.Build(f.Width, f.Height, 0, p.Seed);
   std::vector<float> reference(f.W.size());
-  ts::VectorLICRows(v.data(), f.Width, f.Height, 1.0f, 0.0f, noise, p.KernelLength, p.StepSize, 0, f.Height,
+  tensorscope::VectorLICRows(v.data(), f.Width, f.Height, 1.0f, 0.0f, noise, p.KernelLength, p.StepSize, 0, f.Height,
     reference.data());
   double maxDiff = 0.0;
   for (size_t i = 0; i < reference.size(); ++i)
@@ -216,7 +216,7 @@ TEST(NRoSyLIC, OrderOneIsVectorLIC)
   }
   EXPECT_LT(maxDiff, 1e-5);
   // The naive method with one member is the same vector LIC.
-  const std::vector<float> naive = ts::NaiveNRoSyLIC(f, p);
+  const std::vector<float> naive = tensorscope::NaiveNRoSyLIC(f, p);
   double meanDiff = 0.0;
   for (size_t i = 0; i < reference.size(); ++i)
   {
@@ -230,7 +230,7 @@ TEST(NRoSyLIC, OrderTwoIsTensorLIC)
   // N = 2: the result equals tensor LIC (orientation-free tracing of the
   // major eigenvector lines, here the naive method's +-closest rule) on a
   // saddle-free line field, and stays close on one with breaking lines.
-  ts::RoSyImage f;
+  tensorscope::RoSyImage f;
   f.Width = f.Height = 96;
   f.N = 2;
   for (int y = 0; y < f.Height; ++y)
@@ -242,9 +242,9 @@ TEST(NRoSyLIC, OrderTwoIsTensorLIC)
       f.W.push_back(std::polar(1.0f, static_cast<float>(2.0 * theta)));
     }
   }
-  ts::RoSyLICParameters p = Plain();
-  const ts::RoSyLICResult r = ts::NRoSyLIC(f, p);
-  const std::vector<float> tensor = ts::NaiveNRoSyLIC(f, p);
+  tensorscope::RoSyLICParameters p = Plain();
+  const tensorscope::RoSyLICResult r = tensorscope::NRoSyLIC(f, p);
+  const std::vector<float> tensor = tensorscope::NaiveNRoSyLIC(f, p);
   double meanDiff = 0.0;
   for (size_t i = 0; i < tensor.size(); ++i)
   {
@@ -258,8 +258,8 @@ TEST(NRoSyLIC, OrderTwoIsTensorLIC)
   {
     w = std::polar(1.0f, 2.0f * (std::arg(w) / 2.0f + 0.6f));
   }
-  const ts::RoSyLICResult r2 = ts::NRoSyLIC(f, p);
-  const std::vector<float> tensor2 = ts::NaiveNRoSyLIC(f, p);
+  const tensorscope::RoSyLICResult r2 = tensorscope::NRoSyLIC(f, p);
+  const std::vector<float> tensor2 = tensorscope::NaiveNRoSyLIC(f, p);
   double meanDiffFinal = 0.0, meanDiffI = 0.0;
   for (size_t i = 0; i < tensor2.size(); ++i)
   {
@@ -302,7 +302,7 @@ TEST(NRoSyLIC, ArtifactReductionAlongBreakingLines)
   for (int n : { 2, 4, 6 })
   {
     const int size = 128;
-    ts::RoSyImage f;
+    tensorscope::RoSyImage f;
     f.Width = f.Height = size;
     f.N = n;
     auto theta = [&](int y) { return RoSyPi / n + (0.8 * RoSyPi / n) * (y - 63.5) / 63.5; };
@@ -313,8 +313,8 @@ TEST(NRoSyLIC, ArtifactReductionAlongBreakingLines)
         f.W.push_back(std::polar(1.0f, static_cast<float>(n * theta(y))));
       }
     }
-    const ts::RoSyLICResult r = ts::NRoSyLIC(f, Plain());
-    const std::vector<float> naive = ts::NaiveNRoSyLIC(f, Plain());
+    const tensorscope::RoSyLICResult r = tensorscope::NRoSyLIC(f, Plain());
+    const std::vector<float> naive = tensorscope::NaiveNRoSyLIC(f, Plain());
     double bandI = 0, restI = 0, bandF = 0, restF = 0, cohBandI = 0, cohRestI = 0, cohBandF = 0, cohRestF = 0;
     int nb = 0, nr = 0, cb = 0, cr = 0;
     for (int y = 16; y < size - 16; ++y)
@@ -362,10 +362,10 @@ TEST(NRoSyLIC, NaiveMatchesOursOnConstantField)
   // Straight streamlines: both methods convolve along the same lines.
   for (int n : { 2, 3, 4, 6 })
   {
-    const ts::RoSyImage f = ConstantField(64, n, 0.2);
-    ts::RoSyLICParameters p = Plain();
-    const ts::RoSyLICResult r = ts::NRoSyLIC(f, p);
-    const std::vector<float> naive = ts::NaiveNRoSyLIC(f, p);
+    const tensorscope::RoSyImage f = ConstantField(64, n, 0.2);
+    tensorscope::RoSyLICParameters p = Plain();
+    const tensorscope::RoSyLICResult r = tensorscope::NRoSyLIC(f, p);
+    const std::vector<float> naive = tensorscope::NaiveNRoSyLIC(f, p);
     double meanDiff = 0.0;
     for (size_t i = 0; i < naive.size(); ++i)
     {
@@ -377,40 +377,40 @@ TEST(NRoSyLIC, NaiveMatchesOursOnConstantField)
 
 TEST(NRoSyLIC, DeterministicOverThreads)
 {
-  ts::RoSyImage f = ConstantField(64, 4, 0.1);
+  tensorscope::RoSyImage f = ConstantField(64, 4, 0.1);
   for (size_t i = 0; i < f.W.size(); ++i)
   {
     const int x = static_cast<int>(i % 64), y = static_cast<int>(i / 64);
     f.W[i] = std::complex<float>(float(x - 20), float(y - 33)) * std::complex<float>(float(x - 40), -float(y - 30));
   }
-  ts::RoSyLICParameters p;
+  tensorscope::RoSyLICParameters p;
   p.Threads = 1;
-  const auto a = ts::NRoSyLIC(f, p).Final;
+  const auto a = tensorscope::NRoSyLIC(f, p).Final;
   p.Threads = 3;
-  const auto b = ts::NRoSyLIC(f, p).Final;
+  const auto b = tensorscope::NRoSyLIC(f, p).Final;
   EXPECT_EQ(a, b);
-  EXPECT_EQ(ts::NaiveNRoSyLIC(f, p), ts::NaiveNRoSyLIC(f, ts::RoSyLICParameters()));
+  EXPECT_EQ(tensorscope::NaiveNRoSyLIC(f, p), tensorscope::NaiveNRoSyLIC(f, tensorscope::RoSyLICParameters()));
 }
 
 TEST(NRoSyLIC, BadAndSingularFields)
 {
-  ts::RoSyImage f = ConstantField(16, 4, 0.0);
-  EXPECT_TRUE(ts::CheckRoSyImage(f).empty());
+  tensorscope::RoSyImage f = ConstantField(16, 4, 0.0);
+  EXPECT_TRUE(tensorscope::CheckRoSyImage(f).empty());
   f.N = 0;
-  EXPECT_NE(ts::CheckRoSyImage(f).find("order N must be positive"), std::string::npos);
+  EXPECT_NE(tensorscope::CheckRoSyImage(f).find("order N must be positive"), std::string::npos);
   f.N = -3;
-  EXPECT_FALSE(ts::CheckRoSyImage(f).empty());
+  EXPECT_FALSE(tensorscope::CheckRoSyImage(f).empty());
   f.N = 4;
   std::fill(f.W.begin(), f.W.end(), std::complex<float>(0.0f, 0.0f));
-  EXPECT_NE(ts::CheckRoSyImage(f).find("zero everywhere"), std::string::npos);
+  EXPECT_NE(tensorscope::CheckRoSyImage(f).find("zero everywhere"), std::string::npos);
   f.W[5] = std::complex<float>(std::nanf(""), 0.0f);
-  EXPECT_NE(ts::CheckRoSyImage(f).find("non-finite"), std::string::npos);
+  EXPECT_NE(tensorscope::CheckRoSyImage(f).find("non-finite"), std::string::npos);
   f.W.pop_back();
-  EXPECT_NE(ts::CheckRoSyImage(f).find("values for"), std::string::npos);
+  EXPECT_NE(tensorscope::CheckRoSyImage(f).find("values for"), std::string::npos);
 
   // Isolated singularities (exact zeros at pixels, a +1/4 and a -1/4 one):
   // finite output in [0, 1] everywhere, the zero pixels keep their noise.
-  ts::RoSyImage s;
+  tensorscope::RoSyImage s;
   s.Width = s.Height = 33;
   s.N = 4;
   for (int y = 0; y < 33; ++y)
@@ -420,10 +420,10 @@ TEST(NRoSyLIC, BadAndSingularFields)
       s.W.push_back(std::complex<float>(float(x - 8), float(y - 16)) * std::complex<float>(float(x - 24), -float(y - 16)));
     }
   }
-  ASSERT_TRUE(ts::CheckRoSyImage(s).empty());
+  ASSERT_TRUE(tensorscope::CheckRoSyImage(s).empty());
   for (bool naive : { false, true })
   {
-    const std::vector<float> out = naive ? ts::NaiveNRoSyLIC(s, ts::RoSyLICParameters()) : ts::NRoSyLIC(s, ts::RoSyLICParameters()).Final;
+    const std::vector<float> out = naive ? tensorscope::NaiveNRoSyLIC(s, tensorscope::RoSyLICParameters()) : tensorscope::NRoSyLIC(s, tensorscope::RoSyLICParameters()).Final;
     for (float v : out)
     {
       EXPECT_TRUE(std::isfinite(v));
@@ -437,16 +437,16 @@ TEST(NRoSyLIC, FastLICAgreesWithPerPixelKernels)
 {
   // Streamline reuse: same statistics as per-pixel kernels, strongly
   // correlated images, and tiles fixed so that threads do not matter.
-  ts::RoSyImage f = ConstantField(128, 4, 0.3);
+  tensorscope::RoSyImage f = ConstantField(128, 4, 0.3);
   for (size_t i = 0; i < f.W.size(); ++i)
   {
     const float x = static_cast<float>(i % 128), y = static_cast<float>(i / 128);
     f.W[i] = std::complex<float>(x - 40.5f, y - 60.5f) * std::complex<float>(x - 90.5f, -(y - 70.5f));
   }
-  ts::RoSyLICParameters p = Plain();
-  const ts::RoSyLICResult slow = ts::NRoSyLIC(f, p);
+  tensorscope::RoSyLICParameters p = Plain();
+  const tensorscope::RoSyLICResult slow = tensorscope::NRoSyLIC(f, p);
   p.FastLIC = true;
-  const ts::RoSyLICResult fast = ts::NRoSyLIC(f, p);
+  const tensorscope::RoSyLICResult fast = tensorscope::NRoSyLIC(f, p);
   const Moments a = MomentsOf(Interior(slow.Final, 128, 12)), b = MomentsOf(Interior(fast.Final, 128, 12));
   EXPECT_NEAR(b.Mean, 0.5, 0.01);
   EXPECT_NEAR(b.Std / a.Std, 1.0, 0.25);
@@ -457,5 +457,5 @@ TEST(NRoSyLIC, FastLICAgreesWithPerPixelKernels)
   }
   EXPECT_GT(cov / (a.Std * b.Std), 0.6);
   p.Threads = 3;
-  EXPECT_EQ(ts::NRoSyLIC(f, p).Final, fast.Final);
+  EXPECT_EQ(tensorscope::NRoSyLIC(f, p).Final, fast.Final);
 }

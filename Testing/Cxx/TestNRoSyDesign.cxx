@@ -277,7 +277,7 @@ TEST(NRoSyDesignFilters, BadInputCurvature)
 vtkSmartPointer<vtkPolyData> PairField(vtkIdType& plus, vtkIdType& minus)
 {
   auto sphere = Mesh(vtkNRoSyMeshSource::SPHERE, 4);
-  ts::TriangleMesh m;
+  tensorscope::TriangleMesh m;
   EXPECT_EQ(tensorscope::MeshFromPolyData(sphere, m), "");
   // Triangles near (0,0,1) and (0.35,0,1)/|.|.
   auto nearest = [&](Eigen::Vector3d p) {

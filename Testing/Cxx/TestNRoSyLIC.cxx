@@ -31,7 +31,7 @@ namespace
 {
 /// Image data (points at the pixels of [-1, 1]^2) carrying member vector 0 of
 /// @p f as the 3-component point array "member".
-vtkSmartPointer<vtkImageData> ToImage(const ts::RoSyImage& f)
+vtkSmartPointer<vtkImageData> ToImage(const tensorscope::RoSyImage& f)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(f.Width, f.Height, 1);
@@ -43,7 +43,7 @@ vtkSmartPointer<vtkImageData> ToImage(const ts::RoSyImage& f)
   v->SetNumberOfTuples(static_cast<vtkIdType>(f.W.size()));
   for (size_t i = 0; i < f.W.size(); ++i)
   {
-    const Eigen::Vector2d m = ts::MemberOf(std::complex<double>(f.W[i].real(), f.W[i].imag()), f.N, 0);
+    const Eigen::Vector2d m = tensorscope::MemberOf(std::complex<double>(f.W[i].real(), f.W[i].imag()), f.N, 0);
     v->SetTuple3(static_cast<vtkIdType>(i), m.x(), m.y(), 0.0);
   }
   image->GetPointData()->AddArray(v);
@@ -106,7 +106,7 @@ protected:
 
 TEST_F(NRoSyLIC2D, ImageInputMatchesCore)
 {
-  const ts::RoSyImage f = ts::SampleBasisField(ts::Figure41Design(), 4, 64);
+  const tensorscope::RoSyImage f = tensorscope::SampleBasisField(tensorscope::Figure41Design(), 4, 64);
   vtkNew<vtkNRoSyLIC2D> lic;
   lic->SetInputData(ToImage(f));
   lic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "member");
@@ -134,9 +134,9 @@ TEST_F(NRoSyLIC2D, ImageInputMatchesCore)
 
   // The filter is a thin adapter of the core (members -> representation
   // vectors in pixel units: same angles here up to the aspect 1).
-  ts::RoSyLICParameters p;
+  tensorscope::RoSyLICParameters p;
   p.KernelLength = 12.0;
-  const ts::RoSyLICResult core = ts::NRoSyLIC(f, p);
+  const tensorscope::RoSyLICResult core = tensorscope::NRoSyLIC(f, p);
   double maxDiff = 0.0;
   for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i)
   {
@@ -163,7 +163,7 @@ TEST_F(NRoSyLIC2D, ImageInputMatchesCore)
   // Naive baseline through the filter.
   lic2->NaiveOn();
   ASSERT_EQ(tstest::UpdateAndReport(lic2), 1);
-  const std::vector<float> naive = ts::NaiveNRoSyLIC(f, p);
+  const std::vector<float> naive = tensorscope::NaiveNRoSyLIC(f, p);
   vtkFloatArray* result3 = Array(lic2->GetOutput(), "LIC");
   double naiveDiff = 0.0, naiveToOurs = 0.0;
   for (vtkIdType i = 0; i < result3->GetNumberOfTuples(); ++i)
@@ -177,7 +177,7 @@ TEST_F(NRoSyLIC2D, ImageInputMatchesCore)
 
 TEST_F(NRoSyLIC2D, ThreadIndependent)
 {
-  const ts::RoSyImage f = ts::SampleBasisField(ts::Figure41Design(), 3, 80);
+  const tensorscope::RoSyImage f = tensorscope::SampleBasisField(tensorscope::Figure41Design(), 3, 80);
   std::vector<float> first;
   for (int threads : { 1, 2, 3 })
   {
@@ -232,7 +232,7 @@ TEST_F(NRoSyLIC2D, PlanarMeshInput)
 
 TEST_F(NRoSyLIC2D, BadInput)
 {
-  const ts::RoSyImage f = ts::SampleBasisField(ts::Figure41Design(), 4, 16);
+  const tensorscope::RoSyImage f = tensorscope::SampleBasisField(tensorscope::Figure41Design(), 4, 16);
   struct Case
   {
     const char* What;
@@ -300,9 +300,9 @@ TEST_F(NRoSyLIC2D, RegressionPlanar4RoSy)
   // Fig. 4.1: a planar 4-RoSy with several singularities, positive ones
   // yellow, negative ones cyan (found by the mesh core).
   const int size = 256;
-  const std::vector<ts::RoSyDesignElement> design = ts::Figure41Design();
-  const ts::RoSyImage f = ts::SampleBasisField(design, 4, size);
-  const std::vector<ts::PixelSingularity> singularities = ts::BasisFieldSingularities(design, 4, size);
+  const std::vector<tensorscope::RoSyDesignElement> design = tensorscope::Figure41Design();
+  const tensorscope::RoSyImage f = tensorscope::SampleBasisField(design, 4, size);
+  const std::vector<tensorscope::PixelSingularity> singularities = tensorscope::BasisFieldSingularities(design, 4, size);
   int positive = 0, negative = 0;
   for (const auto& s : singularities)
   {
@@ -319,7 +319,7 @@ TEST_F(NRoSyLIC2D, RegressionPlanar4RoSy)
   ASSERT_EQ(tstest::UpdateAndReport(lic), 1);
   vtkFloatArray* r = Array(lic->GetOutput(), "LIC");
   std::vector<float> values(r->GetPointer(0), r->GetPointer(0) + r->GetNumberOfTuples());
-  const std::vector<uint8_t> rgb = ts::LICPicture(values, size, size, singularities, 4.0);
+  const std::vector<uint8_t> rgb = tensorscope::LICPicture(values, size, size, singularities, 4.0);
 
   vtkNew<vtkImageData> picture;
   picture->SetDimensions(size, size, 1);
