@@ -465,14 +465,37 @@
       <IntVectorProperty name="SubdivisionLevel"
                          command="SetSubdivisionLevel"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="1">
         <IntRangeDomain name="range" min="0" max="4" />
         <Documentation>
-          Rounds of midpoint subdivision of each tetrahedron the surface
-          crosses (each edge split into 2^level; default 2). 0 is plain
-          marching tetrahedra on the cells; 2 keeps the surface within 1% of
-          a cell of the exact one where its curvature radius exceeds about 3
-          cells.
+          Rounds of regular midpoint subdivision of each tetrahedron the
+          surface crosses before marching (each edge split into 2^level;
+          default 1). It sets the smallest feature whose topology is
+          resolved; 0 is plain marching tetrahedra on the cells. The accuracy
+          comes from the adaptive refinement below.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RefinementTolerance"
+                            command="SetRefinementTolerance"
+                            number_of_elements="1"
+                            default_values="0.003">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Adaptive refinement: a triangle edge whose midpoint is farther than
+          this fraction of the cell size from the exact surface is split at
+          the midpoint's projection onto the surface (default 0.003; 0 turns
+          refinement off). Only curved parts get small triangles; the surface
+          stays crack-free.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumRefinementDepth"
+                         command="SetMaximumRefinementDepth"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="8" />
+        <Documentation>
+          How many times an edge may be split by the adaptive refinement
+          (default 3; 0 turns refinement off).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeNormals"

@@ -47,7 +47,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <mutex>
 #include <vector>
 
@@ -392,7 +394,315 @@ struct Workspace
   std::vector<Tensor6> A;
   std::vector<double> F;
   std::vector<int> EdgePoint;
+  std::vector<Eigen::Vector4d> Lambda; ///< barycentric coordinates of the output points
+  std::unordered_map<std::uint64_t, std::array<int, 2>> Split; ///< refinement: edge -> (level, point)
+  std::vector<std::array<int, 3>> Work; ///< refinement: triangles to visit
 };
+
+/**
+ * Adaptive refinement of the triangles (see RefineInTetrahedron): an edge
+ * whose midpoint lies farther than Tolerance (a length) from the exact
+ * surface is split at the midpoint's projection onto it, at most MaximumDepth
+ * times along any edge. Tolerance 0 (the default) turns it off.
+ */
+struct Refinement
+{
+  double Tolerance = 0.0;
+  int MaximumDepth = 0;
+};
+
+namespace detail
+{
+/// The edge between output points @p a and @p b, unordered.
+inline std::uint64_t EdgeKey(int a, int b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
+}
+
+/// What the refinement needs of a tetrahedron: positions, tensors, deviators,
+/// the canonical vertex order and the deviator's gradient (components).
+struct RefinementTetrahedron
+{
+  const Vector3* P;
+  const Matrix3* T;
+  const Tensor6* D;
+  const int* Order;
+  const Tensor6* Gradient;
+  Matrix3 Edges; ///< columns p1 - p0, p2 - p0, p3 - p0 (for the interior directions)
+};
+
+/// sum_k lambda_k v_k over the vertices in canonical order (so that a point on
+/// a face, whose coordinate of the opposite vertex is exactly 0, gets the same
+/// bits from both tetrahedra holding the face).
+template <typename V>
+V Combine(const RefinementTetrahedron& tet, const Eigen::Vector4d& lambda, const V* values)
+{
+  V sum = lambda[tet.Order[0]] * values[tet.Order[0]];
+  for (int k = 1; k < 4; ++k)
+  {
+    sum += lambda[tet.Order[k]] * values[tet.Order[k]];
+  }
+  return sum;
+}
+
+/**
+ * The midpoint of the output points @p a, @p b projected onto the exact
+ * cubic det A = 0 by Newton's method along a line: within the face holding
+ * both points when there is one (perpendicular to the edge, computed from
+ * the face's vertices only, so both tetrahedra sharing it compute the same
+ * bits), else along the gradient of det A. True, with the projected point's
+ * barycentric coordinates, when the midpoint is farther than @p tolerance
+ * from the surface and the projection converges within half the edge's
+ * length: then the edge is split there.
+ */
+inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronSurface& out,
+  const std::vector<Eigen::Vector4d>& lambdas, int a, int b, double tolerance,
+  Eigen::Vector4d& lambda)
+{
+  if (Lexicographic(out.Points[b], out.Points[a]))
+  {
+    std::swap(a, b); // canonical order of the endpoints
+  }
+  const Eigen::Vector4d& la = lambdas[a];
+  const Eigen::Vector4d& lb = lambdas[b];
+  const Eigen::Vector4d mid = 0.5 * (la + lb);
+  const Vector3 e = out.Points[b] - out.Points[a];
+  const double length = e.norm();
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  int opposite = -1;
+  for (int k = 0; k < 4; ++k)
+  {
+    if (la[k] == 0.0 && lb[k] == 0.0)
+    {
+      opposite = k;
+      break;
+    }
+  }
+  Eigen::Vector4d step = Eigen::Vector4d::Zero();
+  if (opposite >= 0)
+  {
+    // In the face: d = n x e, as barycentric increments of the face's vertices.
+    int f[3], m = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (tet.Order[k] != opposite)
+      {
+        f[m++] = tet.Order[k];
+      }
+    }
+    const Vector3 u1 = tet.P[f[1]] - tet.P[f[0]], u2 = tet.P[f[2]] - tet.P[f[0]];
+    Vector3 d = u1.cross(u2).cross(e);
+    const double dn = d.norm();
+    if (!(dn > 0.0))
+    {
+      return false;
+    }
+    d /= dn;
+    const double g11 = u1.dot(u1), g12 = u1.dot(u2), g22 = u2.dot(u2);
+    const double det = g11 * g22 - g12 * g12;
+    if (!(det > 0.0))
+    {
+      return false;
+    }
+    const double r1 = u1.dot(d), r2 = u2.dot(d);
+    const double alpha = (g22 * r1 - g12 * r2) / det, beta = (g11 * r2 - g12 * r1) / det;
+    step[f[0]] = -(alpha + beta);
+    step[f[1]] = alpha;
+    step[f[2]] = beta;
+  }
+  else
+  {
+    // Inside: along the gradient of det A at the midpoint.
+    const Tensor6 am = Combine(tet, mid, tet.D);
+    Vector3 g(DeterminantDerivative(am, tet.Gradient[0]), DeterminantDerivative(am, tet.Gradient[1]),
+      DeterminantDerivative(am, tet.Gradient[2]));
+    const double gn = g.norm();
+    if (!(gn > 0.0))
+    {
+      return false;
+    }
+    g /= gn;
+    const Eigen::FullPivLU<Matrix3> lu(tet.Edges);
+    if (!lu.isInvertible())
+    {
+      return false;
+    }
+    const Vector3 l = lu.solve(g);
+    step << -(l[0] + l[1] + l[2]), l[0], l[1], l[2];
+  }
+  // The Cartesian length of one unit of the step (1 up to rounding).
+  const double unit = Combine(tet, step, tet.P).norm();
+  const Tensor6 am = Combine(tet, mid, tet.D);
+  const Tensor6 da = Combine(tet, step, tet.D);
+  double s = 0.0;
+  bool converged = false;
+  for (int it = 0; it < 40; ++it)
+  {
+    const Tensor6 as = am + s * da;
+    const double g = Determinant(as);
+    const double dg = DeterminantDerivative(as, da);
+    if (!(std::abs(dg) > 0.0) || !std::isfinite(g))
+    {
+      return false;
+    }
+    const double ds = g / dg;
+    s -= ds;
+    if (!(std::abs(s) * unit <= 0.5 * length))
+    {
+      return false;
+    }
+    if (std::abs(ds) * unit <= 1e-13 * length)
+    {
+      converged = true;
+      break;
+    }
+  }
+  if (!converged || std::abs(s) * unit <= tolerance)
+  {
+    return false;
+  }
+  // The point may lie a little outside the face or the tetrahedron (where
+  // the surface leaves it between two crossings near its corners); it stays
+  // in the face's plane, and on the cubic of this tetrahedron's field.
+  lambda = mid + s * step;
+  if (opposite >= 0)
+  {
+    lambda[opposite] = 0.0;
+  }
+  return true;
+}
+} // namespace detail
+
+/**
+ * Adaptive refinement of the triangles of one tetrahedron (after the lattice
+ * extraction): every edge whose midpoint lies farther than the tolerance from
+ * the exact surface is split at the midpoint's projection onto it
+ * (detail::ProjectMidpoint), and its triangles into 2, 3 or 4 (red-green),
+ * recursively, an edge being split at most MaximumDepth times. The decision
+ * and the new point depend on the edge alone (its end points, the data of the
+ * face holding it, how often it was split), so a face edge is refined the
+ * same way from both tetrahedra sharing it: no cracks, exact merging.
+ */
+inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
+  const Refinement& refinement, TetrahedronSurface& out, Workspace& ws)
+{
+  constexpr int Undecided = -2, Kept = -1;
+  ws.Split.clear();
+  ws.Work.clear();
+  for (auto it = out.Triangles.rbegin(); it != out.Triangles.rend(); ++it)
+  {
+    ws.Work.push_back({ (*it)[0], (*it)[1], (*it)[2] });
+  }
+  out.Triangles.clear();
+  auto info = [&](int a, int b, int level) -> std::array<int, 2>& {
+    return ws.Split.try_emplace(detail::EdgeKey(a, b), std::array<int, 2>{ level, Undecided })
+      .first->second;
+  };
+  auto split = [&](int a, int b) {
+    std::array<int, 2>& e = info(a, b, 0);
+    if (e[1] != Undecided)
+    {
+      return e[1];
+    }
+    e[1] = Kept;
+    Eigen::Vector4d lambda;
+    if (e[0] < refinement.MaximumDepth &&
+      detail::ProjectMidpoint(tet, out, ws.Lambda, a, b, refinement.Tolerance, lambda))
+    {
+      const int id = static_cast<int>(out.Points.size());
+      const int level = e[0] + 1;
+      e[1] = id; // (references into the node-based table stay valid)
+      ws.Lambda.push_back(lambda);
+      out.Points.push_back(detail::Combine(tet, lambda, tet.P));
+      out.Tensors.push_back(detail::Combine(tet, lambda, tet.T));
+      const Tensor6 am = detail::Combine(tet, lambda, tet.D);
+      out.Gradients.emplace_back(detail::DeterminantDerivative(am, tet.Gradient[0]),
+        detail::DeterminantDerivative(am, tet.Gradient[1]),
+        detail::DeterminantDerivative(am, tet.Gradient[2]));
+      info(a, id, level);
+      info(id, b, level);
+      return id;
+    }
+    return static_cast<int>(Kept);
+  };
+  auto level = [&](int a, int b) { return info(a, b, 0)[0]; };
+  while (!ws.Work.empty())
+  {
+    const std::array<int, 3> tri = ws.Work.back();
+    ws.Work.pop_back();
+    const int v[3] = { tri[0], tri[1], tri[2] };
+    int m[3];
+    int splits = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      m[k] = split(v[k], v[(k + 1) % 3]); // on edge v[k] v[k+1]
+      splits += m[k] >= 0 ? 1 : 0;
+    }
+    if (splits == 0)
+    {
+      out.Triangles.push_back({ v[0], v[1], v[2] });
+      continue;
+    }
+    const int inner = 1 + std::max({ level(v[0], v[1]), level(v[1], v[2]), level(v[2], v[0]) });
+    auto push = [&](int a, int b, int c) { ws.Work.push_back({ a, b, c }); };
+    auto newEdge = [&](int a, int b) { info(a, b, inner); };
+    if (splits == 3)
+    {
+      newEdge(m[0], m[1]);
+      newEdge(m[1], m[2]);
+      newEdge(m[2], m[0]);
+      push(v[0], m[0], m[2]);
+      push(m[0], v[1], m[1]);
+      push(m[2], m[1], v[2]);
+      push(m[0], m[1], m[2]);
+      continue;
+    }
+    // Rotate so that edge 0 (v0 v1) is split, and for two splits edge 1 too
+    // (or edge 2: then rotate once more so edges 0 and 1 are the split ones).
+    int r = 0;
+    if (splits == 1)
+    {
+      r = m[0] >= 0 ? 0 : m[1] >= 0 ? 1 : 2;
+    }
+    else
+    {
+      r = m[2] < 0 ? 0 : m[0] < 0 ? 1 : 2; // the unsplit edge becomes edge 2
+    }
+    const int a = v[r], b = v[(r + 1) % 3], c = v[(r + 2) % 3];
+    const int mab = m[r], mbc = m[(r + 1) % 3];
+    if (splits == 1)
+    {
+      newEdge(mab, c);
+      push(a, mab, c);
+      push(mab, b, c);
+      continue;
+    }
+    // Corner b cut off; the quad a mab mbc c split along its shorter diagonal.
+    newEdge(mab, mbc);
+    push(mab, b, mbc);
+    if ((out.Points[a] - out.Points[mbc]).squaredNorm() <=
+      (out.Points[mab] - out.Points[c]).squaredNorm())
+    {
+      newEdge(a, mbc);
+      push(a, mab, mbc);
+      push(a, mbc, c);
+    }
+    else
+    {
+      newEdge(mab, c);
+      push(a, mab, c);
+      push(mab, mbc, c);
+    }
+  }
+}
 
 /**
  * The neutral surface inside the tetrahedron with vertices @p p and symmetric
@@ -401,10 +711,11 @@ struct Workspace
  * computed in an order fixed by the vertex positions, so tetrahedra sharing a
  * face or an edge produce bit-identical points on it.
  */
-inline void ExtractInTetrahedron(
-  const Vector3 p[4], const Matrix3 t[4], int level, TetrahedronSurface& out, Workspace& ws)
+inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int level,
+  TetrahedronSurface& out, Workspace& ws, const Refinement& refinement = Refinement())
 {
   out.Clear();
+  ws.Lambda.clear();
   const Lattice& lt = Lattice::Get(level);
   // Vertices in lexicographic order of position: the canonical order.
   int order[4] = { 0, 1, 2, 3 };
@@ -501,6 +812,13 @@ inline void ExtractInTetrahedron(
     }
     const double s = EdgeRoot(ws.A[u], ws.A[v], ws.F[u], ws.F[v]);
     id = static_cast<int>(out.Points.size());
+    Eigen::Vector4d lu, lv;
+    for (int k = 0; k < 4; ++k)
+    {
+      lu[k] = lt.Points[u][k] * inv;
+      lv[k] = lt.Points[v][k] * inv;
+    }
+    ws.Lambda.push_back((1.0 - s) * lu + s * lv);
     out.Points.push_back((1.0 - s) * ws.X[u] + s * ws.X[v]);
     out.Tensors.push_back((1.0 - s) * ws.T[u] + s * ws.T[v]);
     const Tensor6 a = (1.0 - s) * ws.A[u] + s * ws.A[v];
@@ -578,6 +896,15 @@ inline void ExtractInTetrahedron(
         emit(q1, q2, q3);
       }
     }
+  }
+  if (refinement.Tolerance > 0.0 && refinement.MaximumDepth > 0 && !out.Triangles.empty())
+  {
+    detail::RefinementTetrahedron tet{ p, t, dev, order, gradComponents, Matrix3() };
+    for (int k = 0; k < 3; ++k)
+    {
+      tet.Edges.col(k) = p[k + 1] - p[0];
+    }
+    RefineInTetrahedron(tet, refinement, out, ws);
   }
 }
 

@@ -16,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
+#include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -31,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tensorscope
 {
@@ -428,6 +430,37 @@ double TetrahedralMesh::CellSize() const
   Vector3 lo, hi;
   this->Bounds(lo, hi);
   return CellSize(lo, hi, this->NumberOfTets);
+}
+
+void WholeDataScale(
+  const TetrahedralMesh* mesh, bool distributed, double& maxDeviator, double& cellSize)
+{
+  maxDeviator = mesh ? mesh->MaxDeviator : 0.0;
+  cellSize = mesh ? mesh->CellSize() : 0.0;
+  if (!distributed)
+  {
+    return;
+  }
+  const double none = -std::numeric_limits<double>::infinity();
+  double local[7] = { maxDeviator, none, none, none, none, none, none }, global[7];
+  long long owned = 0, allOwned = 0;
+  if (mesh)
+  {
+    Vector3 lo, hi;
+    mesh->Bounds(lo, hi);
+    for (int a = 0; a < 3; ++a)
+    {
+      local[1 + a] = -lo[a];
+      local[4 + a] = hi[a];
+    }
+    owned = mesh->NumberOfOwnedTets();
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  controller->AllReduce(local, global, 7, vtkCommunicator::MAX_OP);
+  controller->AllReduce(&owned, &allOwned, 1, vtkCommunicator::SUM_OP);
+  maxDeviator = global[0];
+  cellSize = TetrahedralMesh::CellSize(Vector3(-global[1], -global[2], -global[3]),
+    Vector3(global[4], global[5], global[6]), static_cast<vtkIdType>(allOwned));
 }
 
 } // namespace tensorscope

@@ -163,6 +163,16 @@ struct TetrahedralMesh
  */
 std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh);
 
+/**
+ * The largest deviator norm and the cell size (TetrahedralMesh::CellSize) of
+ * the whole data set: those of @p mesh, or, when @p distributed, reduced over
+ * all pieces (their box and their owned tetrahedra), so that every piece gets
+ * what one process computes for the whole. @p mesh is null on an empty
+ * piece. Collective when distributed.
+ */
+void WholeDataScale(
+  const TetrahedralMesh* mesh, bool distributed, double& maxDeviator, double& cellSize);
+
 } // namespace tensorscope
 
 #endif

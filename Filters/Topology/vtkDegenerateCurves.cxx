@@ -1021,33 +1021,8 @@ int vtkDegenerateCurves::RequestData(
     }
     PerturbDegenerateVertices(mesh);
     this->UpdateProgress(0.1);
-    maxDeviator = mesh.MaxDeviator;
-    cellSize = mesh.CellSize();
   }
-  if (parallel)
-  {
-    // The largest deviator and the cell size of the whole data set (its box
-    // and its tetrahedra, ghosts not counted), as one process computes them.
-    const double none = -std::numeric_limits<double>::infinity();
-    double local[7] = { maxDeviator, none, none, none, none, none, none }, global[7];
-    long long owned = 0, allOwned = 0;
-    if (!emptyPiece)
-    {
-      Vector3 lo, hi;
-      mesh.Bounds(lo, hi);
-      for (int a = 0; a < 3; ++a)
-      {
-        local[1 + a] = -lo[a];
-        local[4 + a] = hi[a];
-      }
-      owned = mesh.NumberOfOwnedTets();
-    }
-    controller->AllReduce(local, global, 7, vtkCommunicator::MAX_OP);
-    controller->AllReduce(&owned, &allOwned, 1, vtkCommunicator::SUM_OP);
-    maxDeviator = global[0];
-    cellSize = TetMesh::CellSize(Vector3(-global[1], -global[2], -global[3]),
-      Vector3(global[4], global[5], global[6]), static_cast<vtkIdType>(allOwned));
-  }
+  tensorscope::WholeDataScale(emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize);
 
   // ---- culling, face points, segments; the nearly isotropic region
   Soup soup;

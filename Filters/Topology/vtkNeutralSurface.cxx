@@ -6,8 +6,6 @@
 #include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
-#include "vtkCommunicator.h"
-#include "vtkMultiProcessController.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -116,6 +114,8 @@ void vtkNeutralSurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SubdivisionLevel: " << this->SubdivisionLevel << "\n";
+  os << indent << "RefinementTolerance: " << this->RefinementTolerance << "\n";
+  os << indent << "MaximumRefinementDepth: " << this->MaximumRefinementDepth << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
   os << indent << "NeutralTolerance: " << this->NeutralTolerance << "\n";
   os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
@@ -152,21 +152,12 @@ int vtkNeutralSurface::RequestData(
     vtkErrorMacro("Neutral surface: " << problem << ".");
     return 0;
   }
-  // The largest deviator over all pieces (only needed for MinimumStrength;
-  // every piece takes part in the reduction, empty ones too).
-  auto globalMax = [&](double local) {
-    if (parallel && this->MinimumStrength > 0.0)
-    {
-      double global = 0.0;
-      vtkMultiProcessController::GetGlobalController()->AllReduce(
-        &local, &global, 1, vtkCommunicator::MAX_OP);
-      return global;
-    }
-    return local;
-  };
+  // The largest deviator and the cell size of the whole data set (every
+  // piece takes part in the reduction, empty ones too).
+  double maxDeviator = 0.0, cellSize = 0.0;
   if (input->GetNumberOfPoints() == 0)
   {
-    globalMax(0.0);
+    tensorscope::WholeDataScale(nullptr, parallel, maxDeviator, cellSize);
     return 1; // an empty piece of a distributed data set
   }
 
@@ -177,9 +168,13 @@ int vtkNeutralSurface::RequestData(
     vtkErrorMacro("Neutral surface: " << problem << ".");
     return 0;
   }
+  tensorscope::WholeDataScale(&mesh, parallel, maxDeviator, cellSize);
   this->UpdateProgress(0.05);
-  const double strength = this->MinimumStrength * globalMax(mesh.MaxDeviator);
+  const double strength = this->MinimumStrength * maxDeviator;
   const double strength2 = strength * strength;
+  ns::Refinement refinement;
+  refinement.Tolerance = this->RefinementTolerance * cellSize;
+  refinement.MaximumDepth = this->MaximumRefinementDepth;
 
   // Point deviators and the neutral-everywhere check.
   const vtkIdType n = mesh.NumberOfPoints();
@@ -291,7 +286,7 @@ int vtkNeutralSurface::RequestData(
             p[v] = mesh.Point(ids[v]);
             t[v] = mesh.Tensor(ids[v]);
           }
-          ns::ExtractInTetrahedron(p, t, level, piece, ws);
+          ns::ExtractInTetrahedron(p, t, level, piece, ws, refinement);
           const vtkIdType offset = static_cast<vtkIdType>(block.Points.size());
           block.Points.insert(block.Points.end(), piece.Points.begin(), piece.Points.end());
           block.Tensors.insert(block.Tensors.end(), piece.Tensors.begin(), piece.Tensors.end());

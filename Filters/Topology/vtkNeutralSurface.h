@@ -56,14 +56,35 @@ public:
 
   ///@{
   /**
-   * Rounds of midpoint subdivision of each tetrahedron the surface crosses
-   * (each edge split into 2^SubdivisionLevel). 0 is plain marching
-   * tetrahedra on the input cells; 2 keeps the chord error below 1% of the
-   * cell size for surfaces whose curvature radius exceeds about 3 cells.
-   * Default 2.
+   * Rounds of regular midpoint subdivision of each tetrahedron the surface
+   * crosses before marching (each edge split into 2^SubdivisionLevel). It
+   * sets the smallest feature whose topology is resolved: sheets and loops
+   * that cross no lattice edge of a tetrahedron are missed. 0 is marching
+   * tetrahedra on the input cells; 1 also resolves where the surface runs
+   * nearly tangent to a face, which the refinement alone cannot (it keeps
+   * face points in their face so that both sides agree). The geometric
+   * accuracy is left to the adaptive refinement below. Default 1.
    */
   vtkSetClampMacro(SubdivisionLevel, int, 0, 4);
   vtkGetMacro(SubdivisionLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Adaptive refinement: a triangle edge whose midpoint is farther than
+   * RefinementTolerance x the cell size from the exact cubic surface is split
+   * at the midpoint's projection onto it, and its triangles with it, until
+   * every edge passes or has been split MaximumRefinementDepth times. Only the
+   * curved parts of the surface get small triangles; decisions depend on an
+   * edge alone, so the surface stays crack-free and merges exactly. A
+   * tolerance or a depth of 0 turns refinement off. Defaults 3e-3 and 3
+   * (with SubdivisionLevel 1: chord errors below 0.5% of the cell size on a
+   * cylinder of radius 5 cells, with a third of level 2's triangles).
+   */
+  vtkSetClampMacro(RefinementTolerance, double, 0.0, 1.0);
+  vtkGetMacro(RefinementTolerance, double);
+  vtkSetClampMacro(MaximumRefinementDepth, int, 0, 8);
+  vtkGetMacro(MaximumRefinementDepth, int);
   ///@}
 
   ///@{
@@ -105,7 +126,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SubdivisionLevel = 2;
+  int SubdivisionLevel = 1;
+  double RefinementTolerance = 3e-3;
+  int MaximumRefinementDepth = 3;
   bool ComputeNormals = true;
   double NeutralTolerance = 1e-6;
   double MinimumStrength = 0.0;

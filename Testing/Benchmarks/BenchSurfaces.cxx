@@ -1,7 +1,9 @@
 // vtkNeutralSurface and vtkTracelessSurface on the rate of strain of the
 // Sullivan vortex and of the tornado at 64^3 and 128^3 (image data; the
 // neutral surface on 6 implicit tetrahedra per voxel), 1 and 2 threads
-// (issue #4), SubdivisionLevel 0, 1, 2 (the default). Prints time, triangles and, for the neutral surface, the
+// (issue #4); mode 0 the defaults (lattice level 1 and adaptive refinement),
+// mode 1 lattice level 2 without refinement (the default before adaptive
+// refinement), mode 2 plain marching tetrahedra. Prints time, triangles and, for the neutral surface, the
 // fraction of tetrahedra culled. The traceless surface of these
 // incompressible flows is empty by design (the filter detects a traceless
 // field); it is timed on a compressible variant, the rate of strain plus
@@ -78,14 +80,25 @@ void NeutralSurface(benchmark::State& state)
   const int flow = static_cast<int>(state.range(0));
   const int n = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
-  const int level = static_cast<int>(state.range(3));
+  // 0: the defaults (lattice level 1, adaptive refinement); 1: level 2 without
+  // refinement (the default before refinement); 2: plain marching tetrahedra.
+  const int mode = static_cast<int>(state.range(3));
   vtkDataSet* input = Strain(flow, n);
   vtkSMPTools::Initialize(threads);
   vtkSmartPointer<vtkPolyData> out;
   for (auto _ : state)
   {
     vtkNew<vtkNeutralSurface> filter;
-    filter->SetSubdivisionLevel(level);
+    if (mode == 1)
+    {
+      filter->SetSubdivisionLevel(2);
+      filter->SetMaximumRefinementDepth(0);
+    }
+    else if (mode == 2)
+    {
+      filter->SetSubdivisionLevel(0);
+      filter->SetMaximumRefinementDepth(0);
+    }
     filter->SetInputData(input);
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
     filter->Update();
@@ -122,7 +135,7 @@ void TracelessSurface(benchmark::State& state)
 }
 
 BENCHMARK(NeutralSurface)
-  ->ArgNames({ "flow", "n", "threads", "level" })
+  ->ArgNames({ "flow", "n", "threads", "mode" })
   ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2 } })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()

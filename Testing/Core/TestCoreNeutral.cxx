@@ -5,6 +5,7 @@
 
 #include <random>
 #include <set>
+#include <string>
 #include <tuple>
 
 namespace
@@ -168,7 +169,18 @@ TEST(NeutralCore, EdgeRootIsOnTheCubic)
 TEST(NeutralCore, NeighbouringTetrahedraAgreeOnTheirFace)
 {
   // Two tetrahedra sharing face (p0, p1, p2), listed in different orders:
-  // the surface points on that face are bit-identical.
+  // the surface points on that face are bit-identical, on the regular lattice
+  // and with adaptive refinement (whose face points depend on the face only).
+  struct Case
+  {
+    int Level;
+    ns::Refinement Refine;
+    double Facing; // the fraction of triangles facing the linear side (below)
+  };
+  const Case cases[] = { { 2, {}, 0.97 }, { 1, { 1e-3, 3 }, 0.9 }, { 0, { 1e-4, 4 }, 0.88 } };
+  for (const Case& c : cases)
+  {
+  SCOPED_TRACE("level " + std::to_string(c.Level) + " refinement " + std::to_string(c.Refine.MaximumDepth));
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int tested = 0, triangles = 0, agree = 0;
@@ -188,8 +200,8 @@ TEST(NeutralCore, NeighbouringTetrahedraAgreeOnTheirFace)
     const Matrix3 tb[4] = { t[4], t[2], t[0], t[1] };
     ns::TetrahedronSurface sa, sb;
     ns::Workspace ws;
-    ns::ExtractInTetrahedron(pa, ta, 2, sa, ws);
-    ns::ExtractInTetrahedron(pb, tb, 2, sb, ws);
+    ns::ExtractInTetrahedron(pa, ta, c.Level, sa, ws, c.Refine);
+    ns::ExtractInTetrahedron(pb, tb, c.Level, sb, ws, c.Refine);
     const Vector3 normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
     auto onFace = [&](const ns::TetrahedronSurface& s) {
       std::set<std::tuple<double, double, double>> out;
@@ -220,6 +232,64 @@ TEST(NeutralCore, NeighbouringTetrahedraAgreeOnTheirFace)
   }
   EXPECT_GT(tested, 20);
   // Random tensors make a wildly curved cubic; still nearly every triangle
-  // faces along the gradient (the linear side).
-  EXPECT_GT(agree, 0.97 * triangles) << agree << " of " << triangles;
+  // faces along the gradient (the linear side). Coarser lattices misorient
+  // more (without refinement: level 2 98%, level 1 96%, level 0 90%), and
+  // refinement, which splits exactly the strongly curved triangles, weights
+  // them more: level 1 refined 91.8%, level 0 refined 90.3%.
+  EXPECT_GT(agree, c.Facing * triangles) << agree << " of " << triangles;
+  }
+}
+
+TEST(NeutralCore, RefinementSplitsCurvedEdgesOntoTheSurface)
+{
+  // det A = 1/4 - x^2 - y^2 (the cylinder of radius 1/2 about z) in one
+  // tetrahedron: refinement brings every edge midpoint within the tolerance
+  // (up to the depth limit), every new point lies on the cylinder, and a flat
+  // surface (two planes) is left alone.
+  Matrix3 t0 = Matrix3::Zero(), tx = Matrix3::Zero(), ty = Matrix3::Zero();
+  t0.diagonal() << 1.0, -0.5, -0.5;
+  tx.diagonal() << 0.0, 1.0, -1.0;
+  ty(1, 2) = ty(2, 1) = 1.0;
+  const Vector3 p[4] = { Vector3(0.3, 0.05, 0.0), Vector3(0.7, 0.05, 0.0), Vector3(0.3, 0.45, 0.0),
+    Vector3(0.3, 0.05, 0.4) };
+  Matrix3 t[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    t[i] = t0 + p[i][0] * tx + p[i][1] * ty;
+  }
+  auto worst = [](const ns::TetrahedronSurface& s) {
+    double w = 0.0;
+    for (const auto& tri : s.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vector3 m = 0.5 * (s.Points[tri[k]] + s.Points[tri[(k + 1) % 3]]);
+        w = std::max(w, std::abs(m.head<2>().norm() - 0.5));
+      }
+    }
+    return w;
+  };
+  ns::Workspace ws;
+  ns::TetrahedronSurface plain, refined;
+  ns::ExtractInTetrahedron(p, t, 0, plain, ws);
+  ns::ExtractInTetrahedron(p, t, 0, refined, ws, { 1e-4, 6 });
+  EXPECT_GT(worst(plain), 5e-3);
+  EXPECT_LT(worst(refined), 1e-4 * 1.01);
+  EXPECT_GT(refined.Triangles.size(), 4 * plain.Triangles.size());
+  for (const Vector3& x : refined.Points)
+  {
+    EXPECT_NEAR(x.head<2>().norm(), 0.5, 1e-12);
+  }
+  // det A = 1/4 - x^2: the plane x = 1/2 crosses the tetrahedron, flat,
+  // nothing to split.
+  Matrix3 planes[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    planes[i] = t0 + p[i][0] * tx;
+  }
+  ns::TetrahedronSurface flat, flatRefined;
+  ns::ExtractInTetrahedron(p, planes, 0, flat, ws);
+  ns::ExtractInTetrahedron(p, planes, 0, flatRefined, ws, { 1e-6, 6 });
+  EXPECT_FALSE(flat.Triangles.empty());
+  EXPECT_EQ(flat.Triangles.size(), flatRefined.Triangles.size());
 }

@@ -26,9 +26,11 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <string>
 #include <vector>
 
 namespace
@@ -345,6 +347,77 @@ TEST(NeutralSurface, GeneralLinearFieldSeparatesLinearFromPlanar)
   const MeshTopology t = Topology(out);
   ExpectWatertightInside(out, t, -1.0, 1.0);
   ExpectSides(out, f, 0.01);
+}
+
+TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
+{
+  // The cylinder of radius 5 cells (through grid points, where it runs
+  // tangent to faces) and a general curved cubic: the defaults (lattice level
+  // 1, refinement) meet the 1% bound with far fewer triangles than the regular
+  // level 2, refine where level 1 alone is not accurate enough, and stay
+  // crack-free.
+  struct Run
+  {
+    vtkIdType Triangles;
+    double Distance;
+  };
+  auto run = [](vtkAlgorithm* source, int level, int depth,
+               const std::function<double(const Vec&)>& distance, double lo, double hi) {
+    vtkNew<vtkNeutralSurface> neutral;
+    neutral->SetInputConnection(source->GetOutputPort());
+    if (level >= 0)
+    {
+      neutral->SetSubdivisionLevel(level);
+      neutral->SetMaximumRefinementDepth(depth);
+    }
+    EXPECT_EQ(tstest::UpdateAndReport(neutral), 1);
+    vtkPolyData* out = neutral->GetOutput();
+    if (level < 0)
+    {
+      ExpectWatertightInside(out, Topology(out), lo, hi);
+    }
+    return Run{ out->GetNumberOfCells(), MaxDistance(out, distance) };
+  };
+  LinearField general;
+  general.T0 = { 0.4, 0.3, -0.2, 0.3, -0.1, 0.5, -0.2, 0.5, 0.2 };
+  general.Tx = { 0.9, 0.1, 0.0, 0.1, -0.4, 0.2, 0.0, 0.2, 0.3 };
+  general.Ty = { -0.2, 0.6, 0.1, 0.6, 0.5, 0.0, 0.1, 0.0, -0.1 };
+  general.Tz = { 0.1, 0.0, 0.7, 0.0, 0.2, -0.3, 0.7, -0.3, -0.5 };
+  auto generalDistance = [&](const Vec& x) {
+    const double h = 1e-6;
+    Vec grad;
+    for (int k = 0; k < 3; ++k)
+    {
+      Vec e = Vec::Zero();
+      e[k] = h;
+      grad[k] = (general.DetDeviator(x + e) - general.DetDeviator(x - e)) / (2 * h);
+    }
+    return std::abs(general.DetDeviator(x)) / std::max(grad.norm(), 1e-12);
+  };
+  auto cylinderDistance = [](const Vec& x) { return std::abs(x.head<2>().norm() - 0.5); };
+  for (int type : { 0, 1 })
+  {
+    for (int field : { 0, 1 })
+    {
+      SCOPED_TRACE("type " + std::to_string(type) + " field " + std::to_string(field));
+      auto source = field == 0 ? Cylinder().Source(21, -1.0, 1.0, type) : general.Source(25, -1.0, 1.0, type);
+      const double cell = field == 0 ? 0.1 : 2.0 / 24.0;
+      const std::function<double(const Vec&)> distance =
+        field == 0 ? std::function<double(const Vec&)>(cylinderDistance) : generalDistance;
+      const Run defaults = run(source, -1, 0, distance, -1.0, 1.0);
+      const Run level2 = run(source, 2, 0, distance, -1.0, 1.0);
+      const Run level1 = run(source, 1, 0, distance, -1.0, 1.0);
+      EXPECT_LE(defaults.Distance, 0.01 * cell);
+      EXPECT_LT(defaults.Distance, 0.6 * level1.Distance); // refinement pays off
+      EXPECT_GT(defaults.Triangles, level1.Triangles);
+      EXPECT_LT(defaults.Triangles, 0.5 * level2.Triangles);
+      std::cout << "[ measured ] type " << type << " field " << field << ": defaults "
+                << defaults.Triangles << " triangles, " << 100 * defaults.Distance / cell
+                << "% of a cell; level 2 " << level2.Triangles << ", "
+                << 100 * level2.Distance / cell << "%; level 1 " << level1.Triangles << ", "
+                << 100 * level1.Distance / cell << "%\n";
+    }
+  }
 }
 
 TEST(NeutralSurface, SameResultForAnyThreadCount)
