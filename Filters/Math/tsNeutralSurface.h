@@ -34,6 +34,14 @@
  * smallest face or edge holding it only, in an order fixed by the vertex
  * positions (lexicographic), so neighbouring tetrahedra produce bit-identical
  * points and the surface is merged exactly, without tolerances.
+ *
+ * Adaptivity comes after the lattice, on the triangles (RefineInTetrahedron):
+ * an edge is split at its midpoint's projection onto the exact cubic when the
+ * midpoint is too far from it. The decision and the point depend on the edge
+ * alone, and an edge lying in a face is projected within the face from the
+ * face's data only, so the refinement is conforming across tetrahedra by
+ * construction: red-green splits of the triangles, no cracks, still exact
+ * merging. The lattice level then only has to resolve the topology.
  */
 #ifndef tsNeutralSurface_h
 #define tsNeutralSurface_h
