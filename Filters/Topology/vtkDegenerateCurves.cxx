@@ -767,12 +767,57 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     return std::binary_search(joinKeys.begin(), joinKeys.end(), key);
   };
   // Ends still inside the domain after joining (not junctions).
+  const std::vector<std::int64_t> singleEnds = tensorscope::SingleEnds(curves);
   std::vector<unsigned char> dangling(pointCount, 0);
-  for (std::int64_t id : tensorscope::SingleEnds(curves))
+  for (std::int64_t id : singleEnds)
   {
     dangling[id] = interior[id];
   }
-  long long danglingEnds = 0, fragments = 0;
+  // Linear and planar curves meet only at triple-degenerate points, where the
+  // deviator vanishes (Zheng, Parlett & Pang 2005), which a cell-wise search
+  // cannot resolve. A linear and a planar end within MaximumGap of each other,
+  // each within half the gap of a zero of the deviator by the first-order
+  // estimate ||A|| / ||grad A||, end at such a point: they are not dangling.
+  std::vector<unsigned char> tripleEnd(pointCount, 0);
+  {
+    const double gap = self->GetMaximumGap() * cellSize;
+    auto nearZero = [&](std::int64_t id) {
+      const Matrix3* g = gradient(id);
+      double g2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        g2 += tensorscope::Deviator(tensorscope::SymmetricPart(g[k])).squaredNorm();
+      }
+      return info[id].Strength <= 0.5 * gap * std::sqrt(g2);
+    };
+    std::vector<std::int64_t> open;
+    for (std::int64_t id : singleEnds)
+    {
+      if (dangling[id] && nearZero(id))
+      {
+        open.push_back(id);
+      }
+    }
+    std::sort(open.begin(), open.end(), [&](std::int64_t a, std::int64_t b) {
+      return position(a)[0] != position(b)[0] ? position(a)[0] < position(b)[0] : a < b;
+    });
+    for (std::size_t a = 0; a < open.size(); ++a)
+    {
+      for (std::size_t b = a + 1; b < open.size() && position(open[b])[0] - position(open[a])[0] <= gap; ++b)
+      {
+        if (info[open[a]].Linear != info[open[b]].Linear &&
+          (position(open[b]) - position(open[a])).norm() <= gap)
+        {
+          tripleEnd[open[a]] = tripleEnd[open[b]] = 1;
+        }
+      }
+    }
+    for (std::int64_t id : open)
+    {
+      dangling[id] = tripleEnd[id] ? 0 : dangling[id];
+    }
+  }
+  long long danglingEnds = 0, fragments = 0, tripleEnds = 0;
 
   // Output arrays.
   vtkNew<vtkPoints> points;
@@ -798,6 +843,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   auto deltaOut = makeArray("Delta", 1);
   auto lpOut = makeInt("LinearPlanar");
   auto wtOut = makeInt("WedgeTrisector");
+  auto endTypeOut = makeInt("EndType");
   auto typeOut = makeInt("DegenerateType");
   auto curveIdOut = makeInt("CurveId");
   auto closedOut = makeInt("Closed");
@@ -872,6 +918,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     if (!curve.Closed)
     {
       danglingEnds += dangling[curve.Points.front()] + dangling[curve.Points.back()];
+      tripleEnds += tripleEnd[curve.Points.front()] + tripleEnd[curve.Points.back()];
     }
     if (length < self->GetMinimumLength() || strength < self->GetMinimumStrength() * maxDeviator)
     {
@@ -926,6 +973,16 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       typeOut->InsertNextValue(c.Linear
           ? (wedge ? Types::LINEAR_WEDGE : Types::LINEAR_TRISECTOR)
           : (wedge ? Types::PLANAR_WEDGE : Types::PLANAR_TRISECTOR));
+      int endType = vtkDegenerateCurves::NOT_AN_END;
+      if (!curve.Closed && (i == 0 || i + 1 == n))
+      {
+        endType = !std::binary_search(singleEnds.begin(), singleEnds.end(), id)
+          ? vtkDegenerateCurves::JUNCTION_END
+          : tripleEnd[id] ? vtkDegenerateCurves::TRIPLE_DEGENERATE_END
+          : dangling[id]  ? vtkDegenerateCurves::DANGLING_END
+                          : vtkDegenerateCurves::BOUNDARY_END;
+      }
+      endTypeOut->InsertNextValue(endType);
     }
     lines->InsertNextCell(static_cast<vtkIdType>(n + (curve.Closed ? 1 : 0)));
     for (std::size_t i = 0; i < n; ++i)
@@ -951,7 +1008,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   curvesOut->SetLines(lines);
   vtkPointData* pd = curvesOut->GetPointData();
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ tensorOut, traceOut, magnitudeOut,
-         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut })
+         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut, endTypeOut })
   {
     pd->AddArray(a);
   }
@@ -967,6 +1024,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   AddFieldValue(curvesOut, "JoinedGaps", double(joins.size()));
   AddFieldValue(curvesOut, "RemovedFragments", double(fragments));
   AddFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
+  AddFieldValue(curvesOut, "TripleDegenerateEnds", double(tripleEnds));
   transitionsOut->SetPoints(transitionPoints);
   transitionsOut->SetVerts(transitionVerts);
   transitionsOut->GetPointData()->AddArray(transitionCurve);

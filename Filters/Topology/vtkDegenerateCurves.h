@@ -28,7 +28,8 @@
  * Output 0 (vtkPolyData, one polyline per curve). Point data: "Tensor" (the
  * interpolated tensor), "Trace", "Magnitude", "NonDegenerateEigenvector",
  * "Tangent", "Strength" (deviator magnitude), "LinearPlanar" (0 linear,
- * 1 planar), "WedgeTrisector" (+1 wedge, -1 trisector), "Delta" (the
+ * 1 planar), "WedgeTrisector" (+1 wedge, -1 trisector), "EndType"
+ * (EndTypes: what each end of an open curve is), "Delta" (the
  * Delmarcelle-Hesselink discriminant of the tensor projected onto the
  * degenerate plane: > 0 wedge, < 0 trisector) and "DegenerateType" with the
  * colors of thesis 6.3: LINEAR_WEDGE (green), LINEAR_TRISECTOR (blue),
@@ -81,6 +82,16 @@ public:
     LINEAR_TRISECTOR = 1, ///< blue
     PLANAR_WEDGE = 2,     ///< yellow
     PLANAR_TRISECTOR = 3  ///< red
+  };
+
+  /// Values of the "EndType" point array: what the end of an open curve is.
+  enum EndTypes
+  {
+    NOT_AN_END = 0,            ///< a point inside a curve, or of a closed curve
+    BOUNDARY_END = 1,          ///< on the domain's boundary or the triple-degenerate region's
+    JUNCTION_END = 2,          ///< where another curve ends or passes too
+    TRIPLE_DEGENERATE_END = 3, ///< meets a curve of the other linear/planar type (see MaximumGap)
+    DANGLING_END = 4           ///< inside the domain: a break the extraction left
   };
 
   /// RGB in [0, 1] of a DegenerateTypes value (thesis 6.3).
@@ -143,6 +154,13 @@ public:
    * on each curve; field data "JoinedGaps", "RemovedFragments" and
    * "DanglingEnds" (ends of output curves still inside the domain) the
    * totals. 0 disables both. Default 2.
+   *
+   * Linear and planar curves meet only at triple-degenerate points, where
+   * the deviator vanishes, which the cells cannot resolve: a linear and a
+   * planar end at most the gap apart, each within half the gap of a zero of
+   * the deviator by the first-order estimate ||A|| / ||grad A||, are such an
+   * end (EndType TRIPLE_DEGENERATE_END, field data "TripleDegenerateEnds"),
+   * not dangling.
    */
   vtkSetClampMacro(MaximumGap, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumGap, double);

@@ -81,14 +81,33 @@ for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource,
         d = np.linalg.norm(np.diff(p[ids], axis=0), axis=1)
         longest = max(longest, float(d.max()) / h if len(d) else 0.0)
     check(longest <= 2.0 + 1e-9, "%s: longest segment %.2f cells (<= 2)" % (name, longest))
+    # EndType: the counts agree with the field data; every triple-degenerate
+    # end meets an end of the other linear/planar type within the gap (the
+    # filter also requires a zero of the deviator within a cell by the
+    # first-order estimate; the strength there is printed).
+    et = vtk_to_numpy(joined.GetPointData().GetArray("EndType"))
+    lp = vtk_to_numpy(joined.GetPointData().GetArray("LinearPlanar"))
+    strength = vtk_to_numpy(joined.GetPointData().GetArray("Strength"))
+    triple = np.where(et == 3)[0]
+    check(np.count_nonzero(et == 4) == after and len(triple) == field(joined, "TripleDegenerateEnds"),
+          "%s: EndType counts %s agree with DanglingEnds %d and TripleDegenerateEnds %d"
+          % (name, np.bincount(et, minlength=5).tolist(), after, field(joined, "TripleDegenerateEnds")))
+    ends = np.where(et > 0)[0]
+    paired = all(any(lp[j] != lp[i] and et[j] == 3 and np.linalg.norm(p[j] - p[i]) <= 2.0 * h for j in ends)
+                 for i in triple)
+    check(paired,
+          "%s: %d triple-degenerate ends, each meeting one of the other type within the gap (largest "
+          "strength %.3f of the maximum)" % (name, len(triple), strength[triple].max() / strength.max() if len(triple) else 0))
 
 # A whole curve is left alone: the z axis of the linear field.
 lin = tensorscope.vtkLinearTensorFieldSource()
 lin.SetDimensions(12, 12, 12)
 a, b = curves(lin, 0.0, None), curves(lin, 2.0, None)
-check(field(b, "JoinedGaps") == 0 and field(b, "DanglingEnds") == 0 and a.GetNumberOfCells() == b.GetNumberOfCells() == 1
+check(field(b, "JoinedGaps") == 0 and field(b, "DanglingEnds") == 0 and field(b, "TripleDegenerateEnds") == 0
+      and a.GetNumberOfCells() == b.GetNumberOfCells() == 1
+      and sorted(vtk_to_numpy(b.GetPointData().GetArray("EndType")).tolist())[-2:] == [1, 1]
       and np.array_equal(vtk_to_numpy(a.GetPoints().GetData()), vtk_to_numpy(b.GetPoints().GetData())),
-      "linear field: the axis curve unchanged, nothing joined, no dangling end")
+      "linear field: the axis curve unchanged, nothing joined, no dangling end, both ends on the boundary")
 
 if failures:
     print("%d failure(s)" % len(failures))
