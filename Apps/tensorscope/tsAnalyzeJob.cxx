@@ -429,7 +429,7 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
     }
   });
   ForEachDataSet(transitions, [&](vtkDataSet* poly) { transitionCount += poly->GetNumberOfPoints(); });
-  double tets = 0.0, triple = 0.0, joined = 0.0, dangling = 0.0;
+  double tets = 0.0, triple = 0.0, joined = 0.0, dangling = 0.0, tripleEnds = 0.0, nearBoundary = 0.0;
   ForEachDataSet(curves, [&](vtkDataSet* poly) {
     auto value = [&](const char* name) {
       vtkDataArray* a = poly->GetFieldData()->GetArray(name);
@@ -439,6 +439,8 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
     triple += value("TripleDegenerateTetrahedra");
     joined += value("JoinedGaps");
     dangling += value("DanglingEnds");
+    tripleEnds += value("TripleDegenerateEnds");
+    nearBoundary += value("NearBoundaryEnds");
   });
   std::ostringstream s;
   if (triple > 0.0)
@@ -453,7 +455,9 @@ std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
     << " planar; " << closed << " closed, " << linked << " with nonzero winding), total length "
     << length << "\n";
   s << "transition points:   " << transitionCount << "\n";
-  s << "curve gaps joined:   " << joined << " (ends left inside the domain: " << dangling << ")\n";
+  s << "curve gaps joined:   " << joined << " (ends left inside the domain: " << dangling
+    << "; at triple-degenerate points: " << tripleEnds << "; near the boundary: " << nearBoundary
+    << ")\n";
   s << list.str();
   if (count[0] + count[1] > listed)
   {

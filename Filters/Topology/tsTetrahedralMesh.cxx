@@ -432,13 +432,17 @@ double TetrahedralMesh::CellSize() const
   return CellSize(lo, hi, this->NumberOfTets);
 }
 
-void WholeDataScale(
-  const TetrahedralMesh* mesh, bool distributed, double& maxDeviator, double& cellSize)
+void WholeDataScale(const TetrahedralMesh* mesh, bool distributed, double& maxDeviator,
+  double& cellSize, Vector3* boxLo, Vector3* boxHi)
 {
   maxDeviator = mesh ? mesh->MaxDeviator : 0.0;
   cellSize = mesh ? mesh->CellSize() : 0.0;
   if (!distributed)
   {
+    if (mesh && boxLo && boxHi)
+    {
+      mesh->Bounds(*boxLo, *boxHi);
+    }
     return;
   }
   const double none = -std::numeric_limits<double>::infinity();
@@ -459,8 +463,13 @@ void WholeDataScale(
   controller->AllReduce(local, global, 7, vtkCommunicator::MAX_OP);
   controller->AllReduce(&owned, &allOwned, 1, vtkCommunicator::SUM_OP);
   maxDeviator = global[0];
-  cellSize = TetrahedralMesh::CellSize(Vector3(-global[1], -global[2], -global[3]),
-    Vector3(global[4], global[5], global[6]), static_cast<vtkIdType>(allOwned));
+  const Vector3 lo(-global[1], -global[2], -global[3]), hi(global[4], global[5], global[6]);
+  cellSize = TetrahedralMesh::CellSize(lo, hi, static_cast<vtkIdType>(allOwned));
+  if (boxLo && boxHi)
+  {
+    *boxLo = lo;
+    *boxHi = hi;
+  }
 }
 
 } // namespace tensorscope

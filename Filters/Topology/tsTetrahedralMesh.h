@@ -168,10 +168,11 @@ std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, Tetra
  * the whole data set: those of @p mesh, or, when @p distributed, reduced over
  * all pieces (their box and their owned tetrahedra), so that every piece gets
  * what one process computes for the whole. @p mesh is null on an empty
- * piece. Collective when distributed.
+ * piece. Collective when distributed. @p lo, @p hi (optional) receive the
+ * whole data set's bounding box.
  */
-void WholeDataScale(
-  const TetrahedralMesh* mesh, bool distributed, double& maxDeviator, double& cellSize);
+void WholeDataScale(const TetrahedralMesh* mesh, bool distributed, double& maxDeviator,
+  double& cellSize, Vector3* lo = nullptr, Vector3* hi = nullptr);
 
 } // namespace tensorscope
 

@@ -711,7 +711,8 @@ void AddFieldValue(vtkDataObject* data, const char* name, double value)
 
 /// All pieces' points merged, curves assembled, classified and written out.
 void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
-  double cellSize, vtkPolyData* curvesOut, vtkPolyData* transitionsOut)
+  double cellSize, const Eigen::AlignedBox3d* box, vtkPolyData* curvesOut,
+  vtkPolyData* transitionsOut)
 {
   using Types = vtkDegenerateCurves::DegenerateTypes;
   // Merge the points of all pieces (in serial this is the identity).
@@ -773,6 +774,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   {
     dangling[id] = interior[id];
   }
+  const std::vector<unsigned char> insideEnd = dangling; // (for the fragments below)
   // Linear and planar curves meet only at triple-degenerate points, where the
   // deviator vanishes (Zheng, Parlett & Pang 2005), which a cell-wise search
   // cannot resolve. A linear and a planar end within MaximumGap of each other,
@@ -817,7 +819,24 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       dangling[id] = tripleEnd[id] ? 0 : dangling[id];
     }
   }
-  long long danglingEnds = 0, fragments = 0, tripleEnds = 0;
+  // On a box-shaped domain (image, rectilinear grid), ends within the gap of
+  // its boundary: a curve leaving the domain whose last crossing was missed.
+  std::vector<unsigned char> nearBoundary(pointCount, 0);
+  if (box)
+  {
+    const double gap = self->GetMaximumGap() * cellSize;
+    for (std::int64_t id : singleEnds)
+    {
+      const Vector3& x = position(id);
+      const double d = std::min((x - box->min()).minCoeff(), (box->max() - x).minCoeff());
+      if (dangling[id] && d <= gap)
+      {
+        nearBoundary[id] = 1;
+        dangling[id] = 0;
+      }
+    }
+  }
+  long long danglingEnds = 0, fragments = 0, tripleEnds = 0, nearBoundaryEnds = 0;
 
   // Output arrays.
   vtkNew<vtkPoints> points;
@@ -906,7 +925,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       }
     }
     strength /= double(n);
-    if (!curve.Closed && dangling[curve.Points.front()] && dangling[curve.Points.back()] &&
+    if (!curve.Closed && insideEnd[curve.Points.front()] && insideEnd[curve.Points.back()] &&
       length < self->GetMaximumGap() * cellSize)
     {
       // A fragment shorter than a gap, inside the domain at both ends: what
@@ -919,6 +938,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     {
       danglingEnds += dangling[curve.Points.front()] + dangling[curve.Points.back()];
       tripleEnds += tripleEnd[curve.Points.front()] + tripleEnd[curve.Points.back()];
+      nearBoundaryEnds += nearBoundary[curve.Points.front()] + nearBoundary[curve.Points.back()];
     }
     if (length < self->GetMinimumLength() || strength < self->GetMinimumStrength() * maxDeviator)
     {
@@ -978,9 +998,10 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       {
         endType = !std::binary_search(singleEnds.begin(), singleEnds.end(), id)
           ? vtkDegenerateCurves::JUNCTION_END
-          : tripleEnd[id] ? vtkDegenerateCurves::TRIPLE_DEGENERATE_END
-          : dangling[id]  ? vtkDegenerateCurves::DANGLING_END
-                          : vtkDegenerateCurves::BOUNDARY_END;
+          : tripleEnd[id]    ? vtkDegenerateCurves::TRIPLE_DEGENERATE_END
+          : nearBoundary[id] ? vtkDegenerateCurves::NEAR_BOUNDARY_END
+          : dangling[id]     ? vtkDegenerateCurves::DANGLING_END
+                             : vtkDegenerateCurves::BOUNDARY_END;
       }
       endTypeOut->InsertNextValue(endType);
     }
@@ -1025,6 +1046,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   AddFieldValue(curvesOut, "RemovedFragments", double(fragments));
   AddFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
   AddFieldValue(curvesOut, "TripleDegenerateEnds", double(tripleEnds));
+  AddFieldValue(curvesOut, "NearBoundaryEnds", double(nearBoundaryEnds));
   transitionsOut->SetPoints(transitionPoints);
   transitionsOut->SetVerts(transitionVerts);
   transitionsOut->GetPointData()->AddArray(transitionCurve);
@@ -1080,7 +1102,12 @@ int vtkDegenerateCurves::RequestData(
     PerturbDegenerateVertices(mesh);
     this->UpdateProgress(0.1);
   }
-  tensorscope::WholeDataScale(emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize);
+  // (a box-shaped domain's box: for ends near its boundary)
+  const bool boxDomain = vtkImageData::SafeDownCast(input) || vtkRectilinearGrid::SafeDownCast(input);
+  Vector3 boxLo, boxHi;
+  tensorscope::WholeDataScale(
+    emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize, &boxLo, &boxHi);
+  const Eigen::AlignedBox3d box(boxLo, boxHi);
 
   // ---- culling, face points, segments; the nearly isotropic region
   Soup soup;
@@ -1107,7 +1134,8 @@ int vtkDegenerateCurves::RequestData(
       return 1; // the curves are assembled, whole, on process 0
     }
   }
-  AssembleOutput(this, soup, maxDeviator, cellSize, curvesOut, transitionsOut);
+  AssembleOutput(this, soup, maxDeviator, cellSize, boxDomain ? &box : nullptr, curvesOut,
+    transitionsOut);
   AddFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
   AddFieldValue(curvesOut, "CulledTetrahedra", double(culled));
   AddFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));

@@ -91,7 +91,8 @@ public:
     BOUNDARY_END = 1,          ///< on the domain's boundary or the triple-degenerate region's
     JUNCTION_END = 2,          ///< where another curve ends or passes too
     TRIPLE_DEGENERATE_END = 3, ///< meets a curve of the other linear/planar type (see MaximumGap)
-    DANGLING_END = 4           ///< inside the domain: a break the extraction left
+    DANGLING_END = 4,          ///< inside the domain: a break the extraction left
+    NEAR_BOUNDARY_END = 5      ///< within MaximumGap of a box domain's boundary (see MaximumGap)
   };
 
   /// RGB in [0, 1] of a DegenerateTypes value (thesis 6.3).
@@ -160,7 +161,9 @@ public:
    * planar end at most the gap apart, each within half the gap of a zero of
    * the deviator by the first-order estimate ||A|| / ||grad A||, are such an
    * end (EndType TRIPLE_DEGENERATE_END, field data "TripleDegenerateEnds"),
-   * not dangling.
+   * not dangling. On image data and rectilinear grids, an end within the gap
+   * of the box's boundary (a curve leaving the domain whose last crossing
+   * was missed) is NEAR_BOUNDARY_END ("NearBoundaryEnds"), not dangling.
    */
   vtkSetClampMacro(MaximumGap, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumGap, double);

@@ -93,6 +93,13 @@ for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource,
           "%s: EndType counts %s agree with DanglingEnds %d and TripleDegenerateEnds %d"
           % (name, np.bincount(et, minlength=5).tolist(), after, field(joined, "TripleDegenerateEnds")))
     ends = np.where(et > 0)[0]
+    near = np.where(et == 5)[0]
+    src.Update()
+    bb = np.array(src.GetOutput().GetBounds()).reshape(3, 2)
+    wall = np.minimum(p[near] - bb[:, 0], bb[:, 1] - p[near]).min(axis=1) if len(near) else np.zeros(0)
+    check(len(near) == field(joined, "NearBoundaryEnds") and (wall <= 2.0 * h + 1e-12).all(),
+          "%s: %d ends near the boundary (within %.2f cells of it, limit 2)"
+          % (name, len(near), wall.max() / h if len(near) else 0.0))
     paired = all(any(lp[j] != lp[i] and et[j] == 3 and np.linalg.norm(p[j] - p[i]) <= 2.0 * h for j in ends)
                  for i in triple)
     check(paired,
