@@ -48,7 +48,7 @@ set(_tensorscope_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
   FiltersCore FiltersGeneral FiltersGeometry FiltersExtraction FiltersModeling FiltersSources
   IOCore IOLegacy IOXML IOParallelXML IOExodus IOImage ImagingCore
-  RenderingCore RenderingOpenGL2 glew RenderingFreeType RenderingAnnotation InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingLICOpenGL2 glew RenderingFreeType RenderingAnnotation InteractionStyle
   ParallelCore)
 if (TENSORSCOPE_USE_PARAVIEW)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
@@ -77,7 +77,7 @@ vtk_module_scan(
                       TensorScope::FiltersTopology TensorScope::FiltersStreamlines
                       TensorScope::FiltersGlyphs TensorScope::RenderingGlyphs
                       TensorScope::FiltersNRoSyLIC TensorScope::FiltersNRoSy
-                      TensorScope::FiltersNRoSyDesign
+                      TensorScope::FiltersNRoSyDesign TensorScope::RenderingNRoSyLIC
   PROVIDES_MODULES    TENSORSCOPE_MODULES
   WANT_BY_DEFAULT     ON
   ENABLE_TESTS        OFF

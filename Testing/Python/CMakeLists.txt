@@ -28,3 +28,9 @@ tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS ima
 tensorscope_add_python_test(NAME Python.NRoSyDesign SCRIPT test_nrosy_design.py ARGS relaxation)
 tensorscope_add_python_test(NAME Python.NRoSyDesignGeometry SCRIPT test_nrosy_design.py ARGS geometry LABELS data)
 tensorscope_add_python_test(NAME CLI.RoSy SCRIPT test_nrosy.py ARGS cli)
+# vtkNRoSySurfaceLICMapper (GPU N-RoSy LIC on surfaces, issue #9).
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Sphere SCRIPT test_nrosy_surface_lic_mapper.py ARGS sphere LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Torus SCRIPT test_nrosy_surface_lic_mapper.py ARGS torus LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Bunny SCRIPT test_nrosy_surface_lic_mapper.py ARGS bunny LABELS rendering data)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Planar SCRIPT test_nrosy_surface_lic_mapper.py ARGS planar LABELS rendering TIMEOUT 600)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.BadInput SCRIPT test_nrosy_surface_lic_mapper.py ARGS bad LABELS rendering)

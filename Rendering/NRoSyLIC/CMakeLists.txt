@@ -1,0 +1,5 @@
+set(classes
+  vtkNRoSySurfaceLICMapper
+  vtkNRoSySurfaceLICOverlays)
+vtk_module_add_module(TensorScope::RenderingNRoSyLIC
+  CLASSES ${classes})
