@@ -281,7 +281,7 @@ const char* CompositeFS = R"(
 uniform sampler2D texReduce;
 uniform sampler2D texAux;
 uniform sampler2D texLit;
-uniform float uTopLevel;
+uniform float uMu;
 uniform int uCorrect;
 uniform int uLighting;
 uniform float uGain;
@@ -292,9 +292,7 @@ const char* CompositeFSImpl = R"(
   {
     discard;
   }
-  // The top of the mipmap pyramid: means of P * mask and of the mask.
-  vec4 top = textureLod(texReduce, vec2(0.5), uTopLevel);
-  float mu = top.g > 0.0 ? top.r / top.g : 0.5;
+  float mu = uMu;
   float P = r.r;
   if (uCorrect == 1)
   {
@@ -417,7 +415,6 @@ public:
       this->Aux = MakeTexture(renWin, w, h, 4, VTK_FLOAT);
       this->Accum = MakeTexture(renWin, w, h, 4, VTK_FLOAT);
       this->Reduce = MakeTexture(renWin, w, h, 4, VTK_FLOAT);
-      this->Reduce->SetMinificationFilter(vtkTextureObject::NearestMipmapNearest);
       this->Depth = vtkSmartPointer<vtkTextureObject>::New();
       this->Depth->SetContext(renWin);
       this->Depth->AllocateDepth(static_cast<unsigned>(w), static_cast<unsigned>(h), vtkTextureObject::Float32);
@@ -861,7 +858,7 @@ void vtkNRoSySurfaceLICMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 
   if (ok)
   {
-    // Blend I and I' (4.1.1.3) into Reduce = (P, mask); its mipmaps give mu.
+    // Blend I and I' (4.1.1.3) into Reduce = (P, mask); mu from a read-back.
     in.BindPassTarget(ostate, in.Reduce);
     ostate->vtkglDisable(GL_BLEND);
     in.Accum->Activate();
@@ -875,10 +872,20 @@ void vtkNRoSySurfaceLICMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     in.BlendQuad->Render();
     in.Accum->Deactivate();
     in.Aux->Deactivate();
+    // mu: the mean of P over the surface, from a read-back of (P, mask).
+    in.PassFBO->ActivateReadBuffer(0U);
+    std::vector<float> pm(2 * static_cast<size_t>(w) * h);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, pm.data());
+    double sum = 0.0, count = 0.0;
+    for (size_t i = 0; i < pm.size(); i += 2)
+    {
+      sum += pm[i];
+      count += pm[i + 1];
+    }
+    this->LastMean = count > 0.0 ? sum / count : 0.5;
+    this->LastSurfacePixels = static_cast<vtkIdType>(count + 0.5);
     in.PassFBO->RemoveColorAttachment(0U);
-    in.Reduce->Activate();
-    glGenerateMipmap(GL_TEXTURE_2D);
-    in.Reduce->Deactivate();
   }
   ostate->PopFramebufferBindings();
 
@@ -900,7 +907,7 @@ void vtkNRoSySurfaceLICMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     p->SetUniformi("texReduce", in.Reduce->GetTextureUnit());
     p->SetUniformi("texAux", in.Aux->GetTextureUnit());
     p->SetUniformi("texLit", in.Lit->GetTextureUnit());
-    p->SetUniformf("uTopLevel", static_cast<float>(std::floor(std::log2(double(std::max(w, h))))));
+    p->SetUniformf("uMu", static_cast<float>(this->LastMean));
     p->SetUniformi("uCorrect", this->ContrastCorrection ? 1 : 0);
     p->SetUniformi("uLighting", this->Lighting ? 1 : 0);
     p->SetUniformf("uGain", static_cast<float>(this->ContrastEnhancement * std::sqrt(double(m))));
@@ -929,4 +936,6 @@ void vtkNRoSySurfaceLICMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfMemberFields: " << this->NumberOfMemberFields << "\n";
   os << indent << "NumberOfLICPasses: " << this->NumberOfLICPasses << "\n";
   os << indent << "LastRenderPainted: " << this->LastRenderPainted << "\n";
+  os << indent << "LastMean: " << this->LastMean << "\n";
+  os << indent << "LastSurfacePixels: " << this->LastSurfacePixels << "\n";
 }

@@ -26,8 +26,8 @@
  *  - a shader blends the sums uniformly into I and I' and those with the
  *    CPU core's weights (cos^2 and sin^2 of half N times the screen angle of
  *    V_0, see tsNRoSyLIC.h), and writes P and the surface mask into a float
- *    texture whose mipmap pyramid (glGenerateMipmap) gives the mean mu over
- *    the surface on the GPU, no read-back;
+ *    texture; mu, the mean of P over the surface, comes from one read-back
+ *    of that texture (2 floats a pixel; GetLastMean);
  *  - the last pass applies the contrast correction P = s sqrt(M)(P - mu) + mu
  *    (eq. 4.3, enhancement s), multiplies by the lit surface color (VTK's
  *    lighting of the actor's property: diffuse shading of a white surface by
@@ -144,6 +144,12 @@ public:
   /** Whether the last render painted the surface (false on bad input). */
   vtkGetMacro(LastRenderPainted, bool);
 
+  /** mu of the last render: the mean of the blended P over the surface. */
+  vtkGetMacro(LastMean, double);
+
+  /** Number of surface pixels of the last render. */
+  vtkGetMacro(LastSurfacePixels, vtkIdType);
+
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
   void ReleaseGraphicsResources(vtkWindow* win) override;
 
@@ -172,6 +178,8 @@ protected:
   int NumberOfMemberFields = 0;
   int NumberOfLICPasses = 0;
   bool LastRenderPainted = false;
+  double LastMean = 0.5;
+  vtkIdType LastSurfacePixels = 0;
 
 private:
   vtkNRoSySurfaceLICMapper(const vtkNRoSySurfaceLICMapper&) = delete;

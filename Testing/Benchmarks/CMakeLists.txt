@@ -52,3 +52,11 @@ target_compile_options(BenchNRoSy PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
 add_executable(BenchNRoSyDesign BenchNRoSyDesign.cxx)
 target_link_libraries(BenchNRoSyDesign PRIVATE TensorScope::Math benchmark::benchmark)
 target_compile_options(BenchNRoSyDesign PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+
+# N-RoSy LIC on surfaces (GPU mapper, ours vs naive): xvfb-run -a build/bin/BenchNRoSySurfaceLIC
+add_executable(BenchNRoSySurfaceLIC BenchNRoSySurfaceLIC.cxx)
+target_link_libraries(BenchNRoSySurfaceLIC PRIVATE
+  TensorScope::RenderingNRoSyLIC TensorScope::Math
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::RenderingCore VTK::RenderingOpenGL2
+  benchmark::benchmark)
+target_compile_options(BenchNRoSySurfaceLIC PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

@@ -235,3 +235,73 @@ def write_png(gray, path):
     writer.SetInputData(img)
     writer.SetFileName(path)
     writer.Write()
+
+
+def render_surface_lic(mesh, array, n, size=(512, 512), camera=None, png=None, overlays=False, naive=False,
+                       background=(0.1, 0.1, 0.12), **settings):
+    """Renders @p mesh's N-RoSy field (member-vector point array @p array,
+    order @p n) with the C++ GPU mapper tensorscope.vtkNRoSySurfaceLICMapper
+    (blending and contrast correction in shaders; no ParaView needed, works
+    in python3, pvpython and pvbatch) and returns the RGB image as a float
+    array (height, width, 3), row 0 at the bottom.
+
+    @p camera: a function taking the vtkCamera (after ResetCamera).
+    @p overlays: add singularities (positive yellow, negative cyan) and
+    separatrices (red) with tensorscope.vtkNRoSySurfaceLICOverlays.
+    @p naive: the naive N-RoSy LIC (4.2) instead of ours. Other keywords set
+    mapper properties: KernelLength=30.0, StepSize=0.5, NoiseSeed=3,
+    ContrastEnhancement=1.0, Lighting=False, ...
+    Raises ValueError when the mapper rejects the input."""
+    import tensorscope
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderWindow, vtkRenderer
+
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(*size)
+    renderer = vtkRenderer()
+    renderer.SetBackground(*background)
+    window.AddRenderer(renderer)
+    mapper = tensorscope.vtkNRoSySurfaceLICMapper()
+    mapper.SetInputData(mesh)
+    mapper.SetInputArrayToProcess(0, 0, 0, 0, array)
+    mapper.SetOrder(int(n))
+    mapper.SetNaiveLIC(bool(naive))
+    for key, value in settings.items():
+        getattr(mapper, "Set" + key)(value)
+    errors = []
+    mapper.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    renderer.AddActor(actor)
+    if overlays:
+        o = tensorscope.vtkNRoSySurfaceLICOverlays()
+        o.SetInputData(mesh)
+        o.SetInputArrayName(array)
+        o.SetOrder(int(n))
+        if not o.Update():
+            raise ValueError("the singularities of %r could not be computed" % (array,))
+        o.AddToRenderer(renderer)
+    renderer.ResetCamera()
+    if camera:
+        camera(renderer.GetActiveCamera())
+    renderer.ResetCameraClippingRange()
+    window.Render()
+    w2i = vtkWindowToImageFilter()
+    w2i.SetInput(window)
+    w2i.ReadFrontBufferOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    painted = mapper.GetLastRenderPainted()
+    window.Finalize()
+    if not painted:
+        raise ValueError("vtkNRoSySurfaceLICMapper rejected the input (see the error above)")
+    if png:
+        writer = vtkPNGWriter()
+        writer.SetInputData(img)
+        writer.SetFileName(png)
+        writer.Write()
+    dims = img.GetDimensions()
+    rgb = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(dims[1], dims[0], -1)[..., :3]
+    return rgb.astype(float) / 255.0
