@@ -87,10 +87,22 @@ def sphere():
 
 
 def torus():
+    """A 6-RoSy on the torus (radii 1, 0.4) with two singularities of index
+    +1/6 and two of -1/6: the member turns by the sum of +-arg(z - z_i) / 6
+    in the (along the ring, around the tube) frame, z = u + 0.4 i v."""
     mesh = mesh_source(tensorscope.vtkNRoSyMeshSource.TORUS, 24)
-    # The tangent part of a fixed direction: singular at the two extrema
-    # (index +1) and the two saddles (-1) of the height along it.
-    return with_member(mesh, tangent_part(mesh, [0.35, 0.25, 1.0]))
+    p = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    u = np.arctan2(p[:, 1], p[:, 0])
+    rho = np.hypot(p[:, 0], p[:, 1])
+    v = np.arctan2(p[:, 2], rho - 1.0)
+    along = np.stack([-np.sin(u), np.cos(u), 0 * u], 1)
+    radial = np.stack([np.cos(u) * np.cos(v), np.sin(u) * np.cos(v), np.sin(v)], 1)
+    around = np.cross(radial, along)
+    z = u + 0.4j * v
+    theta = np.zeros_like(u)
+    for (uc, vc, sign) in ((0.9, 0.5, 1), (1.5, -0.4, -1), (-1.6, 0.9, 1), (-0.9, -0.3, -1)):
+        theta += sign * np.angle(z - (uc + 0.4j * vc)) / 6.0
+    return with_member(mesh, np.cos(theta)[:, None] * along + np.sin(theta)[:, None] * around)
 
 
 def read_off(path):
@@ -213,12 +225,13 @@ def picture(name, mesh, n, camera, failed, overlays=False, naive=False, backgrou
         o.SetInputData(mesh)
         o.SetInputArrayName("member")
         o.SetOrder(n)
+        o.SetSeparatrixMaximumLength(0.6)
         check(o.Update(), "%s: overlays computed" % name, failed)
         print("%s: %d positive, %d negative singularities, %d separatrices" % (
             name, o.GetNumberOfPositiveSingularities(), o.GetNumberOfNegativeSingularities(),
             o.GetNumberOfSeparatrices()))
         check(o.GetNumberOfPositiveSingularities() == 2 and o.GetNumberOfNegativeSingularities() == 2,
-              "%s: two positive and two negative singularities (height extrema and saddles)" % name, failed)
+              "%s: two positive and two negative singularities (index +-1/6)" % name, failed)
         check(o.GetNumberOfSeparatrices() > 0, "%s: separatrices traced" % name, failed)
         o.AddToRenderer(scene.renderer)
     scene.renderer.ResetCamera()
@@ -410,21 +423,22 @@ def bad(failed):
     zero = mesh_source(tensorscope.vtkNRoSyMeshSource.SPHERE, 3)
     case("zero field", with_member(zero, np.zeros((zero.GetNumberOfPoints(), 3))))
     normal = mesh_source(tensorscope.vtkNRoSyMeshSource.SPHERE, 3)
-    p = vtk_to_numpy(normal.GetPoints().GetData()).astype(float)
-    case("field normal to the surface", with_member(normal, p))
+    _, nrm = points_normals(normal)  # the normals the mapper computes (same settings)
+    case("field normal to the surface", with_member(normal, 2.0 * nrm))
     nan = sphere()
     v = vtk_to_numpy(nan.GetPointData().GetArray("member"))
     v[5] = np.nan
     nan.GetPointData().GetArray("member").Modified()
     case("NaN", nan)
-    case("empty polydata", vtkPolyData())
+    painted, errors = render(vtkPolyData())
+    check(not painted, "empty polydata: nothing painted, no crash (%d errors)" % errors, failed)
 
 
 def main():
     mode = sys.argv[1] if len(sys.argv) > 1 else "sphere"
     failed = []
     if mode == "sphere":
-        picture("TestNRoSySurfaceLICMapperSphere3.png", sphere(), 3, None, failed)
+        picture("TestNRoSySurfaceLICMapperSphere3.png", sphere(), 3, lambda c: c.Zoom(1.5), failed)
     elif mode == "torus":
         picture("TestNRoSySurfaceLICMapperTorus6.png", torus(), 6, tilt, failed, overlays=True)
         picture("TestNRoSySurfaceLICMapperTorus6Naive.png", torus(), 6, tilt, failed, naive=True)
