@@ -238,7 +238,7 @@ def write_png(gray, path):
 
 
 def render_surface_lic(mesh, array, n, size=(512, 512), camera=None, png=None, overlays=False, naive=False,
-                       background=(0.1, 0.1, 0.12), **settings):
+                       background=(0.1, 0.1, 0.12), info=None, **settings):
     """Renders @p mesh's N-RoSy field (member-vector point array @p array,
     order @p n) with the C++ GPU mapper tensorscope.vtkNRoSySurfaceLICMapper
     (blending and contrast correction in shaders; no ParaView needed, works
@@ -251,6 +251,10 @@ def render_surface_lic(mesh, array, n, size=(512, 512), camera=None, png=None, o
     @p naive: the naive N-RoSy LIC (4.2) instead of ours. Other keywords set
     mapper properties: KernelLength=30.0, StepSize=0.5, NoiseSeed=3,
     ContrastEnhancement=1.0, Lighting=False, ...
+    @p info: a dict, filled with the mapper's diagnostics of the render
+    (NumberOfMemberFields, NumberOfLICPasses, LastRenderPainted, LastMean,
+    LastSurfacePixels) and, with overlays, the numbers of positive and
+    negative singularities and of separatrices.
     Raises ValueError when the mapper rejects the input."""
     import tensorscope
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
@@ -294,6 +298,14 @@ def render_surface_lic(mesh, array, n, size=(512, 512), camera=None, png=None, o
     w2i.Update()
     img = w2i.GetOutput()
     painted = mapper.GetLastRenderPainted()
+    if info is not None:
+        for key in ("NumberOfMemberFields", "NumberOfLICPasses", "LastRenderPainted", "LastMean",
+                    "LastSurfacePixels"):
+            info[key] = getattr(mapper, "Get" + key)()
+        if overlays:
+            info["PositiveSingularities"] = o.GetNumberOfPositiveSingularities()
+            info["NegativeSingularities"] = o.GetNumberOfNegativeSingularities()
+            info["Separatrices"] = o.GetNumberOfSeparatrices()
     window.Finalize()
     if not painted:
         raise ValueError("vtkNRoSySurfaceLICMapper rejected the input (see the error above)")
