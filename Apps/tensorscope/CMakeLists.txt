@@ -6,6 +6,7 @@ add_executable(tensorscope
   tsProgressBar.cxx
   tsPicture.cxx
   tsLicCommand.cxx
+  tsLicSurface.cxx
   tsRoSyJob.cxx
   tsRoSyDesignJob.cxx)
 target_link_libraries(tensorscope PRIVATE
@@ -15,6 +16,7 @@ target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersStreamlines
   TensorScope::FiltersGlyphs
   TensorScope::FiltersNRoSyLIC
+  TensorScope::RenderingNRoSyLIC
   TensorScope::FiltersNRoSy
   TensorScope::FiltersNRoSyDesign
   TensorScope::Math

@@ -1,5 +1,7 @@
 #include "tsLicCommand.h"
 
+#include "tsLicSurface.h"
+
 #include "tsNRoSyLICPicture.h"
 #include "vtkNRoSyLIC2D.h"
 
@@ -25,9 +27,27 @@ namespace tensorscope::cli
 const char* LicUsage()
 {
   return "Usage: tensorscope lic [options]\n"
+         "       tensorscope lic --surface MESH [options]\n"
          "N-RoSy line integral convolution (thesis 4.1) of a planar N-RoSy field, written as a PNG.\n"
          "Without --input: the built-in planar 4-RoSy with several singularities (Fig. 4.1),\n"
          "singularities overlaid (positive yellow, negative cyan).\n"
+         "With --surface: the field painted on a surface by the GPU mapper vtkNRoSySurfaceLICMapper\n"
+         "(4.1.3; off-screen OpenGL, needs an X display: xvfb-run -a), lit, with positive\n"
+         "singularities yellow, negative cyan and separatrices red.\n"
+         "      --surface MESH     plane, disk, sphere, torus, genus2, two-cubes, tetrahedron, cube,\n"
+         "                         octahedron, icosahedron, dodecahedron, bunny ($TENSORSCOPE_DATA/\n"
+         "                         meshes/bunny.off) or a .off/.obj/.vtp/.vtk file. The field: --array,\n"
+         "                         else a Platonic solid's natural field (its N), else a 3D field\n"
+         "                         projected onto the surface (N = --order, default 4): sphere: a\n"
+         "                         rotation (2 singularities), torus: twisting twice along the ring\n"
+         "                         (none), files: a constant direction, others: a smooth field\n"
+         "      --resolution R     of a procedural mesh (default sphere 4, torus 24, plane 64, else 3)\n"
+         "      --azimuth A        camera azimuth in degrees (default 30)\n"
+         "      --elevation E      camera elevation in degrees (default 30)\n"
+         "      --zoom Z           camera zoom (default 1)\n"
+         "      --no-lighting      unlit LIC gray values\n"
+         "      (--noise R: a tiled R x R noise texture, default one texel per pixel;\n"
+         "       --no-singularities: no overlays; --fast and --input do not apply)\n"
          "  -i, --input FILE       image data in the XY plane (.vti) or a planar triangle mesh (.vtp)\n"
          "  -a, --array NAME       point array of member vectors (default: active vectors / first 2-3 component array)\n"
          "  -n, --order N          order of the N-RoSy (default: the input's RoSyOrder; 4 for the built-in field)\n"
@@ -61,6 +81,8 @@ int RunLic(int argc, char* argv[])
   int order = 0, size = 512;
   double kernel = 20.0, step = 0.5, enhancement = 1.4, seed = 1, noise = 0;
   bool correction = true, naive = false, fast = false, overlay = true;
+  SurfaceLicOptions surface;
+  bool onSurface = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -140,6 +162,40 @@ int RunLic(int argc, char* argv[])
       if (!value(enhancement))
         return 2;
     }
+    else if (a == "--surface")
+    {
+      if (!text(surface.Surface))
+        return 2;
+      onSurface = true;
+    }
+    else if (a == "--resolution")
+    {
+      if (!value(number))
+        return 2;
+      surface.Resolution = static_cast<int>(number);
+    }
+    else if (a == "--azimuth")
+    {
+      if (!value(surface.Azimuth))
+        return 2;
+    }
+    else if (a == "--elevation")
+    {
+      if (!value(surface.Elevation))
+        return 2;
+    }
+    else if (a == "--zoom")
+    {
+      if (!value(surface.Zoom))
+        return 2;
+      if (surface.Zoom <= 0.0)
+      {
+        std::cerr << "tensorscope lic: --zoom must be positive\n";
+        return 2;
+      }
+    }
+    else if (a == "--no-lighting")
+      surface.Lighting = false;
     else if (a == "--no-correction")
       correction = false;
     else if (a == "--naive")
@@ -158,6 +214,37 @@ int RunLic(int argc, char* argv[])
   {
     std::cerr << "tensorscope lic: --size must be between 2 and 16384\n";
     return 2;
+  }
+  if (onSurface)
+  {
+    if (!input.empty() || fast)
+    {
+      std::cerr << "tensorscope lic: --surface does not take --input or --fast\n" << LicUsage();
+      return 2;
+    }
+    if (order < 0)
+    {
+      std::cerr << "tensorscope lic: the order N must be positive (got " << order << ")\n";
+      return 2;
+    }
+    if (surface.Resolution > 64)
+    {
+      std::cerr << "tensorscope lic: --resolution must be between 0 and 64\n";
+      return 2;
+    }
+    surface.Array = array;
+    surface.Output = output;
+    surface.Order = order;
+    surface.Size = size;
+    surface.Kernel = kernel;
+    surface.Step = step;
+    surface.Noise = static_cast<int>(noise);
+    surface.Seed = static_cast<int>(seed);
+    surface.Enhancement = enhancement;
+    surface.Correction = correction;
+    surface.Naive = naive;
+    surface.Overlays = overlay;
+    return RunSurfaceLic(surface);
   }
 
   vtkSmartPointer<vtkDataObject> data;

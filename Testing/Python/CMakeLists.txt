@@ -23,6 +23,7 @@ tensorscope_add_python_test(NAME Python.GlyphsNotch SCRIPT test_glyphs.py ARGS n
 tensorscope_add_python_test(NAME Python.GlyphMapperFigure66 SCRIPT test_glyphs.py ARGS mapper LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS filter)
 tensorscope_add_python_test(NAME CLI.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS cli)
+tensorscope_add_python_test(NAME CLI.NRoSySurfaceLIC SCRIPT test_nrosy_lic.py ARGS cli-surface LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSy SCRIPT test_nrosy.py ARGS pipeline)
 tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS image LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSyDesign SCRIPT test_nrosy_design.py ARGS relaxation)

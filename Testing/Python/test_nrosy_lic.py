@@ -157,8 +157,77 @@ def cli_tests():
     check(r.returncode == 1 and "no such file" in r.stderr, "missing input: %d %s" % (r.returncode, r.stderr))
 
 
+def cli_surface_tests():
+    """tensorscope lic --surface: the GPU mapper's picture of the cube's
+    natural 4-RoSy (8 singularities of index 1/4) and of the torus' twisting
+    field (none): the PNG exists, has the requested size, the surface carries
+    a LIC texture (spread of gray values), the cube shows yellow (positive)
+    singularities and red separatrices and no cyan, the torus no overlay; the
+    cube against the baseline TestCLINRoSySurfaceLICCube4.png; bad usage."""
+    import shutil
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    cli = os.environ["TENSORSCOPE_CLI"]
+    temp = os.environ["TENSORSCOPE_TEMP"]
+    baseline_name = "TestCLINRoSySurfaceLICCube4.png"
+
+    def read(path):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        img = reader.GetOutput()
+        return img, vtk_to_numpy(img.GetPointData().GetScalars()).astype(int), img.GetDimensions()
+
+    for mesh, size, extra in (("cube", 320, []), ("torus", 256, ["--elevation", "50", "--zoom", "1.3"])):
+        out = os.path.join(temp, "cli-nrosy-surface-lic-%s.png" % mesh)
+        if os.path.exists(out):
+            os.remove(out)
+        r = subprocess.run([cli, "lic", "--surface", mesh, "-s", str(size), "-o", out] + extra,
+                           capture_output=True, text=True)
+        print(r.stdout.strip())
+        check(r.returncode == 0, "tensorscope lic --surface %s failed: %s %s" % (mesh, r.stdout, r.stderr))
+        check(os.path.exists(out), "%s: no picture written" % mesh)
+        if not os.path.exists(out):
+            continue
+        img, rgb, dims = read(out)
+        check(dims == (size, size, 1), "%s: picture %s, not %d x %d" % (mesh, dims, size, size))
+        check("4 LIC passes" in r.stdout and "M = 2" in r.stdout, "%s: M = 2, 4 LIC passes: %s" % (mesh, r.stdout))
+        rgb = rgb[:, :3]
+        background = np.all(np.abs(rgb - [26, 26, 31]) <= 2, axis=1)
+        gray = rgb[(rgb[:, 0] == rgb[:, 1]) & (rgb[:, 1] == rgb[:, 2]) & ~background][:, 0]
+        check(1.0 - background.mean() > 0.2 and gray.std() > 20,
+              "%s: LIC texture (coverage %.2f, gray std %.1f)" % (mesh, 1.0 - background.mean(), gray.std()))
+        yellow = ((rgb[:, 0] > 150) & (rgb[:, 1] > 150) & (rgb[:, 2] < 60)).sum()
+        cyan = ((rgb[:, 0] < 60) & (rgb[:, 1] > 150) & (rgb[:, 2] > 150)).sum()
+        red = ((rgb[:, 0] > 150) & (rgb[:, 1] < 60) & (rgb[:, 2] < 60)).sum()
+        print("%s: %d yellow, %d cyan, %d red pixels" % (mesh, yellow, cyan, red))
+        if mesh == "cube":
+            check("singularities +8 -0" in r.stdout, "cube: 8 positive singularities: %s" % r.stdout)
+            check(yellow > 50 and red > 100 and cyan == 0, "cube overlays: %d yellow, %d red, %d cyan pixels"
+                  % (yellow, red, cyan))
+            baseline = os.path.join(os.environ["TENSORSCOPE_BASELINE"], baseline_name)
+            if check(os.path.exists(baseline), "no baseline %s (candidate %s)" % (baseline, out)):
+                diff = vtkImageDifference()
+                diff.SetInputData(img)
+                diff.SetImageData(read(baseline)[0])
+                diff.Update()
+                error = diff.GetThresholdedError()
+                print("cube: thresholded image difference %g" % error)
+                if not check(error <= 10.0, "cube picture differs from %s by %g" % (baseline_name, error)):
+                    shutil.copy(out, os.path.join(temp, baseline_name.replace(".png", "-failed.png")))
+        else:
+            check("singularities +0 -0" in r.stdout, "torus: no singularity: %s" % r.stdout)
+            check(yellow + cyan + red == 0, "torus: no overlay pixels")
+    for args, what, code in ((["--order", "-2"], "N < 0", 2), (["--zoom", "0"], "zoom 0", 2),
+                             (["--fast"], "--fast", 2), (["-a", "nothing"], "missing array", 1)):
+        r = subprocess.run([cli, "lic", "--surface", "cube", "-s", "64"] + args + ["-o", os.path.join(temp, "bad.png")],
+                           capture_output=True, text=True)
+        check(r.returncode == code, "--surface %s: exit code %d, not %d (%s)" % (what, r.returncode, code, r.stderr))
+    r = subprocess.run([cli, "lic", "--surface", os.path.join(temp, "does-not-exist.vtp")], capture_output=True, text=True)
+    check(r.returncode == 1 and "no such file" in r.stderr, "missing mesh: %d %s" % (r.returncode, r.stderr))
+
+
 mode = sys.argv[1] if len(sys.argv) > 1 else "filter"
-filter_tests() if mode == "filter" else cli_tests()
+{"filter": filter_tests, "cli": cli_tests, "cli-surface": cli_surface_tests}[mode]()
 if FAILURES:
     print("%d failures" % len(FAILURES))
     sys.exit(1)
