@@ -1,7 +1,8 @@
 /**
  * @file tsLicCommand.h
  * @brief `tensorscope lic`: N-RoSy line integral convolution of a planar
- * field (vtkNRoSyLIC2D, thesis 4.1) written as a PNG picture.
+ * field (vtkNRoSyLIC2D, thesis 4.1) written as a PNG picture; with
+ * --surface, the GPU surface LIC of tsLicSurface.h (4.1.3).
  */
 #ifndef tsLicCommand_h
 #define tsLicCommand_h
