@@ -49,3 +49,16 @@ target_compile_options(TensorScopeNRoSyDesignTests PRIVATE ${TENSORSCOPE_WARNING
 gtest_discover_tests(TensorScopeNRoSyDesignTests
   TEST_PREFIX "Filters."
   PROPERTIES LABELS "cxx" ENVIRONMENT "TENSORSCOPE_DATA=${TENSORSCOPE_SHARED_DATA}")
+
+# vtkNRoSySurfaceLICMapper (Rendering/NRoSyLIC): defaults, PrintSelf, bad
+# input (the rendering case needs an X display: xvfb-run; skips without).
+add_executable(TensorScopeNRoSySurfaceLICTests TestNRoSySurfaceLICMapper.cxx)
+target_link_libraries(TensorScopeNRoSySurfaceLICTests PRIVATE
+  TensorScope::RenderingNRoSyLIC TensorScope::FiltersNRoSy
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore VTK::RenderingOpenGL2
+  GTest::gtest GTest::gtest_main)
+target_compile_options(TensorScopeNRoSySurfaceLICTests PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS TensorScopeNRoSySurfaceLICTests MODULES VTK::RenderingOpenGL2)
+gtest_discover_tests(TensorScopeNRoSySurfaceLICTests
+  TEST_PREFIX "Rendering."
+  PROPERTIES LABELS "cxx;rendering")
