@@ -160,19 +160,30 @@ struct RoSyField
   int N = 1;
   std::vector<std::complex<double>> W;
 
+  /// The representation vector of the 3D member @p member at vertex @p v:
+  /// its tangent part gives the direction, its full length the strength R;
+  /// 0 for a vector without tangent part.
+  static std::complex<double> RepresentationAt(const RoSyConnection& frames, int v, const Eigen::Vector3d& member, int n)
+  {
+    const Eigen::Vector2d c = frames.ToFrame(v, member);
+    const double len = member.norm();
+    const double clen = c.norm();
+    return clen > 0.0 ? RepresentationOf(c * (len / clen), n) : std::complex<double>(0.0, 0.0);
+  }
+
   /// From 3D member vectors (one per vertex): their tangent parts give the
   /// direction, their full length the strength R. Zero vectors give w = 0.
-  void FromMembers(const RoSyConnection& frames, const std::vector<Eigen::Vector3d>& members, int n)
+  /// @p parallelFor as in TriangleMesh::Build.
+  template <class For = SerialFor>
+  void FromMembers(const RoSyConnection& frames, const std::vector<Eigen::Vector3d>& members, int n,
+    const For& parallelFor = For())
   {
     N = n;
     W.resize(members.size());
-    for (size_t v = 0; v < members.size(); ++v)
-    {
-      const Eigen::Vector2d c = frames.ToFrame(static_cast<int>(v), members[v]);
-      const double len = members[v].norm();
-      const double clen = c.norm();
-      W[v] = clen > 0.0 ? RepresentationOf(c * (len / clen), n) : std::complex<double>(0.0, 0.0);
-    }
+    parallelFor(0, static_cast<int>(members.size()), [&](int begin, int end) {
+      for (int v = begin; v < end; ++v)
+        W[v] = RepresentationAt(frames, v, members[v], n);
+    });
   }
 
   /// Member vector @p k at vertex @p v, in 3D.

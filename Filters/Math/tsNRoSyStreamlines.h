@@ -15,6 +15,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -54,7 +56,10 @@ struct RoSyStreamline
   double Length = 0.0;
 };
 
-/// Tracer over one mesh and field.
+/// Tracer over one mesh and field. It caches the face values and frames of
+/// the triangles it visited last (a curve visits each triangle for several
+/// evaluations), so one tracer must not be used by several threads at once:
+/// make one per thread (they are cheap).
 class RoSyTracer
 {
 public:
@@ -65,29 +70,67 @@ public:
   {
   }
 
-  /// Representation vector at barycentric @p l of triangle @p t (face frame).
-  std::complex<double> Value(int t, const Eigen::Vector3d& l) const
+  /// Face values (RoSyField::FaceValues) and face frame of triangle @p t.
+  struct Face
   {
-    return Interpolate(Field.FaceValues(Mesh, Frames, t), l);
+    int Triangle = -1;
+    std::array<std::complex<double>, 3> W;
+    Eigen::Vector3d F1, F2;
+  };
+  const Face& FaceOf(int t) const
+  {
+    Face& f = this->Cache[static_cast<unsigned>(t) % CacheSize];
+    if (f.Triangle != t)
+    {
+      f.Triangle = t;
+      f.W = Field.FaceValues(Mesh, Frames, t);
+      RoSyConnection::FaceFrame(Mesh, t, f.F1, f.F2);
+    }
+    return f;
   }
+
+  /// Representation vector at barycentric @p l of triangle @p t (face frame).
+  std::complex<double> Value(int t, const Eigen::Vector3d& l) const { return Interpolate(FaceOf(t).W, l); }
 
   /// The member vector of @p sign * S at (t, l) closest to @p previous
   /// (unit, 3D); false when the field is too weak.
   bool Direction(int t, const Eigen::Vector3d& l, const Eigen::Vector3d& previous, double sign, double minStrength,
     Eigen::Vector3d& out) const
   {
-    const std::complex<double> w = Value(t, l);
+    const Face& face = FaceOf(t);
+    const std::complex<double> w = Interpolate(face.W, l);
     if (!(std::abs(w) > minStrength))
     {
       return false;
     }
-    Eigen::Vector3d f1, f2;
-    RoSyConnection::FaceFrame(Mesh, t, f1, f2);
+    const Eigen::Vector3d& f1 = face.F1;
+    const Eigen::Vector3d& f2 = face.F2;
     const int n = Field.N;
-    double best = -2.0;
-    for (int k = 0; k < n; ++k)
+    const double psi = std::arg(w);
+    // The member closest to previous: the k nearest to the angle of
+    // previous, decided among it and its two neighbours by the dot product
+    // (first maximum in k order, as a sweep over all N members would).
+    int candidates[3] = { 0, 0, 0 };
+    int count = 0;
+    if (n <= 3)
     {
-      const double theta = (std::arg(w) + RoSyTwoPi * k) / n;
+      for (int k = 0; k < n; ++k)
+        candidates[count++] = k;
+    }
+    else
+    {
+      const double phi = std::atan2(sign * previous.dot(f2), sign * previous.dot(f1));
+      const int nearest = static_cast<int>(std::lround((n * phi - psi) / RoSyTwoPi));
+      const int k0 = ((nearest % n) + n) % n;
+      int ks[3] = { (k0 + n - 1) % n, k0, (k0 + 1) % n };
+      std::sort(ks, ks + 3);
+      for (int k : ks)
+        candidates[count++] = k;
+    }
+    double best = -2.0;
+    for (int i = 0; i < count; ++i)
+    {
+      const double theta = (psi + RoSyTwoPi * candidates[i]) / n;
       const Eigen::Vector3d m = sign * (std::cos(theta) * f1 + std::sin(theta) * f2);
       const double dot = m.dot(previous);
       if (dot > best)
@@ -170,6 +213,11 @@ public:
     const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& stop = {}) const
   {
     RoSyStreamline s;
+    // Room for the expected number of points (capped: curves usually end early).
+    const double expected = std::min(static_cast<double>(o.MaximumSteps), o.MaximumLength / o.StepLength) + 2.0;
+    const size_t room = static_cast<size_t>(std::max(2.0, std::min(expected, 4096.0)));
+    s.Points.reserve(room);
+    s.Triangles.reserve(room);
     s.Points.push_back(p);
     s.Triangles.push_back(t);
     const Eigen::Vector3d& n = Mesh.FaceNormals[t];
@@ -232,6 +280,10 @@ public:
   const TriangleMesh& Mesh;
   const RoSyConnection& Frames;
   const RoSyField& Field;
+
+private:
+  static constexpr unsigned CacheSize = 16;
+  mutable std::array<Face, CacheSize> Cache;
 };
 
 /// Options of evenly spaced streamlines.

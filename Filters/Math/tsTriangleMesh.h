@@ -139,65 +139,138 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
         corners[fill[Triangles[t][k]]++] = 3 * t + k;
   }
 
-  // Edges: the half-edge (a -> b) of corner 3t+e is matched at its lower
-  // vertex min(a, b) against the other half-edges stored there.
-  std::vector<int> heStart(static_cast<size_t>(np) + 1, 0);
-  for (int t = 0; t < nt; ++t)
-    for (int e = 0; e < 3; ++e)
-      ++heStart[std::min(Triangles[t][e], Triangles[t][(e + 1) % 3]) + 1];
-  for (int v = 0; v < np; ++v)
-    heStart[v + 1] += heStart[v];
-  // (higher vertex, half-edge) pairs, bucketed by the lower vertex.
-  std::vector<std::pair<int, int>> he(static_cast<size_t>(nt) * 3);
-  {
-    std::vector<int> fill(heStart.begin(), heStart.end() - 1);
-    for (int t = 0; t < nt; ++t)
-      for (int e = 0; e < 3; ++e)
-      {
-        const int a = Triangles[t][e], b = Triangles[t][(e + 1) % 3];
-        he[fill[std::min(a, b)]++] = { std::max(a, b), 3 * t + e };
-      }
-  }
-  Edges.reserve(static_cast<size_t>(nt) * 3 / 2 + 16);
-  for (int v = 0; v < np; ++v)
-  {
-    // Buckets are small: sort by the higher vertex, then group.
-    std::sort(he.begin() + heStart[v], he.begin() + heStart[v + 1]);
-    for (int i = heStart[v]; i < heStart[v + 1];)
+  // Edges, numbered in the order of (lower vertex, higher vertex). The
+  // half-edges whose lower vertex is v are gathered from v's corners: corner
+  // (t, k) at v starts half-edge k (v -> c[k+1]) and ends half-edge k+2
+  // (c[k+2] -> v). Sorted by (higher vertex, half-edge), equal higher
+  // vertices form one edge. Two passes over the vertices (in parallel: each
+  // vertex owns its edges' slots): count the edges of each vertex, then
+  // number them from the prefix sums. The first problem in vertex order is
+  // reported, as a serial sweep would.
+  using HalfEdge = std::pair<int, int>; // (higher vertex, 3t + e)
+  auto gather = [&](int v, std::vector<HalfEdge>& list) {
+    list.clear();
+    for (int i = cornerStart[v]; i < cornerStart[v + 1]; ++i)
     {
-      const int b = he[i].first;
+      const int t = corners[i] / 3, k = corners[i] % 3;
+      const auto& c = Triangles[t];
+      const int next = c[(k + 1) % 3], prev = c[(k + 2) % 3];
+      if (next > v)
+        list.push_back({ next, 3 * t + k });
+      if (prev > v)
+        list.push_back({ prev, 3 * t + (k + 2) % 3 });
+    }
+    // Insertion sort: the lists are short (about six half-edges).
+    if (list.size() > 32)
+    {
+      std::sort(list.begin(), list.end());
+      return;
+    }
+    for (size_t i = 1; i < list.size(); ++i)
+    {
+      const HalfEdge x = list[i];
+      size_t j = i;
+      for (; j > 0 && x < list[j - 1]; --j)
+        list[j] = list[j - 1];
+      list[j] = x;
+    }
+  };
+  // Pass 1: edges per vertex (edgeStart[v + 1]), and whether v has a problem.
+  std::vector<int> edgeStart(static_cast<size_t>(np) + 1, 0);
+  std::vector<char> problem(np, 0);
+  parallelFor(0, np, [&](int begin, int end) {
+    std::vector<HalfEdge> list;
+    for (int v = begin; v < end; ++v)
+    {
+      gather(v, list);
+      const int m = static_cast<int>(list.size());
+      int count = 0;
+      for (int i = 0; i < m;)
+      {
+        int j = i + 1;
+        while (j < m && list[j].first == list[i].first)
+          ++j;
+        if (j - i > 2 ||
+          (j - i == 2 && Triangles[list[i].second / 3][list[i].second % 3] ==
+              Triangles[list[i + 1].second / 3][list[i + 1].second % 3]))
+        {
+          problem[v] = 1;
+        }
+        ++count;
+        i = j;
+      }
+      edgeStart[v + 1] = count;
+    }
+  });
+  for (int v = 0; v < np; ++v)
+  {
+    if (!problem[v])
+      continue;
+    std::vector<HalfEdge> list;
+    gather(v, list);
+    const int m = static_cast<int>(list.size());
+    for (int i = 0; i < m;)
+    {
+      const int b = list[i].first;
       int j = i + 1;
-      while (j < heStart[v + 1] && he[j].first == b)
+      while (j < m && list[j].first == b)
         ++j;
       if (j - i > 2)
       {
         return "the mesh is not manifold: edge (" + std::to_string(v) + ", " + std::to_string(b) + ") has " +
           std::to_string(j - i) + " triangles";
       }
-      const int id = static_cast<int>(Edges.size());
-      Edges.push_back({ v, b });
-      const int t0 = he[i].second / 3, e0 = he[i].second % 3;
-      EdgeId[t0][e0] = id;
+      const int t0 = list[i].second / 3, e0 = list[i].second % 3;
       if (j - i == 2)
       {
-        const int t1 = he[i + 1].second / 3, e1 = he[i + 1].second % 3;
+        const int t1 = list[i + 1].second / 3, e1 = list[i + 1].second % 3;
         if (Triangles[t0][e0] == Triangles[t1][e1])
         {
           return "the triangles are not consistently oriented: triangles " + std::to_string(t0) + " and " +
             std::to_string(t1) + " run along edge (" + std::to_string(v) + ", " + std::to_string(b) +
             ") in the same direction";
         }
-        EdgeId[t1][e1] = id;
-        Neighbour[t0][e0] = t1;
-        Neighbour[t1][e1] = t0;
-      }
-      else
-      {
-        ++NumberOfBoundaryEdges;
       }
       i = j;
     }
   }
+  for (int v = 0; v < np; ++v)
+    edgeStart[v + 1] += edgeStart[v];
+  Edges.resize(static_cast<size_t>(edgeStart[np]));
+  // Pass 2: number the edges, fill EdgeId and Neighbour (every half-edge
+  // belongs to exactly one vertex's list: no two vertices write one slot).
+  std::vector<int> boundary(np, 0);
+  parallelFor(0, np, [&](int begin, int end) {
+    std::vector<HalfEdge> list;
+    for (int v = begin; v < end; ++v)
+    {
+      gather(v, list);
+      const int m = static_cast<int>(list.size());
+      int id = edgeStart[v];
+      for (int i = 0; i < m; ++id)
+      {
+        const int b = list[i].first;
+        Edges[id] = { v, b };
+        const int t0 = list[i].second / 3, e0 = list[i].second % 3;
+        EdgeId[t0][e0] = id;
+        if (i + 1 < m && list[i + 1].first == b)
+        {
+          const int t1 = list[i + 1].second / 3, e1 = list[i + 1].second % 3;
+          EdgeId[t1][e1] = id;
+          Neighbour[t0][e0] = t1;
+          Neighbour[t1][e1] = t0;
+          i += 2;
+        }
+        else
+        {
+          ++boundary[v];
+          ++i;
+        }
+      }
+    }
+  });
+  for (int v = 0; v < np; ++v)
+    NumberOfBoundaryEdges += boundary[v];
 
   const double h = MeanEdgeLength();
   const double minArea = relativeAreaTolerance * h * h;

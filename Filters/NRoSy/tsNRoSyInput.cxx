@@ -7,6 +7,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -18,6 +19,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -36,7 +38,22 @@ std::vector<tensorscope::RoSySingularity> FindSingularitiesParallel(const NRoSyI
   return tensorscope::FindSingularities(in.Mesh, in.Frames, in.Field, nullptr, SMPFor());
 }
 
-std::string MeshFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh)
+namespace
+{
+/// Copies the triangles of a cell array of fixed size 3 (connectivity
+/// array @p conn), in parallel.
+template <class ArrayT>
+void CopyTriangles(ArrayT* conn, std::vector<std::array<int, 3>>& tris)
+{
+  const auto* ids = conn->GetPointer(0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tris.size()), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+      tris[t] = { static_cast<int>(ids[3 * t]), static_cast<int>(ids[3 * t + 1]), static_cast<int>(ids[3 * t + 2]) };
+  });
+}
+} // namespace
+
+std::string TrianglesFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh)
 {
   if (!input || input->GetNumberOfPoints() == 0)
   {
@@ -54,18 +71,55 @@ std::string MeshFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh
   }
   const vtkIdType np = input->GetNumberOfPoints();
   mesh.Points.resize(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    mesh.Points[i] = Eigen::Vector3d(p[0], p[1], p[2]);
-    if (!mesh.Points[i].allFinite())
+  // Points in parallel (a double array read directly); the first non-finite
+  // point is reported.
+  vtkDataArray* coords = input->GetPoints()->GetData();
+  vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(coords);
+  std::atomic<vtkIdType> firstBad{ np };
+  vtkSMPTools::For(0, np, [&](vtkIdType b, vtkIdType e) {
+    vtkIdType bad = np;
+    for (vtkIdType i = b; i < e; ++i)
     {
-      return "point " + std::to_string(i) + " has a NaN or Inf coordinate";
+      double p[3];
+      if (doubles && doubles->GetNumberOfComponents() == 3)
+      {
+        const double* q = doubles->GetPointer(3 * i);
+        p[0] = q[0];
+        p[1] = q[1];
+        p[2] = q[2];
+      }
+      else
+      {
+        coords->GetTuple(i, p);
+      }
+      mesh.Points[i] = Eigen::Vector3d(p[0], p[1], p[2]);
+      if (bad == np && !mesh.Points[i].allFinite())
+      {
+        bad = i;
+      }
     }
+    vtkIdType current = firstBad.load();
+    while (bad < current && !firstBad.compare_exchange_weak(current, bad))
+    {
+    }
+  });
+  if (firstBad < np)
+  {
+    return "point " + std::to_string(firstBad.load()) + " has a NaN or Inf coordinate";
+  }
+  const vtkIdType nc = polys->GetNumberOfCells();
+  if (polys->IsHomogeneous() == 3)
+  {
+    // All triangles: the connectivity array is the triangle list.
+    mesh.Triangles.resize(nc);
+    if (polys->IsStorage64Bit())
+      CopyTriangles(polys->GetConnectivityArray64(), mesh.Triangles);
+    else
+      CopyTriangles(polys->GetConnectivityArray32(), mesh.Triangles);
+    return {};
   }
   mesh.Triangles.clear();
-  mesh.Triangles.reserve(polys->GetNumberOfCells());
+  mesh.Triangles.reserve(nc);
   auto it = vtk::TakeSmartPointer(polys->NewIterator());
   vtkIdType cell = 0;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
@@ -79,6 +133,16 @@ std::string MeshFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh
         " points; N-RoSy filters need triangles (apply vtkTriangleFilter)";
     }
     mesh.Triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+  }
+  return {};
+}
+
+std::string MeshFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh)
+{
+  const std::string problem = TrianglesFromPolyData(input, mesh);
+  if (!problem.empty())
+  {
+    return problem;
   }
   return mesh.Build(1e-12, SMPFor());
 }
@@ -156,19 +220,38 @@ std::string PrepareNRoSyInput(
     out.PolysTime = input->GetPolys()->GetMTime();
     out.MeshReady = true;
   }
-  std::vector<Eigen::Vector3d> members(out.Mesh.NumberOfPoints());
-  out.ZeroVectors = 0;
-  for (int i = 0; i < out.Mesh.NumberOfPoints(); ++i)
-  {
-    double v[3];
-    array->GetTuple(i, v);
-    members[i] = Eigen::Vector3d(v[0], v[1], v[2]);
-    if (out.Frames.ToFrame(i, members[i]).norm() == 0.0)
+  // Representation vectors straight from the array (no copy of the
+  // members), in parallel.
+  const int np = out.Mesh.NumberOfPoints();
+  const int n = out.Field.N;
+  out.Field.W.resize(np);
+  vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(array);
+  std::atomic<int> zeros{ 0 };
+  SMPFor()(0, np, [&](int b, int e) {
+    int local = 0;
+    for (int i = b; i < e; ++i)
     {
-      ++out.ZeroVectors;
+      Eigen::Vector3d m;
+      if (doubles)
+      {
+        const double* q = doubles->GetPointer(3 * static_cast<vtkIdType>(i));
+        m = Eigen::Vector3d(q[0], q[1], q[2]);
+      }
+      else
+      {
+        double v[3];
+        array->GetTuple(i, v);
+        m = Eigen::Vector3d(v[0], v[1], v[2]);
+      }
+      if (out.Frames.ToFrame(i, m).norm() == 0.0)
+      {
+        ++local;
+      }
+      out.Field.W[i] = tensorscope::RoSyField::RepresentationAt(out.Frames, i, m, n);
     }
-  }
-  out.Field.FromMembers(out.Frames, members, out.Field.N);
+    zeros += local;
+  });
+  out.ZeroVectors = zeros;
   return {};
 }
 

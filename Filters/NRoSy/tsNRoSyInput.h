@@ -53,6 +53,11 @@ struct NRoSyInput
   bool MeshReady = false;
 };
 
+/// The points and triangles of @p input copied into @p mesh (not built; in
+/// parallel). Errors: no points, NaN/Inf coordinates, cells other than
+/// triangles.
+TENSORSCOPEFILTERSNROSY_EXPORT std::string TrianglesFromPolyData(vtkPolyData* input, tensorscope::TriangleMesh& mesh);
+
 /// The triangles of @p input as a tensorscope::TriangleMesh (built). Errors: no
 /// points, cells other than triangles (vertices and lines are not allowed
 /// either), non-manifold edges, inconsistent orientation, degenerate triangles.

@@ -20,10 +20,23 @@
 
 vtkStandardNewMacro(vtkNRoSySeparatrices);
 
+class vtkNRoSySeparatricesInternals
+{
+public:
+  tensorscope::NRoSyInput Prepared;
+};
+
 //------------------------------------------------------------------------------
 vtkNRoSySeparatrices::vtkNRoSySeparatrices()
+  : Internals(new vtkNRoSySeparatricesInternals)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+//------------------------------------------------------------------------------
+vtkNRoSySeparatrices::~vtkNRoSySeparatrices()
+{
+  delete this->Internals;
 }
 
 //------------------------------------------------------------------------------
@@ -54,7 +67,7 @@ int vtkNRoSySeparatrices::RequestData(
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   // (selected first: it sets association)
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
-  tensorscope::NRoSyInput in;
+  tensorscope::NRoSyInput& in = this->Internals->Prepared;
   const std::string problem = tensorscope::PrepareNRoSyInput(this, selected, association, input, this->Order, in);
   if (!problem.empty())
   {

@@ -16,6 +16,11 @@
  * arrays SingularityId, Incoming (0/1), Order (N), IndexNumerator (k of the
  * singularity) and Length; field data RoSyOrder.
  *
+ * The separatrices are traced in parallel (vtkSMPTools), one task per
+ * singularity, and output in singularity order: the same for any number of
+ * threads. Like vtkNRoSySingularities the filter keeps its prepared mesh
+ * (edge map, normals, frames) while the input surface is unchanged.
+ *
  * @sa vtkNRoSySingularities vtkNRoSyStreamlines
  */
 #ifndef vtkNRoSySeparatrices_h
@@ -23,6 +28,8 @@
 
 #include "TensorScopeFiltersNRoSyModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkNRoSySeparatricesInternals;
 
 class TENSORSCOPEFILTERSNROSY_EXPORT vtkNRoSySeparatrices : public vtkPolyDataAlgorithm
 {
@@ -70,7 +77,7 @@ public:
 
 protected:
   vtkNRoSySeparatrices();
-  ~vtkNRoSySeparatrices() override = default;
+  ~vtkNRoSySeparatrices() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -83,6 +90,8 @@ protected:
   bool IncludeIncoming = true;
 
 private:
+  vtkNRoSySeparatricesInternals* Internals;
+
   vtkNRoSySeparatrices(const vtkNRoSySeparatrices&) = delete;
   void operator=(const vtkNRoSySeparatrices&) = delete;
 };

@@ -19,6 +19,8 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <atomic>
+
 vtkStandardNewMacro(vtkNRoSySingularities);
 
 class vtkNRoSySingularitiesInternals
@@ -136,9 +138,14 @@ int vtkNRoSySingularities::RequestData(
   // holonomy integers. It equals chi on every closed mesh whose one-rings
   // project onto their vertices' tangent planes without folding; the index
   // sum is always N times it.
-  int holonomy = 0;
-  for (int t = 0; t < in.Mesh.NumberOfTriangles(); ++t)
-    holonomy += tensorscope::TriangleHolonomyTurns(in.Mesh, in.Frames, t);
+  std::atomic<int> holonomySum{ 0 };
+  vtkSMPTools::For(0, in.Mesh.NumberOfTriangles(), [&](vtkIdType b, vtkIdType e) {
+    int local = 0;
+    for (vtkIdType t = b; t < e; ++t)
+      local += tensorscope::TriangleHolonomyTurns(in.Mesh, in.Frames, static_cast<int>(t));
+    holonomySum += local;
+  });
+  const int holonomy = holonomySum;
   if (in.Mesh.IsClosed() && -holonomy != in.Mesh.EulerCharacteristic())
   {
     vtkWarningMacro("N-RoSy singularities: the discrete transport of this mesh has total curvature 2 pi x "
