@@ -30,6 +30,21 @@
  *    the fastest on large meshes and with a good initial guess (local
  *    relaxation); residual Tolerance, not exact.
  *
+ * Where the time goes (Testing/Benchmarks/BenchNRoSyDesign.cxx, stage
+ * timings in RelaxationTimings): assembly is a few percent; the LDLT time is
+ * the symbolic analysis (AMD ordering, elimination tree: about a third) and
+ * the numeric factorization (the rest), whose fill grows faster than n
+ * (nnz(L) = 2.5e6 at 5.6e4 unknowns, 1.4e7 at 2.2e5), so the factorization
+ * time grows roughly like n^1.5: that, not assembly or the complex type, is
+ * why 8.9e5 vertices take over a minute. Measured alternatives (all Eigen
+ * 3.4): SimplicialLLT as fast as LDLT; the real 2n x 2n SPD form with
+ * SimplicialLLT about 4x slower; SparseLU (supernodal, COLAMD) 3x slower; a
+ * coordinate nested-dissection ordering gave more fill than AMD; CG with a
+ * diagonal or IncompleteCholesky preconditioner needs 200-500 iterations at
+ * 5.6e4-1.2e5 unknowns and is no faster there (faster only at 2e5 and up,
+ * and not exact). LDLT stays the default; its symbolic analysis is kept and
+ * reused by the next Solve() with the same unknowns.
+ *
  * Constraints reproduce exactly: constrained vertices are not unknowns.
  * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.
  */
@@ -47,7 +62,9 @@
 
 #include <cmath>
 #include <complex>
+#include <ctime>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -75,6 +92,19 @@ struct RelaxationOptions
   RelaxationSolver Solver = RelaxationSolver::LDLT;
   double Tolerance = 1e-10; ///< iterative solvers only
   int MaximumIterations = 20000; ///< iterative solvers only
+};
+
+/// Processor seconds (std::clock: the sequential solvers' time, hardly
+/// affected by other processes on a loaded machine) of the stages of the
+/// last RoSyRelaxation::Solve().
+struct RelaxationTimings
+{
+  double Setup = 0.0;         ///< vertex states, reachability check, unknown numbering
+  double Assembly = 0.0;      ///< triplets and setFromTriplets
+  double Analysis = 0.0;      ///< LDLT: symbolic analysis (AMD ordering, elimination tree); 0 when reused
+  double Factorization = 0.0; ///< LDLT: numeric factorization; CG/BiCGSTAB: preconditioner
+  double Solution = 0.0;      ///< triangular solves or iterations
+  bool AnalysisReused = false;
 };
 
 /// A constraint on one vertex: its representation vector. Weight <= 0: hard
@@ -137,6 +167,9 @@ public:
   std::string Solve(const std::vector<RelaxationConstraint>& constraints, RoSyField& out,
     const std::vector<char>* freeMask = nullptr, const RoSyField* initial = nullptr) const
   {
+    auto since = [](std::clock_t t0) { return static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC; };
+    std::clock_t stage = std::clock();
+    this->Timings = RelaxationTimings();
     const int np = this->Mesh.NumberOfPoints();
     const int n = this->Options.N;
     if (n < 1)
@@ -245,6 +278,8 @@ public:
     {
       return {};
     }
+    this->Timings.Setup = since(stage);
+    stage = std::clock();
     // Normalise soft weights by the Laplacian diagonal so that weight 1 means
     // "as strong as the neighbours".
     using C = std::complex<double>;
@@ -295,6 +330,9 @@ public:
     }
     Eigen::SparseMatrix<C> A(nu, nu);
     A.setFromTriplets(triplets.begin(), triplets.end());
+    std::vector<Eigen::Triplet<C>>().swap(triplets);
+    this->Timings.Assembly = since(stage);
+    stage = std::clock();
     Eigen::VectorXcd x;
     Eigen::VectorXcd guess(nu);
     for (int v = 0; v < np; ++v)
@@ -310,7 +348,10 @@ public:
       solver.setTolerance(this->Options.Tolerance);
       solver.setMaxIterations(this->Options.MaximumIterations);
       solver.compute(A);
+      this->Timings.Factorization = since(stage);
+      stage = std::clock();
       x = solver.solveWithGuess(rhs, guess);
+      this->Timings.Solution = since(stage);
       this->LastIterations = static_cast<int>(solver.iterations());
       if (solver.info() != Eigen::Success)
       {
@@ -320,13 +361,31 @@ public:
     }
     else if (ldlt)
     {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
-      solver.compute(A);
+      // The symbolic analysis (AMD ordering, elimination tree, column
+      // counts: about a third of the cost) depends only on the set of
+      // unknowns: it is kept and reused while that set stays the same
+      // (repeated solves with other constraint values or soft weights).
+      this->Timings.AnalysisReused = this->Cholesky && this->CholeskyUnknowns == unknown;
+      if (!this->Timings.AnalysisReused)
+      {
+        this->Cholesky.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower>());
+        this->Cholesky->analyzePattern(A);
+        this->CholeskyUnknowns = unknown;
+      }
+      this->Timings.Analysis = since(stage);
+      stage = std::clock();
+      auto& solver = *this->Cholesky;
+      solver.factorize(A);
+      this->Timings.Factorization = since(stage);
+      stage = std::clock();
       if (solver.info() != Eigen::Success)
       {
+        this->Cholesky.reset();
+        this->CholeskyUnknowns.clear();
         return "the relaxation system could not be factorised (is every free region constrained?)";
       }
       x = solver.solve(rhs);
+      this->Timings.Solution = since(stage);
       this->LastIterations = 1;
     }
     else
@@ -336,7 +395,10 @@ public:
       solver.setTolerance(this->Options.Tolerance);
       solver.setMaxIterations(this->Options.MaximumIterations);
       solver.compute(Ar);
+      this->Timings.Factorization = since(stage);
+      stage = std::clock();
       x = solver.solveWithGuess(rhs, guess);
+      this->Timings.Solution = since(stage);
       this->LastIterations = static_cast<int>(solver.iterations());
       if (solver.info() != Eigen::Success)
       {
@@ -360,6 +422,8 @@ public:
 
   /// Iterations of the last solve (1 for LDLT).
   int Iterations() const { return this->LastIterations; }
+  /// Stage times of the last solve.
+  const RelaxationTimings& LastTimings() const { return this->Timings; }
   const std::vector<double>& EdgeWeights() const { return this->SymWeight; }
   const std::vector<std::vector<int>>& EdgesOfVertices() const { return this->VertexEdges; }
 
@@ -435,6 +499,12 @@ private:
   std::vector<double> SymWeight, WeightLow, WeightHigh;
   std::vector<std::vector<int>> VertexEdges;
   mutable int LastIterations = 0;
+  mutable RelaxationTimings Timings;
+  // LDLT: the factorization of the last solve and its unknown numbering
+  // (its symbolic analysis is reused for the same unknowns). Solve() is
+  // therefore not safe to call from several threads on one object.
+  mutable std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<std::complex<double>>, Eigen::Lower>> Cholesky;
+  mutable std::vector<int> CholeskyUnknowns;
 };
 
 /// Mesh connectivity check for the design filters: closed (if required),

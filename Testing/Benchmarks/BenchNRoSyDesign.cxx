@@ -1,8 +1,13 @@
 // Benchmarks of N-RoSy field design (thesis 3.3): relaxation (eq. 3.15-3.16)
 // on the bunny of ../shared/data/meshes midpoint-subdivided to 5.6e4, 2.2e5
 // and 8.9e5 vertices (midpoint levels bracketing 1e5 and nearest 1e6:
-// 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices), with the LDLT
-// (default) and BiCGSTAB solvers, and one pair-cancellation edit.
+// 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices) and the fandisk
+// subdivided twice (116k vertices, the nearest to 1e5), with the LDLT
+// (default), BiCGSTAB and CG solvers; the time of each stage (counters in
+// ms: setup, assembly, analysis, factorization, solution) of the first solve
+// and of a second solve with other constraint values (LDLT reuses its
+// symbolic analysis); the load average; one pair-cancellation edit. The
+// solvers are Eigen's sequential ones: the thread count does not apply.
 // Run by hand: TENSORSCOPE_DATA=/path/to/data build/bin/BenchNRoSyDesign
 // (without the data the bunny is replaced by an icosphere of similar size).
 #include "tsNRoSyRelaxation.h"
@@ -22,11 +27,17 @@
 namespace
 {
 
-tensorscope::TriangleMesh Bunny(int levels)
+double LoadAverage()
+{
+  double load[1] = { -1.0 };
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+tensorscope::TriangleMesh Bunny(int levels, const char* name = "bunny.off")
 {
   tensorscope::TriangleMesh m;
   const char* data = std::getenv("TENSORSCOPE_DATA");
-  std::ifstream in(std::string(data ? data : "") + "/meshes/bunny.off");
+  std::ifstream in(std::string(data ? data : "") + "/meshes/" + name);
   std::string head;
   int nv = 0, nf = 0, ne = 0;
   if (data && in >> head >> nv >> nf >> ne)
@@ -62,14 +73,14 @@ struct Cached
   tensorscope::RoSyConnection Frames;
 };
 
-Cached& Get(int levels)
+Cached& Get(int levels, int mesh)
 {
   static std::map<int, std::unique_ptr<Cached>> cache;
-  auto& c = cache[levels];
+  auto& c = cache[10 * mesh + levels];
   if (!c)
   {
     c = std::make_unique<Cached>();
-    c->Mesh = Bunny(levels);
+    c->Mesh = Bunny(levels, mesh == 1 ? "fandisk.off" : "bunny.off");
     c->Frames.Build(c->Mesh);
   }
   return *c;
@@ -88,18 +99,27 @@ std::vector<tensorscope::RelaxationConstraint> SomeConstraints(const tensorscope
 
 void BM_Relaxation(benchmark::State& state)
 {
-  Cached& c = Get(static_cast<int>(state.range(0)));
+  Cached& c = Get(static_cast<int>(state.range(0)), static_cast<int>(state.range(2)));
   tensorscope::RelaxationOptions opt;
   opt.N = 4;
   opt.Solver = state.range(1) == 0 ? tensorscope::RelaxationSolver::LDLT
     : (state.range(1) == 1 ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
   opt.Tolerance = 1e-8;
-  tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
-  const auto cons = SomeConstraints(c.Mesh, 4);
+  auto cons = SomeConstraints(c.Mesh, 4);
   tensorscope::RoSyField field;
+  tensorscope::RelaxationTimings first, second;
   for (auto _ : state)
   {
-    const std::string err = relax.Solve(cons, field);
+    tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
+    std::string err = relax.Solve(cons, field);
+    first = relax.LastTimings();
+    state.counters["iterations"] = relax.Iterations();
+    // A second solve, other values at the same vertices.
+    for (auto& k : cons)
+      k.Value *= std::polar(1.0, 0.5);
+    if (err.empty())
+      err = relax.Solve(cons, field);
+    second = relax.LastTimings();
     if (!err.empty())
     {
       state.SkipWithError(err.c_str());
@@ -107,19 +127,33 @@ void BM_Relaxation(benchmark::State& state)
     }
     benchmark::DoNotOptimize(field.W.data());
   }
+  auto ms = [](double s) { return 1000.0 * s; };
+  state.counters["setup_ms"] = ms(first.Setup);
+  state.counters["assembly_ms"] = ms(first.Assembly);
+  state.counters["analysis_ms"] = ms(first.Analysis);
+  state.counters["factor_ms"] = ms(first.Factorization);
+  state.counters["solve_ms"] = ms(first.Solution);
+  state.counters["first_ms"] =
+    ms(first.Setup + first.Assembly + first.Analysis + first.Factorization + first.Solution);
+  state.counters["second_ms"] =
+    ms(second.Setup + second.Assembly + second.Analysis + second.Factorization + second.Solution);
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
-  state.counters["iterations"] = relax.Iterations();
+  state.counters["load"] = LoadAverage();
 }
+// (the time column: weights + first solve + second solve)
 BENCHMARK(BM_Relaxation)
-  ->ArgNames({ "subdiv", "solver" }) // solver 0 LDLT, 1 BiCGSTAB, 2 CG
-  ->Args({ 2, 0 })
-  ->Args({ 2, 2 })
-  ->Args({ 3, 0 })
-  ->Args({ 3, 1 })
-  ->Args({ 3, 2 })
-  ->Args({ 4, 0 })
-  ->Args({ 4, 2 })
+  ->ArgNames({ "subdiv", "solver", "fandisk" }) // solver 0 LDLT, 1 BiCGSTAB, 2 CG
+  ->Args({ 2, 0, 0 })
+  ->Args({ 2, 2, 0 })
+  ->Args({ 2, 0, 1 })
+  ->Args({ 2, 2, 1 })
+  ->Args({ 3, 0, 0 })
+  ->Args({ 3, 1, 0 })
+  ->Args({ 3, 2, 0 })
+  ->Args({ 4, 0, 0 })
+  ->Args({ 4, 2, 0 })
   ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
   ->Iterations(1);
 
 // One cancellation edit on an icosphere of 4.1e4 / 1.6e5 vertices (subdivision
@@ -166,8 +200,9 @@ void BM_Cancellation(benchmark::State& state)
     state.counters["region_triangles"] = res.RegionTriangles;
   }
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
+  state.counters["load"] = LoadAverage();
 }
-BENCHMARK(BM_Cancellation)->ArgName("sphere_level")->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Cancellation)->ArgName("sphere_level")->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 } // namespace
 
