@@ -169,6 +169,20 @@ public:
     const RoSyStreamlineOptions& o,
     const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& stop = {}) const
   {
+    if (!stop)
+    {
+      return TraceWith(t, p, start, sign, o, {});
+    }
+    return TraceWith(t, p, start, sign, o,
+      [&stop](int, const Eigen::Vector3d& q, const Eigen::Vector3d& d) { return stop(q, d); });
+  }
+
+  /// Trace() whose predicate @p stop(triangle, point, direction) also gets
+  /// the triangle holding the point.
+  RoSyStreamline TraceWith(int t, Eigen::Vector3d p, const Eigen::Vector3d& start, double sign,
+    const RoSyStreamlineOptions& o,
+    const std::function<bool(int, const Eigen::Vector3d&, const Eigen::Vector3d&)>& stop) const
+  {
     RoSyStreamline s;
     s.Points.push_back(p);
     s.Triangles.push_back(t);
@@ -219,7 +233,7 @@ public:
         s.Termination = RoSyTermination::Boundary;
         return s;
       }
-      if (stop && stop(p, dir))
+      if (stop && stop(t, p, dir))
       {
         s.Termination = RoSyTermination::Stopped;
         return s;

@@ -49,7 +49,8 @@ add_executable(TensorScopeCoreTests
   TestCoreGlyphs.cxx
   TestCoreNRoSy.cxx
   TestCoreNRoSyLIC.cxx
-  TestCoreNRoSyDesign.cxx)
+  TestCoreNRoSyDesign.cxx
+  TestCoreNRoSyStrokes.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})
