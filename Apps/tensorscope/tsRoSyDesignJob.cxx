@@ -3,11 +3,29 @@
 #include "tsNRoSyInput.h"
 #include "vtkCurvatureTensor.h"
 #include "vtkGeometryAwareNRoSy.h"
+#include "vtkNRoSyHatching.h"
 #include "vtkNRoSyMeshSource.h"
+#include "vtkNRoSyRemeshingLines.h"
 #include "vtkNRoSySingularities.h"
 
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCell.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkGlyph3D.h"
+#include "vtkLight.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkWindowToImageFilter.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
@@ -15,6 +33,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -26,12 +45,22 @@ namespace
 const char* const DesignUsage =
   "usage: tensorscope rosy-design [options]\n"
   "  N-RoSy field design on surfaces (thesis 3.3-3.4).\n"
-  "  --mesh sphere|torus|FILE  a procedural mesh or a .off/.obj/.vtp/.vtk file (default sphere)\n"
+  "  --mesh sphere|torus|two-cubes|FILE  a procedural mesh (two-cubes: Fig. 3.4) or a\n"
+  "                      .off/.obj/.vtp/.vtk file (default sphere)\n"
   "  --method KIND       geometry (geometry-aware field with singularity clustering, 3.4;\n"
   "                      default) or curvature (principal-direction N-RoSy, N = 2 or 4)\n"
   "  --order N           order of the field (default 4)\n"
   "  --d-sing D          singularity distance of --method geometry (default 0.1 x bbox diagonal)\n"
   "  --output FILE.vtp   the surface with the field (default design.vtp)\n"
+  "  --hatching          pen-and-ink hatch strokes of the field (3.5.1; N = 2 or 4): writes\n"
+  "                      --lines (default hatching.vtp)\n"
+  "  --remeshing         evenly spaced streamlines with the separatrices (quad-remeshing\n"
+  "                      seeds, 3.5.2): writes --lines (default remeshing.vtp)\n"
+  "  --light X,Y,Z       direction towards the light of --hatching (default 1,1,1)\n"
+  "  --separation D      line spacing in bbox diagonals: --remeshing d_sep (default 0.03),\n"
+  "                      --hatching the spacing in the light (default 0.04; 1/4 of it in the dark)\n"
+  "  --lines FILE.vtp    where the lines of --hatching / --remeshing go\n"
+  "  --picture FILE.png  render the surface with the lines (and singularities)\n"
   "  --help              this text\n";
 
 int DesignFail(const std::string& message, int code)
@@ -41,13 +70,131 @@ int DesignFail(const std::string& message, int code)
     std::cerr << DesignUsage;
   return code;
 }
+/// The shaded surface with @p lines over it: black ink on white paper lit
+/// from @p light (hatching) or lines colored by family with green
+/// separatrices and the singularities (red +, blue -) (remeshing).
+void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bool hatching, const double light[3],
+  const std::string& file)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  auto add = [&](vtkPolyData* p, double r, double g, double b, double width) {
+    vtkNew<vtkPolyDataMapper> m;
+    m->SetInputData(p);
+    m->ScalarVisibilityOff();
+    vtkNew<vtkActor> a;
+    a->SetMapper(m);
+    a->GetProperty()->SetColor(r, g, b);
+    a->GetProperty()->SetLineWidth(width);
+    renderer->AddActor(a);
+    return a.Get();
+  };
+  vtkActor* paper = add(surface, 1.0, 1.0, 1.0, 1);
+  paper->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
+  if (hatching)
+  {
+    paper->GetProperty()->SetAmbient(0.55);
+    paper->GetProperty()->SetDiffuse(0.45);
+    add(lines, 0.05, 0.05, 0.05, 1.5);
+  }
+  else
+  {
+    paper->GetProperty()->SetColor(0.85, 0.85, 0.8);
+    // family 0 blue, 1 orange, separatrices green
+    for (int part = 0; part < 3; ++part)
+    {
+      vtkNew<vtkPolyData> sel;
+      vtkNew<vtkPoints> pts;
+      vtkNew<vtkCellArray> cells;
+      vtkDataArray* fam = lines->GetCellData()->GetArray("Family");
+      vtkDataArray* sep = lines->GetCellData()->GetArray("IsSeparatrix");
+      for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+      {
+        const bool isSep = sep && sep->GetTuple1(c) != 0;
+        const int which = isSep ? 2 : (fam && fam->GetTuple1(c) != 0 ? 1 : 0);
+        if (which != part)
+          continue;
+        vtkCell* cell = lines->GetCell(c);
+        cells->InsertNextCell(cell->GetNumberOfPoints());
+        for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+          cells->InsertCellPoint(pts->InsertNextPoint(lines->GetPoint(cell->GetPointId(k))));
+      }
+      sel->SetPoints(pts);
+      sel->SetLines(cells);
+      const double colors[3][3] = { { 0.15, 0.3, 0.75 }, { 0.9, 0.5, 0.1 }, { 0.1, 0.6, 0.2 } };
+      add(sel, colors[part][0], colors[part][1], colors[part][2], part == 2 ? 3.0 : 1.5);
+    }
+    vtkNew<vtkSphereSource> ball;
+    ball->SetRadius(0.012 * surface->GetLength());
+    for (int sign : { 1, -1 })
+    {
+      vtkNew<vtkPoints> pts;
+      vtkDataArray* s = sing->GetPointData()->GetArray("Sign");
+      for (vtkIdType i = 0; s && i < sing->GetNumberOfPoints(); ++i)
+        if (s->GetTuple1(i) == sign)
+          pts->InsertNextPoint(sing->GetPoint(i));
+      vtkNew<vtkPolyData> poly;
+      poly->SetPoints(pts);
+      vtkNew<vtkGlyph3D> g;
+      g->SetInputData(poly);
+      g->SetSourceConnection(ball->GetOutputPort());
+      g->Update();
+      add(g->GetOutput(), sign > 0 ? 0.85 : 0.1, 0.15, sign > 0 ? 0.1 : 0.85, 1);
+    }
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double b[6];
+  surface->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  camera->SetPosition(c[0] + 2.2, c[1] - 3.0, c[2] + 2.0);
+  camera->SetFocalPoint(c);
+  camera->SetViewUp(0, 0, 1);
+  renderer->ResetCamera();
+  camera->Zoom(1.2);
+  if (hatching)
+  {
+    // The light of the tone, fixed in the scene.
+    renderer->RemoveAllLights();
+    vtkNew<vtkLight> l;
+    l->SetLightTypeToSceneLight();
+    l->SetPosition(c[0] + light[0], c[1] + light[1], c[2] + light[2]);
+    l->SetFocalPoint(c);
+    l->SetPositional(false);
+    renderer->AddLight(l);
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(800, 800);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkNew<vtkPNGWriter> w;
+  w->SetFileName(file.c_str());
+  w->SetInputConnection(grab->GetOutputPort());
+  w->Write();
+}
+
+bool WritePolyData(vtkPolyData* p, const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetFileName(file.c_str());
+  w->SetInputData(p);
+  w->SetDataModeToBinary();
+  return w->Write() == 1;
+}
 } // namespace
 
 int RunRoSyDesign(int argc, char* argv[])
 {
-  std::string mesh = "sphere", method = "geometry", output = "design.vtp";
+  std::string mesh = "sphere", method = "geometry", output = "design.vtp", linesFile, picture;
   int order = 4;
-  double dsing = 0.0;
+  double dsing = 0.0, separation = 0.0;
+  double light[3] = { 1.0, 1.0, 1.0 };
+  bool hatching = false, remeshing = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -56,6 +203,11 @@ int RunRoSyDesign(int argc, char* argv[])
     {
       std::cout << DesignUsage;
       return 0;
+    }
+    if (a == "--hatching" || a == "--remeshing")
+    {
+      (a == "--hatching" ? hatching : remeshing) = true;
+      continue;
     }
     const char* v = value();
     if (!v)
@@ -70,19 +222,40 @@ int RunRoSyDesign(int argc, char* argv[])
       dsing = std::atof(v);
     else if (a == "--output")
       output = v;
+    else if (a == "--lines")
+      linesFile = v;
+    else if (a == "--picture")
+      picture = v;
+    else if (a == "--separation")
+      separation = std::atof(v);
+    else if (a == "--light")
+    {
+      if (std::sscanf(v, "%lf,%lf,%lf", &light[0], &light[1], &light[2]) != 3)
+        return DesignFail("--light needs X,Y,Z", 2);
+    }
     else
       return DesignFail("unknown option " + a, 2);
   }
+  if (hatching && remeshing)
+    return DesignFail("--hatching and --remeshing exclude each other", 2);
+  if ((hatching || remeshing) && separation < 0.0)
+    return DesignFail("--separation must be positive", 2);
+  if (!picture.empty() && !hatching && !remeshing)
+    return DesignFail("--picture needs --hatching or --remeshing", 2);
+  if (hatching && order != 2 && order != 4)
+    return DesignFail("--hatching needs --order 2 or 4", 2);
   if (order < 1)
     return DesignFail("--order must be at least 1", 2);
   if (method != "geometry" && method != "curvature")
     return DesignFail("unknown method " + method, 2);
   vtkSmartPointer<vtkPolyData> surface;
-  if (mesh == "sphere" || mesh == "torus")
+  if (mesh == "sphere" || mesh == "torus" || mesh == "two-cubes")
   {
     vtkNew<vtkNRoSyMeshSource> src;
-    src->SetMeshType(mesh == "sphere" ? vtkNRoSyMeshSource::SPHERE : vtkNRoSyMeshSource::TORUS);
-    src->SetResolution(mesh == "sphere" ? 4 : 12);
+    src->SetMeshType(mesh == "sphere" ? vtkNRoSyMeshSource::SPHERE
+        : mesh == "torus"             ? vtkNRoSyMeshSource::TORUS
+                                      : vtkNRoSyMeshSource::TWO_CUBES);
+    src->SetResolution(mesh == "sphere" ? 4 : mesh == "torus" ? 12 : 3);
     src->Update();
     surface = src->GetOutput();
   }
@@ -126,6 +299,56 @@ int RunRoSyDesign(int argc, char* argv[])
   if (w->Write() != 1)
     return DesignFail("cannot write " + output, 1);
   std::cout << "wrote " << output << "\n";
+  if (!hatching && !remeshing)
+    return 0;
+  vtkSmartPointer<vtkPolyDataAlgorithm> app;
+  if (hatching)
+  {
+    auto h = vtkSmartPointer<vtkNRoSyHatching>::New();
+    h->SetLightDirection(light);
+    if (separation > 0.0)
+    {
+      h->SetMaximumSeparation(separation);
+      h->SetMinimumSeparation(0.25 * separation);
+    }
+    app = h;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkNRoSyRemeshingLines>::New();
+    if (separation > 0.0)
+      r->SetSeparationDistance(separation);
+    app = r;
+  }
+  app->SetInputConnection(filter->GetOutputPort());
+  app->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  if (app->GetExecutive()->Update() != 1)
+    return DesignFail(std::string(hatching ? "hatching" : "remeshing lines") + " failed (see the message above)", 1);
+  vtkPolyData* lines = app->GetOutput();
+  if (hatching)
+  {
+    int cross = 0;
+    vtkDataArray* fam = lines->GetCellData()->GetArray("Family");
+    for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+      cross += fam->GetTuple1(c) != 0 ? 1 : 0;
+    std::cout << "hatch strokes: " << lines->GetNumberOfCells() - cross << ", cross hatches " << cross << "\n";
+  }
+  else
+  {
+    std::cout << "remeshing lines: " << lines->GetNumberOfCells() << ", separatrices "
+              << lines->GetFieldData()->GetArray("NumberOfSeparatrices")->GetComponent(0, 0) << "\n";
+  }
+  if (linesFile.empty())
+    linesFile = hatching ? "hatching.vtp" : "remeshing.vtp";
+  if (!WritePolyData(lines, linesFile))
+    return DesignFail("cannot write " + linesFile, 1);
+  std::cout << "wrote " << linesFile << "\n";
+  if (!picture.empty())
+  {
+    RenderLines(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0)), lines, sing->GetOutput(), hatching, light,
+      picture);
+    std::cout << "picture: " << picture << "\n";
+  }
   return 0;
 }
 

@@ -1,7 +1,9 @@
 set(classes
   vtkCurvatureTensor
   vtkGeometryAwareNRoSy
+  vtkNRoSyHatching
   vtkNRoSyRelaxation
+  vtkNRoSyRemeshingLines
   vtkNRoSyTopologyEditor)
 vtk_module_add_module(TensorScope::FiltersNRoSyDesign
   CLASSES ${classes}

@@ -4,7 +4,11 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
 namespace tensorscope
@@ -52,6 +56,34 @@ void AddFieldString(vtkDataObject* out, const std::string& name, const std::stri
   a->SetName(name.c_str());
   a->InsertNextValue(v);
   out->GetFieldData()->AddArray(a);
+}
+
+void StrokesToPolyData(const std::vector<tensorscope::RoSyStroke>& strokes, vtkPolyData* out)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> family, separatrix, singularity, startEnd, endEnd;
+  family->SetName("Family");
+  separatrix->SetName("IsSeparatrix");
+  singularity->SetName("SingularityId");
+  startEnd->SetName("StartEnd");
+  endEnd->SetName("EndEnd");
+  for (const auto& s : strokes)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(s.Points.size()));
+    for (const auto& p : s.Points)
+      lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+    family->InsertNextValue(s.Family);
+    separatrix->InsertNextValue(s.Separatrix ? 1 : 0);
+    singularity->InsertNextValue(s.Singularity);
+    startEnd->InsertNextValue(static_cast<int>(s.Ends[0]));
+    endEnd->InsertNextValue(static_cast<int>(s.Ends[1]));
+  }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  for (vtkIntArray* a : { family.Get(), separatrix.Get(), singularity.Get(), startEnd.Get(), endEnd.Get() })
+    out->GetCellData()->AddArray(a);
 }
 
 } // namespace tensorscope

@@ -10,6 +10,7 @@
 #include "TensorScopeFiltersNRoSyDesignModule.h"
 
 #include "tsNRoSy.h"
+#include "tsNRoSyStrokes.h"
 
 #include "vtkSmartPointer.h"
 
@@ -17,6 +18,7 @@
 
 class vtkDataObject;
 class vtkDoubleArray;
+class vtkPolyData;
 
 namespace tensorscope
 {
@@ -31,6 +33,12 @@ TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldValue(vtkDataObject* out, cons
 TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldInt(vtkDataObject* out, const std::string& name, int v);
 TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldString(
   vtkDataObject* out, const std::string& name, const std::string& v);
+
+/// Strokes as polylines of @p out (points and lines replaced) with cell
+/// data Family, IsSeparatrix, SingularityId, StartEnd, EndEnd
+/// (tensorscope::RoSyStrokeEnd codes).
+TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void StrokesToPolyData(
+  const std::vector<tensorscope::RoSyStroke>& strokes, vtkPolyData* out);
 
 } // namespace tensorscope
 

@@ -1,12 +1,15 @@
 // Filter tests of Filters/NRoSyDesign (thesis 3.3-3.4): vtkNRoSyRelaxation,
-// vtkCurvatureTensor, vtkNRoSyTopologyEditor, vtkGeometryAwareNRoSy, with
+// vtkCurvatureTensor, vtkNRoSyTopologyEditor, vtkGeometryAwareNRoSy and the
+// applications of 3.5 (vtkNRoSyHatching, vtkNRoSyRemeshingLines), with
 // one test per bad-input case.
 #include "tsTestUtilities.h"
 
 #include "vtkCurvatureTensor.h"
 #include "vtkGeometryAwareNRoSy.h"
+#include "vtkNRoSyHatching.h"
 #include "vtkNRoSyMeshSource.h"
 #include "vtkNRoSyRelaxation.h"
+#include "vtkNRoSyRemeshingLines.h"
 #include "vtkNRoSySingularities.h"
 #include "vtkNRoSyTopologyEditor.h"
 
@@ -14,6 +17,7 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -449,6 +453,136 @@ TEST(NRoSyDesignFilters, BadInputGeometryAware)
   vtkNew<vtkGeometryAwareNRoSy> two;
   two->SetInputConnection(app->GetOutputPort());
   ExpectFailure(two.Get(), "connected component");
+}
+
+// The principal cross field of a torus (vtkCurvatureTensor, N = 4).
+vtkSmartPointer<vtkPolyData> TorusCrossField(int order)
+{
+  vtkNew<vtkCurvatureTensor> c;
+  c->SetInputData(Mesh(vtkNRoSyMeshSource::TORUS, 4));
+  c->SetOutputRoSyOrder(order);
+  c->Update();
+  vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(c->GetOutput());
+  return out;
+}
+
+TEST(NRoSyDesignFilters, HatchingTorus)
+{
+  vtkNew<vtkNRoSyHatching> h;
+  h->SetInputData(TorusCrossField(4));
+  h->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  h->SetLightDirection(0.3, 0.5, 1.0);
+  h->Update();
+  vtkPolyData* out = h->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), 20);
+  auto* family = vtkArrayDownCast<vtkIntArray>(out->GetCellData()->GetArray("Family"));
+  auto* meanTone = vtkArrayDownCast<vtkDoubleArray>(out->GetCellData()->GetArray("MeanTone"));
+  auto* tone = vtkArrayDownCast<vtkDoubleArray>(out->GetPointData()->GetArray("Tone"));
+  ASSERT_TRUE(family && meanTone && tone);
+  EXPECT_EQ(tone->GetNumberOfTuples(), out->GetNumberOfPoints());
+  int counts[2] = { 0, 0 };
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    const int f = family->GetValue(c);
+    ASSERT_TRUE(f == 0 || f == 1);
+    ++counts[f];
+    // cross hatches live in the dark (tone < CrossThreshold), hatches below white
+    EXPECT_LT(meanTone->GetValue(c), f == 1 ? h->GetCrossThreshold() : h->GetWhiteThreshold());
+  }
+  EXPECT_GT(counts[0], 0);
+  EXPECT_GT(counts[1], 0);
+  // Without cross hatching: family 0 only, and exactly the same hatches.
+  vtkNew<vtkNRoSyHatching> single;
+  single->SetInputData(h->GetInput());
+  single->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  single->SetLightDirection(0.3, 0.5, 1.0);
+  single->CrossHatchingOff();
+  single->Update();
+  EXPECT_EQ(single->GetOutput()->GetNumberOfCells(), counts[0]);
+  EXPECT_EQ(vtkArrayDownCast<vtkIntArray>(out->GetFieldData()->GetArray("RoSyOrder"))->GetValue(0), 4);
+}
+
+TEST(NRoSyDesignFilters, BadInputHatching)
+{
+  vtkNew<vtkNRoSyHatching> none;
+  none->SetInputData(Mesh(vtkNRoSyMeshSource::TORUS, 2));
+  none->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ExpectFailure(none.Get(), "N-RoSy hatching");
+  auto field = TorusCrossField(4);
+  vtkNew<vtkNRoSyHatching> three;
+  three->SetInputData(field);
+  three->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  three->SetOrder(3);
+  ExpectFailure(three.Get(), "2-RoSy or 4-RoSy");
+  vtkNew<vtkNRoSyHatching> dark;
+  dark->SetInputData(field);
+  dark->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  dark->SetLightDirection(0, 0, 0);
+  ExpectFailure(dark.Get(), "light direction");
+  vtkNew<vtkNRoSyHatching> spacing;
+  spacing->SetInputData(field);
+  spacing->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  spacing->SetMinimumSeparation(0.2);
+  spacing->SetMaximumSeparation(0.1);
+  ExpectFailure(spacing.Get(), "exceeds MaximumSeparation");
+}
+
+TEST(NRoSyDesignFilters, RemeshingLinesTwoCubes)
+{
+  vtkNew<vtkGeometryAwareNRoSy> g;
+  g->SetInputData(Mesh(vtkNRoSyMeshSource::TWO_CUBES, 3));
+  g->SetOrder(4);
+  vtkNew<vtkNRoSyRemeshingLines> r;
+  r->SetInputConnection(g->GetOutputPort());
+  r->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  r->SetSeparationDistance(0.04);
+  ASSERT_EQ(tstest::UpdateAndReport(r.Get()), 1);
+  vtkPolyData* out = r->GetOutput();
+  vtkFieldData* fd = out->GetFieldData();
+  const int ns = vtkArrayDownCast<vtkIntArray>(fd->GetArray("NumberOfSingularities"))->GetValue(0);
+  const int nsep = vtkArrayDownCast<vtkIntArray>(fd->GetArray("NumberOfSeparatrices"))->GetValue(0);
+  EXPECT_GT(ns, 0);
+  EXPECT_GE(nsep, ns); // at least one separatrix per singularity
+  auto* isSep = vtkArrayDownCast<vtkIntArray>(out->GetCellData()->GetArray("IsSeparatrix"));
+  auto* sid = vtkArrayDownCast<vtkIntArray>(out->GetCellData()->GetArray("SingularityId"));
+  auto* e0 = vtkArrayDownCast<vtkIntArray>(out->GetCellData()->GetArray("StartEnd"));
+  auto* e1 = vtkArrayDownCast<vtkIntArray>(out->GetCellData()->GetArray("EndEnd"));
+  ASSERT_TRUE(isSep && sid && e0 && e1);
+  std::vector<int> per(ns, 0);
+  int regular = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (isSep->GetValue(c))
+    {
+      ASSERT_GE(sid->GetValue(c), 0);
+      ASSERT_LT(sid->GetValue(c), ns);
+      ++per[sid->GetValue(c)];
+    }
+    else
+    {
+      EXPECT_EQ(sid->GetValue(c), -1);
+      ++regular;
+    }
+    // ends: singularity (0), boundary (1) or separation (2)
+    EXPECT_LE(e0->GetValue(c), 2);
+    EXPECT_LE(e1->GetValue(c), 2);
+  }
+  EXPECT_GT(regular, 10);
+  for (int i = 0; i < ns; ++i)
+    EXPECT_GE(per[i], 1) << "singularity " << i;
+  // Without separatrices: none flagged.
+  r->IncludeSeparatricesOff();
+  r->Update();
+  EXPECT_EQ(vtkArrayDownCast<vtkIntArray>(r->GetOutput()->GetFieldData()->GetArray("NumberOfSeparatrices"))->GetValue(0), 0);
+}
+
+TEST(NRoSyDesignFilters, BadInputRemeshingLines)
+{
+  vtkNew<vtkNRoSyRemeshingLines> none;
+  none->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
+  none->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ExpectFailure(none.Get(), "N-RoSy remeshing lines");
 }
 
 } // namespace
