@@ -1,7 +1,8 @@
 <ServerManagerConfiguration>
   <!--
     TensorScope N-RoSy field design on surfaces (thesis 3.3-3.4): relaxation,
-    curvature tensor, topology editing, geometry-aware fields. One proxy per
+    curvature tensor, topology editing, geometry-aware fields, and the
+    applications of 3.5 (hatching, remeshing lines). One proxy per
     VTK class of Filters/NRoSyDesign; every property mirrors a Set method
     with the class' default.
   -->
@@ -344,6 +345,201 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Cancel remaining +-1/N pairs closer than d_sing with the topology editor (slow). Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================ -->
+    <SourceProxy name="NRoSyHatching" class="vtkNRoSyHatching" label="N-RoSy Hatching">
+      <Documentation short_help="Pen-and-ink hatch strokes guided by a 4-RoSy or 2-RoSy field (thesis 3.5.1)."
+                     long_help="Evenly spaced streamlines of one family where the Lambert tone is below WhiteThreshold, spacing growing with the tone; cross hatches of the other family where the tone is below CrossThreshold.">
+        Output polylines with cell data Family (0 hatch, 1 cross hatch)
+        and MeanTone, point data Tone. Show them as black lines over the
+        surface (white, lit from LightDirection).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3" />
+        <Documentation>
+          A triangle surface with a 2-RoSy or 4-RoSy field, e.g. the cross field of Curvature Tensor.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputVectors"
+                            label="Field"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The N-RoSy field (member vectors).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Order" command="SetOrder"
+                         number_of_elements="1" default_values="0">
+        <Documentation>
+          Order N (2 or 4); 0 (default) takes field data RoSyOrder.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LightDirection" command="SetLightDirection"
+                            number_of_elements="3" default_values="1 1 1">
+        <Documentation>
+          Direction towards the light of the tone. Default 1 1 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Ambient" command="SetAmbient"
+                            number_of_elements="1" default_values="0.1">
+        <Documentation>
+          Ambient part of the tone ambient + (1 - ambient) max(0, n.l). Default 0.1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSeparation" command="SetMinimumSeparation"
+                            number_of_elements="1" default_values="0.01">
+        <Documentation>
+          Stroke spacing at tone 0, in bounding-box diagonals. Default 0.01.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSeparation" command="SetMaximumSeparation"
+                            number_of_elements="1" default_values="0.04">
+        <Documentation>
+          Stroke spacing at tone WhiteThreshold, in bounding-box diagonals. Default 0.04.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="WhiteThreshold" command="SetWhiteThreshold"
+                            number_of_elements="1" default_values="0.9">
+        <Documentation>
+          No strokes where the tone is at least this. Default 0.9.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CrossThreshold" command="SetCrossThreshold"
+                            number_of_elements="1" default_values="0.45">
+        <Documentation>
+          Cross hatches where the tone is below this. Default 0.45.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CrossHatching" command="SetCrossHatching"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Draw the cross hatches. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TestDistanceRatio" command="SetTestDistanceRatio"
+                            number_of_elements="1" default_values="0.5">
+        <Documentation>
+          Strokes stop at this fraction of the local spacing from parallel strokes. Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StepLength" command="SetStepLength"
+                            number_of_elements="1" default_values="0.25">
+        <Documentation>
+          Step length, in mean edge lengths. Default 0.25.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumLength" command="SetMaximumLength"
+                            number_of_elements="1" default_values="1">
+        <Documentation>
+          Maximum length of each half stroke, in bounding-box diagonals. Default 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfSteps" command="SetMaximumNumberOfSteps"
+                         number_of_elements="1" default_values="4000">
+        <Documentation>
+          Maximum number of steps of each half stroke. Default 4000.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================ -->
+    <SourceProxy name="NRoSyRemeshingLines" class="vtkNRoSyRemeshingLines" label="N-RoSy Remeshing Lines">
+      <Documentation short_help="Evenly spaced streamlines of both families with the separatrices of every singularity: quad-dominant remeshing seeds (thesis 3.5.2, Fig. 3.4, 3.15)."
+                     long_help="Separatrices first (each up to another singularity, a parallel line or the boundary), then evenly spaced lines of every family around them.">
+        Output polylines with cell data Family, IsSeparatrix,
+        SingularityId, StartEnd and EndEnd (0 singularity, 1 boundary,
+        2 separation, 4 other); field data NumberOfSingularities,
+        NumberOfSeparatrices.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3" />
+        <Documentation>
+          A triangle surface with an N-RoSy field (N = 4 for quad remeshing).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputVectors"
+                            label="Field"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The N-RoSy field (member vectors).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Order" command="SetOrder"
+                         number_of_elements="1" default_values="0">
+        <Documentation>
+          Order N; 0 (default) takes field data RoSyOrder.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeparationDistance" command="SetSeparationDistance"
+                            number_of_elements="1" default_values="0.03">
+        <Documentation>
+          Line separation d_sep, in bounding-box diagonals. Default 0.03.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TestDistanceRatio" command="SetTestDistanceRatio"
+                            number_of_elements="1" default_values="0.5">
+        <Documentation>
+          Lines stop at this fraction of d_sep from parallel lines. Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="IncludeSeparatrices" command="SetIncludeSeparatrices"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Trace and keep the separatrices first. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ReferenceDirection" command="SetReferenceDirection"
+                            number_of_elements="3" default_values="1 0 0">
+        <Documentation>
+          Axis of the Family labels (family 0: the line direction closer to it at the seed). Default 1 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StepLength" command="SetStepLength"
+                            number_of_elements="1" default_values="0.25">
+        <Documentation>
+          Step length, in mean edge lengths. Default 0.25.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfSteps" command="SetMaximumNumberOfSteps"
+                         number_of_elements="1" default_values="20000">
+        <Documentation>
+          Maximum number of steps of each half line and separatrix. Default 20000.
         </Documentation>
       </IntVectorProperty>
       <Hints>

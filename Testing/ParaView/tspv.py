@@ -117,3 +117,30 @@ def fetch(proxy):
     """The proxy's output on this (client) process, via servermanager.Fetch."""
     proxy.UpdatePipeline()
     return servermanager.Fetch(proxy)
+
+
+def check_defaults(checker, proxy, name, vtk_object, skip=()):
+    """XML default_values of @p proxy == what the C++ constructor of
+    @p vtk_object sets (every property but Input and @p skip)."""
+    import builtins
+    for pname in proxy.ListProperties():
+        if pname in ("Input",) or pname in skip:
+            continue
+        sm = proxy.GetProperty(pname).SMProperty
+        command = sm.GetCommand()
+        getter = getattr(vtk_object, "Get" + command[3:], None)
+        if getter is None:
+            checker.check(False, "%s.%s: VTK object has no Get%s" % (name, pname, command[3:]))
+            continue
+        expected = getter()
+        expected = list(expected) if isinstance(expected, (tuple, list)) else [expected]
+        got = [sm.GetElement(i) for i in range(sm.GetNumberOfElements())]
+        if isinstance(expected[0], float):
+            same = len(got) == len(expected) and builtins.all(
+                builtins.abs(a - b) <= 1e-15 * builtins.max(1.0, builtins.abs(b)) for a, b in zip(got, expected))
+        elif isinstance(expected[0], bool):
+            same = got == [int(e) for e in expected]
+        else:
+            same = got == expected
+        checker.check(same, "%s.%s: XML default %r != C++ default %r" % (name, pname, got, expected))
+
