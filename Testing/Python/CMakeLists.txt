@@ -28,3 +28,11 @@ tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS ima
 tensorscope_add_python_test(NAME Python.NRoSyDesign SCRIPT test_nrosy_design.py ARGS relaxation)
 tensorscope_add_python_test(NAME Python.NRoSyDesignGeometry SCRIPT test_nrosy_design.py ARGS geometry LABELS data)
 tensorscope_add_python_test(NAME CLI.RoSy SCRIPT test_nrosy.py ARGS cli)
+tensorscope_add_python_test(NAME Python.NRoSyHatchingImage SCRIPT test_nrosy_applications.py ARGS hatching
+  LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSyRemeshingImage SCRIPT test_nrosy_applications.py ARGS remeshing
+  LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSyGeometryAwareImage SCRIPT test_nrosy_applications.py ARGS geometry
+  LABELS rendering)
+tensorscope_add_python_test(NAME CLI.RoSyDesignApplications SCRIPT test_nrosy_applications.py ARGS cli
+  LABELS rendering)

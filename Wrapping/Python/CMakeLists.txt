@@ -19,3 +19,8 @@ configure_file(tensorscope/nrosy_surface_lic.py
   "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/nrosy_surface_lic.py" COPYONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/nrosy_surface_lic.py"
   DESTINATION "${TENSORSCOPE_PYTHON_SITE}/tensorscope" COMPONENT python)
+# Pictures of the N-RoSy design applications (thesis 3.5).
+configure_file(tensorscope/nrosy_pictures.py
+  "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/nrosy_pictures.py" COPYONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${TENSORSCOPE_PYTHON_SITE}/tensorscope/nrosy_pictures.py"
+  DESTINATION "${TENSORSCOPE_PYTHON_SITE}/tensorscope" COMPONENT python)
