@@ -14,6 +14,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkGlyph3D.h"
 #include "vtkLight.h"
@@ -25,6 +26,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
+#include "vtkWarpVector.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkFieldData.h"
@@ -89,13 +91,23 @@ void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bo
     renderer->AddActor(a);
     return a.Get();
   };
+  // Lines lifted off the surface along their Normals (0.2% of the diagonal).
+  auto lifted = [&](vtkPolyData* p) {
+    vtkNew<vtkWarpVector> warp;
+    warp->SetInputData(p);
+    warp->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Normals");
+    warp->SetScaleFactor(0.002 * surface->GetLength());
+    warp->Update();
+    vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(warp->GetOutput());
+    return out;
+  };
   vtkActor* paper = add(surface, 1.0, 1.0, 1.0, 1);
-  paper->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
   if (hatching)
   {
     paper->GetProperty()->SetAmbient(0.55);
     paper->GetProperty()->SetDiffuse(0.45);
-    add(lines, 0.05, 0.05, 0.05, 1.5);
+    add(lifted(lines), 0.05, 0.05, 0.05, 1.5);
   }
   else
   {
@@ -106,6 +118,10 @@ void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bo
       vtkNew<vtkPolyData> sel;
       vtkNew<vtkPoints> pts;
       vtkNew<vtkCellArray> cells;
+      vtkNew<vtkDoubleArray> normals;
+      normals->SetName("Normals");
+      normals->SetNumberOfComponents(3);
+      vtkDataArray* inNormals = lines->GetPointData()->GetArray("Normals");
       vtkDataArray* fam = lines->GetCellData()->GetArray("Family");
       vtkDataArray* sep = lines->GetCellData()->GetArray("IsSeparatrix");
       for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
@@ -117,12 +133,16 @@ void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bo
         vtkCell* cell = lines->GetCell(c);
         cells->InsertNextCell(cell->GetNumberOfPoints());
         for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+        {
           cells->InsertCellPoint(pts->InsertNextPoint(lines->GetPoint(cell->GetPointId(k))));
+          normals->InsertNextTuple(inNormals->GetTuple(cell->GetPointId(k)));
+        }
       }
       sel->SetPoints(pts);
       sel->SetLines(cells);
+      sel->GetPointData()->AddArray(normals);
       const double colors[3][3] = { { 0.15, 0.3, 0.75 }, { 0.9, 0.5, 0.1 }, { 0.1, 0.6, 0.2 } };
-      add(sel, colors[part][0], colors[part][1], colors[part][2], part == 2 ? 3.0 : 1.5);
+      add(lifted(sel), colors[part][0], colors[part][1], colors[part][2], part == 2 ? 3.0 : 1.5);
     }
     vtkNew<vtkSphereSource> ball;
     ball->SetRadius(0.012 * surface->GetLength());
@@ -150,7 +170,6 @@ void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bo
   camera->SetFocalPoint(c);
   camera->SetViewUp(0, 0, 1);
   renderer->ResetCamera();
-  camera->Zoom(1.2);
   if (hatching)
   {
     // The light of the tone, fixed in the scene.

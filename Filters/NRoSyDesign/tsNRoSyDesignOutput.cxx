@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
@@ -58,8 +59,12 @@ void AddFieldString(vtkDataObject* out, const std::string& name, const std::stri
   out->GetFieldData()->AddArray(a);
 }
 
-void StrokesToPolyData(const std::vector<tensorscope::RoSyStroke>& strokes, vtkPolyData* out)
+void StrokesToPolyData(
+  const tensorscope::TriangleMesh& mesh, const std::vector<tensorscope::RoSyStroke>& strokes, vtkPolyData* out)
 {
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -72,8 +77,11 @@ void StrokesToPolyData(const std::vector<tensorscope::RoSyStroke>& strokes, vtkP
   for (const auto& s : strokes)
   {
     lines->InsertNextCell(static_cast<vtkIdType>(s.Points.size()));
-    for (const auto& p : s.Points)
-      lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+    for (size_t i = 0; i < s.Points.size(); ++i)
+    {
+      lines->InsertCellPoint(points->InsertNextPoint(s.Points[i].data()));
+      normals->InsertNextTuple(mesh.FaceNormals[s.Triangles[i]].data());
+    }
     family->InsertNextValue(s.Family);
     separatrix->InsertNextValue(s.Separatrix ? 1 : 0);
     singularity->InsertNextValue(s.Singularity);
@@ -82,6 +90,7 @@ void StrokesToPolyData(const std::vector<tensorscope::RoSyStroke>& strokes, vtkP
   }
   out->SetPoints(points);
   out->SetLines(lines);
+  out->GetPointData()->SetNormals(normals);
   for (vtkIntArray* a : { family.Get(), separatrix.Get(), singularity.Get(), startEnd.Get(), endEnd.Get() })
     out->GetCellData()->AddArray(a);
 }

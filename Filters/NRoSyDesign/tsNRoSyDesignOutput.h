@@ -36,8 +36,10 @@ TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void AddFieldString(
 
 /// Strokes as polylines of @p out (points and lines replaced) with cell
 /// data Family, IsSeparatrix, SingularityId, StartEnd, EndEnd
-/// (tensorscope::RoSyStrokeEnd codes).
-TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void StrokesToPolyData(
+/// (tensorscope::RoSyStrokeEnd codes) and point data Normals (the normal
+/// of the triangle under each point: renderers lift the lines off the
+/// surface along it).
+TENSORSCOPEFILTERSNROSYDESIGN_EXPORT void StrokesToPolyData(const tensorscope::TriangleMesh& mesh,
   const std::vector<tensorscope::RoSyStroke>& strokes, vtkPolyData* out);
 
 } // namespace tensorscope

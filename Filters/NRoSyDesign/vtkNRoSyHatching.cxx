@@ -96,7 +96,7 @@ int vtkNRoSyHatching::RequestData(
   tone->SetName("Tone");
   vtkNew<vtkDoubleArray> meanTone;
   meanTone->SetName("MeanTone");
-  tensorscope::StrokesToPolyData(res.Strokes, output);
+  tensorscope::StrokesToPolyData(in.Mesh, res.Strokes, output);
   for (const auto& s : res.Strokes)
   {
     double sum = 0.0;

@@ -20,7 +20,8 @@
  * darker regions get more ink. Deterministic.
  *
  * Output: polylines on the surface with cell data Family (0 hatch, 1 cross
- * hatch) and MeanTone, point data Tone; field data RoSyOrder. Render them
+ * hatch) and MeanTone, point data Tone and Normals (of the triangle under
+ * each point); field data RoSyOrder. Render them
  * as lines over the shaded surface (tensorscope.hatching_picture in Python,
  * `tensorscope rosy-design --hatching` on the command line).
  *

@@ -73,7 +73,7 @@ int vtkNRoSyRemeshingLines::RequestData(
     vtkErrorMacro("N-RoSy remeshing lines: " << res.Error << ".");
     return 0;
   }
-  tensorscope::StrokesToPolyData(res.Lines, output);
+  tensorscope::StrokesToPolyData(in.Mesh, res.Lines, output);
   int separatrices = 0;
   for (const auto& l : res.Lines)
     separatrices += l.Separatrix ? 1 : 0;

@@ -21,7 +21,8 @@
  * convention), IsSeparatrix (1/0), SingularityId (the singularity of a
  * separatrix in vtkNRoSySingularities order, -1 otherwise), StartEnd and
  * EndEnd (why each end ended: 0 singularity, 1 boundary, 2 separation,
- * 4 other: step limit, weak field, sharp turn); field data RoSyOrder,
+ * 4 other: step limit, weak field, sharp turn), point data Normals (of
+ * the triangle under each point); field data RoSyOrder,
  * NumberOfSingularities, NumberOfSeparatrices.
  *
  * Bad input (vtkErrorMacro, empty output): the mesh errors of the N-RoSy

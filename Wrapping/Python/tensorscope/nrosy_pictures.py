@@ -10,11 +10,14 @@ surface shaded as white paper by one light from the strokes' light
 direction; `render_lines` draws polylines colored by their cell array Family
 (blue 0, orange 1) with IsSeparatrix lines in green, over a gray surface,
 with optional N-RoSy glyphs and singularities (vtkNRoSySingularities'
-output: red positive, blue negative). Both return the path written.
+output: red positive, blue negative). Lines are lifted off the surface by
+`lift` x its diagonal along their point array Normals (the filters' output).
+Both return the path written.
 """
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkGlyph3D
+from vtkmodules.vtkFiltersGeneral import vtkWarpVector
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer,
@@ -70,8 +73,29 @@ def _write(renderer, png, size):
     return png
 
 
+def _lifted(lines, surface, lift):
+    """@p lines moved by @p lift x the surface diagonal along their point
+    array Normals (so that the surface does not hide them)."""
+    if lines is None or lines.GetPointData().GetArray("Normals") is None or lift == 0.0:
+        return lines
+    w = vtkWarpVector()
+    w.SetInputData(lines)
+    w.SetInputArrayToProcess(0, 0, 0, 0, "Normals")
+    w.SetScaleFactor(lift * surface.GetLength())
+    w.Update()
+    out = vtkPolyData()
+    out.ShallowCopy(w.GetOutput())
+    return out
+
+
 def _select(lines, keep):
-    """The cells c of @p lines with keep(c) as a new vtkPolyData of polylines."""
+    """The cells c of @p lines with keep(c) as a new vtkPolyData of polylines
+    (with their Normals)."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    normals = lines.GetPointData().GetArray("Normals")
+    kept = vtkDoubleArray()
+    kept.SetName("Normals")
+    kept.SetNumberOfComponents(3)
     pts = vtkPoints()
     cells = vtkCellArray()
     for c in range(lines.GetNumberOfCells()):
@@ -81,22 +105,25 @@ def _select(lines, keep):
         cells.InsertNextCell(ids.GetNumberOfIds())
         for k in range(ids.GetNumberOfIds()):
             cells.InsertCellPoint(pts.InsertNextPoint(lines.GetPoint(ids.GetId(k))))
+            if normals is not None:
+                kept.InsertNextTuple(normals.GetTuple3(ids.GetId(k)))
     out = vtkPolyData()
     out.SetPoints(pts)
     out.SetLines(cells)
+    if normals is not None:
+        out.GetPointData().AddArray(kept)
     return out
 
 
 def render_hatching(surface, strokes, png, light=(1.0, 1.0, 1.0), size=(600, 600), view=(2.2, -3.0, 2.0),
-                    zoom=1.2, width=1.5):
+                    zoom=1.0, width=1.5, lift=0.002):
     """Black hatch strokes over the surface lit as white paper from @p light."""
     renderer = vtkRenderer()
     renderer.SetBackground(1, 1, 1)
     paper = _actor(renderer, surface, (1, 1, 1))
     paper.GetProperty().SetAmbient(0.55)
     paper.GetProperty().SetDiffuse(0.45)
-    paper.GetMapper().SetResolveCoincidentTopologyToPolygonOffset()
-    _actor(renderer, strokes, (0.05, 0.05, 0.05), width)
+    _actor(renderer, _lifted(strokes, surface, lift), (0.05, 0.05, 0.05), width)
     c = _camera(renderer, surface, view, zoom)
     renderer.RemoveAllLights()
     lamp = vtkLight()
@@ -109,13 +136,12 @@ def render_hatching(surface, strokes, png, light=(1.0, 1.0, 1.0), size=(600, 600
 
 
 def render_lines(surface, lines, png, singularities=None, glyphs=None, size=(600, 600), view=(2.2, -3.0, 2.0),
-                 zoom=1.2, width=1.5, ball=0.012):
+                 zoom=1.0, width=1.5, ball=0.012, lift=0.002):
     """Lines by family (blue 0, orange 1, separatrices green) over a gray
     surface, with optional glyphs (dark gray) and singularities."""
     renderer = vtkRenderer()
     renderer.SetBackground(1, 1, 1)
-    s = _actor(renderer, surface, (0.85, 0.85, 0.8))
-    s.GetMapper().SetResolveCoincidentTopologyToPolygonOffset()
+    _actor(renderer, surface, (0.85, 0.85, 0.8))
     if glyphs is not None:
         _actor(renderer, glyphs, (0.3, 0.3, 0.35), 1.0)
     if lines is not None and lines.GetNumberOfCells():
@@ -128,9 +154,10 @@ def render_lines(surface, lines, png, singularities=None, glyphs=None, size=(600
         def family(c):
             return int(fam.GetTuple1(c)) if fam is not None else 0
 
-        _actor(renderer, _select(lines, lambda c: not is_sep(c) and family(c) == 0), (0.15, 0.3, 0.75), width)
-        _actor(renderer, _select(lines, lambda c: not is_sep(c) and family(c) != 0), (0.9, 0.5, 0.1), width)
-        _actor(renderer, _select(lines, is_sep), (0.1, 0.6, 0.2), 2.0 * width)
+        for keep, color, w in ((lambda c: not is_sep(c) and family(c) == 0, (0.15, 0.3, 0.75), width),
+                               (lambda c: not is_sep(c) and family(c) != 0, (0.9, 0.5, 0.1), width),
+                               (is_sep, (0.1, 0.6, 0.2), 2.0 * width)):
+            _actor(renderer, _lifted(_select(lines, keep), surface, lift), color, w)
     if singularities is not None and singularities.GetNumberOfPoints():
         sphere = vtkSphereSource()
         sphere.SetRadius(ball * surface.GetLength())
