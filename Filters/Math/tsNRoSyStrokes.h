@@ -225,57 +225,78 @@ public:
   }
 
   /**
-   * Adds a separatrix traced to its end: cut at the first point (outside
-   * its own singularity's disk) that enters another singularity's disk
-   * (end: Singularity, the singular point appended), comes near a parallel
-   * line or itself (Separation); otherwise the end follows the trace's
-   * termination.
+   * Traces and adds the separatrix of singularity @p si (position @p s)
+   * in direction @p dir (eq. 3.10; incoming: following -S, odd N): from
+   * the singularity moved @p offset along dir, it stops (outside its own
+   * singularity's disk) where it enters another singularity's disk (end:
+   * Singularity, the singular point appended) or comes within TestRatio *
+   * @p separation of a parallel line or of itself further back
+   * (Separation); otherwise the trace's termination decides. The first
+   * point is the singularity.
    */
-  void AddSeparatrix(const RoSySeparatrix& sep, int singularity, int family, double separation, double parallel,
-    std::vector<RoSyStroke>& out)
+  void AddSeparatrix(const RoSyTracer& tracer, const RoSySingularity& s, int si, const RoSySeparatrixDirection& dir,
+    double offset, int family, double separation, double parallel, std::vector<RoSyStroke>& out)
   {
-    RoSyStroke s;
-    s.Separatrix = true;
-    s.Singularity = singularity;
-    s.Family = family;
-    s.Ends[0] = RoSyStrokeEnd::Singularity;
-    s.Ends[1] = EndOf(sep.Line.Termination, false);
+    RoSyStroke stroke;
+    stroke.Separatrix = true;
+    stroke.Singularity = si;
+    stroke.Family = family;
+    stroke.Ends[0] = RoSyStrokeEnd::Singularity;
     const int id = static_cast<int>(out.size());
-    const auto& pts = sep.Line.Points;
-    double arc = 0.0;
-    bool leftHome = false;
-    for (size_t i = 0; i < pts.size(); ++i)
+    const Eigen::Vector3d v = std::cos(dir.Angle) * s.F1 + std::sin(dir.Angle) * s.F2;
+    int t = s.Triangle;
+    Eigen::Vector3d p = s.Position, d = v;
+    RoSyStreamline line;
+    RoSyStrokeEnd why = RoSyStrokeEnd::Other;
+    int reached = -1;
+    if (tracer.Walk(t, p, d, offset))
     {
-      if (i > 0)
-        arc += (pts[i] - pts[i - 1]).norm();
-      const int near = NearSingularity(pts[i]);
-      if (near != singularity)
-        leftHome = true;
-      if (i >= 2 && leftHome && near >= 0 && near != singularity)
-      {
-        s.Points.push_back(SingularPoints[near]);
-        s.Triangles.push_back(sep.Line.Triangles[i]);
-        s.Ends[1] = RoSyStrokeEnd::Singularity;
-        break;
-      }
-      const Eigen::Vector3d d = Tangent(pts, i);
-      if (i >= 2 && near < 0 && d.squaredNorm() > 0.0 &&
-        Samples.Near(pts[i], d, Options.TestRatio * separation, parallel, id, arc, 2.0 * separation))
-      {
-        s.Points.push_back(pts[i]);
-        s.Triangles.push_back(sep.Line.Triangles[i]);
-        s.Ends[1] = RoSyStrokeEnd::Separation;
-        break;
-      }
-      s.Points.push_back(pts[i]);
-      s.Triangles.push_back(sep.Line.Triangles[i]);
-      if (near < 0 && d.squaredNorm() > 0.0)
-        Samples.Add(pts[i], d, id, arc);
+      double arc = offset;
+      Eigen::Vector3d last = p;
+      bool leftHome = NearSingularity(p) != si;
+      auto stop = [&](int, const Eigen::Vector3d& q, const Eigen::Vector3d& dq) {
+        arc += (q - last).norm();
+        last = q;
+        const int near = NearSingularity(q);
+        if (near != si)
+          leftHome = true;
+        if (leftHome && near >= 0 && near != si)
+        {
+          reached = near;
+          why = RoSyStrokeEnd::Singularity;
+          return true;
+        }
+        if (near >= 0)
+          return false; // inside its own disk: no samples, no test
+        if (Samples.Near(q, dq, Options.TestRatio * separation, parallel, id, arc, 2.0 * separation))
+        {
+          why = RoSyStrokeEnd::Separation;
+          return true;
+        }
+        Samples.Add(q, dq, id, arc);
+        return false;
+      };
+      line = tracer.TraceWith(t, p, d, dir.Incoming ? -1.0 : 1.0, Options.Line, stop);
+      if (line.Termination != RoSyTermination::Stopped)
+        why = EndOf(line.Termination, NearSingularity(line.Points.back()) >= 0 && NearSingularity(line.Points.back()) != si);
     }
-    if (s.Ends[1] != RoSyStrokeEnd::Singularity && NearSingularity(s.Points.back()) >= 0 &&
-      NearSingularity(s.Points.back()) != singularity)
-      s.Ends[1] = RoSyStrokeEnd::Singularity;
-    out.push_back(std::move(s));
+    else
+    {
+      line.Points = { p };
+      line.Triangles = { t };
+      why = RoSyStrokeEnd::Boundary;
+    }
+    stroke.Points.push_back(s.Position);
+    stroke.Triangles.push_back(s.Triangle);
+    stroke.Points.insert(stroke.Points.end(), line.Points.begin(), line.Points.end());
+    stroke.Triangles.insert(stroke.Triangles.end(), line.Triangles.begin(), line.Triangles.end());
+    if (reached >= 0)
+    {
+      stroke.Points.push_back(SingularPoints[reached]);
+      stroke.Triangles.push_back(stroke.Triangles.back());
+    }
+    stroke.Ends[1] = why;
+    out.push_back(std::move(stroke));
   }
 
   /**
@@ -601,13 +622,21 @@ inline RoSyRemeshingResult RemeshingLines(const TriangleMesh& mesh, const RoSyCo
   res.SeparatrixCount.assign(res.Singularities.size(), 0);
   if (o.Separatrices)
   {
+    // The directions and start of TraceSeparatrices (tsNRoSySeparatrices.h),
+    // traced here with the placement's stop test.
     const double offset = o.SeparatrixOffset > 0.0 ? o.SeparatrixOffset : 0.5 * mesh.MeanEdgeLength();
-    const auto seps = TraceSeparatrices(mesh, frames, field, res.Singularities, offset, po.Line);
-    for (const auto& sep : seps)
+    for (size_t i = 0; i < res.Singularities.size(); ++i)
     {
-      ++res.SeparatrixCount[sep.Singularity];
-      const int t = sep.Line.Triangles.size() > 1 ? sep.Line.Triangles[1] : sep.Line.Triangles[0];
-      placer.AddSeparatrix(sep, sep.Singularity, label(t, sep.Direction), o.Separation, parallel, res.Lines);
+      const RoSySingularity& s = res.Singularities[i];
+      for (const RoSySeparatrixDirection& dir : SeparatrixDirections(s.Jacobian, n))
+      {
+        ++res.SeparatrixCount[i];
+        const Eigen::Vector3d v = std::cos(dir.Angle) * s.F1 + std::sin(dir.Angle) * s.F2;
+        placer.AddSeparatrix(tracer, s, static_cast<int>(i), dir, offset, label(s.Triangle, v), o.Separation,
+          parallel, res.Lines);
+      }
+      if (progress && progress(0.5 * static_cast<double>(i) / res.Singularities.size()))
+        return res;
     }
   }
   const int lines = n % 2 == 0 ? n / 2 : n;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <tuple>
 #include <vector>
@@ -151,6 +152,8 @@ TEST(NRoSyHatching, TorusCrossField)
   const double dev = MeanMemberDeviation(mesh, frames, field, res.Strokes, segments);
   EXPECT_GT(segments, 1000);
   EXPECT_LT(dev, 2.0) << "mean angle to the nearest member (degrees)";
+  std::printf("torus hatching: %d hatches, %d cross hatches, mean deviation %.3f deg over %d segments\n", fam[0],
+    fam[1], dev, segments);
 
   // Spacing: no two interior points of different, nearly parallel strokes
   // closer than TestRatio * d(tone) (the smaller of the two).
@@ -198,6 +201,7 @@ TEST(NRoSyHatching, TorusCrossField)
   light /= area[1];
   // (measured: 1.56; new seeds fill only gaps wider than d(tone), so lines
   // entering the dark keep their spacing)
+  std::printf("ink per area: dark %.2f, light %.2f (ratio %.2f)\n", dark, light, dark / light);
   EXPECT_GT(dark, 1.4 * light) << "ink per area: dark " << dark << ", light " << light;
 }
 
@@ -339,7 +343,8 @@ TEST(NRoSyRemeshingLines, TwoCubes)
 
   // Lines follow the field.
   int segments = 0;
-  EXPECT_LT(MeanMemberDeviation(c.Mesh, c.Frames, c.Field, res.Lines, segments), 2.0);
+  const double dev = MeanMemberDeviation(c.Mesh, c.Frames, c.Field, res.Lines, segments);
+  EXPECT_LT(dev, 2.0);
 
   // Evenly spaced, away from the singularities (where separatrices meet).
   const double rs = std::max(0.25 * o.Separation, 2.0 * o.Placement.Line.StepLength);
@@ -372,6 +377,9 @@ TEST(NRoSyRemeshingLines, TwoCubes)
       sumDev += std::abs(90.0 - std::acos(std::min(1.0, std::abs(a.D.dot(b.D)))) * 180.0 / RoSyPi);
       ++crossings;
     }
+  std::printf("two cubes: %zu singularities, %zu lines (%d regular), deviation %.3f deg, %d crossing samples, mean "
+              "deviation from 90 deg %.2f\n",
+    res.Singularities.size(), res.Lines.size(), regular, dev, crossings, sumDev / std::max(1, crossings));
   EXPECT_GT(crossings, 50);
   EXPECT_LT(sumDev / std::max(1, crossings), 5.0) << "mean deviation from 90 degrees at crossings";
 }
