@@ -15,7 +15,8 @@
  * another line, or of itself more than 2 d(p) back along its arc (no
  * spirals). "Nearly parallel": within half the angle between line
  * directions (45 degrees for N = 4), so the two families never block each
- * other. The thesis gives no formula for the hatch density; here
+ * other (hatches of family 0 keep their distance from hatches of any
+ * direction, see HatchStrokes). The thesis gives no formula for the hatch density; here
  * d(tone) = dmin + (dmax - dmin) * min(1, tone / white), with the Lambert
  * tone ambient + (1 - ambient) max(0, n.l) interpolated from the vertices.
  */
@@ -539,12 +540,13 @@ inline RoSyHatchingResult HatchStrokes(
     return true;
   };
   RoSyStrokePlacer placer(mesh, o.MaximumSeparation, o.Placement);
-  const double parallel = RoSyParallelCosine(4);
-  std::vector<int> families = { 0 };
-  placer.Place(tracers, families, separation, allowed, seed, parallel, res.Strokes, progress);
+  // Hatches keep their distance from hatches of any direction (where the
+  // local hatch member flips, strokes end instead of forming a grid);
+  // cross hatches only from parallel lines (they cross the hatches).
+  placer.Place(tracers, { 0 }, separation, allowed, seed, -1.0, res.Strokes, progress);
   if (o.CrossHatching)
   {
-    placer.Place(tracers, { 1 }, separation, allowed, seed, parallel, res.Strokes, progress);
+    placer.Place(tracers, { 1 }, separation, allowed, seed, RoSyParallelCosine(4), res.Strokes, progress);
   }
   return res;
 }

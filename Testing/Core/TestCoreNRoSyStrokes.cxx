@@ -145,7 +145,7 @@ TEST(NRoSyHatching, TorusCrossField)
   for (const auto& s : res.Strokes)
     ++fam[s.Family];
   EXPECT_GT(fam[0], 50);
-  EXPECT_GE(fam[1], 3);
+  EXPECT_GT(fam[1], 50);
 
   // Strokes follow the field.
   int segments = 0;
@@ -199,10 +199,9 @@ TEST(NRoSyHatching, TorusCrossField)
   EXPECT_EQ(outside, 0);
   dark /= area[0];
   light /= area[1];
-  // (measured: 1.56; new seeds fill only gaps wider than d(tone), so lines
-  // entering the dark keep their spacing)
+  // (measured: 3.26)
   std::printf("ink per area: dark %.2f, light %.2f (ratio %.2f)\n", dark, light, dark / light);
-  EXPECT_GT(dark, 1.4 * light) << "ink per area: dark " << dark << ", light " << light;
+  EXPECT_GT(dark, 2.5 * light) << "ink per area: dark " << dark << ", light " << light;
 }
 
 TEST(NRoSyHatching, LineField)

@@ -82,7 +82,7 @@ def out_png(name):
 
 
 def hatching():
-    torus = mesh(M.TORUS, 4)
+    torus = mesh(M.TORUS, 10)
     curv = tensorscope.vtkCurvatureTensor()
     curv.SetInputConnection(torus.GetOutputPort())
     curv.SetOutputRoSyOrder(4)
@@ -105,20 +105,23 @@ def hatching():
             check(tone.GetTuple1(c) < hatch.GetCrossThreshold(), "cross hatch %d in the light (%g)" % (c, tone.GetTuple1(c)))
     print("hatches %d, cross hatches %d" % tuple(counts))
     check(counts[0] > 50 and counts[1] > 5, "hatching: families %s" % counts)
-    compare(render_hatching(curv.GetOutput(), out, out_png("TestNRoSyHatchingTorus.png"), light=light),
+    compare(render_hatching(curv.GetOutput(), out, out_png("TestNRoSyHatchingTorus.png"), light=light, zoom=1.45),
             "TestNRoSyHatchingTorus.png")
 
 
 def geometry_aware(kind, resolution):
+    """The geometry-aware 4-RoSy of a procedural mesh (and its source, which
+    the caller must keep: a pipeline connection does not keep it alive)."""
+    src = mesh(kind, resolution)
     g = tensorscope.vtkGeometryAwareNRoSy()
-    g.SetInputConnection(mesh(kind, resolution).GetOutputPort())
+    g.SetInputConnection(src.GetOutputPort())
     g.SetOrder(4)
     g.Update()
-    return g
+    return g, src
 
 
 def remeshing():
-    g = geometry_aware(M.TWO_CUBES, 3)
+    g, src = geometry_aware(M.TWO_CUBES, 3)
     r = tensorscope.vtkNRoSyRemeshingLines()
     r.SetInputConnection(g.GetOutputPort())
     r.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
@@ -141,11 +144,11 @@ def remeshing():
     check(ns > 0 and min(per) >= 1, "a singularity without separatrices: %s" % per)
     check(ends[3] == 0 and ends[4] == 0, "ends other than singularity / boundary / separation: %s" % ends)
     compare(render_lines(g.GetOutput(), out, out_png("TestNRoSyRemeshingTwoCubes.png"), singularities=s,
-                         view=(1.2, -3.0, 2.2)), "TestNRoSyRemeshingTwoCubes.png")
+                         view=(1.2, -3.0, 2.2), zoom=1.2), "TestNRoSyRemeshingTwoCubes.png")
 
 
 def geometry():
-    g = geometry_aware(M.GENUS2, 3)
+    g, src = geometry_aware(M.GENUS2, 3)
     s = singularities(g.GetOutputPort())
     total = s.GetFieldData().GetArray("IndexNumeratorSum").GetTuple1(0)
     check(total == -8, "genus 2: index numerators sum to %g, expected 4 chi = -8" % total)
@@ -162,7 +165,8 @@ def geometry():
     glyphs.Update()
     print("genus 2: %d singularities, %d streamlines" % (s.GetNumberOfPoints(), lines.GetOutput().GetNumberOfCells()))
     compare(render_lines(g.GetOutput(), lines.GetOutput(), out_png("TestNRoSyGeometryAwareGenus2.png"),
-                         singularities=s, glyphs=glyphs.GetOutput(), view=(0.8, -2.0, 3.2)),
+                         singularities=s, glyphs=glyphs.GetOutput(), view=(0.8, -2.0, 3.2),
+                         zoom=1.3),
             "TestNRoSyGeometryAwareGenus2.png")
 
 
