@@ -124,7 +124,7 @@
           Name of the output point array. Default RoSyField.
         </Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="SingularElements" command="AddSingularElement"
+      <DoubleVectorProperty name="SingularElements" command="AddSingularElementValues"
                             clean_command="RemoveAllSingularElements"
                             repeat_command="1"
                             number_of_elements_per_command="3"

@@ -13,6 +13,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <cmath>
+
 vtkStandardNewMacro(vtkNRoSyRelaxation);
 
 //------------------------------------------------------------------------------
@@ -50,6 +52,13 @@ void vtkNRoSyRelaxation::AddSingularElement(vtkIdType triangle, int order, doubl
 {
   this->Elements.push_back({ triangle, order, angle });
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkNRoSyRelaxation::AddSingularElementValues(double triangle, double order, double angle)
+{
+  this->AddSingularElement(
+    static_cast<vtkIdType>(std::llround(triangle)), static_cast<int>(std::lround(order)), angle);
 }
 
 //------------------------------------------------------------------------------

@@ -118,6 +118,10 @@ public:
   /** A singular element of @p order (+1/-1: first order) around triangle
    *  @p triangle, its phase @p angle (radians). */
   void AddSingularElement(vtkIdType triangle, int order, double angle);
+  /** AddSingularElement with three doubles (ParaView's repeated
+   *  DoubleVectorProperty: its client-server stream does not convert
+   *  doubles to integers); the triangle id and order are rounded. */
+  void AddSingularElementValues(double triangle, double order, double angle);
   void RemoveAllSingularElements();
   int GetNumberOfSingularElements() const { return static_cast<int>(this->Elements.size()); }
 

@@ -42,9 +42,9 @@ PROXIES = {
     "NRoSyHatching": ("N-RoSy Hatching", tensorscope.vtkNRoSyHatching),
     "NRoSyRemeshingLines": ("N-RoSy Remeshing Lines", tensorscope.vtkNRoSyRemeshingLines),
 }
-# Properties without a plain getter: the input array selection, the
+# Properties without a plain getter: the input array selections, the
 # repeated AddSingularElement.
-SKIP = ("SelectInputVectors", "SingularElements")
+SKIP = ("Field", "ConstraintVectors", "SingularElements")
 
 pxm = servermanager.ProxyManager()
 for name, (label, cls) in PROXIES.items():
@@ -119,7 +119,7 @@ M = tensorscope.vtkNRoSyMeshSource
 ELEMENTS = [40, 1, 0.0, 700, -1, 0.0]
 sphere = NRoSyMeshSource(MeshType=M.SPHERE, Resolution=3)
 relax = NRoSyRelaxation(sphere, Order=4, SingularElements=ELEMENTS)
-edit = NRoSyTopologyEditor(relax, SelectInputVectors=FIELD)
+edit = NRoSyTopologyEditor(relax, Field=FIELD)
 p_relax = py(tensorscope.vtkNRoSyRelaxation, source(M.SPHERE, 3), Order=4)
 p_relax.AddSingularElement(40, 1, 0.0)
 p_relax.AddSingularElement(700, -1, 0.0)
@@ -129,7 +129,7 @@ p_edit.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
 # --- torus -> curvature tensor (cross field) -> hatching
 torus = NRoSyMeshSource(MeshType=M.TORUS, Resolution=3)
 curv = CurvatureTensor(torus, OutputRoSyOrder=4)
-hatch = NRoSyHatching(curv, SelectInputVectors=FIELD)
+hatch = NRoSyHatching(curv, Field=FIELD)
 p_curv = py(tensorscope.vtkCurvatureTensor, source(M.TORUS, 3), OutputRoSyOrder=4)
 p_hatch = py(tensorscope.vtkNRoSyHatching, p_curv)
 p_hatch.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
@@ -137,7 +137,7 @@ p_hatch.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
 # --- two rounded cubes -> geometry-aware 4-RoSy -> remeshing lines
 cubes = NRoSyMeshSource(MeshType=M.TWO_CUBES, Resolution=2)
 geo = GeometryAwareNRoSy(cubes, Order=4)
-remesh = NRoSyRemeshingLines(geo, SelectInputVectors=FIELD)
+remesh = NRoSyRemeshingLines(geo, Field=FIELD)
 p_geo = py(tensorscope.vtkGeometryAwareNRoSy, source(M.TWO_CUBES, 2), Order=4)
 p_remesh = py(tensorscope.vtkNRoSyRemeshingLines, p_geo)
 p_remesh.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
