@@ -11,7 +11,7 @@ mismatch), all on procedural meshes (vtkNRoSyMeshSource). Needs an X server.
              every line ends at a singularity, the boundary or a separation
              stop; TestNRoSyRemeshingTwoCubes.png.
   geometry   the geometry-aware 4-RoSy of the genus-2 surface: evenly spaced
-             streamlines, glyphs and singularities (index sum 4 chi = -8);
+             streamlines and singularities (index sum 4 chi = -8);
              TestNRoSyGeometryAwareGenus2.png.
   cli        `tensorscope rosy-design --hatching / --remeshing --picture`:
              files written, counts printed, bad options refused.
@@ -155,17 +155,11 @@ def geometry():
     lines = tensorscope.vtkNRoSyStreamlines()
     lines.SetInputConnection(g.GetOutputPort())
     lines.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
-    lines.SetSeparationDistance(0.03)
+    lines.SetSeparationDistance(0.025)
     lines.Update()
-    glyphs = tensorscope.vtkNRoSyGlyphs()
-    glyphs.SetInputConnection(g.GetOutputPort())
-    glyphs.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
-    glyphs.SetScale(0.35)
-    glyphs.ArrowsOff()
-    glyphs.Update()
     print("genus 2: %d singularities, %d streamlines" % (s.GetNumberOfPoints(), lines.GetOutput().GetNumberOfCells()))
     compare(render_lines(g.GetOutput(), lines.GetOutput(), out_png("TestNRoSyGeometryAwareGenus2.png"),
-                         singularities=s, glyphs=glyphs.GetOutput(), view=(0.8, -2.0, 3.2),
+                         singularities=s, view=(0.8, -2.0, 3.2),
                          zoom=1.3),
             "TestNRoSyGeometryAwareGenus2.png")
 
