@@ -9,7 +9,7 @@ design, thesis 3.3-3.5) through the loaded plugin.
    the `tensorscope` Python package in the same pvbatch: points, every point
    and cell array, and the field data numbers:
      sphere -> N-RoSy Relaxation (two singular elements) -> N-RoSy Topology
-     Editor (cancel 0, 1); torus -> Curvature Tensor (cross field) -> N-RoSy
+     Editor (cancel the designed +1/4, -1/4 pair); torus -> Curvature Tensor (cross field) -> N-RoSy
      Hatching; two rounded cubes -> Geometry-Aware N-RoSy -> N-RoSy
      Remeshing Lines.
 3. Known answers on the way: the relaxed sphere's indices sum to 4 chi = 8,
@@ -119,11 +119,18 @@ M = tensorscope.vtkNRoSyMeshSource
 ELEMENTS = [40, 1, 0.0, 700, -1, 0.0]
 sphere = NRoSyMeshSource(MeshType=M.SPHERE, Resolution=3)
 relax = NRoSyRelaxation(sphere, Order=4, SingularElements=ELEMENTS)
-edit = NRoSyTopologyEditor(relax, Field=FIELD)
 p_relax = py(tensorscope.vtkNRoSyRelaxation, source(M.SPHERE, 3), Order=4)
 p_relax.AddSingularElement(40, 1, 0.0)
 p_relax.AddSingularElement(700, -1, 0.0)
-p_edit = py(tensorscope.vtkNRoSyTopologyEditor, p_relax)
+# The designed pair: the ids (singularity order) of a +1/4 and a -1/4.
+p_sing = tensorscope.vtkNRoSySingularities()
+p_sing.SetInputConnection(p_relax.GetOutputPort())
+p_sing.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
+p_sing.Update()
+numerators = vtk_to_numpy(p_sing.GetOutput().GetPointData().GetArray("IndexNumerator"))
+PAIR = [int(np.flatnonzero(numerators == 1)[0]), int(np.flatnonzero(numerators == -1)[0])]
+edit = NRoSyTopologyEditor(relax, Field=FIELD, SingularityIds=PAIR)
+p_edit = py(tensorscope.vtkNRoSyTopologyEditor, p_relax, SingularityIds=tuple(PAIR))
 p_edit.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
 
 # --- torus -> curvature tensor (cross field) -> hatching
@@ -156,13 +163,16 @@ for what, proxy, direct in (("relaxation", relax, p_relax), ("topology editor", 
     same_data(servermanager.Fetch(proxy), direct.GetOutput(), what)
 
 # Known answers.
-sing = tensorscope.vtkNRoSySingularities()
-sing.SetInputConnection(p_relax.GetOutputPort())
-sing.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
-sing.Update()
-total = sing.GetOutput().GetFieldData().GetArray("IndexNumeratorSum").GetTuple1(0)
+total = p_sing.GetOutput().GetFieldData().GetArray("IndexNumeratorSum").GetTuple1(0)
 T.check(total == 8, "relaxed sphere: index numerators sum to %g, expected 4 chi = 8" % total)
 T.check(p_edit.GetOutput().GetFieldData().GetArray("EditSucceeded").GetTuple1(0) == 1, "edit failed")
+after = tensorscope.vtkNRoSySingularities()
+after.SetInputConnection(p_edit.GetOutputPort())
+after.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
+after.Update()
+T.check(after.GetOutput().GetNumberOfPoints() == p_sing.GetOutput().GetNumberOfPoints() - 2,
+        "edit: %d singularities before, %d after" % (p_sing.GetOutput().GetNumberOfPoints(),
+                                                      after.GetOutput().GetNumberOfPoints()))
 fam = vtk_to_numpy(p_hatch.GetOutput().GetCellData().GetArray("Family"))
 T.check((fam == 0).sum() > 0 and (fam == 1).sum() > 0, "hatching: families %s" % np.bincount(fam))
 T.check(p_remesh.GetOutput().GetFieldData().GetArray("NumberOfSeparatrices").GetTuple1(0) > 0,
