@@ -11,7 +11,8 @@ direction; `render_lines` draws polylines colored by their cell array Family
 (blue 0, orange 1) with IsSeparatrix lines in green, over a gray surface,
 with optional N-RoSy glyphs and singularities (vtkNRoSySingularities'
 output: red positive, blue negative). Lines are lifted off the surface by
-`lift` x its diagonal along their point array Normals (the filters' output).
+`lift` x its diagonal along their point array Normals (the filters' output;
+for other lines the normal of the nearest surface vertex).
 Both return the path written.
 """
 from vtkmodules.vtkCommonCore import vtkPoints
@@ -76,8 +77,32 @@ def _write(renderer, png, size):
 def _lifted(lines, surface, lift):
     """@p lines moved by @p lift x the surface diagonal along their point
     array Normals (so that the surface does not hide them)."""
-    if lines is None or lines.GetPointData().GetArray("Normals") is None or lift == 0.0:
+    if lines is None or lines.GetNumberOfPoints() == 0 or lift == 0.0:
         return lines
+    if lines.GetPointData().GetArray("Normals") is None:
+        # Lines without normals (e.g. vtkNRoSyStreamlines): the normal of
+        # the nearest surface vertex.
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        from vtkmodules.vtkCommonDataModel import vtkStaticPointLocator
+        from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+        pn = vtkPolyDataNormals()
+        pn.SetInputData(surface)
+        pn.SplittingOff()
+        pn.ConsistencyOff()
+        pn.Update()
+        surf_normals = pn.GetOutput().GetPointData().GetNormals()
+        locator = vtkStaticPointLocator()
+        locator.SetDataSet(pn.GetOutput())
+        locator.BuildLocator()
+        normals = vtkDoubleArray()
+        normals.SetName("Normals")
+        normals.SetNumberOfComponents(3)
+        for i in range(lines.GetNumberOfPoints()):
+            normals.InsertNextTuple(surf_normals.GetTuple3(locator.FindClosestPoint(lines.GetPoint(i))))
+        with_normals = vtkPolyData()
+        with_normals.ShallowCopy(lines)
+        with_normals.GetPointData().AddArray(normals)
+        lines = with_normals
     w = vtkWarpVector()
     w.SetInputData(lines)
     w.SetInputArrayToProcess(0, 0, 0, 0, "Normals")
