@@ -2,11 +2,16 @@
 // on the bunny of ../shared/data/meshes midpoint-subdivided to 5.6e4, 2.2e5
 // and 8.9e5 vertices (midpoint levels bracketing 1e5 and nearest 1e6:
 // 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices), with the LDLT
-// (default) and BiCGSTAB solvers, and one pair-cancellation edit.
+// (default) and BiCGSTAB solvers, and one pair-cancellation edit; the
+// applications of 3.5 (tsNRoSyStrokes.h): hatching of the principal cross
+// field and remeshing lines of a relaxed 4-RoSy, on the bunny at 3.5e3 and
+// 5.6e4 vertices.
 // Run by hand: TENSORSCOPE_DATA=/path/to/data build/bin/BenchNRoSyDesign
 // (without the data the bunny is replaced by an icosphere of similar size).
+#include "tsCurvatureTensor.h"
 #include "tsNRoSyRelaxation.h"
 #include "tsNRoSySingularities.h"
+#include "tsNRoSyStrokes.h"
 #include "tsNRoSyTopologyEdit.h"
 #include "tsProceduralMeshes.h"
 
@@ -168,6 +173,59 @@ void BM_Cancellation(benchmark::State& state)
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
 }
 BENCHMARK(BM_Cancellation)->ArgName("sphere_level")->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+double Diagonal(const tensorscope::TriangleMesh& m)
+{
+  Eigen::AlignedBox3d box;
+  for (const auto& p : m.Points)
+    box.extend(p);
+  return box.diagonal().norm();
+}
+
+void BM_Hatching(benchmark::State& state)
+{
+  Cached& c = Get(static_cast<int>(state.range(0)));
+  tensorscope::RoSyField field;
+  field.N = 4;
+  for (const auto& k : tensorscope::ComputeCurvature(c.Mesh, c.Frames))
+    field.W.push_back(tensorscope::PrincipalRepresentation(k, 4, false));
+  const double d = Diagonal(c.Mesh);
+  tensorscope::RoSyHatchingOptions o;
+  o.LightDirection = Eigen::Vector3d(1.0, -0.6, 1.2);
+  o.MinimumSeparation = 0.005 * d;
+  o.MaximumSeparation = 0.02 * d;
+  o.Placement.Line.StepLength = 0.25 * c.Mesh.MeanEdgeLength();
+  o.Placement.Line.MaximumLength = d;
+  for (auto _ : state)
+  {
+    const auto res = tensorscope::HatchStrokes(c.Mesh, c.Frames, field, o);
+    state.counters["strokes"] = static_cast<double>(res.Strokes.size());
+  }
+  state.counters["vertices"] = c.Mesh.NumberOfPoints();
+}
+BENCHMARK(BM_Hatching)->ArgName("levels")->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_RemeshingLines(benchmark::State& state)
+{
+  Cached& c = Get(static_cast<int>(state.range(0)));
+  tensorscope::RelaxationOptions ro;
+  ro.N = 4;
+  tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, ro);
+  tensorscope::RoSyField field;
+  relax.Solve(SomeConstraints(c.Mesh, 4), field);
+  tensorscope::RoSyRemeshingOptions o;
+  o.Separation = 0.02 * Diagonal(c.Mesh);
+  o.Placement.Line.StepLength = 0.25 * c.Mesh.MeanEdgeLength();
+  o.Placement.Line.MaximumSteps = 20000;
+  for (auto _ : state)
+  {
+    const auto res = tensorscope::RemeshingLines(c.Mesh, c.Frames, field, o);
+    state.counters["lines"] = static_cast<double>(res.Lines.size());
+    state.counters["singularities"] = static_cast<double>(res.Singularities.size());
+  }
+  state.counters["vertices"] = c.Mesh.NumberOfPoints();
+}
+BENCHMARK(BM_RemeshingLines)->ArgName("levels")->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 } // namespace
 
