@@ -711,7 +711,8 @@ void AddFieldValue(vtkDataObject* data, const char* name, double value)
 
 /// All pieces' points merged, curves assembled, classified and written out.
 void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
-  double cellSize, vtkPolyData* curvesOut, vtkPolyData* transitionsOut)
+  double cellSize, const Eigen::AlignedBox3d* box, vtkPolyData* curvesOut,
+  vtkPolyData* transitionsOut)
 {
   using Types = vtkDegenerateCurves::DegenerateTypes;
   // Merge the points of all pieces (in serial this is the identity).
@@ -767,12 +768,75 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     return std::binary_search(joinKeys.begin(), joinKeys.end(), key);
   };
   // Ends still inside the domain after joining (not junctions).
+  const std::vector<std::int64_t> singleEnds = tensorscope::SingleEnds(curves);
   std::vector<unsigned char> dangling(pointCount, 0);
-  for (std::int64_t id : tensorscope::SingleEnds(curves))
+  for (std::int64_t id : singleEnds)
   {
     dangling[id] = interior[id];
   }
-  long long danglingEnds = 0, fragments = 0;
+  const std::vector<unsigned char> insideEnd = dangling; // (for the fragments below)
+  // Linear and planar curves meet only at triple-degenerate points, where the
+  // deviator vanishes (Zheng, Parlett & Pang 2005), which a cell-wise search
+  // cannot resolve. A linear and a planar end within MaximumGap of each other,
+  // each within half the gap of a zero of the deviator by the first-order
+  // estimate ||A|| / ||grad A||, end at such a point: they are not dangling.
+  std::vector<unsigned char> tripleEnd(pointCount, 0);
+  {
+    const double gap = self->GetMaximumGap() * cellSize;
+    auto nearZero = [&](std::int64_t id) {
+      const Matrix3* g = gradient(id);
+      double g2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        g2 += tensorscope::Deviator(tensorscope::SymmetricPart(g[k])).squaredNorm();
+      }
+      return info[id].Strength <= 0.5 * gap * std::sqrt(g2);
+    };
+    std::vector<std::int64_t> open;
+    for (std::int64_t id : singleEnds)
+    {
+      if (dangling[id] && nearZero(id))
+      {
+        open.push_back(id);
+      }
+    }
+    std::sort(open.begin(), open.end(), [&](std::int64_t a, std::int64_t b) {
+      return position(a)[0] != position(b)[0] ? position(a)[0] < position(b)[0] : a < b;
+    });
+    for (std::size_t a = 0; a < open.size(); ++a)
+    {
+      for (std::size_t b = a + 1; b < open.size() && position(open[b])[0] - position(open[a])[0] <= gap; ++b)
+      {
+        if (info[open[a]].Linear != info[open[b]].Linear &&
+          (position(open[b]) - position(open[a])).norm() <= gap)
+        {
+          tripleEnd[open[a]] = tripleEnd[open[b]] = 1;
+        }
+      }
+    }
+    for (std::int64_t id : open)
+    {
+      dangling[id] = tripleEnd[id] ? 0 : dangling[id];
+    }
+  }
+  // On a box-shaped domain (image, rectilinear grid), ends within the gap of
+  // its boundary: a curve leaving the domain whose last crossing was missed.
+  std::vector<unsigned char> nearBoundary(pointCount, 0);
+  if (box)
+  {
+    const double gap = self->GetMaximumGap() * cellSize;
+    for (std::int64_t id : singleEnds)
+    {
+      const Vector3& x = position(id);
+      const double d = std::min((x - box->min()).minCoeff(), (box->max() - x).minCoeff());
+      if (dangling[id] && d <= gap)
+      {
+        nearBoundary[id] = 1;
+        dangling[id] = 0;
+      }
+    }
+  }
+  long long danglingEnds = 0, fragments = 0, tripleEnds = 0, nearBoundaryEnds = 0;
 
   // Output arrays.
   vtkNew<vtkPoints> points;
@@ -798,6 +862,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   auto deltaOut = makeArray("Delta", 1);
   auto lpOut = makeInt("LinearPlanar");
   auto wtOut = makeInt("WedgeTrisector");
+  auto endTypeOut = makeInt("EndType");
   auto typeOut = makeInt("DegenerateType");
   auto curveIdOut = makeInt("CurveId");
   auto closedOut = makeInt("Closed");
@@ -860,7 +925,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       }
     }
     strength /= double(n);
-    if (!curve.Closed && dangling[curve.Points.front()] && dangling[curve.Points.back()] &&
+    if (!curve.Closed && insideEnd[curve.Points.front()] && insideEnd[curve.Points.back()] &&
       length < self->GetMaximumGap() * cellSize)
     {
       // A fragment shorter than a gap, inside the domain at both ends: what
@@ -872,6 +937,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     if (!curve.Closed)
     {
       danglingEnds += dangling[curve.Points.front()] + dangling[curve.Points.back()];
+      tripleEnds += tripleEnd[curve.Points.front()] + tripleEnd[curve.Points.back()];
+      nearBoundaryEnds += nearBoundary[curve.Points.front()] + nearBoundary[curve.Points.back()];
     }
     if (length < self->GetMinimumLength() || strength < self->GetMinimumStrength() * maxDeviator)
     {
@@ -926,6 +993,17 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       typeOut->InsertNextValue(c.Linear
           ? (wedge ? Types::LINEAR_WEDGE : Types::LINEAR_TRISECTOR)
           : (wedge ? Types::PLANAR_WEDGE : Types::PLANAR_TRISECTOR));
+      int endType = vtkDegenerateCurves::NOT_AN_END;
+      if (!curve.Closed && (i == 0 || i + 1 == n))
+      {
+        endType = !std::binary_search(singleEnds.begin(), singleEnds.end(), id)
+          ? vtkDegenerateCurves::JUNCTION_END
+          : tripleEnd[id]    ? vtkDegenerateCurves::TRIPLE_DEGENERATE_END
+          : nearBoundary[id] ? vtkDegenerateCurves::NEAR_BOUNDARY_END
+          : dangling[id]     ? vtkDegenerateCurves::DANGLING_END
+                             : vtkDegenerateCurves::BOUNDARY_END;
+      }
+      endTypeOut->InsertNextValue(endType);
     }
     lines->InsertNextCell(static_cast<vtkIdType>(n + (curve.Closed ? 1 : 0)));
     for (std::size_t i = 0; i < n; ++i)
@@ -951,7 +1029,7 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   curvesOut->SetLines(lines);
   vtkPointData* pd = curvesOut->GetPointData();
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ tensorOut, traceOut, magnitudeOut,
-         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut })
+         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut, endTypeOut })
   {
     pd->AddArray(a);
   }
@@ -967,6 +1045,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   AddFieldValue(curvesOut, "JoinedGaps", double(joins.size()));
   AddFieldValue(curvesOut, "RemovedFragments", double(fragments));
   AddFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
+  AddFieldValue(curvesOut, "TripleDegenerateEnds", double(tripleEnds));
+  AddFieldValue(curvesOut, "NearBoundaryEnds", double(nearBoundaryEnds));
   transitionsOut->SetPoints(transitionPoints);
   transitionsOut->SetVerts(transitionVerts);
   transitionsOut->GetPointData()->AddArray(transitionCurve);
@@ -1021,33 +1101,13 @@ int vtkDegenerateCurves::RequestData(
     }
     PerturbDegenerateVertices(mesh);
     this->UpdateProgress(0.1);
-    maxDeviator = mesh.MaxDeviator;
-    cellSize = mesh.CellSize();
   }
-  if (parallel)
-  {
-    // The largest deviator and the cell size of the whole data set (its box
-    // and its tetrahedra, ghosts not counted), as one process computes them.
-    const double none = -std::numeric_limits<double>::infinity();
-    double local[7] = { maxDeviator, none, none, none, none, none, none }, global[7];
-    long long owned = 0, allOwned = 0;
-    if (!emptyPiece)
-    {
-      Vector3 lo, hi;
-      mesh.Bounds(lo, hi);
-      for (int a = 0; a < 3; ++a)
-      {
-        local[1 + a] = -lo[a];
-        local[4 + a] = hi[a];
-      }
-      owned = mesh.NumberOfOwnedTets();
-    }
-    controller->AllReduce(local, global, 7, vtkCommunicator::MAX_OP);
-    controller->AllReduce(&owned, &allOwned, 1, vtkCommunicator::SUM_OP);
-    maxDeviator = global[0];
-    cellSize = TetMesh::CellSize(Vector3(-global[1], -global[2], -global[3]),
-      Vector3(global[4], global[5], global[6]), static_cast<vtkIdType>(allOwned));
-  }
+  // (a box-shaped domain's box: for ends near its boundary)
+  const bool boxDomain = vtkImageData::SafeDownCast(input) || vtkRectilinearGrid::SafeDownCast(input);
+  Vector3 boxLo, boxHi;
+  tensorscope::WholeDataScale(
+    emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize, &boxLo, &boxHi);
+  const Eigen::AlignedBox3d box(boxLo, boxHi);
 
   // ---- culling, face points, segments; the nearly isotropic region
   Soup soup;
@@ -1074,7 +1134,8 @@ int vtkDegenerateCurves::RequestData(
       return 1; // the curves are assembled, whole, on process 0
     }
   }
-  AssembleOutput(this, soup, maxDeviator, cellSize, curvesOut, transitionsOut);
+  AssembleOutput(this, soup, maxDeviator, cellSize, boxDomain ? &box : nullptr, curvesOut,
+    transitionsOut);
   AddFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
   AddFieldValue(curvesOut, "CulledTetrahedra", double(culled));
   AddFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));

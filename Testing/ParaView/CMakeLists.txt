@@ -75,3 +75,4 @@ tensorscope_add_pvbatch_test(ParaView.NRoSySurfaceLIC test_pv_nrosy_surface_lic.
 tensorscope_add_pvbatch_test(ParaView.NRoSySurfaceLIC.Bunny test_pv_nrosy_surface_lic_bunny.py LABELS rendering data)
 tensorscope_add_pvbatch_test(ParaView.NRoSy test_pv_nrosy.py)
 tensorscope_add_pvbatch_test(ParaView.NRoSyDesign test_pv_nrosy_design.py)
+tensorscope_add_pvbatch_test(ParaView.NRoSySurfaceLICMapper test_pv_nrosy_surface_lic_mapper.py LABELS rendering)

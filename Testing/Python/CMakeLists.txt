@@ -23,6 +23,7 @@ tensorscope_add_python_test(NAME Python.GlyphsNotch SCRIPT test_glyphs.py ARGS n
 tensorscope_add_python_test(NAME Python.GlyphMapperFigure66 SCRIPT test_glyphs.py ARGS mapper LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS filter)
 tensorscope_add_python_test(NAME CLI.NRoSyLIC SCRIPT test_nrosy_lic.py ARGS cli)
+tensorscope_add_python_test(NAME CLI.NRoSySurfaceLIC SCRIPT test_nrosy_lic.py ARGS cli-surface LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSy SCRIPT test_nrosy.py ARGS pipeline)
 tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS image LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSyDesign SCRIPT test_nrosy_design.py ARGS relaxation)
@@ -36,3 +37,9 @@ tensorscope_add_python_test(NAME Python.NRoSyGeometryAwareImage SCRIPT test_nros
   LABELS rendering)
 tensorscope_add_python_test(NAME CLI.RoSyDesignApplications SCRIPT test_nrosy_applications.py ARGS cli
   LABELS rendering)
+# vtkNRoSySurfaceLICMapper (GPU N-RoSy LIC on surfaces, issue #9).
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Sphere SCRIPT test_nrosy_surface_lic_mapper.py ARGS sphere LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Torus SCRIPT test_nrosy_surface_lic_mapper.py ARGS torus LABELS rendering)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Bunny SCRIPT test_nrosy_surface_lic_mapper.py ARGS bunny LABELS rendering data)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Planar SCRIPT test_nrosy_surface_lic_mapper.py ARGS planar LABELS rendering TIMEOUT 600)
+tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.BadInput SCRIPT test_nrosy_surface_lic_mapper.py ARGS bad LABELS rendering)
