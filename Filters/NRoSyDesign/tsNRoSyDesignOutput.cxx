@@ -4,7 +4,12 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
 namespace tensorscope
@@ -52,6 +57,42 @@ void AddFieldString(vtkDataObject* out, const std::string& name, const std::stri
   a->SetName(name.c_str());
   a->InsertNextValue(v);
   out->GetFieldData()->AddArray(a);
+}
+
+void StrokesToPolyData(
+  const tensorscope::TriangleMesh& mesh, const std::vector<tensorscope::RoSyStroke>& strokes, vtkPolyData* out)
+{
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> family, separatrix, singularity, startEnd, endEnd;
+  family->SetName("Family");
+  separatrix->SetName("IsSeparatrix");
+  singularity->SetName("SingularityId");
+  startEnd->SetName("StartEnd");
+  endEnd->SetName("EndEnd");
+  for (const auto& s : strokes)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(s.Points.size()));
+    for (size_t i = 0; i < s.Points.size(); ++i)
+    {
+      lines->InsertCellPoint(points->InsertNextPoint(s.Points[i].data()));
+      normals->InsertNextTuple(mesh.FaceNormals[s.Triangles[i]].data());
+    }
+    family->InsertNextValue(s.Family);
+    separatrix->InsertNextValue(s.Separatrix ? 1 : 0);
+    singularity->InsertNextValue(s.Singularity);
+    startEnd->InsertNextValue(static_cast<int>(s.Ends[0]));
+    endEnd->InsertNextValue(static_cast<int>(s.Ends[1]));
+  }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  out->GetPointData()->SetNormals(normals);
+  for (vtkIntArray* a : { family.Get(), separatrix.Get(), singularity.Get(), startEnd.Get(), endEnd.Get() })
+    out->GetCellData()->AddArray(a);
 }
 
 } // namespace tensorscope
