@@ -219,7 +219,7 @@ double Diagonal(const tensorscope::TriangleMesh& m)
 
 void BM_Hatching(benchmark::State& state)
 {
-  Cached& c = Get(static_cast<int>(state.range(0)));
+  Cached& c = Get(static_cast<int>(state.range(0)), 0);
   tensorscope::RoSyField field;
   field.N = 4;
   for (const auto& k : tensorscope::ComputeCurvature(c.Mesh, c.Frames))
@@ -242,7 +242,7 @@ BENCHMARK(BM_Hatching)->ArgName("levels")->Arg(0)->Arg(2)->Unit(benchmark::kMill
 
 void BM_RemeshingLines(benchmark::State& state)
 {
-  Cached& c = Get(static_cast<int>(state.range(0)));
+  Cached& c = Get(static_cast<int>(state.range(0)), 0);
   tensorscope::RelaxationOptions ro;
   ro.N = 4;
   tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, ro);
