@@ -8,6 +8,7 @@ add_executable(tensorscope
   tsLicCommand.cxx
   tsLicSurface.cxx
   tsRoSyJob.cxx
+  tsRoSyPicture.cxx
   tsRoSyDesignJob.cxx)
 target_link_libraries(tensorscope PRIVATE
   TensorScope::FiltersCore

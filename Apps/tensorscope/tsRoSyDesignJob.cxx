@@ -1,6 +1,7 @@
 #include "tsRoSyDesignJob.h"
 
 #include "tsNRoSyInput.h"
+#include "tsRoSyPicture.h"
 #include "vtkCurvatureTensor.h"
 #include "vtkGeometryAwareNRoSy.h"
 #include "vtkNRoSyHatching.h"
@@ -81,15 +82,7 @@ void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bo
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   auto add = [&](vtkPolyData* p, double r, double g, double b, double width) {
-    vtkNew<vtkPolyDataMapper> m;
-    m->SetInputData(p);
-    m->ScalarVisibilityOff();
-    vtkNew<vtkActor> a;
-    a->SetMapper(m);
-    a->GetProperty()->SetColor(r, g, b);
-    a->GetProperty()->SetLineWidth(width);
-    renderer->AddActor(a);
-    return a.Get();
+    return AddFlatActor(renderer, p, r, g, b, width);
   };
   // Lines lifted off the surface along their Normals (0.2% of the diagonal).
   auto lifted = [&](vtkPolyData* p) {
@@ -144,32 +137,12 @@ void RenderLines(vtkPolyData* surface, vtkPolyData* lines, vtkPolyData* sing, bo
       const double colors[3][3] = { { 0.15, 0.3, 0.75 }, { 0.9, 0.5, 0.1 }, { 0.1, 0.6, 0.2 } };
       add(lifted(sel), colors[part][0], colors[part][1], colors[part][2], part == 2 ? 3.0 : 1.5);
     }
-    vtkNew<vtkSphereSource> ball;
-    ball->SetRadius(0.012 * surface->GetLength());
-    for (int sign : { 1, -1 })
-    {
-      vtkNew<vtkPoints> pts;
-      vtkDataArray* s = sing->GetPointData()->GetArray("Sign");
-      for (vtkIdType i = 0; s && i < sing->GetNumberOfPoints(); ++i)
-        if (s->GetTuple1(i) == sign)
-          pts->InsertNextPoint(sing->GetPoint(i));
-      vtkNew<vtkPolyData> poly;
-      poly->SetPoints(pts);
-      vtkNew<vtkGlyph3D> g;
-      g->SetInputData(poly);
-      g->SetSourceConnection(ball->GetOutputPort());
-      g->Update();
-      add(g->GetOutput(), sign > 0 ? 0.85 : 0.1, 0.15, sign > 0 ? 0.1 : 0.85, 1);
-    }
+    AddSingularitySpheres(renderer, sing, 0.012 * surface->GetLength());
   }
-  vtkCamera* camera = renderer->GetActiveCamera();
   double b[6];
   surface->GetBounds(b);
+  AimObliqueCamera(renderer, b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  camera->SetPosition(c[0] + 2.2, c[1] - 3.0, c[2] + 2.0);
-  camera->SetFocalPoint(c);
-  camera->SetViewUp(0, 0, 1);
-  renderer->ResetCamera();
   if (hatching)
   {
     // The light of the tone, fixed in the scene.

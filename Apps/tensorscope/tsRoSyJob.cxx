@@ -1,6 +1,7 @@
 #include "tsRoSyJob.h"
 
 #include "tsNRoSyInput.h"
+#include "tsRoSyPicture.h"
 
 #include "vtkActor.h"
 #include "vtkDataArray.h"
@@ -88,45 +89,16 @@ void Render(vtkPolyData* field, vtkPolyData* glyphs, vtkPolyData* sing, vtkPolyD
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   auto add = [&](vtkPolyData* p, double r, double g, double b, double width) {
-    vtkNew<vtkPolyDataMapper> m;
-    m->SetInputData(p);
-    m->ScalarVisibilityOff();
-    vtkNew<vtkActor> a;
-    a->SetMapper(m);
-    a->GetProperty()->SetColor(r, g, b);
-    a->GetProperty()->SetLineWidth(width);
-    renderer->AddActor(a);
+    return AddFlatActor(renderer, p, r, g, b, width);
   };
   add(field, 0.85, 0.85, 0.8, 1);
   add(glyphs, 0.3, 0.3, 0.35, 1);
   if (lines)
     add(lines, 0.2, 0.2, 0.6, 1);
   add(seps, 0.1, 0.55, 0.2, 3);
-  vtkNew<vtkSphereSource> ball;
-  ball->SetRadius(0.012 * field->GetLength());
-  for (int sign : { 1, -1 })
-  {
-    vtkNew<vtkPoints> pts;
-    vtkDataArray* s = sing->GetPointData()->GetArray("Sign");
-    for (vtkIdType i = 0; i < sing->GetNumberOfPoints(); ++i)
-      if (s->GetTuple1(i) == sign)
-        pts->InsertNextPoint(sing->GetPoint(i));
-    vtkNew<vtkPolyData> poly;
-    poly->SetPoints(pts);
-    vtkNew<vtkGlyph3D> g;
-    g->SetInputData(poly);
-    g->SetSourceConnection(ball->GetOutputPort());
-    g->Update();
-    add(g->GetOutput(), sign > 0 ? 0.85 : 0.1, 0.15, sign > 0 ? 0.1 : 0.85, 1);
-  }
+  AddSingularitySpheres(renderer, sing, 0.012 * field->GetLength());
+  AimObliqueCamera(renderer, field->GetBounds());
   vtkCamera* camera = renderer->GetActiveCamera();
-  double b[6];
-  field->GetBounds(b);
-  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  camera->SetPosition(c[0] + 2.2, c[1] - 3.0, c[2] + 2.0);
-  camera->SetFocalPoint(c);
-  camera->SetViewUp(0, 0, 1);
-  renderer->ResetCamera();
   camera->Zoom(1.2);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
