@@ -579,11 +579,14 @@ bool vtkNRoSySurfaceLICMapper::PrepareInput(vtkPolyData* input)
       c = nl > 0.0 ? c / nl : 0.0;
     }
     // The tangent part of the member, normalized (the strength is not used).
+    // Members and normals are usually single precision, and the normals may
+    // come from another computation than the one that built the members: a
+    // tangent part below 1e-5 of the member is rounding, not a direction.
     const double d = m[0] * nn[0] + m[1] * nn[1] + m[2] * nn[2];
     double t[3] = { m[0] - d * nn[0], m[1] - d * nn[1], m[2] - d * nn[2] };
     const double ml = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
     const double tl = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    if (ml > 0.0 && tl > 1e-9 * ml)
+    if (ml > 0.0 && tl > 1e-5 * ml)
     {
       ++nonZero;
       for (double& c : t)

@@ -425,6 +425,10 @@ def bad(failed):
     normal = mesh_source(tensorscope.vtkNRoSyMeshSource.SPHERE, 3)
     _, nrm = points_normals(normal)  # the normals the mapper computes (same settings)
     case("field normal to the surface", with_member(normal, 2.0 * nrm))
+    # Normal up to single-precision rounding (normals computed elsewhere, or
+    # summed in another order, differ from the mapper's by ~1e-7).
+    wobble = np.random.default_rng(7).uniform(-3e-7, 3e-7, nrm.shape)
+    case("field normal to the surface up to rounding", with_member(normal, 2.0 * nrm + wobble))
     nan = sphere()
     v = vtk_to_numpy(nan.GetPointData().GetArray("member"))
     v[5] = np.nan
