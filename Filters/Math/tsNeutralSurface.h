@@ -57,7 +57,6 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
-#include <unordered_map>
 #include <mutex>
 #include <vector>
 
@@ -138,11 +137,20 @@ inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 
  * Scale-invariant; a small relative margin covers rounding; non-finite input
  * is never culled.
  */
-inline bool CulledByBound(const Tensor6 a[4])
+inline bool CulledByBound(const Tensor6 a[4]);
+
+/// The same bound for a cell whose deviators are convex combinations of the
+/// @p count corner deviators @p a (a voxel's 8 corners: all its tetrahedra).
+inline bool CulledByBound(const Tensor6* a, int count)
 {
-  const Tensor6 c = 0.25 * (a[0] + a[1] + a[2] + a[3]);
+  Tensor6 c = a[0];
+  for (int i = 1; i < count; ++i)
+  {
+    c += a[i];
+  }
+  c *= 1.0 / count;
   double r2 = 0.0;
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < count; ++i)
   {
     r2 = std::max(r2, degenerate::detail::FrobeniusSquared(a[i] - c));
   }
@@ -150,6 +158,11 @@ inline bool CulledByBound(const Tensor6 a[4])
   const double d = Determinant(c);
   // 2 |d| > r n2  <=>  4 d^2 > r2 n2^2
   return 4.0 * d * d > r2 * n2 * n2 * (1.0 + 1e-9) + 1e-300;
+}
+
+inline bool CulledByBound(const Tensor6 a[4])
+{
+  return CulledByBound(a, 4);
 }
 
 /// Absolute margin on the BB coefficients of the scaled deviators (largest
@@ -362,12 +375,15 @@ inline double EdgeRoot(const Tensor6& a, const Tensor6& b, double ga, double gb)
 /// The surface inside one tetrahedron: points (on lattice edges), their
 /// tensors and the gradient of det(A) there, and triangles oriented so that
 /// their normal (right-hand rule) points to the linear side (det A > 0).
+/// With WithPointData off only the points and triangles are produced (the
+/// rest can be computed for the points that are kept, PointDataInTetrahedron).
 struct TetrahedronSurface
 {
   std::vector<Vector3> Points;
   std::vector<Matrix3> Tensors;
   std::vector<Vector3> Gradients;
   std::vector<std::array<int, 3>> Triangles;
+  bool WithPointData = true;
 
   void Clear()
   {
@@ -390,6 +406,154 @@ inline double DeterminantDerivative(const Tensor6& a, const Tensor6& g)
 {
   return 3.0 * DeterminantBlossom(a, a, g);
 }
+
+/// The gradient of the (linear) deviator in the tetrahedron @p p with vertex
+/// deviators @p dev: dA/dx_k as 6 components, k = 0, 1, 2 (zero when the
+/// tetrahedron is degenerate).
+inline void DeviatorGradient(const Vector3 p[4], const Tensor6 dev[4], Tensor6 gradient[3])
+{
+  Matrix3 e;
+  Eigen::Matrix<double, 3, 6> rhs;
+  for (int i = 0; i < 3; ++i)
+  {
+    e.row(i) = (p[i + 1] - p[0]).transpose();
+    rhs.row(i) = (dev[i + 1] - dev[0]).transpose();
+  }
+  const Eigen::FullPivLU<Matrix3> lu(e);
+  Eigen::Matrix<double, 3, 6> g = Eigen::Matrix<double, 3, 6>::Zero();
+  if (lu.isInvertible())
+  {
+    g = lu.solve(rhs);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    // (the rows of g are the components of dA/dx_k; symmetric storage as ever)
+    gradient[k] = Components(degenerate::detail::FromComponents(g.row(k).transpose()));
+  }
+}
+
+/// The gradient of det A at the point whose deviator is @p a.
+inline Vector3 DeterminantGradient(const Tensor6& a, const Tensor6 gradient[3])
+{
+  return Vector3(DeterminantDerivative(a, gradient[0]), DeterminantDerivative(a, gradient[1]),
+    DeterminantDerivative(a, gradient[2]));
+}
+} // namespace detail
+
+/**
+ * What ExtractInTetrahedron stores with a surface point, for a point @p x of
+ * the tetrahedron @p p with symmetric tensors @p t: the interpolated tensor
+ * and the gradient of det A (the same values up to rounding; for points
+ * extracted with WithPointData off).
+ */
+inline void PointDataInTetrahedron(const Vector3 p[4], const Matrix3 t[4], const Vector3& x,
+  Matrix3& tensor, Vector3& gradient)
+{
+  // With E = [p1 - p0, p2 - p0, p3 - p0]: x = p0 + E l, and the deviator's
+  // gradient G solves E^T G = [A1 - A0; A2 - A0; A3 - A0].
+  Matrix3 e;
+  for (int k = 0; k < 3; ++k)
+  {
+    e.col(k) = p[k + 1] - p[0];
+  }
+  Matrix3 inverse;
+  bool invertible = false;
+  double det = 0.0;
+  e.computeInverseAndDetWithCheck(inverse, det, invertible, 0.0);
+  const Vector3 l = invertible ? Vector3(inverse * (x - p[0])) : Vector3::Zero();
+  tensor = (1.0 - l.sum()) * t[0] + l[0] * t[1] + l[1] * t[2] + l[2] * t[3];
+  Tensor6 dev[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    dev[i] = degenerate::detail::DeviatorComponents(t[i]);
+  }
+  Tensor6 grad[3] = { Tensor6::Zero(), Tensor6::Zero(), Tensor6::Zero() };
+  if (invertible)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        grad[k] += inverse(i, k) * (dev[i + 1] - dev[0]); // (E^-T)_{ki} = (E^-1)_{ik}
+      }
+    }
+  }
+  gradient = detail::DeterminantGradient(degenerate::detail::DeviatorComponents(tensor), grad);
+}
+
+namespace detail
+{
+/**
+ * A small open-addressing map from edge keys to (level, point), cleared per
+ * tetrahedron without freeing: the refinement's edge table (a node-based map
+ * allocated a node per edge). A reference returned by Insert stays valid
+ * until the next Insert.
+ */
+class EdgeTable
+{
+public:
+  void Clear()
+  {
+    for (std::size_t slot : this->Used)
+    {
+      this->Keys[slot] = Empty;
+    }
+    this->Used.clear();
+  }
+  /// The value of @p key, inserted as @p value when absent.
+  std::array<int, 2>& Insert(std::uint64_t key, const std::array<int, 2>& value)
+  {
+    if (4 * (this->Used.size() + 1) > 3 * this->Keys.size())
+    {
+      this->Grow();
+    }
+    const std::size_t mask = this->Keys.size() - 1;
+    std::size_t slot = Hash(key) & mask;
+    while (this->Keys[slot] != Empty && this->Keys[slot] != key)
+    {
+      slot = (slot + 1) & mask;
+    }
+    if (this->Keys[slot] == Empty)
+    {
+      this->Keys[slot] = key;
+      this->Values[slot] = value;
+      this->Used.push_back(slot);
+    }
+    return this->Values[slot];
+  }
+
+private:
+  static constexpr std::uint64_t Empty = ~std::uint64_t(0); // never a key: a < b
+  static std::size_t Hash(std::uint64_t key)
+  {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32);
+  }
+  void Grow()
+  {
+    std::vector<std::uint64_t> keys(std::max<std::size_t>(64, 2 * this->Keys.size()), Empty);
+    std::vector<std::array<int, 2>> values(keys.size());
+    std::vector<std::size_t> used;
+    used.reserve(this->Used.size());
+    const std::size_t mask = keys.size() - 1;
+    for (std::size_t old : this->Used)
+    {
+      std::size_t slot = Hash(this->Keys[old]) & mask;
+      while (keys[slot] != Empty)
+      {
+        slot = (slot + 1) & mask;
+      }
+      keys[slot] = this->Keys[old];
+      values[slot] = this->Values[old];
+      used.push_back(slot);
+    }
+    this->Keys.swap(keys);
+    this->Values.swap(values);
+    this->Used.swap(used);
+  }
+  std::vector<std::uint64_t> Keys;
+  std::vector<std::array<int, 2>> Values;
+  std::vector<std::size_t> Used;
+};
 } // namespace detail
 
 /**
@@ -403,7 +567,7 @@ struct Workspace
   std::vector<double> F;
   std::vector<int> EdgePoint;
   std::vector<Eigen::Vector4d> Lambda; ///< barycentric coordinates of the output points
-  std::unordered_map<std::uint64_t, std::array<int, 2>> Split; ///< refinement: edge -> (level, point)
+  detail::EdgeTable Split; ///< refinement: edge -> (level, point)
   std::vector<std::array<int, 3>> Work; ///< refinement: triangles to visit
 };
 
@@ -442,6 +606,8 @@ struct RefinementTetrahedron
   const int* Order;
   const Tensor6* Gradient;
   Matrix3 Edges; ///< columns p1 - p0, p2 - p0, p3 - p0 (for the interior directions)
+  Matrix3 EdgesInverse; ///< its inverse (interior edges are this tetrahedron's alone)
+  bool Invertible = false;
 };
 
 /// sum_k lambda_k v_k over the vertices in canonical order (so that a point on
@@ -538,12 +704,11 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
       return false;
     }
     g /= gn;
-    const Eigen::FullPivLU<Matrix3> lu(tet.Edges);
-    if (!lu.isInvertible())
+    if (!tet.Invertible)
     {
       return false;
     }
-    const Vector3 l = lu.solve(g);
+    const Vector3 l = tet.EdgesInverse * g;
     step << -(l[0] + l[1] + l[2]), l[0], l[1], l[2];
   }
   // The Cartesian length of one unit of the step (1 up to rounding).
@@ -603,7 +768,7 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
   const Refinement& refinement, TetrahedronSurface& out, Workspace& ws)
 {
   constexpr int Undecided = -2, Kept = -1;
-  ws.Split.clear();
+  ws.Split.Clear();
   ws.Work.clear();
   for (auto it = out.Triangles.rbegin(); it != out.Triangles.rend(); ++it)
   {
@@ -611,8 +776,7 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
   }
   out.Triangles.clear();
   auto info = [&](int a, int b, int level) -> std::array<int, 2>& {
-    return ws.Split.try_emplace(detail::EdgeKey(a, b), std::array<int, 2>{ level, Undecided })
-      .first->second;
+    return ws.Split.Insert(detail::EdgeKey(a, b), std::array<int, 2>{ level, Undecided });
   };
   auto split = [&](int a, int b) {
     std::array<int, 2>& e = info(a, b, 0);
@@ -627,14 +791,15 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
     {
       const int id = static_cast<int>(out.Points.size());
       const int level = e[0] + 1;
-      e[1] = id; // (references into the node-based table stay valid)
+      e[1] = id; // (no insertion since info(a, b): the reference is valid)
       ws.Lambda.push_back(lambda);
       out.Points.push_back(detail::Combine(tet, lambda, tet.P));
-      out.Tensors.push_back(detail::Combine(tet, lambda, tet.T));
-      const Tensor6 am = detail::Combine(tet, lambda, tet.D);
-      out.Gradients.emplace_back(detail::DeterminantDerivative(am, tet.Gradient[0]),
-        detail::DeterminantDerivative(am, tet.Gradient[1]),
-        detail::DeterminantDerivative(am, tet.Gradient[2]));
+      if (out.WithPointData)
+      {
+        out.Tensors.push_back(detail::Combine(tet, lambda, tet.T));
+        out.Gradients.push_back(
+          detail::DeterminantGradient(detail::Combine(tet, lambda, tet.D), tet.Gradient));
+      }
       info(a, id, level);
       info(id, b, level);
       return id;
@@ -758,15 +923,21 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       if (first)
       {
         x = w * p[v];
-        m = w * t[v];
         a = w * dev[v];
+        if (out.WithPointData)
+        {
+          m = w * t[v];
+        }
         first = false;
       }
       else
       {
         x += w * p[v];
-        m += w * t[v];
         a += w * dev[v];
+        if (out.WithPointData)
+        {
+          m += w * t[v];
+        }
       }
     }
     ws.X[i] = x;
@@ -780,31 +951,8 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     return;
   }
   // The deviator's gradient in this tetrahedron (for the surface gradient).
-  Matrix3 grad[3];
-  {
-    Matrix3 e;
-    Eigen::Matrix<double, 3, 6> rhs;
-    for (int i = 0; i < 3; ++i)
-    {
-      e.row(i) = (p[i + 1] - p[0]).transpose();
-      rhs.row(i) = (dev[i + 1] - dev[0]).transpose();
-    }
-    const Eigen::FullPivLU<Matrix3> lu(e);
-    Eigen::Matrix<double, 3, 6> g = Eigen::Matrix<double, 3, 6>::Zero();
-    if (lu.isInvertible())
-    {
-      g = lu.solve(rhs);
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      grad[k] = degenerate::detail::FromComponents(g.row(k).transpose());
-    }
-  }
   Tensor6 gradComponents[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    gradComponents[k] = Components(grad[k]);
-  }
+  detail::DeviatorGradient(p, dev, gradComponents);
 
   ws.EdgePoint.assign(lt.Edges.size(), -1);
   auto edgePoint = [&](int e) {
@@ -828,11 +976,12 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     }
     ws.Lambda.push_back((1.0 - s) * lu + s * lv);
     out.Points.push_back((1.0 - s) * ws.X[u] + s * ws.X[v]);
-    out.Tensors.push_back((1.0 - s) * ws.T[u] + s * ws.T[v]);
-    const Tensor6 a = (1.0 - s) * ws.A[u] + s * ws.A[v];
-    out.Gradients.emplace_back(detail::DeterminantDerivative(a, gradComponents[0]),
-      detail::DeterminantDerivative(a, gradComponents[1]),
-      detail::DeterminantDerivative(a, gradComponents[2]));
+    if (out.WithPointData)
+    {
+      out.Tensors.push_back((1.0 - s) * ws.T[u] + s * ws.T[v]);
+      out.Gradients.push_back(
+        detail::DeterminantGradient((1.0 - s) * ws.A[u] + s * ws.A[v], gradComponents));
+    }
     return id;
   };
   // Local edge of the sub-tetrahedron between its vertices i < j.
@@ -907,11 +1056,14 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   }
   if (refinement.Tolerance > 0.0 && refinement.MaximumDepth > 0 && !out.Triangles.empty())
   {
-    detail::RefinementTetrahedron tet{ p, t, dev, order, gradComponents, Matrix3() };
+    detail::RefinementTetrahedron tet{ p, t, dev, order, gradComponents, Matrix3(), Matrix3(),
+      false };
     for (int k = 0; k < 3; ++k)
     {
       tet.Edges.col(k) = p[k + 1] - p[0];
     }
+    double det = 0.0;
+    tet.Edges.computeInverseAndDetWithCheck(tet.EdgesInverse, det, tet.Invertible, 0.0);
     RefineInTetrahedron(tet, refinement, out, ws);
   }
 }

@@ -98,22 +98,27 @@ void FillPoints(vtkDataSet* geometry, TetrahedralMesh& mesh)
 
 /// The deviators of the symmetric parts of @p tensors into @p deviators (in
 /// parallel), with each thread's largest Frobenius norm in @p localMax.
+/// With @p deviators empty only the largest norm is computed.
 void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& deviators,
   vtkSMPThreadLocal<double>& localMax)
 {
   const int nc = tensors->GetNumberOfComponents();
+  const bool store = !deviators.empty();
   auto fill = [&](auto* array) {
     const auto range = vtk::DataArrayTupleRange(array);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(deviators.size()), [&](vtkIdType begin, vtkIdType end) {
+    vtkSMPTools::For(0, tensors->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
       double c[9];
       double& m = localMax.Local();
       for (vtkIdType i = begin; i < end; ++i)
       {
         const auto tuple = range[i];
         std::copy(tuple.begin(), tuple.end(), c);
-        const Matrix3 d =
-          Deviator(SymmetricPart(TensorFromComponents(c, nc)));
-        deviators[i] = { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
+        // (as TetrahedralMesh::DeviatorOfComponents)
+        const Matrix3 d = Deviator(SymmetricPart(TensorFromComponents(c, nc)));
+        if (store)
+        {
+          deviators[i] = { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
+        }
         m = std::max(m, d.norm());
       }
     });
@@ -274,7 +279,7 @@ bool SplitLinearCells(vtkUnstructuredGrid* grid, vtkDataArray* tensors, Tetrahed
 } // namespace
 
 std::string BuildTetrahedralMesh(
-  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh)
+  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh, bool storeDeviators)
 {
   int extent[6] = { 0, -1, 0, -1, 0, -1 };
   bool structured = false;
@@ -372,7 +377,10 @@ std::string BuildTetrahedralMesh(
     mesh.TensorArray = meshTensors;
     FillPoints(geometry, mesh);
   } // else: SplitLinearCells set both, with the cells' centroids appended
-  mesh.Deviators.resize(mesh.TensorArray->GetNumberOfTuples());
+  if (storeDeviators || !mesh.Structured)
+  {
+    mesh.Deviators.resize(mesh.TensorArray->GetNumberOfTuples());
+  }
   vtkSMPThreadLocal<double> localMax(0.0);
   FillDeviators(mesh.TensorArray, mesh.Deviators, localMax);
   for (double m : localMax)

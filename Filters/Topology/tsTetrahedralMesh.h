@@ -64,10 +64,30 @@ struct TetrahedralMesh
   }
   Matrix3 Deviator(vtkIdType id) const
   {
-    const double* c = this->Deviators[id].data();
+    const std::array<double, 6> d = this->DeviatorAt(id);
+    const double* c = d.data();
     Matrix3 m;
     m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
     return m;
+  }
+  /// The deviator of the symmetric part of tensor components @p c (9 or 6 of
+  /// them, @p nc) as xx yy zz xy xz yz.
+  static std::array<double, 6> DeviatorOfComponents(const double* c, int nc)
+  {
+    const Matrix3 d = tensorscope::Deviator(SymmetricPart(TensorFromComponents(c, nc)));
+    return { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
+  }
+  /// The deviator at point @p id: stored, or computed from the tensors when
+  /// the mesh was built without stored deviators.
+  std::array<double, 6> DeviatorAt(vtkIdType id) const
+  {
+    if (!this->Deviators.empty())
+    {
+      return this->Deviators[id];
+    }
+    double c[9];
+    this->TensorArray->GetTuple(id, c);
+    return DeviatorOfComponents(c, this->TensorArray->GetNumberOfComponents());
   }
   vtkSmartPointer<vtkDataArray> TensorArray; // the input tensors on Points
   std::vector<unsigned char> SkipCell; // per input cell: ghost (another piece owns it)
@@ -129,7 +149,10 @@ struct TetrahedralMesh
   bool Skipped(vtkIdType t) const { return !this->SkipCell.empty() && this->SkipCell[this->Cell(t)]; }
 
   /// Points of the mesh (the input's, then the centroids of split cells).
-  vtkIdType NumberOfPoints() const { return static_cast<vtkIdType>(this->Deviators.size()); }
+  vtkIdType NumberOfPoints() const
+  {
+    return this->TensorArray ? this->TensorArray->GetNumberOfTuples() : 0;
+  }
 
   /// A typical edge length: the bounding-box diagonal over the cube root of
   /// the voxel count (tetrahedra / 6).
@@ -159,9 +182,13 @@ struct TetrahedralMesh
  * Builds the tetrahedral view of @p input with the (9- or 6-component) point
  * tensors @p tensors: points, deviators, ghost flags and the largest
  * deviator norm (the tensors themselves are read through Tensor()). Returns
- * an error message, or an empty string.
+ * an error message, or an empty string. With @p storeDeviators false a
+ * structured mesh keeps no Deviators array (DeviatorAt computes them): for
+ * callers that read each deviator a few times only, where 48 bytes a point
+ * of fresh memory cost more than the arithmetic.
  */
-std::string BuildTetrahedralMesh(vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh);
+std::string BuildTetrahedralMesh(
+  vtkDataSet* input, vtkDataArray* tensors, TetrahedralMesh& mesh, bool storeDeviators = true);
 
 /**
  * The largest deviator norm and the cell size (TetrahedralMesh::CellSize) of

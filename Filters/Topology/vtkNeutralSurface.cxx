@@ -20,10 +20,14 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <numeric>
 #include <vector>
 
@@ -35,20 +39,26 @@ using tensorscope::Matrix3;
 using tensorscope::Vector3;
 namespace ns = tensorscope::neutral;
 
-/// What a block of consecutive surviving tetrahedra contributes.
+/// What a block of at most 256 consecutive surviving tetrahedra contributes:
+/// only what merging needs (positions, and for each point which of the
+/// block's tetrahedra made it); the point data is computed afterwards for
+/// the merged points alone.
 struct Block
 {
   std::vector<Vector3> Points;
-  std::vector<Matrix3> Tensors;
-  std::vector<Vector3> Gradients;
-  std::vector<std::array<vtkIdType, 3>> Triangles; // ids into this block's points
+  std::vector<std::uint8_t> Tet; // index of the point's tetrahedron in the block
+  std::vector<std::array<std::int32_t, 3>> Triangles; // ids into this block's points
+  vtkIdType Kept = 0; // triangles left after merging
 };
+constexpr vtkIdType BlockSize = 256;
 
-/// Ids of the points of @p x merged where their coordinates are equal
-/// (exactly: shared points are computed bit-identically); new ids in order of
-/// first appearance, so the result does not depend on the thread count.
-void MergeExact(const std::vector<Vector3>& x, std::vector<vtkIdType>& merged,
-  std::vector<vtkIdType>& representative)
+/// Ids of the points of @p blocks (numbered consecutively in block order,
+/// @p first[b] the first of block b) merged where their coordinates are equal
+/// (exactly: shared points are computed bit-identically): @p merged[raw] the
+/// new id, new ids in order of first appearance, so the result does not depend
+/// on the thread count; @p representative[new] the first raw point of each.
+void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& first,
+  std::vector<vtkIdType>& merged, std::vector<vtkIdType>& representative)
 {
   // Sorted by value (coordinates, then index): contiguous keys sort fast.
   struct Key
@@ -60,16 +70,23 @@ void MergeExact(const std::vector<Vector3>& x, std::vector<vtkIdType>& merged,
       return X != o.X ? X < o.X : Y != o.Y ? Y < o.Y : Z != o.Z ? Z < o.Z : Id < o.Id;
     }
   };
-  const vtkIdType n = static_cast<vtkIdType>(x.size());
+  const vtkIdType n = first.back();
   std::vector<Key> keys(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(blocks.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
     {
-      keys[i] = { x[i][0], x[i][1], x[i][2], i };
+      const auto& x = blocks[b].Points;
+      for (std::size_t i = 0; i < x.size(); ++i)
+      {
+        const vtkIdType id = first[b] + static_cast<vtkIdType>(i);
+        keys[id] = { x[i][0], x[i][1], x[i][2], id };
+      }
     }
   });
   vtkSMPTools::Sort(keys.begin(), keys.end());
-  std::vector<vtkIdType> first(n);
+  // merged[raw] = the lowest raw index with the same coordinates (ties are
+  // sorted by index) ...
+  merged.resize(n);
   for (vtkIdType i = 0; i < n;)
   {
     vtkIdType j = i + 1;
@@ -79,25 +96,25 @@ void MergeExact(const std::vector<Vector3>& x, std::vector<vtkIdType>& merged,
     }
     for (vtkIdType k = i; k < j; ++k)
     {
-      first[keys[k].Id] = keys[i].Id; // the lowest index: ties sorted by index
+      merged[keys[k].Id] = keys[i].Id;
     }
     i = j;
   }
-  keys.clear();
-  keys.shrink_to_fit();
-  merged.assign(n, -1);
+  std::vector<Key>().swap(keys);
+  // ... then renumbered in place in ascending order: a representative is
+  // below every point it stands for, so its new id is known by then.
   representative.clear();
   for (vtkIdType i = 0; i < n; ++i)
   {
-    if (first[i] == i)
+    if (merged[i] == i)
     {
       merged[i] = static_cast<vtkIdType>(representative.size());
       representative.push_back(i);
     }
-  }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    merged[i] = merged[first[i]];
+    else
+    {
+      merged[i] = merged[merged[i]];
+    }
   }
 }
 } // namespace
@@ -162,7 +179,7 @@ int vtkNeutralSurface::RequestData(
   }
 
   tensorscope::TetrahedralMesh mesh;
-  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh);
+  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh, /*storeDeviators=*/false);
   if (!problem.empty())
   {
     vtkErrorMacro("Neutral surface: " << problem << ".");
@@ -179,7 +196,9 @@ int vtkNeutralSurface::RequestData(
   // Point deviators and the neutral-everywhere check.
   const vtkIdType n = mesh.NumberOfPoints();
   // The mesh's deviators (xx, yy, zz, xy, xz, yz, as ns::Tensor6).
-  auto dev = [&](vtkIdType i) { return Eigen::Map<const ns::Tensor6>(mesh.Deviators[i].data()); };
+  auto dev = [&](vtkIdType i) {
+    return ns::Tensor6(Eigen::Map<const ns::Tensor6>(mesh.DeviatorAt(i).data()));
+  };
   vtkSMPThreadLocal<double> localMode(0.0);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     double& m = localMode.Local();
@@ -205,38 +224,120 @@ int vtkNeutralSurface::RequestData(
   // Culling (thesis 6.2 applied to det(A)): chunks of fixed size, survivors
   // in ascending order whatever the thread count.
   const vtkIdType tets = mesh.NumberOfTets;
-  const vtkIdType chunk = 1 << 16;
-  const vtkIdType chunks = (tets + chunk - 1) / chunk;
+  auto keep = [&](ns::Tensor6 a[4]) {
+    double strongest2 = 0.0;
+    for (int v = 0; v < 4; ++v)
+    {
+      strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
+    }
+    return !(strongest2 < strength2 || ns::CulledByBound(a) || ns::CulledByBernstein(a));
+  };
+  // Explicit tetrahedra in chunks of 2^16; structured meshes (no stored
+  // deviators) voxel by voxel, in chunks of 2^14 voxels: the 8 corner
+  // deviators are computed once for the voxel's 6 Kuhn tetrahedra (the
+  // path 0 -> e_p0 -> e_p0 + e_p1 -> (1,1,1), as TetrahedralMesh::Tet), and
+  // the 4 shared with the previous voxel of the row are reused.
+  const bool voxels = mesh.Structured && mesh.Deviators.empty();
+  const vtkIdType chunk = voxels ? (1 << 14) : (1 << 16);
+  const vtkIdType units = voxels ? tets / 6 : tets;
+  const vtkIdType chunks = (units + chunk - 1) / chunk;
   std::vector<std::vector<vtkIdType>> chunkSurvivors(chunks);
+  auto cullTets = [&](vtkIdType c) {
+    ns::Tensor6 a[4];
+    vtkIdType ids[4];
+    auto& found = chunkSurvivors[c];
+    const vtkIdType stop = std::min(tets, (c + 1) * chunk);
+    for (vtkIdType t = c * chunk; t < stop; ++t)
+    {
+      if (mesh.Skipped(t))
+      {
+        continue;
+      }
+      mesh.Tet(t, ids);
+      for (int v = 0; v < 4; ++v)
+      {
+        a[v] = dev(ids[v]);
+      }
+      if (keep(a))
+      {
+        found.push_back(t);
+      }
+    }
+  };
+  auto cullVoxels = [&](vtkIdType c, auto&& deviatorOf) {
+    static const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
+      { 2, 0, 1 }, { 2, 1, 0 } };
+    auto& found = chunkSurvivors[c];
+    const vtkIdType cx = mesh.Dims[0] - 1;
+    const vtkIdType stop = std::min(units, (c + 1) * chunk);
+    ns::Tensor6 corner[8], a[4];
+    vtkIdType previous = -2;
+    for (vtkIdType v = c * chunk; v < stop; ++v)
+    {
+      if (!mesh.SkipCell.empty() && mesh.SkipCell[v])
+      {
+        continue;
+      }
+      const vtkIdType base = mesh.VoxelOrigin(v);
+      const bool next = previous == v - 1 && v % cx != 0; // the same row, one step on
+      for (int k = 0; k < 8; ++k)
+      {
+        corner[k] = (next && !(k & 1)) ? corner[k | 1] : deviatorOf(base + mesh.CornerOffset(k));
+      }
+      previous = v;
+      // Whole voxels first: too weak at every corner, or the bound holds
+      // over the convex hull of the 8 corner deviators.
+      double strongest2 = 0.0;
+      for (const auto& d : corner)
+      {
+        strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(d));
+      }
+      if (strongest2 < strength2 || ns::CulledByBound(corner, 8))
+      {
+        continue;
+      }
+      for (int k = 0; k < 6; ++k)
+      {
+        const int* p = permutations[k];
+        a[0] = corner[0];
+        a[1] = corner[1 << p[0]];
+        a[2] = corner[(1 << p[0]) | (1 << p[1])];
+        a[3] = corner[7];
+        if (keep(a))
+        {
+          found.push_back(6 * v + k);
+        }
+      }
+    }
+  };
+  // (the deviators exactly as TetrahedralMesh::DeviatorAt computes them)
+  auto cullChunk = [&](vtkIdType c) {
+    if (!voxels)
+    {
+      cullTets(c);
+      return;
+    }
+    const int nc = mesh.TensorArray->GetNumberOfComponents();
+    if (auto* d = vtkDoubleArray::FastDownCast(mesh.TensorArray))
+    {
+      const double* values = d->GetPointer(0);
+      cullVoxels(c, [&](vtkIdType id) {
+        return ns::Tensor6(Eigen::Map<const ns::Tensor6>(
+          tensorscope::TetrahedralMesh::DeviatorOfComponents(values + nc * id, nc).data()));
+      });
+    }
+    else
+    {
+      cullVoxels(c, dev);
+    }
+  };
   for (vtkIdType c0 = 0; c0 < chunks; c0 += 16)
   {
     const vtkIdType c1 = std::min(chunks, c0 + 16);
     vtkSMPTools::For(c0, c1, 1, [&](vtkIdType begin, vtkIdType end) {
-      ns::Tensor6 a[4];
-      vtkIdType ids[4];
       for (vtkIdType c = begin; c < end; ++c)
       {
-        auto& survivors = chunkSurvivors[c];
-        const vtkIdType stop = std::min(tets, (c + 1) * chunk);
-        for (vtkIdType t = c * chunk; t < stop; ++t)
-        {
-          if (mesh.Skipped(t))
-          {
-            continue;
-          }
-          mesh.Tet(t, ids);
-          double strongest2 = 0.0;
-          for (int v = 0; v < 4; ++v)
-          {
-            a[v] = dev(ids[v]);
-            strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
-          }
-          if (strongest2 < strength2 || ns::CulledByBound(a) || ns::CulledByBernstein(a))
-          {
-            continue;
-          }
-          survivors.push_back(t);
-        }
+        cullChunk(c);
       }
     });
     this->UpdateProgress(0.05 + 0.45 * double(c1) / double(chunks));
@@ -257,94 +358,153 @@ int vtkNeutralSurface::RequestData(
     skipped += mesh.Skipped(t) ? 1 : 0;
   }
 
-  // Extraction in blocks of surviving tetrahedra.
+  // Extraction in blocks of surviving tetrahedra. A thread collects a
+  // block in its own (reused) buffers and stores it at its exact size: the
+  // first touch of fresh memory, not arithmetic, is what large outputs cost.
   const int level = this->SubdivisionLevel;
-  const vtkIdType blockSize = 256;
-  const vtkIdType blocks = (static_cast<vtkIdType>(survivors.size()) + blockSize - 1) / blockSize;
+  const vtkIdType blocks = (static_cast<vtkIdType>(survivors.size()) + BlockSize - 1) / BlockSize;
   std::vector<Block> results(blocks);
-  vtkSMPThreadLocal<ns::Workspace> workspaces;
-  vtkSMPThreadLocal<ns::TetrahedronSurface> pieces;
-  for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
+  struct Scratch
   {
-    const vtkIdType b1 = std::min(blocks, b0 + 64);
-    vtkSMPTools::For(b0, b1, 1, [&](vtkIdType begin, vtkIdType end) {
-      ns::Workspace& ws = workspaces.Local();
-      ns::TetrahedronSurface& piece = pieces.Local();
-      Vector3 p[4];
-      Matrix3 t[4];
-      vtkIdType ids[4];
-      for (vtkIdType b = begin; b < end; ++b)
-      {
-        Block& block = results[b];
-        const vtkIdType stop =
-          std::min(static_cast<vtkIdType>(survivors.size()), (b + 1) * blockSize);
-        for (vtkIdType s = b * blockSize; s < stop; ++s)
-        {
-          mesh.Tet(survivors[s], ids);
-          for (int v = 0; v < 4; ++v)
-          {
-            p[v] = mesh.Point(ids[v]);
-            t[v] = mesh.Tensor(ids[v]);
-          }
-          ns::ExtractInTetrahedron(p, t, level, piece, ws, refinement);
-          const vtkIdType offset = static_cast<vtkIdType>(block.Points.size());
-          block.Points.insert(block.Points.end(), piece.Points.begin(), piece.Points.end());
-          block.Tensors.insert(block.Tensors.end(), piece.Tensors.begin(), piece.Tensors.end());
-          block.Gradients.insert(
-            block.Gradients.end(), piece.Gradients.begin(), piece.Gradients.end());
-          for (const auto& tri : piece.Triangles)
-          {
-            block.Triangles.push_back({ offset + tri[0], offset + tri[1], offset + tri[2] });
-          }
-        }
-      }
-    });
-    this->UpdateProgress(0.5 + 0.35 * double(b1) / double(blocks));
-    if (this->CheckAbort())
+    ns::Workspace Work;
+    ns::TetrahedronSurface Piece;
+    Block Collect;
+  };
+  auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4]) {
+    vtkIdType ids[4];
+    mesh.Tet(survivors[survivor], ids);
+    for (int v = 0; v < 4; ++v)
     {
-      return 1;
+      p[v] = mesh.Point(ids[v]);
+      t[v] = mesh.Tensor(ids[v]);
+    }
+  };
+  {
+    vtkSMPThreadLocal<Scratch> scratch; // (freed after the extraction)
+    for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
+    {
+      const vtkIdType b1 = std::min(blocks, b0 + 64);
+      vtkSMPTools::For(b0, b1, 1, [&](vtkIdType begin, vtkIdType end) {
+        Scratch& sc = scratch.Local();
+        sc.Piece.WithPointData = false;
+        Block& collect = sc.Collect;
+        Vector3 p[4];
+        Matrix3 t[4];
+        for (vtkIdType b = begin; b < end; ++b)
+        {
+          collect.Points.clear();
+          collect.Tet.clear();
+          collect.Triangles.clear();
+          const vtkIdType start = b * BlockSize;
+          const vtkIdType stop =
+            std::min(static_cast<vtkIdType>(survivors.size()), start + BlockSize);
+          for (vtkIdType s = start; s < stop; ++s)
+          {
+            tetrahedron(s, p, t);
+            ns::ExtractInTetrahedron(p, t, level, sc.Piece, sc.Work, refinement);
+            const auto offset = static_cast<std::int32_t>(collect.Points.size());
+            collect.Points.insert(
+              collect.Points.end(), sc.Piece.Points.begin(), sc.Piece.Points.end());
+            collect.Tet.resize(collect.Points.size(), static_cast<std::uint8_t>(s - start));
+            for (const auto& tri : sc.Piece.Triangles)
+            {
+              collect.Triangles.push_back({ offset + tri[0], offset + tri[1], offset + tri[2] });
+            }
+          }
+          Block& block = results[b];
+          block.Points.assign(collect.Points.begin(), collect.Points.end());
+          block.Tet.assign(collect.Tet.begin(), collect.Tet.end());
+          block.Triangles.assign(collect.Triangles.begin(), collect.Triangles.end());
+        }
+      });
+      this->UpdateProgress(0.5 + 0.35 * double(b1) / double(blocks));
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
     }
   }
 
-  // Concatenate in block order and merge the shared points exactly.
-  std::vector<Vector3> rawPoints;
+  // Merge the shared points exactly (raw points numbered in block order).
   std::vector<vtkIdType> blockFirst(blocks + 1, 0);
   for (vtkIdType b = 0; b < blocks; ++b)
   {
     blockFirst[b + 1] = blockFirst[b] + static_cast<vtkIdType>(results[b].Points.size());
   }
-  rawPoints.reserve(blockFirst.back());
-  for (const Block& block : results)
-  {
-    rawPoints.insert(rawPoints.end(), block.Points.begin(), block.Points.end());
-  }
   std::vector<vtkIdType> merged, representative;
-  MergeExact(rawPoints, merged, representative);
+  MergeExact(results, blockFirst, merged, representative);
   const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
+  auto blockOf = [&](vtkIdType raw) {
+    return static_cast<vtkIdType>(
+      std::upper_bound(blockFirst.begin(), blockFirst.end(), raw) - blockFirst.begin() - 1);
+  };
 
-  std::vector<std::array<vtkIdType, 3>> triangles;
+  // Triangles: those not collapsed by the merge, straight into the cell
+  // array (32-bit ids where they fit), in block order.
+  vtkSMPTools::For(0, blocks, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      vtkIdType kept = 0;
+      for (const auto& tri : results[b].Triangles)
+      {
+        const vtkIdType m0 = merged[blockFirst[b] + tri[0]], m1 = merged[blockFirst[b] + tri[1]],
+                        m2 = merged[blockFirst[b] + tri[2]];
+        kept += (m0 != m1 && m1 != m2 && m0 != m2) ? 1 : 0;
+      }
+      results[b].Kept = kept;
+    }
+  });
+  std::vector<vtkIdType> triangleFirst(blocks + 1, 0);
   for (vtkIdType b = 0; b < blocks; ++b)
   {
-    for (const auto& tri : results[b].Triangles)
-    {
-      const std::array<vtkIdType, 3> m = { merged[blockFirst[b] + tri[0]],
-        merged[blockFirst[b] + tri[1]], merged[blockFirst[b] + tri[2]] };
-      if (m[0] != m[1] && m[1] != m[2] && m[0] != m[2])
-      {
-        triangles.push_back(m);
-      }
-    }
+    triangleFirst[b + 1] = triangleFirst[b] + results[b].Kept;
   }
-  auto rawTensor = [&](vtkIdType raw) -> const Matrix3& {
-    const vtkIdType b = std::upper_bound(blockFirst.begin(), blockFirst.end(), raw) - blockFirst.begin() - 1;
-    return results[b].Tensors[raw - blockFirst[b]];
+  const vtkIdType triangleCount = triangleFirst.back();
+  vtkNew<vtkCellArray> polys;
+  auto fillCells = [&](auto* offsets, auto* connectivity) {
+    using Id = typename std::remove_pointer_t<decltype(offsets)>::ValueType;
+    offsets->SetNumberOfValues(triangleCount + 1);
+    connectivity->SetNumberOfValues(3 * triangleCount);
+    Id* off = offsets->GetPointer(0);
+    Id* conn = connectivity->GetPointer(0);
+    vtkSMPTools::For(0, blocks, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        vtkIdType k = triangleFirst[b];
+        for (const auto& tri : results[b].Triangles)
+        {
+          const vtkIdType m0 = merged[blockFirst[b] + tri[0]], m1 = merged[blockFirst[b] + tri[1]],
+                          m2 = merged[blockFirst[b] + tri[2]];
+          if (m0 != m1 && m1 != m2 && m0 != m2)
+          {
+            off[k] = static_cast<Id>(3 * k);
+            conn[3 * k] = static_cast<Id>(m0);
+            conn[3 * k + 1] = static_cast<Id>(m1);
+            conn[3 * k + 2] = static_cast<Id>(m2);
+            ++k;
+          }
+        }
+      }
+    });
+    off[triangleCount] = static_cast<Id>(3 * triangleCount);
+    polys->SetData(offsets, connectivity);
   };
-  auto rawGradient = [&](vtkIdType raw) -> const Vector3& {
-    const vtkIdType b = std::upper_bound(blockFirst.begin(), blockFirst.end(), raw) - blockFirst.begin() - 1;
-    return results[b].Gradients[raw - blockFirst[b]];
-  };
+  if (3 * triangleCount < static_cast<vtkIdType>(VTK_TYPE_INT32_MAX))
+  {
+    vtkNew<vtkTypeInt32Array> offsets, connectivity;
+    fillCells(offsets.Get(), connectivity.Get());
+  }
+  else
+  {
+    vtkNew<vtkTypeInt64Array> offsets, connectivity;
+    fillCells(offsets.Get(), connectivity.Get());
+  }
+  for (Block& block : results)
+  {
+    std::vector<std::array<std::int32_t, 3>>().swap(block.Triangles);
+  }
 
-  // Output.
+  // Output points and their data, computed from each point's tetrahedron.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(pointCount);
@@ -362,22 +522,35 @@ int vtkNeutralSurface::RequestData(
   auto modeOut = makeArray("Mode", 1);
   auto deviatorOut = makeArray("DeviatorMagnitude", 1);
   auto directionOut = makeArray("LinearDirection", 3);
+  double* xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
+    Vector3 p[4];
+    Matrix3 t[4];
+    vtkIdType last = -1;
     for (vtkIdType i = begin; i < end; ++i)
     {
       const vtkIdType r = representative[i];
-      points->SetPoint(i, rawPoints[r].data());
-      const Matrix3& t = rawTensor(r);
+      const vtkIdType b = blockOf(r);
+      const Vector3& x = results[b].Points[r - blockFirst[b]];
+      const vtkIdType survivor = b * BlockSize + results[b].Tet[r - blockFirst[b]];
+      if (survivor != last)
+      {
+        tetrahedron(survivor, p, t);
+        last = survivor;
+      }
+      Matrix3 tensor;
+      Vector3 g;
+      ns::PointDataInTetrahedron(p, t, x, tensor, g);
+      std::copy_n(x.data(), 3, xyz + 3 * i);
       double t9[9];
-      tensorscope::TensorTo9(t, t9);
+      tensorscope::TensorTo9(tensor, t9);
       tensorOut->SetTypedTuple(i, t9);
-      traceOut->SetValue(i, t.trace());
-      magnitudeOut->SetValue(i, t.norm());
-      determinantOut->SetValue(i, t.determinant());
-      const ns::Tensor6 a = tensorscope::degenerate::detail::DeviatorComponents(t);
+      traceOut->SetValue(i, tensor.trace());
+      magnitudeOut->SetValue(i, tensor.norm());
+      determinantOut->SetValue(i, tensor.determinant());
+      const ns::Tensor6 a = tensorscope::degenerate::detail::DeviatorComponents(tensor);
       modeOut->SetValue(i, ns::ModeOfDeviator(a));
       deviatorOut->SetValue(i, std::sqrt(tensorscope::degenerate::detail::FrobeniusSquared(a)));
-      Vector3 g = rawGradient(r);
       const double gn = g.norm();
       if (gn > 0.0)
       {
@@ -386,23 +559,7 @@ int vtkNeutralSurface::RequestData(
       directionOut->SetTypedTuple(i, g.data());
     }
   });
-  vtkNew<vtkCellArray> polys;
-  {
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
-    const vtkIdType nt = static_cast<vtkIdType>(triangles.size());
-    offsets->SetNumberOfValues(nt + 1);
-    connectivity->SetNumberOfValues(3 * nt);
-    for (vtkIdType k = 0; k < nt; ++k)
-    {
-      offsets->SetValue(k, 3 * k);
-      for (int j = 0; j < 3; ++j)
-      {
-        connectivity->SetValue(3 * k + j, triangles[k][j]);
-      }
-    }
-    offsets->SetValue(nt, 3 * nt);
-    polys->SetData(offsets, connectivity);
-  }
+  std::vector<Block>().swap(results);
   output->SetPoints(points);
   output->SetPolys(polys);
   vtkPointData* pd = output->GetPointData();
@@ -416,35 +573,48 @@ int vtkNeutralSurface::RequestData(
   pd->SetTensors(tensorOut);
   if (this->ComputeNormals)
   {
-    // Area-weighted (the cross product's length is twice the area).
-    std::vector<Vector3> normal(pointCount, Vector3::Zero());
-    for (const auto& tri : triangles)
-    {
-      const Vector3& a = rawPoints[representative[tri[0]]];
-      const Vector3& b = rawPoints[representative[tri[1]]];
-      const Vector3& c = rawPoints[representative[tri[2]]];
-      const Vector3 nrm = (b - a).cross(c - a);
-      for (int j = 0; j < 3; ++j)
-      {
-        normal[tri[j]] += nrm;
-      }
-    }
+    // Area-weighted (the cross product's length is twice the area),
+    // accumulated in triangle order.
     auto normals = makeArray("Normals", 3);
-    for (vtkIdType i = 0; i < pointCount; ++i)
-    {
-      // Where slivers (a crossing a hair off a lattice point, see
-      // tsNeutralSurface.h EdgeRoot) dominate the average, the exact
-      // direction of the cubic's gradient is used instead.
-      const Vector3 exact(Eigen::Map<const Vector3>(directionOut->GetPointer(3 * i)));
-      Vector3 v = normal[i];
-      const double len = v.norm();
-      v = len > 0.0 ? Vector3(v / len) : exact;
-      if (v.dot(exact) < 0.5 && exact.squaredNorm() > 0.0)
+    normals->Fill(0.0);
+    double* nrm = normals->GetPointer(0);
+    auto corner = [&](vtkIdType id) { return Eigen::Map<const Vector3>(xyz + 3 * id); };
+    polys->Visit([&](auto& state) {
+      const auto* conn = state.GetConnectivity()->GetPointer(0);
+      for (vtkIdType k = 0; k < triangleCount; ++k)
       {
-        v = exact;
+        const vtkIdType c[3] = { static_cast<vtkIdType>(conn[3 * k]),
+          static_cast<vtkIdType>(conn[3 * k + 1]), static_cast<vtkIdType>(conn[3 * k + 2]) };
+        const Vector3 n = (corner(c[1]) - corner(c[0])).cross(corner(c[2]) - corner(c[0]));
+        for (const vtkIdType v : c)
+        {
+          Eigen::Map<Vector3>(nrm + 3 * v) += n;
+        }
       }
-      normals->SetTypedTuple(i, v.data());
-    }
+    });
+    vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        // Where slivers (a crossing a hair off a lattice point, see
+        // tsNeutralSurface.h EdgeRoot) dominate the average, the exact
+        // direction of the cubic's gradient is used instead.
+        const Vector3 exact(Eigen::Map<const Vector3>(directionOut->GetPointer(3 * i)));
+        Eigen::Map<Vector3> v(nrm + 3 * i);
+        const double len = v.norm();
+        if (len > 0.0)
+        {
+          v /= len;
+        }
+        else
+        {
+          v = exact;
+        }
+        if (v.dot(exact) < 0.5 && exact.squaredNorm() > 0.0)
+        {
+          v = exact;
+        }
+      }
+    });
     pd->SetNormals(normals);
   }
   auto addCount = [&](const char* arrayName, double value) {

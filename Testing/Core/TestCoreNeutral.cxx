@@ -293,3 +293,52 @@ TEST(NeutralCore, RefinementSplitsCurvedEdgesOntoTheSurface)
   EXPECT_FALSE(flat.Triangles.empty());
   EXPECT_EQ(flat.Triangles.size(), flatRefined.Triangles.size());
 }
+
+TEST(NeutralCore, PointDataOnlyForTheKeptPoints)
+{
+  // Extraction without point data gives the same points and triangles, and
+  // PointDataInTetrahedron gives each point the tensor and det gradient the
+  // extraction would have stored (random cubic, lattice level 1, refined).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ns::Workspace ws;
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    Vector3 p[4] = { Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1) };
+    for (auto& x : p)
+    {
+      x += 0.2 * Vector3(u(rng), u(rng), u(rng));
+    }
+    Matrix3 t[4];
+    for (auto& m : t)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = i; j < 3; ++j)
+        {
+          m(i, j) = m(j, i) = u(rng);
+        }
+      }
+    }
+    ns::TetrahedronSurface full, bare;
+    bare.WithPointData = false;
+    ns::ExtractInTetrahedron(p, t, 1, full, ws, { 1e-3, 3 });
+    ns::ExtractInTetrahedron(p, t, 1, bare, ws, { 1e-3, 3 });
+    ASSERT_EQ(full.Points.size(), bare.Points.size());
+    ASSERT_EQ(full.Triangles, bare.Triangles);
+    EXPECT_TRUE(bare.Tensors.empty() && bare.Gradients.empty());
+    ASSERT_EQ(full.Tensors.size(), full.Points.size());
+    for (std::size_t i = 0; i < full.Points.size(); ++i)
+    {
+      EXPECT_EQ(full.Points[i], bare.Points[i]);
+      Matrix3 tensor;
+      Vector3 gradient;
+      ns::PointDataInTetrahedron(p, t, bare.Points[i], tensor, gradient);
+      EXPECT_LT((tensor - full.Tensors[i]).norm(), 1e-12 * (1.0 + full.Tensors[i].norm()));
+      EXPECT_LT((gradient - full.Gradients[i]).norm(), 1e-10 * (1.0 + full.Gradients[i].norm()));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+}
