@@ -59,6 +59,7 @@ else ()
   find_package(VTK 9.1 REQUIRED COMPONENTS ${_tensorscope_vtk_components})
 endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/tsFindCholmod.cmake")
 
 if (TENSORSCOPE_WRAP_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development)

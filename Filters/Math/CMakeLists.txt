@@ -22,3 +22,10 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsTensorInvariants.h
     tsTriangleMesh.h)
 vtk_module_link(TensorScope::Math INTERFACE Eigen3::Eigen)
+# The relaxation's sparse Cholesky (cmake/tsFindCholmod.cmake): on the
+# interface, so that every user of tsNRoSyRelaxation.h agrees on it.
+if (TENSORSCOPE_CHOLMOD_FOUND)
+  vtk_module_definitions(TensorScope::Math INTERFACE TENSORSCOPE_HAS_CHOLMOD=1)
+  vtk_module_include(TensorScope::Math INTERFACE "${TENSORSCOPE_CHOLMOD_INCLUDE_DIR}")
+  vtk_module_link(TensorScope::Math INTERFACE "${TENSORSCOPE_CHOLMOD_LIBRARY}")
+endif ()

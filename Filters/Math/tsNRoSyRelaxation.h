@@ -16,12 +16,14 @@
  *    with symmetric edge weights c_ab (the two mean-value weights of the edge
  *    averaged, or clamped cotangent weights). Its normal equations are a
  *    Hermitian connection Laplacian; with at least one constraint per
- *    connected free region it is positive definite, so Eigen's sparse
- *    Cholesky (SimplicialLDLT, complex, AMD ordering) solves it directly.
- *    Row i of the normal equations is eq. 3.15 with the weights
- *    c_ij / sum_j c_ij. Exact (no tolerance) and robust; see
- *    Testing/Benchmarks/BenchNRoSyDesign.cxx and README for the timings
- *    against BiCGSTAB and CG.
+ *    connected free region it is positive definite, so a sparse Cholesky
+ *    factorization solves it directly: CHOLMOD's supernodal LL^T (complex,
+ *    through Eigen's CholmodSupport) where TensorScope is built with
+ *    SuiteSparse (HasCholmod(), cmake/tsFindCholmod.cmake), else Eigen's
+ *    SimplicialLDLT (AMD ordering). Row i of the normal equations is
+ *    eq. 3.15 with the weights c_ij / sum_j c_ij. Exact (no tolerance) and
+ *    robust; see Testing/Benchmarks/BenchNRoSyDesign.cxx and README for the
+ *    timings against BiCGSTAB and CG.
  *  - BiCGSTAB: eq. 3.15 literally (row-normalised mean-value coordinates,
  *    not symmetric), as in the thesis, with Eigen's BiCGSTAB and a diagonal
  *    preconditioner; initial guess: the input field where given.
@@ -31,19 +33,22 @@
  *    relaxation); residual Tolerance, not exact.
  *
  * Where the time goes (Testing/Benchmarks/BenchNRoSyDesign.cxx, stage
- * timings in RelaxationTimings): assembly is a few percent; the LDLT time is
- * the symbolic analysis (AMD ordering, elimination tree: about a third) and
- * the numeric factorization (the rest), whose fill grows faster than n
- * (nnz(L) = 2.5e6 at 5.6e4 unknowns, 1.4e7 at 2.2e5), so the factorization
- * time grows roughly like n^1.5: that, not assembly or the complex type, is
- * why 8.9e5 vertices take over a minute. Measured alternatives (all Eigen
- * 3.4): SimplicialLLT as fast as LDLT; the real 2n x 2n SPD form with
- * SimplicialLLT about 4x slower; SparseLU (supernodal, COLAMD) 3x slower; a
- * coordinate nested-dissection ordering gave more fill than AMD; CG with a
- * diagonal or IncompleteCholesky preconditioner needs 200-500 iterations at
- * 5.6e4-1.2e5 unknowns and is no faster there (faster only at 2e5 and up,
- * and not exact). LDLT stays the default; its symbolic analysis is kept and
- * reused by the next Solve() with the same unknowns.
+ * timings in RelaxationTimings): assembly is a few percent; the direct solve
+ * is the symbolic analysis (ordering, elimination tree) and the numeric
+ * factorization, whose fill grows faster than n (nnz(L) = 2.5e6 at 5.6e4
+ * unknowns, 1.4e7 at 2.2e5), so its time grows roughly like n^1.5. The
+ * supernodal factorization does the same arithmetic as the simplicial one
+ * in dense BLAS blocks: about 2.5-3x faster on these meshes (the first
+ * factorization of a process also pays for touching its fresh memory).
+ * Measured alternatives (Eigen 3.4): SimplicialLLT as fast as LDLT; the real
+ * 2n x 2n SPD form 2-4x slower (4x the fill); SparseLU (supernodal, COLAMD)
+ * 3x slower; METIS or coordinate nested-dissection orderings save
+ * factorization time but cost as much in analysis for a single solve; CG
+ * with a diagonal or IncompleteCholesky preconditioner needs 200-500
+ * iterations at 5.6e4-1.2e5 unknowns and is no faster there (faster only at
+ * 2e5 and up, and not exact). The direct solve stays the default; its
+ * symbolic analysis is kept and reused by the next Solve() with the same
+ * unknowns.
  *
  * Constraints reproduce exactly: constrained vertices are not unknowns.
  * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.
@@ -58,11 +63,13 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
+#if TENSORSCOPE_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 #include <cmath>
 #include <complex>
-#include <ctime>
+#include <chrono>
 #include <deque>
 #include <memory>
 #include <string>
@@ -92,11 +99,24 @@ struct RelaxationOptions
   RelaxationSolver Solver = RelaxationSolver::LDLT;
   double Tolerance = 1e-10; ///< iterative solvers only
   int MaximumIterations = 20000; ///< iterative solvers only
+  /// LDLT: CHOLMOD's supernodal Cholesky where TensorScope is built with it
+  /// (HasCholmod()), else (or when false) Eigen's SimplicialLDLT.
+  bool UseCholmod = true;
 };
 
-/// Processor seconds (std::clock: the sequential solvers' time, hardly
-/// affected by other processes on a loaded machine) of the stages of the
-/// last RoSyRelaxation::Solve().
+/// True when the relaxation can use CHOLMOD (TensorScope built with
+/// SuiteSparse, cmake/tsFindCholmod.cmake).
+constexpr bool HasCholmod()
+{
+#if TENSORSCOPE_HAS_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+/// Wall-clock seconds of the stages of the last RoSyRelaxation::Solve()
+/// (processor time would count CHOLMOD's BLAS threads twice).
 struct RelaxationTimings
 {
   double Setup = 0.0;         ///< vertex states, reachability check, unknown numbering
@@ -167,8 +187,11 @@ public:
   std::string Solve(const std::vector<RelaxationConstraint>& constraints, RoSyField& out,
     const std::vector<char>* freeMask = nullptr, const RoSyField* initial = nullptr) const
   {
-    auto since = [](std::clock_t t0) { return static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC; };
-    std::clock_t stage = std::clock();
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t0) {
+      return std::chrono::duration<double>(Clock::now() - t0).count();
+    };
+    Clock::time_point stage = Clock::now();
     this->Timings = RelaxationTimings();
     const int np = this->Mesh.NumberOfPoints();
     const int n = this->Options.N;
@@ -279,7 +302,7 @@ public:
       return {};
     }
     this->Timings.Setup = since(stage);
-    stage = std::clock();
+    stage = Clock::now();
     // Normalise soft weights by the Laplacian diagonal so that weight 1 means
     // "as strong as the neighbours".
     using C = std::complex<double>;
@@ -332,7 +355,7 @@ public:
     A.setFromTriplets(triplets.begin(), triplets.end());
     std::vector<Eigen::Triplet<C>>().swap(triplets);
     this->Timings.Assembly = since(stage);
-    stage = std::clock();
+    stage = Clock::now();
     Eigen::VectorXcd x;
     Eigen::VectorXcd guess(nu);
     for (int v = 0; v < np; ++v)
@@ -349,7 +372,7 @@ public:
       solver.setMaxIterations(this->Options.MaximumIterations);
       solver.compute(A);
       this->Timings.Factorization = since(stage);
-      stage = std::clock();
+      stage = Clock::now();
       x = solver.solveWithGuess(rhs, guess);
       this->Timings.Solution = since(stage);
       this->LastIterations = static_cast<int>(solver.iterations());
@@ -365,27 +388,58 @@ public:
       // counts: about a third of the cost) depends only on the set of
       // unknowns: it is kept and reused while that set stays the same
       // (repeated solves with other constraint values or soft weights).
-      this->Timings.AnalysisReused = this->Cholesky && this->CholeskyUnknowns == unknown;
-      if (!this->Timings.AnalysisReused)
+      const bool cholmod = HasCholmod() && this->Options.UseCholmod;
+      this->Timings.AnalysisReused = this->CholeskyUnknowns == unknown &&
+        (cholmod ? this->HasSupernodal() : static_cast<bool>(this->Cholesky));
+      // Solves with whichever factorization is kept; false on failure.
+      auto direct = [&](auto& solver, bool analyse) {
+        if (analyse)
+        {
+          solver.analyzePattern(A);
+          this->CholeskyUnknowns = unknown;
+        }
+        this->Timings.Analysis = since(stage);
+        stage = Clock::now();
+        solver.factorize(A);
+        this->Timings.Factorization = since(stage);
+        stage = Clock::now();
+        if (solver.info() != Eigen::Success)
+        {
+          return false;
+        }
+        x = solver.solve(rhs);
+        this->Timings.Solution = since(stage);
+        return solver.info() == Eigen::Success;
+      };
+      bool solved = false;
+#if TENSORSCOPE_HAS_CHOLMOD
+      if (cholmod)
       {
-        this->Cholesky.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower>());
-        this->Cholesky->analyzePattern(A);
-        this->CholeskyUnknowns = unknown;
+        if (!this->Timings.AnalysisReused)
+        {
+          this->Supernodal.reset(new SupernodalCholesky());
+          this->Supernodal->cholmod().print = 0; // failures are reported below
+        }
+        solved = direct(*this->Supernodal, !this->Timings.AnalysisReused);
       }
-      this->Timings.Analysis = since(stage);
-      stage = std::clock();
-      auto& solver = *this->Cholesky;
-      solver.factorize(A);
-      this->Timings.Factorization = since(stage);
-      stage = std::clock();
-      if (solver.info() != Eigen::Success)
+#endif
+      if (!cholmod)
+      {
+        if (!this->Timings.AnalysisReused)
+        {
+          this->Cholesky.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower>());
+        }
+        solved = direct(*this->Cholesky, !this->Timings.AnalysisReused);
+      }
+      if (!solved)
       {
         this->Cholesky.reset();
+#if TENSORSCOPE_HAS_CHOLMOD
+        this->Supernodal.reset();
+#endif
         this->CholeskyUnknowns.clear();
         return "the relaxation system could not be factorised (is every free region constrained?)";
       }
-      x = solver.solve(rhs);
-      this->Timings.Solution = since(stage);
       this->LastIterations = 1;
     }
     else
@@ -396,7 +450,7 @@ public:
       solver.setMaxIterations(this->Options.MaximumIterations);
       solver.compute(Ar);
       this->Timings.Factorization = since(stage);
-      stage = std::clock();
+      stage = Clock::now();
       x = solver.solveWithGuess(rhs, guess);
       this->Timings.Solution = since(stage);
       this->LastIterations = static_cast<int>(solver.iterations());
@@ -504,6 +558,14 @@ private:
   // (its symbolic analysis is reused for the same unknowns). Solve() is
   // therefore not safe to call from several threads on one object.
   mutable std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<std::complex<double>>, Eigen::Lower>> Cholesky;
+#if TENSORSCOPE_HAS_CHOLMOD
+  using SupernodalCholesky =
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<std::complex<double>>, Eigen::Lower>;
+  mutable std::unique_ptr<SupernodalCholesky> Supernodal;
+  bool HasSupernodal() const { return static_cast<bool>(this->Supernodal); }
+#else
+  bool HasSupernodal() const { return false; }
+#endif
   mutable std::vector<int> CholeskyUnknowns;
 };
 

@@ -3,11 +3,14 @@
 // and 8.9e5 vertices (midpoint levels bracketing 1e5 and nearest 1e6:
 // 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices) and the fandisk
 // subdivided twice (116k vertices, the nearest to 1e5), with the LDLT
-// (default), BiCGSTAB and CG solvers; the time of each stage (counters in
-// ms: setup, assembly, analysis, factorization, solution) of the first solve
-// and of a second solve with other constraint values (LDLT reuses its
-// symbolic analysis); the load average; one pair-cancellation edit. The
-// solvers are Eigen's sequential ones: the thread count does not apply.
+// (default: CHOLMOD's supernodal Cholesky where TensorScope is built with
+// SuiteSparse, else Eigen's SimplicialLDLT, also timed on its own), BiCGSTAB
+// and CG solvers; the wall-clock time of each stage (counters in ms: setup,
+// assembly, analysis, factorization, solution) of the first solve and of a
+// second solve with other constraint values (LDLT reuses its symbolic
+// analysis); the load average; one pair-cancellation edit. CHOLMOD's BLAS
+// may use both cores (OPENBLAS_NUM_THREADS=1 for one); Eigen's solvers are
+// sequential.
 // Also the applications of 3.5 (tsNRoSyStrokes.h): hatching of the
 // principal cross field and remeshing lines of a relaxed 4-RoSy, on the
 // bunny at 3.5e3 and 5.6e4 vertices.
@@ -107,8 +110,10 @@ void BM_Relaxation(benchmark::State& state)
   Cached& c = Get(static_cast<int>(state.range(0)), static_cast<int>(state.range(2)));
   tensorscope::RelaxationOptions opt;
   opt.N = 4;
-  opt.Solver = state.range(1) == 0 ? tensorscope::RelaxationSolver::LDLT
-    : (state.range(1) == 1 ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
+  const int solver = static_cast<int>(state.range(1));
+  opt.Solver = (solver == 0 || solver == 3) ? tensorscope::RelaxationSolver::LDLT
+    : (solver == 1 ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
+  opt.UseCholmod = solver != 3;
   opt.Tolerance = 1e-8;
   auto cons = SomeConstraints(c.Mesh, 4);
   tensorscope::RoSyField field;
@@ -144,15 +149,21 @@ void BM_Relaxation(benchmark::State& state)
     ms(second.Setup + second.Assembly + second.Analysis + second.Factorization + second.Solution);
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
   state.counters["load"] = LoadAverage();
+  state.counters["cholmod"] = (solver == 0 && tensorscope::HasCholmod()) ? 1 : 0;
 }
 // (the time column: weights + first solve + second solve)
 BENCHMARK(BM_Relaxation)
-  ->ArgNames({ "subdiv", "solver", "fandisk" }) // solver 0 LDLT, 1 BiCGSTAB, 2 CG
+  // solver 0 LDLT (CHOLMOD's supernodal Cholesky where built with it), 1
+  // BiCGSTAB, 2 CG, 3 LDLT with Eigen's SimplicialLDLT (the fallback)
+  ->ArgNames({ "subdiv", "solver", "fandisk" })
   ->Args({ 2, 0, 0 })
+  ->Args({ 2, 3, 0 })
   ->Args({ 2, 2, 0 })
   ->Args({ 2, 0, 1 })
+  ->Args({ 2, 3, 1 })
   ->Args({ 2, 2, 1 })
   ->Args({ 3, 0, 0 })
+  ->Args({ 3, 3, 0 })
   ->Args({ 3, 1, 0 })
   ->Args({ 3, 2, 0 })
   ->Args({ 4, 0, 0 })

@@ -30,6 +30,8 @@ if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   target_include_directories(tensorscope_core_math
     INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Math")
   target_link_libraries(tensorscope_core_math INTERFACE Eigen3::Eigen)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/tsFindCholmod.cmake")
+  tensorscope_use_cholmod(tensorscope_core_math INTERFACE)
   set(_core_math_target tensorscope_core_math)
   set(_core_warning_flags -Wall -Wextra)
 else ()

@@ -152,6 +152,47 @@ TEST(NRoSyRelaxation, SphereSingularitiesSumToTwo)
   }
 }
 
+TEST(NRoSyRelaxation, CholmodAndEigenFactorizationsAgree)
+{
+  // The direct solve gives the same field with CHOLMOD's supernodal LL^T and
+  // with Eigen's SimplicialLDLT (up to rounding), hard and soft constraints,
+  // and the second solve (reused analysis) too. Without CHOLMOD both are
+  // SimplicialLDLT and the test checks the reuse alone.
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  std::vector<tensorscope::RelaxationConstraint> cons{ { 0, { 1.0, 0.0 }, 0.0 },
+    { 700, { 0.0, 1.0 }, 0.0 }, { 1500, { -0.6, 0.8 }, 0.5 } };
+  tensorscope::RelaxationOptions opt;
+  opt.N = 4;
+  tensorscope::RelaxationOptions eigenOnly = opt;
+  eigenOnly.UseCholmod = false;
+  tensorscope::RoSyRelaxation a(mesh, frames, opt), b(mesh, frames, eigenOnly);
+  for (int round = 0; round < 2; ++round)
+  {
+    tensorscope::RoSyField fa, fb;
+    ASSERT_EQ(a.Solve(cons, fa), "");
+    ASSERT_EQ(b.Solve(cons, fb), "");
+    EXPECT_EQ(a.LastTimings().AnalysisReused, round == 1);
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t v = 0; v < fa.W.size(); ++v)
+    {
+      worst = std::max(worst, std::abs(fa.W[v] - fb.W[v]));
+      largest = std::max(largest, std::abs(fb.W[v]));
+    }
+    EXPECT_GT(largest, 0.5);
+    EXPECT_LT(worst, 1e-10 * largest) << "round " << round;
+    EXPECT_EQ(fa.W[0], cons[0].Value); // hard constraints exactly
+    for (auto& k : cons)
+    {
+      k.Value *= std::polar(1.0, 0.7);
+    }
+  }
+  // A free region without any constraint is singular: reported, not solved.
+  tensorscope::RoSyField none;
+  EXPECT_NE(a.Solve({}, none), "");
+}
+
 TEST(NRoSyRelaxation, SingularElementConstraintGivesItsIndex)
 {
   const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(3, 1.0));
