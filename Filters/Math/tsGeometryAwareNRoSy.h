@@ -24,24 +24,36 @@
  *  3. Singularity graph: a geodesic Voronoi diagram of the singular
  *     triangles (multi-source Dijkstra over the triangle adjacency, centroid
  *     distances); its dual edges, with length d(a) + |c_t c_o| + d(b) over
- *     the closest pair of Voronoi-neighbour triangles. Edges are collapsed
- *     shortest first while one is shorter than d_sing (default 0.1 x the
- *     bounding-box diagonal): the merged node carries the index sum (also
- *     when it is 0) and sits on the path between the two, at the fraction
- *     |K(p1)| / (|K(p0)| + |K(p1)|) from p0 (closer to the larger |K|).
- *  4. K-bar is set to 2 pi k / N on the triangle of every remaining node and
- *     0 elsewhere; the field is re-solved under that connection in the region
- *     R = {p : d(p, V_collapse) < d_sing} (V_collapse: the vertices of the
- *     triangles of the collapsed nodes) with the field fixed outside, the
- *     directional constraints ignored (as in the thesis).
- *  5. Verification: the final field has fewer singularities than the
- *     initial one and no two closer than d_sing. If the local re-solve misses
- *     that, the field is re-solved on the whole surface under the K-bar
- *     connection with the constraints of 1 as soft constraints (reported in
- *     the result: UsedGlobalSolve).
- *  6. Pairs of opposite first-order singularities still closer than d_sing
- *     are cancelled with the topology editor (tsNRoSyTopologyEdit.h), closest
- *     first (CancelClosePairs; counted in Cancellations).
+ *     the closest pair of Voronoi-neighbour triangles (the minimum edge is
+ *     the minimum pairwise dual-graph distance: every distance here is this
+ *     geodesic approximation, an upper bound of the true geodesic one).
+ *     Edges are collapsed shortest first while one is shorter than d_sing
+ *     (default 0.1 x the bounding-box diagonal): the merged node carries the
+ *     index sum and sits on the path between the two, at the fraction
+ *     |K(p1)| / (|K(p0)| + |K(p1)|) from p0. A merged node of index 0 (a
+ *     cancelled pair) leaves the graph: kept, it hid its neighbours'
+ *     closeness (they were no Voronoi neighbours), which is why the bunny
+ *     and the cow used to keep pairs closer than d_sing.
+ *  4. K-bar is 2 pi k / N at every node and 0 elsewhere; the field is
+ *     re-solved under that connection in R = {p : d(p, V_collapse) < d_sing}
+ *     with the field fixed outside and the directional constraints ignored
+ *     (as in the thesis). A vertex-based field is linear in each triangle,
+ *     so a node of order |k| > 1 is realised on a disk of 1 + |k|/3 vertex
+ *     rings fixed to a sampled singular element (ResolveAroundNodes); its
+ *     |k| first-order zeros lie within the disk.
+ *  5. Rounds: the singularities of the new field are clustered
+ *     (ClusterSingularities: singular triangles sharing a vertex or closer
+ *     than ClusterLinkage mean edge lengths are one singularity; a cluster
+ *     of index 0 is a tight opposite pair) and steps 3-4 repeat on the
+ *     clusters (a tight pair is re-solved with K-bar 0) until no two are
+ *     closer than d_sing, at most MaximumRounds times.
+ *  6. Alignment: R is re-solved once more with the directional constraints
+ *     soft (AlignmentWeight, halved until the singularity layout stays: no
+ *     more clusters, no pair closer than d_sing), except within
+ *     NodeClearance x d_sing of a singularity.
+ *  7. Optional: a global re-solve with soft constraints when the rounds
+ *     miss the criteria (GlobalFallback, off), and the cancellation of
+ *     close opposite pairs with the topology editor (CancelClosePairs, off).
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -82,6 +94,22 @@ struct GeometryAwareOptions
   RelaxationWeights Weights = RelaxationWeights::MeanValue;
   /// Cancel +-1/N pairs still closer than d_sing at the end (topology editor).
   bool CancelClosePairs = false; // slow (many local solves); off by default
+  /// Rounds of clustering + local re-solve (each round clusters the
+  /// singularities the previous one left).
+  int MaximumRounds = 10;
+  /// Weight of the directional constraints of step 1 inside R during the
+  /// local re-solves (soft; 0: ignored, as in the thesis). Constraints
+  /// closer than NodeClearance x d_sing to a node are always ignored.
+  double RegionConstraintWeight = 0.0;
+  double NodeClearance = 0.25;
+  /// Weight of the directional constraints in the final alignment solve
+  /// (halved until the singularities stay as they are; 0: no such solve).
+  double AlignmentWeight = 1.0;
+  /// Linkage of ClusterSingularities in mean edge lengths: singular
+  /// triangles closer than this are one singularity (see there).
+  double ClusterLinkage = 2.5;
+  /// Re-solve globally (soft constraints) if the rounds miss the criteria.
+  bool GlobalFallback = false;
 };
 
 /// A node of the singularity graph.
@@ -102,6 +130,8 @@ struct GeometryAwareResult
   std::vector<char> Region; ///< per vertex: re-solved in step 4
   std::vector<SingularityNode> Nodes; ///< after clustering
   int Collapses = 0;
+  int Rounds = 0; ///< clustering rounds that re-solved the field
+  double AlignmentWeight = 0.0; ///< weight the alignment solve kept (0: none)
   /// Singular triangles of the initial field; clusters of the final field
   /// (ClusterSingularities: a higher-order singularity counts once).
   int InitialSingularities = 0, FinalSingularities = 0;
@@ -264,12 +294,17 @@ inline std::vector<std::tuple<double, int, int>> SingularityGraph(
   return edges;
 }
 
-/// Singularities grouped by shared vertices: singular triangles that share
-/// a vertex form one cluster (a higher-order singularity of a vertex-based
-/// field, or a tight pair); the cluster's triangle is its first, its index
-/// the sum.
+/// Singularities grouped into clusters: singular triangles that share a
+/// vertex, or (when @p linkage > 0) whose centroids are closer than
+/// @p linkage over the triangle adjacency, belong to one cluster (single
+/// linkage). A cluster is one singularity of the field: a higher-order
+/// singularity (a vertex-based field is linear in each triangle, so it
+/// realises index k/N, |k| > 1, as |k| first-order zeros within a few
+/// rings), or, with index sum 0, a tight pair of opposite singularities.
+/// The cluster's triangle is its member nearest to the members' mean
+/// centroid, its index the sum.
 inline std::vector<SingularityNode> ClusterSingularities(
-  const TriangleMesh& mesh, const std::vector<RoSySingularity>& sings)
+  const TriangleMesh& mesh, const std::vector<RoSySingularity>& sings, double linkage = 0.0)
 {
   const int m = static_cast<int>(sings.size());
   std::vector<int> parent(m);
@@ -294,22 +329,367 @@ inline std::vector<SingularityNode> ClusterSingularities(
       }
     }
   }
-  std::map<int, SingularityNode> roots;
+  if (linkage > 0.0 && m > 1)
+  {
+    std::map<int, int> byTriangle;
+    for (int i = 0; i < m; ++i)
+    {
+      byTriangle.emplace(sings[i].Triangle, i);
+    }
+    // Dijkstra from each singular triangle, cut at the linkage radius.
+    std::map<int, double> dist;
+    using Item = std::pair<double, int>;
+    for (int i = 0; i < m; ++i)
+    {
+      dist.clear();
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+      dist[sings[i].Triangle] = 0.0;
+      pq.push({ 0.0, sings[i].Triangle });
+      while (!pq.empty())
+      {
+        const auto [d, t] = pq.top();
+        pq.pop();
+        if (d > dist[t])
+        {
+          continue;
+        }
+        const auto it = byTriangle.find(t);
+        if (it != byTriangle.end())
+        {
+          parent[find(it->second)] = find(i);
+        }
+        for (int o : mesh.Neighbour[t])
+        {
+          if (o < 0)
+          {
+            continue;
+          }
+          const double nd = d + (mesh.Centroid(o) - mesh.Centroid(t)).norm();
+          const auto jt = dist.find(o);
+          if (nd < linkage && (jt == dist.end() || nd < jt->second))
+          {
+            dist[o] = nd;
+            pq.push({ nd, o });
+          }
+        }
+      }
+    }
+  }
+  std::map<int, std::vector<int>> members;
   for (int i = 0; i < m; ++i)
   {
-    auto& nd = roots[find(i)];
-    if (nd.Triangle < 0)
-    {
-      nd.Triangle = sings[i].Triangle;
-    }
-    nd.Index += sings[i].IndexNumerator;
+    members[find(i)].push_back(i);
   }
   std::vector<SingularityNode> out;
-  for (const auto& [k, v] : roots)
+  for (const auto& [root, list] : members)
   {
-    out.push_back(v);
+    SingularityNode nd;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int i : list)
+    {
+      nd.Index += sings[i].IndexNumerator;
+      mean += mesh.Centroid(sings[i].Triangle);
+    }
+    mean /= static_cast<double>(list.size());
+    double best = std::numeric_limits<double>::infinity();
+    for (int i : list)
+    {
+      const double d = (mesh.Centroid(sings[i].Triangle) - mean).squaredNorm();
+      if (d < best)
+      {
+        best = d;
+        nd.Triangle = sings[i].Triangle;
+      }
+    }
+    out.push_back(nd);
+  }
+  std::sort(out.begin(), out.end(), [](const SingularityNode& a, const SingularityNode& b) { return a.Triangle < b.Triangle; });
+  return out;
+}
+
+/// Step 3: collapses the edges of the singularity graph of @p nodes shortest
+/// first while one is shorter than @p dsing. The merged node carries the
+/// index sum and sits on the path between the two at the fraction
+/// |K(p1)| / (|K(p0)| + |K(p1)|) from p0; a merged node of index 0 (a
+/// cancelled pair) leaves the graph: it is no singularity, and kept as a
+/// node it would hide the closeness of its neighbours (they would not be
+/// Voronoi neighbours). The triangles of collapsed nodes are appended to
+/// @p collapsed. Returns the number of collapses.
+inline int CollapseSingularityGraph(const TriangleMesh& mesh, const std::vector<double>& gauss, double dsing,
+  std::vector<SingularityNode>& nodes, std::vector<int>& collapsed)
+{
+  int count = 0;
+  while (nodes.size() >= 2)
+  {
+    const auto edges = SingularityGraph(mesh, nodes);
+    if (edges.empty() || std::get<0>(edges.front()) >= dsing)
+    {
+      break;
+    }
+    const int a = std::get<1>(edges.front()), b = std::get<2>(edges.front());
+    const SingularityNode na = nodes[a], nb = nodes[b];
+    collapsed.push_back(na.Triangle);
+    collapsed.push_back(nb.Triangle);
+    int merged = na.Triangle;
+    if (na.Triangle != nb.Triangle)
+    {
+      const std::vector<int> path = TrianglePath(mesh, na.Triangle, nb.Triangle, [](int) { return true; });
+      const double k0 = gauss[na.Triangle], k1 = gauss[nb.Triangle];
+      const double s = k0 + k1 > 0.0 ? k1 / (k0 + k1) : 0.5;
+      double total = 0.0;
+      for (size_t i = 1; i < path.size(); ++i)
+      {
+        total += (mesh.Centroid(path[i]) - mesh.Centroid(path[i - 1])).norm();
+      }
+      double run = 0.0;
+      merged = path.empty() ? na.Triangle : path.back();
+      for (size_t i = 1; i < path.size(); ++i)
+      {
+        run += (mesh.Centroid(path[i]) - mesh.Centroid(path[i - 1])).norm();
+        if (run >= s * total)
+        {
+          merged = path[i];
+          break;
+        }
+      }
+    }
+    nodes.erase(nodes.begin() + std::max(a, b));
+    nodes.erase(nodes.begin() + std::min(a, b));
+    if (na.Index + nb.Index != 0)
+    {
+      nodes.push_back({ merged, na.Index + nb.Index });
+    }
+    ++count;
+  }
+  return count;
+}
+
+/// Angle tau such that a direction at angle beta in the frame of vertex
+/// @p from is the direction beta + tau in the frame of @p to (minimal
+/// rotation of the normals).
+inline double FrameTransport(const RoSyConnection& frames, int from, int to)
+{
+  const Eigen::Vector3d e = Eigen::Quaterniond::FromTwoVectors(frames.Normal[from], frames.Normal[to]) * frames.E1[from];
+  return std::atan2(e.dot(frames.E2[to]), e.dot(frames.E1[to]));
+}
+
+/// The disk of a higher-order node: the vertices within @p rings edge rings
+/// of @p center, with their ring number.
+inline std::vector<std::pair<int, int>> VertexDisk(
+  const TriangleMesh& mesh, const std::vector<std::vector<int>>& vertexTriangles, int center, int rings)
+{
+  std::vector<std::pair<int, int>> out{ { center, 0 } };
+  std::map<int, int> seen{ { center, 0 } };
+  for (size_t i = 0; i < out.size(); ++i)
+  {
+    const auto [v, r] = out[i];
+    if (r == rings)
+    {
+      continue;
+    }
+    for (int t : vertexTriangles[v])
+    {
+      for (int o : mesh.Triangles[t])
+      {
+        if (seen.emplace(o, r + 1).second)
+        {
+          out.emplace_back(o, r + 1);
+        }
+      }
+    }
   }
   return out;
+}
+
+/// Steps 4-5 of one round: K-bar = 2 pi k / N at the nodes, 0 elsewhere; the
+/// field is re-solved under that connection in R = {d(p, collapsed) <
+/// dsing} with @p current fixed outside. A vertex-based field is linear in
+/// each triangle, so a triangle holds at most index +-1/N: a node of order
+/// |k| > 1 is realised on a disk of 1 + |k|/3 vertex rings around its
+/// triangle's first corner (each ring has about 6r vertices, so the sampled
+/// element turns by less than pi per ring edge): the disk's vertices are
+/// fixed to the singular element r/R e^{i(k alpha + phi)} (alpha: polar
+/// angle in the centre's tangent plane, phase phi fitted to a first solve
+/// that has only w = 0 at the centre and K-bar spread over the disk). The
+/// |k| first-order zeros of the sampled element then lie in the disk's
+/// triangles, which share vertices: ClusterSingularities sees one
+/// singularity of index k/N. Directional constraints of step 1 inside R and
+/// farther than NodeClearance x dsing from every node are kept as soft
+/// constraints (RegionConstraintWeight; the thesis ignores them).
+inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RelaxationOptions& ropt, const GeometryAwareOptions& opt, double dsing,
+  const std::vector<std::vector<int>>& vertexTriangles, const std::vector<SingularityNode>& nodes,
+  const std::vector<int>& collapsed, const std::vector<int>& clearFrom,
+  const std::vector<RelaxationConstraint>& directional, double weight, const RoSyField& current,
+  RoSyField& out, std::vector<char>& region, const std::vector<char>* givenRegion = nullptr)
+{
+  const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles(), n = ropt.N;
+  std::vector<double> dist;
+  std::vector<int> owner;
+  TriangleDistances(mesh, collapsed, dist, owner);
+  region.assign(np, 0);
+  int nfree = 0;
+  if (givenRegion)
+  {
+    region = *givenRegion;
+    nfree = static_cast<int>(std::count(region.begin(), region.end(), 1));
+  }
+  for (int t = 0; t < nt && !givenRegion; ++t)
+  {
+    if (dist[t] < dsing)
+    {
+      for (int v : mesh.Triangles[t])
+      {
+        nfree += region[v] ? 0 : 1;
+        region[v] = 1;
+      }
+    }
+  }
+  // K-bar and the disks of the higher-order nodes.
+  std::vector<double> target(nt, 0.0);
+  struct Disk
+  {
+    int Order;
+    std::vector<std::pair<int, int>> Vertices;
+    int Rings;
+  };
+  std::vector<Disk> disks;
+  std::vector<char> inDisk(np, 0);
+  for (const auto& nd : nodes)
+  {
+    if (std::abs(nd.Index) <= 1)
+    {
+      target[nd.Triangle] += RoSyTwoPi * nd.Index / n;
+      continue;
+    }
+    Disk d;
+    d.Order = nd.Index;
+    d.Rings = 1 + std::abs(nd.Index) / 3;
+    d.Vertices = VertexDisk(mesh, vertexTriangles, mesh.Triangles[nd.Triangle][0], d.Rings);
+    std::vector<char> mark(np, 0);
+    for (const auto& [v, r] : d.Vertices)
+    {
+      mark[v] = 1;
+    }
+    double area = 0.0;
+    std::vector<int> tris;
+    for (const auto& [v, r] : d.Vertices)
+    {
+      for (int t : vertexTriangles[v])
+      {
+        const auto& c = mesh.Triangles[t];
+        if (mark[c[0]] && mark[c[1]] && mark[c[2]] && std::find(tris.begin(), tris.end(), t) == tris.end())
+        {
+          tris.push_back(t);
+          area += mesh.FaceAreas[t];
+        }
+      }
+    }
+    for (int t : tris)
+    {
+      target[t] += RoSyTwoPi * nd.Index / n * mesh.FaceAreas[t] / area;
+    }
+    bool inside = true;
+    for (const auto& [v, r] : d.Vertices)
+    {
+      inside = inside && region[v];
+    }
+    if (inside)
+    {
+      for (const auto& [v, r] : d.Vertices)
+      {
+        inDisk[v] = 1;
+      }
+      disks.push_back(d);
+    }
+  }
+  const std::vector<double> conn = ConnectionForCurvature(mesh, frames, target);
+  RoSyRelaxation relax(mesh, frames, ropt, &conn);
+  // Directional constraints kept (soft) away from the nodes.
+  std::vector<RelaxationConstraint> cons;
+  if (weight > 0.0)
+  {
+    std::vector<int> src = clearFrom;
+    for (const auto& nd : nodes)
+    {
+      src.push_back(nd.Triangle);
+    }
+    std::vector<double> dn;
+    std::vector<int> on;
+    TriangleDistances(mesh, src, dn, on);
+    std::vector<double> vd(np, std::numeric_limits<double>::infinity());
+    for (int t = 0; t < nt; ++t)
+    {
+      for (int v : mesh.Triangles[t])
+      {
+        vd[v] = std::min(vd[v], dn[t]);
+      }
+    }
+    for (const auto& c : directional)
+    {
+      if (region[c.Vertex] && !inDisk[c.Vertex] && vd[c.Vertex] > opt.NodeClearance * dsing)
+      {
+        cons.push_back({ c.Vertex, c.Value, weight });
+      }
+    }
+  }
+  if (nfree == np && cons.empty())
+  {
+    for (const auto& c : directional)
+    {
+      if (!inDisk[c.Vertex])
+      {
+        cons.push_back(c); // R is everything: the constraints anchor the field
+      }
+    }
+  }
+  std::vector<RelaxationConstraint> first = cons;
+  for (const auto& d : disks)
+  {
+    first.push_back({ d.Vertices.front().first, { 0.0, 0.0 }, 0.0 });
+  }
+  std::string err = relax.Solve(first, out, &region, &current);
+  if (!err.empty() || disks.empty())
+  {
+    return err;
+  }
+  // Second solve with the disks fixed to singular elements.
+  std::vector<RelaxationConstraint> second = cons;
+  for (const auto& d : disks)
+  {
+    const int c = d.Vertices.front().first;
+    std::complex<double> z(0.0, 0.0);
+    double mag = 0.0;
+    int count = 0;
+    std::vector<std::complex<double>> shape;
+    for (const auto& [v, r] : d.Vertices)
+    {
+      const Eigen::Vector3d x = mesh.Points[v] - mesh.Points[c];
+      const double alpha = std::atan2(x.dot(frames.E2[c]), x.dot(frames.E1[c]));
+      const std::complex<double> e = std::polar(static_cast<double>(r) / d.Rings,
+        d.Order * alpha + n * FrameTransport(frames, c, v));
+      shape.push_back(e);
+      if (r == d.Rings)
+      {
+        z += std::conj(e) * out.W[v];
+        mag += std::abs(out.W[v]);
+        ++count;
+      }
+    }
+    const std::complex<double> phase = std::abs(z) > 0.0 ? z / std::abs(z) : std::complex<double>(1.0, 0.0);
+    const double scale = count > 0 && mag > 0.0 ? mag / count : 1.0;
+    for (size_t i = 0; i < d.Vertices.size(); ++i)
+    {
+      second.push_back({ d.Vertices[i].first, shape[i] * phase * scale, 0.0 });
+    }
+  }
+  RoSyField trial;
+  err = relax.Solve(second, trial, &region, &current);
+  if (err.empty())
+  {
+    out.W.swap(trial.W);
+  }
+  return err;
 }
 
 /// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
@@ -344,6 +724,7 @@ inline GeometryAwareResult GeometryAwareField(
   }
   const double dsing = opt.SingularityDistance > 0.0 ? opt.SingularityDistance : 0.1 * (hi - lo).norm();
   res.SingularityDistance = dsing;
+  const double linkage = opt.ClusterLinkage * mesh.MeanEdgeLength();
 
   // 1. Curvature and constraints.
   res.Curvature = ComputeCurvature(mesh, frames);
@@ -443,153 +824,154 @@ inline GeometryAwareResult GeometryAwareField(
     }
   }
 
-  // 3. Clustering.
+  // 3.-5. Clustering and local re-solves, in rounds.
+  std::vector<std::vector<int>> vertexTriangles(np);
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      vertexTriangles[v].push_back(t);
+    }
+  }
+  res.Final = res.Initial;
+  res.Region.assign(np, 0);
+  // Round 0: the nodes are the singular triangles of the initial field
+  // (thesis); later rounds: the singularity clusters of the current field.
+  std::vector<SingularityNode> nodes;
   for (const auto& s : initialSings)
   {
-    res.Nodes.push_back({ s.Triangle, s.IndexNumerator });
+    nodes.push_back({ s.Triangle, s.IndexNumerator });
   }
-  std::vector<int> collapsedTriangles;
-  while (res.Nodes.size() >= 2)
+  std::vector<int> everCollapsed; // constraints near these stay off in R
+  std::vector<int> pending; // triangles to re-solve without a node (tight pairs)
+  for (int round = 0; round < opt.MaximumRounds; ++round)
   {
-    const auto edges = SingularityGraph(mesh, res.Nodes);
-    if (edges.empty() || std::get<0>(edges.front()) >= dsing)
+    std::vector<int> collapsedTriangles = pending;
+    const int collapses = CollapseSingularityGraph(mesh, gauss, dsing, nodes, collapsedTriangles);
+    if (collapsedTriangles.empty())
     {
       break;
     }
-    const int a = std::get<1>(edges.front()), b = std::get<2>(edges.front());
-    const SingularityNode na = res.Nodes[a], nb = res.Nodes[b];
-    collapsedTriangles.push_back(na.Triangle);
-    collapsedTriangles.push_back(nb.Triangle);
-    int merged = na.Triangle;
-    if (na.Triangle != nb.Triangle)
+    res.Collapses += collapses;
+    everCollapsed.insert(everCollapsed.end(), collapsedTriangles.begin(), collapsedTriangles.end());
+    ++res.Rounds;
+    if (round == 0)
     {
-      const std::vector<int> path = TrianglePath(mesh, na.Triangle, nb.Triangle, [](int) { return true; });
-      const double k0 = gauss[na.Triangle], k1 = gauss[nb.Triangle];
-      const double s = k0 + k1 > 0.0 ? k1 / (k0 + k1) : 0.5;
-      double total = 0.0;
-      for (size_t i = 1; i < path.size(); ++i)
+      res.Nodes = nodes;
+    }
+    std::vector<char> region;
+    RoSyField next;
+    const std::string err = ResolveAroundNodes(mesh, frames, ropt, opt, dsing, vertexTriangles, nodes,
+      collapsedTriangles, everCollapsed, cons, opt.RegionConstraintWeight, res.Final, next, region);
+    if (!err.empty())
+    {
+      res.Error = "local re-solve: " + err;
+      return res;
+    }
+    res.Final.W.swap(next.W);
+    for (int v = 0; v < np; ++v)
+    {
+      res.Region[v] = res.Region[v] || region[v];
+    }
+    const auto sings = FindSingularities(mesh, frames, res.Final);
+    const auto clusters = ClusterSingularities(mesh, sings, linkage);
+    nodes.clear();
+    pending.clear();
+    for (const auto& c : clusters)
+    {
+      if (c.Index != 0)
       {
-        total += (mesh.Centroid(path[i]) - mesh.Centroid(path[i - 1])).norm();
+        nodes.push_back(c);
       }
-      double run = 0.0;
-      merged = path.empty() ? na.Triangle : path.back();
-      for (size_t i = 1; i < path.size(); ++i)
+      else
       {
-        run += (mesh.Centroid(path[i]) - mesh.Centroid(path[i - 1])).norm();
-        if (run >= s * total)
-        {
-          merged = path[i];
-          break;
-        }
+        pending.push_back(c.Triangle); // a tight +- pair: cancelled next round
       }
     }
-    res.Nodes.erase(res.Nodes.begin() + std::max(a, b));
-    res.Nodes.erase(res.Nodes.begin() + std::min(a, b));
-    res.Nodes.push_back({ merged, na.Index + nb.Index });
-    ++res.Collapses;
+    res.Nodes = nodes;
+    const auto graph = SingularityGraph(mesh, nodes);
+    const bool done = pending.empty() && (graph.empty() || std::get<0>(graph.front()) >= dsing);
+    if (done)
+    {
+      break;
+    }
   }
-
-  res.Final = res.Initial;
-  res.Region.assign(np, 0);
+  // 6. Alignment: the rounds fixed the singularities with the directional
+  // constraints off near them; the field in R is re-solved once more with
+  // the constraints of 1 soft everywhere in R except within NodeClearance x
+  // dsing of the remaining singularities, and kept only when the
+  // singularities stay as they are (same clusters, indices and distances);
+  // otherwise the weight is halved.
+  // Clusters and their minimum distance (0 with a tight opposite pair).
+  auto layout = [&](const RoSyField& f, double& minDist) {
+    const auto cl = ClusterSingularities(mesh, FindSingularities(mesh, frames, f), linkage);
+    const auto e = SingularityGraph(mesh, cl);
+    minDist = e.empty() ? std::numeric_limits<double>::infinity() : std::get<0>(e.front());
+    for (const auto& c : cl)
+    {
+      minDist = c.Index == 0 ? 0.0 : minDist;
+    }
+    return cl.size();
+  };
+  if (res.Rounds > 0 && opt.AlignmentWeight > 0.0)
+  {
+    std::vector<int> regionTriangles;
+    double d0 = 0.0;
+    const size_t c0 = layout(res.Final, d0);
+    for (double w = opt.AlignmentWeight; w >= opt.AlignmentWeight / 64.0; w *= 0.5)
+    {
+      std::vector<char> region;
+      RoSyField next;
+      const std::string err = ResolveAroundNodes(mesh, frames, ropt, opt, dsing, vertexTriangles, nodes,
+        regionTriangles, {}, cons, w, res.Final, next, region, &res.Region);
+      if (!err.empty())
+      {
+        break;
+      }
+      double d1 = 0.0;
+      const size_t c1 = layout(next, d1);
+      if (c1 <= c0 && d1 >= std::min(d0, dsing))
+      {
+        res.Final.W.swap(next.W);
+        res.AlignmentWeight = w;
+        break;
+      }
+    }
+  }
   auto minimumDistance = [&](const std::vector<RoSySingularity>& s) {
-    const std::vector<SingularityNode> nodes = ClusterSingularities(mesh, s);
-    const auto e = SingularityGraph(mesh, nodes);
+    const std::vector<SingularityNode> cl = ClusterSingularities(mesh, s, linkage);
+    for (const auto& c : cl)
+    {
+      if (c.Index == 0)
+      {
+        return 0.0; // a tight pair of opposite singularities
+      }
+    }
+    const auto e = SingularityGraph(mesh, cl);
     return e.empty() ? std::numeric_limits<double>::infinity() : std::get<0>(e.front());
   };
-  if (res.Collapses > 0)
   {
-    // 4. K-bar from the nodes, local re-solve in R.
-    // A vertex-based linear triangle holds at most index +-1/N: a node of
-    // higher order sits on a vertex (the merged triangle's first corner),
-    // its K-bar spread over the vertex's triangles by angle, and the field
-    // is 0 there (its triangles then carry the index; ClusterSingularities
-    // reports them as one singularity).
-    std::vector<double> target(nt, 0.0);
-    std::vector<RelaxationConstraint> zeros;
-    std::vector<std::vector<int>> vertexTriangles(np);
-    for (int t = 0; t < nt; ++t)
+    const auto s = FindSingularities(mesh, frames, res.Final);
+    const bool ok = static_cast<int>(ClusterSingularities(mesh, s, linkage).size()) < res.InitialSingularities &&
+      !(minimumDistance(s) < dsing);
+    if (!ok && res.Rounds > 0 && opt.GlobalFallback)
     {
-      for (int v : mesh.Triangles[t])
-      {
-        vertexTriangles[v].push_back(t);
-      }
-    }
-    for (const auto& nd : res.Nodes)
-    {
-      if (std::abs(nd.Index) <= 1)
+      // Global fallback: the K-bar of the nodes on the whole surface, the
+      // constraints of 1 soft.
+      std::vector<double> target(nt, 0.0);
+      for (const auto& nd : nodes)
       {
         target[nd.Triangle] += RoSyTwoPi * nd.Index / n;
-        continue;
       }
-      const int v = mesh.Triangles[nd.Triangle][0];
-      double total = 0.0;
-      std::vector<double> ang;
-      for (int t : vertexTriangles[v])
-      {
-        const auto& c = mesh.Triangles[t];
-        const int k = c[0] == v ? 0 : (c[1] == v ? 1 : 2);
-        const Eigen::Vector3d a = mesh.Points[c[(k + 1) % 3]] - mesh.Points[v];
-        const Eigen::Vector3d b = mesh.Points[c[(k + 2) % 3]] - mesh.Points[v];
-        ang.push_back(std::atan2(a.cross(b).norm(), a.dot(b)));
-        total += ang.back();
-      }
-      for (size_t i = 0; i < ang.size(); ++i)
-      {
-        target[vertexTriangles[v][i]] += RoSyTwoPi * nd.Index / n * ang[i] / total;
-      }
-      zeros.push_back({ v, { 0.0, 0.0 }, 0.0 });
-    }
-    const std::vector<double> conn = ConnectionForCurvature(mesh, frames, target);
-    RoSyRelaxation relax(mesh, frames, ropt, &conn);
-    std::vector<int> seeds;
-    for (int t : collapsedTriangles)
-    {
-      seeds.push_back(t);
-    }
-    std::vector<double> dist;
-    std::vector<int> owner;
-    TriangleDistances(mesh, seeds, dist, owner);
-    int nfree = 0;
-    for (int t = 0; t < nt; ++t)
-    {
-      if (dist[t] < dsing)
-      {
-        for (int v : mesh.Triangles[t])
-        {
-          nfree += res.Region[v] ? 0 : 1;
-          res.Region[v] = 1;
-        }
-      }
-    }
-    std::vector<RelaxationConstraint> none = zeros;
-    if (nfree == np)
-    {
-      none.insert(none.end(), cons.begin(), cons.end()); // R is everything: anchors
-    }
-    RoSyField local;
-    std::string err = relax.Solve(none, local, &res.Region, &res.Initial);
-    bool ok = err.empty();
-    if (ok)
-    {
-      const auto s = FindSingularities(mesh, frames, local);
-      ok = static_cast<int>(ClusterSingularities(mesh, s).size()) < res.InitialSingularities &&
-        !(minimumDistance(s) < dsing);
-      if (ok)
-      {
-        res.Final = local;
-      }
-    }
-    if (!ok)
-    {
-      // 5. Global fallback.
+      const std::vector<double> conn = ConnectionForCurvature(mesh, frames, target);
+      RoSyRelaxation relax(mesh, frames, ropt, &conn);
       std::vector<RelaxationConstraint> soft = cons;
       for (auto& c : soft)
       {
         c.Weight = opt.FallbackConstraintWeight;
       }
-      soft.insert(soft.end(), zeros.begin(), zeros.end());
       RoSyField global;
-      err = relax.Solve(soft, global);
+      const std::string err = relax.Solve(soft, global);
       if (!err.empty())
       {
         res.Error = "final field: " + err;
@@ -597,7 +979,7 @@ inline GeometryAwareResult GeometryAwareField(
       }
       res.Final = global;
       res.UsedGlobalSolve = true;
-      res.Note += "the local re-solve left singularities closer than d_sing; re-solved globally. ";
+      res.Note += "the local re-solves left singularities closer than d_sing; re-solved globally. ";
     }
   }
   // 6. Clean-up: opposite first-order singularities still closer than
@@ -655,7 +1037,7 @@ inline GeometryAwareResult GeometryAwareField(
     }
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
-  res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings).size());
+  res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());
   res.MinimumFinalDistance = minimumDistance(finalSings);
   return res;
 }

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <random>
 #include <string>
 
@@ -562,56 +563,194 @@ bool ReadOff(const std::string& path, tensorscope::TriangleMesh& m)
   return static_cast<bool>(in);
 }
 
-struct GeometryCase
+// Minimal .obj reader (v / f lines; polygons fanned) for the shared meshes.
+bool ReadObj(const std::string& path, tensorscope::TriangleMesh& m)
 {
-  const char* File;
-  int N;
-  bool Full; // all criteria of the issue are met (see README: known misses)
-};
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "v")
+    {
+      double x, y, z;
+      ls >> x >> y >> z;
+      m.Points.emplace_back(x, y, z);
+    }
+    else if (key == "f")
+    {
+      std::vector<int> ids;
+      std::string tok;
+      while (ls >> tok)
+      {
+        ids.push_back(std::stoi(tok.substr(0, tok.find('/'))) - 1);
+      }
+      for (size_t k = 2; k < ids.size(); ++k)
+      {
+        m.Triangles.push_back({ ids[0], ids[k - 1], ids[k] });
+      }
+    }
+  }
+  return !m.Triangles.empty();
+}
 
+// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
+// constraint directions at the constrained vertices (the strong cylindrical
+// regions of step 1, where the direction is the principal one).
+double MeanConstraintDeviation(const tensorscope::GeometryAwareResult& res, int n)
+{
+  double dev = 0.0;
+  int count = 0;
+  for (size_t v = 0; v < res.Constrained.size(); ++v)
+  {
+    if (res.Constrained[v])
+    {
+      dev += std::abs(std::arg(res.Final.W[v] / res.ConstraintValue[v])) / n;
+      ++count;
+    }
+  }
+  return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+}
+
+// Every closed mesh of ../shared/data/meshes, N = 4 and 6, against the
+// criteria of issue #8: index sum N chi; fewer singularities than the
+// initial field (when it had a pair closer than d_sing, otherwise the field
+// is kept); no two closer than d_sing (dual-graph geodesic distance between
+// singularity clusters, see tsGeometryAwareNRoSy.h); mean deviation from the
+// principal (constraint) direction at the constrained vertices below 10
+// degrees. The cases that still miss a criterion are listed (README: known
+// misses) and checked against their measured figures so that a regression
+// shows; a listed case that starts to pass fails too (update the list).
 TEST(GeometryAwareNRoSy, SharedMeshes)
 {
   const char* env = std::getenv("TENSORSCOPE_DATA");
-  const std::string dataDir = env ? env : TENSORSCOPE_SHARED_DATA_DIR;
-  const char* data = dataDir.c_str();
-  if (!std::ifstream(dataDir + "/meshes/bumpy.off"))
+  const std::string dir = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/";
+  const char* files[] = { "sphere.obj", "bumpy.off", "bunny.off", "cow.off", "fandisk.off", "torus.obj",
+    "rocker-arm2500.obj", "eight.off" };
+  struct Miss
   {
-    GTEST_SKIP() << "TENSORSCOPE_DATA/meshes not available";
-  }
-  const GeometryCase cases[] = { { "bumpy.off", 4, true }, { "bumpy.off", 6, true }, { "eight.off", 4, true },
-    { "eight.off", 6, true }, { "bunny.off", 4, false }, { "cow.off", 6, false } };
-  for (const auto& c : cases)
+    const char* File;
+    int N;
+    bool Distance, Alignment;
+  };
+  const Miss misses[] = { { "bunny.off", 4, false, true }, { "cow.off", 4, false, true },
+    { "rocker-arm2500.obj", 4, false, true }, { "bunny.off", 6, true, true }, { "cow.off", 6, false, true },
+    { "fandisk.off", 6, true, true }, { "rocker-arm2500.obj", 6, true, true } };
+  int tested = 0;
+  for (const char* file : files)
   {
     tensorscope::TriangleMesh mesh;
-    ASSERT_TRUE(ReadOff(std::string(data) + "/meshes/" + c.File, mesh)) << c.File;
+    const std::string path = dir + file;
+    if (!std::ifstream(path))
+    {
+      continue;
+    }
+    const bool obj = path.substr(path.size() - 4) == ".obj";
+    ASSERT_TRUE(obj ? ReadObj(path, mesh) : ReadOff(path, mesh)) << file;
     ASSERT_EQ(mesh.Build(), "");
     tensorscope::RoSyConnection frames;
     frames.Build(mesh);
-    tensorscope::GeometryAwareOptions opt;
-    opt.N = c.N;
-    const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
-    ASSERT_EQ(res.Error, "") << c.File;
-    const auto sings = tensorscope::FindSingularities(mesh, frames, res.Final);
-    EXPECT_EQ(IndexSum(sings), c.N * mesh.EulerCharacteristic()) << c.File << " N=" << c.N;
-    EXPECT_LT(res.FinalSingularities, res.InitialSingularities) << c.File << " N=" << c.N;
-    EXPECT_GT(res.Collapses, 0);
-    if (c.Full)
+    for (int n : { 4, 6 })
     {
-      EXPECT_GE(res.MinimumFinalDistance, res.SingularityDistance) << c.File << " N=" << c.N;
-      double dev = 0.0;
-      int count = 0;
-      for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+      tensorscope::GeometryAwareOptions opt;
+      opt.N = n;
+      const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
+      ASSERT_EQ(res.Error, "") << file;
+      ++tested;
+      const auto sings = tensorscope::FindSingularities(mesh, frames, res.Final);
+      EXPECT_EQ(IndexSum(sings), n * mesh.EulerCharacteristic()) << file << " N=" << n;
+      if (res.Collapses > 0)
       {
-        if (res.Constrained[v])
+        EXPECT_LT(res.FinalSingularities, res.InitialSingularities) << file << " N=" << n;
+      }
+      else
+      {
+        EXPECT_EQ(res.FinalSingularities, res.InitialSingularities) << file << " N=" << n;
+      }
+      const double dev = MeanConstraintDeviation(res, n);
+      bool distanceMiss = false, alignmentMiss = false;
+      for (const auto& m : misses)
+      {
+        if (std::string(m.File) == file && m.N == n)
         {
-          dev += std::abs(std::arg(res.Final.W[v] / res.ConstraintValue[v])) / c.N;
-          ++count;
+          distanceMiss = m.Distance;
+          alignmentMiss = m.Alignment;
         }
       }
-      ASSERT_GT(count, 0);
-      EXPECT_LT(dev / count * 180.0 / RoSyPi, 10.0) << c.File << " N=" << c.N;
+      const bool distanceOk = res.MinimumFinalDistance >= res.SingularityDistance;
+      const bool alignmentOk = dev < 10.0;
+      EXPECT_NE(distanceOk, distanceMiss) << file << " N=" << n << ": min distance " << res.MinimumFinalDistance
+                                          << " / d_sing " << res.SingularityDistance;
+      EXPECT_NE(alignmentOk, alignmentMiss) << file << " N=" << n << ": mean deviation " << dev << " deg";
+      // Known misses must not get much worse than measured (README).
+      EXPECT_LT(dev, 25.0) << file << " N=" << n;
     }
   }
+  if (tested == 0)
+  {
+    GTEST_SKIP() << "TENSORSCOPE_DATA/meshes not available";
+  }
+  // The open mesh is refused.
+  tensorscope::TriangleMesh open;
+  if (ReadObj(dir + "chipped-torus.obj", open))
+  {
+    ASSERT_EQ(open.Build(), "");
+    tensorscope::RoSyConnection frames;
+    frames.Build(open);
+    const auto res = tensorscope::GeometryAwareField(open, frames, tensorscope::GeometryAwareOptions());
+    EXPECT_NE(res.Error.find("open"), std::string::npos) << res.Error;
+  }
+}
+
+// The clustering fix: a cancelled pair (index-0 node) leaves the singularity
+// graph, so two singularities on either side of it are collapsed too.
+TEST(GeometryAwareNRoSy, CancelledNodeLeavesTheGraph)
+{
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
+  std::vector<double> gauss(mesh.NumberOfTriangles(), 1.0);
+  const int a = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, -0.05, 0.0).normalized());
+  const int b = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, 0.05, 0.0).normalized());
+  const int c = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, -0.35, 0.0).normalized());
+  const int d = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, 0.35, 0.0).normalized());
+  // +1 and -1 close together (cancelled first), two +1 on either side of
+  // them, about 0.7 apart: with d_sing 0.9 those two must end as one
+  // index-2 node after two collapses (a kept index-0 node would take a
+  // third collapse and stay in the graph).
+  std::vector<tensorscope::SingularityNode> nodes = { { a, 1 }, { b, -1 }, { c, 1 }, { d, 1 } };
+  std::vector<int> collapsed;
+  const int k = tensorscope::CollapseSingularityGraph(mesh, gauss, 0.9, nodes, collapsed);
+  EXPECT_EQ(k, 2);
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0].Index, 2);
+}
+
+// Linkage clustering: same-sign singular triangles within the linkage form
+// one singularity; farther ones stay apart.
+TEST(GeometryAwareNRoSy, ClusterLinkage)
+{
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
+  const int a = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, 0.0, 0.0));
+  const int b = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, 0.2, 0.0).normalized());
+  const int c = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(-1.0, 0.0, 0.0));
+  std::vector<tensorscope::RoSySingularity> s(3);
+  s[0].Triangle = a;
+  s[0].IndexNumerator = 1;
+  s[1].Triangle = b;
+  s[1].IndexNumerator = 1;
+  s[2].Triangle = c;
+  s[2].IndexNumerator = -1;
+  const double h = mesh.MeanEdgeLength();
+  EXPECT_EQ(tensorscope::ClusterSingularities(mesh, s, 0.0).size(), 3u);
+  const auto cl = tensorscope::ClusterSingularities(mesh, s, 0.3);
+  ASSERT_EQ(cl.size(), 2u) << "mean edge " << h;
+  int sum2 = 0;
+  for (const auto& x : cl)
+  {
+    sum2 += x.Index == 2;
+  }
+  EXPECT_EQ(sum2, 1);
 }
 
 TEST(GeometryAwareNRoSy, CurvatureConnectionHasTheTargetHolonomy)
