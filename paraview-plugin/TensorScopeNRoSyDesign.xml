@@ -347,6 +347,27 @@
           Cancel remaining +-1/N pairs closer than d_sing with the topology editor (slow). Default off.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumRounds" command="SetMaximumRounds"
+                         number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>
+          Rounds of clustering the field's singularities, collapsing the singularity graph and re-solving locally, until no two are closer than d_sing. Default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AlignmentWeight" command="SetAlignmentWeight"
+                            number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Weight of the soft directional constraints of a last re-solve of the region (halved until the singularities stay as they are; 0: no such solve). Default 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GlobalFallback" command="SetGlobalFallback"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Re-solve the whole surface (soft constraints) when the rounds miss the distance criterion. Default off.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

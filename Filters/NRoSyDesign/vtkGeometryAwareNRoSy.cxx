@@ -24,6 +24,9 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SingularityDistance: " << this->SingularityDistance << "\n";
   os << indent << "CurvatureSmoothing: " << this->CurvatureSmoothing << "\n";
   os << indent << "CancelClosePairs: " << this->CancelClosePairs << "\n";
+  os << indent << "MaximumRounds: " << this->MaximumRounds << "\n";
+  os << indent << "AlignmentWeight: " << this->AlignmentWeight << "\n";
+  os << indent << "GlobalFallback: " << this->GlobalFallback << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -58,6 +61,9 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.SingularityDistance = this->SingularityDistance;
   opt.CurvatureSmoothing = this->CurvatureSmoothing;
   opt.CancelClosePairs = this->CancelClosePairs;
+  opt.MaximumRounds = this->MaximumRounds;
+  opt.AlignmentWeight = this->AlignmentWeight;
+  opt.GlobalFallback = this->GlobalFallback;
   this->UpdateProgress(0.1);
   const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
   if (!res.Error.empty())
@@ -93,6 +99,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   tensorscope::AddFieldInt(output, "InitialSingularities", res.InitialSingularities);
   tensorscope::AddFieldInt(output, "FinalSingularities", res.FinalSingularities);
   tensorscope::AddFieldInt(output, "Collapses", res.Collapses);
+  tensorscope::AddFieldInt(output, "Rounds", res.Rounds);
+  tensorscope::AddFieldValue(output, "AlignmentWeight", res.AlignmentWeight);
   tensorscope::AddFieldValue(output, "SingularityDistance", res.SingularityDistance);
   tensorscope::AddFieldValue(output, "MinimumSingularityDistance", res.MinimumFinalDistance);
   tensorscope::AddFieldInt(output, "UsedGlobalSolve", res.UsedGlobalSolve ? 1 : 0);

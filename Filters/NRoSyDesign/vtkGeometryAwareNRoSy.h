@@ -11,15 +11,19 @@
  * the singularity graph (dual of the geodesic Voronoi diagram of the
  * singularities) with edge collapses in order of length while shorter than
  * SingularityDistance (d_sing; 0 = 0.1 x bounding-box diagonal); K-bar from
- * the collapsed nodes and a local re-solve around them (global fallback with
- * soft constraints when the local one leaves singularities closer than
- * d_sing). Any N (4 and 6 are the thesis' cases).
+ * the collapsed nodes and a local re-solve around them, repeated on the new
+ * field's singularity clusters (MaximumRounds) until none are closer than
+ * d_sing; a last re-solve with soft directional constraints
+ * (AlignmentWeight), kept only if the singularities stay; optionally a
+ * global fallback (GlobalFallback). Any N (4 and 6 are the thesis' cases).
  *
  * Output: the input with point arrays "RoSyField" (final, unit length),
  * "InitialRoSyField", "ConstraintMask" (1 at constrained vertices),
  * "ConstraintVectors", "RelaxationRegion" (re-solved vertices); field data
- * RoSyOrder, InitialSingularities, FinalSingularities, Collapses,
- * SingularityDistance, MinimumSingularityDistance, UsedGlobalSolve.
+ * RoSyOrder, InitialSingularities, FinalSingularities (clusters: a
+ * higher-order singularity counts once), Collapses, Rounds,
+ * AlignmentWeight (kept; 0 none), SingularityDistance,
+ * MinimumSingularityDistance, UsedGlobalSolve.
  *
  * Errors: open meshes, several connected components, non-manifold,
  * degenerate triangles.
@@ -70,6 +74,27 @@ public:
   vtkBooleanMacro(CancelClosePairs, bool);
   ///@}
 
+  ///@{
+  /** Rounds of clustering + collapse + local re-solve while two singularities
+   * are closer than d_sing. Default 10. */
+  vtkSetClampMacro(MaximumRounds, int, 1, 1000);
+  vtkGetMacro(MaximumRounds, int);
+  ///@}
+
+  ///@{
+  /** Weight of the soft directional constraints in the final alignment
+   * re-solve (halved until the singularities stay; 0: none). Default 1. */
+  vtkSetClampMacro(AlignmentWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AlignmentWeight, double);
+  ///@}
+
+  ///@{
+  /** Re-solve globally with soft constraints when the rounds miss d_sing. Default off. */
+  vtkSetMacro(GlobalFallback, bool);
+  vtkGetMacro(GlobalFallback, bool);
+  vtkBooleanMacro(GlobalFallback, bool);
+  ///@}
+
 protected:
   vtkGeometryAwareNRoSy() = default;
   ~vtkGeometryAwareNRoSy() override = default;
@@ -82,6 +107,9 @@ protected:
   double SingularityDistance = 0.0;
   int CurvatureSmoothing = 10;
   bool CancelClosePairs = false;
+  int MaximumRounds = 10;
+  double AlignmentWeight = 1.0;
+  bool GlobalFallback = false;
 
 private:
   vtkGeometryAwareNRoSy(const vtkGeometryAwareNRoSy&) = delete;

@@ -140,6 +140,20 @@ def geometry():
               "N=%d: singularities closer than d_sing" % n)
         _, total = singularities(out, n)
         check(abs(total - 2.0) < 1e-12, "N=%d: index sum %s != chi" % (n, total))
+        check(1 <= field_value(out, "Rounds") <= g.GetMaximumRounds(),
+              "N=%d: %s clustering rounds" % (n, field_value(out, "Rounds")))
+        check(field_value(out, "UsedGlobalSolve") == 0, "N=%d: global fallback without asking" % n)
+    # One round only: the distance criterion may be missed, never the index sum.
+    g = tensorscope.vtkGeometryAwareNRoSy()
+    g.SetInputData(mesh)
+    g.SetMaximumRounds(1)
+    g.SetAlignmentWeight(0.0)
+    g.Update()
+    out = g.GetOutput()
+    check(field_value(out, "Rounds") <= 1 and field_value(out, "AlignmentWeight") == 0.0,
+          "MaximumRounds 1 / AlignmentWeight 0 not honoured")
+    _, total = singularities(out, 4)
+    check(abs(total - 2.0) < 1e-12, "one round: index sum %s != chi" % total)
     return 0
 
 
