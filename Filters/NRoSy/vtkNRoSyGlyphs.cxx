@@ -16,10 +16,23 @@
 
 vtkStandardNewMacro(vtkNRoSyGlyphs);
 
+class vtkNRoSyGlyphsInternals
+{
+public:
+  tensorscope::NRoSyInput Prepared;
+};
+
 //------------------------------------------------------------------------------
 vtkNRoSyGlyphs::vtkNRoSyGlyphs()
+  : Internals(new vtkNRoSyGlyphsInternals)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+//------------------------------------------------------------------------------
+vtkNRoSyGlyphs::~vtkNRoSyGlyphs()
+{
+  delete this->Internals;
 }
 
 //------------------------------------------------------------------------------
@@ -48,7 +61,7 @@ int vtkNRoSyGlyphs::RequestData(vtkInformation*, vtkInformationVector** inputVec
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   // (selected first: it sets association)
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
-  tensorscope::NRoSyInput in;
+  tensorscope::NRoSyInput& in = this->Internals->Prepared;
   const std::string problem = tensorscope::PrepareNRoSyInput(this, selected, association, input, this->Order, in);
   if (!problem.empty())
   {

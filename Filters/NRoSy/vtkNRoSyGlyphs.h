@@ -16,6 +16,8 @@
 #include "TensorScopeFiltersNRoSyModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkNRoSyGlyphsInternals;
+
 class TENSORSCOPEFILTERSNROSY_EXPORT vtkNRoSyGlyphs : public vtkPolyDataAlgorithm
 {
 public:
@@ -57,7 +59,7 @@ public:
 
 protected:
   vtkNRoSyGlyphs();
-  ~vtkNRoSyGlyphs() override = default;
+  ~vtkNRoSyGlyphs() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -69,6 +71,10 @@ protected:
   bool Arrows = true;
 
 private:
+  // The prepared surface (mesh, frames), reused while the input's points
+  // and triangles are unchanged (tsNRoSyInput.h).
+  vtkNRoSyGlyphsInternals* Internals;
+
   vtkNRoSyGlyphs(const vtkNRoSyGlyphs&) = delete;
   void operator=(const vtkNRoSyGlyphs&) = delete;
 };

@@ -20,11 +20,24 @@
 
 vtkStandardNewMacro(vtkNRoSyStreamlines);
 
+class vtkNRoSyStreamlinesInternals
+{
+public:
+  tensorscope::NRoSyInput Prepared;
+};
+
 //------------------------------------------------------------------------------
 vtkNRoSyStreamlines::vtkNRoSyStreamlines()
+  : Internals(new vtkNRoSyStreamlinesInternals)
 {
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+//------------------------------------------------------------------------------
+vtkNRoSyStreamlines::~vtkNRoSyStreamlines()
+{
+  delete this->Internals;
 }
 
 //------------------------------------------------------------------------------
@@ -66,7 +79,7 @@ int vtkNRoSyStreamlines::RequestData(
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   // (selected first: it sets association)
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
-  tensorscope::NRoSyInput in;
+  tensorscope::NRoSyInput& in = this->Internals->Prepared;
   std::string problem = tensorscope::PrepareNRoSyInput(this, selected, association, input, this->Order, in);
   const bool even = this->EvenlySpaced || !seeds;
   if (problem.empty() && !even && seeds->GetNumberOfPoints() == 0)

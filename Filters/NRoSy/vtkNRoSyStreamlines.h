@@ -25,6 +25,8 @@
 #include "TensorScopeFiltersNRoSyModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkNRoSyStreamlinesInternals;
+
 class TENSORSCOPEFILTERSNROSY_EXPORT vtkNRoSyStreamlines : public vtkPolyDataAlgorithm
 {
 public:
@@ -80,7 +82,7 @@ public:
 
 protected:
   vtkNRoSyStreamlines();
-  ~vtkNRoSyStreamlines() override = default;
+  ~vtkNRoSyStreamlines() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -94,6 +96,10 @@ protected:
   int MaximumNumberOfSteps = 4000;
 
 private:
+  // The prepared surface (mesh, frames), reused while the input's points
+  // and triangles are unchanged (tsNRoSyInput.h).
+  vtkNRoSyStreamlinesInternals* Internals;
+
   vtkNRoSyStreamlines(const vtkNRoSyStreamlines&) = delete;
   void operator=(const vtkNRoSyStreamlines&) = delete;
 };

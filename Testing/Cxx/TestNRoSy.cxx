@@ -481,3 +481,62 @@ TEST(NRoSyFilters, PreparedMeshIsReusedOnlyForTheSameSurface)
   ASSERT_EQ(tstest::UpdateAndReport(reused), 1);
   compare("moved points");
 }
+
+// The streamline and glyph filters keep their prepared surface too: after
+// the points move, a second run gives what fresh filters give.
+TEST(NRoSyFilters, StreamlinesAndGlyphsFollowAMovedSurface)
+{
+  auto sphere = Mesh(vtkNRoSyMeshSource::SPHERE, 3);
+  AddSmoothVectors(sphere, 0.1);
+  sphere->GetPointData()->SetActiveVectors("V");
+  auto lines = [&](vtkPolyDataAlgorithm* f) {
+    f->SetInputData(sphere);
+    return tstest::UpdateAndReport(f);
+  };
+  vtkNew<vtkNRoSyStreamlines> streamlines;
+  streamlines->SetOrder(4);
+  streamlines->EvenlySpacedOn();
+  streamlines->SetSeparationDistance(0.1);
+  vtkNew<vtkNRoSyGlyphs> glyphs;
+  glyphs->SetOrder(4);
+  ASSERT_EQ(lines(streamlines), 1);
+  ASSERT_EQ(lines(glyphs), 1);
+  vtkPoints* pts = sphere->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    pts->SetPoint(i, 1.5 * p[0], p[1], 0.7 * p[2]);
+  }
+  pts->Modified();
+  ASSERT_EQ(tstest::UpdateAndReport(streamlines), 1);
+  ASSERT_EQ(tstest::UpdateAndReport(glyphs), 1);
+  vtkNew<vtkNRoSyStreamlines> freshStreamlines;
+  freshStreamlines->SetOrder(4);
+  freshStreamlines->EvenlySpacedOn();
+  freshStreamlines->SetSeparationDistance(0.1);
+  vtkNew<vtkNRoSyGlyphs> freshGlyphs;
+  freshGlyphs->SetOrder(4);
+  ASSERT_EQ(lines(freshStreamlines), 1);
+  ASSERT_EQ(lines(freshGlyphs), 1);
+  for (auto pair : { std::make_pair(streamlines->GetOutput(), freshStreamlines->GetOutput()),
+         std::make_pair(glyphs->GetOutput(), freshGlyphs->GetOutput()) })
+  {
+    vtkPolyData* a = pair.first;
+    vtkPolyData* b = pair.second;
+    ASSERT_GT(a->GetNumberOfPoints(), 100);
+    ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+    double worst = 0.0;
+    bool stretched = false;
+    for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+    {
+      double p[3], q[3];
+      a->GetPoint(i, p);
+      b->GetPoint(i, q);
+      worst = std::max({ worst, std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2]) });
+      stretched = stretched || std::abs(p[0]) > 1.1;
+    }
+    EXPECT_EQ(worst, 0.0);
+    EXPECT_TRUE(stretched); // the moved surface, not the cached one
+  }
+}
