@@ -25,6 +25,8 @@
 #include "tsSymmetricTensor.h"
 #include "tsTensorInvariants.h"
 
+#include "tsCoreTestScale.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,27 +48,10 @@ using ts::Vector3;
 namespace
 {
 
-/// @p full in normal builds, a fifth under AddressSanitizer;
-/// TENSORSCOPE_CORE_TEST_SCALE (a factor) overrides both.
+/// @p full scaled by tstest::CoreTestScale() (at least 50).
 int TestCount(int full)
 {
-  double scale = 1.0;
-#if defined(__SANITIZE_ADDRESS__)
-  scale = 0.2;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  scale = 0.2;
-#endif
-#endif
-  if (const char* env = std::getenv("TENSORSCOPE_CORE_TEST_SCALE"))
-  {
-    const double s = std::atof(env);
-    if (s > 0.0)
-    {
-      scale = s;
-    }
-  }
-  return std::max(50, static_cast<int>(full * scale));
+  return std::max(50, static_cast<int>(full * tstest::CoreTestScale()));
 }
 
 class Random

@@ -11,8 +11,11 @@
 #include "tsProceduralMeshes.h"
 #include "tsTriangleMesh.h"
 
+#include "tsCoreTestScale.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -679,12 +682,19 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   const Miss misses[] = { { "bunny.off", 4, false, true }, { "cow.off", 4, false, true },
     { "rocker-arm2500.obj", 4, false, true }, { "bunny.off", 6, true, true }, { "cow.off", 6, false, true },
     { "fandisk.off", 6, true, true }, { "rocker-arm2500.obj", 6, true, true } };
+  // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
+  // large ones take minutes in a sanitized Debug build.
+  const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
+  const bool all = tstest::CoreTestScale() >= 1.0;
   int tested = 0;
   for (const char* file : files)
   {
     tensorscope::TriangleMesh mesh;
     const std::string path = dir + file;
-    if (!std::ifstream(path))
+    if (!std::ifstream(path) ||
+      (!all && std::find_if(std::begin(large), std::end(large), [&](const char* l) {
+        return std::strcmp(l, file) == 0;
+      }) != std::end(large)))
     {
       continue;
     }

@@ -8,6 +8,8 @@
 #include "tsSymmetricTensor.h"
 #include "tsTensorInvariants.h"
 
+#include "tsCoreTestScale.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,28 +33,11 @@ namespace
 const double Pi = 3.14159265358979323846;
 const double HalfPi = 0.5 * Pi;
 
-/// Number of random tensors for the big randomised tests: @p full in normal
-/// builds, a fifth under AddressSanitizer; TENSORSCOPE_CORE_TEST_SCALE
-/// (a factor) overrides both.
+/// Number of random tensors for the big randomised tests: @p full scaled by
+/// tstest::CoreTestScale() (at least 1000).
 std::size_t TestCount(std::size_t full)
 {
-  double scale = 1.0;
-#if defined(__SANITIZE_ADDRESS__)
-  scale = 0.2;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  scale = 0.2;
-#endif
-#endif
-  if (const char* env = std::getenv("TENSORSCOPE_CORE_TEST_SCALE"))
-  {
-    const double s = std::atof(env);
-    if (s > 0.0)
-    {
-      scale = s;
-    }
-  }
-  return std::max<std::size_t>(1000, static_cast<std::size_t>(double(full) * scale));
+  return std::max<std::size_t>(1000, static_cast<std::size_t>(double(full) * tstest::CoreTestScale()));
 }
 
 std::string Format(const Matrix3& m)
