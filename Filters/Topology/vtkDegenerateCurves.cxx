@@ -21,6 +21,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkPointSet.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -38,6 +39,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
@@ -709,9 +711,66 @@ void AddFieldValue(vtkDataObject* data, const char* name, double value)
   data->GetFieldData()->AddArray(a);
 }
 
+/// Distance to the boundary of the domain, for ends near it: a box's faces,
+/// or (any other whole data set) its boundary surface (vtkDataSetSurfaceFilter),
+/// extracted and put in a cell locator on first use only.
+class BoundaryDistance
+{
+public:
+  /// A box-shaped domain (image, rectilinear grid).
+  explicit BoundaryDistance(const Eigen::AlignedBox3d& box)
+    : Box(box)
+    , IsBox(true)
+  {
+  }
+  /// The boundary surface of @p input.
+  explicit BoundaryDistance(vtkDataSet* input)
+    : Input(input)
+  {
+  }
+  double operator()(const Vector3& x)
+  {
+    if (this->IsBox)
+    {
+      return std::min((x - this->Box.min()).minCoeff(), (this->Box.max() - x).minCoeff());
+    }
+    if (!this->Locator)
+    {
+      vtkNew<vtkDataSetSurfaceFilter> surface;
+      surface->SetInputData(this->Input);
+      surface->Update();
+      this->Surface = surface->GetOutput();
+      this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+      this->Locator->SetDataSet(this->Surface);
+      if (this->Surface->GetNumberOfCells() > 0)
+      {
+        this->Locator->BuildLocator();
+      }
+    }
+    if (this->Surface->GetNumberOfCells() == 0)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    double p[3] = { x[0], x[1], x[2] }, closest[3], d2 = 0.0;
+    vtkIdType cell = -1;
+    int sub = 0;
+    this->Locator->FindClosestPoint(p, closest, cell, sub, d2);
+    return std::sqrt(d2);
+  }
+
+private:
+  Eigen::AlignedBox3d Box;
+  bool IsBox = false;
+  vtkDataSet* Input = nullptr;
+  vtkSmartPointer<vtkPolyData> Surface;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+};
+
 /// All pieces' points merged, curves assembled, classified and written out.
+/// @p boundary: the distance to the domain's boundary (null: unknown, as for
+/// the pieces of a distributed unstructured grid).
 void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
-  double cellSize, const Eigen::AlignedBox3d* box, vtkPolyData* curvesOut,
+  double cellSize, BoundaryDistance* boundary, vtkPolyData* curvesOut,
   vtkPolyData* transitionsOut)
 {
   using Types = vtkDegenerateCurves::DegenerateTypes;
@@ -819,17 +878,15 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       dangling[id] = tripleEnd[id] ? 0 : dangling[id];
     }
   }
-  // On a box-shaped domain (image, rectilinear grid), ends within the gap of
-  // its boundary: a curve leaving the domain whose last crossing was missed.
+  // Ends within the gap of the domain's boundary: a curve leaving the domain
+  // whose last crossing was missed.
   std::vector<unsigned char> nearBoundary(pointCount, 0);
-  if (box)
+  if (boundary)
   {
     const double gap = self->GetMaximumGap() * cellSize;
     for (std::int64_t id : singleEnds)
     {
-      const Vector3& x = position(id);
-      const double d = std::min((x - box->min()).minCoeff(), (box->max() - x).minCoeff());
-      if (dangling[id] && d <= gap)
+      if (dangling[id] && (*boundary)(position(id)) <= gap)
       {
         nearBoundary[id] = 1;
         dangling[id] = 0;
@@ -1102,7 +1159,8 @@ int vtkDegenerateCurves::RequestData(
     PerturbDegenerateVertices(mesh);
     this->UpdateProgress(0.1);
   }
-  // (a box-shaped domain's box: for ends near its boundary)
+  // (a box-shaped domain's box: for ends near its boundary; the whole data
+  // set's in parallel)
   const bool boxDomain = vtkImageData::SafeDownCast(input) || vtkRectilinearGrid::SafeDownCast(input);
   Vector3 boxLo, boxHi;
   tensorscope::WholeDataScale(
@@ -1134,8 +1192,12 @@ int vtkDegenerateCurves::RequestData(
       return 1; // the curves are assembled, whole, on process 0
     }
   }
-  AssembleOutput(this, soup, maxDeviator, cellSize, boxDomain ? &box : nullptr, curvesOut,
-    transitionsOut);
+  // The boundary: the box's faces; else the data set's boundary surface,
+  // known whole only in serial (a piece's surface includes its cut faces).
+  BoundaryDistance boxDistance(box), surfaceDistance(input);
+  BoundaryDistance* boundary =
+    boxDomain ? &boxDistance : (parallel || emptyPiece ? nullptr : &surfaceDistance);
+  AssembleOutput(this, soup, maxDeviator, cellSize, boundary, curvesOut, transitionsOut);
   AddFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
   AddFieldValue(curvesOut, "CulledTetrahedra", double(culled));
   AddFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));

@@ -106,6 +106,24 @@ for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource,
           "%s: %d triple-degenerate ends, each meeting one of the other type within the gap (largest "
           "strength %.3f of the maximum)" % (name, len(triple), strength[triple].max() / strength.max() if len(triple) else 0))
 
+# The same fields as curvilinear grids (vtkStructuredGrid: the same points,
+# tensors and tetrahedra, but no box): ends near the boundary are found from
+# the boundary surface and every end is typed as on the image.
+from vtkmodules.vtkFiltersGeneral import vtkImageDataToPointSet
+for name, cls, n in (("tornado", tensorscope.vtkTornadoSource, 64), ("ABC", tensorscope.vtkABCFlowSource, 48)):
+    src = cls()
+    src.SetDimensions(n, n, n)
+    ros = tensorscope.vtkRateOfStrainTensor()
+    ros.SetInputConnection(src.GetOutputPort())
+    grid = vtkImageDataToPointSet()
+    grid.SetInputConnection(ros.GetOutputPort())
+    on_image, on_grid = curves(ros, 2.0, array=None), curves(grid, 2.0, array=None)
+    types = [np.bincount(vtk_to_numpy(c.GetPointData().GetArray("EndType")), minlength=6).tolist()
+             for c in (on_image, on_grid)]
+    check(types[0] == types[1] and field(on_grid, "NearBoundaryEnds") == field(on_image, "NearBoundaryEnds") > 0,
+          "%s as a structured grid: end types %s, as image data %s (%d near the boundary)"
+          % (name, types[1], types[0], field(on_image, "NearBoundaryEnds")))
+
 # A whole curve is left alone: the z axis of the linear field.
 lin = tensorscope.vtkLinearTensorFieldSource()
 lin.SetDimensions(12, 12, 12)
