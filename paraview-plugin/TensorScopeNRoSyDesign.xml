@@ -199,8 +199,8 @@
     <!-- ================================================================ -->
     <SourceProxy name="NRoSyTopologyEditor" class="vtkNRoSyTopologyEditor" label="N-RoSy Topology Editor">
       <Documentation short_help="Cancel a +1/N, -1/N singularity pair or move a singularity (thesis 3.3.2)."
-                     long_help="Local re-solve in a region around the pair, verified with the exact singularity extraction; failed edits leave the field unchanged.">
-        Field data EditSucceeded, EditMessage, EditRegionTriangles.
+                     long_help="Local re-solve in a region around the pair (by default the Conley isolating block of the flow, else rings around the path), verified with the exact singularity extraction; failed edits leave the field unchanged.">
+        Field data EditSucceeded, EditMessage, EditRegionTriangles, EditRegionUsed, EditRegionName.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -276,6 +276,33 @@
           Target point of a move. Default 0 0 0.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Region" command="SetRegion"
+                         number_of_elements="1" default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="3" text="Conley, then rings" />
+          <Entry value="1" text="Conley" />
+          <Entry value="2" text="Rings" />
+        </EnumerationDomain>
+        <Documentation>
+          Edit region. Conley: the isolating block of thesis 3.3.2, the forward flow region of the +1/N member
+          (turned into a source) intersected with the backward flow region of the other member (or of the target),
+          used only when it holds the pair and no other singularity. Rings: rings of triangles around the shortest
+          path. Default: Conley, falling back to the rings. Field data EditRegionUsed / EditRegionName say which
+          region was used.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ConleyMinimumNeighbourhood" command="SetConleyMinimumNeighbourhood"
+                         number_of_elements="1" default_values="1">
+        <Documentation>
+          Smallest neighbourhood (rings around each triangle) the Conley flow regions start from. Default 1.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ConleyMaximumNeighbourhood" command="SetConleyMaximumNeighbourhood"
+                         number_of_elements="1" default_values="8">
+        <Documentation>
+          Largest neighbourhood, tried first (larger blocks give smoother fields). Default 8.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MinimumRings" command="SetMinimumRings"
                          number_of_elements="1" default_values="1">
         <Documentation>

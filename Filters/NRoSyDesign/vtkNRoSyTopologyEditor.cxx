@@ -32,6 +32,10 @@ void vtkNRoSyTopologyEditor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PositionA: " << this->PositionA[0] << " " << this->PositionA[1] << " " << this->PositionA[2] << "\n";
   os << indent << "PositionB: " << this->PositionB[0] << " " << this->PositionB[1] << " " << this->PositionB[2] << "\n";
   os << indent << "Target: " << this->Target[0] << " " << this->Target[1] << " " << this->Target[2] << "\n";
+  os << indent << "Region: "
+     << (this->Region == CONLEY ? "Conley" : (this->Region == RINGS ? "rings" : "Conley, then rings")) << "\n";
+  os << indent << "ConleyMinimumNeighbourhood: " << this->ConleyMinimumNeighbourhood << "\n";
+  os << indent << "ConleyMaximumNeighbourhood: " << this->ConleyMaximumNeighbourhood << "\n";
   os << indent << "MinimumRings: " << this->MinimumRings << "\n";
   os << indent << "MaximumRings: " << this->MaximumRings << "\n";
 }
@@ -64,6 +68,13 @@ int vtkNRoSyTopologyEditor::RequestData(
                                                            << this->MaximumRings << ").");
     return 0;
   }
+  if (this->ConleyMinimumNeighbourhood > this->ConleyMaximumNeighbourhood)
+  {
+    vtkErrorMacro("N-RoSy topology editor: ConleyMinimumNeighbourhood ("
+      << this->ConleyMinimumNeighbourhood << ") exceeds ConleyMaximumNeighbourhood ("
+      << this->ConleyMaximumNeighbourhood << ").");
+    return 0;
+  }
   const auto sings = tensorscope::FindSingularities(in.Mesh, in.Frames, in.Field);
   const int ns = static_cast<int>(sings.size());
   if (ns == 0)
@@ -88,6 +99,9 @@ int vtkNRoSyTopologyEditor::RequestData(
     }
   }
   tensorscope::TopologyEditOptions opt;
+  opt.Region = this->Region;
+  opt.ConleyMinimumNeighbourhood = this->ConleyMinimumNeighbourhood;
+  opt.ConleyMaximumNeighbourhood = this->ConleyMaximumNeighbourhood;
   opt.MinimumRings = this->MinimumRings;
   opt.MaximumRings = this->MaximumRings;
   opt.Relaxation.N = in.Field.N;
@@ -112,5 +126,10 @@ int vtkNRoSyTopologyEditor::RequestData(
   tensorscope::AddFieldInt(output, "EditSucceeded", res.Success ? 1 : 0);
   tensorscope::AddFieldString(output, "EditMessage", res.Message);
   tensorscope::AddFieldInt(output, "EditRegionTriangles", res.RegionTriangles);
+  tensorscope::AddFieldInt(output, "EditRegionUsed", res.RegionUsed);
+  tensorscope::AddFieldString(output, "EditRegionName",
+    res.RegionUsed == tensorscope::EditRegion::Conley
+      ? "Conley"
+      : (res.RegionUsed == tensorscope::EditRegion::Rings ? "Rings" : "None"));
   return 1;
 }

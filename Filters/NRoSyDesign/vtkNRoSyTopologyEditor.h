@@ -12,15 +12,24 @@
  * vtkNRoSySingularities, i.e. triangle order) or, with SelectByPosition, as
  * the singularities nearest to PositionA / PositionB.
  *
- * The edit (tsNRoSyTopologyEdit.h): a region of triangles around the
- * shortest path between the two triangles, not touching any other
- * singularity, grown ring by ring (MinimumRings..MaximumRings); inside it
- * the field is relaxed with the boundary fixed (and, for a move, a singular
+ * The edit (tsNRoSyTopologyEdit.h). Region (default CONLEY_THEN_RINGS):
+ * CONLEY, the isolating block of thesis 3.3.2 (forward flow region of the
+ * +1/N member, turned into a source, intersected with the backward flow
+ * region of the other member or of the target, on the representation
+ * vector field; neighbourhoods of ConleyMaximumNeighbourhood down to
+ * ConleyMinimumNeighbourhood rings), used only when it holds the pair and
+ * no other singularity; RINGS, a region of triangles around the shortest
+ * path between the two triangles, not touching any other singularity,
+ * grown ring by ring (MinimumRings..MaximumRings); CONLEY_THEN_RINGS tries
+ * the Conley region and falls back to the rings. Inside the region the
+ * field is relaxed with the boundary fixed (and, for a move, a singular
  * element at the target); the exact singularity extraction then checks that
  * exactly the intended change happened.
  *
  * Output: the input with the edited field in the same array; field data
- * "EditSucceeded" (1/0), "EditMessage", "EditRegionTriangles". A failed edit
+ * "EditSucceeded" (1/0), "EditMessage", "EditRegionTriangles",
+ * "EditRegionUsed" (1 Conley, 2 rings, 0 none) and "EditRegionName"
+ * ("Conley", "Rings" or "None"). A failed edit
  * (verification failed for every region) outputs the input field bit for bit
  * with EditSucceeded = 0 and a warning. Bad input (vtkErrorMacro, empty
  * output): mesh errors, missing field, ids out of range, no singularities.
@@ -83,6 +92,31 @@ public:
   vtkGetVector3Macro(Target, double);
   ///@}
 
+  enum RegionType
+  {
+    CONLEY = 1,
+    RINGS = 2,
+    CONLEY_THEN_RINGS = 3
+  };
+
+  ///@{
+  /** Edit region: CONLEY, RINGS or CONLEY_THEN_RINGS (default). */
+  vtkSetClampMacro(Region, int, CONLEY, CONLEY_THEN_RINGS);
+  vtkGetMacro(Region, int);
+  void SetRegionToConley() { this->SetRegion(CONLEY); }
+  void SetRegionToRings() { this->SetRegion(RINGS); }
+  void SetRegionToConleyThenRings() { this->SetRegion(CONLEY_THEN_RINGS); }
+  ///@}
+
+  ///@{
+  /** Neighbourhood ring counts of the Conley region (tried from the
+   * largest down). Defaults 1 and 8. */
+  vtkSetClampMacro(ConleyMinimumNeighbourhood, int, 0, 1000);
+  vtkGetMacro(ConleyMinimumNeighbourhood, int);
+  vtkSetClampMacro(ConleyMaximumNeighbourhood, int, 0, 1000);
+  vtkGetMacro(ConleyMaximumNeighbourhood, int);
+  ///@}
+
   ///@{
   /** Ring counts of the region around the path. Defaults 1 and 8. */
   vtkSetClampMacro(MinimumRings, int, 0, 1000);
@@ -105,6 +139,9 @@ protected:
   double PositionA[3] = { 0, 0, 0 };
   double PositionB[3] = { 0, 0, 0 };
   double Target[3] = { 0, 0, 0 };
+  int Region = CONLEY_THEN_RINGS;
+  int ConleyMinimumNeighbourhood = 1;
+  int ConleyMaximumNeighbourhood = 8;
   int MinimumRings = 1;
   int MaximumRings = 8;
 

@@ -558,9 +558,10 @@ TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
     EXPECT_FALSE(res.Success);
   }
   {
-    // A region without interior vertices: the solve and the verification run
-    // and fail for every region tried.
+    // A rings region without interior vertices: the solve and the
+    // verification run and fail for every region tried.
     tensorscope::TopologyEditOptions opt;
+    opt.Region = tensorscope::EditRegion::Rings;
     opt.MinimumRings = 0;
     opt.MaximumRings = 0;
     tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
@@ -571,6 +572,165 @@ TEST(NRoSyTopologyEdit, FailedEditsRestoreTheInputBitForBit)
   ASSERT_EQ(f.Field.W.size(), original.W.size());
   EXPECT_EQ(f.Field.N, original.N);
   EXPECT_EQ(0, std::memcmp(f.Field.W.data(), original.W.data(), sizeof(std::complex<double>) * original.W.size()));
+}
+
+// The region of a successful edit holds @p a and @p b, no other singular
+// triangle of @p index, and is connected (edge adjacency).
+void ExpectIsolatingRegion(const tensorscope::TriangleMesh& mesh, const std::vector<int>& region,
+  const std::vector<int>& index, int a, int b)
+{
+  const int nt = mesh.NumberOfTriangles();
+  std::vector<char> in(nt, 0);
+  for (int t : region)
+  {
+    ASSERT_GE(t, 0);
+    ASSERT_LT(t, nt);
+    in[t] = 1;
+  }
+  EXPECT_TRUE(in[a]);
+  EXPECT_TRUE(in[b]);
+  for (int t = 0; t < nt; ++t)
+  {
+    if (t != a && t != b && index[t] != 0)
+    {
+      EXPECT_FALSE(in[t]) << "the region holds the singular triangle " << t;
+    }
+  }
+  std::vector<char> seen(nt, 0);
+  std::vector<int> stack{ region.front() };
+  seen[region.front()] = 1;
+  size_t count = 0;
+  while (!stack.empty())
+  {
+    const int t = stack.back();
+    stack.pop_back();
+    ++count;
+    for (int o : mesh.Neighbour[t])
+    {
+      if (o >= 0 && in[o] && !seen[o])
+      {
+        seen[o] = 1;
+        stack.push_back(o);
+      }
+    }
+  }
+  EXPECT_EQ(count, region.size()) << "the region is not connected";
+}
+
+TEST(NRoSyTopologyEdit, ConleyRegionIsolatesThePairAndCancels)
+{
+  for (int n : { 1, 4 })
+  {
+    EditFixture f = MakeEditFixture(n);
+    std::vector<int> index;
+    const auto before = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+    tensorscope::TopologyEditOptions opt; // default: Conley, then rings
+    opt.Relaxation.N = n;
+    ASSERT_EQ(opt.Region, tensorscope::EditRegion::Conley | tensorscope::EditRegion::Rings);
+    tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    // Either order of the pair.
+    const auto res = editor.CancelPair(f.Field, f.Minus, f.Plus);
+    ASSERT_TRUE(res.Success) << res.Message;
+    EXPECT_EQ(res.RegionUsed, tensorscope::EditRegion::Conley) << res.Message;
+    EXPECT_EQ(res.ConleyProblem, "");
+    EXPECT_EQ(res.RegionTriangles, static_cast<int>(res.Region.size()));
+    EXPECT_GT(res.FreeVertices, 0);
+    ExpectIsolatingRegion(f.Mesh, res.Region, index, f.Plus, f.Minus);
+    // A local edit: the block is a small part of the sphere.
+    EXPECT_LT(res.RegionTriangles, f.Mesh.NumberOfTriangles() / 4);
+    std::vector<int> after;
+    const auto sAfter = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &after);
+    EXPECT_EQ(sAfter.size() + 2, before.size());
+    EXPECT_EQ(IndexSum(sAfter), 2 * n);
+    for (int t = 0; t < f.Mesh.NumberOfTriangles(); ++t)
+    {
+      EXPECT_EQ(after[t], t == f.Plus || t == f.Minus ? 0 : index[t]) << "triangle " << t;
+    }
+  }
+}
+
+TEST(NRoSyTopologyEdit, ConleyRegionMovesOneSingularity)
+{
+  EditFixture f = MakeEditFixture(4);
+  std::vector<int> index;
+  const auto before = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+  tensorscope::TopologyEditOptions opt;
+  opt.Region = tensorscope::EditRegion::Conley; // no fallback
+  tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+  const Eigen::Vector3d target = Eigen::Vector3d(-0.3, 0.4, 1.0).normalized();
+  const int targetTriangle = tensorscope::NearestTriangle(f.Mesh, target);
+  const auto res = editor.Move(f.Field, f.Plus, target);
+  ASSERT_TRUE(res.Success) << res.Message;
+  EXPECT_EQ(res.RegionUsed, tensorscope::EditRegion::Conley);
+  ExpectIsolatingRegion(f.Mesh, res.Region, index, f.Plus, targetTriangle);
+  std::vector<int> after;
+  const auto sAfter = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &after);
+  EXPECT_EQ(sAfter.size(), before.size());
+  EXPECT_EQ(IndexSum(sAfter), 8);
+  EXPECT_EQ(after[f.Plus], 0);
+  int changed = 0;
+  for (int t = 0; t < f.Mesh.NumberOfTriangles(); ++t)
+  {
+    if (after[t] != index[t] && t != f.Plus)
+    {
+      ++changed;
+      EXPECT_EQ(after[t], 1);
+      EXPECT_TRUE(tensorscope::TrianglesTouch(f.Mesh, t, targetTriangle));
+    }
+  }
+  EXPECT_EQ(changed, 1);
+  const int moved = tensorscope::NearestSingularity(sAfter, target);
+  EXPECT_LT((sAfter[moved].Position - target).norm(), 3.0 * f.Mesh.MeanEdgeLength());
+}
+
+TEST(NRoSyTopologyEdit, RingsTakeOverWhenConleyFails)
+{
+  // N = 6: every flow block of the designed pair also holds another
+  // singularity, so the Conley region is refused and the rings are used.
+  EditFixture f = MakeEditFixture(6);
+  const tensorscope::RoSyField original = f.Field;
+  std::vector<int> index;
+  tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+  tensorscope::TopologyEditOptions opt;
+  opt.Relaxation.N = 6;
+  {
+    opt.Region = tensorscope::EditRegion::Conley;
+    tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+    const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
+    EXPECT_FALSE(res.Success);
+    EXPECT_EQ(res.RegionUsed, 0);
+    EXPECT_NE(res.ConleyProblem.find("another singularity"), std::string::npos) << res.ConleyProblem;
+    EXPECT_NE(res.Message.find("unchanged"), std::string::npos) << res.Message;
+    ASSERT_EQ(f.Field.W.size(), original.W.size());
+    EXPECT_EQ(0, std::memcmp(f.Field.W.data(), original.W.data(), sizeof(std::complex<double>) * original.W.size()));
+  }
+  opt.Region = tensorscope::EditRegion::Conley | tensorscope::EditRegion::Rings;
+  tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+  const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
+  ASSERT_TRUE(res.Success) << res.Message;
+  EXPECT_EQ(res.RegionUsed, tensorscope::EditRegion::Rings);
+  EXPECT_GE(res.Rings, opt.MinimumRings);
+  EXPECT_NE(res.ConleyProblem, "");
+  EXPECT_NE(res.Message.find("the Conley region failed"), std::string::npos) << res.Message;
+  ExpectIsolatingRegion(f.Mesh, res.Region, index, f.Plus, f.Minus);
+  std::vector<int> after;
+  tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &after);
+  for (int t = 0; t < f.Mesh.NumberOfTriangles(); ++t)
+  {
+    EXPECT_EQ(after[t], t == f.Plus || t == f.Minus ? 0 : index[t]) << "triangle " << t;
+  }
+}
+
+TEST(NRoSyTopologyEdit, RingsOnlyIsTheCombinatorialRegion)
+{
+  EditFixture f = MakeEditFixture(4);
+  tensorscope::TopologyEditOptions opt;
+  opt.Region = tensorscope::EditRegion::Rings;
+  tensorscope::RoSyTopologyEditor editor(f.Mesh, f.Frames, opt);
+  const auto res = editor.CancelPair(f.Field, f.Plus, f.Minus);
+  ASSERT_TRUE(res.Success) << res.Message;
+  EXPECT_EQ(res.RegionUsed, tensorscope::EditRegion::Rings);
+  EXPECT_EQ(res.ConleyProblem, ""); // not tried
 }
 
 // --- geometry-aware fields (thesis 3.4) --------------------------------------

@@ -28,6 +28,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
@@ -37,6 +38,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 namespace
 {
@@ -371,6 +373,7 @@ TEST(NRoSyDesignFilters, TopologyEditorFailureRestoresInput)
   vtkNew<vtkNRoSyTopologyEditor> ed;
   ed->SetInputData(field);
   ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+  ed->SetRegionToRings();
   ed->SetMinimumRings(0);
   ed->SetMaximumRings(0); // no interior vertex: every attempt fails verification
   ed->SelectByPositionOn();
@@ -392,6 +395,79 @@ TEST(NRoSyDesignFilters, TopologyEditorFailureRestoresInput)
   }
 }
 
+// Region: the Conley block by default (field data says so), the rings on
+// request; Conley only with neighbourhoods too small to isolate the pair
+// fails and leaves the field untouched.
+TEST(NRoSyDesignFilters, TopologyEditorRegion)
+{
+  vtkIdType plus, minus;
+  auto field = PairField(plus, minus);
+  int sumBefore = 0;
+  const int before = SingularityCount(field, sumBefore);
+  auto run = [&](int region, int maxNeighbourhood) {
+    vtkNew<vtkNRoSyTopologyEditor> ed;
+    EXPECT_EQ(ed->GetRegion(), vtkNRoSyTopologyEditor::CONLEY_THEN_RINGS);
+    ed->SetInputData(field);
+    ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+    ed->SetRegion(region);
+    ed->SetConleyMaximumNeighbourhood(maxNeighbourhood);
+    ed->SelectByPositionOn();
+    ed->SetPositionA(0, 0, 1);
+    ed->SetPositionB(Eigen::Vector3d(0.35, 0, 1).normalized().data());
+    ed->Update();
+    std::ostringstream os;
+    ed->Print(os);
+    EXPECT_NE(os.str().find("ConleyMaximumNeighbourhood: " + std::to_string(maxNeighbourhood)), std::string::npos);
+    vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(ed->GetOutput());
+    return out;
+  };
+  auto intField = [](vtkPolyData* out, const char* name) {
+    return vtkArrayDownCast<vtkIntArray>(out->GetFieldData()->GetArray(name))->GetValue(0);
+  };
+  auto name = [](vtkPolyData* out) {
+    return vtkArrayDownCast<vtkStringArray>(out->GetFieldData()->GetAbstractArray("EditRegionName"))->GetValue(0);
+  };
+  {
+    auto out = run(vtkNRoSyTopologyEditor::CONLEY_THEN_RINGS, 8);
+    ASSERT_EQ(intField(out, "EditSucceeded"), 1);
+    EXPECT_EQ(intField(out, "EditRegionUsed"), vtkNRoSyTopologyEditor::CONLEY);
+    EXPECT_EQ(name(out), "Conley");
+    EXPECT_GT(intField(out, "EditRegionTriangles"), 0);
+    int sumAfter = 0;
+    EXPECT_EQ(SingularityCount(out, sumAfter), before - 2);
+    EXPECT_EQ(sumAfter, sumBefore);
+  }
+  {
+    auto out = run(vtkNRoSyTopologyEditor::RINGS, 8);
+    ASSERT_EQ(intField(out, "EditSucceeded"), 1);
+    EXPECT_EQ(intField(out, "EditRegionUsed"), vtkNRoSyTopologyEditor::RINGS);
+    EXPECT_EQ(name(out), "Rings");
+  }
+  {
+    // 1-ring neighbourhoods: the thin block's re-solve keeps a singularity.
+    auto out = run(vtkNRoSyTopologyEditor::CONLEY, 1);
+    EXPECT_EQ(intField(out, "EditSucceeded"), 0);
+    EXPECT_EQ(intField(out, "EditRegionUsed"), 0);
+    EXPECT_EQ(name(out), "None");
+    vtkDataArray* a = field->GetPointData()->GetArray("RoSyField");
+    vtkDataArray* b = out->GetPointData()->GetArray("RoSyField");
+    ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
+    for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double x = a->GetComponent(v, c), y = b->GetComponent(v, c);
+        ASSERT_EQ(std::memcmp(&x, &y, sizeof(double)), 0);
+      }
+    }
+    // ... and with the rings as fallback the same request succeeds.
+    auto fallback = run(vtkNRoSyTopologyEditor::CONLEY_THEN_RINGS, 1);
+    EXPECT_EQ(intField(fallback, "EditSucceeded"), 1);
+    EXPECT_EQ(intField(fallback, "EditRegionUsed"), vtkNRoSyTopologyEditor::RINGS);
+  }
+}
+
 TEST(NRoSyDesignFilters, BadInputTopologyEditor)
 {
   vtkIdType plus, minus;
@@ -401,6 +477,10 @@ TEST(NRoSyDesignFilters, BadInputTopologyEditor)
   ed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
   ed->SetSingularityIds(0, 100000);
   ExpectFailure(ed.Get(), "out of range");
+  ed->SetSingularityIds(0, 1);
+  ed->SetConleyMinimumNeighbourhood(5);
+  ed->SetConleyMaximumNeighbourhood(2);
+  ExpectFailure(ed.Get(), "ConleyMinimumNeighbourhood");
   vtkNew<vtkNRoSyTopologyEditor> none;
   none->SetInputData(Mesh(vtkNRoSyMeshSource::SPHERE, 2));
   none->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
