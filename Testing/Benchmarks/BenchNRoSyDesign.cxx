@@ -200,7 +200,10 @@ void BM_Cancellation(benchmark::State& state)
   cons.push_back({ c.Mesh.Triangles[tensorscope::NearestTriangle(c.Mesh, Eigen::Vector3d(0, 0, -1))][0], { 1.0, 0.0 }, 0.0 });
   tensorscope::RoSyField designed;
   relax.Solve(cons, designed);
+  // range(1): the allowed regions (tensorscope::EditRegion bits; 3 =
+  // Conley, then rings: the default; 2 = rings only).
   tensorscope::TopologyEditOptions eopt;
+  eopt.Region = static_cast<int>(state.range(1));
   tensorscope::RoSyTopologyEditor editor(c.Mesh, c.Frames, eopt);
   for (auto _ : state)
   {
@@ -214,11 +217,19 @@ void BM_Cancellation(benchmark::State& state)
       break;
     }
     state.counters["region_triangles"] = res.RegionTriangles;
+    state.counters["free_vertices"] = res.FreeVertices;
+    state.counters["region_used"] = res.RegionUsed; // 1 Conley, 2 rings
   }
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
   state.counters["load"] = LoadAverage();
 }
-BENCHMARK(BM_Cancellation)->ArgName("sphere_level")->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_Cancellation)
+  ->ArgNames({ "sphere_level", "region" })
+  ->Args({ 6, tensorscope::EditRegion::Conley | tensorscope::EditRegion::Rings })
+  ->Args({ 6, tensorscope::EditRegion::Rings })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(3);
 
 double Diagonal(const tensorscope::TriangleMesh& m)
 {
