@@ -69,13 +69,21 @@ struct Render
   std::string Errors;
 };
 
-/// One 96^2 off-screen render of @p mesh with the mapper set up by @p setup.
-Render Draw(vtkPolyData* mesh, const std::function<void(vtkNRoSySurfaceLICMapper*)>& setup)
+/// One 96^2 off-screen render of @p mesh with the mapper set up by @p setup,
+/// in @p shared when given (one X connection for many renders: opening a
+/// dozen windows in quick succession failed now and then on a loaded
+/// machine), else in a window of its own.
+Render Draw(vtkPolyData* mesh, const std::function<void(vtkNRoSySurfaceLICMapper*)>& setup,
+  vtkRenderWindow* shared = nullptr)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(96, 96);
+  vtkSmartPointer<vtkRenderWindow> window = shared;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(96, 96);
+  }
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   vtkNew<vtkNRoSySurfaceLICMapper> mapper;
@@ -96,7 +104,11 @@ Render Draw(vtkPolyData* mesh, const std::function<void(vtkNRoSySurfaceLICMapper
   r.Members = mapper->GetNumberOfMemberFields();
   r.Passes = mapper->GetNumberOfLICPasses();
   r.Errors = errors.All();
-  window->Finalize();
+  window->RemoveRenderer(renderer);
+  if (!shared)
+  {
+    window->Finalize();
+  }
   return r;
 }
 
@@ -213,9 +225,13 @@ TEST(NRoSySurfaceLICMapper, BadInput)
     { "zero field", zero, none, "is zero" },
     { "NaN field", nan, none, "non-finite" },
   };
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(96, 96);
   for (const Case& c : cases)
   {
-    const Render r = Draw(c.Mesh, c.Setup);
+    const Render r = Draw(c.Mesh, c.Setup, window);
     EXPECT_FALSE(r.Painted) << c.What;
     EXPECT_FALSE(r.Errors.empty()) << c.What << ": no error";
     EXPECT_NE(r.Errors.find(c.Message), std::string::npos) << c.What << ": " << r.Errors;
@@ -223,12 +239,12 @@ TEST(NRoSySurfaceLICMapper, BadInput)
   // An empty mesh and points without triangles: VTK's polydata mapper skips
   // them before this mapper runs (no error, as for any VTK mapper); nothing
   // painted, no crash.
-  EXPECT_FALSE(Draw(vtkSmartPointer<vtkPolyData>::New(), none).Painted);
-  EXPECT_FALSE(Draw(pointsOnly, none).Painted);
+  EXPECT_FALSE(Draw(vtkSmartPointer<vtkPolyData>::New(), none, window).Painted);
+  EXPECT_FALSE(Draw(pointsOnly, none, window).Painted);
 
   // The same mesh with a valid field paints: M = 2, 2M LIC passes, no error;
   // N = 0 takes field data RoSyOrder.
-  const Render good = Draw(Sphere(Rotation), none);
+  const Render good = Draw(Sphere(Rotation), none, window);
   EXPECT_TRUE(good.Painted) << good.Errors;
   EXPECT_TRUE(good.Errors.empty()) << good.Errors;
   EXPECT_EQ(good.Members, 2);
@@ -238,11 +254,14 @@ TEST(NRoSySurfaceLICMapper, BadInput)
   order->SetName("RoSyOrder");
   order->InsertNextValue(3);
   withOrder->GetFieldData()->AddArray(order);
-  const Render three = Draw(withOrder, [](vtkNRoSySurfaceLICMapper* m) { m->SetOrder(0); });
+  const Render three =
+    Draw(withOrder, [](vtkNRoSySurfaceLICMapper* m) { m->SetOrder(0); }, window);
   EXPECT_TRUE(three.Painted) << three.Errors;
   EXPECT_EQ(three.Members, 3);
   EXPECT_EQ(three.Passes, 6);
-  const Render naive = Draw(Sphere(Rotation), [](vtkNRoSySurfaceLICMapper* m) { m->NaiveLICOn(); });
+  const Render naive =
+    Draw(Sphere(Rotation), [](vtkNRoSySurfaceLICMapper* m) { m->NaiveLICOn(); }, window);
   EXPECT_TRUE(naive.Painted) << naive.Errors;
   EXPECT_EQ(naive.Passes, 1);
+  window->Finalize();
 }

@@ -381,14 +381,17 @@ def planar(failed):
 
 # ---------------------------------------------------------------------------
 def bad(failed):
+    # One window for all cases (one X connection: opening a dozen in quick
+    # succession failed now and then on a loaded machine), a new actor each.
+    scene = Scene(size=(64, 64))
+
     def render(mesh, n=4, array="member", **settings):
-        scene = Scene(size=(64, 64))
-        mapper, _ = scene.lic_actor(mesh, n, array=array, **settings)
+        mapper, actor = scene.lic_actor(mesh, n, array=array, **settings)
         errors = []
         mapper.AddObserver("ErrorEvent", lambda obj, ev: errors.append(ev))
         scene.grab()
         painted = mapper.GetLastRenderPainted()
-        scene.close()
+        scene.renderer.RemoveActor(actor)
         return painted, len(errors)
 
     def case(label, *args, **kw):
@@ -436,6 +439,7 @@ def bad(failed):
     case("NaN", nan)
     painted, errors = render(vtkPolyData())
     check(not painted, "empty polydata: nothing painted, no crash (%d errors)" % errors, failed)
+    scene.close()
 
 
 def main():
