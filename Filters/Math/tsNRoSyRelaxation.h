@@ -417,6 +417,7 @@ public:
       {
         if (!this->Timings.AnalysisReused)
         {
+          this->Cholesky.reset(); // (one kept factorization, for CholeskyUnknowns)
           this->Supernodal.reset(new SupernodalCholesky());
           this->Supernodal->cholmod().print = 0; // failures are reported below
         }
@@ -427,6 +428,9 @@ public:
       {
         if (!this->Timings.AnalysisReused)
         {
+#if TENSORSCOPE_HAS_CHOLMOD
+          this->Supernodal.reset(); // (one kept factorization, for CholeskyUnknowns)
+#endif
           this->Cholesky.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower>());
         }
         solved = direct(*this->Cholesky, !this->Timings.AnalysisReused);

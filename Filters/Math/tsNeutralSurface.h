@@ -441,44 +441,57 @@ inline Vector3 DeterminantGradient(const Tensor6& a, const Tensor6 gradient[3])
 } // namespace detail
 
 /**
- * What ExtractInTetrahedron stores with a surface point, for a point @p x of
- * the tetrahedron @p p with symmetric tensors @p t: the interpolated tensor
- * and the gradient of det A (the same values up to rounding; for points
- * extracted with WithPointData off).
+ * What ExtractInTetrahedron stores with a surface point, for points of the
+ * tetrahedron with vertices @p p and symmetric tensors @p t: the
+ * interpolated tensor and the gradient of det A (the same values up to
+ * rounding; for points extracted with WithPointData off). Set up once per
+ * tetrahedron, evaluated per point.
  */
+class TetrahedronPointData
+{
+public:
+  void Set(const Vector3 p[4], const Matrix3 t[4])
+  {
+    // With E = [p1 - p0, p2 - p0, p3 - p0]: x = p0 + E l.
+    Matrix3 e;
+    for (int k = 0; k < 3; ++k)
+    {
+      e.col(k) = p[k + 1] - p[0];
+    }
+    double det = 0.0;
+    e.computeInverseAndDetWithCheck(this->Inverse, det, this->Invertible, 0.0);
+    this->P0 = p[0];
+    Tensor6 dev[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      this->T[i] = t[i];
+      dev[i] = degenerate::detail::DeviatorComponents(t[i]);
+    }
+    detail::DeviatorGradient(p, dev, this->Gradient);
+  }
+  void Evaluate(const Vector3& x, Matrix3& tensor, Vector3& gradient) const
+  {
+    const Vector3 l = this->Invertible ? Vector3(this->Inverse * (x - this->P0)) : Vector3::Zero();
+    tensor = (1.0 - l.sum()) * this->T[0] + l[0] * this->T[1] + l[1] * this->T[2] + l[2] * this->T[3];
+    gradient =
+      detail::DeterminantGradient(degenerate::detail::DeviatorComponents(tensor), this->Gradient);
+  }
+
+private:
+  Vector3 P0 = Vector3::Zero();
+  Matrix3 Inverse = Matrix3::Zero();
+  bool Invertible = false;
+  Matrix3 T[4];
+  Tensor6 Gradient[3];
+};
+
+/// TetrahedronPointData for one point.
 inline void PointDataInTetrahedron(const Vector3 p[4], const Matrix3 t[4], const Vector3& x,
   Matrix3& tensor, Vector3& gradient)
 {
-  // With E = [p1 - p0, p2 - p0, p3 - p0]: x = p0 + E l, and the deviator's
-  // gradient G solves E^T G = [A1 - A0; A2 - A0; A3 - A0].
-  Matrix3 e;
-  for (int k = 0; k < 3; ++k)
-  {
-    e.col(k) = p[k + 1] - p[0];
-  }
-  Matrix3 inverse;
-  bool invertible = false;
-  double det = 0.0;
-  e.computeInverseAndDetWithCheck(inverse, det, invertible, 0.0);
-  const Vector3 l = invertible ? Vector3(inverse * (x - p[0])) : Vector3::Zero();
-  tensor = (1.0 - l.sum()) * t[0] + l[0] * t[1] + l[1] * t[2] + l[2] * t[3];
-  Tensor6 dev[4];
-  for (int i = 0; i < 4; ++i)
-  {
-    dev[i] = degenerate::detail::DeviatorComponents(t[i]);
-  }
-  Tensor6 grad[3] = { Tensor6::Zero(), Tensor6::Zero(), Tensor6::Zero() };
-  if (invertible)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        grad[k] += inverse(i, k) * (dev[i + 1] - dev[0]); // (E^-T)_{ki} = (E^-1)_{ik}
-      }
-    }
-  }
-  gradient = detail::DeterminantGradient(degenerate::detail::DeviatorComponents(tensor), grad);
+  TetrahedronPointData data;
+  data.Set(p, t);
+  data.Evaluate(x, tensor, gradient);
 }
 
 namespace detail

@@ -113,11 +113,10 @@ void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& de
       {
         const auto tuple = range[i];
         std::copy(tuple.begin(), tuple.end(), c);
-        // (as TetrahedralMesh::DeviatorOfComponents)
-        const Matrix3 d = Deviator(SymmetricPart(TensorFromComponents(c, nc)));
+        const Matrix3 d = TetrahedralMesh::DeviatorMatrix(c, nc);
         if (store)
         {
-          deviators[i] = { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
+          deviators[i] = TetrahedralMesh::Pack(d);
         }
         m = std::max(m, d.norm());
       }

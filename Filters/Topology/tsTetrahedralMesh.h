@@ -74,7 +74,14 @@ struct TetrahedralMesh
   /// them, @p nc) as xx yy zz xy xz yz.
   static std::array<double, 6> DeviatorOfComponents(const double* c, int nc)
   {
-    const Matrix3 d = tensorscope::Deviator(SymmetricPart(TensorFromComponents(c, nc)));
+    return Pack(DeviatorMatrix(c, nc));
+  }
+  static Matrix3 DeviatorMatrix(const double* c, int nc)
+  {
+    return tensorscope::Deviator(SymmetricPart(TensorFromComponents(c, nc)));
+  }
+  static std::array<double, 6> Pack(const Matrix3& d)
+  {
     return { d(0, 0), d(1, 1), d(2, 2), d(0, 1), d(0, 2), d(1, 2) };
   }
   /// The deviator at point @p id: stored, or computed from the tensors when

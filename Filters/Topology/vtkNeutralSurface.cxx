@@ -526,6 +526,7 @@ int vtkNeutralSurface::RequestData(
   vtkSMPTools::For(0, pointCount, [&](vtkIdType begin, vtkIdType end) {
     Vector3 p[4];
     Matrix3 t[4];
+    ns::TetrahedronPointData data;
     vtkIdType last = -1;
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -536,11 +537,12 @@ int vtkNeutralSurface::RequestData(
       if (survivor != last)
       {
         tetrahedron(survivor, p, t);
+        data.Set(p, t);
         last = survivor;
       }
       Matrix3 tensor;
       Vector3 g;
-      ns::PointDataInTetrahedron(p, t, x, tensor, g);
+      data.Evaluate(x, tensor, g);
       std::copy_n(x.data(), 3, xyz + 3 * i);
       double t9[9];
       tensorscope::TensorTo9(tensor, t9);
