@@ -20,21 +20,19 @@ import shutil
 import sys
 
 import tensorscope
+from ts_baseline import THRESHOLD, compare, difference
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersModeling import vtkOutlineFilter
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
-from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
                                          vtkRenderer, vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 TEMP = os.environ["TENSORSCOPE_TEMP"]
-BASELINES = os.environ["TENSORSCOPE_BASELINE"]
 DATA = os.environ.get("TENSORSCOPE_DATA", "")
 PICTURES = os.environ.get("TENSORSCOPE_PICTURES", TEMP)
-THRESHOLD = 10.0  # vtkTesting's default for thresholded image differences
 SKIP = 125
 
 # Fig. 6.6 columns: eigenvalues (positive definite, so that the first three
@@ -121,32 +119,10 @@ def colored_actor(mapper):
     return actor
 
 
-def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
-def difference(a, b):
-    diff = vtkImageDifference()
-    diff.SetInputData(read_png(a))
-    diff.SetImageData(read_png(b))
-    diff.Update()
-    return diff.GetThresholdedError()
 
 
-def compare(image, baseline_name, failed):
-    baseline = os.path.join(BASELINES, baseline_name)
-    if not os.path.exists(baseline):
-        failed.append("no baseline %s; candidate written to %s" % (baseline, image))
-        return
-    error = difference(image, baseline)
-    print("%s: thresholded image difference %g" % (baseline_name, error))
-    if error > THRESHOLD:
-        kept = os.path.join(TEMP, baseline_name.replace(".png", "-failed.png"))
-        shutil.copy(image, kept)
-        failed.append("%s differs from its baseline by %g (> %g); see %s" % (image, error, THRESHOLD, kept))
 
 
 TABLE_BOUNDS = (-1.3, SPACING * 4 + 1.3, -SPACING * 3 - 1.3, 1.3, -1.3, 1.3)

@@ -14,19 +14,18 @@
 Needs an X server (run under xvfb-run)."""
 import math
 import os
-import shutil
 import sys
 
 import tensorscope
+from ts_baseline import compare
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkLookupTable, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkFiltersModeling import vtkOutlineFilter
 from vtkmodules.vtkFiltersCore import vtkDelaunay3D
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
-from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
                                          vtkRenderer, vtkWindowToImageFilter)
@@ -34,10 +33,8 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingFreeType  # noqa: F401
 
 TEMP = os.environ["TENSORSCOPE_TEMP"]
-BASELINES = os.environ["TENSORSCOPE_BASELINE"]
 DATA = os.environ.get("TENSORSCOPE_DATA", "")
 PICTURES = os.environ.get("TENSORSCOPE_PICTURES", TEMP)
-THRESHOLD = 10.0  # vtkTesting's default for thresholded image differences
 SKIP = 125
 SIZE = (640, 480)
 
@@ -122,28 +119,8 @@ def render(lines, domain, field, filename, azimuth=30.0, elevation=25.0, radius=
     return surface
 
 
-def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
-def compare(image, baseline_name, failed):
-    baseline = os.path.join(BASELINES, baseline_name)
-    if not os.path.exists(baseline):
-        failed.append("no baseline %s; candidate written to %s" % (baseline, image))
-        return
-    diff = vtkImageDifference()
-    diff.SetInputData(read_png(image))
-    diff.SetImageData(read_png(baseline))
-    diff.Update()
-    error = diff.GetThresholdedError()
-    print("%s: thresholded image difference %g" % (baseline_name, error))
-    if error > THRESHOLD:
-        kept = os.path.join(TEMP, baseline_name.replace(".png", "-failed.png"))
-        shutil.copy(image, kept)
-        failed.append("%s differs from its baseline by %g (> %g); see %s" % (image, error, THRESHOLD, kept))
 
 
 def ball(shells=6):

@@ -23,26 +23,23 @@ On a mismatch the new image is left in TENSORSCOPE_TEMP. Needs an X server
 (run under xvfb-run)."""
 import math
 import os
-import shutil
 import sys
 
 import numpy as np
 
 import tensorscope
+from ts_baseline import compare
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
-from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkRenderWindow, vtkRenderer,
                                          vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 TEMP = os.environ["TENSORSCOPE_TEMP"]
-BASELINES = os.environ["TENSORSCOPE_BASELINE"]
 DATA = os.environ.get("TENSORSCOPE_DATA", "")
-THRESHOLD = 10.0  # vtkTesting's default for thresholded image differences
 SKIP = 125
 
 
@@ -180,28 +177,8 @@ class Scene:
         self.window.Finalize()
 
 
-def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
-def compare(image, baseline_name, failed):
-    baseline = os.path.join(BASELINES, baseline_name)
-    if not os.path.exists(baseline):
-        failed.append("no baseline %s; candidate written to %s" % (baseline, image))
-        return
-    diff = vtkImageDifference()
-    diff.SetInputData(read_png(image))
-    diff.SetImageData(read_png(baseline))
-    diff.Update()
-    error = diff.GetThresholdedError()
-    print("%s: thresholded image difference %g" % (baseline_name, error))
-    if error > THRESHOLD:
-        kept = os.path.join(TEMP, baseline_name.replace(".png", "-failed.png"))
-        shutil.copy(image, kept)
-        failed.append("%s differs from its baseline by %g (> %g); see %s" % (image, error, THRESHOLD, kept))
 
 
 def check(cond, message, failed):
