@@ -1,4 +1,5 @@
 #include "tsLicSurface.h"
+#include "tsRoSyJob.h"
 
 #include "tsNRoSyInput.h"
 #include "vtkNRoSyBasisField.h"
@@ -70,7 +71,6 @@ vtkSmartPointer<vtkPolyData> ProjectedField(vtkPolyData* mesh, int type, int n)
   vtkNew<vtkDoubleArray> v;
   v->SetName("SmoothVectors");
   v->SetNumberOfComponents(3);
-  const double s = 4.0 / mesh->GetLength();
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
     double p[3];
@@ -93,8 +93,11 @@ vtkSmartPointer<vtkPolyData> ProjectedField(vtkPolyData* mesh, int type, int n)
     else if (type < 0)
       v->InsertNextTuple3(1.0, 0.35, 0.2);
     else
-      v->InsertNextTuple3(std::sin(s * p[1]) + 0.3 * s * p[2], std::cos(1.3 * s * p[2]) - 0.2 * s * p[0],
-        std::sin(0.7 * s * p[0] + 1.0));
+    {
+      double x[3];
+      SmoothField(p, mesh->GetLength(), x);
+      v->InsertNextTuple(x);
+    }
   }
   auto copy = vtkSmartPointer<vtkPolyData>::New();
   copy->ShallowCopy(mesh);

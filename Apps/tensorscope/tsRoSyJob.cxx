@@ -238,13 +238,12 @@ int RunRoSy(int argc, char* argv[])
       vtkNew<vtkDoubleArray> v;
       v->SetName("SmoothVectors");
       v->SetNumberOfComponents(3);
-      const double s = 4.0 / mesh->GetLength();
       for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
       {
-        double p[3];
+        double p[3], x[3];
         mesh->GetPoint(i, p);
-        v->InsertNextTuple3(std::sin(s * p[1]) + 0.3 * s * p[2], std::cos(1.3 * s * p[2]) - 0.2 * s * p[0],
-          std::sin(0.7 * s * p[0] + 1.0));
+        SmoothField(p, mesh->GetLength(), x);
+        v->InsertNextTuple(x);
       }
       auto copy = vtkSmartPointer<vtkPolyData>::New();
       copy->ShallowCopy(mesh);
@@ -315,6 +314,14 @@ int RunRoSy(int argc, char* argv[])
     std::cout << "picture: " << picture << "\n";
   }
   return 0;
+}
+
+void SmoothField(const double p[3], double length, double v[3])
+{
+  const double s = 4.0 / length;
+  v[0] = std::sin(s * p[1]) + 0.3 * s * p[2];
+  v[1] = std::cos(1.3 * s * p[2]) - 0.2 * s * p[0];
+  v[2] = std::sin(0.7 * s * p[0] + 1.0);
 }
 
 } // namespace tensorscope::cli

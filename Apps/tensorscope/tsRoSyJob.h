@@ -14,6 +14,11 @@ namespace tensorscope::cli
 /// (0 success, 1 processing error, 2 usage error).
 int RunRoSy(int argc, char* argv[]);
 
+/// The vector field of `tensorscope rosy --field smooth` at point @p p of a
+/// mesh whose bounding-box diagonal is @p length (also the default field of
+/// `tensorscope lic --surface` on meshes without one of their own).
+void SmoothField(const double p[3], double length, double v[3]);
+
 } // namespace tensorscope::cli
 
 #endif
