@@ -4,4 +4,4 @@ set(classes
 vtk_module_add_module(TensorScope::FiltersCore
   CLASSES ${classes}
   SOURCES tsFilterSupport.cxx
-  NOWRAP_HEADERS tsFilterSupport.h)
+  NOWRAP_HEADERS tsFilterSupport.h tsLargeArrays.h)

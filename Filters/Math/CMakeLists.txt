@@ -15,6 +15,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsNRoSySingularities.h
     tsNRoSyStreamlines.h
     tsProceduralMeshes.h
+    tsHugePages.h
     tsHyperstreamline.h
     tsSullivanVortex.h
     tsSymmetricTensor.h

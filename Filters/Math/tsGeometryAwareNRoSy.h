@@ -142,7 +142,8 @@ struct GeometryAwareResult
 };
 
 /// Signed holonomy of every triangle, wrapped: H_t = S_t - 2 pi h_t.
-inline std::vector<double> TriangleHolonomy(const TriangleMesh& mesh, const std::vector<double>& edgeAngle)
+template <class Angles>
+inline std::vector<double> TriangleHolonomy(const TriangleMesh& mesh, const Angles& edgeAngle)
 {
   std::vector<double> h(mesh.NumberOfTriangles());
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
@@ -188,7 +189,7 @@ inline std::vector<double> ConnectionForCurvature(
   {
     y.tail(nt - 1) = solver.solve(rhs);
   }
-  std::vector<double> angle = frames.EdgeAngle;
+  std::vector<double> angle(frames.EdgeAngle.begin(), frames.EdgeAngle.end());
   for (int t = 0; t < nt; ++t)
   {
     for (int e = 0; e < 3; ++e)

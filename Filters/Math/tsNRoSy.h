@@ -75,10 +75,10 @@ inline Eigen::Vector2d MemberOf(std::complex<double> w, int n, int k)
 /// Tangent frames at the vertices and the transport angle of every edge.
 struct RoSyConnection
 {
-  std::vector<Eigen::Vector3d> E1, E2, Normal;
+  LargeVector<Eigen::Vector3d> E1, E2, Normal;
   /// Transport angle of edge i (Edges[i] = {a, b}, a < b): angle phi at a
   /// corresponds to phi + EdgeAngle[i] at b.
-  std::vector<double> EdgeAngle;
+  LargeVector<double> EdgeAngle;
 
   /// Frames from the mesh's vertex normals: E1 is the coordinate axis least
   /// aligned with the normal, projected onto the tangent plane.
@@ -112,7 +112,10 @@ struct RoSyConnection
       const double len = d.norm();
       if (da.norm() > 1e-6 * len && db.norm() > 1e-6 * len)
       {
-        EdgeAngle[i] = WrapAngle(std::atan2(db.y(), db.x()) - std::atan2(da.y(), da.x()));
+        // The angle from da to db, in (-pi, pi]: one atan2 of their cross
+        // and dot products instead of the difference of two angles.
+        const double angle = std::atan2(da.x() * db.y() - da.y() * db.x(), da.dot(db));
+        EdgeAngle[i] = angle <= -RoSyPi ? angle + RoSyTwoPi : angle;
       }
       else
       {
@@ -158,7 +161,7 @@ struct RoSyConnection
 struct RoSyField
 {
   int N = 1;
-  std::vector<std::complex<double>> W;
+  LargeVector<std::complex<double>> W;
 
   /// The representation vector of the 3D member @p member at vertex @p v:
   /// its tangent part gives the direction, its full length the strength R;

@@ -173,7 +173,7 @@ public:
     : Mesh(mesh)
     , Frames(frames)
     , Options(options)
-    , EdgeAngle(edgeAngle ? *edgeAngle : frames.EdgeAngle)
+    , EdgeAngle(edgeAngle ? *edgeAngle : std::vector<double>(frames.EdgeAngle.begin(), frames.EdgeAngle.end()))
   {
     this->ComputeWeights();
   }
@@ -296,7 +296,7 @@ public:
       }
     }
     out.N = n;
-    out.W = value;
+    out.W.assign(value.begin(), value.end());
     if (nu == 0)
     {
       return {};

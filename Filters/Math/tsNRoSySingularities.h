@@ -48,8 +48,8 @@ struct RoSySingularity
 
 /// Per-edge integer turns j (see the file comment) of edges [begin, end),
 /// from the representation angles @p psi (arg of each vertex's w).
-inline void EdgeTurns(const TriangleMesh& mesh, const RoSyConnection& frames, const std::vector<double>& psi, int n,
-  std::vector<int>& turns, int begin, int end)
+inline void EdgeTurns(const TriangleMesh& mesh, const RoSyConnection& frames, const LargeVector<double>& psi, int n,
+  LargeVector<int>& turns, int begin, int end)
 {
   for (int i = begin; i < end; ++i)
   {
@@ -59,7 +59,7 @@ inline void EdgeTurns(const TriangleMesh& mesh, const RoSyConnection& frames, co
 }
 
 /// Index numerator k of triangle @p t from the edge turns.
-inline int TriangleIndex(const TriangleMesh& mesh, const RoSyConnection& frames, const std::vector<int>& turns, int n, int t)
+inline int TriangleIndex(const TriangleMesh& mesh, const RoSyConnection& frames, const LargeVector<int>& turns, int n, int t)
 {
   int sumJ = 0;
   double holonomy = 0.0;
@@ -134,14 +134,14 @@ std::vector<RoSySingularity> FindSingularities(const TriangleMesh& mesh, const R
   const RoSyField& field, std::vector<int>* triangleIndex = nullptr, const For& parallelFor = For())
 {
   const int np = mesh.NumberOfPoints(), ne = mesh.NumberOfEdges(), nt = mesh.NumberOfTriangles();
-  std::vector<double> psi(np);
+  LargeVector<double> psi(np);
   parallelFor(0, np, [&](int b, int e) {
     for (int v = b; v < e; ++v)
       psi[v] = std::arg(field.W[v]);
   });
-  std::vector<int> turns(ne);
+  LargeVector<int> turns(ne);
   parallelFor(0, ne, [&](int b, int e) { EdgeTurns(mesh, frames, psi, field.N, turns, b, e); });
-  std::vector<int> k(nt);
+  LargeVector<int> k(nt);
   parallelFor(0, nt, [&](int b, int e) {
     for (int t = b; t < e; ++t)
       k[t] = TriangleIndex(mesh, frames, turns, field.N, t);
@@ -163,7 +163,7 @@ std::vector<RoSySingularity> FindSingularities(const TriangleMesh& mesh, const R
   });
   if (triangleIndex)
   {
-    triangleIndex->swap(k);
+    triangleIndex->assign(k.begin(), k.end());
   }
   return out;
 }

@@ -198,7 +198,7 @@ TriangleMesh MakeVoxelSurface(int nx, int ny, int nz, Inside inside, int split =
   }
   for (int it = 0; it < smoothing; ++it)
   {
-    std::vector<Eigen::Vector3d> next(m.Points.size());
+    LargeVector<Eigen::Vector3d> next(m.Points.size());
     for (size_t p = 0; p < m.Points.size(); ++p)
     {
       Eigen::Vector3d avg = Eigen::Vector3d::Zero();
@@ -337,7 +337,10 @@ inline Polyhedron MakePlatonic(PlatonicSolid solid, int levels = 2)
 {
   Polyhedron out;
   TriangleMesh& m = out.Mesh;
-  m.Points = detail::PlatonicVertices(solid);
+  {
+    const std::vector<Eigen::Vector3d> corners = detail::PlatonicVertices(solid);
+    m.Points.assign(corners.begin(), corners.end());
+  }
   out.Corners = static_cast<int>(m.Points.size());
   std::vector<Eigen::Vector3d> normals = detail::PlatonicVertices(detail::Dual(solid));
   if (solid == PlatonicSolid::Tetrahedron)

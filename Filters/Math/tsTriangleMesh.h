@@ -10,6 +10,8 @@
 #ifndef tsTriangleMesh_h
 #define tsTriangleMesh_h
 
+#include "tsHugePages.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -40,19 +42,19 @@ struct SerialFor
 /// triangle, vertex index out of range).
 struct TriangleMesh
 {
-  std::vector<Eigen::Vector3d> Points;
-  std::vector<std::array<int, 3>> Triangles;
+  LargeVector<Eigen::Vector3d> Points;
+  LargeVector<std::array<int, 3>> Triangles;
 
   // --- filled by Build() ---
   /// Neighbour[t][e]: the triangle across edge e of t, -1 on the boundary.
-  std::vector<std::array<int, 3>> Neighbour;
+  LargeVector<std::array<int, 3>> Neighbour;
   /// EdgeId[t][e]: index of the undirected edge e of t in [0, NumberOfEdges).
-  std::vector<std::array<int, 3>> EdgeId;
+  LargeVector<std::array<int, 3>> EdgeId;
   /// Edges[i] = {a, b} with a < b.
-  std::vector<std::array<int, 2>> Edges;
-  std::vector<Eigen::Vector3d> FaceNormals; ///< unit
-  std::vector<double> FaceAreas;
-  std::vector<Eigen::Vector3d> VertexNormals; ///< unit, angle-weighted
+  LargeVector<std::array<int, 2>> Edges;
+  LargeVector<Eigen::Vector3d> FaceNormals; ///< unit
+  LargeVector<double> FaceAreas;
+  LargeVector<Eigen::Vector3d> VertexNormals; ///< unit, angle-weighted
   int NumberOfBoundaryEdges = 0;
   /// Vertices used by at least one triangle.
   int NumberOfUsedVertices = 0;
@@ -96,12 +98,16 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
 {
   const int nt = NumberOfTriangles();
   const int np = NumberOfPoints();
+  // Every entry below is written by the parallel passes (first touch in
+  // parallel); Eigen vectors are not initialised by resize().
   Neighbour.assign(nt, { -1, -1, -1 });
   EdgeId.assign(nt, { -1, -1, -1 });
   Edges.clear();
-  FaceNormals.assign(nt, Eigen::Vector3d::Zero());
+  FaceNormals.clear();
+  FaceNormals.resize(nt);
   FaceAreas.assign(nt, 0.0);
-  VertexNormals.assign(np, Eigen::Vector3d::Zero());
+  VertexNormals.clear();
+  VertexNormals.resize(np);
   NumberOfBoundaryEdges = 0;
   NumberOfUsedVertices = 0;
   if (nt == 0)
@@ -109,7 +115,7 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
     return "the mesh has no triangles";
   }
   // Corners by vertex (CSR): counts, offsets, lists.
-  std::vector<int> cornerStart(static_cast<size_t>(np) + 1, 0);
+  LargeVector<int> cornerStart(static_cast<size_t>(np) + 1, 0);
   for (int t = 0; t < nt; ++t)
   {
     const auto& c = Triangles[t];
@@ -131,7 +137,7 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
     NumberOfUsedVertices += cornerStart[v + 1] > 0 ? 1 : 0;
     cornerStart[v + 1] += cornerStart[v];
   }
-  std::vector<int> corners(static_cast<size_t>(nt) * 3);
+  LargeVector<int> corners(static_cast<size_t>(nt) * 3);
   {
     std::vector<int> fill(cornerStart.begin(), cornerStart.end() - 1);
     for (int t = 0; t < nt; ++t)
@@ -143,10 +149,12 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
   // half-edges whose lower vertex is v are gathered from v's corners: corner
   // (t, k) at v starts half-edge k (v -> c[k+1]) and ends half-edge k+2
   // (c[k+2] -> v). Sorted by (higher vertex, half-edge), equal higher
-  // vertices form one edge. Two passes over the vertices (in parallel: each
-  // vertex owns its edges' slots): count the edges of each vertex, then
-  // number them from the prefix sums. The first problem in vertex order is
-  // reported, as a serial sweep would.
+  // vertices form one edge. One pass over the vertices (in parallel: each
+  // half-edge belongs to exactly one vertex's list, so no two vertices write
+  // one slot) counts v's edges, links the neighbours and stores in EdgeId the
+  // edge's rank among v's edges; a pass over the triangles then adds v's
+  // first edge number (prefix sums) and fills Edges. The first problem in
+  // vertex order is reported, as a serial sweep would.
   using HalfEdge = std::pair<int, int>; // (higher vertex, 3t + e)
   auto gather = [&](int v, std::vector<HalfEdge>& list) {
     list.clear();
@@ -175,31 +183,42 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
       list[j] = x;
     }
   };
-  // Pass 1: edges per vertex (edgeStart[v + 1]), and whether v has a problem.
-  std::vector<int> edgeStart(static_cast<size_t>(np) + 1, 0);
+  LargeVector<int> edgeStart(static_cast<size_t>(np) + 1, 0);
   std::vector<char> problem(np, 0);
+  std::vector<int> boundary(np, 0);
   parallelFor(0, np, [&](int begin, int end) {
     std::vector<HalfEdge> list;
     for (int v = begin; v < end; ++v)
     {
       gather(v, list);
       const int m = static_cast<int>(list.size());
-      int count = 0;
-      for (int i = 0; i < m;)
+      int rank = 0;
+      for (int i = 0; i < m; ++rank)
       {
         int j = i + 1;
         while (j < m && list[j].first == list[i].first)
           ++j;
+        const int t0 = list[i].second / 3, e0 = list[i].second % 3;
         if (j - i > 2 ||
-          (j - i == 2 && Triangles[list[i].second / 3][list[i].second % 3] ==
-              Triangles[list[i + 1].second / 3][list[i + 1].second % 3]))
+          (j - i == 2 && Triangles[t0][e0] == Triangles[list[i + 1].second / 3][list[i + 1].second % 3]))
         {
           problem[v] = 1;
         }
-        ++count;
+        EdgeId[t0][e0] = rank;
+        if (j - i == 2)
+        {
+          const int t1 = list[i + 1].second / 3, e1 = list[i + 1].second % 3;
+          EdgeId[t1][e1] = rank;
+          Neighbour[t0][e0] = t1;
+          Neighbour[t1][e1] = t0;
+        }
+        else if (j - i == 1)
+        {
+          ++boundary[v];
+        }
         i = j;
       }
-      edgeStart[v + 1] = count;
+      edgeStart[v + 1] = rank;
     }
   });
   for (int v = 0; v < np; ++v)
@@ -235,53 +254,50 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
     }
   }
   for (int v = 0; v < np; ++v)
+  {
     edgeStart[v + 1] += edgeStart[v];
-  Edges.resize(static_cast<size_t>(edgeStart[np]));
-  // Pass 2: number the edges, fill EdgeId and Neighbour (every half-edge
-  // belongs to exactly one vertex's list: no two vertices write one slot).
-  std::vector<int> boundary(np, 0);
-  parallelFor(0, np, [&](int begin, int end) {
-    std::vector<HalfEdge> list;
-    for (int v = begin; v < end; ++v)
-    {
-      gather(v, list);
-      const int m = static_cast<int>(list.size());
-      int id = edgeStart[v];
-      for (int i = 0; i < m; ++id)
-      {
-        const int b = list[i].first;
-        Edges[id] = { v, b };
-        const int t0 = list[i].second / 3, e0 = list[i].second % 3;
-        EdgeId[t0][e0] = id;
-        if (i + 1 < m && list[i + 1].first == b)
-        {
-          const int t1 = list[i + 1].second / 3, e1 = list[i + 1].second % 3;
-          EdgeId[t1][e1] = id;
-          Neighbour[t0][e0] = t1;
-          Neighbour[t1][e1] = t0;
-          i += 2;
-        }
-        else
-        {
-          ++boundary[v];
-          ++i;
-        }
-      }
-    }
-  });
-  for (int v = 0; v < np; ++v)
     NumberOfBoundaryEdges += boundary[v];
-
-  const double h = MeanEdgeLength();
-  const double minArea = relativeAreaTolerance * h * h;
+  }
+  Edges.resize(static_cast<size_t>(edgeStart[np]));
+  // Edge numbers from the ranks; each edge is written once, from its
+  // boundary half-edge or from the higher-numbered of its two triangles.
   parallelFor(0, nt, [&](int begin, int end) {
     for (int t = begin; t < end; ++t)
     {
       const auto& c = Triangles[t];
-      const Eigen::Vector3d n = (Points[c[1]] - Points[c[0]]).cross(Points[c[2]] - Points[c[0]]);
-      const double area = 0.5 * n.norm();
-      FaceAreas[t] = area;
-      FaceNormals[t] = area > 0.0 ? Eigen::Vector3d(n / (2.0 * area)) : Eigen::Vector3d::Zero();
+      for (int e = 0; e < 3; ++e)
+      {
+        const int a = std::min(c[e], c[(e + 1) % 3]), b = std::max(c[e], c[(e + 1) % 3]);
+        const int id = edgeStart[a] + EdgeId[t][e];
+        EdgeId[t][e] = id;
+        if (Neighbour[t][e] < t)
+        {
+          Edges[id] = { a, b };
+        }
+      }
+    }
+  });
+
+  const double h = MeanEdgeLength();
+  const double minArea = relativeAreaTolerance * h * h;
+  // Face normals and areas, and the angle at each corner (for the vertex
+  // normals below): the cross product of any two edges of a triangle has
+  // length 2A, so corner k's angle is atan2(2A, u.w) with u, w its edges.
+  LargeVector<double> cornerAngle(static_cast<size_t>(nt) * 3);
+  parallelFor(0, nt, [&](int begin, int end) {
+    for (int t = begin; t < end; ++t)
+    {
+      const auto& c = Triangles[t];
+      const Eigen::Vector3d edge[3] = { Points[c[1]] - Points[c[0]], Points[c[2]] - Points[c[1]],
+        Points[c[0]] - Points[c[2]] };
+      const Eigen::Vector3d n = edge[0].cross(-edge[2]);
+      const double twiceArea = n.norm();
+      FaceAreas[t] = 0.5 * twiceArea;
+      FaceNormals[t] = twiceArea > 0.0 ? Eigen::Vector3d(n / twiceArea) : Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k)
+      {
+        cornerAngle[3 * t + k] = std::atan2(twiceArea, -edge[k].dot(edge[(k + 2) % 3]));
+      }
     }
   });
   for (int t = 0; t < nt; ++t)
@@ -301,11 +317,7 @@ std::string TriangleMesh::Build(double relativeAreaTolerance, const For& paralle
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int i = cornerStart[v]; i < cornerStart[v + 1]; ++i)
       {
-        const int t = corners[i] / 3, k = corners[i] % 3;
-        const auto& c = Triangles[t];
-        const Eigen::Vector3d u = Points[c[(k + 1) % 3]] - Points[c[k]];
-        const Eigen::Vector3d w = Points[c[(k + 2) % 3]] - Points[c[k]];
-        sum += std::atan2(u.cross(w).norm(), u.dot(w)) * FaceNormals[t];
+        sum += cornerAngle[corners[i]] * FaceNormals[corners[i] / 3];
       }
       const double len = sum.norm();
       const bool used = cornerStart[v + 1] > cornerStart[v];
@@ -342,7 +354,7 @@ inline Eigen::Vector3d Barycentric(const TriangleMesh& mesh, int t, const Eigen:
 /// moved to the sphere of radius @p radius about the origin.
 inline void SubdivideMidpoint(TriangleMesh& mesh, bool projectToSphere = false, double radius = 1.0)
 {
-  std::vector<std::array<int, 3>> tris;
+  LargeVector<std::array<int, 3>> tris;
   tris.reserve(mesh.Triangles.size() * 4);
   std::vector<std::pair<std::uint64_t, int>> mids;
   mids.reserve(mesh.Triangles.size() * 3);

@@ -43,7 +43,7 @@ namespace
 /// Copies the triangles of a cell array of fixed size 3 (connectivity
 /// array @p conn), in parallel.
 template <class ArrayT>
-void CopyTriangles(ArrayT* conn, std::vector<std::array<int, 3>>& tris)
+void CopyTriangles(ArrayT* conn, tensorscope::LargeVector<std::array<int, 3>>& tris)
 {
   const auto* ids = conn->GetPointer(0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(tris.size()), [&](vtkIdType b, vtkIdType e) {

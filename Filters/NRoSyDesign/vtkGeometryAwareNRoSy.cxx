@@ -85,7 +85,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   region->SetNumberOfTuples(np);
   tensorscope::RoSyField cons;
   cons.N = this->Order;
-  cons.W = res.ConstraintValue;
+  cons.W.assign(res.ConstraintValue.begin(), res.ConstraintValue.end());
   for (vtkIdType v = 0; v < np; ++v)
   {
     mask->SetValue(v, res.Constrained[v]);

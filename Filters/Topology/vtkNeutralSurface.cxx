@@ -3,6 +3,7 @@
 #include "tsNeutralSurface.h"
 #include "tsSymmetricTensor.h"
 #include "tsFilterSupport.h"
+#include "tsLargeArrays.h"
 #include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
@@ -58,7 +59,7 @@ constexpr vtkIdType BlockSize = 256;
 /// new id, new ids in order of first appearance, so the result does not depend
 /// on the thread count; @p representative[new] the first raw point of each.
 void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& first,
-  std::vector<vtkIdType>& merged, std::vector<vtkIdType>& representative)
+  tensorscope::LargeVector<vtkIdType>& merged, tensorscope::LargeVector<vtkIdType>& representative)
 {
   // Sorted by value (coordinates, then index): contiguous keys sort fast.
   struct Key
@@ -71,7 +72,7 @@ void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& 
     }
   };
   const vtkIdType n = first.back();
-  std::vector<Key> keys(n);
+  tensorscope::LargeVector<Key> keys(n);
   vtkSMPTools::For(0, static_cast<vtkIdType>(blocks.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType b = begin; b < end; ++b)
     {
@@ -100,7 +101,7 @@ void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& 
     }
     i = j;
   }
-  std::vector<Key>().swap(keys);
+  tensorscope::LargeVector<Key>().swap(keys);
   // ... then renumbered in place in ascending order: a representative is
   // below every point it stands for, so its new id is known by then.
   representative.clear();
@@ -431,7 +432,7 @@ int vtkNeutralSurface::RequestData(
   {
     blockFirst[b + 1] = blockFirst[b] + static_cast<vtkIdType>(results[b].Points.size());
   }
-  std::vector<vtkIdType> merged, representative;
+  tensorscope::LargeVector<vtkIdType> merged, representative;
   MergeExact(results, blockFirst, merged, representative);
   const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
   auto blockOf = [&](vtkIdType raw) {
@@ -463,8 +464,8 @@ int vtkNeutralSurface::RequestData(
   vtkNew<vtkCellArray> polys;
   auto fillCells = [&](auto* offsets, auto* connectivity) {
     using Id = typename std::remove_pointer_t<decltype(offsets)>::ValueType;
-    offsets->SetNumberOfValues(triangleCount + 1);
-    connectivity->SetNumberOfValues(3 * triangleCount);
+    tensorscope::AllocateLargeArray(offsets, 1, triangleCount + 1);
+    tensorscope::AllocateLargeArray(connectivity, 1, 3 * triangleCount);
     Id* off = offsets->GetPointer(0);
     Id* conn = connectivity->GetPointer(0);
     vtkSMPTools::For(0, blocks, [&](vtkIdType begin, vtkIdType end) {
@@ -506,13 +507,15 @@ int vtkNeutralSurface::RequestData(
 
   // Output points and their data, computed from each point's tetrahedron.
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
+  {
+    vtkNew<vtkDoubleArray> xyzArray;
+    tensorscope::AllocateLargeArray(xyzArray.Get(), 3, pointCount);
+    points->SetData(xyzArray);
+  }
   auto makeArray = [&](const char* arrayName, int components) {
     auto a = vtkSmartPointer<vtkDoubleArray>::New();
     a->SetName(arrayName);
-    a->SetNumberOfComponents(components);
-    a->SetNumberOfTuples(pointCount);
+    tensorscope::AllocateLargeArray(a.Get(), components, pointCount);
     return a;
   };
   auto tensorOut = makeArray("Tensor", 9);
