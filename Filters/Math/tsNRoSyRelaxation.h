@@ -57,6 +57,7 @@
 #define tsNRoSyRelaxation_h
 
 #include "tsNRoSy.h"
+#include "tsSmoothedAggregation.h"
 #include "tsTriangleMesh.h"
 
 #include <Eigen/Dense>
@@ -67,6 +68,7 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <chrono>
@@ -89,7 +91,8 @@ enum class RelaxationSolver
 {
   LDLT,              ///< symmetric energy, sparse Cholesky (default)
   BiCGSTAB,          ///< eq. 3.15 literally, iterative
-  ConjugateGradient  ///< symmetric energy, CG with a diagonal preconditioner
+  ConjugateGradient, ///< symmetric energy, CG with a diagonal preconditioner
+  Multigrid          ///< symmetric energy, CG with a smoothed-aggregation V-cycle
 };
 
 struct RelaxationOptions
@@ -102,6 +105,8 @@ struct RelaxationOptions
   /// LDLT: CHOLMOD's supernodal Cholesky where TensorScope is built with it
   /// (HasCholmod()), else (or when false) Eigen's SimplicialLDLT.
   bool UseCholmod = true;
+  /// Multigrid: the hierarchy's settings (tsSmoothedAggregation.h).
+  SmoothedAggregationOptions Multigrid;
 };
 
 /// True when the relaxation can use CHOLMOD (TensorScope built with
@@ -120,11 +125,14 @@ constexpr bool HasCholmod()
 struct RelaxationTimings
 {
   double Setup = 0.0;         ///< vertex states, reachability check, unknown numbering
-  double Assembly = 0.0;      ///< triplets and setFromTriplets
+  double Assembly = 0.0;      ///< triplets and setFromTriplets (Multigrid: rows written directly)
   double Analysis = 0.0;      ///< LDLT: symbolic analysis (AMD ordering, elimination tree); 0 when reused
-  double Factorization = 0.0; ///< LDLT: numeric factorization; CG/BiCGSTAB: preconditioner
+  double Factorization = 0.0; ///< LDLT: numeric factorization; iterative: preconditioner (Multigrid: hierarchy)
   double Solution = 0.0;      ///< triangular solves or iterations
+  /// LDLT: symbolic analysis kept; Multigrid: aggregation kept (and the
+  /// whole hierarchy when the matrix is unchanged, HierarchyReused).
   bool AnalysisReused = false;
+  bool HierarchyReused = false;
 };
 
 /// A constraint on one vertex: its representation vector. Weight <= 0: hard
@@ -306,12 +314,38 @@ public:
     // Normalise soft weights by the Laplacian diagonal so that weight 1 means
     // "as strong as the neighbours".
     using C = std::complex<double>;
-    std::vector<Eigen::Triplet<C>> triplets;
-    triplets.reserve(static_cast<size_t>(nu) * 7);
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nu);
     // The symmetric (Hermitian) energy: LDLT and CG; only the lower triangle
     // is stored.
     const bool ldlt = this->Options.Solver != RelaxationSolver::BiCGSTAB;
+    // Multigrid: both triangles, row-major (the hierarchy's own storage),
+    // written row by row (rows come in vertex order) without triplets.
+    const bool multigrid = this->Options.Solver == RelaxationSolver::Multigrid;
+    std::vector<Eigen::Triplet<C>> triplets;
+    std::vector<int> rowOuter, rowInner;
+    std::vector<C> rowValue;
+    if (multigrid)
+    {
+      rowOuter.reserve(static_cast<size_t>(nu) + 1);
+      rowOuter.push_back(0);
+      rowInner.reserve(static_cast<size_t>(nu) * 7);
+      rowValue.reserve(static_cast<size_t>(nu) * 7);
+    }
+    else
+    {
+      triplets.reserve(static_cast<size_t>(nu) * 7);
+    }
+    auto entry = [&](int r, int c, const C& v) {
+      if (multigrid)
+      {
+        rowInner.push_back(c);
+        rowValue.push_back(v);
+      }
+      else
+      {
+        triplets.emplace_back(r, c, v);
+      }
+    };
     for (int v = 0; v < np; ++v)
     {
       const int row = unknown[v];
@@ -326,7 +360,7 @@ public:
       }
       const double lambda = softWeight[v] * diag;
       const double scale = ldlt ? 1.0 : 1.0 / (diag + lambda);
-      triplets.emplace_back(row, row, (diag + lambda) * scale);
+      entry(row, row, (diag + lambda) * scale);
       if (softWeight[v] > 0.0)
       {
         rhs[row] += (softValue[v] / softWeight[v]) * lambda * scale;
@@ -340,9 +374,9 @@ public:
         const double w = (ldlt ? this->SymWeight[e] : this->DirWeight(e, v)) * scale;
         if (unknown[o] >= 0)
         {
-          if (!ldlt || unknown[o] < row)
+          if (!ldlt || multigrid || unknown[o] < row)
           {
-            triplets.emplace_back(row, unknown[o], -w * t);
+            entry(row, unknown[o], -w * t);
           }
         }
         else
@@ -350,9 +384,36 @@ public:
           rhs[row] += w * t * value[o];
         }
       }
+      if (multigrid)
+      {
+        // Columns in order (insertion sort of a short row).
+        for (size_t k = rowOuter.back() + 1; k < rowInner.size(); ++k)
+        {
+          for (size_t m = k; m > static_cast<size_t>(rowOuter.back()) && rowInner[m - 1] > rowInner[m]; --m)
+          {
+            std::swap(rowInner[m - 1], rowInner[m]);
+            std::swap(rowValue[m - 1], rowValue[m]);
+          }
+        }
+        rowOuter.push_back(static_cast<int>(rowInner.size()));
+      }
     }
     Eigen::SparseMatrix<C> A(nu, nu);
-    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SparseMatrix<C, Eigen::RowMajor> fullA;
+    if (multigrid)
+    {
+      fullA.resize(nu, nu);
+      fullA.resizeNonZeros(static_cast<Eigen::Index>(rowInner.size()));
+      std::copy(rowOuter.begin(), rowOuter.end(), fullA.outerIndexPtr());
+      std::copy(rowInner.begin(), rowInner.end(), fullA.innerIndexPtr());
+      std::copy(rowValue.begin(), rowValue.end(), fullA.valuePtr());
+      std::vector<int>().swap(rowInner);
+      std::vector<C>().swap(rowValue);
+    }
+    else
+    {
+      A.setFromTriplets(triplets.begin(), triplets.end());
+    }
     std::vector<Eigen::Triplet<C>>().swap(triplets);
     this->Timings.Assembly = since(stage);
     stage = Clock::now();
@@ -365,7 +426,51 @@ public:
         guess[unknown[v]] = value[v];
       }
     }
-    if (this->Options.Solver == RelaxationSolver::ConjugateGradient)
+    if (multigrid)
+    {
+      // CG preconditioned by one V-cycle. The hierarchy is kept: the next
+      // Solve() with the same unknowns reuses it whole when the matrix is
+      // unchanged (other constraint values), its aggregation when only
+      // values changed (other soft weights).
+      const bool keep = this->KeptUnknowns == unknown && this->MultigridSolver;
+      if (!keep)
+      {
+        this->ReleaseKept();
+        this->MultigridSolver.reset(new MultigridCG());
+        this->MultigridSolver->preconditioner().SetOptions(this->Options.Multigrid);
+      }
+      MultigridCG& solver = *this->MultigridSolver;
+      solver.setTolerance(this->Options.Tolerance);
+      solver.setMaxIterations(this->Options.MaximumIterations);
+      if (keep)
+      {
+        solver.factorize(fullA);
+      }
+      else
+      {
+        solver.compute(fullA);
+      }
+      using Reuse = SmoothedAggregation<C>::Reuse;
+      this->Timings.AnalysisReused = keep && solver.preconditioner().LastReuse() != Reuse::None;
+      this->Timings.HierarchyReused = keep && solver.preconditioner().LastReuse() == Reuse::All;
+      this->Timings.Factorization = since(stage);
+      stage = Clock::now();
+      if (solver.preconditioner().info() != Eigen::Success)
+      {
+        this->ReleaseKept();
+        return "the multigrid hierarchy could not be built (is every free region constrained?)";
+      }
+      this->KeptUnknowns = unknown;
+      x = solver.solveWithGuess(rhs, guess);
+      this->Timings.Solution = since(stage);
+      this->LastIterations = static_cast<int>(solver.iterations());
+      if (solver.info() != Eigen::Success)
+      {
+        return "multigrid conjugate gradients did not converge (" + std::to_string(solver.iterations()) +
+          " iterations, error " + std::to_string(solver.error()) + ")";
+      }
+    }
+    else if (this->Options.Solver == RelaxationSolver::ConjugateGradient)
     {
       Eigen::ConjugateGradient<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
       solver.setTolerance(this->Options.Tolerance);
@@ -389,14 +494,14 @@ public:
       // unknowns: it is kept and reused while that set stays the same
       // (repeated solves with other constraint values or soft weights).
       const bool cholmod = HasCholmod() && this->Options.UseCholmod;
-      this->Timings.AnalysisReused = this->CholeskyUnknowns == unknown &&
+      this->Timings.AnalysisReused = this->KeptUnknowns == unknown &&
         (cholmod ? this->HasSupernodal() : static_cast<bool>(this->Cholesky));
       // Solves with whichever factorization is kept; false on failure.
       auto direct = [&](auto& solver, bool analyse) {
         if (analyse)
         {
           solver.analyzePattern(A);
-          this->CholeskyUnknowns = unknown;
+          this->KeptUnknowns = unknown;
         }
         this->Timings.Analysis = since(stage);
         stage = Clock::now();
@@ -417,7 +522,7 @@ public:
       {
         if (!this->Timings.AnalysisReused)
         {
-          this->Cholesky.reset(); // (one kept factorization, for CholeskyUnknowns)
+          this->ReleaseKept(); // (one kept factorization, for KeptUnknowns)
           this->Supernodal.reset(new SupernodalCholesky());
           this->Supernodal->cholmod().print = 0; // failures are reported below
         }
@@ -428,20 +533,14 @@ public:
       {
         if (!this->Timings.AnalysisReused)
         {
-#if TENSORSCOPE_HAS_CHOLMOD
-          this->Supernodal.reset(); // (one kept factorization, for CholeskyUnknowns)
-#endif
+          this->ReleaseKept(); // (one kept factorization, for KeptUnknowns)
           this->Cholesky.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower>());
         }
         solved = direct(*this->Cholesky, !this->Timings.AnalysisReused);
       }
       if (!solved)
       {
-        this->Cholesky.reset();
-#if TENSORSCOPE_HAS_CHOLMOD
-        this->Supernodal.reset();
-#endif
-        this->CholeskyUnknowns.clear();
+        this->ReleaseKept();
         return "the relaxation system could not be factorised (is every free region constrained?)";
       }
       this->LastIterations = 1;
@@ -480,6 +579,11 @@ public:
 
   /// Iterations of the last solve (1 for LDLT).
   int Iterations() const { return this->LastIterations; }
+  /// Multigrid: the hierarchy of the last solve (levels, sizes), else null.
+  const SmoothedAggregation<std::complex<double>>* MultigridHierarchy() const
+  {
+    return this->MultigridSolver ? &this->MultigridSolver->preconditioner() : nullptr;
+  }
   /// Stage times of the last solve.
   const RelaxationTimings& LastTimings() const { return this->Timings; }
   const std::vector<double>& EdgeWeights() const { return this->SymWeight; }
@@ -570,7 +674,21 @@ private:
 #else
   bool HasSupernodal() const { return false; }
 #endif
-  mutable std::vector<int> CholeskyUnknowns;
+  // Multigrid: CG with its kept hierarchy.
+  using MultigridCG = Eigen::ConjugateGradient<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>,
+    Eigen::Lower | Eigen::Upper, SmoothedAggregation<std::complex<double>>>;
+  mutable std::unique_ptr<MultigridCG> MultigridSolver;
+  // The unknowns of the kept factorization or hierarchy (one at a time).
+  mutable std::vector<int> KeptUnknowns;
+  void ReleaseKept() const
+  {
+    this->Cholesky.reset();
+#if TENSORSCOPE_HAS_CHOLMOD
+    this->Supernodal.reset();
+#endif
+    this->MultigridSolver.reset();
+    this->KeptUnknowns.clear();
+  }
 };
 
 /// Mesh connectivity check for the design filters: closed (if required),
