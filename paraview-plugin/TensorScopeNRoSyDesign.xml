@@ -56,16 +56,22 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Solver" command="SetSolver"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="4">
         <EnumerationDomain name="enum">
+          <Entry value="4" text="Automatic" />
           <Entry value="0" text="LDLT" />
           <Entry value="1" text="BiCGSTAB" />
           <Entry value="2" text="Conjugate gradients" />
+          <Entry value="3" text="Multigrid" />
         </EnumerationDomain>
         <Documentation>
-          LDLT (default): Dirichlet energy, sparse Cholesky, exact.
+          Automatic (default): LDLT up to 2e4 unknowns, Multigrid above.
+          LDLT: Dirichlet energy, sparse Cholesky, exact.
           BiCGSTAB: eq. 3.15 literally (row-normalised mean-value weights).
-          Conjugate gradients: the LDLT system iteratively, fastest on large meshes.
+          Conjugate gradients: the LDLT system iteratively, diagonal preconditioner.
+          Multigrid: the LDLT system by conjugate gradients preconditioned by a
+          smoothed-aggregation V-cycle (residual Tolerance); 2.5-4x faster
+          than LDLT from 5.6e4 unknowns on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Weights" command="SetWeights"

@@ -11,7 +11,7 @@
  * a representation vector by N delta_ab (RoSyConnection::EdgeAngle, eq. 3.16).
  *
  * Two formulations (RelaxationOptions::Solver):
- *  - LDLT (default): the minimiser of the discrete Dirichlet energy
+ *  - LDLT: the minimiser of the discrete Dirichlet energy
  *      E(w) = sum_edges c_ab |w_b - e^{i N delta_ab} w_a|^2
  *    with symmetric edge weights c_ab (the two mean-value weights of the edge
  *    averaged, or clamped cotangent weights). Its normal equations are a
@@ -29,8 +29,20 @@
  *    preconditioner; initial guess: the input field where given.
  *  - ConjugateGradient: the symmetric system of LDLT with Eigen's CG and a
  *    diagonal preconditioner (initial guess as for BiCGSTAB): no fill-in,
- *    the fastest on large meshes and with a good initial guess (local
- *    relaxation); residual Tolerance, not exact.
+ *    fast with a good initial guess (local relaxation); residual
+ *    Tolerance, not exact.
+ *  - Multigrid: the same system by CG preconditioned by one V-cycle of
+ *    smoothed-aggregation algebraic multigrid (tsSmoothedAggregation.h:
+ *    one complex column per aggregate, the phase parallel-transported along
+ *    the aggregate's tree of strong edges). About 12-15 iterations to the
+ *    relative residual Tolerance (1e-10) on every mesh measured, from
+ *    3.5e3 to 8.9e5 unknowns (mesh-independent), and the field of the
+ *    direct solve to 1e-11-1e-10. The hierarchy is kept: the next Solve()
+ *    with the same unknowns and matrix (other constraint values) reuses it
+ *    whole, with other soft weights its aggregation.
+ *  - Automatic (default): LDLT up to MultigridAbove (2e4) unknowns, where
+ *    it takes a few tenths of a second at most and is exact, Multigrid
+ *    above.
  *
  * Where the time goes (Testing/Benchmarks/BenchNRoSyDesign.cxx, stage
  * timings in RelaxationTimings): assembly is a few percent; the direct solve
@@ -46,9 +58,10 @@
  * factorization time but cost as much in analysis for a single solve; CG
  * with a diagonal or IncompleteCholesky preconditioner needs 200-500
  * iterations at 5.6e4-1.2e5 unknowns and is no faster there (faster only at
- * 2e5 and up, and not exact). The direct solve stays the default; its
- * symbolic analysis is kept and reused by the next Solve() with the same
- * unknowns.
+ * 2e5 and up, and not exact). The direct solve's symbolic analysis is kept
+ * and reused by the next Solve() with the same unknowns.
+ * Multigrid (same benchmark, first solve, 2-core machine, wall clock):
+ * MULTIGRID_NUMBERS
  *
  * Constraints reproduce exactly: constrained vertices are not unknowns.
  * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.
@@ -89,17 +102,18 @@ enum class RelaxationWeights
 
 enum class RelaxationSolver
 {
-  LDLT,              ///< symmetric energy, sparse Cholesky (default)
+  LDLT,              ///< symmetric energy, sparse Cholesky
   BiCGSTAB,          ///< eq. 3.15 literally, iterative
   ConjugateGradient, ///< symmetric energy, CG with a diagonal preconditioner
-  Multigrid          ///< symmetric energy, CG with a smoothed-aggregation V-cycle
+  Multigrid,         ///< symmetric energy, CG with a smoothed-aggregation V-cycle
+  Automatic          ///< LDLT up to RelaxationOptions::MultigridAbove unknowns, Multigrid above (default)
 };
 
 struct RelaxationOptions
 {
   int N = 4;
   RelaxationWeights Weights = RelaxationWeights::MeanValue;
-  RelaxationSolver Solver = RelaxationSolver::LDLT;
+  RelaxationSolver Solver = RelaxationSolver::Automatic;
   double Tolerance = 1e-10; ///< iterative solvers only
   int MaximumIterations = 20000; ///< iterative solvers only
   /// LDLT: CHOLMOD's supernodal Cholesky where TensorScope is built with it
@@ -107,6 +121,10 @@ struct RelaxationOptions
   bool UseCholmod = true;
   /// Multigrid: the hierarchy's settings (tsSmoothedAggregation.h).
   SmoothedAggregationOptions Multigrid;
+  /// Automatic: the direct solve (exact) up to this many unknowns, where it
+  /// takes under about 0.2 s, multigrid above (2.5-4x faster from 5.6e4
+  /// unknowns on, see the header comment).
+  int MultigridAbove = 20000;
 };
 
 /// True when the relaxation can use CHOLMOD (TensorScope built with
@@ -317,10 +335,16 @@ public:
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nu);
     // The symmetric (Hermitian) energy: LDLT and CG; only the lower triangle
     // is stored.
-    const bool ldlt = this->Options.Solver != RelaxationSolver::BiCGSTAB;
+    RelaxationSolver method = this->Options.Solver;
+    if (method == RelaxationSolver::Automatic)
+    {
+      method = nu > this->Options.MultigridAbove ? RelaxationSolver::Multigrid : RelaxationSolver::LDLT;
+    }
+    this->LastSolver = method;
+    const bool ldlt = method != RelaxationSolver::BiCGSTAB;
     // Multigrid: both triangles, row-major (the hierarchy's own storage),
     // written row by row (rows come in vertex order) without triplets.
-    const bool multigrid = this->Options.Solver == RelaxationSolver::Multigrid;
+    const bool multigrid = method == RelaxationSolver::Multigrid;
     std::vector<Eigen::Triplet<C>> triplets;
     std::vector<int> rowOuter, rowInner;
     std::vector<C> rowValue;
@@ -470,7 +494,7 @@ public:
           " iterations, error " + std::to_string(solver.error()) + ")";
       }
     }
-    else if (this->Options.Solver == RelaxationSolver::ConjugateGradient)
+    else if (method == RelaxationSolver::ConjugateGradient)
     {
       Eigen::ConjugateGradient<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
       solver.setTolerance(this->Options.Tolerance);
@@ -579,6 +603,8 @@ public:
 
   /// Iterations of the last solve (1 for LDLT).
   int Iterations() const { return this->LastIterations; }
+  /// The solver of the last solve (Automatic resolved).
+  RelaxationSolver LastSolverUsed() const { return this->LastSolver; }
   /// Multigrid: the hierarchy of the last solve (levels, sizes), else null.
   const SmoothedAggregation<std::complex<double>>* MultigridHierarchy() const
   {
@@ -661,6 +687,7 @@ private:
   std::vector<double> SymWeight, WeightLow, WeightHigh;
   std::vector<std::vector<int>> VertexEdges;
   mutable int LastIterations = 0;
+  mutable RelaxationSolver LastSolver = RelaxationSolver::LDLT;
   mutable RelaxationTimings Timings;
   // LDLT: the factorization of the last solve and its unknown numbering
   // (its symbolic analysis is reused for the same unknowns). Solve() is

@@ -24,9 +24,11 @@
  *    phase is propagated down the aggregate's breadth-first tree of strong
  *    edges (root, its neighbours, the joined nodes),
  *    b_j = b_i (-a_ji) / |a_ji|, b_root = 1, and the column normalised.
- *    For a real graph Laplacian (a_ji < 0) b is constant: classic SA. The
- *    coarse unknown of an aggregate is one complex number: its field
- *    transported to the root;
+ *    The sizes are those of the level's near-null vector: 1 on the finest,
+ *    the norms of the columns before normalisation on the next (as classic
+ *    SA carries its near-null vector down). For a real graph Laplacian
+ *    (a_ji < 0) b is that vector itself: classic SA. The coarse unknown of
+ *    an aggregate is one complex number: its field transported to the root;
  *  - prolongator smoothing P = (I - omega D^-1 A) P_tent,
  *    omega = 4 / (3 rho(D^-1 A)), rho from power iterations (Rayleigh
  *    quotients, a lower bound; capped by Gershgorin's bound);
@@ -139,6 +141,11 @@ public:
   int NumberOfLevels() const { return static_cast<int>(this->Levels.size()); }
   Eigen::Index LevelSize(int l) const { return this->Levels[l].A.rows(); }
   Eigen::Index LevelNonZeros(int l) const { return this->Levels[l].A.nonZeros(); }
+  /// Aggregate of each node of level @p l (-1: in none) and the value of
+  /// the tentative prolongator there (the transported, normalised local
+  /// near-null vector); empty on the coarsest level.
+  const std::vector<int>& Aggregates(int l) const { return this->Levels[l].Aggregate; }
+  const std::vector<Scalar>& TentativeValues(int l) const { return this->Levels[l].Tentative; }
   /// Sum of the stored entries of all levels over those of the finest.
   double OperatorComplexity() const
   {
@@ -180,6 +187,10 @@ private:
     // the tentative prolongator there, the smoothed prolongator.
     std::vector<int> Aggregate;
     std::vector<Scalar> Tentative;
+    // Size of the near-null vector at each node (empty: 1) and at each
+    // aggregate, the norm of its column before normalisation (classic SA's
+    // coarse near-null vector).
+    std::vector<RealScalar> Magnitude, CoarseMagnitude;
     int NumberOfAggregates = 0;
     RowMatrix P;
     mutable Vector B, X, R; // work vectors
@@ -311,6 +322,7 @@ private:
       if (!keep)
       {
         this->Levels.emplace_back();
+        this->Levels[l + 1].Magnitude.swap(this->Levels[l].CoarseMagnitude);
       }
       this->Prolongator(this->Levels[l], this->Levels[l + 1].A);
     }
@@ -477,19 +489,29 @@ private:
     {
       return false;
     }
-    std::vector<int> size(count, 0);
+    // Phases times the near-null vector's size, columns normalised.
+    std::vector<RealScalar>& norm = level.CoarseMagnitude;
+    norm.assign(count, RealScalar(0));
     for (int i = 0; i < n; ++i)
     {
       if (agg[i] >= 0)
       {
-        ++size[agg[i]];
+        if (!level.Magnitude.empty())
+        {
+          b[i] *= level.Magnitude[i];
+        }
+        norm[agg[i]] += Eigen::numext::abs2(b[i]);
       }
+    }
+    for (RealScalar& x : norm)
+    {
+      x = std::sqrt(x);
     }
     for (int i = 0; i < n; ++i)
     {
       if (agg[i] >= 0)
       {
-        b[i] /= std::sqrt(static_cast<RealScalar>(size[agg[i]]));
+        b[i] /= norm[agg[i]];
       }
     }
     return true;
@@ -520,16 +542,7 @@ private:
     };
     for (int i = 0; i < n; ++i)
     {
-      const RealScalar re = next(), im = next();
-      if constexpr (Eigen::NumTraits<Scalar>::IsComplex)
-      {
-        v[i] = Scalar(re, im);
-      }
-      else
-      {
-        v[i] = re;
-        (void)im;
-      }
+      v[i] = Scalar(next()); // (real: a real matrix stored as complex gives the same rho)
     }
     RealScalar rho = RealScalar(0);
     for (int it = 0; it < std::max(1, this->Options.PowerIterations); ++it)

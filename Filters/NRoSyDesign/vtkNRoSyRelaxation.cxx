@@ -29,7 +29,8 @@ void vtkNRoSyRelaxation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Order: " << this->Order << "\n";
-  os << indent << "Solver: " << (this->Solver == LDLT ? "LDLT" : (this->Solver == BICGSTAB ? "BiCGSTAB" : "CG"))
+  static const char* const solvers[] = { "LDLT", "BiCGSTAB", "CG", "Multigrid", "Automatic" };
+  os << indent << "Solver: " << (this->Solver >= LDLT && this->Solver <= AUTOMATIC ? solvers[this->Solver] : "?")
      << "\n";
   os << indent << "Weights: " << (this->Weights == MEAN_VALUE ? "mean value" : "cotangent") << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
@@ -181,8 +182,23 @@ int vtkNRoSyRelaxation::RequestData(
 
   tensorscope::RelaxationOptions opt;
   opt.N = n;
-  opt.Solver = this->Solver == LDLT ? tensorscope::RelaxationSolver::LDLT
-    : (this->Solver == BICGSTAB ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
+  switch (this->Solver)
+  {
+    case LDLT:
+      opt.Solver = tensorscope::RelaxationSolver::LDLT;
+      break;
+    case BICGSTAB:
+      opt.Solver = tensorscope::RelaxationSolver::BiCGSTAB;
+      break;
+    case CONJUGATE_GRADIENT:
+      opt.Solver = tensorscope::RelaxationSolver::ConjugateGradient;
+      break;
+    case MULTIGRID:
+      opt.Solver = tensorscope::RelaxationSolver::Multigrid;
+      break;
+    default:
+      opt.Solver = tensorscope::RelaxationSolver::Automatic;
+  }
   opt.Weights = this->Weights == MEAN_VALUE ? tensorscope::RelaxationWeights::MeanValue : tensorscope::RelaxationWeights::Cotangent;
   opt.Tolerance = this->Tolerance;
   tensorscope::RoSyRelaxation relax(mesh, frames, opt);

@@ -5,9 +5,11 @@
  * Solves the discrete Laplace equation on the representation vectors with
  * parallel transport (the representation turns by N times the edge's
  * transport angle), see tsNRoSyRelaxation.h: by default the Dirichlet energy
- * with symmetrised mean-value weights, solved with Eigen's SimplicialLDLT
- * (complex Hermitian positive definite); optionally eq. 3.15 literally with
- * BiCGSTAB (Solver) and cotangent weights (Weights).
+ * with symmetrised mean-value weights (complex Hermitian positive definite),
+ * solved by sparse Cholesky up to 2e4 unknowns and by conjugate gradients
+ * with a smoothed-aggregation multigrid preconditioner above (Solver
+ * AUTOMATIC); optionally eq. 3.15 literally with BiCGSTAB and cotangent
+ * weights (Weights).
  *
  * Input: a vtkPolyData of triangles. Constraints:
  *  - direction constraints: point array ConstraintMaskArrayName (default
@@ -56,7 +58,9 @@ public:
   {
     LDLT = 0,
     BICGSTAB = 1,
-    CONJUGATE_GRADIENT = 2
+    CONJUGATE_GRADIENT = 2,
+    MULTIGRID = 3,
+    AUTOMATIC = 4
   };
   enum WeightType
   {
@@ -71,9 +75,12 @@ public:
   ///@}
 
   ///@{
-  /** Solver: LDLT (default, exact), BICGSTAB (eq. 3.15 literally) or
-   *  CONJUGATE_GRADIENT (the LDLT system, iterative, fastest on large meshes). */
-  vtkSetClampMacro(Solver, int, LDLT, CONJUGATE_GRADIENT);
+  /** Solver: AUTOMATIC (default: LDLT up to 2e4 unknowns, MULTIGRID above),
+   *  LDLT (sparse Cholesky, exact), BICGSTAB (eq. 3.15 literally),
+   *  CONJUGATE_GRADIENT (the LDLT system, diagonal preconditioner) or
+   *  MULTIGRID (the LDLT system, CG with a smoothed-aggregation V-cycle:
+   *  2.5-4x faster than LDLT from 5.6e4 unknowns on, same field to 1e-10). */
+  vtkSetClampMacro(Solver, int, LDLT, AUTOMATIC);
   vtkGetMacro(Solver, int);
   ///@}
 
@@ -133,7 +140,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Order = 4;
-  int Solver = LDLT;
+  int Solver = AUTOMATIC;
   int Weights = MEAN_VALUE;
   double Tolerance = 1e-10;
   bool NormalizeOutput = false;

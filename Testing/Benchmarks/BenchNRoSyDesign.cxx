@@ -4,8 +4,9 @@
 // 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices) and the fandisk
 // subdivided twice (116k vertices, the nearest to 1e5), with the LDLT
 // (default: CHOLMOD's supernodal Cholesky where TensorScope is built with
-// SuiteSparse, else Eigen's SimplicialLDLT, also timed on its own), BiCGSTAB
-// and CG solvers; the wall-clock time of each stage (counters in ms: setup,
+// SuiteSparse, else Eigen's SimplicialLDLT, also timed on its own), BiCGSTAB,
+// CG and multigrid-preconditioned CG (tsSmoothedAggregation.h: set-up in
+// factor_ms, iterations in solve_ms, levels) solvers; the wall-clock time of each stage (counters in ms: setup,
 // assembly, analysis, factorization, solution) of the first solve and of a
 // second solve with other constraint values (LDLT reuses its symbolic
 // analysis); the load average; one pair-cancellation edit. CHOLMOD's BLAS
@@ -112,12 +113,15 @@ void BM_Relaxation(benchmark::State& state)
   opt.N = 4;
   const int solver = static_cast<int>(state.range(1));
   opt.Solver = (solver == 0 || solver == 3) ? tensorscope::RelaxationSolver::LDLT
-    : (solver == 1 ? tensorscope::RelaxationSolver::BiCGSTAB : tensorscope::RelaxationSolver::ConjugateGradient);
+    : (solver == 1 ? tensorscope::RelaxationSolver::BiCGSTAB
+                   : (solver == 4 ? tensorscope::RelaxationSolver::Multigrid
+                                  : tensorscope::RelaxationSolver::ConjugateGradient));
   opt.UseCholmod = solver != 3;
   opt.Tolerance = 1e-8;
   auto cons = SomeConstraints(c.Mesh, 4);
   tensorscope::RoSyField field;
   tensorscope::RelaxationTimings first, second;
+  int levels = 0, secondIterations = 0;
   for (auto _ : state)
   {
     tensorscope::RoSyRelaxation relax(c.Mesh, c.Frames, opt);
@@ -130,6 +134,8 @@ void BM_Relaxation(benchmark::State& state)
     if (err.empty())
       err = relax.Solve(cons, field);
     second = relax.LastTimings();
+    secondIterations = relax.Iterations();
+    levels = relax.MultigridHierarchy() ? relax.MultigridHierarchy()->NumberOfLevels() : 0;
     if (!err.empty())
     {
       state.SkipWithError(err.c_str());
@@ -150,11 +156,15 @@ void BM_Relaxation(benchmark::State& state)
   state.counters["vertices"] = c.Mesh.NumberOfPoints();
   state.counters["load"] = LoadAverage();
   state.counters["cholmod"] = (solver == 0 && tensorscope::HasCholmod()) ? 1 : 0;
+  state.counters["second_iterations"] = secondIterations;
+  state.counters["second_factor_ms"] = ms(second.Factorization);
+  state.counters["levels"] = levels; // multigrid
 }
 // (the time column: weights + first solve + second solve)
 BENCHMARK(BM_Relaxation)
   // solver 0 LDLT (CHOLMOD's supernodal Cholesky where built with it), 1
-  // BiCGSTAB, 2 CG, 3 LDLT with Eigen's SimplicialLDLT (the fallback)
+  // BiCGSTAB, 2 CG, 3 LDLT with Eigen's SimplicialLDLT (the fallback), 4
+  // Multigrid (CG with a smoothed-aggregation V-cycle)
   ->ArgNames({ "subdiv", "solver", "fandisk" })
   ->Args({ 2, 0, 0 })
   ->Args({ 2, 3, 0 })
@@ -168,6 +178,10 @@ BENCHMARK(BM_Relaxation)
   ->Args({ 3, 2, 0 })
   ->Args({ 4, 0, 0 })
   ->Args({ 4, 2, 0 })
+  ->Args({ 2, 4, 0 })
+  ->Args({ 2, 4, 1 })
+  ->Args({ 3, 4, 0 })
+  ->Args({ 4, 4, 0 })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(1);

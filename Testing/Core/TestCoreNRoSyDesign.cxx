@@ -9,6 +9,7 @@
 #include "tsNRoSySingularities.h"
 #include "tsNRoSyTopologyEdit.h"
 #include "tsProceduralMeshes.h"
+#include "tsSmoothedAggregation.h"
 #include "tsTriangleMesh.h"
 
 #include "tsCoreTestScale.h"
@@ -88,7 +89,8 @@ TEST(NRoSyRelaxation, ConstantFieldOnPlaneStaysConstant)
   frames.Build(mesh);
   for (int n : { 1, 2, 4, 6 })
   {
-    for (auto solver : { tensorscope::RelaxationSolver::LDLT, tensorscope::RelaxationSolver::BiCGSTAB, tensorscope::RelaxationSolver::ConjugateGradient })
+    for (auto solver : { tensorscope::RelaxationSolver::LDLT, tensorscope::RelaxationSolver::BiCGSTAB,
+           tensorscope::RelaxationSolver::ConjugateGradient, tensorscope::RelaxationSolver::Multigrid })
     {
       tensorscope::RelaxationOptions opt;
       opt.N = n;
@@ -117,7 +119,8 @@ TEST(NRoSyRelaxation, ConstraintsReproducedExactly)
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> vert(0, mesh.NumberOfPoints() - 1);
   std::uniform_real_distribution<double> ang(-RoSyPi, RoSyPi);
-  for (auto solver : { tensorscope::RelaxationSolver::LDLT, tensorscope::RelaxationSolver::BiCGSTAB, tensorscope::RelaxationSolver::ConjugateGradient })
+  for (auto solver : { tensorscope::RelaxationSolver::LDLT, tensorscope::RelaxationSolver::BiCGSTAB,
+         tensorscope::RelaxationSolver::ConjugateGradient, tensorscope::RelaxationSolver::Multigrid })
   {
     tensorscope::RelaxationOptions opt;
     opt.N = 4;
@@ -306,6 +309,276 @@ TEST(NRoSyRelaxation, UnreachableConstraintsAreReported)
   const tensorscope::TriangleMesh plane = Built(tensorscope::MakePlane(4, 1.0));
   EXPECT_NE(tensorscope::CheckDesignMesh(plane, true).find("open"), std::string::npos);
   EXPECT_EQ(tensorscope::CheckDesignMesh(plane, false), "");
+}
+
+// --- multigrid (tsSmoothedAggregation.h) -----------------------------------
+
+// Largest |a - b| over the vertices, and the largest |b|.
+std::pair<double, double> FieldDifference(const tensorscope::RoSyField& a, const tensorscope::RoSyField& b)
+{
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t v = 0; v < a.W.size(); ++v)
+  {
+    worst = std::max(worst, std::abs(a.W[v] - b.W[v]));
+    largest = std::max(largest, std::abs(b.W[v]));
+  }
+  return { worst, largest };
+}
+
+TEST(NRoSyRelaxation, MultigridMatchesDirectSolve)
+{
+  // CG with the smoothed-aggregation V-cycle (relative residual 1e-10, the
+  // default Tolerance) reproduces the direct solve to 1e-8 of the field's
+  // size, hard and soft constraints, on a sphere and on a torus subdivided
+  // twice; the second solve (other constraint values) reuses the whole
+  // hierarchy, the third (another soft weight) its aggregation; a local
+  // relaxation too.
+  tensorscope::TriangleMesh torus = tensorscope::MakeTorus(32, 16, 1.0, 0.4);
+  tensorscope::SubdivideMidpoint(torus);
+  tensorscope::SubdivideMidpoint(torus);
+  const std::vector<tensorscope::TriangleMesh> meshes{ Built(tensorscope::MakeSphere(5, 1.0)), Built(torus) };
+  for (std::size_t m = 0; m < meshes.size(); ++m)
+  {
+    const tensorscope::TriangleMesh& mesh = meshes[m];
+    tensorscope::RoSyConnection frames;
+    frames.Build(mesh);
+    const int np = mesh.NumberOfPoints();
+    std::vector<tensorscope::RelaxationConstraint> cons{ { 0, { 1.0, 0.0 }, 0.0 },
+      { np / 3, { 0.0, 1.0 }, 0.0 }, { (2 * np) / 3, { -0.6, 0.8 }, 0.5 }, { np - 1, { 0.3, -0.2 }, 2.0 } };
+    tensorscope::RelaxationOptions direct;
+    direct.N = 4;
+    tensorscope::RelaxationOptions multi = direct;
+    multi.Solver = tensorscope::RelaxationSolver::Multigrid;
+    tensorscope::RoSyRelaxation a(mesh, frames, direct), b(mesh, frames, multi);
+    for (int round = 0; round < 3; ++round)
+    {
+      tensorscope::RoSyField fa, fb;
+      ASSERT_EQ(a.Solve(cons, fa), "");
+      ASSERT_EQ(b.Solve(cons, fb), "");
+      const auto [worst, largest] = FieldDifference(fb, fa);
+      EXPECT_GT(largest, 0.5);
+      EXPECT_LT(worst, 1e-8 * largest) << "mesh " << m << " round " << round;
+      EXPECT_EQ(fb.W[0], cons[0].Value); // hard constraints exactly
+      EXPECT_GT(b.Iterations(), 0);
+      EXPECT_LT(b.Iterations(), 40) << "mesh " << m << " round " << round;
+      ASSERT_NE(b.MultigridHierarchy(), nullptr);
+      EXPECT_GE(b.MultigridHierarchy()->NumberOfLevels(), 2);
+      EXPECT_EQ(b.LastTimings().AnalysisReused, round > 0);
+      EXPECT_EQ(b.LastTimings().HierarchyReused, round == 1);
+      for (auto& k : cons)
+      {
+        k.Value *= std::polar(1.0, 0.7);
+      }
+      if (round == 1)
+      {
+        cons.back().Weight = 0.25; // the matrix changes, not its pattern
+      }
+    }
+    // Local relaxation: other unknowns, a fresh hierarchy.
+    tensorscope::RoSyField initial;
+    ASSERT_EQ(a.Solve(cons, initial), "");
+    std::vector<char> mask(np, 0);
+    for (int v = 0; v < np; ++v)
+    {
+      mask[v] = mesh.Points[v].z() > 0.1;
+    }
+    tensorscope::RoSyField la, lb;
+    ASSERT_EQ(a.Solve({}, la, &mask, &initial), "");
+    ASSERT_EQ(b.Solve({}, lb, &mask, &initial), "");
+    EXPECT_FALSE(b.LastTimings().AnalysisReused);
+    const auto [worst, largest] = FieldDifference(lb, la);
+    EXPECT_LT(worst, 1e-8 * largest) << "mesh " << m << " local";
+  }
+}
+
+TEST(NRoSyRelaxation, MultigridIterationsDoNotGrowWithSubdivision)
+{
+  // Mesh-independent convergence, the point of multigrid: the icosphere
+  // subdivided 1, 2 and 3 more times (2.6e3, 1.0e4, 4.1e4 vertices, the last
+  // with three levels) takes about the same number of iterations (12 each
+  // when written), where diagonally preconditioned CG doubles them with
+  // every subdivision.
+  std::vector<int> iterations;
+  int jacobiFirst = 0, jacobiLast = 0;
+  for (int level = 4; level <= 6; ++level)
+  {
+    const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(level, 1.0));
+    tensorscope::RoSyConnection frames;
+    frames.Build(mesh);
+    const std::vector<tensorscope::RelaxationConstraint> cons{ { 0, { 1.0, 0.0 }, 0.0 },
+      { 300, { 0.0, 1.0 }, 0.0 }, { 400, { -0.6, 0.8 }, 0.5 } };
+    for (auto solver : { tensorscope::RelaxationSolver::Multigrid, tensorscope::RelaxationSolver::ConjugateGradient })
+    {
+      if (solver == tensorscope::RelaxationSolver::ConjugateGradient && level == 5)
+      {
+        continue;
+      }
+      tensorscope::RelaxationOptions opt;
+      opt.N = 4;
+      opt.Solver = solver;
+      tensorscope::RoSyRelaxation relax(mesh, frames, opt);
+      tensorscope::RoSyField field;
+      ASSERT_EQ(relax.Solve(cons, field), "");
+      if (solver == tensorscope::RelaxationSolver::Multigrid)
+      {
+        iterations.push_back(relax.Iterations());
+        if (level == 6)
+        {
+          EXPECT_GE(relax.MultigridHierarchy()->NumberOfLevels(), 3);
+        }
+      }
+      else
+      {
+        (level == 4 ? jacobiFirst : jacobiLast) = relax.Iterations();
+      }
+    }
+  }
+  for (int it : iterations)
+  {
+    EXPECT_GT(it, 0);
+    EXPECT_LT(it, 25);
+  }
+  EXPECT_LE(*std::max_element(iterations.begin(), iterations.end()) -
+      *std::min_element(iterations.begin(), iterations.end()), 4);
+  EXPECT_GT(jacobiLast, 2 * jacobiFirst); // (what multigrid avoids)
+}
+
+// Graph Laplacian (cotangent-free: unit weights) of @p mesh with the first
+// @p fixed vertices eliminated as Dirichlet points; full storage.
+Eigen::SparseMatrix<double> GraphLaplacian(const tensorscope::TriangleMesh& mesh, int fixed)
+{
+  const int n = mesh.NumberOfPoints() - fixed;
+  std::vector<Eigen::Triplet<double>> t;
+  std::vector<double> diag(n, 0.0);
+  for (const auto& e : mesh.Edges)
+  {
+    const int a = e[0] - fixed, b = e[1] - fixed;
+    if (a >= 0)
+      diag[a] += 1.0;
+    if (b >= 0)
+      diag[b] += 1.0;
+    if (a >= 0 && b >= 0)
+    {
+      t.emplace_back(a, b, -1.0);
+      t.emplace_back(b, a, -1.0);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    t.emplace_back(i, i, diag[i]);
+  Eigen::SparseMatrix<double> m(n, n);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+TEST(SmoothedAggregation, RealLaplacianIsClassicAggregation)
+{
+  // On a real graph Laplacian (negative off-diagonals) the transported
+  // tentative columns are constant on each aggregate: classic smoothed
+  // aggregation. As an Eigen CG preconditioner it converges in a bounded
+  // number of iterations, from full storage and from the lower triangle
+  // alone, to the direct solution; the same matrix as a complex one gives
+  // the same hierarchy and solution.
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(6, 1.0));
+  const Eigen::SparseMatrix<double> full = GraphLaplacian(mesh, 12);
+  const int n = static_cast<int>(full.rows());
+  Eigen::VectorXd rhs(n);
+  for (int i = 0; i < n; ++i)
+    rhs[i] = std::sin(0.01 * i) + (i % 7 == 0 ? 1.0 : 0.0);
+  using SA = tensorscope::SmoothedAggregation<double>;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, SA> cg;
+  cg.setTolerance(1e-10);
+  cg.compute(full);
+  ASSERT_EQ(cg.info(), Eigen::Success);
+  const SA& sa = cg.preconditioner();
+  ASSERT_GE(sa.NumberOfLevels(), 3);
+  EXPECT_LT(sa.OperatorComplexity(), 2.0);
+  // Classic SA: the near-null vector B starts constant; each tentative
+  // column is B on its aggregate, normalised; the next level's B holds the
+  // columns' norms.
+  std::vector<double> b(sa.LevelSize(0), 1.0);
+  for (int l = 0; l + 1 < sa.NumberOfLevels(); ++l)
+  {
+    std::vector<double> norm(sa.LevelSize(l + 1), 0.0);
+    for (std::size_t i = 0; i < sa.Aggregates(l).size(); ++i)
+    {
+      const int g = sa.Aggregates(l)[i];
+      ASSERT_GE(g, 0); // every node has a strong neighbour here
+      norm[g] += b[i] * b[i];
+    }
+    for (double& x : norm)
+      x = std::sqrt(x);
+    for (std::size_t i = 0; i < sa.Aggregates(l).size(); ++i)
+    {
+      EXPECT_NEAR(sa.TentativeValues(l)[i], b[i] / norm[sa.Aggregates(l)[i]], 1e-14)
+        << "level " << l << " node " << i;
+    }
+    b = norm;
+  }
+  const Eigen::VectorXd x = cg.solve(rhs);
+  ASSERT_EQ(cg.info(), Eigen::Success);
+  EXPECT_LT(cg.iterations(), 25);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(full);
+  const Eigen::VectorXd exact = ldlt.solve(rhs);
+  EXPECT_LT((x - exact).norm(), 1e-8 * exact.norm());
+  // The lower triangle alone, as ConjugateGradient<..., Lower, ...> passes it.
+  const Eigen::SparseMatrix<double> lower = full.triangularView<Eigen::Lower>();
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower, SA> cgLower(lower);
+  cgLower.setTolerance(1e-10);
+  const Eigen::VectorXd y = cgLower.solve(rhs);
+  EXPECT_EQ(cgLower.iterations(), cg.iterations());
+  EXPECT_LT((y - x).norm(), 1e-12 * x.norm());
+  // Complex with a zero imaginary part: the same numbers.
+  using C = std::complex<double>;
+  const Eigen::SparseMatrix<C> complexFull = full.cast<C>();
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<C>, Eigen::Lower | Eigen::Upper, tensorscope::SmoothedAggregation<C>> cgc(
+    complexFull);
+  cgc.setTolerance(1e-10);
+  const Eigen::VectorXcd z = cgc.solve(rhs.cast<C>());
+  EXPECT_EQ(cgc.iterations(), cg.iterations());
+  EXPECT_LT((z.real() - x).norm(), 1e-12 * x.norm());
+  EXPECT_LT(z.imag().norm(), 1e-14 * x.norm());
+  // The same matrix again: nothing rebuilt; scaled: aggregation kept.
+  cg.factorize(full);
+  EXPECT_EQ(cg.preconditioner().LastReuse(), SA::Reuse::All);
+  const Eigen::SparseMatrix<double> scaled = 2.0 * full;
+  cg.factorize(scaled);
+  EXPECT_EQ(cg.preconditioner().LastReuse(), SA::Reuse::Aggregation);
+  EXPECT_LT((cg.solve(rhs) - 0.5 * exact).norm(), 1e-8 * exact.norm());
+}
+
+TEST(SmoothedAggregation, BadInputIsReported)
+{
+  using SA = tensorscope::SmoothedAggregation<std::complex<double>>;
+  using M = Eigen::SparseMatrix<std::complex<double>>;
+  SA sa;
+  sa.compute(M(0, 0));
+  EXPECT_EQ(sa.info(), Eigen::InvalidInput);
+  sa.compute(M(3, 4));
+  EXPECT_EQ(sa.info(), Eigen::InvalidInput);
+  // A zero, a negative and a non-finite diagonal entry.
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
+  const Eigen::SparseMatrix<std::complex<double>> good = GraphLaplacian(mesh, 1).cast<std::complex<double>>();
+  sa.compute(good);
+  EXPECT_EQ(sa.info(), Eigen::Success);
+  for (const double d : { 0.0, -1.0, std::nan("") })
+  {
+    M bad = good;
+    bad.coeffRef(5, 5) = d;
+    sa.compute(bad);
+    EXPECT_EQ(sa.info(), Eigen::NumericalIssue) << d;
+  }
+  // The relaxation: no constraint at all (a singular system) is refused
+  // before any solve, as for the other solvers.
+  const tensorscope::TriangleMesh sphere = Built(tensorscope::MakeSphere(3, 1.0));
+  tensorscope::RoSyConnection frames;
+  frames.Build(sphere);
+  tensorscope::RelaxationOptions opt;
+  opt.Solver = tensorscope::RelaxationSolver::Multigrid;
+  tensorscope::RoSyRelaxation relax(sphere, frames, opt);
+  tensorscope::RoSyField field;
+  EXPECT_NE(relax.Solve({}, field).find("do not reach"), std::string::npos);
+  EXPECT_TRUE(field.W.empty());
+  ASSERT_EQ(relax.Solve({ { 0, { 1.0, 0.0 }, 0.0 } }, field), "");
 }
 
 // --- curvature ------------------------------------------------------------
