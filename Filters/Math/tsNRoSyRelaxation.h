@@ -60,8 +60,13 @@
  * iterations at 5.6e4-1.2e5 unknowns and is no faster there (faster only at
  * 2e5 and up, and not exact). The direct solve's symbolic analysis is kept
  * and reused by the next Solve() with the same unknowns.
- * Multigrid (same benchmark, first solve, 2-core machine, wall clock):
- * MULTIGRID_NUMBERS
+ * Multigrid (BM_Relaxation solver 4 against CHOLMOD, one BLAS thread,
+ * load average 2.5-2.8, tolerance 1e-8, first / second solve): 5.6e4
+ * unknowns 0.15 / 0.09 s against 0.53 / 0.24 s, 1.2e5 0.31 / 0.18 s
+ * against 1.44 / 0.69 s, 2.2e5 0.68 / 0.41 s against 2.55 / 1.30 s, 8.9e5
+ * 4.7 / 3.1 s against 17.6 / 5.8 s; 10-12 iterations, set-up about 40% of
+ * the first solve. At tolerance 1e-10 (12-15 iterations) the field differs
+ * from the direct one by 1.3e-11 to 3.3e-11 (|w| <= 1).
  *
  * Constraints reproduce exactly: constrained vertices are not unknowns.
  * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.

@@ -3,13 +3,14 @@
 // and 8.9e5 vertices (midpoint levels bracketing 1e5 and nearest 1e6:
 // 3485 -> 13.9k -> 55.7k -> 223k -> 891k vertices) and the fandisk
 // subdivided twice (116k vertices, the nearest to 1e5), with the LDLT
-// (default: CHOLMOD's supernodal Cholesky where TensorScope is built with
-// SuiteSparse, else Eigen's SimplicialLDLT, also timed on its own), BiCGSTAB,
-// CG and multigrid-preconditioned CG (tsSmoothedAggregation.h: set-up in
-// factor_ms, iterations in solve_ms, levels) solvers; the wall-clock time of each stage (counters in ms: setup,
-// assembly, analysis, factorization, solution) of the first solve and of a
-// second solve with other constraint values (LDLT reuses its symbolic
-// analysis); the load average; one pair-cancellation edit. CHOLMOD's BLAS
+// (CHOLMOD's supernodal Cholesky where TensorScope is built with
+// SuiteSparse, else Eigen's SimplicialLDLT, also timed on its own),
+// BiCGSTAB, CG and multigrid-preconditioned CG (tsSmoothedAggregation.h:
+// set-up in factor_ms, iterations in solve_ms, levels) solvers; the
+// wall-clock time of each stage (counters in ms: setup, assembly, analysis,
+// factorization, solution) of the first solve and of a second solve with
+// other constraint values (LDLT reuses its symbolic analysis, Multigrid its
+// hierarchy); the load average; one pair-cancellation edit. CHOLMOD's BLAS
 // may use both cores (OPENBLAS_NUM_THREADS=1 for one); Eigen's solvers are
 // sequential.
 // Also the applications of 3.5 (tsNRoSyStrokes.h): hatching of the
