@@ -13,10 +13,11 @@
  * Set-up, level by level until at most CoarsestSize unknowns remain:
  *  - strength of connection: j is a strong neighbour of i when
  *    |a_ij| >= theta sqrt(|a_ii a_jj|) (StrengthThreshold);
- *  - greedy aggregation in index order: a node whose strong neighbours are
- *    all free roots an aggregate of itself and them; every other node joins
- *    the aggregate of its strongest aggregated strong neighbour; nodes
- *    without strong neighbours stay out (the smoother alone handles them);
+ *  - greedy aggregation, nodes visited breadth first over the strong graph
+ *    from node 0: a node whose strong neighbours are all free roots an
+ *    aggregate of itself and them; every other node joins the aggregate of
+ *    its strongest strong neighbour so aggregated; nodes without strong
+ *    neighbours stay out (the smoother alone handles them);
  *  - tentative prolongator, one column per aggregate, from the local
  *    near-null vector of a connection Laplacian: the off-diagonals are
  *    a_ji = -c_ij T_ji, with T_ji the transport from i to j (|T| = 1,
@@ -41,7 +42,7 @@
  * compute(A) builds everything; factorize(A) with a matrix of the pattern
  * of the last one keeps the aggregates and tentative prolongators of every
  * level and recomputes the rest (and does nothing when A is the very same
- * matrix: Reuse() says which happened). A matrix without entries above its
+ * matrix: LastReuse() says which happened). A matrix without entries above its
  * diagonal is taken as the lower triangle of a Hermitian one (as
  * ConjugateGradient<..., Eigen::Lower, ...> passes it), one without entries
  * below as the upper triangle; otherwise the whole matrix is used.
