@@ -11,7 +11,7 @@
  * a representation vector by N delta_ab (RoSyConnection::EdgeAngle, eq. 3.16).
  *
  * Two formulations (RelaxationOptions::Solver):
- *  - LDLT (default): the minimiser of the discrete Dirichlet energy
+ *  - LDLT: the minimiser of the discrete Dirichlet energy
  *      E(w) = sum_edges c_ab |w_b - e^{i N delta_ab} w_a|^2
  *    with symmetric edge weights c_ab (the two mean-value weights of the edge
  *    averaged, or clamped cotangent weights). Its normal equations are a
@@ -29,8 +29,20 @@
  *    preconditioner; initial guess: the input field where given.
  *  - ConjugateGradient: the symmetric system of LDLT with Eigen's CG and a
  *    diagonal preconditioner (initial guess as for BiCGSTAB): no fill-in,
- *    the fastest on large meshes and with a good initial guess (local
- *    relaxation); residual Tolerance, not exact.
+ *    fast with a good initial guess (local relaxation); residual
+ *    Tolerance, not exact.
+ *  - Multigrid: the same system by CG preconditioned by one V-cycle of
+ *    smoothed-aggregation algebraic multigrid (tsSmoothedAggregation.h:
+ *    one complex column per aggregate, the phase parallel-transported along
+ *    the aggregate's tree of strong edges). About 12-15 iterations to the
+ *    relative residual Tolerance (1e-10) on every mesh measured, from
+ *    3.5e3 to 8.9e5 unknowns (mesh-independent), and the field of the
+ *    direct solve to 1e-11-1e-10. The hierarchy is kept: the next Solve()
+ *    with the same unknowns and matrix (other constraint values) reuses it
+ *    whole, with other soft weights its aggregation.
+ *  - Automatic (default): LDLT up to MultigridAbove (2e4) unknowns, where
+ *    it takes a few tenths of a second at most and is exact, Multigrid
+ *    above.
  *
  * Where the time goes (Testing/Benchmarks/BenchNRoSyDesign.cxx, stage
  * timings in RelaxationTimings): assembly is a few percent; the direct solve
@@ -46,9 +58,15 @@
  * factorization time but cost as much in analysis for a single solve; CG
  * with a diagonal or IncompleteCholesky preconditioner needs 200-500
  * iterations at 5.6e4-1.2e5 unknowns and is no faster there (faster only at
- * 2e5 and up, and not exact). The direct solve stays the default; its
- * symbolic analysis is kept and reused by the next Solve() with the same
- * unknowns.
+ * 2e5 and up, and not exact). The direct solve's symbolic analysis is kept
+ * and reused by the next Solve() with the same unknowns.
+ * Multigrid (BM_Relaxation solver 4 against CHOLMOD, one BLAS thread,
+ * load average 2.5-2.8, tolerance 1e-8, first / second solve): 5.6e4
+ * unknowns 0.15 / 0.09 s against 0.53 / 0.24 s, 1.2e5 0.31 / 0.18 s
+ * against 1.44 / 0.69 s, 2.2e5 0.68 / 0.41 s against 2.55 / 1.30 s, 8.9e5
+ * 4.7 / 3.1 s against 17.6 / 5.8 s; 10-12 iterations, set-up about 40% of
+ * the first solve. At tolerance 1e-10 (12-15 iterations) the field differs
+ * from the direct one by 1.3e-11 to 3.3e-11 (|w| <= 1).
  *
  * Constraints reproduce exactly: constrained vertices are not unknowns.
  * Soft constraints add lambda_i |w_i - c_i|^2 to the energy.
@@ -57,6 +75,7 @@
 #define tsNRoSyRelaxation_h
 
 #include "tsNRoSy.h"
+#include "tsSmoothedAggregation.h"
 #include "tsTriangleMesh.h"
 
 #include <Eigen/Dense>
@@ -67,6 +86,7 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <chrono>
@@ -87,21 +107,29 @@ enum class RelaxationWeights
 
 enum class RelaxationSolver
 {
-  LDLT,              ///< symmetric energy, sparse Cholesky (default)
+  LDLT,              ///< symmetric energy, sparse Cholesky
   BiCGSTAB,          ///< eq. 3.15 literally, iterative
-  ConjugateGradient  ///< symmetric energy, CG with a diagonal preconditioner
+  ConjugateGradient, ///< symmetric energy, CG with a diagonal preconditioner
+  Multigrid,         ///< symmetric energy, CG with a smoothed-aggregation V-cycle
+  Automatic          ///< LDLT up to RelaxationOptions::MultigridAbove unknowns, Multigrid above (default)
 };
 
 struct RelaxationOptions
 {
   int N = 4;
   RelaxationWeights Weights = RelaxationWeights::MeanValue;
-  RelaxationSolver Solver = RelaxationSolver::LDLT;
+  RelaxationSolver Solver = RelaxationSolver::Automatic;
   double Tolerance = 1e-10; ///< iterative solvers only
   int MaximumIterations = 20000; ///< iterative solvers only
   /// LDLT: CHOLMOD's supernodal Cholesky where TensorScope is built with it
   /// (HasCholmod()), else (or when false) Eigen's SimplicialLDLT.
   bool UseCholmod = true;
+  /// Multigrid: the hierarchy's settings (tsSmoothedAggregation.h).
+  SmoothedAggregationOptions Multigrid;
+  /// Automatic: the direct solve (exact) up to this many unknowns, where it
+  /// takes under about 0.2 s, multigrid above (2.5-4x faster from 5.6e4
+  /// unknowns on, see the header comment).
+  int MultigridAbove = 20000;
 };
 
 /// True when the relaxation can use CHOLMOD (TensorScope built with
@@ -120,11 +148,14 @@ constexpr bool HasCholmod()
 struct RelaxationTimings
 {
   double Setup = 0.0;         ///< vertex states, reachability check, unknown numbering
-  double Assembly = 0.0;      ///< triplets and setFromTriplets
+  double Assembly = 0.0;      ///< triplets and setFromTriplets (Multigrid: rows written directly)
   double Analysis = 0.0;      ///< LDLT: symbolic analysis (AMD ordering, elimination tree); 0 when reused
-  double Factorization = 0.0; ///< LDLT: numeric factorization; CG/BiCGSTAB: preconditioner
+  double Factorization = 0.0; ///< LDLT: numeric factorization; iterative: preconditioner (Multigrid: hierarchy)
   double Solution = 0.0;      ///< triangular solves or iterations
+  /// LDLT: symbolic analysis kept; Multigrid: aggregation kept (and the
+  /// whole hierarchy when the matrix is unchanged, HierarchyReused).
   bool AnalysisReused = false;
+  bool HierarchyReused = false;
 };
 
 /// A constraint on one vertex: its representation vector. Weight <= 0: hard
@@ -306,12 +337,44 @@ public:
     // Normalise soft weights by the Laplacian diagonal so that weight 1 means
     // "as strong as the neighbours".
     using C = std::complex<double>;
-    std::vector<Eigen::Triplet<C>> triplets;
-    triplets.reserve(static_cast<size_t>(nu) * 7);
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nu);
     // The symmetric (Hermitian) energy: LDLT and CG; only the lower triangle
     // is stored.
-    const bool ldlt = this->Options.Solver != RelaxationSolver::BiCGSTAB;
+    RelaxationSolver method = this->Options.Solver;
+    if (method == RelaxationSolver::Automatic)
+    {
+      method = nu > this->Options.MultigridAbove ? RelaxationSolver::Multigrid : RelaxationSolver::LDLT;
+    }
+    this->LastSolver = method;
+    const bool ldlt = method != RelaxationSolver::BiCGSTAB;
+    // Multigrid: both triangles, row-major (the hierarchy's own storage),
+    // written row by row (rows come in vertex order) without triplets.
+    const bool multigrid = method == RelaxationSolver::Multigrid;
+    std::vector<Eigen::Triplet<C>> triplets;
+    std::vector<int> rowOuter, rowInner;
+    std::vector<C> rowValue;
+    if (multigrid)
+    {
+      rowOuter.reserve(static_cast<size_t>(nu) + 1);
+      rowOuter.push_back(0);
+      rowInner.reserve(static_cast<size_t>(nu) * 7);
+      rowValue.reserve(static_cast<size_t>(nu) * 7);
+    }
+    else
+    {
+      triplets.reserve(static_cast<size_t>(nu) * 7);
+    }
+    auto entry = [&](int r, int c, const C& v) {
+      if (multigrid)
+      {
+        rowInner.push_back(c);
+        rowValue.push_back(v);
+      }
+      else
+      {
+        triplets.emplace_back(r, c, v);
+      }
+    };
     for (int v = 0; v < np; ++v)
     {
       const int row = unknown[v];
@@ -326,7 +389,7 @@ public:
       }
       const double lambda = softWeight[v] * diag;
       const double scale = ldlt ? 1.0 : 1.0 / (diag + lambda);
-      triplets.emplace_back(row, row, (diag + lambda) * scale);
+      entry(row, row, (diag + lambda) * scale);
       if (softWeight[v] > 0.0)
       {
         rhs[row] += (softValue[v] / softWeight[v]) * lambda * scale;
@@ -340,9 +403,9 @@ public:
         const double w = (ldlt ? this->SymWeight[e] : this->DirWeight(e, v)) * scale;
         if (unknown[o] >= 0)
         {
-          if (!ldlt || unknown[o] < row)
+          if (!ldlt || multigrid || unknown[o] < row)
           {
-            triplets.emplace_back(row, unknown[o], -w * t);
+            entry(row, unknown[o], -w * t);
           }
         }
         else
@@ -350,9 +413,36 @@ public:
           rhs[row] += w * t * value[o];
         }
       }
+      if (multigrid)
+      {
+        // Columns in order (insertion sort of a short row).
+        for (size_t k = rowOuter.back() + 1; k < rowInner.size(); ++k)
+        {
+          for (size_t m = k; m > static_cast<size_t>(rowOuter.back()) && rowInner[m - 1] > rowInner[m]; --m)
+          {
+            std::swap(rowInner[m - 1], rowInner[m]);
+            std::swap(rowValue[m - 1], rowValue[m]);
+          }
+        }
+        rowOuter.push_back(static_cast<int>(rowInner.size()));
+      }
     }
     Eigen::SparseMatrix<C> A(nu, nu);
-    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SparseMatrix<C, Eigen::RowMajor> fullA;
+    if (multigrid)
+    {
+      fullA.resize(nu, nu);
+      fullA.resizeNonZeros(static_cast<Eigen::Index>(rowInner.size()));
+      std::copy(rowOuter.begin(), rowOuter.end(), fullA.outerIndexPtr());
+      std::copy(rowInner.begin(), rowInner.end(), fullA.innerIndexPtr());
+      std::copy(rowValue.begin(), rowValue.end(), fullA.valuePtr());
+      std::vector<int>().swap(rowInner);
+      std::vector<C>().swap(rowValue);
+    }
+    else
+    {
+      A.setFromTriplets(triplets.begin(), triplets.end());
+    }
     std::vector<Eigen::Triplet<C>>().swap(triplets);
     this->Timings.Assembly = since(stage);
     stage = Clock::now();
@@ -365,7 +455,51 @@ public:
         guess[unknown[v]] = value[v];
       }
     }
-    if (this->Options.Solver == RelaxationSolver::ConjugateGradient)
+    if (multigrid)
+    {
+      // CG preconditioned by one V-cycle. The hierarchy is kept: the next
+      // Solve() with the same unknowns reuses it whole when the matrix is
+      // unchanged (other constraint values), its aggregation when only
+      // values changed (other soft weights).
+      const bool keep = this->KeptUnknowns == unknown && this->MultigridSolver;
+      if (!keep)
+      {
+        this->ReleaseKept();
+        this->MultigridSolver.reset(new MultigridCG());
+        this->MultigridSolver->preconditioner().SetOptions(this->Options.Multigrid);
+      }
+      MultigridCG& solver = *this->MultigridSolver;
+      solver.setTolerance(this->Options.Tolerance);
+      solver.setMaxIterations(this->Options.MaximumIterations);
+      if (keep)
+      {
+        solver.factorize(fullA);
+      }
+      else
+      {
+        solver.compute(fullA);
+      }
+      using Reuse = SmoothedAggregation<C>::Reuse;
+      this->Timings.AnalysisReused = keep && solver.preconditioner().LastReuse() != Reuse::None;
+      this->Timings.HierarchyReused = keep && solver.preconditioner().LastReuse() == Reuse::All;
+      this->Timings.Factorization = since(stage);
+      stage = Clock::now();
+      if (solver.preconditioner().info() != Eigen::Success)
+      {
+        this->ReleaseKept();
+        return "the multigrid hierarchy could not be built (is every free region constrained?)";
+      }
+      this->KeptUnknowns = unknown;
+      x = solver.solveWithGuess(rhs, guess);
+      this->Timings.Solution = since(stage);
+      this->LastIterations = static_cast<int>(solver.iterations());
+      if (solver.info() != Eigen::Success)
+      {
+        return "multigrid conjugate gradients did not converge (" + std::to_string(solver.iterations()) +
+          " iterations, error " + std::to_string(solver.error()) + ")";
+      }
+    }
+    else if (method == RelaxationSolver::ConjugateGradient)
     {
       Eigen::ConjugateGradient<Eigen::SparseMatrix<C>, Eigen::Lower> solver;
       solver.setTolerance(this->Options.Tolerance);
@@ -389,14 +523,14 @@ public:
       // unknowns: it is kept and reused while that set stays the same
       // (repeated solves with other constraint values or soft weights).
       const bool cholmod = HasCholmod() && this->Options.UseCholmod;
-      this->Timings.AnalysisReused = this->CholeskyUnknowns == unknown &&
+      this->Timings.AnalysisReused = this->KeptUnknowns == unknown &&
         (cholmod ? this->HasSupernodal() : static_cast<bool>(this->Cholesky));
       // Solves with whichever factorization is kept; false on failure.
       auto direct = [&](auto& solver, bool analyse) {
         if (analyse)
         {
           solver.analyzePattern(A);
-          this->CholeskyUnknowns = unknown;
+          this->KeptUnknowns = unknown;
         }
         this->Timings.Analysis = since(stage);
         stage = Clock::now();
@@ -417,7 +551,7 @@ public:
       {
         if (!this->Timings.AnalysisReused)
         {
-          this->Cholesky.reset(); // (one kept factorization, for CholeskyUnknowns)
+          this->ReleaseKept(); // (one kept factorization, for KeptUnknowns)
           this->Supernodal.reset(new SupernodalCholesky());
           this->Supernodal->cholmod().print = 0; // failures are reported below
         }
@@ -428,20 +562,14 @@ public:
       {
         if (!this->Timings.AnalysisReused)
         {
-#if TENSORSCOPE_HAS_CHOLMOD
-          this->Supernodal.reset(); // (one kept factorization, for CholeskyUnknowns)
-#endif
+          this->ReleaseKept(); // (one kept factorization, for KeptUnknowns)
           this->Cholesky.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower>());
         }
         solved = direct(*this->Cholesky, !this->Timings.AnalysisReused);
       }
       if (!solved)
       {
-        this->Cholesky.reset();
-#if TENSORSCOPE_HAS_CHOLMOD
-        this->Supernodal.reset();
-#endif
-        this->CholeskyUnknowns.clear();
+        this->ReleaseKept();
         return "the relaxation system could not be factorised (is every free region constrained?)";
       }
       this->LastIterations = 1;
@@ -480,6 +608,13 @@ public:
 
   /// Iterations of the last solve (1 for LDLT).
   int Iterations() const { return this->LastIterations; }
+  /// The solver of the last solve (Automatic resolved).
+  RelaxationSolver LastSolverUsed() const { return this->LastSolver; }
+  /// Multigrid: the hierarchy of the last solve (levels, sizes), else null.
+  const SmoothedAggregation<std::complex<double>>* MultigridHierarchy() const
+  {
+    return this->MultigridSolver ? &this->MultigridSolver->preconditioner() : nullptr;
+  }
   /// Stage times of the last solve.
   const RelaxationTimings& LastTimings() const { return this->Timings; }
   const std::vector<double>& EdgeWeights() const { return this->SymWeight; }
@@ -557,6 +692,7 @@ private:
   std::vector<double> SymWeight, WeightLow, WeightHigh;
   std::vector<std::vector<int>> VertexEdges;
   mutable int LastIterations = 0;
+  mutable RelaxationSolver LastSolver = RelaxationSolver::LDLT;
   mutable RelaxationTimings Timings;
   // LDLT: the factorization of the last solve and its unknown numbering
   // (its symbolic analysis is reused for the same unknowns). Solve() is
@@ -570,7 +706,21 @@ private:
 #else
   bool HasSupernodal() const { return false; }
 #endif
-  mutable std::vector<int> CholeskyUnknowns;
+  // Multigrid: CG with its kept hierarchy.
+  using MultigridCG = Eigen::ConjugateGradient<Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>,
+    Eigen::Lower | Eigen::Upper, SmoothedAggregation<std::complex<double>>>;
+  mutable std::unique_ptr<MultigridCG> MultigridSolver;
+  // The unknowns of the kept factorization or hierarchy (one at a time).
+  mutable std::vector<int> KeptUnknowns;
+  void ReleaseKept() const
+  {
+    this->Cholesky.reset();
+#if TENSORSCOPE_HAS_CHOLMOD
+    this->Supernodal.reset();
+#endif
+    this->MultigridSolver.reset();
+    this->KeptUnknowns.clear();
+  }
 };
 
 /// Mesh connectivity check for the design filters: closed (if required),
