@@ -5,18 +5,26 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
   HEADERS
     tsAnalyticFlows.h
     tsBernstein.h
+    tsCurvatureTensor.h
     tsCurveAssembly.h
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
-    tsNeutralSurface.h
+    tsGeometryAwareNRoSy.h
+    tsHugePages.h
+    tsHyperstreamline.h
     tsNRoSy.h
     tsNRoSyBasisField.h
+    tsNRoSyLIC.h
+    tsNRoSyLICPicture.h
+    tsNRoSyRelaxation.h
     tsNRoSySeparatrices.h
     tsNRoSySingularities.h
     tsNRoSyStreamlines.h
+    tsNRoSyStrokes.h
+    tsNRoSyTopologyEdit.h
+    tsNeutralSurface.h
     tsProceduralMeshes.h
-    tsHugePages.h
-    tsHyperstreamline.h
+    tsSmoothedAggregation.h
     tsSullivanVortex.h
     tsSymmetricTensor.h
     tsTensorGlyphs.h
