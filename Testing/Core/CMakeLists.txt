@@ -52,7 +52,8 @@ add_executable(TensorScopeCoreTests
   TestCoreNRoSy.cxx
   TestCoreNRoSyLIC.cxx
   TestCoreNRoSyDesign.cxx
-  TestCoreNRoSyStrokes.cxx)
+  TestCoreNRoSyStrokes.cxx
+  TestCoreHugePages.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})

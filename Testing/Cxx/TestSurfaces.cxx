@@ -2,6 +2,7 @@
 // linear tensor fields (piecewise-linear interpolation reproduces them
 // exactly), on images and on tetrahedra; topology, sides, determinism and
 // bad input.
+#include "tsLargeArrays.h"
 #include "tsTestUtilities.h"
 
 #include "vtkABCFlowSource.h"
@@ -18,6 +19,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSullivanVortexSource.h"
 #include "vtkTracelessSurface.h"
+#include "vtkTypeInt32Array.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <Eigen/Dense>
@@ -25,6 +27,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -454,6 +457,75 @@ TEST(NeutralSurface, SameResultForAnyThreadCount)
   double b[6];
   results[0]->GetBounds(b);
   const MeshTopology t = Topology(results[0]);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+}
+
+// Output arrays in huge-page buffers (tsLargeArrays.h): owned by the
+// array, usable like any other (resize, copy, free).
+TEST(LargeArrays, AllocatedArraysBehaveAsVTKArrays)
+{
+  vtkNew<vtkDoubleArray> a;
+  ASSERT_TRUE(tensorscope::AllocateLargeArray(a.Get(), 3, 1 << 20)); // 24 MiB
+  EXPECT_EQ(a->GetNumberOfComponents(), 3);
+  EXPECT_EQ(a->GetNumberOfTuples(), 1 << 20);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a->GetPointer(0)) % tensorscope::HugePageSize, 0u);
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    a->SetTuple3(i, i, -i, 0.5 * i);
+  }
+  vtkNew<vtkDoubleArray> copy;
+  copy->DeepCopy(a);
+  EXPECT_EQ(copy->GetTuple3(777)[1], -777.0);
+  a->InsertNextTuple3(1, 2, 3); // grows the buffer (realloc of a free()-able block)
+  EXPECT_EQ(a->GetNumberOfTuples(), (1 << 20) + 1);
+  EXPECT_EQ(a->GetTuple3(12345)[0], 12345.0);
+  a->Resize(10);
+  EXPECT_EQ(a->GetTuple3(9)[2], 4.5);
+  vtkNew<vtkTypeInt32Array> small;
+  ASSERT_TRUE(tensorscope::AllocateLargeArray(small.Get(), 1, 7)); // below the threshold
+  EXPECT_EQ(small->GetNumberOfTuples(), 7);
+  small->SetValue(6, 42);
+  EXPECT_EQ(small->GetValue(6), 42);
+}
+
+TEST(NeutralSurface, LargeOutputsLiveInHugePageBuffers)
+{
+  vtkNew<vtkSullivanVortexSource> vortex;
+  vortex->SetDimensions(64, 64, 64);
+  vtkNew<vtkRateOfStrainTensor> strain;
+  strain->SetInputConnection(vortex->GetOutputPort());
+  strain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  vtkNew<vtkNeutralSurface> neutral;
+  neutral->SetInputConnection(strain->GetOutputPort());
+  neutral->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+  neutral->Update();
+  vtkPolyData* out = neutral->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), 100000);
+  // Every output array of at least HugePageThreshold bytes (here the
+  // 9-component tensors; points, normals and cells are 3.6 MB) is 2 MiB
+  // aligned.
+  int large = 0;
+  auto check = [&](vtkDataArray* array) {
+    const auto bytes = static_cast<std::size_t>(array->GetNumberOfValues()) * array->GetDataTypeSize();
+    if (bytes >= tensorscope::HugePageThreshold)
+    {
+      ++large;
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(array->GetVoidPointer(0)) % tensorscope::HugePageSize, 0u)
+        << array->GetName();
+    }
+  };
+  check(out->GetPoints()->GetData());
+  check(out->GetPolys()->GetConnectivityArray());
+  for (int i = 0; i < out->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    check(out->GetPointData()->GetArray(i));
+  }
+  EXPECT_GE(large, 1);
+  // The same surface as a copy in ordinary VTK arrays.
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(out);
+  EXPECT_EQ(Triangles(copy), Triangles(out));
+  const MeshTopology t = Topology(out);
   EXPECT_EQ(t.NonManifoldEdges, 0);
 }
 
