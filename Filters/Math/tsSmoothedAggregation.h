@@ -582,6 +582,43 @@ private:
     std::copy(value.begin(), value.end(), m.valuePtr());
   }
 
+  /// Sums the entries of one sparse row by column (Gustavson): appends a
+  /// new column to (Inner, Value) or adds to its entry; Clear() resets the
+  /// dense index for the row's columns from @p start.
+  struct RowAccumulator
+  {
+    std::vector<int> Where; ///< per column: position in the row, -1 when absent
+    std::vector<int>& Inner;
+    std::vector<Scalar>& Value;
+
+    RowAccumulator(int columns, std::vector<int>& inner, std::vector<Scalar>& value)
+      : Where(columns, -1)
+      , Inner(inner)
+      , Value(value)
+    {
+    }
+    void Add(int column, const Scalar& v)
+    {
+      if (Where[column] < 0)
+      {
+        Where[column] = static_cast<int>(Inner.size());
+        Inner.push_back(column);
+        Value.push_back(v);
+      }
+      else
+      {
+        Value[Where[column]] += v;
+      }
+    }
+    void Clear(std::size_t start)
+    {
+      for (std::size_t k = start; k < Inner.size(); ++k)
+      {
+        Where[Inner[k]] = -1;
+      }
+    }
+  };
+
   /// Smoothed prolongator of @p level (from its aggregation) and the
   /// Galerkin operator P^H A P of the next level. Hand-written row-by-row
   /// products (Gustavson): Eigen's sparse products reallocate their result
@@ -601,28 +638,17 @@ private:
     const RealScalar omega = this->Options.SmoothProlongator
       ? RealScalar(4) / (RealScalar(3) * this->SpectralRadius(level))
       : RealScalar(0);
-    std::vector<int> pOuter(n + 1, 0), pInner, where(nc, -1);
+    std::vector<int> pOuter(n + 1, 0), pInner;
     std::vector<Scalar> pValue;
     pInner.reserve(static_cast<std::size_t>(a.nonZeros()) / 2 + n);
     pValue.reserve(pInner.capacity());
+    RowAccumulator pRow(nc, pInner, pValue);
     for (int i = 0; i < n; ++i)
     {
       const int start = static_cast<int>(pInner.size());
-      auto add = [&](int column, const Scalar& v) {
-        if (where[column] < 0)
-        {
-          where[column] = static_cast<int>(pInner.size());
-          pInner.push_back(column);
-          pValue.push_back(v);
-        }
-        else
-        {
-          pValue[where[column]] += v;
-        }
-      };
       if (agg[i] >= 0)
       {
-        add(agg[i], t[i]);
+        pRow.Add(agg[i], t[i]);
       }
       if (omega != RealScalar(0))
       {
@@ -631,15 +657,12 @@ private:
         {
           if (agg[inner[k]] >= 0)
           {
-            add(agg[inner[k]], s * val[k] * t[inner[k]]);
+            pRow.Add(agg[inner[k]], s * val[k] * t[inner[k]]);
           }
         }
       }
       SortRow(pInner, pValue, start);
-      for (std::size_t k = start; k < pInner.size(); ++k)
-      {
-        where[pInner[k]] = -1;
-      }
+      pRow.Clear(start);
       pOuter[i + 1] = static_cast<int>(pInner.size());
     }
     Assign(level.P, n, nc, pOuter, pInner, pValue);
@@ -647,13 +670,17 @@ private:
     const RowMatrix ph = level.P.adjoint();
     // A_c = (P^H A) P row by row: row I of P^H A in a fine accumulator,
     // then times P in a coarse one.
-    std::vector<int> cOuter(nc + 1, 0), cInner, fineWhere(n, -1), fineInner;
+    std::vector<int> cOuter(nc + 1, 0), cInner, fineInner;
     std::vector<Scalar> cValue, fineValue;
     cInner.reserve(static_cast<std::size_t>(nc) * 24);
     cValue.reserve(cInner.capacity());
+    RowAccumulator fineRow(n, fineInner, fineValue), coarseRow(nc, cInner, cValue);
     const int* hOuter = ph.outerIndexPtr();
     const int* hInner = ph.innerIndexPtr();
     const Scalar* hVal = ph.valuePtr();
+    const int* pOuterIndex = level.P.outerIndexPtr();
+    const int* pInnerIndex = level.P.innerIndexPtr();
+    const Scalar* pVal = level.P.valuePtr();
     for (int c = 0; c < nc; ++c)
     {
       fineInner.clear();
@@ -663,46 +690,21 @@ private:
         const int i = hInner[h];
         for (int k = outer[i]; k < outer[i + 1]; ++k)
         {
-          const int j = inner[k];
-          const Scalar v = hVal[h] * val[k];
-          if (fineWhere[j] < 0)
-          {
-            fineWhere[j] = static_cast<int>(fineInner.size());
-            fineInner.push_back(j);
-            fineValue.push_back(v);
-          }
-          else
-          {
-            fineValue[fineWhere[j]] += v;
-          }
+          fineRow.Add(inner[k], hVal[h] * val[k]);
         }
       }
+      fineRow.Clear(0);
       const int start = static_cast<int>(cInner.size());
       for (std::size_t f = 0; f < fineInner.size(); ++f)
       {
         const int j = fineInner[f];
-        fineWhere[j] = -1;
-        for (int k = level.P.outerIndexPtr()[j]; k < level.P.outerIndexPtr()[j + 1]; ++k)
+        for (int k = pOuterIndex[j]; k < pOuterIndex[j + 1]; ++k)
         {
-          const int col = level.P.innerIndexPtr()[k];
-          const Scalar v = fineValue[f] * level.P.valuePtr()[k];
-          if (where[col] < 0)
-          {
-            where[col] = static_cast<int>(cInner.size());
-            cInner.push_back(col);
-            cValue.push_back(v);
-          }
-          else
-          {
-            cValue[where[col]] += v;
-          }
+          coarseRow.Add(pInnerIndex[k], fineValue[f] * pVal[k]);
         }
       }
       SortRow(cInner, cValue, start);
-      for (std::size_t k = start; k < cInner.size(); ++k)
-      {
-        where[cInner[k]] = -1;
-      }
+      coarseRow.Clear(start);
       cOuter[c + 1] = static_cast<int>(cInner.size());
     }
     // Exactly Hermitian (the pattern is symmetric): average each pair.
