@@ -43,6 +43,28 @@
 namespace
 {
 
+/// True when arrays @p a and @p b hold the same doubles bit for bit (a
+/// failed edit must restore its input exactly).
+::testing::AssertionResult BitIdentical(vtkDataArray* a, vtkDataArray* b)
+{
+  if (a->GetNumberOfTuples() != b->GetNumberOfTuples() || a->GetNumberOfComponents() != b->GetNumberOfComponents())
+  {
+    return ::testing::AssertionFailure() << "different sizes";
+  }
+  for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+  {
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+    {
+      const double x = a->GetComponent(v, c), y = b->GetComponent(v, c);
+      if (std::memcmp(&x, &y, sizeof(double)) != 0)
+      {
+        return ::testing::AssertionFailure() << "tuple " << v << " component " << c << ": " << x << " vs " << y;
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 vtkSmartPointer<vtkPolyData> Mesh(int type, int resolution)
 {
   vtkNew<vtkNRoSyMeshSource> src;
@@ -382,17 +404,7 @@ TEST(NRoSyDesignFilters, TopologyEditorFailureRestoresInput)
   ed->Update();
   vtkPolyData* out = ed->GetOutput();
   EXPECT_EQ(vtkArrayDownCast<vtkIntArray>(out->GetFieldData()->GetArray("EditSucceeded"))->GetValue(0), 0);
-  vtkDataArray* a = field->GetPointData()->GetArray("RoSyField");
-  vtkDataArray* b = out->GetPointData()->GetArray("RoSyField");
-  ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
-  for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double x = a->GetComponent(v, c), y = b->GetComponent(v, c);
-      EXPECT_EQ(std::memcmp(&x, &y, sizeof(double)), 0);
-    }
-  }
+  EXPECT_TRUE(BitIdentical(field->GetPointData()->GetArray("RoSyField"), out->GetPointData()->GetArray("RoSyField")));
 }
 
 // Region: the Conley block by default (field data says so), the rings on
@@ -450,17 +462,8 @@ TEST(NRoSyDesignFilters, TopologyEditorRegion)
     EXPECT_EQ(intField(out, "EditSucceeded"), 0);
     EXPECT_EQ(intField(out, "EditRegionUsed"), 0);
     EXPECT_EQ(name(out), "None");
-    vtkDataArray* a = field->GetPointData()->GetArray("RoSyField");
-    vtkDataArray* b = out->GetPointData()->GetArray("RoSyField");
-    ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
-    for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double x = a->GetComponent(v, c), y = b->GetComponent(v, c);
-        ASSERT_EQ(std::memcmp(&x, &y, sizeof(double)), 0);
-      }
-    }
+    EXPECT_TRUE(
+      BitIdentical(field->GetPointData()->GetArray("RoSyField"), out->GetPointData()->GetArray("RoSyField")));
     // ... and with the rings as fallback the same request succeeds.
     auto fallback = run(vtkNRoSyTopologyEditor::CONLEY_THEN_RINGS, 1);
     EXPECT_EQ(intField(fallback, "EditSucceeded"), 1);
