@@ -25,8 +25,10 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
 #include <limits>
 #include <new>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -119,6 +121,116 @@ struct HugePageAllocator
 /// A std::vector whose storage, when large, is backed by huge pages.
 template <class T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
+
+/**
+ * A bump allocator over huge-page chunks, for many small arrays that live
+ * and die together (the pieces of a surface collected per block of cells):
+ * each small array would otherwise be its own heap block, below the
+ * huge-page threshold and, once glibc's mmap threshold is passed, fresh
+ * 4 KiB pages of its own. Allocate() returns uninitialised, suitably aligned
+ * storage for trivially copyable values that stays valid until the arena is
+ * destroyed or Release()d; a request larger than a chunk gets a chunk of its
+ * own. Not thread-safe: one arena per thread.
+ */
+class LargeArena
+{
+public:
+  explicit LargeArena(std::size_t chunkBytes = std::size_t(16) << 20)
+    : ChunkBytes(chunkBytes > 0 ? chunkBytes : 1)
+  {
+  }
+  LargeArena(const LargeArena&) = delete;
+  LargeArena& operator=(const LargeArena&) = delete;
+  LargeArena(LargeArena&& o) noexcept { *this = std::move(o); }
+  LargeArena& operator=(LargeArena&& o) noexcept
+  {
+    if (this != &o)
+    {
+      this->Release();
+      this->Chunks.swap(o.Chunks);
+      this->ChunkBytes = o.ChunkBytes;
+      this->Next = o.Next;
+      this->Left = o.Left;
+      o.Next = nullptr;
+      o.Left = 0;
+    }
+    return *this;
+  }
+  ~LargeArena() { this->Release(); }
+
+  /// Storage for @p n values of T (nullptr for n = 0); throws std::bad_alloc.
+  template <class T>
+  T* Allocate(std::size_t n)
+  {
+    static_assert(alignof(T) <= alignof(std::max_align_t), "over-aligned type");
+    if (n == 0)
+    {
+      return nullptr;
+    }
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T) - alignof(T))
+    {
+      throw std::bad_array_new_length();
+    }
+    const std::size_t bytes = n * sizeof(T);
+    const std::size_t pad =
+      (alignof(T) - reinterpret_cast<std::uintptr_t>(this->Next) % alignof(T)) % alignof(T);
+    if (this->Next == nullptr || pad + bytes > this->Left)
+    {
+      const std::size_t size = bytes > this->ChunkBytes ? bytes : this->ChunkBytes;
+      void* chunk = AllocateLarge(size);
+      if (!chunk)
+      {
+        throw std::bad_alloc();
+      }
+      this->Chunks.push_back(chunk);
+      if (bytes >= this->ChunkBytes)
+      {
+        // A chunk of its own; the current chunk's space stays available.
+        return static_cast<T*>(chunk);
+      }
+      this->Next = static_cast<unsigned char*>(chunk);
+      this->Left = size;
+      return this->Allocate<T>(n);
+    }
+    T* p = reinterpret_cast<T*>(this->Next + pad);
+    this->Next += pad + bytes;
+    this->Left -= pad + bytes;
+    return p;
+  }
+
+  /// A copy of [first, first + n) in the arena.
+  template <class T>
+  T* Copy(const T* first, std::size_t n)
+  {
+    T* p = this->Allocate<T>(n);
+    if (n > 0)
+    {
+      std::memcpy(static_cast<void*>(p), first, n * sizeof(T));
+    }
+    return p;
+  }
+
+  /// Frees every chunk: all storage handed out becomes invalid.
+  void Release() noexcept
+  {
+    for (void* c : this->Chunks)
+    {
+      std::free(c);
+    }
+    this->Chunks.clear();
+    this->Next = nullptr;
+    this->Left = 0;
+  }
+
+  /// Number of chunks held (for tests).
+  std::size_t NumberOfChunks() const { return this->Chunks.size(); }
+
+private:
+  std::vector<void*> Chunks;
+  std::size_t ChunkBytes = std::size_t(16) << 20;
+  unsigned char* Next = nullptr;
+  std::size_t Left = 0;
+};
 
 } // namespace tensorscope
 

@@ -56,6 +56,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -84,19 +85,31 @@ inline double Determinant(const Tensor6& a)
 }
 
 /**
- * The blossom (symmetric trilinear form, F(A, A, A) = det A) of the
- * determinant of symmetric tensors: with det = xx yy zz + 2 xy xz yz
- * - xx yz^2 - yy xz^2 - zz xy^2, each monomial p q r is replaced by the mean
- * of its 6 assignments of the arguments.
+ * The polar form of the determinant of symmetric tensors, linear in its
+ * third argument: the 6 components G(A, B) with F(A, B, C) = G(A, B) . C,
+ * where F is the blossom (symmetric trilinear form, F(A, A, A) = det A).
+ * With det = xx yy zz + 2 xy xz yz - xx yz^2 - yy xz^2 - zz xy^2, each
+ * monomial p q r becomes the mean of its 6 assignments of the arguments;
+ * G collects the coefficients of C's components. G(A, A) = adj(A) / 3.
  */
+inline Tensor6 DeterminantPolar(const Tensor6& a, const Tensor6& b)
+{
+  auto sym = [&](int p, int q) { return a[p] * b[q] + a[q] * b[p]; };
+  constexpr double sixth = 1.0 / 6.0, third = 1.0 / 3.0;
+  Tensor6 g;
+  g[0] = sixth * sym(1, 2) - third * a[5] * b[5];
+  g[1] = sixth * sym(0, 2) - third * a[4] * b[4];
+  g[2] = sixth * sym(0, 1) - third * a[3] * b[3];
+  g[3] = third * (sym(4, 5) - sym(2, 3));
+  g[4] = third * (sym(3, 5) - sym(1, 4));
+  g[5] = third * (sym(3, 4) - sym(0, 5));
+  return g;
+}
+
+/// The blossom F(A, B, C) of det (symmetric, trilinear, F(A, A, A) = det A).
 inline double DeterminantBlossom(const Tensor6& a, const Tensor6& b, const Tensor6& c)
 {
-  auto s = [&](int p, int q, int r) {
-    return (a[p] * (b[q] * c[r] + b[r] * c[q]) + a[q] * (b[p] * c[r] + b[r] * c[p]) +
-             a[r] * (b[p] * c[q] + b[q] * c[p])) *
-      (1.0 / 6.0);
-  };
-  return s(0, 1, 2) + 2.0 * s(3, 4, 5) - s(0, 5, 5) - s(1, 4, 4) - s(2, 3, 3);
+  return DeterminantPolar(a, b).dot(c);
 }
 
 /// Mode (eq. 2.18) of a deviator A: 3 sqrt(6) det(A) / ||A||^3; 0 when A = 0.
@@ -110,7 +123,9 @@ inline double ModeOfDeviator(const Tensor6& a)
   return std::clamp(3.0 * std::sqrt(6.0) * Determinant(a) / (n2 * std::sqrt(n2)), -1.0, 1.0);
 }
 
-/// The 20 BB coefficients of det(A(l)) over a tetrahedron with vertex deviators @p a.
+/// The 20 BB coefficients of det(A(l)) over a tetrahedron with vertex
+/// deviators @p a: c_ijk = F(A_i, A_j, A_k) = G(A_i, A_j) . A_k, the 10 polar
+/// forms once each.
 inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 a[4])
 {
   using BB = bernstein::CubicTetrahedron;
@@ -119,9 +134,10 @@ inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 
   {
     for (int j = i; j < 4; ++j)
     {
+      const Tensor6 g = DeterminantPolar(a[i], a[j]);
       for (int k = j; k < 4; ++k)
       {
-        c[BB::Index(i, j, k)] = DeterminantBlossom(a[i], a[j], a[k]);
+        c[BB::Index(i, j, k)] = g.dot(a[k]);
       }
     }
   }
@@ -187,9 +203,126 @@ inline bool CulledByBernstein(const Tensor6 a[4])
   {
     scaled[i] = s.col(i);
   }
+  // The vertex coefficients are the values det A_i: one of the wrong sign or
+  // too small keeps the tetrahedron without the other 16.
+  const double sign = Determinant(scaled[0]) > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (!(sign * Determinant(scaled[i]) > BernsteinMargin))
+    {
+      return false;
+    }
+  }
   const auto c = DeterminantCoefficients(scaled);
   return c.minCoeff() > BernsteinMargin || c.maxCoeff() < -BernsteinMargin;
 }
+
+/**
+ * CulledByBernstein for tetrahedra whose vertices are corners of one cell
+ * (a voxel's 6 Kuhn tetrahedra share corners 0 and 7 and 27 of their 60
+ * polar forms): the same decisions, bit for bit, with each polar form
+ * G(A_i, A_j) of a pair of corners computed once. The corners are scaled
+ * once by a power of two for the whole cell; a tetrahedron's own scaling
+ * differs from it by another power of two, which scales every coefficient
+ * exactly, so comparing with the margin scaled the other way is the same
+ * test. Vertices must be given in the same order by every tetrahedron that
+ * shares a pair (ascending corner index, as the Kuhn tetrahedra are).
+ */
+class CornerBernstein
+{
+public:
+  /// The cell's @p count (at most 8) corner deviators; the pointer is kept.
+  void Reset(const Tensor6* corners, int count)
+  {
+    this->Corners = corners;
+    this->Count = count;
+    this->Have = 0;
+    double m = 0.0;
+    for (int i = 0; i < count; ++i)
+    {
+      this->CornerMax[i] = corners[i].cwiseAbs().maxCoeff();
+      m = std::max(m, this->CornerMax[i]);
+    }
+    this->Valid = m > 0.0 && std::isfinite(m);
+    if (!this->Valid)
+    {
+      return;
+    }
+    std::frexp(m, &this->Exponent);
+    const double scale = std::ldexp(1.0, -this->Exponent);
+    for (int i = 0; i < count; ++i)
+    {
+      this->Scaled[i] = corners[i] * scale;
+      this->Det[i] = Determinant(this->Scaled[i]);
+    }
+  }
+
+  /// CulledByBernstein of the tetrahedron with corners @p ids.
+  bool Culled(const int ids[4])
+  {
+    double m = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      m = std::max(m, this->CornerMax[ids[i]]);
+    }
+    int e = 0;
+    std::frexp(m, &e);
+    const int shift = this->Exponent - e;
+    if (!this->Valid || !(m > 0.0) || shift > 60)
+    {
+      const Tensor6 a[4] = { this->Corners[ids[0]], this->Corners[ids[1]], this->Corners[ids[2]],
+        this->Corners[ids[3]] };
+      return CulledByBernstein(a);
+    }
+    // c (this cell's scale) = c (the tetrahedron's) * 2^(-3 shift), exactly.
+    const double margin = std::ldexp(BernsteinMargin, -3 * shift);
+    const double sign = this->Det[ids[0]] > 0.0 ? 1.0 : -1.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (!(sign * this->Det[ids[i]] > margin))
+      {
+        return false;
+      }
+    }
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i; j < 4; ++j)
+      {
+        const Tensor6& g = this->Polar(ids[i], ids[j]);
+        for (int k = j; k < 4; ++k)
+        {
+          const double c = g.dot(this->Scaled[ids[k]]);
+          lo = std::min(lo, c);
+          hi = std::max(hi, c);
+        }
+      }
+    }
+    return lo > margin || hi < -margin;
+  }
+
+private:
+  const Tensor6& Polar(int a, int b)
+  {
+    const int key = 8 * a + b;
+    if (!(this->Have >> key & 1u))
+    {
+      this->Polars[key] = DeterminantPolar(this->Scaled[a], this->Scaled[b]);
+      this->Have |= std::uint64_t(1) << key;
+    }
+    return this->Polars[key];
+  }
+
+  const Tensor6* Corners = nullptr;
+  int Count = 0;
+  bool Valid = false;
+  int Exponent = 0;
+  double CornerMax[8] = {};
+  double Det[8] = {};
+  Tensor6 Scaled[8];
+  Tensor6 Polars[64];
+  std::uint64_t Have = 0;
+};
 
 /**
  * The lattice of a tetrahedron split Level times into 8 children (midpoint
@@ -319,7 +452,13 @@ constexpr double EndMargin = 1e-9;
 
 inline double EdgeRoot(const Tensor6& a, const Tensor6& b, double ga, double gb)
 {
-  auto g = [&](double t) { return Determinant((1.0 - t) * a + t * b); };
+  // g(t) = det(A + t D), D = B - A, is the cubic with the coefficients
+  // det A, 3 F(A, A, D), 3 F(A, D, D), det D (F the blossom): computed once,
+  // then evaluated by Horner's rule in the iteration.
+  const Tensor6 d = b - a;
+  const double c0 = Determinant(a), c1 = 3.0 * DeterminantPolar(a, a).dot(d),
+               c2 = 3.0 * DeterminantPolar(d, d).dot(a), c3 = Determinant(d);
+  auto g = [&](double t) { return ((c3 * t + c2) * t + c1) * t + c0; };
   auto clamp = [](double t) { return std::clamp(t, EndMargin, 1.0 - EndMargin); };
   if (ga == 0.0)
   {
@@ -410,25 +549,43 @@ inline double DeterminantDerivative(const Tensor6& a, const Tensor6& g)
 /// The gradient of the (linear) deviator in the tetrahedron @p p with vertex
 /// deviators @p dev: dA/dx_k as 6 components, k = 0, 1, 2 (zero when the
 /// tetrahedron is degenerate).
+inline void DeviatorGradient(const Matrix3& edgesInverse, bool invertible, const Tensor6 dev[4],
+  Tensor6 gradient[3]);
+
 inline void DeviatorGradient(const Vector3 p[4], const Tensor6 dev[4], Tensor6 gradient[3])
 {
-  Matrix3 e;
-  Eigen::Matrix<double, 3, 6> rhs;
-  for (int i = 0; i < 3; ++i)
+  Matrix3 e, inverse;
+  for (int k = 0; k < 3; ++k)
   {
-    e.row(i) = (p[i + 1] - p[0]).transpose();
-    rhs.row(i) = (dev[i + 1] - dev[0]).transpose();
+    e.col(k) = p[k + 1] - p[0];
   }
-  const Eigen::FullPivLU<Matrix3> lu(e);
-  Eigen::Matrix<double, 3, 6> g = Eigen::Matrix<double, 3, 6>::Zero();
-  if (lu.isInvertible())
+  double det = 0.0;
+  bool invertible = false;
+  e.computeInverseAndDetWithCheck(inverse, det, invertible, 0.0);
+  DeviatorGradient(inverse, invertible, dev, gradient);
+}
+
+/// The same from the inverse of the edge matrix (columns p_k - p_0, k = 1..3)
+/// when it is already known: with l = E^-1 (x - p_0), A(x) = A_0 +
+/// sum_k l_k (A_k - A_0), so dA/dx_j = sum_k (E^-1)_kj (A_k - A_0).
+inline void DeviatorGradient(const Matrix3& edgesInverse, bool invertible, const Tensor6 dev[4],
+  Tensor6 gradient[3])
+{
+  for (int j = 0; j < 3; ++j)
   {
-    g = lu.solve(rhs);
+    gradient[j].setZero();
+  }
+  if (!invertible || !edgesInverse.allFinite())
+  {
+    return;
   }
   for (int k = 0; k < 3; ++k)
   {
-    // (the rows of g are the components of dA/dx_k; symmetric storage as ever)
-    gradient[k] = Components(degenerate::detail::FromComponents(g.row(k).transpose()));
+    const Tensor6 d = dev[k + 1] - dev[0];
+    for (int j = 0; j < 3; ++j)
+    {
+      gradient[j] += edgesInverse(k, j) * d;
+    }
   }
 }
 
@@ -467,7 +624,7 @@ public:
       this->T[i] = t[i];
       dev[i] = degenerate::detail::DeviatorComponents(t[i]);
     }
-    detail::DeviatorGradient(p, dev, this->Gradient);
+    detail::DeviatorGradient(this->Inverse, this->Invertible, dev, this->Gradient);
   }
   void Evaluate(const Vector3& x, Matrix3& tensor, Vector3& gradient) const
   {
@@ -750,6 +907,15 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
       converged = true;
       break;
     }
+    // Newton converges quadratically: once a step is a thousandth of the
+    // tolerance and the point is well within it, the converged point is
+    // too, and the edge is kept (most edges; the full precision is only
+    // needed for the points that are inserted).
+    if (std::abs(ds) * unit <= 1e-3 * tolerance &&
+      (std::abs(s) + 2.0 * std::abs(ds)) * unit <= 0.5 * tolerance)
+    {
+      return false;
+    }
   }
   if (!converged || std::abs(s) * unit <= tolerance)
   {
@@ -963,9 +1129,20 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   {
     return;
   }
-  // The deviator's gradient in this tetrahedron (for the surface gradient).
+  // The deviator's gradient in this tetrahedron (for the surface gradient),
+  // from the inverse of its edge matrix (also the refinement's).
+  Matrix3 edges, edgesInverse;
+  for (int k = 0; k < 3; ++k)
+  {
+    edges.col(k) = p[k + 1] - p[0];
+  }
+  bool invertible = false;
+  {
+    double det = 0.0;
+    edges.computeInverseAndDetWithCheck(edgesInverse, det, invertible, 0.0);
+  }
   Tensor6 gradComponents[3];
-  detail::DeviatorGradient(p, dev, gradComponents);
+  detail::DeviatorGradient(edgesInverse, invertible, dev, gradComponents);
 
   ws.EdgePoint.assign(lt.Edges.size(), -1);
   auto edgePoint = [&](int e) {
@@ -1069,14 +1246,8 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   }
   if (refinement.Tolerance > 0.0 && refinement.MaximumDepth > 0 && !out.Triangles.empty())
   {
-    detail::RefinementTetrahedron tet{ p, t, dev, order, gradComponents, Matrix3(), Matrix3(),
-      false };
-    for (int k = 0; k < 3; ++k)
-    {
-      tet.Edges.col(k) = p[k + 1] - p[0];
-    }
-    double det = 0.0;
-    tet.Edges.computeInverseAndDetWithCheck(tet.EdgesInverse, det, tet.Invertible, 0.0);
+    const detail::RefinementTetrahedron tet{ p, t, dev, order, gradComponents, edges, edgesInverse,
+      invertible };
     RefineInTetrahedron(tet, refinement, out, ws);
   }
 }

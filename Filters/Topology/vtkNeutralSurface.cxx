@@ -28,8 +28,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <new>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkNeutralSurface);
@@ -43,12 +47,15 @@ namespace ns = tensorscope::neutral;
 /// What a block of at most 256 consecutive surviving tetrahedra contributes:
 /// only what merging needs (positions, and for each point which of the
 /// block's tetrahedra made it); the point data is computed afterwards for
-/// the merged points alone.
+/// the merged points alone. The arrays live in the extracting thread's
+/// arena (tensorscope::LargeArena): thousands of small heap blocks would
+/// each be fresh 4 KiB pages.
 struct Block
 {
-  std::vector<Vector3> Points;
-  std::vector<std::uint8_t> Tet; // index of the point's tetrahedron in the block
-  std::vector<std::array<std::int32_t, 3>> Triangles; // ids into this block's points
+  const Vector3* Points = nullptr;
+  const std::uint8_t* Tet = nullptr; // index of the point's tetrahedron in the block
+  const std::array<std::int32_t, 3>* Triangles = nullptr; // ids into this block's points
+  vtkIdType NumberOfPoints = 0, NumberOfTriangles = 0;
   vtkIdType Kept = 0; // triangles left after merging
 };
 constexpr vtkIdType BlockSize = 256;
@@ -58,10 +65,14 @@ constexpr vtkIdType BlockSize = 256;
 /// (exactly: shared points are computed bit-identically): @p merged[raw] the
 /// new id, new ids in order of first appearance, so the result does not depend
 /// on the thread count; @p representative[new] the first raw point of each.
+///
+/// Every step is parallel (vtkSMPTools' sort is serial with the STDThread
+/// backend): the points are scattered, in raw order, into buckets by a hash
+/// of their coordinates, so that equal points share a bucket; each bucket is
+/// sorted on its own; then the representatives are numbered by a prefix sum.
 void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& first,
   tensorscope::LargeVector<vtkIdType>& merged, tensorscope::LargeVector<vtkIdType>& representative)
 {
-  // Sorted by value (coordinates, then index): contiguous keys sort fast.
   struct Key
   {
     double X, Y, Z;
@@ -70,53 +81,169 @@ void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& 
     {
       return X != o.X ? X < o.X : Y != o.Y ? Y < o.Y : Z != o.Z ? Z < o.Z : Id < o.Id;
     }
+    bool SamePoint(const Key& o) const { return X == o.X && Y == o.Y && Z == o.Z; }
   };
   const vtkIdType n = first.back();
-  tensorscope::LargeVector<Key> keys(n);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(blocks.size()), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType b = begin; b < end; ++b)
+  const vtkIdType blockCount = static_cast<vtkIdType>(blocks.size());
+  merged.resize(n);
+  representative.clear();
+  if (n == 0)
+  {
+    return;
+  }
+  // About 2048 points a bucket, at most 4096 buckets; the raw points in 64
+  // parts of consecutive blocks.
+  int bucketBits = 0;
+  while (bucketBits < 12 && (vtkIdType(2048) << bucketBits) < n)
+  {
+    ++bucketBits;
+  }
+  const std::size_t buckets = std::size_t(1) << bucketBits;
+  const vtkIdType parts = std::min<vtkIdType>(64, blockCount);
+  std::vector<vtkIdType> partBlock(parts + 1);
+  for (vtkIdType p = 0; p <= parts; ++p)
+  {
+    partBlock[p] = p * blockCount / parts;
+  }
+  auto bucketOf = [&](const Vector3& x) -> std::size_t {
+    if (bucketBits == 0)
     {
-      const auto& x = blocks[b].Points;
-      for (std::size_t i = 0; i < x.size(); ++i)
+      return 0;
+    }
+    std::uint64_t h = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = x[k] + 0.0; // -0 and +0 are one coordinate
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+      h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h >> (64 - bucketBits));
+  };
+  // Counts per part and bucket, then each (bucket, part) range's start.
+  std::vector<vtkIdType> start(parts * buckets, 0);
+  vtkSMPTools::For(0, parts, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      vtkIdType* count = start.data() + p * buckets;
+      for (vtkIdType b = partBlock[p]; b < partBlock[p + 1]; ++b)
       {
-        const vtkIdType id = first[b] + static_cast<vtkIdType>(i);
-        keys[id] = { x[i][0], x[i][1], x[i][2], id };
+        for (vtkIdType i = 0; i < blocks[b].NumberOfPoints; ++i)
+        {
+          ++count[bucketOf(blocks[b].Points[i])];
+        }
       }
     }
   });
-  vtkSMPTools::Sort(keys.begin(), keys.end());
+  std::vector<vtkIdType> bucketFirst(buckets + 1, 0);
+  {
+    vtkIdType sum = 0;
+    for (std::size_t k = 0; k < buckets; ++k)
+    {
+      bucketFirst[k] = sum;
+      for (vtkIdType p = 0; p < parts; ++p)
+      {
+        const vtkIdType c = start[p * buckets + k];
+        start[p * buckets + k] = sum;
+        sum += c;
+      }
+    }
+    bucketFirst[buckets] = sum;
+  }
+  // (uninitialised: every key is written by the scatter)
+  std::unique_ptr<Key, decltype(&std::free)> keyBuffer(
+    static_cast<Key*>(tensorscope::AllocateLarge(sizeof(Key) * static_cast<std::size_t>(n))), &std::free);
+  if (!keyBuffer)
+  {
+    throw std::bad_alloc();
+  }
+  Key* keys = keyBuffer.get();
+  vtkSMPTools::For(0, parts, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      vtkIdType* next = start.data() + p * buckets;
+      for (vtkIdType b = partBlock[p]; b < partBlock[p + 1]; ++b)
+      {
+        for (vtkIdType i = 0; i < blocks[b].NumberOfPoints; ++i)
+        {
+          const Vector3& x = blocks[b].Points[i];
+          keys[next[bucketOf(x)]++] = { x[0], x[1], x[2], first[b] + i };
+        }
+      }
+    }
+  });
   // merged[raw] = the lowest raw index with the same coordinates (ties are
-  // sorted by index) ...
-  merged.resize(n);
-  for (vtkIdType i = 0; i < n;)
+  // sorted by index).
+  vtkSMPTools::For(0, static_cast<vtkIdType>(buckets), 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      Key* lo = keys + bucketFirst[k];
+      Key* hi = keys + bucketFirst[k + 1];
+      std::sort(lo, hi);
+      for (Key* i = lo; i < hi;)
+      {
+        Key* j = i + 1;
+        while (j < hi && j->SamePoint(*i))
+        {
+          ++j;
+        }
+        for (Key* m = i; m < j; ++m)
+        {
+          merged[m->Id] = i->Id;
+        }
+        i = j;
+      }
+    }
+  });
+  keyBuffer.reset();
+  // New ids in ascending raw order: count the representatives of each part,
+  // number them, then point every other raw point at its representative's
+  // new id (encoded negative in between, so the two passes do not race).
+  std::vector<vtkIdType> partRepresentatives(parts + 1, 0);
+  vtkSMPTools::For(0, parts, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      vtkIdType c = 0;
+      for (vtkIdType i = first[partBlock[p]]; i < first[partBlock[p + 1]]; ++i)
+      {
+        c += merged[i] == i ? 1 : 0;
+      }
+      partRepresentatives[p + 1] = c;
+    }
+  });
+  for (vtkIdType p = 0; p < parts; ++p)
   {
-    vtkIdType j = i + 1;
-    while (j < n && keys[j].X == keys[i].X && keys[j].Y == keys[i].Y && keys[j].Z == keys[i].Z)
-    {
-      ++j;
-    }
-    for (vtkIdType k = i; k < j; ++k)
-    {
-      merged[keys[k].Id] = keys[i].Id;
-    }
-    i = j;
+    partRepresentatives[p + 1] += partRepresentatives[p];
   }
-  tensorscope::LargeVector<Key>().swap(keys);
-  // ... then renumbered in place in ascending order: a representative is
-  // below every point it stands for, so its new id is known by then.
-  representative.clear();
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    if (merged[i] == i)
+  representative.resize(partRepresentatives[parts]);
+  vtkSMPTools::For(0, parts, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
     {
-      merged[i] = static_cast<vtkIdType>(representative.size());
-      representative.push_back(i);
+      vtkIdType id = partRepresentatives[p];
+      for (vtkIdType i = first[partBlock[p]]; i < first[partBlock[p + 1]]; ++i)
+      {
+        if (merged[i] == i)
+        {
+          representative[id] = i;
+          merged[i] = id++;
+        }
+        else
+        {
+          merged[i] = -merged[i] - 1;
+        }
+      }
     }
-    else
+  });
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
     {
-      merged[i] = merged[merged[i]];
+      if (merged[i] < 0)
+      {
+        merged[i] = merged[-merged[i] - 1];
+      }
     }
-  }
+  });
 }
 } // namespace
 
@@ -200,18 +327,17 @@ int vtkNeutralSurface::RequestData(
   auto dev = [&](vtkIdType i) {
     return ns::Tensor6(Eigen::Map<const ns::Tensor6>(mesh.DeviatorAt(i).data()));
   };
-  vtkSMPThreadLocal<double> localMode(0.0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double& m = localMode.Local();
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      m = std::max(m, std::abs(ns::ModeOfDeviator(dev(i))));
-    }
-  });
+  // Only whether some |mode| exceeds the tolerance matters: a field that is
+  // not neutral everywhere usually shows it at its first points, so the
+  // points are scanned in chunks until one does.
   double maxMode = 0.0;
-  for (double m : localMode)
+  for (vtkIdType c0 = 0; c0 < n && maxMode <= this->NeutralTolerance; c0 += 65536)
   {
-    maxMode = std::max(maxMode, m);
+    const vtkIdType c1 = std::min(n, c0 + 65536);
+    for (vtkIdType i = c0; i < c1; ++i)
+    {
+      maxMode = std::max(maxMode, std::abs(ns::ModeOfDeviator(dev(i))));
+    }
   }
   if (maxMode <= this->NeutralTolerance)
   {
@@ -232,6 +358,15 @@ int vtkNeutralSurface::RequestData(
       strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
     }
     return !(strongest2 < strength2 || ns::CulledByBound(a) || ns::CulledByBernstein(a));
+  };
+  // The same for a voxel's Kuhn tetrahedron, with the voxel's shared polar forms.
+  auto keepInVoxel = [&](ns::Tensor6 a[4], const int ids[4], ns::CornerBernstein& bb) {
+    double strongest2 = 0.0;
+    for (int v = 0; v < 4; ++v)
+    {
+      strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
+    }
+    return !(strongest2 < strength2 || ns::CulledByBound(a) || bb.Culled(ids));
   };
   // Explicit tetrahedra in chunks of 2^16; structured meshes (no stored
   // deviators) voxel by voxel, in chunks of 2^14 voxels: the 8 corner
@@ -272,6 +407,7 @@ int vtkNeutralSurface::RequestData(
     const vtkIdType cx = mesh.Dims[0] - 1;
     const vtkIdType stop = std::min(units, (c + 1) * chunk);
     ns::Tensor6 corner[8], a[4];
+    ns::CornerBernstein bb;
     vtkIdType previous = -2;
     for (vtkIdType v = c * chunk; v < stop; ++v)
     {
@@ -297,14 +433,17 @@ int vtkNeutralSurface::RequestData(
       {
         continue;
       }
+      bb.Reset(corner, 8);
       for (int k = 0; k < 6; ++k)
       {
         const int* p = permutations[k];
-        a[0] = corner[0];
-        a[1] = corner[1 << p[0]];
-        a[2] = corner[(1 << p[0]) | (1 << p[1])];
-        a[3] = corner[7];
-        if (keep(a))
+        // (ascending corner indices, as CornerBernstein needs)
+        const int ids[4] = { 0, 1 << p[0], (1 << p[0]) | (1 << p[1]), 7 };
+        for (int v = 0; v < 4; ++v)
+        {
+          a[v] = corner[ids[v]];
+        }
+        if (keepInVoxel(a, ids, bb))
         {
           found.push_back(6 * v + k);
         }
@@ -365,12 +504,22 @@ int vtkNeutralSurface::RequestData(
   const int level = this->SubdivisionLevel;
   const vtkIdType blocks = (static_cast<vtkIdType>(survivors.size()) + BlockSize - 1) / BlockSize;
   std::vector<Block> results(blocks);
+  struct Collected
+  {
+    std::vector<Vector3> Points;
+    std::vector<std::uint8_t> Tet;
+    std::vector<std::array<std::int32_t, 3>> Triangles;
+  };
   struct Scratch
   {
     ns::Workspace Work;
     ns::TetrahedronSurface Piece;
-    Block Collect;
+    Collected Collect;
   };
+  // The blocks' storage, one arena per thread, kept until the point data is
+  // written.
+  // (a pointer each: thread-local exemplars are copied, arenas are not)
+  vtkSMPThreadLocal<std::shared_ptr<tensorscope::LargeArena>> arenas;
   auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4]) {
     vtkIdType ids[4];
     mesh.Tet(survivors[survivor], ids);
@@ -388,7 +537,13 @@ int vtkNeutralSurface::RequestData(
       vtkSMPTools::For(b0, b1, 1, [&](vtkIdType begin, vtkIdType end) {
         Scratch& sc = scratch.Local();
         sc.Piece.WithPointData = false;
-        Block& collect = sc.Collect;
+        Collected& collect = sc.Collect;
+        auto& arenaPointer = arenas.Local();
+        if (!arenaPointer)
+        {
+          arenaPointer = std::make_shared<tensorscope::LargeArena>();
+        }
+        tensorscope::LargeArena& arena = *arenaPointer;
         Vector3 p[4];
         Matrix3 t[4];
         for (vtkIdType b = begin; b < end; ++b)
@@ -413,9 +568,11 @@ int vtkNeutralSurface::RequestData(
             }
           }
           Block& block = results[b];
-          block.Points.assign(collect.Points.begin(), collect.Points.end());
-          block.Tet.assign(collect.Tet.begin(), collect.Tet.end());
-          block.Triangles.assign(collect.Triangles.begin(), collect.Triangles.end());
+          block.NumberOfPoints = static_cast<vtkIdType>(collect.Points.size());
+          block.NumberOfTriangles = static_cast<vtkIdType>(collect.Triangles.size());
+          block.Points = arena.Copy(collect.Points.data(), collect.Points.size());
+          block.Tet = arena.Copy(collect.Tet.data(), collect.Tet.size());
+          block.Triangles = arena.Copy(collect.Triangles.data(), collect.Triangles.size());
         }
       });
       this->UpdateProgress(0.5 + 0.35 * double(b1) / double(blocks));
@@ -430,7 +587,7 @@ int vtkNeutralSurface::RequestData(
   std::vector<vtkIdType> blockFirst(blocks + 1, 0);
   for (vtkIdType b = 0; b < blocks; ++b)
   {
-    blockFirst[b + 1] = blockFirst[b] + static_cast<vtkIdType>(results[b].Points.size());
+    blockFirst[b + 1] = blockFirst[b] + results[b].NumberOfPoints;
   }
   tensorscope::LargeVector<vtkIdType> merged, representative;
   MergeExact(results, blockFirst, merged, representative);
@@ -446,8 +603,9 @@ int vtkNeutralSurface::RequestData(
     for (vtkIdType b = begin; b < end; ++b)
     {
       vtkIdType kept = 0;
-      for (const auto& tri : results[b].Triangles)
+      for (vtkIdType j = 0; j < results[b].NumberOfTriangles; ++j)
       {
+        const auto& tri = results[b].Triangles[j];
         const vtkIdType m0 = merged[blockFirst[b] + tri[0]], m1 = merged[blockFirst[b] + tri[1]],
                         m2 = merged[blockFirst[b] + tri[2]];
         kept += (m0 != m1 && m1 != m2 && m0 != m2) ? 1 : 0;
@@ -472,8 +630,9 @@ int vtkNeutralSurface::RequestData(
       for (vtkIdType b = begin; b < end; ++b)
       {
         vtkIdType k = triangleFirst[b];
-        for (const auto& tri : results[b].Triangles)
+        for (vtkIdType j = 0; j < results[b].NumberOfTriangles; ++j)
         {
+          const auto& tri = results[b].Triangles[j];
           const vtkIdType m0 = merged[blockFirst[b] + tri[0]], m1 = merged[blockFirst[b] + tri[1]],
                           m2 = merged[blockFirst[b] + tri[2]];
           if (m0 != m1 && m1 != m2 && m0 != m2)
@@ -499,10 +658,6 @@ int vtkNeutralSurface::RequestData(
   {
     vtkNew<vtkTypeInt64Array> offsets, connectivity;
     fillCells(offsets.Get(), connectivity.Get());
-  }
-  for (Block& block : results)
-  {
-    std::vector<std::array<std::int32_t, 3>>().swap(block.Triangles);
   }
 
   // Output points and their data, computed from each point's tetrahedron.
@@ -531,10 +686,15 @@ int vtkNeutralSurface::RequestData(
     Matrix3 t[4];
     ns::TetrahedronPointData data;
     vtkIdType last = -1;
+    // Representatives ascend, so their blocks do: one search, then steps.
+    vtkIdType b = blockOf(representative[begin]);
     for (vtkIdType i = begin; i < end; ++i)
     {
       const vtkIdType r = representative[i];
-      const vtkIdType b = blockOf(r);
+      while (r >= blockFirst[b + 1])
+      {
+        ++b;
+      }
       const Vector3& x = results[b].Points[r - blockFirst[b]];
       const vtkIdType survivor = b * BlockSize + results[b].Tet[r - blockFirst[b]];
       if (survivor != last)
@@ -565,6 +725,10 @@ int vtkNeutralSurface::RequestData(
     }
   });
   std::vector<Block>().swap(results);
+  for (auto& arena : arenas)
+  {
+    arena.reset();
+  }
   output->SetPoints(points);
   output->SetPolys(polys);
   vtkPointData* pd = output->GetPointData();

@@ -1,7 +1,7 @@
 // Unit tests of the huge-page buffers (Filters/Math/tsHugePages.h): large
 // blocks are 2 MiB aligned and, where the kernel offers transparent huge
 // pages, backed by them; small blocks are ordinary; LargeVector behaves as a
-// std::vector.
+// std::vector; LargeArena packs many small arrays into few such blocks.
 #include "tsHugePages.h"
 #include "tsProceduralMeshes.h"
 #include "tsTriangleMesh.h"
@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <algorithm>
+#include <utility>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -111,6 +112,85 @@ TEST(HugePages, LargeVectorIsAVector)
   EXPECT_TRUE(v.empty());
   EXPECT_EQ(w.size(), copy.size());
   EXPECT_TRUE(tensorscope::HugePageAllocator<int>() == tensorscope::HugePageAllocator<double>());
+}
+
+// The arena: many small arrays in few huge-page chunks, each aligned for
+// its type, none overlapping another, all intact until the arena goes.
+TEST(HugePages, ArenaHoldsManySmallArrays)
+{
+  tensorscope::LargeArena arena(std::size_t(8) << 20); // 8 MiB chunks
+  EXPECT_EQ(arena.Allocate<double>(0), nullptr);
+  EXPECT_EQ(arena.NumberOfChunks(), 0u);
+  struct Piece
+  {
+    const void* Data;
+    std::size_t Bytes;
+    int Seed;
+  };
+  std::vector<Piece> pieces;
+  std::size_t total = 0;
+  for (int i = 0; i < 20000; ++i)
+  {
+    const std::size_t n = 1 + static_cast<std::size_t>(i % 97) * 7;
+    if (i % 3 == 0)
+    {
+      const std::vector<std::uint8_t> bytes(n, static_cast<std::uint8_t>(i));
+      const std::uint8_t* p = arena.Copy(bytes.data(), n);
+      pieces.push_back({ p, n, i });
+      total += n;
+    }
+    else
+    {
+      std::vector<double> values(n);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        values[k] = i + 0.001 * double(k);
+      }
+      const double* p = arena.Copy(values.data(), n);
+      EXPECT_TRUE(Aligned(p, alignof(double)));
+      pieces.push_back({ p, n * sizeof(double), i });
+      total += n * sizeof(double);
+    }
+  }
+  // Everything intact after all the allocations (no piece overwrote another).
+  for (const Piece& piece : pieces)
+  {
+    if (piece.Seed % 3 == 0)
+    {
+      const auto* p = static_cast<const std::uint8_t*>(piece.Data);
+      const auto seed = static_cast<std::uint8_t>(piece.Seed);
+      ASSERT_TRUE(std::all_of(p, p + piece.Bytes, [&](std::uint8_t b) { return b == seed; })) << piece.Seed;
+    }
+    else
+    {
+      const auto* p = static_cast<const double*>(piece.Data);
+      for (std::size_t k = 0; k < piece.Bytes / sizeof(double); ++k)
+      {
+        ASSERT_EQ(p[k], piece.Seed + 0.001 * double(k)) << piece.Seed;
+      }
+    }
+  }
+  // Few chunks: the bytes over the chunk size, plus alignment waste.
+  const std::size_t chunk = std::size_t(8) << 20;
+  EXPECT_GE(arena.NumberOfChunks(), (total + chunk - 1) / chunk);
+  EXPECT_LE(arena.NumberOfChunks(), (total + chunk - 1) / chunk + 1);
+  // A request over the chunk size gets a chunk of its own, and the current
+  // chunk stays in use for the next small one.
+  const std::size_t before = arena.NumberOfChunks();
+  double* big = arena.Allocate<double>(std::size_t(2) << 20); // 16 MiB
+  EXPECT_TRUE(Aligned(big, tensorscope::HugePageSize));
+  std::fill_n(big, std::size_t(2) << 20, 1.5);
+  EXPECT_EQ(arena.NumberOfChunks(), before + 1);
+  arena.Allocate<double>(1);
+  EXPECT_EQ(arena.NumberOfChunks(), before + 1);
+  // Moving hands the chunks over; Release frees them.
+  tensorscope::LargeArena other(std::move(arena));
+  EXPECT_EQ(arena.NumberOfChunks(), 0u); // NOLINT(bugprone-use-after-move): moved-from is empty
+  EXPECT_EQ(other.NumberOfChunks(), before + 1);
+  EXPECT_EQ(big[(std::size_t(2) << 20) - 1], 1.5);
+  other.Release();
+  EXPECT_EQ(other.NumberOfChunks(), 0u);
+  EXPECT_NE(other.Allocate<int>(3), nullptr); // usable again
 }
 
 // A mesh's connectivity lives in these buffers: the same mesh as before.
