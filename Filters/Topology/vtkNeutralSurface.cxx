@@ -151,14 +151,23 @@ void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& 
     }
     bucketFirst[buckets] = sum;
   }
-  // (uninitialised: every key is written by the scatter)
-  std::unique_ptr<Key, decltype(&std::free)> keyBuffer(
-    static_cast<Key*>(tensorscope::AllocateLarge(sizeof(Key) * static_cast<std::size_t>(n))), &std::free);
-  if (!keyBuffer)
+  // The scatter stores where each point is (8 bytes), not its key: the
+  // keys of one bucket are gathered into a reused per-thread buffer, so the
+  // merge's only large temporary is this array (uninitialised: every entry
+  // is written).
+  struct Where
+  {
+    std::int32_t Block;
+    std::uint32_t Local;
+  };
+  std::unique_ptr<Where, decltype(&std::free)> whereBuffer(
+    static_cast<Where*>(tensorscope::AllocateLarge(sizeof(Where) * static_cast<std::size_t>(n))),
+    &std::free);
+  if (!whereBuffer)
   {
     throw std::bad_alloc();
   }
-  Key* keys = keyBuffer.get();
+  Where* where = whereBuffer.get();
   vtkSMPTools::For(0, parts, 1, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType p = begin; p < end; ++p)
     {
@@ -167,19 +176,27 @@ void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& 
       {
         for (vtkIdType i = 0; i < blocks[b].NumberOfPoints; ++i)
         {
-          const Vector3& x = blocks[b].Points[i];
-          keys[next[bucketOf(x)]++] = { x[0], x[1], x[2], first[b] + i };
+          where[next[bucketOf(blocks[b].Points[i])]++] = { static_cast<std::int32_t>(b),
+            static_cast<std::uint32_t>(i) };
         }
       }
     }
   });
   // merged[raw] = the lowest raw index with the same coordinates (ties are
   // sorted by index).
+  vtkSMPThreadLocal<std::vector<Key>> scratch;
   vtkSMPTools::For(0, static_cast<vtkIdType>(buckets), 1, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<Key>& keys = scratch.Local();
     for (vtkIdType k = begin; k < end; ++k)
     {
-      Key* lo = keys + bucketFirst[k];
-      Key* hi = keys + bucketFirst[k + 1];
+      keys.clear();
+      for (vtkIdType e = bucketFirst[k]; e < bucketFirst[k + 1]; ++e)
+      {
+        const Vector3& x = blocks[where[e].Block].Points[where[e].Local];
+        keys.push_back({ x[0], x[1], x[2], first[where[e].Block] + where[e].Local });
+      }
+      Key* lo = keys.data();
+      Key* hi = lo + keys.size();
       std::sort(lo, hi);
       for (Key* i = lo; i < hi;)
       {
@@ -196,7 +213,7 @@ void MergeExact(const std::vector<Block>& blocks, const std::vector<vtkIdType>& 
       }
     }
   });
-  keyBuffer.reset();
+  whereBuffer.reset();
   // New ids in ascending raw order: count the representatives of each part,
   // number them, then point every other raw point at its representative's
   // new id (encoded negative in between, so the two passes do not race).
