@@ -161,9 +161,13 @@ public:
    * planar end at most the gap apart, each within half the gap of a zero of
    * the deviator by the first-order estimate ||A|| / ||grad A||, are such an
    * end (EndType TRIPLE_DEGENERATE_END, field data "TripleDegenerateEnds"),
-   * not dangling. On image data and rectilinear grids, an end within the gap
-   * of the box's boundary (a curve leaving the domain whose last crossing
-   * was missed) is NEAR_BOUNDARY_END ("NearBoundaryEnds"), not dangling.
+   * not dangling. An end within the gap of the domain's boundary (a curve
+   * leaving the domain whose last crossing was missed) is NEAR_BOUNDARY_END
+   * ("NearBoundaryEnds"), not dangling: the boundary is the box of image
+   * data and rectilinear grids, else the data set's boundary surface
+   * (vtkDataSetSurfaceFilter, built only when an end needs it). Pieces of a
+   * distributed data set other than boxes cannot tell their cut faces from
+   * the boundary and do not type such ends.
    */
   vtkSetClampMacro(MaximumGap, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumGap, double);
