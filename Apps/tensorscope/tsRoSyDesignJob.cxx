@@ -6,9 +6,12 @@
 #include "vtkGeometryAwareNRoSy.h"
 #include "vtkNRoSyHatching.h"
 #include "vtkNRoSyMeshSource.h"
+#include "vtkNRoSyRelaxation.h"
 #include "vtkNRoSyRemeshingLines.h"
 #include "vtkNRoSySingularities.h"
+#include "vtkNRoSyTopologyEditor.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCell.h"
@@ -34,12 +37,15 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkVariant.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace tensorscope::cli
 {
@@ -51,7 +57,21 @@ const char* const DesignUsage =
   "  --mesh sphere|torus|two-cubes|FILE  a procedural mesh (two-cubes: Fig. 3.4) or a\n"
   "                      .off/.obj/.vtp/.vtk file (default sphere)\n"
   "  --method KIND       geometry (geometry-aware field with singularity clustering, 3.4;\n"
-  "                      default) or curvature (principal-direction N-RoSy, N = 2 or 4)\n"
+  "                      default), curvature (principal-direction N-RoSy, N = 2 or 4) or\n"
+  "                      relax (the smoothest field with the --constraint and\n"
+  "                      --singular-element design elements, 3.3.1)\n"
+  "  --constraint X,Y,Z,DX,DY,DZ[,W]  --method relax: the field at the vertex nearest to\n"
+  "                      X,Y,Z has a member along DX,DY,DZ (projected on the surface); W > 0\n"
+  "                      makes it a soft constraint of that weight (repeatable)\n"
+  "  --singular-element X,Y,Z,K  --method relax: a singularity of index K/N at the triangle\n"
+  "                      nearest to X,Y,Z (repeatable)\n"
+  "  --cancel X1,Y1,Z1,X2,Y2,Z2  then cancel the +1/N and -1/N singularities nearest to the\n"
+  "                      two points (topology editing, 3.3.2)\n"
+  "  --move X,Y,Z,TX,TY,TZ  then move the singularity nearest to X,Y,Z to TX,TY,TZ\n"
+  "  --edit-region KIND  region of --cancel / --move: conley (the isolating block of 3.3.2),\n"
+  "                      rings (triangle rings around the path) or auto (conley, then rings;\n"
+  "                      default). A refused edit leaves the field as it was, writes it and\n"
+  "                      exits with status 3\n"
   "  --order N           order of the field (default 4)\n"
   "  --d-sing D          singularity distance of --method geometry (default 0.1 x bbox diagonal)\n"
   "  --output FILE.vtp   the surface with the field (default design.vtp)\n"
@@ -65,6 +85,73 @@ const char* const DesignUsage =
   "  --lines FILE.vtp    where the lines of --hatching / --remeshing go\n"
   "  --picture FILE.png  render the surface with the lines (and singularities)\n"
   "  --help              this text\n";
+
+/// Exactly @p count comma-separated numbers (or @p count + 1 when @p optional).
+bool ParseNumbers(const char* text, std::size_t count, bool optional, std::vector<double>& out)
+{
+  out.clear();
+  std::string rest = text;
+  while (!rest.empty())
+  {
+    const std::size_t comma = rest.find(',');
+    const std::string item = rest.substr(0, comma);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0')
+      return false;
+    out.push_back(v);
+    rest = comma == std::string::npos ? std::string() : rest.substr(comma + 1);
+    if (comma != std::string::npos && rest.empty())
+      return false;
+  }
+  return out.size() == count || (optional && out.size() == count + 1);
+}
+
+vtkIdType NearestPoint(vtkPolyData* surface, const double x[3])
+{
+  vtkIdType best = -1;
+  double bestDistance = 0.0;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    const double d = (p[0] - x[0]) * (p[0] - x[0]) + (p[1] - x[1]) * (p[1] - x[1]) + (p[2] - x[2]) * (p[2] - x[2]);
+    if (best < 0 || d < bestDistance)
+    {
+      best = i;
+      bestDistance = d;
+    }
+  }
+  return best;
+}
+
+vtkIdType NearestTriangle(vtkPolyData* surface, const double x[3])
+{
+  vtkIdType best = -1;
+  double bestDistance = 0.0;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = surface->GetCell(c);
+    if (cell->GetNumberOfPoints() != 3)
+      continue;
+    double centre[3] = { 0.0, 0.0, 0.0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      double p[3];
+      surface->GetPoint(cell->GetPointId(k), p);
+      for (int j = 0; j < 3; ++j)
+        centre[j] += p[j] / 3.0;
+    }
+    const double d = (centre[0] - x[0]) * (centre[0] - x[0]) + (centre[1] - x[1]) * (centre[1] - x[1]) +
+      (centre[2] - x[2]) * (centre[2] - x[2]);
+    if (best < 0 || d < bestDistance)
+    {
+      best = c;
+      bestDistance = d;
+    }
+  }
+  return best;
+}
 
 int DesignFail(const std::string& message, int code)
 {
@@ -187,6 +274,9 @@ int RunRoSyDesign(int argc, char* argv[])
   double dsing = 0.0, separation = 0.0;
   double light[3] = { 1.0, 1.0, 1.0 };
   bool hatching = false, remeshing = false;
+  std::vector<std::vector<double>> constraints, elements;
+  std::vector<double> cancel, move, numbers;
+  std::string editRegion = "auto";
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -220,6 +310,30 @@ int RunRoSyDesign(int argc, char* argv[])
       picture = v;
     else if (a == "--separation")
       separation = std::atof(v);
+    else if (a == "--constraint")
+    {
+      if (!ParseNumbers(v, 6, true, numbers))
+        return DesignFail("--constraint needs X,Y,Z,DX,DY,DZ or X,Y,Z,DX,DY,DZ,W", 2);
+      constraints.push_back(numbers);
+    }
+    else if (a == "--singular-element")
+    {
+      if (!ParseNumbers(v, 4, false, numbers) || numbers[3] != static_cast<int>(numbers[3]) || numbers[3] == 0)
+        return DesignFail("--singular-element needs X,Y,Z,K with a non-zero integer K", 2);
+      elements.push_back(numbers);
+    }
+    else if (a == "--cancel")
+    {
+      if (!ParseNumbers(v, 6, false, cancel))
+        return DesignFail("--cancel needs X1,Y1,Z1,X2,Y2,Z2", 2);
+    }
+    else if (a == "--move")
+    {
+      if (!ParseNumbers(v, 6, false, move))
+        return DesignFail("--move needs X,Y,Z,TX,TY,TZ", 2);
+    }
+    else if (a == "--edit-region")
+      editRegion = v;
     else if (a == "--light")
     {
       if (std::sscanf(v, "%lf,%lf,%lf", &light[0], &light[1], &light[2]) != 3)
@@ -238,8 +352,16 @@ int RunRoSyDesign(int argc, char* argv[])
     return DesignFail("--hatching needs --order 2 or 4", 2);
   if (order < 1)
     return DesignFail("--order must be at least 1", 2);
-  if (method != "geometry" && method != "curvature")
+  if (method != "geometry" && method != "curvature" && method != "relax")
     return DesignFail("unknown method " + method, 2);
+  if (method == "relax" && constraints.empty() && elements.empty())
+    return DesignFail("--method relax needs at least one --constraint or --singular-element", 2);
+  if (method != "relax" && (!constraints.empty() || !elements.empty()))
+    return DesignFail("--constraint and --singular-element need --method relax", 2);
+  if (!cancel.empty() && !move.empty())
+    return DesignFail("--cancel and --move exclude each other (one edit per run)", 2);
+  if (editRegion != "auto" && editRegion != "conley" && editRegion != "rings")
+    return DesignFail("--edit-region needs conley, rings or auto", 2);
   vtkSmartPointer<vtkPolyData> surface;
   if (mesh == "sphere" || mesh == "torus" || mesh == "two-cubes")
   {
@@ -266,6 +388,44 @@ int RunRoSyDesign(int argc, char* argv[])
     g->SetSingularityDistance(dsing);
     filter = g;
   }
+  else if (method == "relax")
+  {
+    // The design elements on the nearest vertices / triangles (eq. 3.15-3.16).
+    auto r = vtkSmartPointer<vtkNRoSyRelaxation>::New();
+    r->SetOrder(order);
+    if (!constraints.empty())
+    {
+      const vtkIdType n = surface->GetNumberOfPoints();
+      vtkNew<vtkDoubleArray> mask, vectors, weights;
+      mask->SetName("ConstraintMask");
+      vectors->SetName("ConstraintVectors");
+      weights->SetName("ConstraintWeight");
+      vectors->SetNumberOfComponents(3);
+      mask->SetNumberOfTuples(n);
+      vectors->SetNumberOfTuples(n);
+      weights->SetNumberOfTuples(n);
+      mask->Fill(0.0);
+      vectors->Fill(0.0);
+      weights->Fill(0.0);
+      bool soft = false;
+      for (const auto& c : constraints)
+      {
+        const vtkIdType v = NearestPoint(surface, c.data());
+        mask->SetValue(v, 1.0);
+        vectors->SetTuple3(v, c[3], c[4], c[5]);
+        weights->SetValue(v, c.size() > 6 ? c[6] : 0.0);
+        soft = soft || (c.size() > 6 && c[6] > 0.0);
+      }
+      surface->GetPointData()->AddArray(mask);
+      surface->GetPointData()->AddArray(vectors);
+      if (soft)
+        surface->GetPointData()->AddArray(weights);
+      r->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ConstraintVectors");
+    }
+    for (const auto& e : elements)
+      r->AddSingularElement(NearestTriangle(surface, e.data()), static_cast<int>(e[3]), 0.0);
+    filter = r;
+  }
   else
   {
     if (order != 2 && order != 4)
@@ -278,6 +438,45 @@ int RunRoSyDesign(int argc, char* argv[])
   filter->SetInputData(surface);
   if (filter->GetExecutive()->Update() != 1)
     return DesignFail("the design filter failed (see the message above)", 1);
+  // Topology editing (3.3.2) of the designed field.
+  int status = 0;
+  if (!cancel.empty() || !move.empty())
+  {
+    auto edit = vtkSmartPointer<vtkNRoSyTopologyEditor>::New();
+    edit->SetInputConnection(filter->GetOutputPort());
+    edit->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
+    edit->SetOrder(order);
+    edit->SelectByPositionOn();
+    edit->SetRegion(editRegion == "conley" ? vtkNRoSyTopologyEditor::CONLEY
+        : editRegion == "rings"             ? vtkNRoSyTopologyEditor::RINGS
+                                            : vtkNRoSyTopologyEditor::CONLEY_THEN_RINGS);
+    if (!cancel.empty())
+    {
+      edit->SetOperationToCancelPair();
+      edit->SetPositionA(cancel.data());
+      edit->SetPositionB(cancel.data() + 3);
+    }
+    else
+    {
+      edit->SetOperationToMove();
+      edit->SetPositionA(move.data());
+      edit->SetTarget(move.data() + 3);
+    }
+    if (edit->GetExecutive()->Update() != 1)
+      return DesignFail("the topology edit failed (see the message above)", 1);
+    vtkFieldData* fd = edit->GetOutput()->GetFieldData();
+    const bool ok = fd->GetArray("EditSucceeded") && fd->GetArray("EditSucceeded")->GetComponent(0, 0) == 1.0;
+    auto text = [&](const char* name) {
+      vtkAbstractArray* a = fd->GetAbstractArray(name);
+      return a && a->GetNumberOfValues() > 0 ? a->GetVariantValue(0).ToString() : std::string();
+    };
+    std::cout << (cancel.empty() ? "move: " : "cancellation: ") << (ok ? "done" : "refused, field unchanged")
+              << " (region " << text("EditRegionName") << ", "
+              << (fd->GetArray("EditRegionTriangles") ? fd->GetArray("EditRegionTriangles")->GetComponent(0, 0) : 0.0)
+              << " triangles): " << text("EditMessage") << "\n";
+    status = ok ? 0 : 3;
+    filter = edit;
+  }
   vtkNew<vtkNRoSySingularities> sing;
   sing->SetInputConnection(filter->GetOutputPort());
   sing->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RoSyField");
@@ -292,7 +491,7 @@ int RunRoSyDesign(int argc, char* argv[])
     return DesignFail("cannot write " + output, 1);
   std::cout << "wrote " << output << "\n";
   if (!hatching && !remeshing)
-    return 0;
+    return status;
   vtkSmartPointer<vtkPolyDataAlgorithm> app;
   if (hatching)
   {
@@ -341,7 +540,7 @@ int RunRoSyDesign(int argc, char* argv[])
       picture);
     std::cout << "picture: " << picture << "\n";
   }
-  return 0;
+  return status;
 }
 
 } // namespace tensorscope::cli

@@ -27,6 +27,7 @@ tensorscope_add_python_test(NAME CLI.NRoSySurfaceLIC SCRIPT test_nrosy_lic.py AR
 tensorscope_add_python_test(NAME Python.NRoSy SCRIPT test_nrosy.py ARGS pipeline)
 tensorscope_add_python_test(NAME Python.NRoSyImage SCRIPT test_nrosy.py ARGS image LABELS rendering)
 tensorscope_add_python_test(NAME Python.NRoSyDesign SCRIPT test_nrosy_design.py ARGS relaxation)
+tensorscope_add_python_test(NAME CLI.RoSyDesignEditing SCRIPT test_nrosy_design.py ARGS cli)
 tensorscope_add_python_test(NAME Python.NRoSyDesignGeometry SCRIPT test_nrosy_design.py ARGS geometry LABELS data)
 tensorscope_add_python_test(NAME CLI.RoSy SCRIPT test_nrosy.py ARGS cli)
 tensorscope_add_python_test(NAME Python.NRoSyHatchingImage SCRIPT test_nrosy_applications.py ARGS hatching
