@@ -826,14 +826,20 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
     const std::pair<std::int64_t, std::int64_t> key(std::min(a, b), std::max(a, b));
     return std::binary_search(joinKeys.begin(), joinKeys.end(), key);
   };
-  // Ends still inside the domain after joining (not junctions).
+  // Ends still inside the domain after joining (not junctions). An end where
+  // the interpolated deviator is below the triple-degenerate threshold lies
+  // in that region (which the cells detect at their vertices only, so thin
+  // triple-degenerate lines, like those of Benard's rolls, slip through):
+  // it ends on the region's boundary, not dangling.
   const std::vector<std::int64_t> singleEnds = tensorscope::SingleEnds(curves);
+  const double tripleStrength = self->GetTripleDegenerateThreshold() * maxDeviator;
+  std::vector<unsigned char> insideEnd(pointCount, 0); // (for the fragments below)
   std::vector<unsigned char> dangling(pointCount, 0);
   for (std::int64_t id : singleEnds)
   {
-    dangling[id] = interior[id];
+    insideEnd[id] = interior[id];
+    dangling[id] = interior[id] && !(info[id].Strength < tripleStrength);
   }
-  const std::vector<unsigned char> insideEnd = dangling; // (for the fragments below)
   // Linear and planar curves meet only at triple-degenerate points, where the
   // deviator vanishes (Zheng, Parlett & Pang 2005), which a cell-wise search
   // cannot resolve. A linear and a planar end within MaximumGap of each other,

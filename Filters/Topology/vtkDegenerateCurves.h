@@ -52,7 +52,10 @@
  * eigenvector there and the curves would be a tangle of noise) but counted
  * (field data "TripleDegenerateTetrahedra") and output as the region (output
  * 2, vtkUnstructuredGrid: those tetrahedra with the point array
- * "DeviatorMagnitude"; in parallel each piece holds its own part).
+ * "DeviatorMagnitude"; in parallel each piece holds its own part). An end
+ * of a curve where the interpolated deviator is below the same threshold
+ * lies in that region too (thin triple-degenerate lines have no such
+ * vertex): a BOUNDARY_END, not dangling.
  * MinimumLength and MinimumStrength filter the curves. Composite inputs are processed block by block.
  *
  * @warning Bad input (no tensor array, a wrong component count, NaN/Inf

@@ -4,9 +4,10 @@ leaves in degenerate curves (vtkDegenerateCurves.MaximumGap).
 Degenerate curves of a generic field are closed or end on the boundary
 (thesis 2.2.2); missed crossings at nearly isotropic spots and non-generic
 placements break them into open pieces whose ends lie inside the domain. For
-the four analytic flows the number of such ends ("DanglingEnds") must fall to
-at most a fifth (Sullivan, tornado, Benard) or a third (ABC) of what it is
-without joining, joins are reported on the curves, no output segment (joins
+three analytic flows the number of such ends ("DanglingEnds") must fall to
+at most a fifth (Sullivan, tornado) or a third (ABC) of what it is without
+joining; Benard's rolls are degenerate only where the deviator vanishes, so
+their curves lie in the triple-degenerate set and end on its boundary; joins are reported on the curves, no output segment (joins
 included) is longer than MaximumGap cells, and joining adds no points. A
 linear field whose single curve is whole is left exactly as it is.
 """
@@ -66,8 +67,32 @@ for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource,
     print("%s %d^3: %d curves, %d dangling ends -> %d curves, %d dangling ends (%d gaps joined, %d fragments removed)"
           % (name, n, raw.GetNumberOfCells(), before, joined.GetNumberOfCells(), after, joins,
              field(joined, "RemovedFragments")))
-    check(before > 0 and after <= fraction * before, "%s: dangling ends %d -> %d (limit %.0f%%)"
-          % (name, before, after, 100 * fraction))
+    if name == "Benard":
+        # The rolls' rate of strain, [[a, 0, c], [0, 0, 0], [c, 0, -a]] with
+        # eigenvalues 0 and +-sqrt(a^2 + c^2), is degenerate only where it
+        # vanishes: every curve lies in the triple-degenerate set, and its
+        # ends are on that region's boundary, not dangling. Without the
+        # threshold (0) the same ends are dangling.
+        st = vtk_to_numpy(joined.GetPointData().GetArray("Strength"))
+        ros = tensorscope.vtkRateOfStrainTensor()
+        ros.SetInputConnection(src.GetOutputPort())
+        ros.Update()
+        t = vtk_to_numpy(ros.GetOutput().GetPointData().GetArray("RateOfStrain")).reshape(-1, 3, 3)
+        dev = t - np.trace(t, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
+        top = np.sqrt((dev ** 2).sum(axis=(1, 2))).max()
+        dc = tensorscope.vtkDegenerateCurves()
+        dc.SetInputConnection(ros.GetOutputPort())
+        dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+        dc.SetMaximumGap(0.0)
+        dc.SetTripleDegenerateThreshold(0.0)
+        dc.Update()
+        unthresholded = field(dc.GetOutput(), "DanglingEnds")
+        check(st.max() < 1e-3 * top and before == 0 and after == 0 and unthresholded > 0,
+              "Benard: curves in the triple-degenerate set (strength <= %.1e of the maximum), dangling ends "
+              "%d -> %d, %d without the threshold" % (st.max() / top, before, after, unthresholded))
+    else:
+        check(before > 0 and after <= fraction * before, "%s: dangling ends %d -> %d (limit %.0f%%)"
+              % (name, before, after, 100 * fraction))
     check(joins > 0 and vtk_to_numpy(joined.GetCellData().GetArray("JoinedGaps")).sum() <= joins,
           "%s: joins reported on the curves" % name)
     check(joined.GetNumberOfPoints() <= raw.GetNumberOfPoints(), "%s: joining adds no points" % name)
