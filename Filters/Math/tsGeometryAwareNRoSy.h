@@ -110,6 +110,24 @@ struct GeometryAwareOptions
   double ClusterLinkage = 2.5;
   /// Re-solve globally (soft constraints) if the rounds miss the criteria.
   bool GlobalFallback = false;
+  /// Adaptive alignment (step 6): at most this many solves of R with the
+  /// directional constraints kept, each releasing the constraints within
+  /// AlignmentRelease x d_sing of the singularities that broke the layout
+  /// (0: only the uniform, halved AlignmentWeight solve).
+  int AlignmentIterations = 100;
+  double AlignmentRelease = 0.1;
+  /// Adaptive alignment with hard constraints (else soft, AlignmentWeight).
+  bool AlignmentHard = false;
+  /// The adaptive alignment may add singularities (as long as none is
+  /// closer than d_sing to another).
+  bool AlignmentAddsSingularities = true;
+  /// Rounds of collapse + re-solve the alignment may add where releasing
+  /// constraints does not remove the offending singularities.
+  int AlignmentRounds = 3;
+  bool AlignmentCancelsPairs = true;
+  double ConeHolonomy = 0.0;
+  double AlignmentConeHolonomy = 0.0;
+  double ConeFallback = 2.5;
 };
 
 /// A node of the singularity graph.
@@ -138,7 +156,10 @@ struct GeometryAwareResult
   double SingularityDistance = 0.0;
   double MinimumFinalDistance = 0.0; ///< geodesic (dual graph), inf if < 2
   bool UsedGlobalSolve = false;
-  int Cancellations = 0; ///< close pairs cancelled in the clean-up
+  int Cancellations = 0; ///< close pairs cancelled (clean-up and alignment)
+  /// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
+  /// constraint directions of step 1 at the constrained vertices.
+  double MeanDeviation = 0.0;
 };
 
 /// Signed holonomy of every triangle, wrapped: H_t = S_t - 2 pi h_t.
@@ -502,6 +523,59 @@ inline std::vector<std::pair<int, int>> VertexDisk(
   return out;
 }
 
+/// Discrete cones in K-bar. A vertex-based field is compared across an
+/// edge in representation space, i.e. N times the transport angle: where a
+/// single triangle's holonomy H_t is large (sharp corners, tiny or very
+/// obtuse triangles; fandisk and the bunny have |H_t| up to 64 degrees),
+/// taking it out of the connection (K-bar 0 there, thesis 3.4) puts a
+/// correction of N |c_e| > pi on one of its edges, and every field smooth
+/// under that connection holds a tight +-1/N pair on the two triangles of
+/// that edge, which no re-solve can remove. Triangles other than the nodes'
+/// with N |H_t| > @p threshold therefore keep their holonomy in K-bar (the
+/// surface keeps these cones), and the sum they keep is taken from the other
+/// non-node triangles in proportion to their area, so that the integral of
+/// K-bar stays 2 pi chi and the nodes keep 2 pi k / N. @p threshold <= 0:
+/// off.
+inline void KeepConeHolonomy(
+  const TriangleMesh& mesh, const RoSyConnection& frames, int n, double threshold, std::vector<double>& target)
+{
+  if (threshold <= 0.0)
+  {
+    return;
+  }
+  const int nt = mesh.NumberOfTriangles();
+  const std::vector<double> h = TriangleHolonomy(mesh, frames.EdgeAngle);
+  double kept = 0.0, rest = 0.0;
+  std::vector<char> cone(nt, 0);
+  for (int t = 0; t < nt; ++t)
+  {
+    if (target[t] == 0.0 && n * std::abs(h[t]) > threshold)
+    {
+      cone[t] = 1;
+      kept += h[t];
+    }
+    else if (target[t] == 0.0)
+    {
+      rest += mesh.FaceAreas[t];
+    }
+  }
+  if (kept == 0.0 || rest <= 0.0)
+  {
+    return;
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    if (cone[t])
+    {
+      target[t] = h[t];
+    }
+    else if (target[t] == 0.0)
+    {
+      target[t] = -kept * mesh.FaceAreas[t] / rest;
+    }
+  }
+}
+
 /// Steps 4-5 of one round: K-bar = 2 pi k / N at the nodes, 0 elsewhere; the
 /// field is re-solved under that connection in R = {d(p, collapsed) <
 /// dsing} with @p current fixed outside. A vertex-based field is linear in
@@ -522,7 +596,8 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
   const std::vector<std::vector<int>>& vertexTriangles, const std::vector<SingularityNode>& nodes,
   const std::vector<int>& collapsed, const std::vector<int>& clearFrom,
   const std::vector<RelaxationConstraint>& directional, double weight, const RoSyField& current,
-  RoSyField& out, std::vector<char>& region, const std::vector<char>* givenRegion = nullptr)
+  RoSyField& out, std::vector<char>& region, const std::vector<char>* givenRegion = nullptr,
+  bool ownWeights = false, bool keepDisks = false)
 {
   const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles(), n = ropt.N;
   std::vector<double> dist;
@@ -604,11 +679,12 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
       disks.push_back(d);
     }
   }
+  KeepConeHolonomy(mesh, frames, n, opt.ConeHolonomy, target);
   const std::vector<double> conn = ConnectionForCurvature(mesh, frames, target);
   RoSyRelaxation relax(mesh, frames, ropt, &conn);
   // Directional constraints kept (soft) away from the nodes.
   std::vector<RelaxationConstraint> cons;
-  if (weight > 0.0)
+  if (weight > 0.0 || ownWeights)
   {
     std::vector<int> src = clearFrom;
     for (const auto& nd : nodes)
@@ -630,7 +706,7 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
     {
       if (region[c.Vertex] && !inDisk[c.Vertex] && vd[c.Vertex] > opt.NodeClearance * dsing)
       {
-        cons.push_back({ c.Vertex, c.Value, weight });
+        cons.push_back({ c.Vertex, c.Value, ownWeights ? c.Weight : weight });
       }
     }
   }
@@ -643,6 +719,16 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
         cons.push_back(c); // R is everything: the constraints anchor the field
       }
     }
+  }
+  if (keepDisks)
+  {
+    // The disks keep their singular elements of @p current (the alignment
+    // solve must not turn them against the field around them).
+    for (int v = 0; v < np; ++v)
+    {
+      region[v] = inDisk[v] ? 0 : region[v];
+    }
+    return relax.Solve(cons, out, &region, &current);
   }
   std::vector<RelaxationConstraint> first = cons;
   for (const auto& d : disks)
@@ -693,8 +779,327 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
   return err;
 }
 
+/// Cancels the tight opposite pairs of @p field (clusters of index 0:
+/// opposite first-order singularities within the clustering linkage) with
+/// the topology editor (tsNRoSyTopologyEdit.h, thesis 3.3: a pair cancelled
+/// by a local re-solve in an isolating region, verified). Returns the
+/// number of pairs cancelled.
+inline int CancelTightPairs(const TriangleMesh& mesh, const RoSyConnection& frames, const RelaxationOptions& ropt,
+  double linkage, RoSyField& field)
+{
+  TopologyEditOptions eopt;
+  eopt.Relaxation = ropt;
+  eopt.Relaxation.Solver = RelaxationSolver::LDLT;
+  const RoSyTopologyEditor editor(mesh, frames, eopt);
+  int cancelled = 0;
+  std::vector<int> failed;
+  for (int attempt = 0; attempt < 16; ++attempt)
+  {
+    const auto sings = FindSingularities(mesh, frames, field);
+    const auto cl = ClusterSingularities(mesh, sings, linkage);
+    int ta = -1, tb = -1;
+    for (const auto& c : cl)
+    {
+      if (c.Index != 0 || std::find(failed.begin(), failed.end(), c.Triangle) != failed.end())
+      {
+        continue;
+      }
+      // The closest +1/-1 pair of singular triangles near the cluster.
+      std::vector<double> dist;
+      std::vector<int> owner;
+      TriangleDistances(mesh, { c.Triangle }, dist, owner);
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& a : sings)
+      {
+        if (a.IndexNumerator != 1 || dist[a.Triangle] > 2.0 * linkage)
+        {
+          continue;
+        }
+        for (const auto& b : sings)
+        {
+          if (b.IndexNumerator != -1 || dist[b.Triangle] > 2.0 * linkage)
+          {
+            continue;
+          }
+          const double d = dist[a.Triangle] + dist[b.Triangle];
+          if (d < best)
+          {
+            best = d;
+            ta = a.Triangle;
+            tb = b.Triangle;
+          }
+        }
+      }
+      if (ta >= 0)
+      {
+        const TopologyEditResult er = editor.CancelPair(field, ta, tb);
+        if (er.Success)
+        {
+          ++cancelled;
+        }
+        else
+        {
+          failed.push_back(c.Triangle);
+        }
+        break;
+      }
+      failed.push_back(c.Triangle);
+    }
+    if (ta < 0)
+    {
+      break;
+    }
+  }
+  return cancelled;
+}
+
+/// Step 6, adaptive alignment. Thesis 3.4 wants the field aligned with the
+/// principal directions of the strongly curved cylindrical regions (the
+/// constraints of step 1) and, after the clustering, the singularities of
+/// the collapsed graph only. The field in R is re-solved with the
+/// constraints of step 1 kept (hard, or soft with AlignmentWeight) except
+/// within NodeClearance x d_sing of a node; where that breaks the layout of
+/// the rounds (more clusters, a tight opposite pair, or a pair closer than
+/// min(d_sing, the rounds' minimum distance)) the constraints within
+/// AlignmentRelease x d_sing of the offending singularities are released
+/// and R is solved again, at most AlignmentIterations times. Returns true
+/// (and replaces res.Final) when a layout-preserving field was found.
+inline bool AdaptiveAlignment(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RelaxationOptions& ropt, const GeometryAwareOptions& opt, double dsing, double linkage,
+  const std::vector<std::vector<int>>& vertexTriangles, const std::vector<SingularityNode>& nodes,
+  const std::vector<RelaxationConstraint>& cons, const std::vector<double>& gauss, bool strict,
+  GeometryAwareResult& res)
+{
+  GeometryAwareOptions aopt = opt;
+  aopt.ConeHolonomy = opt.AlignmentConeHolonomy;
+  std::vector<SingularityNode> curNodes = nodes;
+  RoSyField base = res.Final;
+  int extraRounds = 0;
+  const int np = mesh.NumberOfPoints();
+  const auto cl0 = ClusterSingularities(mesh, FindSingularities(mesh, frames, res.Final), linkage);
+  double d0 = std::numeric_limits<double>::infinity();
+  {
+    const auto e = SingularityGraph(mesh, cl0);
+    d0 = e.empty() ? d0 : std::get<0>(e.front());
+    for (const auto& c : cl0)
+    {
+      d0 = c.Index == 0 ? 0.0 : d0;
+    }
+  }
+  const double dmin = dsing;
+  // Distance to the rounds' clusters: a cluster farther than the clearance
+  // from all of them is new.
+  std::vector<double> toOld;
+  {
+    std::vector<int> src;
+    for (const auto& c : cl0)
+    {
+      src.push_back(c.Triangle);
+    }
+    std::vector<int> owner;
+    if (src.empty())
+    {
+      toOld.assign(mesh.NumberOfTriangles(), std::numeric_limits<double>::infinity());
+    }
+    else
+    {
+      TriangleDistances(mesh, src, toOld, owner);
+    }
+  }
+  // Per-vertex weight of the kept constraints (0: released; hard: inf).
+  const double w0 = opt.AlignmentHard ? std::numeric_limits<double>::infinity() : opt.AlignmentWeight;
+  const double wmin = opt.AlignmentWeight / 64.0;
+  std::vector<double> active(np, 0.0);
+  for (const auto& c : cons)
+  {
+    active[c.Vertex] = res.Region[c.Vertex] ? w0 : 0.0;
+  }
+  const std::vector<int> regionTriangles;
+  for (int it = 0; it < opt.AlignmentIterations; ++it)
+  {
+    std::vector<RelaxationConstraint> kept;
+    for (const auto& c : cons)
+    {
+      if (active[c.Vertex] > 0.0)
+      {
+        kept.push_back({ c.Vertex, c.Value, std::isinf(active[c.Vertex]) ? 0.0 : active[c.Vertex] });
+      }
+    }
+    if (kept.empty())
+    {
+      return false;
+    }
+    std::vector<char> region;
+    RoSyField next;
+    const std::string err = ResolveAroundNodes(mesh, frames, ropt, aopt, dsing, vertexTriangles, curNodes,
+      regionTriangles, {}, kept, opt.AlignmentWeight, base, next, region, &res.Region, true, true);
+    if (!err.empty())
+    {
+      return false;
+    }
+    int cancelled = 0;
+    auto cl = ClusterSingularities(mesh, FindSingularities(mesh, frames, next), linkage);
+    if (opt.AlignmentCancelsPairs &&
+      std::any_of(cl.begin(), cl.end(), [](const SingularityNode& c) { return c.Index == 0; }))
+    {
+      cancelled = CancelTightPairs(mesh, frames, ropt, linkage, next);
+      cl = ClusterSingularities(mesh, FindSingularities(mesh, frames, next), linkage);
+    }
+    std::vector<char> bad(cl.size(), 0);
+    // Strict: every tight pair and pair closer than d_sing breaks the
+    // layout; otherwise only those with a new member (farther than the
+    // clearance from the rounds' clusters): the rounds' misses stay.
+    auto isNew = [&](int i) { return strict || toOld[cl[i].Triangle] > opt.NodeClearance * dsing; };
+    for (size_t i = 0; i < cl.size(); ++i)
+    {
+      bad[i] = cl[i].Index == 0 && isNew(static_cast<int>(i));
+    }
+    for (const auto& [len, a, b] : SingularityGraph(mesh, cl))
+    {
+      if (len >= dmin)
+      {
+        break;
+      }
+      if (isNew(a) || isNew(b))
+      {
+        bad[a] = bad[b] = 1;
+      }
+    }
+    if (cl.size() > cl0.size() && !opt.AlignmentAddsSingularities)
+    {
+      for (size_t i = 0; i < cl.size(); ++i)
+      {
+        bad[i] = bad[i] || toOld[cl[i].Triangle] > opt.NodeClearance * dsing;
+      }
+    }
+    std::vector<int> src;
+    for (size_t i = 0; i < cl.size(); ++i)
+    {
+      if (bad[i])
+      {
+        src.push_back(cl[i].Triangle);
+      }
+    }
+    if (src.empty() && cl.size() > cl0.size() && !opt.AlignmentAddsSingularities)
+    {
+      // More clusters but none new by distance: release around the ones
+      // farthest from the rounds' clusters.
+      std::vector<std::pair<double, int>> far;
+      for (size_t i = 0; i < cl.size(); ++i)
+      {
+        far.emplace_back(-toOld[cl[i].Triangle], cl[i].Triangle);
+      }
+      std::sort(far.begin(), far.end());
+      for (size_t i = 0; i < cl.size() - cl0.size(); ++i)
+      {
+        src.push_back(far[i].second);
+      }
+    }
+    if (src.empty())
+    {
+      res.Cancellations += cancelled;
+      res.Final.W.swap(next.W);
+      res.AlignmentWeight = opt.AlignmentHard ? std::numeric_limits<double>::infinity() : opt.AlignmentWeight;
+      return true;
+    }
+    std::vector<double> dist;
+    std::vector<int> owner;
+    TriangleDistances(mesh, src, dist, owner);
+    // Release: the weights within the release radius are quartered (hard
+    // ones become AlignmentWeight), and dropped below AlignmentWeight / 64.
+    int released = 0;
+    const double radius = std::max(opt.AlignmentRelease * dsing, 2.0 * mesh.MeanEdgeLength());
+    std::vector<char> hit(np, 0);
+    for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+    {
+      if (dist[t] < radius)
+      {
+        for (int v : mesh.Triangles[t])
+        {
+          hit[v] = 1;
+        }
+      }
+    }
+    for (int v = 0; v < np; ++v)
+    {
+      if (hit[v] && active[v] > 0.0)
+      {
+        ++released;
+        active[v] = std::isinf(active[v]) ? opt.AlignmentWeight : 0.25 * active[v];
+        active[v] = active[v] < wmin ? 0.0 : active[v];
+      }
+    }
+    if (released == 0)
+    {
+      // Nothing left near them: widen the radius until something is.
+      for (double r = 2.0 * radius; released == 0 && r < dsing; r *= 2.0)
+      {
+        for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+        {
+          for (int v : mesh.Triangles[t])
+          {
+            if (dist[t] < r && active[v] > 0.0)
+            {
+              ++released;
+              active[v] = std::isinf(active[v]) ? opt.AlignmentWeight : 0.25 * active[v];
+              active[v] = active[v] < wmin ? 0.0 : active[v];
+            }
+          }
+        }
+      }
+      if (released == 0 && extraRounds < opt.AlignmentRounds)
+      {
+        // Nothing left to release: the offending singularities come from
+        // the nodes' realisation, not from the constraints. One more round
+        // of step 3-4 on the clusters of this field (thesis: collapse the
+        // pairs closer than d_sing, re-solve around them) with the kept
+        // constraints, then the alignment goes on from its result.
+        ++extraRounds;
+        std::vector<SingularityNode> nd;
+        std::vector<int> collapsed;
+        for (const auto& c : cl)
+        {
+          if (c.Index != 0)
+          {
+            nd.push_back(c);
+          }
+          else
+          {
+            collapsed.push_back(c.Triangle);
+          }
+        }
+        CollapseSingularityGraph(mesh, gauss, dsing, nd, collapsed);
+        if (collapsed.empty())
+        {
+          return false;
+        }
+        std::vector<char> rr;
+        RoSyField again;
+        const std::string err2 = ResolveAroundNodes(mesh, frames, ropt, aopt, dsing, vertexTriangles, nd, collapsed,
+          collapsed, kept, opt.AlignmentWeight, next, again, rr, nullptr, true);
+        if (!err2.empty())
+        {
+          return false;
+        }
+        for (int v = 0; v < np; ++v)
+        {
+          res.Region[v] = res.Region[v] || rr[v];
+        }
+        base.W.swap(again.W);
+        curNodes = nd;
+        released = 1;
+      }
+      if (released == 0)
+      {
+        return false;
+      }
+    }
+  }
+  return false;
+}
+
 /// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
-inline GeometryAwareResult GeometryAwareField(
+inline GeometryAwareResult GeometryAwareFieldOnce(
   const TriangleMesh& mesh, const RoSyConnection& frames, const GeometryAwareOptions& opt)
 {
   GeometryAwareResult res;
@@ -914,7 +1319,24 @@ inline GeometryAwareResult GeometryAwareField(
     }
     return cl.size();
   };
-  if (res.Rounds > 0 && opt.AlignmentWeight > 0.0)
+  bool aligned = false;
+  if (res.Rounds > 0 && opt.AlignmentIterations > 0 && (opt.AlignmentWeight > 0.0 || opt.AlignmentHard))
+  {
+    // First with the distance criterion everywhere, then (if that fails)
+    // keeping only what the rounds already missed.
+    const std::vector<char> region0 = res.Region;
+    aligned = AdaptiveAlignment(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, nodes, cons, gauss, true, res);
+    if (!aligned)
+    {
+      res.Region = region0;
+      aligned = AdaptiveAlignment(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, nodes, cons, gauss, false, res);
+    }
+    if (!aligned)
+    {
+      res.Region = region0;
+    }
+  }
+  if (!aligned && res.Rounds > 0 && opt.AlignmentWeight > 0.0)
   {
     std::vector<int> regionTriangles;
     double d0 = 0.0;
@@ -1040,6 +1462,48 @@ inline GeometryAwareResult GeometryAwareField(
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());
   res.MinimumFinalDistance = minimumDistance(finalSings);
+  double dev = 0.0;
+  int count = 0;
+  for (int v = 0; v < np; ++v)
+  {
+    if (res.Constrained[v])
+    {
+      dev += std::abs(std::arg(res.Final.W[v] / res.ConstraintValue[v])) / n;
+      ++count;
+    }
+  }
+  res.MeanDeviation = count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+  return res;
+}
+
+/// Runs the pipeline of thesis 3.4 on a closed, connected mesh (steps 1-7,
+/// see the file comment). When the result still has two singularities
+/// closer than d_sing and ConeFallback > 0, steps 3-6 run again with the
+/// discrete cones of KeepConeHolonomy kept in K-bar (threshold ConeFallback)
+/// in the rounds, then in the rounds and the alignment; the first result
+/// that meets the distance is returned (else the first one).
+inline GeometryAwareResult GeometryAwareField(
+  const TriangleMesh& mesh, const RoSyConnection& frames, const GeometryAwareOptions& opt)
+{
+  GeometryAwareResult res = GeometryAwareFieldOnce(mesh, frames, opt);
+  if (!res.Error.empty() || opt.ConeFallback <= 0.0 || !(res.MinimumFinalDistance < res.SingularityDistance))
+  {
+    return res;
+  }
+  for (int attempt = 0; attempt < 2; ++attempt)
+  {
+    GeometryAwareOptions o = opt;
+    o.ConeHolonomy = opt.ConeFallback;
+    o.AlignmentConeHolonomy = attempt == 0 ? opt.AlignmentConeHolonomy : opt.ConeFallback;
+    o.ConeFallback = 0.0;
+    GeometryAwareResult other = GeometryAwareFieldOnce(mesh, frames, o);
+    if (other.Error.empty() && other.MinimumFinalDistance >= other.SingularityDistance)
+    {
+      other.Note += attempt == 0 ? "cones kept in K-bar during the rounds. "
+                                 : "cones kept in K-bar during the rounds and the alignment. ";
+      return other;
+    }
+  }
   return res;
 }
 

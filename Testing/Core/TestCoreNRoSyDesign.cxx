@@ -1112,9 +1112,9 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     int N;
     bool Distance, Alignment;
   };
-  const Miss misses[] = { { "bunny.off", 4, false, true }, { "cow.off", 4, false, true },
-    { "rocker-arm2500.obj", 4, false, true }, { "bunny.off", 6, true, true }, { "cow.off", 6, false, true },
-    { "fandisk.off", 6, true, true }, { "rocker-arm2500.obj", 6, true, true } };
+  // None at present (README); add { file, N, distance, alignment } entries
+  // for cases that miss.
+  const std::vector<Miss> misses = {};
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1154,6 +1154,7 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
         EXPECT_EQ(res.FinalSingularities, res.InitialSingularities) << file << " N=" << n;
       }
       const double dev = MeanConstraintDeviation(res, n);
+      EXPECT_NEAR(res.MeanDeviation, dev, 1e-9) << file << " N=" << n;
       bool distanceMiss = false, alignmentMiss = false;
       for (const auto& m : misses)
       {
