@@ -391,7 +391,28 @@
                             number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
-          Weight of the soft directional constraints of a last re-solve of the region (halved until the singularities stay as they are; 0: no such solve). Default 1.
+          Weight of the soft directional constraints of the alignment re-solve of the region (step 6: lowered around the singularities that break the layout; 0: no such solve). Default 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AlignmentIterations" command="SetAlignmentIterations"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="0" max="10000" />
+        <Documentation>
+          Solves of the adaptive alignment: each one quarters the constraint weights around the singularities that made a tight pair or a pair closer than d_sing (0: only a uniform weight, halved until the singularities stay). Default 100.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AlignmentRelease" command="SetAlignmentRelease"
+                            number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Radius, in units of d_sing (at least 2 mean edge lengths), around an offending singularity within which the adaptive alignment lowers the constraint weights. Default 0.1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ConeFallback" command="SetConeFallback"
+                            number_of_elements="1" default_values="2.5">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          When two singularities stay closer than d_sing, run the clustering and alignment again with the triangles whose holonomy times N exceeds this angle (radians) kept as cones in K-bar (0: no retry). Default 2.5.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="GlobalFallback" command="SetGlobalFallback"

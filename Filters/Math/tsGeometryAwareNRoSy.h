@@ -47,11 +47,29 @@
  *     of index 0 is a tight opposite pair) and steps 3-4 repeat on the
  *     clusters (a tight pair is re-solved with K-bar 0) until no two are
  *     closer than d_sing, at most MaximumRounds times.
- *  6. Alignment: R is re-solved once more with the directional constraints
- *     soft (AlignmentWeight, halved until the singularity layout stays: no
- *     more clusters, no pair closer than d_sing), except within
- *     NodeClearance x d_sing of a singularity.
- *  7. Optional: a global re-solve with soft constraints when the rounds
+ *  6. Alignment (AdaptiveAlignment). Thesis 3.4 wants the field aligned
+ *     with the principal directions of the strongly curved cylindrical
+ *     regions and singular only at the nodes of the collapsed graph; its
+ *     re-solve ignores the constraints in R, which on the bunny and the
+ *     cow (R = 90-95% of the surface) left 14-22 degrees of deviation. R is
+ *     re-solved with the constraints of 1 soft (AlignmentWeight) except
+ *     within NodeClearance x d_sing of a node, the higher-order disks kept
+ *     as they are; where that breaks the layout (a tight opposite pair, or
+ *     two singularities closer than d_sing) the tight pairs are cancelled
+ *     with the topology editor (CancelTightPairs), the weights within
+ *     AlignmentRelease x d_sing of the offending singularities are
+ *     quartered (dropped below AlignmentWeight / 64), and R is solved again,
+ *     at most AlignmentIterations times; when nothing is left to release
+ *     there, one more collapse + re-solve round (steps 3-4, at most
+ *     AlignmentRounds) runs on the clusters of that field. A first pass
+ *     asks for the distance criterion everywhere, a second one only where
+ *     the rounds met it. Without a result the uniform weight is halved
+ *     from AlignmentWeight to AlignmentWeight / 64 as before.
+ *  7. Cones (KeepConeHolonomy, ConeFallback): if two singularities are
+ *     still closer than d_sing, steps 3-6 run again with the triangles of
+ *     large holonomy kept in K-bar (see there), in the rounds, then in the
+ *     rounds and the alignment.
+ *  8. Optional: a global re-solve with soft constraints when the rounds
  *     miss the criteria (GlobalFallback, off), and the cancellation of
  *     close opposite pairs with the topology editor (CancelClosePairs, off).
  */
@@ -111,22 +129,31 @@ struct GeometryAwareOptions
   /// Re-solve globally (soft constraints) if the rounds miss the criteria.
   bool GlobalFallback = false;
   /// Adaptive alignment (step 6): at most this many solves of R with the
-  /// directional constraints kept, each releasing the constraints within
-  /// AlignmentRelease x d_sing of the singularities that broke the layout
-  /// (0: only the uniform, halved AlignmentWeight solve).
+  /// directional constraints kept; after each, the weights within
+  /// AlignmentRelease x d_sing (at least 2 mean edge lengths) of the
+  /// singularities that broke the layout are quartered (0: only the
+  /// uniform, halved AlignmentWeight solve).
   int AlignmentIterations = 100;
   double AlignmentRelease = 0.1;
-  /// Adaptive alignment with hard constraints (else soft, AlignmentWeight).
+  /// Start the adaptive alignment with hard constraints (else soft with
+  /// AlignmentWeight); hard ones make 2-4x more singularities to release.
   bool AlignmentHard = false;
-  /// The adaptive alignment may add singularities (as long as none is
-  /// closer than d_sing to another).
+  /// The adaptive alignment may add singularities as long as none is
+  /// closer than d_sing to another (thesis 3.4: fewer singularities is
+  /// weighed against distortion); false: no more clusters than the rounds.
   bool AlignmentAddsSingularities = true;
-  /// Rounds of collapse + re-solve the alignment may add where releasing
+  /// Collapse + re-solve rounds the alignment may add where releasing
   /// constraints does not remove the offending singularities.
   int AlignmentRounds = 3;
+  /// Cancel tight opposite pairs of the alignment's fields with the
+  /// topology editor before judging them.
   bool AlignmentCancelsPairs = true;
+  /// KeepConeHolonomy threshold (on N |H_t|, radians) in the rounds and in
+  /// the alignment; 0: off (K-bar 0 off the nodes, as in the thesis).
   double ConeHolonomy = 0.0;
   double AlignmentConeHolonomy = 0.0;
+  /// Step 7: the threshold of the retry when a pair stays closer than
+  /// d_sing (0: no retry).
   double ConeFallback = 2.5;
 };
 
@@ -591,6 +618,9 @@ inline void KeepConeHolonomy(
 /// singularity of index k/N. Directional constraints of step 1 inside R and
 /// farther than NodeClearance x dsing from every node are kept as soft
 /// constraints (RegionConstraintWeight; the thesis ignores them).
+/// @p ownWeights: the weights of @p directional are used as they are (0:
+/// hard) instead of @p weight; @p keepDisks: the disks keep their values of
+/// @p current (one solve; the alignment of step 6).
 inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnection& frames,
   const RelaxationOptions& ropt, const GeometryAwareOptions& opt, double dsing,
   const std::vector<std::vector<int>>& vertexTriangles, const std::vector<SingularityNode>& nodes,
@@ -853,17 +883,19 @@ inline int CancelTightPairs(const TriangleMesh& mesh, const RoSyConnection& fram
   return cancelled;
 }
 
-/// Step 6, adaptive alignment. Thesis 3.4 wants the field aligned with the
-/// principal directions of the strongly curved cylindrical regions (the
-/// constraints of step 1) and, after the clustering, the singularities of
-/// the collapsed graph only. The field in R is re-solved with the
-/// constraints of step 1 kept (hard, or soft with AlignmentWeight) except
-/// within NodeClearance x d_sing of a node; where that breaks the layout of
-/// the rounds (more clusters, a tight opposite pair, or a pair closer than
-/// min(d_sing, the rounds' minimum distance)) the constraints within
-/// AlignmentRelease x d_sing of the offending singularities are released
-/// and R is solved again, at most AlignmentIterations times. Returns true
-/// (and replaces res.Final) when a layout-preserving field was found.
+/// Step 6, adaptive alignment (see the file comment). Thesis 3.4 wants the
+/// field aligned with the principal directions of the strongly curved
+/// cylindrical regions (the constraints of step 1) and singular only at the
+/// nodes of the collapsed graph (its Fig. 3.11d keeps directional
+/// constraints at the boundary of R). The field in R is re-solved with the
+/// constraints of step 1 kept (soft with AlignmentWeight, or hard) except
+/// within NodeClearance x d_sing of a node; where that breaks the layout
+/// (@p strict: a tight opposite pair or a pair closer than d_sing anywhere;
+/// otherwise only those with a member that is new, i.e. farther than the
+/// clearance from the rounds' clusters; with AlignmentAddsSingularities
+/// false also more clusters than the rounds left) the weights around the
+/// offending singularities are lowered and R is solved again. Returns true
+/// (and replaces res.Final) when such a field was found.
 inline bool AdaptiveAlignment(const TriangleMesh& mesh, const RoSyConnection& frames,
   const RelaxationOptions& ropt, const GeometryAwareOptions& opt, double dsing, double linkage,
   const std::vector<std::vector<int>>& vertexTriangles, const std::vector<SingularityNode>& nodes,
@@ -1006,7 +1038,9 @@ inline bool AdaptiveAlignment(const TriangleMesh& mesh, const RoSyConnection& fr
     std::vector<int> owner;
     TriangleDistances(mesh, src, dist, owner);
     // Release: the weights within the release radius are quartered (hard
-    // ones become AlignmentWeight), and dropped below AlignmentWeight / 64.
+    // ones become AlignmentWeight), and dropped below AlignmentWeight / 64:
+    // the constraints stay as strong as the layout allows (the noisy Meyer
+    // directions of coarse meshes conflict only locally).
     int released = 0;
     const double radius = std::max(opt.AlignmentRelease * dsing, 2.0 * mesh.MeanEdgeLength());
     std::vector<char> hit(np, 0);

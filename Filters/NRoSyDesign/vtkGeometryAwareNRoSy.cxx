@@ -26,6 +26,9 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CancelClosePairs: " << this->CancelClosePairs << "\n";
   os << indent << "MaximumRounds: " << this->MaximumRounds << "\n";
   os << indent << "AlignmentWeight: " << this->AlignmentWeight << "\n";
+  os << indent << "AlignmentIterations: " << this->AlignmentIterations << "\n";
+  os << indent << "AlignmentRelease: " << this->AlignmentRelease << "\n";
+  os << indent << "ConeFallback: " << this->ConeFallback << "\n";
   os << indent << "GlobalFallback: " << this->GlobalFallback << "\n";
 }
 
@@ -63,6 +66,9 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.CancelClosePairs = this->CancelClosePairs;
   opt.MaximumRounds = this->MaximumRounds;
   opt.AlignmentWeight = this->AlignmentWeight;
+  opt.AlignmentIterations = this->AlignmentIterations;
+  opt.AlignmentRelease = this->AlignmentRelease;
+  opt.ConeFallback = this->ConeFallback;
   opt.GlobalFallback = this->GlobalFallback;
   this->UpdateProgress(0.1);
   const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
@@ -103,6 +109,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   tensorscope::AddFieldValue(output, "AlignmentWeight", res.AlignmentWeight);
   tensorscope::AddFieldValue(output, "SingularityDistance", res.SingularityDistance);
   tensorscope::AddFieldValue(output, "MinimumSingularityDistance", res.MinimumFinalDistance);
+  tensorscope::AddFieldValue(output, "MeanDeviation", res.MeanDeviation);
+  tensorscope::AddFieldInt(output, "Cancellations", res.Cancellations);
   tensorscope::AddFieldInt(output, "UsedGlobalSolve", res.UsedGlobalSolve ? 1 : 0);
   if (!res.Note.empty())
   {

@@ -13,8 +13,11 @@
  * SingularityDistance (d_sing; 0 = 0.1 x bounding-box diagonal); K-bar from
  * the collapsed nodes and a local re-solve around them, repeated on the new
  * field's singularity clusters (MaximumRounds) until none are closer than
- * d_sing; a last re-solve with soft directional constraints
- * (AlignmentWeight), kept only if the singularities stay; optionally a
+ * d_sing; an adaptive alignment re-solve with soft directional constraints
+ * (AlignmentWeight) whose weights are lowered around the singularities that
+ * make a tight pair or a pair closer than d_sing (AlignmentIterations,
+ * AlignmentRelease); a retry with the large-holonomy triangles kept as
+ * cones in K-bar when a pair stays too close (ConeFallback); optionally a
  * global fallback (GlobalFallback). Any N (4 and 6 are the thesis' cases).
  *
  * Output: the input with point arrays "RoSyField" (final, unit length),
@@ -23,7 +26,8 @@
  * RoSyOrder, InitialSingularities, FinalSingularities (clusters: a
  * higher-order singularity counts once), Collapses, Rounds,
  * AlignmentWeight (kept; 0 none), SingularityDistance,
- * MinimumSingularityDistance, UsedGlobalSolve.
+ * MinimumSingularityDistance, MeanDeviation (degrees from the constraint
+ * directions at the constrained vertices), Cancellations, UsedGlobalSolve.
  *
  * Errors: open meshes, several connected components, non-manifold,
  * degenerate triangles.
@@ -89,6 +93,29 @@ public:
   ///@}
 
   ///@{
+  /** Solves of the adaptive alignment (each lowers the constraint weights
+   * around the singularities that break the layout; 0: only the uniform,
+   * halved AlignmentWeight). Default 100. */
+  vtkSetClampMacro(AlignmentIterations, int, 0, 10000);
+  vtkGetMacro(AlignmentIterations, int);
+  ///@}
+
+  ///@{
+  /** Radius (x d_sing, at least 2 mean edge lengths) around an offending
+   * singularity within which the alignment lowers the weights. Default 0.1. */
+  vtkSetClampMacro(AlignmentRelease, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AlignmentRelease, double);
+  ///@}
+
+  ///@{
+  /** Threshold (radians, on N x triangle holonomy) of the cones kept in
+   * K-bar by the retry when a pair stays closer than d_sing; 0: no retry.
+   * Default 2.5. */
+  vtkSetClampMacro(ConeFallback, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ConeFallback, double);
+  ///@}
+
+  ///@{
   /** Re-solve globally with soft constraints when the rounds miss d_sing. Default off. */
   vtkSetMacro(GlobalFallback, bool);
   vtkGetMacro(GlobalFallback, bool);
@@ -109,6 +136,9 @@ protected:
   bool CancelClosePairs = false;
   int MaximumRounds = 10;
   double AlignmentWeight = 1.0;
+  int AlignmentIterations = 100;
+  double AlignmentRelease = 0.1;
+  double ConeFallback = 2.5;
   bool GlobalFallback = false;
 
 private:
