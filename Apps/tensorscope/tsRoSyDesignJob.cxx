@@ -64,7 +64,7 @@ const char* const DesignUsage =
   "                      X,Y,Z has a member along DX,DY,DZ (projected on the surface); W > 0\n"
   "                      makes it a soft constraint of that weight (repeatable)\n"
   "  --singular-element X,Y,Z,K  --method relax: a singularity of index K/N at the triangle\n"
-  "                      nearest to X,Y,Z (repeatable)\n"
+  "                      whose centroid is nearest to X,Y,Z (repeatable)\n"
   "  --cancel X1,Y1,Z1,X2,Y2,Z2  then cancel the +1/N and -1/N singularities nearest to the\n"
   "                      two points (topology editing, 3.3.2)\n"
   "  --move X,Y,Z,TX,TY,TZ  then move the singularity nearest to X,Y,Z to TX,TY,TZ\n"
@@ -107,25 +107,8 @@ bool ParseNumbers(const char* text, std::size_t count, bool optional, std::vecto
   return out.size() == count || (optional && out.size() == count + 1);
 }
 
-vtkIdType NearestPoint(vtkPolyData* surface, const double x[3])
-{
-  vtkIdType best = -1;
-  double bestDistance = 0.0;
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    surface->GetPoint(i, p);
-    const double d = (p[0] - x[0]) * (p[0] - x[0]) + (p[1] - x[1]) * (p[1] - x[1]) + (p[2] - x[2]) * (p[2] - x[2]);
-    if (best < 0 || d < bestDistance)
-    {
-      best = i;
-      bestDistance = d;
-    }
-  }
-  return best;
-}
-
-vtkIdType NearestTriangle(vtkPolyData* surface, const double x[3])
+/// The triangle whose centroid is nearest to @p x (as the Python examples pick it).
+vtkIdType NearestTriangle(vtkPolyData* surface, const std::vector<double>& x)
 {
   vtkIdType best = -1;
   double bestDistance = 0.0;
@@ -134,16 +117,14 @@ vtkIdType NearestTriangle(vtkPolyData* surface, const double x[3])
     vtkCell* cell = surface->GetCell(c);
     if (cell->GetNumberOfPoints() != 3)
       continue;
-    double centre[3] = { 0.0, 0.0, 0.0 };
-    for (int k = 0; k < 3; ++k)
+    double d = 0.0;
+    for (int j = 0; j < 3; ++j)
     {
-      double p[3];
-      surface->GetPoint(cell->GetPointId(k), p);
-      for (int j = 0; j < 3; ++j)
-        centre[j] += p[j] / 3.0;
+      double centre = 0.0;
+      for (int k = 0; k < 3; ++k)
+        centre += surface->GetPoint(cell->GetPointId(k))[j] / 3.0;
+      d += (centre - x[j]) * (centre - x[j]);
     }
-    const double d = (centre[0] - x[0]) * (centre[0] - x[0]) + (centre[1] - x[1]) * (centre[1] - x[1]) +
-      (centre[2] - x[2]) * (centre[2] - x[2]);
     if (best < 0 || d < bestDistance)
     {
       best = c;
@@ -410,7 +391,7 @@ int RunRoSyDesign(int argc, char* argv[])
       bool soft = false;
       for (const auto& c : constraints)
       {
-        const vtkIdType v = NearestPoint(surface, c.data());
+        const vtkIdType v = surface->FindPoint(c[0], c[1], c[2]);
         mask->SetValue(v, 1.0);
         vectors->SetTuple3(v, c[3], c[4], c[5]);
         weights->SetValue(v, c.size() > 6 ? c[6] : 0.0);
@@ -423,7 +404,7 @@ int RunRoSyDesign(int argc, char* argv[])
       r->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ConstraintVectors");
     }
     for (const auto& e : elements)
-      r->AddSingularElement(NearestTriangle(surface, e.data()), static_cast<int>(e[3]), 0.0);
+      r->AddSingularElement(NearestTriangle(surface, e), static_cast<int>(e[3]), 0.0);
     filter = r;
   }
   else
