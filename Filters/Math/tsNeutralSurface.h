@@ -265,14 +265,21 @@ public:
     {
       m = std::max(m, this->CornerMax[ids[i]]);
     }
-    int e = 0;
-    std::frexp(m, &e);
-    const int shift = this->Exponent - e;
-    if (!this->Valid || !(m > 0.0) || shift > 60)
-    {
+    auto direct = [&] {
       const Tensor6 a[4] = { this->Corners[ids[0]], this->Corners[ids[1]], this->Corners[ids[2]],
         this->Corners[ids[3]] };
       return CulledByBernstein(a);
+    };
+    if (!this->Valid || !(m > 0.0))
+    {
+      return direct(); // (all zero or non-finite: never culled)
+    }
+    int e = 0;
+    std::frexp(m, &e);
+    const int shift = this->Exponent - e;
+    if (shift > 60)
+    {
+      return direct(); // (the cell's scaling would underflow this tetrahedron)
     }
     // c (this cell's scale) = c (the tetrahedron's) * 2^(-3 shift), exactly.
     const double margin = std::ldexp(BernsteinMargin, -3 * shift);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -112,6 +114,70 @@ TEST(NeutralCore, CullingIsSound)
   }
   EXPECT_GT(culled, 1000);
   EXPECT_GT(kept, 100);
+}
+
+// The voxel-shared Bernstein test decides exactly as the per-tetrahedron
+// one for the 6 Kuhn tetrahedra of a voxel: corners of similar and of very
+// different magnitudes (the tetrahedron's own scaling then differs from the
+// voxel's by large powers of two), near-culled corners, and zero or
+// non-finite corners.
+TEST(NeutralCore, VoxelBernsteinDecidesAsEachTetrahedron)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  static const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
+    { 2, 0, 1 }, { 2, 1, 0 } };
+  int culled = 0, kept = 0, decisions = 0;
+  for (int k = 0; k < 4000; ++k)
+  {
+    const Matrix3 base = RandomSymmetric(rng);
+    const double spread = k % 4 == 0 ? 1.0 : 0.01 + 0.3 * u(rng);
+    ns::Tensor6 corner[8];
+    for (int c = 0; c < 8; ++c)
+    {
+      corner[c] = tensorscope::degenerate::detail::DeviatorComponents(base + spread * RandomSymmetric(rng));
+      if (k % 5 == 1 && c != 0)
+      {
+        corner[c] *= std::ldexp(1.0, -20 - static_cast<int>(30 * u(rng))); // tiny against corner 0
+      }
+    }
+    if (k % 7 == 2)
+    {
+      // Corners along one nearly neutral deviator (det about -1e-10, BB
+      // coefficients just beyond the margin in the tetrahedron's own
+      // scaling) and a huge corner 3 that only two tetrahedra hold: the
+      // other four see the voxel's scaling 2^20 times off their own.
+      ns::Tensor6 d;
+      d << 1.0, 1e-10 * (1.0 + u(rng)), -1.0, 0.0, 0.0, 0.0;
+      for (int c = 0; c < 8; ++c)
+      {
+        corner[c] = (0.6 + 0.4 * u(rng)) * d;
+      }
+      corner[3] = std::ldexp(1.0, 20) * tensorscope::degenerate::detail::DeviatorComponents(RandomSymmetric(rng));
+    }
+    if (k % 97 == 3)
+    {
+      corner[k % 8].setZero();
+    }
+    if (k % 101 == 5)
+    {
+      corner[k % 8][2] = std::numeric_limits<double>::quiet_NaN();
+    }
+    ns::CornerBernstein bb;
+    bb.Reset(corner, 8);
+    for (const auto& p : permutations)
+    {
+      const int ids[4] = { 0, 1 << p[0], (1 << p[0]) | (1 << p[1]), 7 };
+      const ns::Tensor6 a[4] = { corner[ids[0]], corner[ids[1]], corner[ids[2]], corner[ids[3]] };
+      const bool expected = ns::CulledByBernstein(a);
+      ASSERT_EQ(bb.Culled(ids), expected) << "voxel " << k;
+      (expected ? culled : kept) += 1;
+      ++decisions;
+    }
+  }
+  EXPECT_EQ(decisions, 24000);
+  EXPECT_GT(culled, 2000);
+  EXPECT_GT(kept, 2000);
 }
 
 TEST(NeutralCore, LatticeOfTheMidpointSplit)
