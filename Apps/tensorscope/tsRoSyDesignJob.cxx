@@ -388,19 +388,16 @@ int RunRoSyDesign(int argc, char* argv[])
       mask->Fill(0.0);
       vectors->Fill(0.0);
       weights->Fill(0.0);
-      bool soft = false;
       for (const auto& c : constraints)
       {
         const vtkIdType v = surface->FindPoint(c[0], c[1], c[2]);
         mask->SetValue(v, 1.0);
         vectors->SetTuple3(v, c[3], c[4], c[5]);
-        weights->SetValue(v, c.size() > 6 ? c[6] : 0.0);
-        soft = soft || (c.size() > 6 && c[6] > 0.0);
+        weights->SetValue(v, c.size() > 6 ? c[6] : 0.0); // (<= 0: hard)
       }
       surface->GetPointData()->AddArray(mask);
       surface->GetPointData()->AddArray(vectors);
-      if (soft)
-        surface->GetPointData()->AddArray(weights);
+      surface->GetPointData()->AddArray(weights);
       r->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ConstraintVectors");
     }
     for (const auto& e : elements)
@@ -446,15 +443,15 @@ int RunRoSyDesign(int argc, char* argv[])
     if (edit->GetExecutive()->Update() != 1)
       return DesignFail("the topology edit failed (see the message above)", 1);
     vtkFieldData* fd = edit->GetOutput()->GetFieldData();
-    const bool ok = fd->GetArray("EditSucceeded") && fd->GetArray("EditSucceeded")->GetComponent(0, 0) == 1.0;
-    auto text = [&](const char* name) {
+    auto value = [&](const char* name) {
       vtkAbstractArray* a = fd->GetAbstractArray(name);
-      return a && a->GetNumberOfValues() > 0 ? a->GetVariantValue(0).ToString() : std::string();
+      return a && a->GetNumberOfValues() > 0 ? a->GetVariantValue(0) : vtkVariant();
     };
+    const bool ok = value("EditSucceeded").ToInt() == 1;
     std::cout << (cancel.empty() ? "move: " : "cancellation: ") << (ok ? "done" : "refused, field unchanged")
-              << " (region " << text("EditRegionName") << ", "
-              << (fd->GetArray("EditRegionTriangles") ? fd->GetArray("EditRegionTriangles")->GetComponent(0, 0) : 0.0)
-              << " triangles): " << text("EditMessage") << "\n";
+              << " (region " << value("EditRegionName").ToString() << ", "
+              << value("EditRegionTriangles").ToInt() << " triangles): " << value("EditMessage").ToString()
+              << "\n";
     status = ok ? 0 : 3;
     filter = edit;
   }

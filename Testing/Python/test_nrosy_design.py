@@ -39,13 +39,14 @@ def field_value(data, name):
 
 
 def singularities(data, n):
+    """The singularities' positions and their index sum."""
     s = tensorscope.vtkNRoSySingularities()
     s.SetInputData(data)
     s.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
     s.SetOrder(n)
     s.Update()
     out = s.GetOutput()
-    return out.GetNumberOfPoints(), field_value(out, "IndexSum")
+    return [out.GetPoint(i) for i in range(out.GetNumberOfPoints())], field_value(out, "IndexSum")
 
 
 def relaxation():
@@ -94,7 +95,8 @@ def relaxation():
     x = f.GetTuple3(south)
     angle = math.atan2(x[1], x[0])
     check(abs(math.remainder(angle, math.pi / 2)) < 1e-9, "relaxation: constraint not reproduced (%g)" % angle)
-    count, total = singularities(out, 4)
+    points, total = singularities(out, 4)
+    count = len(points)
     check(abs(total - 2.0) < 1e-12, "relaxation: index sum %s != 2" % total)
 
     edit = tensorscope.vtkNRoSyTopologyEditor()
@@ -105,7 +107,8 @@ def relaxation():
     edit.SetPositionB(0.35 * r, 0, r)
     edit.Update()
     check(field_value(edit.GetOutput(), "EditSucceeded") == 1, "cancellation failed")
-    count2, total2 = singularities(edit.GetOutput(), 4)
+    points2, total2 = singularities(edit.GetOutput(), 4)
+    count2 = len(points2)
     check(count2 == count - 2, "cancellation: %d -> %d singularities" % (count, count2))
     check(abs(total2 - 2.0) < 1e-12, "cancellation: index sum %s != 2" % total2)
 
@@ -116,16 +119,6 @@ def read_vtp(path):
     r.SetFileName(path)
     r.Update()
     return r.GetOutput()
-
-
-def singularity_points(data, n):
-    s = tensorscope.vtkNRoSySingularities()
-    s.SetInputData(data)
-    s.SetInputArrayToProcess(0, 0, 0, 0, "RoSyField")
-    s.SetOrder(n)
-    s.Update()
-    out = s.GetOutput()
-    return [out.GetPoint(i) for i in range(out.GetNumberOfPoints())], field_value(out, "IndexSum")
 
 
 def cli():
@@ -154,7 +147,7 @@ def cli():
     south = min(range(field.GetNumberOfPoints()), key=lambda i: field.GetPoint(i)[2])
     x = field.GetPointData().GetArray("RoSyField").GetTuple3(south)
     check(abs(math.remainder(math.atan2(x[1], x[0]), math.pi / 2)) < 1e-9, "relax: constraint not reproduced")
-    points, total = singularity_points(field, 4)
+    points, total = singularities(field, 4)
     check(abs(total - 2.0) < 1e-12, "relax: index sum %s != 2" % total)
     count = len(points)
 
@@ -164,7 +157,7 @@ def cli():
         p = tool("--cancel", fmt(*plus, *minus), "--edit-region", region, "--output", out)
         check(p.returncode == 0 and "cancellation: done (region %s" % name in p.stdout,
               "cancel %s: exit code %d" % (region, p.returncode))
-        edited, total = singularity_points(read_vtp(out), 4)
+        edited, total = singularities(read_vtp(out), 4)
         check(len(edited) == count - 2 and abs(total - 2.0) < 1e-12,
               "cancel %s: %d -> %d singularities, sum %s" % (region, count, len(edited), total))
 
@@ -175,7 +168,7 @@ def cli():
     out = os.path.join(d, "move.vtp")
     p = tool("--move", fmt(*plus, *target), "--output", out)
     check(p.returncode == 0 and "move: done" in p.stdout, "move: exit code %d" % p.returncode)
-    moved, total = singularity_points(read_vtp(out), 4)
+    moved, total = singularities(read_vtp(out), 4)
     nearest = min(math.dist(q, target) for q in moved) if moved else 1e9
     check(len(moved) == count and abs(total - 2.0) < 1e-12 and nearest < 0.1,
           "move: %d -> %d singularities, nearest to the target %.3f" % (count, len(moved), nearest))
