@@ -187,6 +187,44 @@ constexpr double BernsteinMargin = 1e-12;
 
 /// True when the BB coefficients of det over the tetrahedron all have one
 /// strict sign: no neutral point (the BB form's convex hull property).
+namespace detail
+{
+/// The sign test of CulledByBernstein on scaled deviators: the tetrahedron
+/// with corners @p ids of @p scaled (their determinants @p det) is culled
+/// when all 20 coefficients G(A_i, A_j) . A_k (i <= j <= k) exceed @p margin
+/// with one sign. The vertex coefficients are the values det A_i: one of the
+/// wrong sign or too small keeps the tetrahedron without the other 16.
+/// @p polar(i, j) gives G(scaled[i], scaled[j]).
+template <class Polar>
+bool BernsteinSignsAgree(
+  const Tensor6* scaled, const double* det, const int ids[4], double margin, Polar&& polar)
+{
+  const double sign = det[ids[0]] > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (!(sign * det[ids[i]] > margin))
+    {
+      return false;
+    }
+  }
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i; j < 4; ++j)
+    {
+      const Tensor6& g = polar(ids[i], ids[j]);
+      for (int k = j; k < 4; ++k)
+      {
+        const double c = g.dot(scaled[ids[k]]);
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+      }
+    }
+  }
+  return lo > margin || hi < -margin;
+}
+} // namespace detail
+
 inline bool CulledByBernstein(const Tensor6 a[4])
 {
   Eigen::Matrix<double, 6, 4> s;
@@ -199,22 +237,15 @@ inline bool CulledByBernstein(const Tensor6 a[4])
     return false;
   }
   Tensor6 scaled[4];
+  double det[4];
   for (int i = 0; i < 4; ++i)
   {
     scaled[i] = s.col(i);
+    det[i] = Determinant(scaled[i]);
   }
-  // The vertex coefficients are the values det A_i: one of the wrong sign or
-  // too small keeps the tetrahedron without the other 16.
-  const double sign = Determinant(scaled[0]) > 0.0 ? 1.0 : -1.0;
-  for (int i = 0; i < 4; ++i)
-  {
-    if (!(sign * Determinant(scaled[i]) > BernsteinMargin))
-    {
-      return false;
-    }
-  }
-  const auto c = DeterminantCoefficients(scaled);
-  return c.minCoeff() > BernsteinMargin || c.maxCoeff() < -BernsteinMargin;
+  static const int ids[4] = { 0, 1, 2, 3 };
+  return detail::BernsteinSignsAgree(
+    scaled, det, ids, BernsteinMargin, [&](int i, int j) { return DeterminantPolar(scaled[i], scaled[j]); });
 }
 
 /**
@@ -272,7 +303,7 @@ public:
     };
     if (!this->Valid || !(m > 0.0))
     {
-      return direct(); // (all zero or non-finite: never culled)
+      return direct(); // (no scaling for the cell, or an all-zero tetrahedron)
     }
     int e = 0;
     std::frexp(m, &e);
@@ -282,30 +313,9 @@ public:
       return direct(); // (the cell's scaling would underflow this tetrahedron)
     }
     // c (this cell's scale) = c (the tetrahedron's) * 2^(-3 shift), exactly.
-    const double margin = std::ldexp(BernsteinMargin, -3 * shift);
-    const double sign = this->Det[ids[0]] > 0.0 ? 1.0 : -1.0;
-    for (int i = 0; i < 4; ++i)
-    {
-      if (!(sign * this->Det[ids[i]] > margin))
-      {
-        return false;
-      }
-    }
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i; j < 4; ++j)
-      {
-        const Tensor6& g = this->Polar(ids[i], ids[j]);
-        for (int k = j; k < 4; ++k)
-        {
-          const double c = g.dot(this->Scaled[ids[k]]);
-          lo = std::min(lo, c);
-          hi = std::max(hi, c);
-        }
-      }
-    }
-    return lo > margin || hi < -margin;
+    return detail::BernsteinSignsAgree(this->Scaled, this->Det, ids,
+      std::ldexp(BernsteinMargin, -3 * shift),
+      [&](int i, int j) -> const Tensor6& { return this->Polar(i, j); });
   }
 
 private:

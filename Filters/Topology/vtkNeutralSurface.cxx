@@ -346,15 +346,11 @@ int vtkNeutralSurface::RequestData(
   };
   // Only whether some |mode| exceeds the tolerance matters: a field that is
   // not neutral everywhere usually shows it at its first points, so the
-  // points are scanned in chunks until one does.
+  // scan stops at the first that does.
   double maxMode = 0.0;
-  for (vtkIdType c0 = 0; c0 < n && maxMode <= this->NeutralTolerance; c0 += 65536)
+  for (vtkIdType i = 0; i < n && maxMode <= this->NeutralTolerance; ++i)
   {
-    const vtkIdType c1 = std::min(n, c0 + 65536);
-    for (vtkIdType i = c0; i < c1; ++i)
-    {
-      maxMode = std::max(maxMode, std::abs(ns::ModeOfDeviator(dev(i))));
-    }
+    maxMode = std::max(maxMode, std::abs(ns::ModeOfDeviator(dev(i))));
   }
   if (maxMode <= this->NeutralTolerance)
   {
@@ -368,23 +364,16 @@ int vtkNeutralSurface::RequestData(
   // Culling (thesis 6.2 applied to det(A)): chunks of fixed size, survivors
   // in ascending order whatever the thread count.
   const vtkIdType tets = mesh.NumberOfTets;
-  auto keep = [&](ns::Tensor6 a[4]) {
+  // Too weak at every vertex, or the Weyl bound holds: no neutral point.
+  auto weakOrBounded = [&](ns::Tensor6 a[4]) {
     double strongest2 = 0.0;
     for (int v = 0; v < 4; ++v)
     {
       strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
     }
-    return !(strongest2 < strength2 || ns::CulledByBound(a) || ns::CulledByBernstein(a));
+    return strongest2 < strength2 || ns::CulledByBound(a);
   };
-  // The same for a voxel's Kuhn tetrahedron, with the voxel's shared polar forms.
-  auto keepInVoxel = [&](ns::Tensor6 a[4], const int ids[4], ns::CornerBernstein& bb) {
-    double strongest2 = 0.0;
-    for (int v = 0; v < 4; ++v)
-    {
-      strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
-    }
-    return !(strongest2 < strength2 || ns::CulledByBound(a) || bb.Culled(ids));
-  };
+  auto keep = [&](ns::Tensor6 a[4]) { return !(weakOrBounded(a) || ns::CulledByBernstein(a)); };
   // Explicit tetrahedra in chunks of 2^16; structured meshes (no stored
   // deviators) voxel by voxel, in chunks of 2^14 voxels: the 8 corner
   // deviators are computed once for the voxel's 6 Kuhn tetrahedra (the
@@ -460,7 +449,8 @@ int vtkNeutralSurface::RequestData(
         {
           a[v] = corner[ids[v]];
         }
-        if (keepInVoxel(a, ids, bb))
+        // (the Bernstein test with the voxel's shared polar forms)
+        if (!(weakOrBounded(a) || bb.Culled(ids)))
         {
           found.push_back(6 * v + k);
         }
