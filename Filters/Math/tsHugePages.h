@@ -15,7 +15,7 @@
  * the advice is ignored and the buffer is an ordinary one.
  *
  * Memory from AllocateLarge() is released with std::free(), so it can also
- * be handed to a VTK array with VTK_DATA_ARRAY_FREE (tsVTKHugePages.h).
+ * be handed to a VTK array with VTK_DATA_ARRAY_FREE (tsLargeArrays.h).
  * Setting the environment variable TENSORSCOPE_HUGE_PAGES=0 turns the
  * advice off (for comparisons); the alignment stays.
  */
