@@ -30,6 +30,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -183,13 +185,14 @@ inline std::vector<std::int64_t> SingleEnds(const std::vector<AssembledCurve>& c
  * ends of equal @p kind(id) closer than @p maxGap are candidates; they are
  * taken greedily by increasing distance (ties by ids: deterministic), each end
  * at most once. The two ends of one curve close it only when the curve has at
- * least 4 points and is longer than twice the gap (not a speck).
+ * least 4 points and is longer than twice the gap (not a speck). The
+ * optional @p allowed(a, b) can refuse a pair of ends.
  * @p position(id) returns an Eigen::Vector3d.
  */
-template <typename Position, typename EndInside, typename Kind>
+template <typename Position, typename EndInside, typename Kind, typename Allowed>
 std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
   const std::vector<AssembledCurve>& curves, const Position& position, const EndInside& endInside,
-  const Kind& kind, double maxGap)
+  const Kind& kind, double maxGap, const Allowed& allowed)
 {
   std::vector<std::pair<std::int64_t, std::int64_t>> joins;
   if (!(maxGap > 0.0))
@@ -237,7 +240,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
   {
     for (std::size_t b = a + 1; b < ends.size() && ends[b].X - ends[a].X <= maxGap; ++b)
     {
-      if (kind(ends[a].Id) != kind(ends[b].Id))
+      if (kind(ends[a].Id) != kind(ends[b].Id) || !allowed(ends[a].Id, ends[b].Id))
       {
         continue;
       }
@@ -272,6 +275,205 @@ std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
     }
   }
   return joins;
+}
+
+/// Counts of what PruneBranches removed.
+struct PrunedBranches
+{
+  int Duplicates = 0; ///< second branches between the same two junctions
+  int Spurs = 0;      ///< short branches from a junction to a free end
+};
+
+/**
+ * Removes the branches that a cell-wise extraction adds to a curve where the
+ * field is non-generic: degenerate curves of a generic field are 1-manifolds
+ * (thesis 2.2.2) and do not branch, but a curve lying in a face (a symmetry
+ * plane, the boundary) and tangent to its degenerate plane is found both in
+ * the face and, a fraction of a cell away, through the cells beside it. Two
+ * kinds are removed, repeatedly, until none is left:
+ * - a duplicate: of two open curves between the same two junctions, the
+ *   longer one when every one of its points lies within @p tolerance of the
+ *   other (the two are one curve found twice);
+ * - a spur: an open curve from a junction to a free end (degree 1) no longer
+ *   than @p tolerance, as long as the junction keeps two other branches.
+ * At most one branch per junction goes per pass (the shortest spur first),
+ * so the result does not depend on the order of the curves. Returns the
+ * remaining segments; @p counts (optional) receives what was removed.
+ * Nothing is removed when @p tolerance <= 0.
+ */
+template <typename Position>
+std::vector<std::pair<std::int64_t, std::int64_t>> PruneBranches(
+  std::vector<std::pair<std::int64_t, std::int64_t>> segments, const Position& position,
+  double tolerance, PrunedBranches* counts = nullptr)
+{
+  PrunedBranches removed;
+  for (auto& s : segments)
+  {
+    if (s.first > s.second)
+    {
+      std::swap(s.first, s.second);
+    }
+  }
+  segments.erase(std::remove_if(segments.begin(), segments.end(),
+                   [](const auto& s) { return s.first == s.second; }),
+    segments.end());
+  std::sort(segments.begin(), segments.end());
+  segments.erase(std::unique(segments.begin(), segments.end()), segments.end());
+  auto length = [&](const AssembledCurve& c) {
+    double l = 0.0;
+    for (std::size_t i = 0; i + 1 < c.Points.size(); ++i)
+    {
+      l += (position(c.Points[i + 1]) - position(c.Points[i])).norm();
+    }
+    return l;
+  };
+  // Largest distance of a point of @p a to the polyline @p b.
+  auto within = [&](const AssembledCurve& a, const AssembledCurve& b) {
+    for (std::int64_t id : a.Points)
+    {
+      const Eigen::Vector3d x = position(id);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i + 1 < b.Points.size() && best > tolerance; ++i)
+      {
+        const Eigen::Vector3d p = position(b.Points[i]), e = position(b.Points[i + 1]) - p;
+        const double ee = e.squaredNorm();
+        const double t = ee > 0.0 ? std::clamp((x - p).dot(e) / ee, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p + t * e - x).norm());
+      }
+      if (!(best <= tolerance))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  while (tolerance > 0.0)
+  {
+    std::vector<AssembledCurve> curves = AssembleCurves(segments);
+    std::vector<std::int64_t> ends;
+    for (const auto& s : segments)
+    {
+      ends.push_back(s.first);
+      ends.push_back(s.second);
+    }
+    std::sort(ends.begin(), ends.end());
+    auto degree = [&](std::int64_t id) {
+      const auto r = std::equal_range(ends.begin(), ends.end(), id);
+      return static_cast<int>(r.second - r.first);
+    };
+    struct Branch
+    {
+      std::int64_t A, B; ///< ends, A <= B (for a spur, A is the junction)
+      double Length;
+      std::size_t Curve;
+      bool Spur;
+    };
+    std::vector<Branch> branches;
+    for (std::size_t k = 0; k < curves.size(); ++k)
+    {
+      const AssembledCurve& c = curves[k];
+      if (c.Closed || c.Points.size() < 2)
+      {
+        continue;
+      }
+      const std::int64_t a = c.Points.front(), b = c.Points.back();
+      const int da = degree(a), db = degree(b);
+      if (da > 2 && db > 2 && a != b)
+      {
+        branches.push_back({ std::min(a, b), std::max(a, b), length(c), k, false });
+      }
+      else if ((da > 2 && db == 1) || (da == 1 && db > 2))
+      {
+        const double l = length(c);
+        if (l <= tolerance)
+        {
+          branches.push_back({ da > 2 ? a : b, da > 2 ? b : a, l, k, true });
+        }
+      }
+    }
+    // Candidates in a fixed order: spurs before duplicates, shortest first.
+    std::sort(branches.begin(), branches.end(), [](const Branch& p, const Branch& q) {
+      if (p.Spur != q.Spur)
+      {
+        return p.Spur;
+      }
+      if (p.Spur)
+      {
+        return p.Length != q.Length ? p.Length < q.Length : std::tie(p.A, p.B) < std::tie(q.A, q.B);
+      }
+      return std::tie(p.A, p.B, p.Length) < std::tie(q.A, q.B, q.Length);
+    });
+    std::vector<std::int64_t> touched; // junctions that lost a branch in this pass
+    std::vector<std::size_t> drop;
+    auto isTouched = [&](std::int64_t id) {
+      return std::find(touched.begin(), touched.end(), id) != touched.end();
+    };
+    for (std::size_t i = 0; i < branches.size(); ++i)
+    {
+      const Branch& br = branches[i];
+      if (br.Spur)
+      {
+        // The junction has degree >= 3, so it keeps at least two branches.
+        if (!isTouched(br.A))
+        {
+          touched.push_back(br.A);
+          drop.push_back(br.Curve);
+          ++removed.Spurs;
+        }
+        continue;
+      }
+      // The longer branches of a group with the same two junctions, each
+      // against the shortest one (the first of the group).
+      if (i > 0 && !branches[i - 1].Spur && branches[i - 1].A == br.A && branches[i - 1].B == br.B)
+      {
+        continue; // handled with the first of its group
+      }
+      for (std::size_t j = i + 1;
+           j < branches.size() && branches[j].A == br.A && branches[j].B == br.B; ++j)
+      {
+        if (!isTouched(br.A) && !isTouched(br.B) &&
+          within(curves[branches[j].Curve], curves[br.Curve]))
+        {
+          touched.push_back(br.A);
+          touched.push_back(br.B);
+          drop.push_back(branches[j].Curve);
+          ++removed.Duplicates;
+        }
+      }
+    }
+    if (drop.empty())
+    {
+      break;
+    }
+    std::vector<std::pair<std::int64_t, std::int64_t>> gone;
+    for (std::size_t k : drop)
+    {
+      const auto& p = curves[k].Points;
+      for (std::size_t i = 0; i + 1 < p.size(); ++i)
+      {
+        gone.emplace_back(std::min(p[i], p[i + 1]), std::max(p[i], p[i + 1]));
+      }
+    }
+    std::sort(gone.begin(), gone.end());
+    segments.erase(std::remove_if(segments.begin(), segments.end(),
+                     [&](const auto& s) { return std::binary_search(gone.begin(), gone.end(), s); }),
+      segments.end());
+  }
+  if (counts)
+  {
+    *counts = removed;
+  }
+  return segments;
+}
+
+/// GapJoins with every pair of ends allowed.
+template <typename Position, typename EndInside, typename Kind>
+std::vector<std::pair<std::int64_t, std::int64_t>> GapJoins(
+  const std::vector<AssembledCurve>& curves, const Position& position, const EndInside& endInside,
+  const Kind& kind, double maxGap)
+{
+  return GapJoins(curves, position, endInside, kind, maxGap,
+    [](std::int64_t, std::int64_t) { return true; });
 }
 
 /**

@@ -895,7 +895,8 @@ inline std::vector<std::pair<int, int>> ConnectFacePoints(
  * grad(beta), whose component along e is Delta). The field is the one with
  * gradient grad through the midpoint with tensor (ta + tb)/2. For s in [0, 1]
  * the point a + s (b - a) is projected onto the curve within the plane normal
- * to b - a, Delta is evaluated there, and its sign change is located by the
+ * to b - a (kept when within half the segment's length of it), Delta is
+ * evaluated there, and its sign change is located by the
  * Illinois (modified regula falsi) method; returns the projected point. If
  * Delta has the same sign at both ends, the end with the smaller |Delta|.
  */
@@ -911,8 +912,11 @@ inline Vector3 TransitionPoint(
   detail::AffineField field;
   field.Set(0.5 * (a + b), 0.5 * (ta + tb), grad, ta);
   auto delta = [&](double s, Vector3& x) {
+    // The projection is kept only when it stays near the segment (where the
+    // field is poorly conditioned Gauss-Newton can wander off, even out of
+    // the domain).
     const Vector3 x0 = a + s * d;
-    if (!detail::ProjectOntoCurve(field, x0, d, length, x))
+    if (!detail::ProjectOntoCurve(field, x0, d, length, x) || !((x - x0).norm() <= 0.5 * length))
     {
       x = x0;
     }

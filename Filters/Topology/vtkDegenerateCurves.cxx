@@ -807,15 +807,72 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   {
     interior[merged[r]] &= raw.Interior[r];
   }
+  // A loop smaller than a cell that crosses one face twice: the two
+  // tetrahedra beside the face both find its two points and connect them, so
+  // the same segment comes twice, as a curve of two points on its own. It is
+  // a fragment (removed below whatever its length, unless MaximumGap is 0:
+  // no repair), not a piece of a broken curve to be joined.
+  std::vector<std::pair<std::int64_t, std::int64_t>> doubled;
+  {
+    std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+    keys.reserve(segments.size());
+    for (const auto& sg : segments)
+    {
+      if (sg.first != sg.second)
+      {
+        keys.emplace_back(std::min(sg.first, sg.second), std::max(sg.first, sg.second));
+      }
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+    {
+      if (keys[i] == keys[i + 1] && (doubled.empty() || doubled.back() != keys[i]))
+      {
+        doubled.push_back(keys[i]);
+      }
+    }
+  }
+  // Branches where a non-generic curve was found twice (PruneBranches in
+  // tsCurveAssembly.h), before the gaps are looked at.
+  tensorscope::PrunedBranches pruned;
+  segments = tensorscope::PruneBranches(
+    std::move(segments), position, self->GetMaximumGap() * cellSize, &pruned);
   std::vector<tensorscope::AssembledCurve> curves = tensorscope::AssembleCurves(segments);
-  const auto joins = tensorscope::GapJoins(
-    curves, position, [&](std::int64_t id) { return interior[id] != 0; },
-    [&](std::int64_t id) { return info[id].Linear ? 0 : 1; }, self->GetMaximumGap() * cellSize);
-  std::vector<std::pair<std::int64_t, std::int64_t>> joinKeys;
+  std::vector<unsigned char> faceLoop(pointCount, 0);
+  for (const auto& c : curves)
+  {
+    if (!c.Closed && c.Points.size() == 2 &&
+      std::binary_search(doubled.begin(), doubled.end(),
+        std::make_pair(std::min(c.Points[0], c.Points[1]), std::max(c.Points[0], c.Points[1]))))
+    {
+      faceLoop[c.Points[0]] = faceLoop[c.Points[1]] = 1;
+    }
+  }
+  // The gaps: first between the pieces of broken curves; then a face loop
+  // may still bridge a gap between two of them (a curve that runs close to a
+  // face and crosses it twice there), but two face loops are never joined.
+  auto kind = [&](std::int64_t id) { return info[id].Linear ? 0 : 1; };
+  auto joins = tensorscope::GapJoins(curves, position,
+    [&](std::int64_t id) { return interior[id] != 0 && !faceLoop[id]; }, kind,
+    self->GetMaximumGap() * cellSize);
   if (!joins.empty())
   {
     segments.insert(segments.end(), joins.begin(), joins.end());
-    curves = tensorscope::AssembleCurves(std::move(segments));
+    curves = tensorscope::AssembleCurves(segments);
+  }
+  const auto bridges = tensorscope::GapJoins(
+    curves, position, [&](std::int64_t id) { return interior[id] != 0; }, kind,
+    self->GetMaximumGap() * cellSize,
+    [&](std::int64_t a, std::int64_t b) { return !(faceLoop[a] && faceLoop[b]); });
+  if (!bridges.empty())
+  {
+    segments.insert(segments.end(), bridges.begin(), bridges.end());
+    curves = tensorscope::AssembleCurves(segments);
+    joins.insert(joins.end(), bridges.begin(), bridges.end());
+  }
+  std::vector<std::pair<std::int64_t, std::int64_t>> joinKeys;
+  if (!joins.empty())
+  {
     for (const auto& j : joins)
     {
       joinKeys.emplace_back(std::min(j.first, j.second), std::max(j.first, j.second));
@@ -988,12 +1045,15 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
       }
     }
     strength /= double(n);
-    if (!curve.Closed && insideEnd[curve.Points.front()] && insideEnd[curve.Points.back()] &&
-      length < self->GetMaximumGap() * cellSize)
+    if (!curve.Closed &&
+      ((insideEnd[curve.Points.front()] && insideEnd[curve.Points.back()] &&
+         length < self->GetMaximumGap() * cellSize) ||
+        (n == 2 && faceLoop[curve.Points.front()] && faceLoop[curve.Points.back()] &&
+          self->GetMaximumGap() > 0.0)))
     {
       // A fragment shorter than a gap, inside the domain at both ends: what
-      // the cells resolve of a loop smaller than a cell (often two crossings
-      // of one face, seen from both sides as the same segment).
+      // the cells resolve of a loop smaller than a cell; whatever its length
+      // for two crossings of one face, seen from both sides as one segment.
       ++fragments;
       continue;
     }
@@ -1107,6 +1167,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviat
   // Before the length / strength filters: what the extraction left.
   AddFieldValue(curvesOut, "JoinedGaps", double(joins.size()));
   AddFieldValue(curvesOut, "RemovedFragments", double(fragments));
+  AddFieldValue(curvesOut, "RemovedDuplicateBranches", double(pruned.Duplicates));
+  AddFieldValue(curvesOut, "RemovedSpurs", double(pruned.Spurs));
   AddFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
   AddFieldValue(curvesOut, "TripleDegenerateEnds", double(tripleEnds));
   AddFieldValue(curvesOut, "NearBoundaryEnds", double(nearBoundaryEnds));

@@ -154,10 +154,20 @@ public:
    * remaining pair and at most this far apart; the two ends of one curve only
    * when it is longer than twice the gap. Open pieces shorter than the gap
    * with both ends inside the domain (what the cells resolve of a loop
-   * smaller than a cell) are removed. Cell data "JoinedGaps" counts the joins
-   * on each curve; field data "JoinedGaps", "RemovedFragments" and
-   * "DanglingEnds" (ends of output curves still inside the domain) the
-   * totals. 0 disables both. Default 2.
+   * smaller than a cell) are removed, and so is, whatever its length, a
+   * two-point piece whose segment both tetrahedra beside a face found (a
+   * loop crossing that face twice): such face loops are never joined to each
+   * other, only as a bridge between two other ends. Before the gaps, the
+   * branches a non-generic curve grows are pruned (a curve lying in a face,
+   * tangent to its degenerate plane, found in the face and beside it): of
+   * two branches between the same two junctions the longer goes when it
+   * lies within the gap of the other, and a branch from a junction to a free
+   * end no longer than the gap goes while the junction keeps two
+   * (tensorscope::PruneBranches). Cell data "JoinedGaps" counts the joins on
+   * each curve; field data "JoinedGaps", "RemovedFragments",
+   * "RemovedDuplicateBranches", "RemovedSpurs" and "DanglingEnds" (ends of
+   * output curves still inside the domain) the totals. 0 disables all of
+   * these repairs. Default 2.
    *
    * Linear and planar curves meet only at triple-degenerate points, where
    * the deviator vanishes, which the cells cannot resolve: a linear and a

@@ -4,9 +4,8 @@ leaves in degenerate curves (vtkDegenerateCurves.MaximumGap).
 Degenerate curves of a generic field are closed or end on the boundary
 (thesis 2.2.2); missed crossings at nearly isotropic spots and non-generic
 placements break them into open pieces whose ends lie inside the domain. For
-three analytic flows the number of such ends ("DanglingEnds") must fall to
-at most a fifth (Sullivan, tornado) or a third (ABC) of what it is without
-joining; Benard's rolls are degenerate only where the deviator vanishes, so
+three analytic flows the number of such ends ("DanglingEnds") must fall
+from what it is without joining to none; Benard's rolls are degenerate only where the deviator vanishes, so
 their curves lie in the triple-degenerate set and end on its boundary; joins are reported on the curves, no output segment (joins
 included) is longer than MaximumGap cells, and joining adds no points. A
 linear field whose single curve is whole is left exactly as it is.
@@ -54,10 +53,10 @@ def cell_size(source):
     return float(np.linalg.norm([b[1] - b[0], b[3] - b[2], b[5] - b[4]]) / np.cbrt(n))
 
 
-for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64, 0.2),
-                               ("tornado", tensorscope.vtkTornadoSource, 64, 0.2),
-                               ("ABC", tensorscope.vtkABCFlowSource, 48, 0.34),
-                               ("Benard", tensorscope.vtkBenardConvectionSource, 48, 0.2)):
+for name, cls, n in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64),
+                     ("tornado", tensorscope.vtkTornadoSource, 64),
+                     ("ABC", tensorscope.vtkABCFlowSource, 48),
+                     ("Benard", tensorscope.vtkBenardConvectionSource, 48)):
     src = cls()
     src.SetDimensions(n, n, n)
     h = cell_size(src)
@@ -91,10 +90,19 @@ for name, cls, n, fraction in (("Sullivan", tensorscope.vtkSullivanVortexSource,
               "Benard: curves in the triple-degenerate set (strength <= %.1e of the maximum), dangling ends "
               "%d -> %d, %d without the threshold" % (st.max() / top, before, after, unthresholded))
     else:
-        check(before > 0 and after <= fraction * before, "%s: dangling ends %d -> %d (limit %.0f%%)"
-              % (name, before, after, 100 * fraction))
-    check(joins > 0 and vtk_to_numpy(joined.GetCellData().GetArray("JoinedGaps")).sum() <= joins,
-          "%s: joins reported on the curves" % name)
+        check(before > 0 and after == 0, "%s: dangling ends %d -> %d" % (name, before, after))
+    # Sullivan's curves need no join: its open pieces inside the domain are
+    # loops smaller than a cell crossing one face twice (a segment found from
+    # both sides), removed as fragments, and spurs of the ground circle
+    # (PruneBranches); the others are joined.
+    check((joins > 0) == (name != "Sullivan")
+          and vtk_to_numpy(joined.GetCellData().GetArray("JoinedGaps")).sum() <= joins,
+          "%s: %d joins, reported on the curves" % (name, joins))
+    if name == "Sullivan":
+        check(field(raw, "RemovedFragments") == 0 and field(joined, "RemovedFragments") > 0
+              and field(joined, "RemovedSpurs") > 0 and field(raw, "RemovedSpurs") == 0,
+              "Sullivan: %d face loops removed and %d spurs pruned (none without the repair)"
+              % (field(joined, "RemovedFragments"), field(joined, "RemovedSpurs")))
     check(joined.GetNumberOfPoints() <= raw.GetNumberOfPoints(), "%s: joining adds no points" % name)
     # Every segment of the output is at most a gap long (joins included).
     p = vtk_to_numpy(joined.GetPoints().GetData())
@@ -158,6 +166,93 @@ check(field(b, "JoinedGaps") == 0 and field(b, "DanglingEnds") == 0 and field(b,
       and sorted(vtk_to_numpy(b.GetPointData().GetArray("EndType")).tolist())[-2:] == [1, 1]
       and np.array_equal(vtk_to_numpy(a.GetPoints().GetData()), vtk_to_numpy(b.GetPoints().GetData())),
       "linear field: the axis curve unchanged, nothing joined, no dangling end, both ends on the boundary")
+
+# Real data (../shared/data/fields, skipped when absent): the office air
+# flow's and the disk's rate of strain, the notch's stress (corner nodes of
+# quadratic cells). No dangling end with the repairs; every transition point
+# lies on its curve (within a cell: the plate's nearly plane stress once sent
+# some far outside the domain).
+import os
+fields = os.path.join(os.environ.get("TENSORSCOPE_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "..",
+                                                                      "shared", "data")), "fields")
+
+
+def on_curves(out):
+    """Largest distance of a transition point (output 1) to its curve, in cells."""
+    tp = out.GetOutput(1)
+    curves_out = out.GetOutput(0)
+    p = vtk_to_numpy(curves_out.GetPoints().GetData())
+    off = vtk_to_numpy(curves_out.GetLines().GetOffsetsArray())
+    con = vtk_to_numpy(curves_out.GetLines().GetConnectivityArray())
+    ids = vtk_to_numpy(tp.GetPointData().GetArray("CurveId"))
+    x = vtk_to_numpy(tp.GetPoints().GetData()) if tp.GetNumberOfPoints() else np.zeros((0, 3))
+    worst = 0.0
+    for k in range(len(x)):
+        q = p[con[off[ids[k]]:off[ids[k] + 1]]]
+        a, d = q[:-1], np.diff(q, axis=0)
+        t = np.clip(((x[k] - a) * d).sum(axis=1) / np.maximum((d * d).sum(axis=1), 1e-300), 0.0, 1.0)
+        worst = max(worst, float(np.linalg.norm(a + t[:, None] * d - x[k], axis=1).min()))
+    return worst, len(x)
+
+
+def real(name, producer, array, strain):
+    dc = tensorscope.vtkDegenerateCurves()
+    if strain:
+        ros = tensorscope.vtkRateOfStrainTensor()
+        ros.SetInputConnection(producer.GetOutputPort())
+        ros.SetInputArrayToProcess(0, 0, 0, 0, array)
+        dc.SetInputConnection(ros.GetOutputPort())
+        dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+    else:
+        dc.SetInputConnection(producer.GetOutputPort())
+        dc.SetInputArrayToProcess(0, 0, 0, 0, array)
+    dc.Update()
+    out = dc.GetOutput()
+    data = dc.GetInputDataObject(0, 0)
+    b = data.GetBounds()
+    h = float(np.linalg.norm([b[1] - b[0], b[3] - b[2], b[5] - b[4]]) / np.cbrt(data.GetNumberOfCells()))
+    worst, count = on_curves(dc)
+    check(out.GetNumberOfCells() > 0 and field(out, "DanglingEnds") == 0 and count > 0 and worst <= h,
+          "%s: %d curves, 0 dangling ends (%d joins, %d fragments, %d spurs, %d duplicate branches removed); "
+          "%d transition points, at most %.2g cells from their curve"
+          % (name, out.GetNumberOfCells(), field(out, "JoinedGaps"), field(out, "RemovedFragments"),
+             field(out, "RemovedSpurs"), field(out, "RemovedDuplicateBranches"), count, worst / h))
+
+
+for name, cls, n in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64),
+                     ("tornado", tensorscope.vtkTornadoSource, 64)):
+    src = cls()
+    src.SetDimensions(n, n, n)
+    dc = tensorscope.vtkDegenerateCurves()
+    ros = tensorscope.vtkRateOfStrainTensor()
+    ros.SetInputConnection(src.GetOutputPort())
+    dc.SetInputConnection(ros.GetOutputPort())
+    dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+    dc.Update()
+    worst, count = on_curves(dc)
+    check(count > 0 and worst <= 0.5 * cell_size(src), "%s: %d transition points, at most %.2g cells from their curve"
+          % (name, count, worst / cell_size(src)))
+if all(os.path.exists(os.path.join(fields, f)) for f in ("office.binary.vtk", "disk_out_ref.ex2", "notch_stress.vtk")):
+    from vtkmodules.vtkIOLegacy import vtkDataSetReader
+    from vtkmodules.vtkIOExodus import vtkExodusIIReader
+    from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+    office = vtkDataSetReader()
+    office.SetFileName(os.path.join(fields, "office.binary.vtk"))
+    office.ReadAllVectorsOn()
+    real("office", office, "vectors", True)
+    exodus = vtkExodusIIReader()
+    exodus.SetFileName(os.path.join(fields, "disk_out_ref.ex2"))
+    exodus.UpdateInformation()
+    exodus.SetPointResultArrayStatus("V", 1)
+    exodus.Update()
+    disk = vtkTrivialProducer()
+    disk.SetOutput(exodus.GetOutput().GetBlock(0).GetBlock(0))
+    real("disk_out_ref", disk, "V", True)
+    notch = vtkDataSetReader()
+    notch.SetFileName(os.path.join(fields, "notch_stress.vtk"))
+    real("notch", notch, "Nodal Stress", False)
+else:
+    print("skip real data: not found under", fields)
 
 if failures:
     print("%d failure(s)" % len(failures))

@@ -178,19 +178,30 @@ for n, cells in ((40, "image"), (56, "image"), (40, "tets"), (40, "voxels"), (40
     if not tetrahedralize:
         check(len(vertical) == 2, "%d^3: two vertical planar lines near the axis from ground to top (found %d)"
               % (n, len(vertical)))
-    ground_planar = [c for c in range(curves.GetNumberOfCells()) if planar[c]
-                     and np.abs(points(c)[:, 2]).max() < 1e-6
-                     and np.abs(np.hypot(points(c)[:, 0], points(c)[:, 1]) - r_planar).max() < 0.1 * cell]
-    covered = sum(length[c] for c in ground_planar) / (2 * math.pi * r_planar)
-    if cells == "voxels":
-        # The planar ground circle lies in the boundary faces z = 0 and is
-        # tangent to its degenerate plane all along (non-generic): how much of
-        # it survives depends on the cells above it. With centroid-split
-        # voxels most of it is dropped as running inside faces (about 5%).
-        print("note 40^3 voxels: planar ground circle covered %.0f%% (not checked)" % (100 * covered))
+    # The planar ground circle lies in the boundary faces z = 0 and is
+    # tangent to its degenerate plane all along (non-generic): the cells
+    # find it in the faces and, a fraction of a cell away, through the cells
+    # above; the repair (PruneBranches: duplicate branches and spurs) leaves
+    # one closed loop. On the image's tetrahedra it runs in the faces; on
+    # other tetrahedra it zigzags between the faces and the cells above.
+    ring = 2 * math.pi * r_planar
+    ground_loops = [c for c in range(curves.GetNumberOfCells()) if planar[c] and closed[c]
+                    and np.abs(points(c)[:, 2]).max() < 0.5 * cell
+                    and np.abs(np.hypot(points(c)[:, 0], points(c)[:, 1]) - r_planar).max() < 0.1 * cell
+                    and length[c] > 0.95 * ring]
+    if cells == "wedges":
+        # Centroid-split wedges: the circle is not resolved as one loop.
+        print("note 40^3 %s: %d closed planar loops on the planar ground circle (not checked)"
+              % (cells, len(ground_loops)))
         continue
-    check(covered > 0.3, "%d^3: planar curves on the planar ground circle r = %.4f cover %.0f%% of it"
-          % (n, r_planar, 100 * covered))
+    check(len(ground_loops) == 1, "%d^3 %s: one closed planar loop on the planar ground circle r = %.4f "
+          "(found %d)" % (n, cells, r_planar, len(ground_loops)))
+    if ground_loops:
+        c = ground_loops[0]
+        zmax = np.abs(points(c)[:, 2]).max() / cell
+        check(length[c] < 1.15 * ring and (zmax < 0.05 or tetrahedralize),
+              "%d^3 %s: planar ground loop: length %.3f vs 2 pi r = %.3f, up to %.3f cells above the ground"
+              % (n, cells, length[c], ring, zmax))
 if len(loop_radii) == 5:
     check(max(abs(r - loop_radii[0]) for r in loop_radii) < 0.01,
           "loop radius independent of resolution and cells: " + ", ".join("%.4f" % r for r in loop_radii))
