@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <limits>
 #include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -121,6 +122,40 @@ struct HugePageAllocator
 /// A std::vector whose storage, when large, is backed by huge pages.
 template <class T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
+
+/**
+ * HugePageAllocator whose value construction default-initializes: resize()
+ * leaves trivial elements unwritten (no serial zero fill of memory that a
+ * parallel pass writes next, which is also its first touch).
+ */
+template <class T>
+struct UninitializedHugePageAllocator : HugePageAllocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = UninitializedHugePageAllocator<U>;
+  };
+  UninitializedHugePageAllocator() noexcept = default;
+  template <class U>
+  UninitializedHugePageAllocator(const UninitializedHugePageAllocator<U>&) noexcept
+  {
+  }
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// A LargeVector whose resize() does not zero its (trivial) elements.
+template <class T>
+using UninitializedLargeVector = std::vector<T, UninitializedHugePageAllocator<T>>;
 
 /**
  * A bump allocator over huge-page chunks, for many small arrays that live

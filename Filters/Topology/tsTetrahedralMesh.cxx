@@ -99,7 +99,7 @@ void FillPoints(vtkDataSet* geometry, TetrahedralMesh& mesh)
 /// The deviators of the symmetric parts of @p tensors into @p deviators (in
 /// parallel), with each thread's largest Frobenius norm in @p localMax.
 /// With @p deviators empty only the largest norm is computed.
-void FillDeviators(vtkDataArray* tensors, std::vector<std::array<double, 6>>& deviators,
+void FillDeviators(vtkDataArray* tensors, UninitializedLargeVector<std::array<double, 6>>& deviators,
   vtkSMPThreadLocal<double>& localMax)
 {
   const int nc = tensors->GetNumberOfComponents();

@@ -7,6 +7,7 @@
 #ifndef tsTetrahedralMesh_h
 #define tsTetrahedralMesh_h
 
+#include "tsHugePages.h"
 #include "tsSymmetricTensor.h"
 
 #include "vtkDataArray.h"
@@ -47,7 +48,9 @@ struct TetrahedralMesh
 
   vtkIdType NumberOfTets = 0;
   std::vector<Vector3> Points; // empty for image data (computed by Point)
-  std::vector<std::array<double, 6>> Deviators; // xx yy zz xy xz yz: what topology is computed on
+  /// xx yy zz xy xz yz: what topology is computed on (huge pages; resize()
+  /// leaves it unwritten for FillDeviators)
+  UninitializedLargeVector<std::array<double, 6>> Deviators;
   // image data: point = ImageOrigin + ImageAxes * index
   Vector3 ImageOrigin = Vector3::Zero();
   Matrix3 ImageAxes = Matrix3::Identity();
