@@ -422,6 +422,20 @@
           Re-solve the whole surface (soft constraints) when the rounds miss the distance criterion. Default off.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SmoothOppositePairs" command="SetSmoothOppositePairs"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Cancel opposite +-1/N singular triangles closer than 2.5 mean edge lengths (swarms inside the clusters) by Laplacian smoothing under the true parallel transport in small regions around them; a region is kept only when it cancels and the clusters neither grow past the initial count nor come closer than d_sing. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PairSmoothingRings" command="SetPairSmoothingRings"
+                         number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Largest region of SmoothOppositePairs, in vertex rings around the corners of the paired triangles (tried from 0 up). Default 4.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

@@ -72,6 +72,21 @@
  *  8. Optional: a global re-solve with soft constraints when the rounds
  *     miss the criteria (GlobalFallback, off), and the cancellation of
  *     close opposite pairs with the topology editor (CancelClosePairs, off).
+ *     Then the swarms (SmoothOppositePairs, on): opposite first-order
+ *     singular triangles closer than the linkage, which the clusters of 5
+ *     hide, are cancelled by Laplacian smoothing under the true transport
+ *     in small regions around them (thesis 3.3.2), each region kept only
+ *     where it cancels and keeps the clusters, their distance and the
+ *     alignment (SmoothOppositeSingularityPairs). Where they come from
+ *     (measured): the initial field's pairs sit on hard constraints that
+ *     disagree after transport (cow N = 4: 238 of 414 singular triangles
+ *     have an edge whose two constraints differ by more than pi / 2 in
+ *     representation space); the rounds' pairs on edges where the K-bar
+ *     connection turns by N |c_e| > pi against the true transport (cow
+ *     N = 6: 519 edges; 364 of the 407 singular triangles touch an edge
+ *     with N |c_e| > pi / 2); the alignment doubles them (soft constraints
+ *     of weight 1 that disagree; cow N = 4: 403 pairs after the rounds, 879
+ *     after the alignment).
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -155,6 +170,16 @@ struct GeometryAwareOptions
   /// Step 7: the threshold of the retry when a pair stays closer than
   /// d_sing (0: no retry).
   double ConeFallback = 2.5;
+  /// Step 8: opposite first-order singular triangles closer than the
+  /// clustering linkage are cancelled by Laplacian smoothing under the true
+  /// transport in regions of up to PairSmoothingRings vertex rings around
+  /// them (SmoothOppositeSingularityPairs).
+  bool SmoothOppositePairs = true;
+  int PairSmoothingRings = 4;
+  /// Step 8 releases the directional constraints inside its regions: it may
+  /// raise the mean deviation at the constrained vertices by at most this
+  /// many degrees.
+  double PairSmoothingDeviation = 4.0;
 };
 
 /// A node of the singularity graph.
@@ -184,6 +209,8 @@ struct GeometryAwareResult
   double MinimumFinalDistance = 0.0; ///< geodesic (dual graph), inf if < 2
   bool UsedGlobalSolve = false;
   int Cancellations = 0; ///< close pairs cancelled (clean-up and alignment)
+  /// Regions of step 8 kept (SmoothOppositeSingularityPairs).
+  int PairSmoothings = 0;
   /// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
   /// constraint directions of step 1 at the constrained vertices.
   double MeanDeviation = 0.0;
@@ -456,6 +483,80 @@ inline std::vector<SingularityNode> ClusterSingularities(
   return out;
 }
 
+/// The opposite-sign pairs of singular triangles of @p sings closer than
+/// @p linkage (centroid paths over the triangle adjacency) or sharing a
+/// vertex: (i, j) with sings[i] positive and sings[j] negative. A
+/// vertex-based field realises a higher-order singularity as same-sign
+/// first-order zeros within a few rings, so such a pair is never one
+/// singularity: it is noise that a designed field should not hold (thesis
+/// 3.3.2 cancels such pairs).
+inline std::vector<std::pair<int, int>> OppositeSingularityPairs(
+  const TriangleMesh& mesh, const std::vector<RoSySingularity>& sings, double linkage)
+{
+  std::map<int, int> byTriangle;
+  for (size_t i = 0; i < sings.size(); ++i)
+  {
+    byTriangle.emplace(sings[i].Triangle, static_cast<int>(i));
+  }
+  std::vector<std::pair<int, int>> out;
+  std::map<int, double> dist;
+  using Item = std::pair<double, int>;
+  for (size_t i = 0; i < sings.size(); ++i)
+  {
+    if (sings[i].IndexNumerator <= 0)
+    {
+      continue;
+    }
+    std::vector<int> found;
+    for (size_t j = 0; j < sings.size(); ++j)
+    {
+      if (sings[j].IndexNumerator < 0 && TrianglesTouch(mesh, sings[i].Triangle, sings[j].Triangle))
+      {
+        found.push_back(static_cast<int>(j));
+      }
+    }
+    dist.clear();
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    dist[sings[i].Triangle] = 0.0;
+    pq.push({ 0.0, sings[i].Triangle });
+    while (!pq.empty())
+    {
+      const auto [d, t] = pq.top();
+      pq.pop();
+      if (d > dist[t])
+      {
+        continue;
+      }
+      const auto it = byTriangle.find(t);
+      if (it != byTriangle.end() && sings[it->second].IndexNumerator < 0)
+      {
+        found.push_back(it->second);
+      }
+      for (int o : mesh.Neighbour[t])
+      {
+        if (o < 0)
+        {
+          continue;
+        }
+        const double nd = d + (mesh.Centroid(o) - mesh.Centroid(t)).norm();
+        const auto jt = dist.find(o);
+        if (nd < linkage && (jt == dist.end() || nd < jt->second))
+        {
+          dist[o] = nd;
+          pq.push({ nd, o });
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    for (int j : found)
+    {
+      out.emplace_back(static_cast<int>(i), j);
+    }
+  }
+  return out;
+}
+
 /// Step 3: collapses the edges of the singularity graph of @p nodes shortest
 /// first while one is shorter than @p dsing. The merged node carries the
 /// index sum and sits on the path between the two at the fraction
@@ -601,6 +702,27 @@ inline void KeepConeHolonomy(
       target[t] = -kept * mesh.FaceAreas[t] / rest;
     }
   }
+}
+
+/// K-bar of step 2: the triangle holonomies smoothed by @p steps
+/// sum-preserving diffusion steps over the triangle adjacency.
+inline std::vector<double> SmoothedHolonomy(const TriangleMesh& mesh, const RoSyConnection& frames, int steps)
+{
+  const int nt = mesh.NumberOfTriangles();
+  std::vector<double> kbar = TriangleHolonomy(mesh, frames.EdgeAngle);
+  for (int it = 0; it < steps; ++it)
+  {
+    std::vector<double> next = kbar;
+    for (int t = 0; t < nt; ++t)
+    {
+      for (int o : mesh.Neighbour[t])
+      {
+        next[t] += 0.25 * (kbar[o] - kbar[t]); // symmetric exchange: sum kept
+      }
+    }
+    kbar.swap(next);
+  }
+  return kbar;
 }
 
 /// Steps 4-5 of one round: K-bar = 2 pi k / N at the nodes, 0 elsewhere; the
@@ -881,6 +1003,258 @@ inline int CancelTightPairs(const TriangleMesh& mesh, const RoSyConnection& fram
     }
   }
   return cancelled;
+}
+
+/// Number of singularity clusters of @p sings (ClusterSingularities with
+/// @p linkage) and, in @p minDist, their minimum geodesic distance (0 with a
+/// cluster of index 0, a tight opposite pair; infinity with fewer than 2).
+inline size_t ClusterLayout(
+  const TriangleMesh& mesh, const std::vector<RoSySingularity>& sings, double linkage, double& minDist)
+{
+  const std::vector<SingularityNode> cl = ClusterSingularities(mesh, sings, linkage);
+  const auto e = SingularityGraph(mesh, cl);
+  minDist = e.empty() ? std::numeric_limits<double>::infinity() : std::get<0>(e.front());
+  for (const auto& c : cl)
+  {
+    minDist = c.Index == 0 ? 0.0 : minDist;
+  }
+  return cl.size();
+}
+
+/// Step 8, the swarms (SmoothOppositePairs). The re-solves under the K-bar
+/// connection and the soft constraints of the alignment leave opposite
+/// first-order singular triangles side by side (measured with the true
+/// transport, a field smooth under the corrected connection turns by N c_e
+/// against it on every edge, and noisy neighbouring constraints disagree by
+/// up to pi/N). Thesis 3.3.2 removes such pairs by Laplacian smoothing of
+/// the representation field inside a region around them, with parallel
+/// transport and the region's boundary fixed: the boundary keeps the index
+/// sum inside (a zero-sum pair can vanish, a cluster of index k keeps k).
+/// Here the region is the corners of every singular triangle that has an
+/// opposite one within @p linkage, dilated by r vertex rings (r = 0 ...
+/// @p maxRings); it is relaxed once under the true transport with the
+/// directional constraints released inside, and each connected component of
+/// the free vertices is kept only if the sum of |index| over the triangles
+/// it touches decreased (opposite zeros cancelled), the clusters number at
+/// most max(their present count, @p maxClusters) and come no closer than
+/// min(d_sing, their present minimum distance), and the mean deviation from
+/// the constraints of step 1 (@p constrained, @p constraintValue) stays
+/// within @p maxDeviationIncrease degrees of the one @p field had; if all
+/// components together fail, they are tried one by one, largest gain first;
+/// a rejected component keeps its values, bit for bit. Every triangle that
+/// no kept component touches keeps its index. The region grows by a ring
+/// when nothing was kept. Returns the number of components kept.
+inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RelaxationOptions& ropt, const std::vector<std::vector<int>>& vertexTriangles, double linkage, double dsing,
+  int maxRings, size_t maxClusters, const std::vector<char>& constrained,
+  const std::vector<std::complex<double>>& constraintValue, double maxDeviationIncrease, RoSyField& field)
+{
+  const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles(), n = ropt.N;
+  // Mean deviation (degrees, modulo 2 pi / N) from the constraints of step 1.
+  auto deviation = [&](const RoSyField& f) {
+    double dev = 0.0;
+    int count = 0;
+    for (int v = 0; v < np && v < static_cast<int>(constrained.size()); ++v)
+    {
+      if (constrained[v])
+      {
+        dev += std::abs(std::arg(f.W[v] / constraintValue[v])) / n;
+        ++count;
+      }
+    }
+    return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+  };
+  const double maxDeviation = deviation(field) + maxDeviationIncrease;
+  RelaxationOptions o = ropt;
+  o.Solver = RelaxationSolver::LDLT; // small regions
+  const RoSyRelaxation relax(mesh, frames, o); // the true transport
+  int kept = 0;
+  for (int rings = 0; rings <= maxRings;)
+  {
+    std::vector<int> index;
+    const auto sings = FindSingularities(mesh, frames, field, &index);
+    const auto pairs = OppositeSingularityPairs(mesh, sings, linkage);
+    if (pairs.empty())
+    {
+      break;
+    }
+    std::vector<char> freeVertex(np, 0);
+    std::vector<int> front;
+    for (const auto& [i, j] : pairs)
+    {
+      for (int s : { i, j })
+      {
+        for (int v : mesh.Triangles[sings[s].Triangle])
+        {
+          if (!freeVertex[v])
+          {
+            freeVertex[v] = 1;
+            front.push_back(v);
+          }
+        }
+      }
+    }
+    for (int r = 0; r < rings; ++r)
+    {
+      std::vector<int> next;
+      for (int v : front)
+      {
+        for (int t : vertexTriangles[v])
+        {
+          for (int w : mesh.Triangles[t])
+          {
+            if (!freeVertex[w])
+            {
+              freeVertex[w] = 1;
+              next.push_back(w);
+            }
+          }
+        }
+      }
+      front.swap(next);
+    }
+    // One trial: the free Laplace solution under the true transport, the
+    // constraints released (a field of the region's own boundary values).
+    // Fixing the higher-order clusters to sampled singular elements as the
+    // rounds do (so that their zeros stay together) was tried and left more
+    // pairs on the cow, fandisk N = 6 and rocker-arm N = 6.
+    std::vector<RoSyField> trials(1);
+    if (!relax.Solve({}, trials[0], &freeVertex, &field).empty())
+    {
+      ++rings;
+      continue;
+    }
+    // Connected components of the free vertices (independent problems:
+    // their boundaries are fixed) and the triangles each one touches.
+    std::vector<int> comp(np, -1);
+    int ncomp = 0;
+    for (int v = 0; v < np; ++v)
+    {
+      if (!freeVertex[v] || comp[v] >= 0)
+      {
+        continue;
+      }
+      std::vector<int> stack{ v };
+      comp[v] = ncomp;
+      while (!stack.empty())
+      {
+        const int a = stack.back();
+        stack.pop_back();
+        for (int t : vertexTriangles[a])
+        {
+          for (int w : mesh.Triangles[t])
+          {
+            if (freeVertex[w] && comp[w] < 0)
+            {
+              comp[w] = ncomp;
+              stack.push_back(w);
+            }
+          }
+        }
+      }
+      ++ncomp;
+    }
+    std::vector<int> before(ncomp, 0);
+    std::vector<std::vector<int>> now(trials.size(), std::vector<int>(ncomp, 0));
+    std::vector<std::vector<int>> after(trials.size());
+    for (size_t k = 0; k < trials.size(); ++k)
+    {
+      FindSingularities(mesh, frames, trials[k], &after[k]);
+    }
+    for (int t = 0; t < nt; ++t)
+    {
+      int c = -1;
+      for (int v : mesh.Triangles[t])
+      {
+        c = comp[v] >= 0 ? comp[v] : c;
+      }
+      if (c >= 0)
+      {
+        before[c] += std::abs(index[t]);
+        for (size_t k = 0; k < trials.size(); ++k)
+        {
+          now[k][c] += std::abs(after[k][t]);
+        }
+      }
+    }
+    // Candidates (-gain, component, trial).
+    std::vector<std::tuple<int, int, int>> candidates;
+    for (int c = 0; c < ncomp; ++c)
+    {
+      for (size_t k = 0; k < trials.size(); ++k)
+      {
+        if (now[k][c] < before[c])
+        {
+          candidates.emplace_back(now[k][c] - before[c], c, static_cast<int>(k));
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end()); // largest gain first
+    auto apply = [&](RoSyField& f, int c, int k) {
+      for (int v = 0; v < np; ++v)
+      {
+        if (comp[v] == c)
+        {
+          f.W[v] = trials[k].W[v];
+        }
+      }
+    };
+    double d0 = 0.0;
+    size_t c0 = ClusterLayout(mesh, sings, linkage, d0);
+    auto acceptable = [&](const RoSyField& f) {
+      double d1 = 0.0;
+      const auto s1 = FindSingularities(mesh, frames, f);
+      const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
+      return c1 <= std::max(c0, maxClusters) && (d1 >= dsing || d1 >= d0) && deviation(f) <= maxDeviation;
+    };
+    int keptNow = 0;
+    if (!candidates.empty())
+    {
+      // First every component with its free trial (or the only one).
+      RoSyField all = field;
+      int last = -1, chosen = 0;
+      for (const auto& [gain, c, k] : candidates)
+      {
+        if (c != last)
+        {
+          apply(all, c, k);
+          last = c;
+          ++chosen;
+        }
+      }
+      if (acceptable(all))
+      {
+        field.W.swap(all.W);
+        keptNow = chosen;
+      }
+      else
+      {
+        int done = -1;
+        for (const auto& [gain, c, k] : candidates)
+        {
+          if (c == done)
+          {
+            continue;
+          }
+          RoSyField one = field;
+          apply(one, c, k);
+          if (acceptable(one))
+          {
+            field.W.swap(one.W);
+            ++keptNow;
+            done = c;
+            c0 = ClusterLayout(mesh, FindSingularities(mesh, frames, field), linkage, d0);
+          }
+        }
+      }
+    }
+    kept += keptNow;
+    if (keptNow == 0)
+    {
+      ++rings; // nothing cancelled with this region: a wider one
+    }
+  }
+  return kept;
 }
 
 /// Step 6, adaptive alignment (see the file comment). Thesis 3.4 wants the
@@ -1225,19 +1599,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   }
 
   // 2. Smoothed K-bar and the initial field.
-  std::vector<double> kbar = TriangleHolonomy(mesh, frames.EdgeAngle);
-  for (int it = 0; it < opt.CurvatureSmoothing; ++it)
-  {
-    std::vector<double> next = kbar;
-    for (int t = 0; t < nt; ++t)
-    {
-      for (int o : mesh.Neighbour[t])
-      {
-        next[t] += 0.25 * (kbar[o] - kbar[t]); // symmetric exchange: sum kept
-      }
-    }
-    kbar.swap(next);
-  }
+  const std::vector<double> kbar = SmoothedHolonomy(mesh, frames, opt.CurvatureSmoothing);
   RelaxationOptions ropt;
   ropt.N = n;
   ropt.Weights = opt.Weights;
@@ -1492,6 +1854,13 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
         failed.emplace_back(ba, bb);
       }
     }
+  }
+  if (opt.SmoothOppositePairs)
+  {
+    res.PairSmoothings =
+      SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
+        opt.AlignmentAddsSingularities && res.Rounds > 0 ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0,
+        res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());

@@ -30,6 +30,8 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AlignmentRelease: " << this->AlignmentRelease << "\n";
   os << indent << "ConeFallback: " << this->ConeFallback << "\n";
   os << indent << "GlobalFallback: " << this->GlobalFallback << "\n";
+  os << indent << "SmoothOppositePairs: " << this->SmoothOppositePairs << "\n";
+  os << indent << "PairSmoothingRings: " << this->PairSmoothingRings << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -70,6 +72,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.AlignmentRelease = this->AlignmentRelease;
   opt.ConeFallback = this->ConeFallback;
   opt.GlobalFallback = this->GlobalFallback;
+  opt.SmoothOppositePairs = this->SmoothOppositePairs;
+  opt.PairSmoothingRings = this->PairSmoothingRings;
   this->UpdateProgress(0.1);
   const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
   if (!res.Error.empty())
@@ -111,6 +115,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   tensorscope::AddFieldValue(output, "MinimumSingularityDistance", res.MinimumFinalDistance);
   tensorscope::AddFieldValue(output, "MeanDeviation", res.MeanDeviation);
   tensorscope::AddFieldInt(output, "Cancellations", res.Cancellations);
+  tensorscope::AddFieldInt(output, "PairSmoothings", res.PairSmoothings);
   tensorscope::AddFieldInt(output, "UsedGlobalSolve", res.UsedGlobalSolve ? 1 : 0);
   if (!res.Note.empty())
   {

@@ -18,7 +18,10 @@
  * make a tight pair or a pair closer than d_sing (AlignmentIterations,
  * AlignmentRelease); a retry with the large-holonomy triangles kept as
  * cones in K-bar when a pair stays too close (ConeFallback); optionally a
- * global fallback (GlobalFallback). Any N (4 and 6 are the thesis' cases).
+ * global fallback (GlobalFallback); last, opposite singular triangles side
+ * by side are cancelled by local smoothing under the true transport where
+ * that keeps the clusters (SmoothOppositePairs, PairSmoothingRings). Any N
+ * (4 and 6 are the thesis' cases).
  *
  * Output: the input with point arrays "RoSyField" (final, unit length),
  * "InitialRoSyField", "ConstraintMask" (1 at constrained vertices),
@@ -27,7 +30,8 @@
  * higher-order singularity counts once), Collapses, Rounds,
  * AlignmentWeight (kept; 0 none), SingularityDistance,
  * MinimumSingularityDistance, MeanDeviation (degrees from the constraint
- * directions at the constrained vertices), Cancellations, UsedGlobalSolve.
+ * directions at the constrained vertices), Cancellations, PairSmoothings
+ * (regions of SmoothOppositePairs kept), UsedGlobalSolve.
  *
  * Errors: open meshes, several connected components, non-manifold,
  * degenerate triangles.
@@ -116,6 +120,23 @@ public:
   ///@}
 
   ///@{
+  /** Cancel opposite +-1/N singular triangles closer than 2.5 mean edge
+   * lengths by Laplacian smoothing under the true transport in small regions
+   * around them, each kept only when it cancels and keeps the clusters and
+   * their distance (step 8). Default on. */
+  vtkSetMacro(SmoothOppositePairs, bool);
+  vtkGetMacro(SmoothOppositePairs, bool);
+  vtkBooleanMacro(SmoothOppositePairs, bool);
+  ///@}
+
+  ///@{
+  /** Largest region of SmoothOppositePairs: vertex rings around the
+   * corners of the paired triangles. Default 4. */
+  vtkSetClampMacro(PairSmoothingRings, int, 0, 1000);
+  vtkGetMacro(PairSmoothingRings, int);
+  ///@}
+
+  ///@{
   /** Re-solve globally with soft constraints when the rounds miss d_sing. Default off. */
   vtkSetMacro(GlobalFallback, bool);
   vtkGetMacro(GlobalFallback, bool);
@@ -140,6 +161,8 @@ protected:
   double AlignmentRelease = 0.1;
   double ConeFallback = 2.5;
   bool GlobalFallback = false;
+  bool SmoothOppositePairs = true;
+  int PairSmoothingRings = 4;
 
 private:
   vtkGeometryAwareNRoSy(const vtkGeometryAwareNRoSy&) = delete;

@@ -1115,6 +1115,24 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // None at present (README); add { file, N, distance, alignment } entries
   // for cases that miss.
   const std::vector<Miss> misses = {};
+  // The raw singular triangles of the final field (what the singularity
+  // filter shows): opposite-sign pairs closer than the clustering linkage
+  // (2.5 mean edge lengths; OppositeSingularityPairs), measured (README).
+  // Step 8 (SmoothOppositePairs) removes those whose cancellation keeps the
+  // clusters and their distance; the rest are swarms that hide singularities
+  // closer than d_sing (cancelling them splits a cluster). Exact, so that a
+  // regression, or a fix, shows: update the list and the README together.
+  struct Pairs
+  {
+    const char* File;
+    int N;
+    size_t Count;
+  };
+  const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
+    { "bunny.off", 4, 2 }, { "bunny.off", 6, 110 }, { "cow.off", 4, 356 },
+    { "cow.off", 6, 1995 }, { "fandisk.off", 4, 11 }, { "fandisk.off", 6, 15 },
+    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 4 },
+    { "rocker-arm2500.obj", 6, 23 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1145,6 +1163,14 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
       ++tested;
       const auto sings = tensorscope::FindSingularities(mesh, frames, res.Final);
       EXPECT_EQ(IndexSum(sings), n * mesh.EulerCharacteristic()) << file << " N=" << n;
+      const size_t opposite =
+        tensorscope::OppositeSingularityPairs(mesh, sings, opt.ClusterLinkage * mesh.MeanEdgeLength()).size();
+      const auto listed = std::find_if(std::begin(pairs), std::end(pairs),
+        [&](const Pairs& p) { return std::string(p.File) == file && p.N == n; });
+      ASSERT_NE(listed, std::end(pairs)) << file << " N=" << n << ": list its opposite pairs";
+      EXPECT_EQ(opposite, listed->Count) << file << " N=" << n << ": opposite-sign singular triangles within "
+                                         << opt.ClusterLinkage << " mean edge lengths (" << sings.size()
+                                         << " singular triangles)";
       if (res.Collapses > 0)
       {
         EXPECT_LT(res.FinalSingularities, res.InitialSingularities) << file << " N=" << n;
@@ -1187,6 +1213,119 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     const auto res = tensorscope::GeometryAwareField(open, frames, tensorscope::GeometryAwareOptions());
     EXPECT_NE(res.Error.find("open"), std::string::npos) << res.Error;
   }
+}
+
+// OppositeSingularityPairs: a +1 and a -1 triangle side by side are a pair,
+// the same two far apart are not, two same-sign neighbours are not.
+TEST(GeometryAwareNRoSy, OppositePairs)
+{
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
+  const int a = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(1.0, 0.0, 0.0));
+  const int b = mesh.Neighbour[a][0];
+  const int c = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(-1.0, 0.0, 0.0));
+  std::vector<tensorscope::RoSySingularity> s(3);
+  s[0].Triangle = a;
+  s[0].IndexNumerator = 1;
+  s[1].Triangle = b;
+  s[1].IndexNumerator = -1;
+  s[2].Triangle = c;
+  s[2].IndexNumerator = -1;
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  const auto p = tensorscope::OppositeSingularityPairs(mesh, s, linkage);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], std::make_pair(0, 1));
+  s[1].IndexNumerator = 1;
+  EXPECT_TRUE(tensorscope::OppositeSingularityPairs(mesh, s, linkage).empty());
+}
+
+// Step 8 on bumpy (fast): without it the final field holds opposite
+// singular triangles side by side (N = 4: 25 pairs, N = 6: 2); with it none,
+// and the four criteria still hold.
+TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
+{
+  const char* env = std::getenv("TENSORSCOPE_DATA");
+  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/bumpy.off";
+  tensorscope::TriangleMesh mesh;
+  if (!std::ifstream(path) || !ReadOff(path, mesh))
+  {
+    GTEST_SKIP() << "bumpy.off not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  for (int n : { 4, 6 })
+  {
+    tensorscope::GeometryAwareOptions opt;
+    opt.N = n;
+    opt.SmoothOppositePairs = false;
+    const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(off.Error, "");
+    EXPECT_EQ(off.PairSmoothings, 0);
+    const auto offPairs =
+      tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, off.Final), linkage);
+    EXPECT_EQ(offPairs.size(), n == 4 ? 25u : 2u) << "N=" << n;
+    opt.SmoothOppositePairs = true;
+    const auto on = tensorscope::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(on.Error, "");
+    const auto sings = tensorscope::FindSingularities(mesh, frames, on.Final);
+    EXPECT_TRUE(tensorscope::OppositeSingularityPairs(mesh, sings, linkage).empty()) << "N=" << n;
+    EXPECT_GT(on.PairSmoothings, 0) << "N=" << n;
+    EXPECT_LT(sings.size(), tensorscope::FindSingularities(mesh, frames, off.Final).size()) << "N=" << n;
+    EXPECT_EQ(IndexSum(sings), 2 * n);
+    EXPECT_LT(on.FinalSingularities, on.InitialSingularities);
+    EXPECT_GE(on.MinimumFinalDistance, on.SingularityDistance);
+    EXPECT_LT(on.MeanDeviation, 10.0);
+    // Only the smoothed regions changed: the initial field is the same.
+    EXPECT_EQ(on.Initial.W, off.Initial.W);
+  }
+}
+
+// Two of the alignment's options on bumpy N = 6 (fast), as documented:
+// AlignmentCancelsPairs off cancels nothing (default: 7 tight pairs
+// cancelled), AlignmentHard keeps hard constraints (the kept weight is
+// infinite); both keep the criteria. (AlignmentAddsSingularities,
+// AlignmentRounds, ConeHolonomy and AlignmentConeHolonomy change nothing on
+// bumpy, the sphere or eight: they act on the larger meshes only.)
+TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
+{
+  const char* env = std::getenv("TENSORSCOPE_DATA");
+  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/bumpy.off";
+  tensorscope::TriangleMesh mesh;
+  if (!std::ifstream(path) || !ReadOff(path, mesh))
+  {
+    GTEST_SKIP() << "bumpy.off not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  tensorscope::GeometryAwareOptions opt;
+  opt.N = 6;
+  const auto base = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(base.Error, "");
+  EXPECT_EQ(base.Cancellations, 7);
+  EXPECT_EQ(base.AlignmentWeight, 1.0);
+  auto criteria = [&](const tensorscope::GeometryAwareResult& r, const char* what) {
+    EXPECT_EQ(IndexSum(tensorscope::FindSingularities(mesh, frames, r.Final)), 12) << what;
+    EXPECT_LT(r.FinalSingularities, r.InitialSingularities) << what;
+    EXPECT_GE(r.MinimumFinalDistance, r.SingularityDistance) << what;
+    EXPECT_LT(r.MeanDeviation, 10.0) << what;
+  };
+  criteria(base, "default");
+  tensorscope::GeometryAwareOptions o = opt;
+  o.AlignmentCancelsPairs = false;
+  const auto noCancel = tensorscope::GeometryAwareField(mesh, frames, o);
+  ASSERT_EQ(noCancel.Error, "");
+  EXPECT_EQ(noCancel.Cancellations, 0);
+  EXPECT_NE(noCancel.Final.W, base.Final.W);
+  criteria(noCancel, "AlignmentCancelsPairs off");
+  o = opt;
+  o.AlignmentHard = true;
+  const auto hard = tensorscope::GeometryAwareField(mesh, frames, o);
+  ASSERT_EQ(hard.Error, "");
+  EXPECT_TRUE(std::isinf(hard.AlignmentWeight));
+  EXPECT_NE(hard.Final.W, base.Final.W);
+  criteria(hard, "AlignmentHard");
 }
 
 // The clustering fix: a cancelled pair (index-0 node) leaves the singularity
