@@ -426,7 +426,7 @@
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Cancel opposite +-1/N singular triangles closer than 2.5 mean edge lengths (swarms inside the clusters) by Laplacian smoothing under the true parallel transport in small regions around them; a region is kept only when it cancels and the clusters neither grow past the initial count nor come closer than d_sing. Default on.
+          Cancel opposite +-1/N singular triangles closer than 2.5 mean edge lengths (swarms inside the clusters) by Laplacian smoothing under the true parallel transport in small regions around them; a region is kept only when it cancels, the clusters stay fewer than the initial singularities and no closer than d_sing (or than before), and the alignment stays within PairSmoothingDeviation. Default on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PairSmoothingRings" command="SetPairSmoothingRings"
@@ -436,6 +436,13 @@
           Largest region of SmoothOppositePairs, in vertex rings around the corners of the paired triangles (tried from 0 up). Default 4.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="PairSmoothingDeviation" command="SetPairSmoothingDeviation"
+                            number_of_elements="1" default_values="4">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Degrees by which SmoothOppositePairs may raise the mean deviation from the constraint directions (it releases the constraints inside its regions). Default 4.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

@@ -1118,8 +1118,8 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
     // Fixing the higher-order clusters to sampled singular elements as the
     // rounds do (so that their zeros stay together) was tried and left more
     // pairs on the cow, fandisk N = 6 and rocker-arm N = 6.
-    std::vector<RoSyField> trials(1);
-    if (!relax.Solve({}, trials[0], &freeVertex, &field).empty())
+    RoSyField trial;
+    if (!relax.Solve({}, trial, &freeVertex, &field).empty())
     {
       ++rings;
       continue;
@@ -1154,13 +1154,8 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
       }
       ++ncomp;
     }
-    std::vector<int> before(ncomp, 0);
-    std::vector<std::vector<int>> now(trials.size(), std::vector<int>(ncomp, 0));
-    std::vector<std::vector<int>> after(trials.size());
-    for (size_t k = 0; k < trials.size(); ++k)
-    {
-      FindSingularities(mesh, frames, trials[k], &after[k]);
-    }
+    std::vector<int> before(ncomp, 0), now(ncomp, 0), after;
+    FindSingularities(mesh, frames, trial, &after);
     for (int t = 0; t < nt; ++t)
     {
       int c = -1;
@@ -1171,31 +1166,25 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
       if (c >= 0)
       {
         before[c] += std::abs(index[t]);
-        for (size_t k = 0; k < trials.size(); ++k)
-        {
-          now[k][c] += std::abs(after[k][t]);
-        }
+        now[c] += std::abs(after[t]);
       }
     }
-    // Candidates (-gain, component, trial).
-    std::vector<std::tuple<int, int, int>> candidates;
+    // Candidates (-gain, component), largest gain first.
+    std::vector<std::pair<int, int>> candidates;
     for (int c = 0; c < ncomp; ++c)
     {
-      for (size_t k = 0; k < trials.size(); ++k)
+      if (now[c] < before[c])
       {
-        if (now[k][c] < before[c])
-        {
-          candidates.emplace_back(now[k][c] - before[c], c, static_cast<int>(k));
-        }
+        candidates.emplace_back(now[c] - before[c], c);
       }
     }
-    std::sort(candidates.begin(), candidates.end()); // largest gain first
-    auto apply = [&](RoSyField& f, int c, int k) {
+    std::sort(candidates.begin(), candidates.end());
+    auto apply = [&](RoSyField& f, int c) {
       for (int v = 0; v < np; ++v)
       {
         if (comp[v] == c)
         {
-          f.W[v] = trials[k].W[v];
+          f.W[v] = trial.W[v];
         }
       }
     };
@@ -1210,39 +1199,27 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
     int keptNow = 0;
     if (!candidates.empty())
     {
-      // First every component with its free trial (or the only one).
+      // First all components together, then one by one.
       RoSyField all = field;
-      int last = -1, chosen = 0;
-      for (const auto& [gain, c, k] : candidates)
+      for (const auto& cand : candidates)
       {
-        if (c != last)
-        {
-          apply(all, c, k);
-          last = c;
-          ++chosen;
-        }
+        apply(all, cand.second);
       }
       if (acceptable(all))
       {
         field.W.swap(all.W);
-        keptNow = chosen;
+        keptNow = static_cast<int>(candidates.size());
       }
       else
       {
-        int done = -1;
-        for (const auto& [gain, c, k] : candidates)
+        for (const auto& cand : candidates)
         {
-          if (c == done)
-          {
-            continue;
-          }
           RoSyField one = field;
-          apply(one, c, k);
+          apply(one, cand.second);
           if (acceptable(one))
           {
             field.W.swap(one.W);
             ++keptNow;
-            done = c;
             c0 = ClusterLayout(mesh, FindSingularities(mesh, frames, field), linkage, d0);
           }
         }

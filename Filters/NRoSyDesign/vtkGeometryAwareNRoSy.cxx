@@ -32,6 +32,7 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GlobalFallback: " << this->GlobalFallback << "\n";
   os << indent << "SmoothOppositePairs: " << this->SmoothOppositePairs << "\n";
   os << indent << "PairSmoothingRings: " << this->PairSmoothingRings << "\n";
+  os << indent << "PairSmoothingDeviation: " << this->PairSmoothingDeviation << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -74,6 +75,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.GlobalFallback = this->GlobalFallback;
   opt.SmoothOppositePairs = this->SmoothOppositePairs;
   opt.PairSmoothingRings = this->PairSmoothingRings;
+  opt.PairSmoothingDeviation = this->PairSmoothingDeviation;
   this->UpdateProgress(0.1);
   const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
   if (!res.Error.empty())

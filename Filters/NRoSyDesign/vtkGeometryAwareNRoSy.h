@@ -20,7 +20,8 @@
  * cones in K-bar when a pair stays too close (ConeFallback); optionally a
  * global fallback (GlobalFallback); last, opposite singular triangles side
  * by side are cancelled by local smoothing under the true transport where
- * that keeps the clusters (SmoothOppositePairs, PairSmoothingRings). Any N
+ * that keeps the clusters (SmoothOppositePairs, PairSmoothingRings,
+ * PairSmoothingDeviation). Any N
  * (4 and 6 are the thesis' cases).
  *
  * Output: the input with point arrays "RoSyField" (final, unit length),
@@ -137,6 +138,14 @@ public:
   ///@}
 
   ///@{
+  /** How many degrees SmoothOppositePairs may raise the mean deviation
+   * from the constraint directions (it releases the constraints inside
+   * its regions). Default 4. */
+  vtkSetClampMacro(PairSmoothingDeviation, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(PairSmoothingDeviation, double);
+  ///@}
+
+  ///@{
   /** Re-solve globally with soft constraints when the rounds miss d_sing. Default off. */
   vtkSetMacro(GlobalFallback, bool);
   vtkGetMacro(GlobalFallback, bool);
@@ -163,6 +172,7 @@ protected:
   bool GlobalFallback = false;
   bool SmoothOppositePairs = true;
   int PairSmoothingRings = 4;
+  double PairSmoothingDeviation = 4.0;
 
 private:
   vtkGeometryAwareNRoSy(const vtkGeometryAwareNRoSy&) = delete;
