@@ -173,7 +173,8 @@ struct GeometryAwareOptions
   /// Step 8: opposite first-order singular triangles closer than the
   /// clustering linkage are cancelled by Laplacian smoothing under the true
   /// transport in regions of up to PairSmoothingRings vertex rings around
-  /// them (SmoothOppositeSingularityPairs).
+  /// them (SmoothOppositeSingularityPairs); only when the rounds re-solved
+  /// the field (without a collapse the initial field is kept).
   bool SmoothOppositePairs = true;
   int PairSmoothingRings = 4;
   /// Step 8 releases the directional constraints inside its regions: it may
@@ -1832,11 +1833,11 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
       }
     }
   }
-  if (opt.SmoothOppositePairs)
+  if (opt.SmoothOppositePairs && res.Rounds > 0) // else the initial field is kept (nothing collapsed)
   {
     res.PairSmoothings =
       SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
-        opt.AlignmentAddsSingularities && res.Rounds > 0 ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0,
+        opt.AlignmentAddsSingularities ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0,
         res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
