@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <limits>
 #include <tuple>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -403,11 +404,9 @@ std::vector<std::pair<std::int64_t, std::int64_t>> PruneBranches(
       }
       return std::tie(p.A, p.B, p.Length) < std::tie(q.A, q.B, q.Length);
     });
-    std::vector<std::int64_t> touched; // junctions that lost a branch in this pass
+    std::unordered_set<std::int64_t> touched; // junctions that lost a branch in this pass
     std::vector<std::size_t> drop;
-    auto isTouched = [&](std::int64_t id) {
-      return std::find(touched.begin(), touched.end(), id) != touched.end();
-    };
+    auto isTouched = [&](std::int64_t id) { return touched.count(id) > 0; };
     for (std::size_t i = 0; i < branches.size(); ++i)
     {
       const Branch& br = branches[i];
@@ -416,7 +415,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> PruneBranches(
         // The junction has degree >= 3, so it keeps at least two branches.
         if (!isTouched(br.A))
         {
-          touched.push_back(br.A);
+          touched.insert(br.A);
           drop.push_back(br.Curve);
           ++removed.Spurs;
         }
@@ -434,8 +433,8 @@ std::vector<std::pair<std::int64_t, std::int64_t>> PruneBranches(
         if (!isTouched(br.A) && !isTouched(br.B) &&
           within(curves[branches[j].Curve], curves[br.Curve]))
         {
-          touched.push_back(br.A);
-          touched.push_back(br.B);
+          touched.insert(br.A);
+          touched.insert(br.B);
           drop.push_back(branches[j].Curve);
           ++removed.Duplicates;
         }

@@ -53,6 +53,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <vector>
 
 vtkStandardNewMacro(vtkDegenerateCurves);
@@ -766,17 +767,29 @@ private:
   vtkSmartPointer<vtkStaticCellLocator> Locator;
 };
 
-/// All pieces' points merged, curves assembled, classified and written out.
-/// @p boundary: the distance to the domain's boundary (null: unknown, as for
-/// the pieces of a distributed unstructured grid).
-void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, double maxDeviator,
-  double cellSize, BoundaryDistance* boundary, vtkPolyData* curvesOut,
+/// All pieces' points merged (@p gathered: the soups of several pieces),
+/// curves assembled, classified and written out. @p boundary: the distance
+/// to the domain's boundary (null: unknown, as for the pieces of a
+/// distributed unstructured grid).
+void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
+  double maxDeviator, double cellSize, BoundaryDistance* boundary, vtkPolyData* curvesOut,
   vtkPolyData* transitionsOut)
 {
   using Types = vtkDegenerateCurves::DegenerateTypes;
-  // Merge the points of all pieces (in serial this is the identity).
+  // Merge the points of all pieces. One piece's points were merged with the
+  // same tolerance already (kept points lie farther apart than it): the
+  // identity.
   std::vector<vtkIdType> merged, representative;
-  MergePositions(raw.Positions, 1e-7 * cellSize, merged, representative);
+  if (gathered)
+  {
+    MergePositions(raw.Positions, 1e-7 * cellSize, merged, representative);
+  }
+  else
+  {
+    merged.resize(raw.Positions.size());
+    std::iota(merged.begin(), merged.end(), vtkIdType(0));
+    representative = merged;
+  }
   const vtkIdType pointCount = static_cast<vtkIdType>(representative.size());
   std::vector<std::pair<std::int64_t, std::int64_t>> segments;
   segments.reserve(raw.Segments.size());
@@ -1265,7 +1278,7 @@ int vtkDegenerateCurves::RequestData(
   BoundaryDistance boxDistance(box), surfaceDistance(input);
   BoundaryDistance* boundary =
     boxDomain ? &boxDistance : (parallel || emptyPiece ? nullptr : &surfaceDistance);
-  AssembleOutput(this, soup, maxDeviator, cellSize, boundary, curvesOut, transitionsOut);
+  AssembleOutput(this, soup, parallel, maxDeviator, cellSize, boundary, curvesOut, transitionsOut);
   AddFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
   AddFieldValue(curvesOut, "CulledTetrahedra", double(culled));
   AddFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));
