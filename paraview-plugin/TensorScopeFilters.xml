@@ -320,14 +320,20 @@
                             default_values="2">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
-          Largest gap, in cell sizes, closed between two curve ends (default
-          2; 0 turns it off). The extraction works cell by cell and can miss a
-          crossing where the field is nearly isotropic inside a cell or placed
-          non-generically, breaking a curve into pieces that end inside the
-          domain; two such ends of the same linear/planar type, mutually
-          closest, are joined. Pieces shorter than the gap with both ends
+          Size, in cell sizes, of the repairs of the cell-wise extraction
+          (default 2; 0 turns them all off). Branches of a curve found twice
+          (in a face and beside it) are pruned: the longer of two branches
+          between the same junctions when it lies within the gap of the
+          other, and spurs to a free end no longer than the gap. A loop
+          smaller than a cell that crosses one face twice (a two-point piece
+          both tetrahedra beside the face found) is removed. Where a crossing
+          was missed (nearly isotropic spots, non-generic placements) a curve
+          breaks into pieces that end inside the domain; two such ends of the
+          same linear/planar type, mutually closest and at most the gap
+          apart, are joined. Pieces shorter than the gap with both ends
           inside are removed. Cell data JoinedGaps; field data JoinedGaps,
-          RemovedFragments and DanglingEnds.
+          RemovedFragments, RemovedDuplicateBranches, RemovedSpurs and
+          DanglingEnds.
         </Documentation>
       </DoubleVectorProperty>
       <Hints>

@@ -56,8 +56,9 @@ Options:
                     bounding-box diagonal (default 0)
   --min-curve-strength F  drop curves whose mean deviator magnitude is below
                     F times its maximum (default 0)
-  --max-curve-gap F       join curve ends inside the domain across gaps of up
-                    to F cell sizes (default 2; 0: off)
+  --max-curve-gap F       repair degenerate curves within F cell sizes: prune
+                    duplicate branches and spurs, drop face loops, join
+                    ends inside the domain across gaps (default 2; 0: off)
   --min-neutral-strength F  keep the neutral surface only in cells with a
                     deviator magnitude of at least F times its maximum
                     (default 0: all of it)
