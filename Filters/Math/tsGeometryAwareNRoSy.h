@@ -371,6 +371,43 @@ inline std::vector<std::tuple<double, int, int>> SingularityGraph(
   return edges;
 }
 
+/// Calls @p visit(t) for every triangle t whose centroid lies closer than
+/// @p radius to the centroid of @p start along centroid paths over the
+/// triangle adjacency (Dijkstra cut at the radius; start included).
+template <typename Visit>
+void TrianglesWithin(const TriangleMesh& mesh, int start, double radius, const Visit& visit)
+{
+  std::map<int, double> dist;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  dist[start] = 0.0;
+  pq.push({ 0.0, start });
+  while (!pq.empty())
+  {
+    const auto [d, t] = pq.top();
+    pq.pop();
+    if (d > dist[t])
+    {
+      continue;
+    }
+    visit(t);
+    for (int o : mesh.Neighbour[t])
+    {
+      if (o < 0)
+      {
+        continue;
+      }
+      const double nd = d + (mesh.Centroid(o) - mesh.Centroid(t)).norm();
+      const auto jt = dist.find(o);
+      if (nd < radius && (jt == dist.end() || nd < jt->second))
+      {
+        dist[o] = nd;
+        pq.push({ nd, o });
+      }
+    }
+  }
+}
+
 /// Singularities grouped into clusters: singular triangles that share a
 /// vertex, or (when @p linkage > 0) whose centroids are closer than
 /// @p linkage over the triangle adjacency, belong to one cluster (single
@@ -413,43 +450,15 @@ inline std::vector<SingularityNode> ClusterSingularities(
     {
       byTriangle.emplace(sings[i].Triangle, i);
     }
-    // Dijkstra from each singular triangle, cut at the linkage radius.
-    std::map<int, double> dist;
-    using Item = std::pair<double, int>;
     for (int i = 0; i < m; ++i)
     {
-      dist.clear();
-      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-      dist[sings[i].Triangle] = 0.0;
-      pq.push({ 0.0, sings[i].Triangle });
-      while (!pq.empty())
-      {
-        const auto [d, t] = pq.top();
-        pq.pop();
-        if (d > dist[t])
-        {
-          continue;
-        }
+      TrianglesWithin(mesh, sings[i].Triangle, linkage, [&](int t) {
         const auto it = byTriangle.find(t);
         if (it != byTriangle.end())
         {
           parent[find(it->second)] = find(i);
         }
-        for (int o : mesh.Neighbour[t])
-        {
-          if (o < 0)
-          {
-            continue;
-          }
-          const double nd = d + (mesh.Centroid(o) - mesh.Centroid(t)).norm();
-          const auto jt = dist.find(o);
-          if (nd < linkage && (jt == dist.end() || nd < jt->second))
-          {
-            dist[o] = nd;
-            pq.push({ nd, o });
-          }
-        }
-      }
+      });
     }
   }
   std::map<int, std::vector<int>> members;
@@ -500,8 +509,6 @@ inline std::vector<std::pair<int, int>> OppositeSingularityPairs(
     byTriangle.emplace(sings[i].Triangle, static_cast<int>(i));
   }
   std::vector<std::pair<int, int>> out;
-  std::map<int, double> dist;
-  using Item = std::pair<double, int>;
   for (size_t i = 0; i < sings.size(); ++i)
   {
     if (sings[i].IndexNumerator <= 0)
@@ -516,38 +523,13 @@ inline std::vector<std::pair<int, int>> OppositeSingularityPairs(
         found.push_back(static_cast<int>(j));
       }
     }
-    dist.clear();
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-    dist[sings[i].Triangle] = 0.0;
-    pq.push({ 0.0, sings[i].Triangle });
-    while (!pq.empty())
-    {
-      const auto [d, t] = pq.top();
-      pq.pop();
-      if (d > dist[t])
-      {
-        continue;
-      }
+    TrianglesWithin(mesh, sings[i].Triangle, linkage, [&](int t) {
       const auto it = byTriangle.find(t);
       if (it != byTriangle.end() && sings[it->second].IndexNumerator < 0)
       {
         found.push_back(it->second);
       }
-      for (int o : mesh.Neighbour[t])
-      {
-        if (o < 0)
-        {
-          continue;
-        }
-        const double nd = d + (mesh.Centroid(o) - mesh.Centroid(t)).norm();
-        const auto jt = dist.find(o);
-        if (nd < linkage && (jt == dist.end() || nd < jt->second))
-        {
-          dist[o] = nd;
-          pq.push({ nd, o });
-        }
-      }
-    }
+    });
     std::sort(found.begin(), found.end());
     found.erase(std::unique(found.begin(), found.end()), found.end());
     for (int j : found)
