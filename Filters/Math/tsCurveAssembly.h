@@ -45,12 +45,9 @@ struct AssembledCurve
   bool Closed = false;
 };
 
-/**
- * Joins @p segments (pairs of point ids, duplicates and reversed duplicates
- * ignored, self-loops dropped) into curves.
- */
-inline std::vector<AssembledCurve> AssembleCurves(
-  std::vector<std::pair<std::int64_t, std::int64_t>> segments)
+/// Each segment as (smaller id, larger id), self-loops dropped, sorted, and
+/// duplicates (reversed ones too) removed.
+inline void NormalizeSegments(std::vector<std::pair<std::int64_t, std::int64_t>>& segments)
 {
   for (auto& s : segments)
   {
@@ -64,6 +61,16 @@ inline std::vector<AssembledCurve> AssembleCurves(
     segments.end());
   std::sort(segments.begin(), segments.end());
   segments.erase(std::unique(segments.begin(), segments.end()), segments.end());
+}
+
+/**
+ * Joins @p segments (pairs of point ids, duplicates and reversed duplicates
+ * ignored, self-loops dropped) into curves.
+ */
+inline std::vector<AssembledCurve> AssembleCurves(
+  std::vector<std::pair<std::int64_t, std::int64_t>> segments)
+{
+  NormalizeSegments(segments);
 
   // Adjacency in compressed form: for each point (compacted), its segments.
   std::vector<std::int64_t> ids;
@@ -308,18 +315,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> PruneBranches(
   double tolerance, PrunedBranches* counts = nullptr)
 {
   PrunedBranches removed;
-  for (auto& s : segments)
-  {
-    if (s.first > s.second)
-    {
-      std::swap(s.first, s.second);
-    }
-  }
-  segments.erase(std::remove_if(segments.begin(), segments.end(),
-                   [](const auto& s) { return s.first == s.second; }),
-    segments.end());
-  std::sort(segments.begin(), segments.end());
-  segments.erase(std::unique(segments.begin(), segments.end()), segments.end());
+  NormalizeSegments(segments);
   auto length = [&](const AssembledCurve& c) {
     double l = 0.0;
     for (std::size_t i = 0; i + 1 < c.Points.size(); ++i)
