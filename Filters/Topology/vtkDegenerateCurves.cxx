@@ -873,10 +873,13 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
     segments.insert(segments.end(), joins.begin(), joins.end());
     curves = tensorscope::AssembleCurves(segments);
   }
-  const auto bridges = tensorscope::GapJoins(
-    curves, position, [&](std::int64_t id) { return interior[id] != 0; }, kind,
-    self->GetMaximumGap() * cellSize,
-    [&](std::int64_t a, std::int64_t b) { return !(faceLoop[a] && faceLoop[b]); });
+  const bool anyFaceLoop = std::find(faceLoop.begin(), faceLoop.end(), 1) != faceLoop.end();
+  const auto bridges = !anyFaceLoop
+    ? decltype(joins)()
+    : tensorscope::GapJoins(
+        curves, position, [&](std::int64_t id) { return interior[id] != 0; }, kind,
+        self->GetMaximumGap() * cellSize,
+        [&](std::int64_t a, std::int64_t b) { return !(faceLoop[a] && faceLoop[b]); });
   if (!bridges.empty())
   {
     segments.insert(segments.end(), bridges.begin(), bridges.end());
