@@ -1238,15 +1238,21 @@ TEST(GeometryAwareNRoSy, OppositePairs)
   EXPECT_TRUE(tensorscope::OppositeSingularityPairs(mesh, s, linkage).empty());
 }
 
+// ../shared/data/meshes/bumpy.off (TENSORSCOPE_DATA); false when absent.
+bool ReadBumpy(tensorscope::TriangleMesh& mesh)
+{
+  const char* env = std::getenv("TENSORSCOPE_DATA");
+  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/bumpy.off";
+  return std::ifstream(path) && ReadOff(path, mesh);
+}
+
 // Step 8 on bumpy (fast): without it the final field holds opposite
 // singular triangles side by side (N = 4: 25 pairs, N = 6: 2); with it none,
 // and the four criteria still hold.
 TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
 {
-  const char* env = std::getenv("TENSORSCOPE_DATA");
-  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/bumpy.off";
   tensorscope::TriangleMesh mesh;
-  if (!std::ifstream(path) || !ReadOff(path, mesh))
+  if (!ReadBumpy(mesh))
   {
     GTEST_SKIP() << "bumpy.off not available";
   }
@@ -1289,10 +1295,8 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
 // bumpy, the sphere or eight: they act on the larger meshes only.)
 TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 {
-  const char* env = std::getenv("TENSORSCOPE_DATA");
-  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/bumpy.off";
   tensorscope::TriangleMesh mesh;
-  if (!std::ifstream(path) || !ReadOff(path, mesh))
+  if (!ReadBumpy(mesh))
   {
     GTEST_SKIP() << "bumpy.off not available";
   }
