@@ -453,6 +453,146 @@ private:
 };
 
 /**
+ * What the 20 BB coefficients @p c of a cubic over a tetrahedron tell of its
+ * zero set there (Luk's A-patches, thesis 6.1.1):
+ * - Empty: no sign change (all coefficients >= 0, or all < 0);
+ * - SingleSheet: an A-patch, a single sheet that marching tetrahedra on the
+ *   four corner values reproduces: at most one root on each edge, a single
+ *   arc on each face, a disk inside;
+ * - Unknown: neither condition holds (subdivide).
+ *
+ * A-patch conditions. Group the coefficients in layers m = alpha_j (the
+ * three-sided patch of vertex j) or m = alpha_i + alpha_j (the four-sided
+ * patch of the edge pair ij | kl). Restricted to a segment from the
+ * opposite face (or edge kl) to vertex j (or edge ij), the cubic's
+ * univariate BB coefficient d_m is a convex combination of layer m. So when
+ * the layers below some k have one sign (layer 0 not all zero) and those
+ * above it the other, every such segment has d_0 .. d_3 with one sign change
+ * at most, hence at most one root (Descartes' rule for Bernstein forms): the
+ * zero set is a graph over the face (edge pair), and so is its trace on
+ * every face through j (faces holding both edges). The mixed layer k may be
+ * 1, 2 or, for the three-sided patch, 3 (the vertex alone); layer 0 and
+ * layer 3 of the four-sided patch are edges and must keep one sign each.
+ */
+enum class SheetTest
+{
+  Empty,
+  SingleSheet,
+  Unknown
+};
+
+inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
+{
+  using BB = bernstein::CubicTetrahedron;
+  const auto& triple = BB::GetTables().Triple;
+  bool nonNegative = true, negative = true;
+  for (int m = 0; m < BB::Size; ++m)
+  {
+    nonNegative = nonNegative && c[m] >= 0.0;
+    negative = negative && c[m] < 0.0;
+  }
+  if (nonNegative || negative)
+  {
+    return SheetTest::Empty;
+  }
+  // Layer of coefficient m for the 7 patch types: vertex j (4), edge pairs
+  // 01|23, 02|13, 03|12 (3).
+  static const int pairs[3][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 } };
+  for (int type = 0; type < 7; ++type)
+  {
+    // Per layer: all >= 0, all <= 0, some nonzero.
+    bool geq[4] = { true, true, true, true }, leq[4] = { true, true, true, true };
+    bool nonzero[4] = { false, false, false, false };
+    for (int m = 0; m < BB::Size; ++m)
+    {
+      int layer = 0;
+      for (int v : triple[m])
+      {
+        layer += type < 4 ? (v == type ? 1 : 0)
+                          : (v == pairs[type - 4][0] || v == pairs[type - 4][1] ? 1 : 0);
+      }
+      geq[layer] = geq[layer] && c[m] >= 0.0;
+      leq[layer] = leq[layer] && c[m] <= 0.0;
+      nonzero[layer] = nonzero[layer] || c[m] != 0.0;
+    }
+    if (!nonzero[0])
+    {
+      continue;
+    }
+    const int lastMixed = type < 4 ? 3 : 2;
+    for (int sign = 0; sign < 2; ++sign)
+    {
+      const bool* below = sign == 0 ? geq : leq;
+      const bool* above = sign == 0 ? leq : geq;
+      for (int k = 1; k <= lastMixed; ++k)
+      {
+        bool ok = true;
+        for (int m = 0; m < 4 && ok; ++m)
+        {
+          ok = m < k ? below[m] : m > k ? above[m] : true;
+        }
+        if (ok)
+        {
+          return SheetTest::SingleSheet;
+        }
+      }
+    }
+  }
+  return SheetTest::Unknown;
+}
+
+/**
+ * Adaptive A-patch subdivision (thesis 6.1.1): the smallest lattice level in
+ * [@p level, @p maximumLevel] at which every sub-tetrahedron of the
+ * tetrahedron with vertex deviators @p dev is Empty or a SingleSheet
+ * (ClassifySheet; a sub-tetrahedron culled by the Weyl bound is empty), or
+ * @p maximumLevel, with the number of sub-tetrahedra still Unknown there in
+ * @p unknown. A sub-tetrahedron's coefficients are the blossom at its corner
+ * deviators (the field is linear in it).
+ */
+inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr)
+{
+  maximumLevel = std::clamp(maximumLevel, 0, 4);
+  level = std::clamp(level, 0, maximumLevel);
+  std::vector<Tensor6> a;
+  for (int l = level;; ++l)
+  {
+    const Lattice& lt = Lattice::Get(l);
+    const double inv = 1.0 / lt.N;
+    a.resize(lt.Points.size());
+    for (std::size_t i = 0; i < lt.Points.size(); ++i)
+    {
+      const auto& c = lt.Points[i];
+      a[i] = (c[0] * inv) * dev[0] + (c[1] * inv) * dev[1] + (c[2] * inv) * dev[2] +
+        (c[3] * inv) * dev[3];
+    }
+    int count = 0;
+    for (const auto& tv : lt.Tets)
+    {
+      const Tensor6 corner[4] = { a[tv[0]], a[tv[1]], a[tv[2]], a[tv[3]] };
+      if (CulledByBound(corner) ||
+        ClassifySheet(DeterminantCoefficients(corner)) != SheetTest::Unknown)
+      {
+        continue;
+      }
+      ++count;
+      if (l < maximumLevel)
+      {
+        break; // this level fails
+      }
+    }
+    if (count == 0 || l == maximumLevel)
+    {
+      if (unknown)
+      {
+        *unknown = count;
+      }
+      return l;
+    }
+  }
+}
+
+/**
  * The root t of g(t) = det((1 - t) A + t B) where g(0) and g(1) have
  * opposite signs (g(0) >= 0 > g(1) or the reverse): bracketed Illinois
  * (modified false position) iteration with bisection steps, to full double
@@ -756,6 +896,23 @@ struct Workspace
   std::vector<Eigen::Vector4d> Lambda; ///< barycentric coordinates of the output points
   detail::EdgeTable Split; ///< refinement: edge -> (level, point)
   std::vector<std::array<int, 3>> Work; ///< refinement: triangles to visit
+  std::vector<int> PointEdge; ///< lattice edge of each crossing point (-1: none)
+  std::vector<std::array<int, 3>> Presplits; ///< edges (a, b) split at given points m
+  int Mismatches = 0; ///< face chains that could not be matched (see BoundaryLevels)
+};
+
+/**
+ * Lattice levels on the boundary of one tetrahedron, for adaptive
+ * subdivision (SheetLevel): Face[k] for the face opposite vertex k and
+ * Edge[e] for the edges 01 02 03 12 13 23 (the vertex order given to
+ * ExtractInTetrahedron). Each is the largest level of the tetrahedra
+ * sharing that face or edge, so at least the tetrahedron's own level, and an
+ * edge's at least that of the faces holding it.
+ */
+struct BoundaryLevels
+{
+  std::array<int, 4> Face{};
+  std::array<int, 6> Edge{};
 };
 
 /**
@@ -966,6 +1123,12 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
   constexpr int Undecided = -2, Kept = -1;
   ws.Split.Clear();
   ws.Work.clear();
+  // Splits given in advance (the chains of finer faces): they keep depth 0,
+  // as the same edges have in the tetrahedron beside the face.
+  for (const auto& ps : ws.Presplits)
+  {
+    ws.Split.Insert(detail::EdgeKey(ps[0], ps[1]), std::array<int, 2>{ 0, ps[2] })[1] = ps[2];
+  }
   for (auto it = out.Triangles.rbegin(); it != out.Triangles.rend(); ++it)
   {
     ws.Work.push_back({ (*it)[0], (*it)[1], (*it)[2] });
@@ -982,7 +1145,7 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
     }
     e[1] = Kept;
     Eigen::Vector4d lambda;
-    if (e[0] < refinement.MaximumDepth &&
+    if (e[0] < refinement.MaximumDepth && refinement.Tolerance > 0.0 &&
       detail::ProjectMidpoint(tet, out, ws.Lambda, a, b, refinement.Tolerance, lambda))
     {
       const int id = static_cast<int>(out.Points.size());
@@ -1079,13 +1242,27 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
  * Appends to @p out (cleared first). Every lattice value and edge root is
  * computed in an order fixed by the vertex positions, so tetrahedra sharing a
  * face or an edge produce bit-identical points on it.
+ *
+ * With @p boundary (adaptive subdivision), a lattice edge on a face or an
+ * edge of the tetrahedron is solved at that face's or edge's level: on the
+ * sub-edge of that finer lattice where the sign changes. And a triangle edge
+ * in a face of a finer level is replaced by the chain of crossings of that
+ * face's finer lattice between its ends (the curve the finer tetrahedron
+ * beside it produces, found by walking its lattice triangles), so the
+ * surfaces of tetrahedra of different levels still meet edge to edge. A
+ * chain that cannot be walked (the coarser side is not single-sheeted
+ * there) is counted in Workspace::Mismatches and left out.
  */
 inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int level,
-  TetrahedronSurface& out, Workspace& ws, const Refinement& refinement = Refinement())
+  TetrahedronSurface& out, Workspace& ws, const Refinement& refinement = Refinement(),
+  const BoundaryLevels* boundary = nullptr)
 {
   out.Clear();
   ws.Lambda.clear();
+  ws.PointEdge.clear();
+  ws.Presplits.clear();
   const Lattice& lt = Lattice::Get(level);
+  using Coord = std::array<int, 4>;
   // Vertices in lexicographic order of position: the canonical order.
   int order[4] = { 0, 1, 2, 3 };
   std::sort(order, order + 4, [&](int i, int j) { return detail::Lexicographic(p[i], p[j]); });
@@ -1094,26 +1271,20 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   {
     dev[i] = degenerate::detail::DeviatorComponents(t[i]);
   }
-  const std::size_t np = lt.Points.size();
-  ws.X.resize(np);
-  ws.T.resize(np);
-  ws.A.resize(np);
-  ws.F.resize(np);
-  const double inv = 1.0 / lt.N;
-  int positive = 0;
-  for (std::size_t i = 0; i < np; ++i)
-  {
-    const auto& c = lt.Points[i];
-    Vector3 x = Vector3::Zero();
-    Matrix3 m = Matrix3::Zero();
-    Tensor6 a = Tensor6::Zero();
+  // A lattice point of integer coordinates @p c (summing to 1 / inv): only
+  // the face/edge holding it contributes, in the canonical order (the same
+  // bits at any level: the weights c / 2^level are exact).
+  auto evaluate = [&](const Coord& c, double inv, Vector3& x, Matrix3& m, Tensor6& a) {
+    x = Vector3::Zero();
+    m = Matrix3::Zero();
+    a = Tensor6::Zero();
     bool first = true;
     for (int k = 0; k < 4; ++k)
     {
       const int v = order[k];
       if (c[v] == 0)
       {
-        continue; // only the face/edge holding the point contributes
+        continue;
       }
       const double w = c[v] * inv;
       if (first)
@@ -1136,10 +1307,18 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
         }
       }
     }
-    ws.X[i] = x;
-    ws.T[i] = m;
-    ws.A[i] = a;
-    ws.F[i] = Determinant(a);
+  };
+  const std::size_t np = lt.Points.size();
+  ws.X.resize(np);
+  ws.T.resize(np);
+  ws.A.resize(np);
+  ws.F.resize(np);
+  const double inv = 1.0 / lt.N;
+  int positive = 0;
+  for (std::size_t i = 0; i < np; ++i)
+  {
+    evaluate(lt.Points[i], inv, ws.X[i], ws.T[i], ws.A[i]);
+    ws.F[i] = Determinant(ws.A[i]);
     positive += ws.F[i] >= 0.0 ? 1 : 0;
   }
   if (positive == 0 || positive == static_cast<int>(np))
@@ -1161,6 +1340,137 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   Tensor6 gradComponents[3];
   detail::DeviatorGradient(edgesInverse, invertible, dev, gradComponents);
 
+  // Local edge between vertices i != j (01 02 03 12 13 23).
+  static const int edgeOf[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 },
+    { 2, 4, 5, -1 } };
+  // The level a lattice segment from cu to cv is solved at: its face's or
+  // edge's (the coordinates that vanish at both ends tell which).
+  auto targetLevel = [&](const Coord& cu, const Coord& cv, int coordLevel) {
+    if (!boundary)
+    {
+      return coordLevel;
+    }
+    int zeros = 0, zero = -1, others[4], no = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (cu[k] == 0 && cv[k] == 0)
+      {
+        ++zeros;
+        zero = k;
+      }
+      else
+      {
+        others[no++] = k;
+      }
+    }
+    const int target = zeros == 2 ? boundary->Edge[edgeOf[others[0]][others[1]]]
+      : zeros == 1                 ? boundary->Face[zero]
+                                   : coordLevel;
+    return std::clamp(target, coordLevel, 4);
+  };
+  // The crossing on the lattice segment cu -> cv (integer coordinates at
+  // coordLevel, end values xu.. and xv..; opposite signs): a new output point.
+  auto crossing = [&](Coord cu, Coord cv, int coordLevel, const Vector3& xu, const Matrix3& tu,
+                    const Tensor6& au, double fu, const Vector3& xv, const Matrix3& tv,
+                    const Tensor6& av, double fv) {
+    const int target = targetLevel(cu, cv, coordLevel);
+    const int scale = 1 << (target - coordLevel);
+    Vector3 x0 = xu, x1 = xv;
+    Matrix3 t0 = tu, t1 = tv;
+    Tensor6 a0 = au, a1 = av;
+    double f0 = fu, f1 = fv;
+    if (detail::Lexicographic(xv, xu))
+    {
+      std::swap(cu, cv);
+      std::swap(x0, x1);
+      std::swap(t0, t1);
+      std::swap(a0, a1);
+      std::swap(f0, f1);
+    }
+    const double fine = 1.0 / (1 << target);
+    Coord c0 = cu, step;
+    for (int k = 0; k < 4; ++k)
+    {
+      c0[k] *= scale;
+      step[k] = cv[k] - cu[k];
+    }
+    Coord c1 = c0;
+    if (scale > 1)
+    {
+      // The first sub-edge, from the canonical end, where the sign changes.
+      Vector3 xb;
+      Matrix3 tb;
+      Tensor6 ab;
+      for (int i = 1; i <= scale; ++i)
+      {
+        Coord ci = c0;
+        for (int k = 0; k < 4; ++k)
+        {
+          ci[k] += step[k];
+        }
+        double fb;
+        if (i == scale)
+        {
+          xb = x1;
+          tb = t1;
+          ab = a1;
+          fb = f1;
+        }
+        else
+        {
+          evaluate(ci, fine, xb, tb, ab);
+          fb = Determinant(ab);
+        }
+        if ((f0 >= 0.0) != (fb >= 0.0))
+        {
+          c1 = ci;
+          x1 = xb;
+          t1 = tb;
+          a1 = ab;
+          f1 = fb;
+          break;
+        }
+        c0 = ci;
+        x0 = xb;
+        t0 = tb;
+        a0 = ab;
+        f0 = fb;
+      }
+      if (detail::Lexicographic(x1, x0)) // (rounding along a nearly flat edge)
+      {
+        std::swap(c0, c1);
+        std::swap(x0, x1);
+        std::swap(t0, t1);
+        std::swap(a0, a1);
+        std::swap(f0, f1);
+      }
+    }
+    else
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        c1[k] = cv[k];
+      }
+    }
+    const double s = EdgeRoot(a0, a1, f0, f1);
+    const int id = static_cast<int>(out.Points.size());
+    Eigen::Vector4d l0, l1;
+    for (int k = 0; k < 4; ++k)
+    {
+      l0[k] = c0[k] * fine;
+      l1[k] = c1[k] * fine;
+    }
+    ws.Lambda.push_back((1.0 - s) * l0 + s * l1);
+    out.Points.push_back((1.0 - s) * x0 + s * x1);
+    ws.PointEdge.push_back(-1);
+    if (out.WithPointData)
+    {
+      out.Tensors.push_back((1.0 - s) * t0 + s * t1);
+      out.Gradients.push_back(
+        detail::DeterminantGradient((1.0 - s) * a0 + s * a1, gradComponents));
+    }
+    return id;
+  };
   ws.EdgePoint.assign(lt.Edges.size(), -1);
   auto edgePoint = [&](int e) {
     int& id = ws.EdgePoint[e];
@@ -1168,32 +1478,175 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     {
       return id;
     }
-    int u = lt.Edges[e][0], v = lt.Edges[e][1];
-    if (detail::Lexicographic(ws.X[v], ws.X[u]))
-    {
-      std::swap(u, v);
-    }
-    const double s = EdgeRoot(ws.A[u], ws.A[v], ws.F[u], ws.F[v]);
-    id = static_cast<int>(out.Points.size());
-    Eigen::Vector4d lu, lv;
-    for (int k = 0; k < 4; ++k)
-    {
-      lu[k] = lt.Points[u][k] * inv;
-      lv[k] = lt.Points[v][k] * inv;
-    }
-    ws.Lambda.push_back((1.0 - s) * lu + s * lv);
-    out.Points.push_back((1.0 - s) * ws.X[u] + s * ws.X[v]);
-    if (out.WithPointData)
-    {
-      out.Tensors.push_back((1.0 - s) * ws.T[u] + s * ws.T[v]);
-      out.Gradients.push_back(
-        detail::DeterminantGradient((1.0 - s) * ws.A[u] + s * ws.A[v], gradComponents));
-    }
+    const int u = lt.Edges[e][0], v = lt.Edges[e][1];
+    id = crossing(lt.Points[u], lt.Points[v], level, ws.X[u], ws.T[u], ws.A[u], ws.F[u], ws.X[v],
+      ws.T[v], ws.A[v], ws.F[v]);
+    ws.PointEdge[id] = e;
     return id;
   };
-  // Local edge of the sub-tetrahedron between its vertices i < j.
-  static const int edgeOf[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 },
-    { 2, 4, 5, -1 } };
+  // The chain of crossings between output points a and b (on two lattice
+  // edges of one lattice triangle in face k) on the lattice of the face's
+  // finer level, walked through its triangles; appended to ws.Presplits.
+  auto chain = [&](int a, int b, int k) {
+    const int ea = ws.PointEdge[a], eb = ws.PointEdge[b];
+    if (ea < 0 || eb < 0)
+    {
+      return;
+    }
+    // The lattice triangle: the three ends of the two edges.
+    int corner[3] = { lt.Edges[ea][0], lt.Edges[ea][1], -1 };
+    for (int q : lt.Edges[eb])
+    {
+      if (q != corner[0] && q != corner[1])
+      {
+        corner[2] = q;
+      }
+    }
+    const int fineLevel = boundary->Face[k];
+    const int m = 1 << (fineLevel - level);
+    const double fine = 1.0 / (1 << fineLevel);
+    // Grid points (i, j), i + j <= m: corner0 (m - i - j) + corner1 i + corner2 j.
+    const int count = (m + 1) * (m + 2) / 2;
+    auto gridId = [m](int i, int j) { return j * (m + 1) - j * (j - 1) / 2 + i; };
+    std::vector<Coord> gc(count);
+    std::vector<Vector3> gx(count);
+    std::vector<Matrix3> gt(count);
+    std::vector<Tensor6> ga(count);
+    std::vector<double> gf(count);
+    for (int j = 0; j <= m; ++j)
+    {
+      for (int i = 0; i + j <= m; ++i)
+      {
+        const int g = gridId(i, j);
+        for (int q = 0; q < 4; ++q)
+        {
+          gc[g][q] = lt.Points[corner[0]][q] * (m - i - j) + lt.Points[corner[1]][q] * i +
+            lt.Points[corner[2]][q] * j;
+        }
+        evaluate(gc[g], fine, gx[g], gt[g], ga[g]);
+        gf[g] = Determinant(ga[g]);
+      }
+    }
+    auto side = [&](int g, int h) { return (gf[g] >= 0.0) != (gf[h] >= 0.0); };
+    auto key = [count](int g, int h) { return std::min(g, h) * count + std::max(g, h); };
+    // Boundary sub-edges along a lattice edge (its two corners c0, c1) that
+    // change sign: exactly one when the coarse triangle is single-sheeted.
+    auto boundaryCrossing = [&](int e) {
+      int c[2];
+      for (int r = 0; r < 2; ++r)
+      {
+        c[r] = lt.Edges[e][r] == corner[0] ? 0 : lt.Edges[e][r] == corner[1] ? 1 : 2;
+      }
+      int found = -1, n = 0;
+      for (int s = 0; s < m; ++s)
+      {
+        auto at = [&](int r) { // r steps from corner c[0] towards c[1]
+          int w[3]; // weights of corners 0, 1, 2
+          w[c[0]] = m - r;
+          w[c[1]] = r;
+          w[3 - c[0] - c[1]] = 0;
+          return gridId(w[1], w[2]);
+        };
+        if (side(at(s), at(s + 1)))
+        {
+          found = key(at(s), at(s + 1));
+          ++n;
+        }
+      }
+      return n == 1 ? found : -1;
+    };
+    const int start = boundaryCrossing(ea), stop = boundaryCrossing(eb);
+    if (start < 0 || stop < 0)
+    {
+      ++ws.Mismatches;
+      return;
+    }
+    // Links between the two crossed edges of each grid triangle.
+    std::multimap<int, int> links;
+    auto triangle = [&](int g0, int g1, int g2) {
+      int crossed[3], n = 0;
+      const int tri[3] = { g0, g1, g2 };
+      for (int r = 0; r < 3; ++r)
+      {
+        if (side(tri[r], tri[(r + 1) % 3]))
+        {
+          crossed[n++] = key(tri[r], tri[(r + 1) % 3]);
+        }
+      }
+      if (n == 2)
+      {
+        links.emplace(crossed[0], crossed[1]);
+        links.emplace(crossed[1], crossed[0]);
+      }
+    };
+    for (int j = 0; j < m; ++j)
+    {
+      for (int i = 0; i + j < m; ++i)
+      {
+        triangle(gridId(i, j), gridId(i + 1, j), gridId(i, j + 1));
+        if (i + j + 1 < m)
+        {
+          triangle(gridId(i + 1, j), gridId(i + 1, j + 1), gridId(i, j + 1));
+        }
+      }
+    }
+    std::vector<int> path = { a };
+    int previous = -1, current = start;
+    for (int steps = 0; current != stop; ++steps)
+    {
+      int next = -1, options = 0;
+      for (auto range = links.equal_range(current); range.first != range.second; ++range.first)
+      {
+        if (range.first->second != previous)
+        {
+          next = range.first->second;
+          ++options;
+        }
+      }
+      if (options != 1 || steps > count * 3)
+      {
+        ++ws.Mismatches;
+        return;
+      }
+      previous = current;
+      current = next;
+      if (current != stop)
+      {
+        const int g = current / count, h = current % count;
+        path.push_back(crossing(gc[g], gc[h], fineLevel, gx[g], gt[g], ga[g], gf[g], gx[h], gt[h],
+          ga[h], gf[h]));
+      }
+    }
+    path.push_back(b);
+    // Split (a, b) at the chain's middle point, recursively.
+    auto split = [&](auto&& self, int lo, int hi) -> void {
+      if (hi - lo < 2)
+      {
+        return;
+      }
+      const int mid = (lo + hi) / 2;
+      ws.Presplits.push_back({ path[lo], path[hi], path[mid] });
+      self(self, lo, mid);
+      self(self, mid, hi);
+    };
+    split(split, 0, static_cast<int>(path.size()) - 1);
+  };
+  // The face holding output points a and b (both its coordinate 0), if its
+  // level is finer than this tetrahedron's.
+  auto finerFace = [&](int a, int b) {
+    if (!boundary)
+    {
+      return -1;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      if (ws.Lambda[a][k] == 0.0 && ws.Lambda[b][k] == 0.0 && boundary->Face[k] > level)
+      {
+        return k;
+      }
+    }
+    return -1;
+  };
   for (std::size_t s = 0; s < lt.Tets.size(); ++s)
   {
     const auto& tv = lt.Tets[s];
@@ -1237,11 +1690,24 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       }
       out.Triangles.push_back({ a, b, c });
     };
+    // The edges of a triangle or quad in a finer face get their chains.
+    auto chains = [&](const int* q, int n) {
+      for (int r = 0; r < n; ++r)
+      {
+        const int k = finerFace(q[r], q[(r + 1) % n]);
+        if (k >= 0)
+        {
+          chain(q[r], q[(r + 1) % n], k);
+        }
+      }
+    };
     if (np_ == 1 || nn == 1)
     {
       const int lone = np_ == 1 ? pos[0] : neg[0];
       const int* others = np_ == 1 ? neg : pos;
-      emit(edge(lone, others[0]), edge(lone, others[1]), edge(lone, others[2]));
+      const int q[3] = { edge(lone, others[0]), edge(lone, others[1]), edge(lone, others[2]) };
+      emit(q[0], q[1], q[2]);
+      chains(q, 3);
     }
     else
     {
@@ -1259,9 +1725,12 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
         emit(q0, q1, q3);
         emit(q1, q2, q3);
       }
+      const int q[4] = { q0, q1, q2, q3 };
+      chains(q, 4);
     }
   }
-  if (refinement.Tolerance > 0.0 && refinement.MaximumDepth > 0 && !out.Triangles.empty())
+  const bool refine = refinement.Tolerance > 0.0 && refinement.MaximumDepth > 0;
+  if ((refine || !ws.Presplits.empty()) && !out.Triangles.empty())
   {
     const detail::RefinementTetrahedron tet{ p, t, dev, order, gradComponents, edges, edgesInverse,
       invertible };

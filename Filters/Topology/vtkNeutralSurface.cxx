@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 
@@ -34,6 +35,7 @@
 #include <new>
 #include <numeric>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkNeutralSurface);
@@ -59,6 +61,34 @@ struct Block
   vtkIdType Kept = 0; // triangles left after merging
 };
 constexpr vtkIdType BlockSize = 256;
+
+/// Faces and edges of the mesh by their sorted point ids (adaptive levels).
+using FaceKey = std::array<vtkIdType, 3>;
+using EdgeKey = std::array<vtkIdType, 2>;
+struct KeyHash
+{
+  template <std::size_t N>
+  std::size_t operator()(const std::array<vtkIdType, N>& k) const
+  {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (vtkIdType v : k)
+    {
+      h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull;
+      h ^= h >> 31;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+EdgeKey SortedEdge(vtkIdType a, vtkIdType b)
+{
+  return { std::min(a, b), std::max(a, b) };
+}
+FaceKey SortedFace(vtkIdType a, vtkIdType b, vtkIdType c)
+{
+  FaceKey f = { a, b, c };
+  std::sort(f.begin(), f.end());
+  return f;
+}
 
 /// Ids of the points of @p blocks (numbered consecutively in block order,
 /// @p first[b] the first of block b) merged where their coordinates are equal
@@ -276,11 +306,29 @@ void vtkNeutralSurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SubdivisionLevel: " << this->SubdivisionLevel << "\n";
+  os << indent << "MaximumSubdivisionLevel: " << this->MaximumSubdivisionLevel << "\n";
   os << indent << "RefinementTolerance: " << this->RefinementTolerance << "\n";
   os << indent << "MaximumRefinementDepth: " << this->MaximumRefinementDepth << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
   os << indent << "NeutralTolerance: " << this->NeutralTolerance << "\n";
   os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkNeutralSurface::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // One ghost layer when the subdivision is adaptive: a distributed piece
+  // then knows the levels of the tetrahedra beyond its boundary faces and
+  // edges, and meets the neighbouring piece's surface as one process does.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int ghosts =
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  const bool adaptive = this->MaximumSubdivisionLevel > this->SubdivisionLevel;
+  inInfo->Set(
+    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (adaptive ? 1 : 0));
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -505,10 +553,121 @@ int vtkNeutralSurface::RequestData(
     skipped += mesh.Skipped(t) ? 1 : 0;
   }
 
+  // Adaptive A-patch subdivision (thesis 6.1.1): each surviving tetrahedron
+  // gets the smallest level at which every sub-tetrahedron is empty or a
+  // single sheet (ns::SheetLevel); a face or an edge gets the largest level
+  // of the tetrahedra around it (ghosts included, for distributed pieces).
+  const int level = this->SubdivisionLevel;
+  const int maxLevel = std::max(level, this->MaximumSubdivisionLevel);
+  std::vector<std::int8_t> tetLevel(survivors.size(), static_cast<std::int8_t>(level));
+  vtkIdType uncertified = 0, adaptive = 0, mismatches = 0;
+  std::unordered_map<FaceKey, std::int8_t, KeyHash> faceLevel;
+  std::unordered_map<EdgeKey, std::int8_t, KeyHash> edgeLevel;
+  std::vector<char> touched; // per point: a vertex of a finer tetrahedron
+  if (maxLevel > level)
+  {
+    vtkSMPThreadLocal<vtkIdType> unknownSum(0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(survivors.size()), [&](vtkIdType begin, vtkIdType end) {
+      ns::Tensor6 a[4];
+      vtkIdType ids[4];
+      vtkIdType& sum = unknownSum.Local();
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        mesh.Tet(survivors[s], ids);
+        for (int v = 0; v < 4; ++v)
+        {
+          a[v] = dev(ids[v]);
+        }
+        int unknown = 0;
+        tetLevel[s] = static_cast<std::int8_t>(ns::SheetLevel(a, level, maxLevel, &unknown));
+        sum += unknown;
+      }
+    });
+    for (vtkIdType u : unknownSum)
+    {
+      uncertified += u;
+    }
+    auto mark = [&](vtkIdType t, int lv) {
+      vtkIdType ids[4];
+      mesh.Tet(t, ids);
+      if (touched.empty())
+      {
+        touched.assign(mesh.NumberOfPoints(), 0);
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        touched[ids[i]] = 1;
+        for (int j = i + 1; j < 4; ++j)
+        {
+          auto& e = edgeLevel[SortedEdge(ids[i], ids[j])];
+          e = std::max<std::int8_t>(e, static_cast<std::int8_t>(lv));
+        }
+        auto& f = faceLevel[SortedFace(ids[(i + 1) % 4], ids[(i + 2) % 4], ids[(i + 3) % 4])];
+        f = std::max<std::int8_t>(f, static_cast<std::int8_t>(lv));
+      }
+    };
+    for (std::size_t s = 0; s < survivors.size(); ++s)
+    {
+      if (tetLevel[s] > level)
+      {
+        ++adaptive;
+        mark(survivors[s], tetLevel[s]);
+      }
+    }
+    // Ghost tetrahedra (another piece extracts them) only lend their levels.
+    if (skipped > 0)
+    {
+      ns::Tensor6 a[4];
+      vtkIdType ids[4];
+      for (vtkIdType t = 0; t < tets; ++t)
+      {
+        if (!mesh.Skipped(t))
+        {
+          continue;
+        }
+        mesh.Tet(t, ids);
+        for (int v = 0; v < 4; ++v)
+        {
+          a[v] = dev(ids[v]);
+        }
+        if (keep(a))
+        {
+          const int lv = ns::SheetLevel(a, level, maxLevel);
+          if (lv > level)
+          {
+            mark(t, lv);
+          }
+        }
+      }
+    }
+  }
+  // The levels of a tetrahedron's faces and edges (nullptr: all its own).
+  auto boundaryOf = [&](vtkIdType survivor, const vtkIdType ids[4], ns::BoundaryLevels& b) {
+    const int own = tetLevel[survivor];
+    if (touched.empty() ||
+      !(touched[ids[0]] || touched[ids[1]] || touched[ids[2]] || touched[ids[3]]))
+    {
+      return static_cast<const ns::BoundaryLevels*>(nullptr);
+    }
+    bool finer = false;
+    static const int pairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+    for (int e = 0; e < 6; ++e)
+    {
+      auto it = edgeLevel.find(SortedEdge(ids[pairs[e][0]], ids[pairs[e][1]]));
+      b.Edge[e] = std::max<int>(own, it == edgeLevel.end() ? own : it->second);
+      finer = finer || b.Edge[e] > own;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      auto it = faceLevel.find(SortedFace(ids[(k + 1) % 4], ids[(k + 2) % 4], ids[(k + 3) % 4]));
+      b.Face[k] = std::max<int>(own, it == faceLevel.end() ? own : it->second);
+    }
+    return finer ? &b : static_cast<const ns::BoundaryLevels*>(nullptr);
+  };
+
   // Extraction in blocks of surviving tetrahedra. A thread collects a
   // block in its own (reused) buffers and stores it at its exact size: the
   // first touch of fresh memory, not arithmetic, is what large outputs cost.
-  const int level = this->SubdivisionLevel;
   const vtkIdType blocks = (static_cast<vtkIdType>(survivors.size()) + BlockSize - 1) / BlockSize;
   std::vector<Block> results(blocks);
   struct Collected
@@ -527,8 +686,7 @@ int vtkNeutralSurface::RequestData(
   // written.
   // (a pointer each: thread-local exemplars are copied, arenas are not)
   vtkSMPThreadLocal<std::shared_ptr<tensorscope::LargeArena>> arenas;
-  auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4]) {
-    vtkIdType ids[4];
+  auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4], vtkIdType ids[4]) {
     mesh.Tet(survivors[survivor], ids);
     for (int v = 0; v < 4; ++v)
     {
@@ -538,6 +696,7 @@ int vtkNeutralSurface::RequestData(
   };
   {
     vtkSMPThreadLocal<Scratch> scratch; // (freed after the extraction)
+    // (Workspace::Mismatches counts across calls: summed below)
     for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
     {
       const vtkIdType b1 = std::min(blocks, b0 + 64);
@@ -553,6 +712,8 @@ int vtkNeutralSurface::RequestData(
         tensorscope::LargeArena& arena = *arenaPointer;
         Vector3 p[4];
         Matrix3 t[4];
+        vtkIdType ids[4];
+        ns::BoundaryLevels boundary;
         for (vtkIdType b = begin; b < end; ++b)
         {
           collect.Points.clear();
@@ -563,8 +724,9 @@ int vtkNeutralSurface::RequestData(
             std::min(static_cast<vtkIdType>(survivors.size()), start + BlockSize);
           for (vtkIdType s = start; s < stop; ++s)
           {
-            tetrahedron(s, p, t);
-            ns::ExtractInTetrahedron(p, t, level, sc.Piece, sc.Work, refinement);
+            tetrahedron(s, p, t, ids);
+            ns::ExtractInTetrahedron(
+              p, t, tetLevel[s], sc.Piece, sc.Work, refinement, boundaryOf(s, ids, boundary));
             const auto offset = static_cast<std::int32_t>(collect.Points.size());
             collect.Points.insert(
               collect.Points.end(), sc.Piece.Points.begin(), sc.Piece.Points.end());
@@ -587,6 +749,10 @@ int vtkNeutralSurface::RequestData(
       {
         return 1;
       }
+    }
+    for (const Scratch& sc : scratch)
+    {
+      mismatches += sc.Work.Mismatches;
     }
   }
 
@@ -801,6 +967,9 @@ int vtkNeutralSurface::RequestData(
   };
   addCount("Tetrahedra", double(tets - skipped));
   addCount("CulledTetrahedra", double(tets - skipped - static_cast<vtkIdType>(survivors.size())));
+  addCount("AdaptiveTetrahedra", double(adaptive));
+  addCount("UncertifiedSubTetrahedra", double(uncertified));
+  addCount("ChainMismatches", double(mismatches));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -15,7 +15,9 @@
  * Method: a tetrahedron is culled by a Weyl bound on its centroid deviator
  * and then by the signs of the 20 Bernstein-Bezier coefficients of the cubic;
  * the others are subdivided regularly (SubdivisionLevel rounds of the 8-child
- * midpoint split) and the cubic's zero set is extracted by marching
+ * midpoint split, more where the A-patch test finds a sub-tetrahedron that
+ * may hold more than a single sheet, up to MaximumSubdivisionLevel) and the
+ * cubic's zero set is extracted by marching
  * tetrahedra with every crossing solved on the exact cubic along its edge;
  * then triangle edges whose midpoints are farther than RefinementTolerance
  * from the exact surface are split at their projection onto it, adaptively
@@ -31,12 +33,17 @@
  * "LinearDirection" (the unit gradient of det(A): it points to the linear
  * side, the planar side is behind it) and, with ComputeNormals, "Normals"
  * (area-weighted, towards the linear side). "Trace" is the active scalar.
- * Field data: "Tetrahedra", "CulledTetrahedra".
+ * Field data: "Tetrahedra", "CulledTetrahedra", "AdaptiveTetrahedra"
+ * (subdivided beyond SubdivisionLevel), "UncertifiedSubTetrahedra" (not
+ * single-sheeted at MaximumSubdivisionLevel) and "ChainMismatches" (face
+ * curves of a finer neighbour the coarser side could not follow).
  *
  * A field whose deviator is neutral everywhere (e.g. the rate of strain of a
  * planar flow) has no neutral surface but a neutral volume: the filter warns
  * and outputs nothing. Composite inputs are processed block by block; ghost
- * cells are skipped, so distributed pieces give the serial surface.
+ * cells are skipped (one ghost layer is requested, for the levels of the
+ * adaptive subdivision across piece boundaries), so distributed pieces give
+ * the serial surface.
  *
  * @warning Bad input (no tensor array, a wrong component count, NaN/Inf
  * tensors, an empty or 2D data set) is rejected with an error.
@@ -69,6 +76,23 @@ public:
    */
   vtkSetClampMacro(SubdivisionLevel, int, 0, 4);
   vtkGetMacro(SubdivisionLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Adaptive A-patch subdivision (thesis 6.1.1, after Luk): a tetrahedron
+   * some of whose sub-tetrahedra at SubdivisionLevel are neither empty nor a
+   * single sheet by the A-patch sign conditions on their 20 Bernstein-Bezier
+   * coefficients (several sheets, a sheet cutting an edge twice, a small
+   * closed piece) is subdivided further, level by level, up to this level.
+   * Its faces and edges take the finest level of the tetrahedra around them,
+   * and the coarser side follows the finer side's curve on a shared face, so
+   * the surface stays crack-free. Sub-tetrahedra still not single-sheeted at
+   * this level are counted in the field data "UncertifiedSubTetrahedra". A
+   * value not above SubdivisionLevel turns it off. Default 3.
+   */
+  vtkSetClampMacro(MaximumSubdivisionLevel, int, 0, 4);
+  vtkGetMacro(MaximumSubdivisionLevel, int);
   ///@}
 
   ///@{
@@ -127,8 +151,10 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SubdivisionLevel = 1;
+  int MaximumSubdivisionLevel = 3;
   double RefinementTolerance = 3e-3;
   int MaximumRefinementDepth = 3;
   bool ComputeNormals = true;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <set>
@@ -407,4 +408,260 @@ TEST(NeutralCore, PointDataOnlyForTheKeptPoints)
     }
   }
   EXPECT_GT(compared, 100);
+}
+
+namespace
+{
+using BB = tensorscope::bernstein::CubicTetrahedron;
+
+/// BB coefficients of a cubic f (of barycentric coordinates), interpolated
+/// at the 20 domain points alpha / 3.
+BB::Basis Interpolate(const std::function<double(const Eigen::Vector4d&)>& f)
+{
+  Eigen::Matrix<double, 20, 20> m;
+  BB::Basis values;
+  const auto& triple = BB::GetTables().Triple;
+  for (int r = 0; r < BB::Size; ++r)
+  {
+    Eigen::Vector4d l = Eigen::Vector4d::Zero();
+    for (int v : triple[r])
+    {
+      l[v] += 1.0 / 3.0;
+    }
+    m.row(r) = BB::BasisAt(l).transpose();
+    values[r] = f(l);
+  }
+  return m.partialPivLu().solve(values);
+}
+
+/// Sign changes of f sampled densely along the segment a -> b.
+int SignChanges(const BB::Basis& c, const Eigen::Vector4d& a, const Eigen::Vector4d& b)
+{
+  int changes = 0;
+  double previous = BB::BasisAt(a).dot(c);
+  for (int i = 1; i <= 400; ++i)
+  {
+    const double s = i / 400.0;
+    const double v = BB::BasisAt((1.0 - s) * a + s * b).dot(c);
+    changes += (v >= 0.0) != (previous >= 0.0) ? 1 : 0;
+    previous = v;
+  }
+  return changes;
+}
+}
+
+TEST(NeutralCore, SheetTestOfAPatches)
+{
+  using ns::SheetTest;
+  auto plane = [](const Eigen::Vector4d& l) { return l[0] - 0.25; };
+  auto slab = [](const Eigen::Vector4d& l) { return l[0] + l[1] - 0.5; };
+  auto twoPlanes = [](const Eigen::Vector4d& l) { return (l[0] - 0.3) * (l[0] - 0.7); };
+  // A small ball about the centroid (barycentric distance), inside.
+  auto ball = [](const Eigen::Vector4d& l) {
+    return (l - Eigen::Vector4d::Constant(0.25)).squaredNorm() - 0.01;
+  };
+  EXPECT_EQ(ns::ClassifySheet(Interpolate(plane)), SheetTest::SingleSheet);
+  EXPECT_EQ(ns::ClassifySheet(Interpolate(slab)), SheetTest::SingleSheet); // four-sided
+  EXPECT_EQ(ns::ClassifySheet(Interpolate(twoPlanes)), SheetTest::Unknown);
+  EXPECT_EQ(ns::ClassifySheet(Interpolate(ball)), SheetTest::Unknown);
+  EXPECT_EQ(ns::ClassifySheet(BB::Basis::Constant(2.0)), SheetTest::Empty);
+  EXPECT_EQ(ns::ClassifySheet(BB::Basis::Constant(-1.0)), SheetTest::Empty);
+
+  // Soundness on random cubics near a plane: SingleSheet means at most one
+  // root on every edge and on segments through the tetrahedron, Empty means
+  // none; and the test does certify most of them.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int single = 0, empty = 0, unknown = 0;
+  auto randomPoint = [&](int face) {
+    Eigen::Vector4d l;
+    for (int k = 0; k < 4; ++k)
+    {
+      l[k] = k == face ? 0.0 : -std::log(u(rng) + 1e-300);
+    }
+    return Eigen::Vector4d(l / l.sum());
+  };
+  for (int k = 0; k < 3000; ++k)
+  {
+    const Eigen::Vector4d n(g(rng), g(rng), g(rng), g(rng));
+    const double offset = 0.5 * g(rng), noise = 0.05 * std::abs(g(rng));
+    BB::Basis c = Interpolate([&](const Eigen::Vector4d& l) { return n.dot(l) - offset; });
+    for (int m = 0; m < BB::Size; ++m)
+    {
+      c[m] += noise * g(rng);
+    }
+    const SheetTest r = ns::ClassifySheet(c);
+    single += r == SheetTest::SingleSheet ? 1 : 0;
+    empty += r == SheetTest::Empty ? 1 : 0;
+    unknown += r == SheetTest::Unknown ? 1 : 0;
+    if (r == SheetTest::Unknown)
+    {
+      continue;
+    }
+    const int allowed = r == SheetTest::Empty ? 0 : 1;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        EXPECT_LE(SignChanges(c, Eigen::Vector4d::Unit(i), Eigen::Vector4d::Unit(j)), allowed);
+      }
+      // From vertex i to its opposite face (a ray of a three-sided patch);
+      // across the tetrahedron, face to face, a single sheet may be met
+      // twice, so only rays and edges are asserted.
+      if (r == SheetTest::Empty)
+      {
+        EXPECT_EQ(SignChanges(c, randomPoint(i), randomPoint((i + 1) % 4)), 0);
+      }
+    }
+  }
+  EXPECT_GT(single, 1000);
+  EXPECT_GT(empty, 300);
+  EXPECT_GT(unknown, 50); // the noise does break some
+}
+
+TEST(NeutralCore, SheetLevelFindsASheetCuttingAnEdgeTwice)
+{
+  // det A = 1/4 - x^2 - y^2 (the cylinder of radius 1/2 about z). All four
+  // vertices lie outside it, but the cylinder cuts the edge p0 p1 twice:
+  // marching tetrahedra on the corners sees nothing; the A-patch test does
+  // not certify the tetrahedron and subdivides until it can, and the sheet
+  // it finds lies on the cylinder.
+  Matrix3 t0 = Matrix3::Zero(), tx = Matrix3::Zero(), ty = Matrix3::Zero();
+  t0.diagonal() << 1.0, -0.5, -0.5;
+  tx.diagonal() << 0.0, 1.0, -1.0;
+  ty(1, 2) = ty(2, 1) = 1.0;
+  const Vector3 p[4] = { Vector3(0.45, -0.3, 0.0), Vector3(0.45, 0.3, 0.0), Vector3(0.9, 0.0, 0.3),
+    Vector3(0.9, 0.0, -0.3) };
+  Matrix3 t[4];
+  ns::Tensor6 dev[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    t[i] = t0 + p[i][0] * tx + p[i][1] * ty;
+    dev[i] = tensorscope::degenerate::detail::DeviatorComponents(t[i]);
+    ASSERT_LT(ns::Determinant(dev[i]), 0.0); // outside
+  }
+  ns::Workspace ws;
+  ns::TetrahedronSurface coarse;
+  ns::ExtractInTetrahedron(p, t, 0, coarse, ws);
+  EXPECT_TRUE(coarse.Triangles.empty());
+  int unknown = -1;
+  EXPECT_EQ(ns::SheetLevel(dev, 0, 0, &unknown), 0);
+  EXPECT_GT(unknown, 0); // level 0 cannot certify it
+  const int level = ns::SheetLevel(dev, 0, 4, &unknown);
+  EXPECT_GE(level, 1);
+  EXPECT_EQ(unknown, 0);
+  ns::TetrahedronSurface fine;
+  ns::ExtractInTetrahedron(p, t, level, fine, ws);
+  ASSERT_FALSE(fine.Triangles.empty());
+  for (const Vector3& x : fine.Points)
+  {
+    EXPECT_NEAR(x.head<2>().norm(), 0.5, 1e-9);
+  }
+  // A single sheet: its triangles form one disk (V - E + F = 1).
+  std::set<std::pair<int, int>> edges;
+  std::set<int> vertices;
+  for (const auto& tri : fine.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vertices.insert(tri[k]);
+      edges.emplace(std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]));
+    }
+  }
+  EXPECT_EQ(static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) +
+      static_cast<int>(fine.Triangles.size()),
+    1);
+}
+
+TEST(NeutralCore, AdaptiveLevelsMeetOnSharedFaces)
+{
+  // Two tetrahedra sharing face (p0, p1, p2), each at its own A-patch level:
+  // the face and its edges take the finer level, the coarser tetrahedron
+  // follows the finer one's curve on it, and the two surfaces meet edge to
+  // edge: the same points and the same triangle edges on the face.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int tested = 0, different = 0, presplit = 0;
+  for (int k = 0; k < 400 && tested < 60; ++k)
+  {
+    Vector3 p[5];
+    Matrix3 t[5];
+    const Matrix3 base = RandomSymmetric(rng), grad[3] = { RandomSymmetric(rng),
+      RandomSymmetric(rng), RandomSymmetric(rng) };
+    for (int i = 0; i < 5; ++i)
+    {
+      p[i] = Vector3(u(rng), u(rng), u(rng));
+    }
+    p[4] = -p[3];
+    for (int i = 0; i < 5; ++i)
+    {
+      t[i] = base + p[i][0] * grad[0] + p[i][1] * grad[1] + p[i][2] * grad[2] +
+        0.3 * RandomSymmetric(rng); // not one linear field: the levels differ
+    }
+    const Vector3 pa[4] = { p[0], p[1], p[2], p[3] };
+    const Matrix3 ta[4] = { t[0], t[1], t[2], t[3] };
+    const Vector3 pb[4] = { p[4], p[2], p[0], p[1] };
+    const Matrix3 tb[4] = { t[4], t[2], t[0], t[1] };
+    ns::Tensor6 da[4], db[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      da[i] = tensorscope::degenerate::detail::DeviatorComponents(ta[i]);
+      db[i] = tensorscope::degenerate::detail::DeviatorComponents(tb[i]);
+    }
+    int ua = 0, ub = 0;
+    const int la = ns::SheetLevel(da, 0, 3, &ua), lb = ns::SheetLevel(db, 0, 3, &ub);
+    if (ua > 0 || ub > 0)
+    {
+      continue;
+    }
+    const int shared = std::max(la, lb);
+    ns::BoundaryLevels ba, bb;
+    ba.Face.fill(la);
+    ba.Edge.fill(la);
+    bb.Face.fill(lb);
+    bb.Edge.fill(lb);
+    ba.Face[3] = shared; // opposite p3
+    ba.Edge[0] = ba.Edge[1] = ba.Edge[3] = shared; // 01 02 12
+    bb.Face[0] = shared; // opposite p4
+    bb.Edge[3] = bb.Edge[4] = bb.Edge[5] = shared; // (p2 p0) (p2 p1) (p0 p1)
+    ns::TetrahedronSurface sa, sb;
+    ns::Workspace ws;
+    ns::ExtractInTetrahedron(pa, ta, la, sa, ws, {}, &ba);
+    presplit += static_cast<int>(ws.Presplits.size());
+    ns::ExtractInTetrahedron(pb, tb, lb, sb, ws, {}, &bb);
+    presplit += static_cast<int>(ws.Presplits.size());
+    EXPECT_EQ(ws.Mismatches, 0);
+    const Vector3 normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    auto onFace = [&](const Vector3& x) { return std::abs((x - p[0]).dot(normal)) < 1e-12; };
+    using Key = std::tuple<double, double, double>;
+    auto key = [](const Vector3& x) { return Key(x[0], x[1], x[2]); };
+    auto faceEdges = [&](const ns::TetrahedronSurface& s) {
+      std::set<std::pair<Key, Key>> out;
+      for (const auto& tri : s.Triangles)
+      {
+        for (int r = 0; r < 3; ++r)
+        {
+          const Vector3& x = s.Points[tri[r]];
+          const Vector3& y = s.Points[tri[(r + 1) % 3]];
+          if (onFace(x) && onFace(y))
+          {
+            out.emplace(std::min(key(x), key(y)), std::max(key(x), key(y)));
+          }
+        }
+      }
+      return out;
+    };
+    const auto ea = faceEdges(sa), eb = faceEdges(sb);
+    if (ea.empty() && eb.empty())
+    {
+      continue;
+    }
+    ++tested;
+    different += la != lb ? 1 : 0;
+    EXPECT_EQ(ea, eb) << "levels " << la << " and " << lb;
+  }
+  EXPECT_GE(tested, 40);
+  EXPECT_GE(different, 10); // the two levels did differ
+  EXPECT_GT(presplit, 0);   // and the coarse side followed the finer curve
 }
