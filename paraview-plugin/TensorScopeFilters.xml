@@ -481,6 +481,21 @@
           comes from the adaptive refinement below.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumSubdivisionLevel"
+                         command="SetMaximumSubdivisionLevel"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="4" />
+        <Documentation>
+          Adaptive A-patch subdivision (default 3): a tetrahedron some of
+          whose sub-tetrahedra may hold more than a single sheet of the
+          surface (by the A-patch sign test on their Bernstein-Bezier
+          coefficients) is subdivided further, up to this level; neighbours
+          follow its finer curve on the shared faces, so the surface stays
+          crack-free. Field data UncertifiedSubTetrahedra counts those still
+          not single-sheeted at this level. Not above SubdivisionLevel: off.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RefinementTolerance"
                             command="SetRefinementTolerance"
                             number_of_elements="1"

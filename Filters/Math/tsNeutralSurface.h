@@ -25,15 +25,26 @@
  * every output vertex lies on the exact surface and only the triangles'
  * chords deviate from it (O(h^2), h the sub-tetrahedron size).
  *
- * The A-patch alternative (subdivide adaptively until each piece is a single
- * sheet) gives fewer triangles, but adaptivity must agree across faces to be
- * crack-free, which needs a conforming refinement across tetrahedra. The
- * regular split needs none: the midpoint split induces on each face the
- * regular 4^Level triangle tiling whatever the vertex order, and each lattice
- * point, lattice value and edge root is computed from the data of the
- * smallest face or edge holding it only, in an order fixed by the vertex
- * positions (lexicographic), so neighbouring tetrahedra produce bit-identical
- * points and the surface is merged exactly, without tolerances.
+ * The regular split is crack-free by construction: the midpoint split
+ * induces on each face the regular 4^Level triangle tiling whatever the
+ * vertex order, and each lattice point, lattice value and edge root is
+ * computed from the data of the smallest face or edge holding it only, in an
+ * order fixed by the vertex positions (lexicographic), so neighbouring
+ * tetrahedra produce bit-identical points and the surface is merged exactly,
+ * without tolerances.
+ *
+ * The topology comes from adaptive A-patch subdivision (Luk's A-patches, as
+ * the thesis extracts it; SheetLevel): a tetrahedron gets the smallest level
+ * at which each of its sub-tetrahedra is empty or a single sheet by the
+ * A-patch sign conditions on its 20 BB coefficients (ClassifySheet), which
+ * make marching tetrahedra on its corners exact in topology. Levels differ
+ * between neighbours; a face or an edge takes the finest level around it
+ * (BoundaryLevels), its lattice edges are solved on that finer lattice, and
+ * the coarser tetrahedron replaces each of its triangle edges on such a face
+ * by the chain of crossings that the finer lattice has there (walked through
+ * the face's finer triangles: a single arc, as the coarser side is a single
+ * sheet). Both sides then have the same points and the same edges on the
+ * face, so the surface still merges exactly and stays crack-free.
  *
  * Adaptivity comes after the lattice, on the triangles (RefineInTetrahedron):
  * an edge is split at its midpoint's projection onto the exact cubic when the
@@ -456,9 +467,11 @@ private:
  * What the 20 BB coefficients @p c of a cubic over a tetrahedron tell of its
  * zero set there (Luk's A-patches, thesis 6.1.1):
  * - Empty: no sign change (all coefficients >= 0, or all < 0);
- * - SingleSheet: an A-patch, a single sheet that marching tetrahedra on the
- *   four corner values reproduces: at most one root on each edge, a single
- *   arc on each face, a disk inside;
+ * - SingleSheet: a single sheet that marching tetrahedra on the four corner
+ *   values reproduces (at most one root on each edge, a single arc on each
+ *   face, a disk inside), proved by the A-patch conditions below or by
+ *   monotonicity along a direction (detail::MonotoneSheet, which certifies
+ *   the sheets passing close to a corner that no A-patch layering does);
  * - Unknown: neither condition holds (subdivide).
  *
  * A-patch conditions. Group the coefficients in layers m = alpha_j (the
@@ -481,6 +494,154 @@ enum class SheetTest
   Unknown
 };
 
+namespace detail
+{
+/**
+ * The second sufficient condition of ClassifySheet: the cubic (BB
+ * coefficients @p c) is strictly monotone along a fixed direction in the
+ * tetrahedron and, within each face that its zero set meets, along a
+ * direction in that face, and has at most one root on each edge. Then no
+ * line of that direction meets the zero set twice (no closed piece, no
+ * fold: a graph over a plane), no face holds a closed loop, each face holds
+ * one arc at most, and the zero set is the single disk that marching
+ * tetrahedra on the corner values gives.
+ *
+ * A derivative along a direction d (barycentric increments, sum 0) is the
+ * quadratic with BB coefficients 3 sum_k d_k c_{mu + e_k}, |mu| = 2: one
+ * strict sign of these proves the monotonicity (the convex hull property).
+ * Tried: the barycentric gradient at the centroid (of the tetrahedron, of
+ * the face), the vertex and edge directions. Edges: Descartes' rule on their
+ * four coefficients (a zero counts as positive, as for the corners).
+ */
+inline bool MonotoneSheet(const bernstein::CubicTetrahedron::Basis& c)
+{
+  using BB = bernstein::CubicTetrahedron;
+  // Edges: at most one sign change of c_iii, c_iij, c_ijj, c_jjj.
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      const double e[4] = { c[BB::Index(i, i, i)], c[BB::Index(i, i, j)], c[BB::Index(i, j, j)],
+        c[BB::Index(j, j, j)] };
+      int changes = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        changes += (e[k] >= 0.0) != (e[k + 1] >= 0.0) ? 1 : 0;
+      }
+      if (changes > 1)
+      {
+        return false;
+      }
+    }
+  }
+  // The derivative's coefficients along d over the vertices in @p verts
+  // (count 3: a face, 4: the tetrahedron): one strict sign?
+  auto monotone = [&](const int* verts, int count, const double* d) {
+    bool pos = true, neg = true;
+    for (int a = 0; a < count && (pos || neg); ++a)
+    {
+      for (int b = a; b < count && (pos || neg); ++b)
+      {
+        double q = 0.0;
+        for (int k = 0; k < count; ++k)
+        {
+          q += d[k] * c[BB::Index(verts[a], verts[b], verts[k])];
+        }
+        pos = pos && q > 0.0;
+        neg = neg && q < 0.0;
+      }
+    }
+    return pos || neg;
+  };
+  // Candidate directions over @p count vertices: the barycentric gradient at
+  // the centroid (minus its mean), then each vertex's and edge's direction.
+  auto anyMonotone = [&](const int* verts, int count) {
+    double g[4] = { 0, 0, 0, 0 }, mean = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      for (int a = 0; a < count; ++a)
+      {
+        for (int b = a; b < count; ++b)
+        {
+          g[k] += (a == b ? 1.0 : 2.0) * c[BB::Index(verts[a], verts[b], verts[k])];
+        }
+      }
+      mean += g[k] / count;
+    }
+    double d[4];
+    for (int k = 0; k < count; ++k)
+    {
+      d[k] = g[k] - mean;
+    }
+    if (monotone(verts, count, d))
+    {
+      return true;
+    }
+    for (int j = 0; j < count; ++j) // towards vertex j
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        d[k] = k == j ? 1.0 : -1.0 / (count - 1);
+      }
+      if (monotone(verts, count, d))
+      {
+        return true;
+      }
+    }
+    for (int i = 0; i < count; ++i) // along edge i j
+    {
+      for (int j = i + 1; j < count; ++j)
+      {
+        for (int k = 0; k < count; ++k)
+        {
+          d[k] = k == j ? 1.0 : k == i ? -1.0 : 0.0;
+        }
+        if (monotone(verts, count, d))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  static const int all[4] = { 0, 1, 2, 3 };
+  if (!anyMonotone(all, 4))
+  {
+    return false;
+  }
+  for (int o = 0; o < 4; ++o)
+  {
+    int face[3], n = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != o)
+      {
+        face[n++] = k;
+      }
+    }
+    // A face whose coefficients keep one sign holds no zero.
+    bool pos = true, neg = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = a; b < 3; ++b)
+      {
+        for (int k = b; k < 3; ++k)
+        {
+          const double v = c[BB::Index(face[a], face[b], face[k])];
+          pos = pos && v >= 0.0;
+          neg = neg && v < 0.0;
+        }
+      }
+    }
+    if (!(pos || neg) && !anyMonotone(face, 3))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace detail
+
 inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
 {
   using BB = bernstein::CubicTetrahedron;
@@ -497,7 +658,26 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
   }
   // Layer of coefficient m for the 7 patch types: vertex j (4), edge pairs
   // 01|23, 02|13, 03|12 (3).
-  static const int pairs[3][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 } };
+  struct Layers
+  {
+    std::array<std::array<int, BB::Size>, 7> Of{};
+  };
+  static const Layers layers = [&triple] {
+    Layers l;
+    static const int pairs[3][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 } };
+    for (int type = 0; type < 7; ++type)
+    {
+      for (int m = 0; m < BB::Size; ++m)
+      {
+        for (int v : triple[m])
+        {
+          l.Of[type][m] += type < 4 ? (v == type ? 1 : 0)
+                                    : (v == pairs[type - 4][0] || v == pairs[type - 4][1] ? 1 : 0);
+        }
+      }
+    }
+    return l;
+  }();
   for (int type = 0; type < 7; ++type)
   {
     // Per layer: all >= 0, all <= 0, some nonzero.
@@ -505,12 +685,7 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
     bool nonzero[4] = { false, false, false, false };
     for (int m = 0; m < BB::Size; ++m)
     {
-      int layer = 0;
-      for (int v : triple[m])
-      {
-        layer += type < 4 ? (v == type ? 1 : 0)
-                          : (v == pairs[type - 4][0] || v == pairs[type - 4][1] ? 1 : 0);
-      }
+      const int layer = layers.Of[type][m];
       geq[layer] = geq[layer] && c[m] >= 0.0;
       leq[layer] = leq[layer] && c[m] <= 0.0;
       nonzero[layer] = nonzero[layer] || c[m] != 0.0;
@@ -538,7 +713,7 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
       }
     }
   }
-  return SheetTest::Unknown;
+  return detail::MonotoneSheet(c) ? SheetTest::SingleSheet : SheetTest::Unknown;
 }
 
 /**
@@ -554,7 +729,7 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
   level = std::clamp(level, 0, maximumLevel);
-  std::vector<Tensor6> a;
+  thread_local std::vector<Tensor6> a; // (lattice deviators, reused)
   for (int l = level;; ++l)
   {
     const Lattice& lt = Lattice::Get(l);

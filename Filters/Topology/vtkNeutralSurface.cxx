@@ -872,7 +872,8 @@ int vtkNeutralSurface::RequestData(
       const vtkIdType survivor = b * BlockSize + results[b].Tet[r - blockFirst[b]];
       if (survivor != last)
       {
-        tetrahedron(survivor, p, t);
+        vtkIdType ids[4];
+        tetrahedron(survivor, p, t, ids);
         data.Set(p, t);
         last = survivor;
       }

@@ -66,12 +66,14 @@ public:
   ///@{
   /**
    * Rounds of regular midpoint subdivision of each tetrahedron the surface
-   * crosses before marching (each edge split into 2^SubdivisionLevel). It
-   * sets the smallest feature whose topology is resolved: sheets and loops
-   * that cross no lattice edge of a tetrahedron are missed. 0 is marching
-   * tetrahedra on the input cells; 1 also resolves where the surface runs
-   * nearly tangent to a face, which the refinement alone cannot (it keeps
-   * face points in their face so that both sides agree). The geometric
+   * crosses before marching (each edge split into 2^SubdivisionLevel): the
+   * least level of every tetrahedron. Alone (MaximumSubdivisionLevel not
+   * above it) it sets the smallest feature whose topology is resolved:
+   * sheets and loops that cross no lattice edge of a tetrahedron are
+   * missed; the adaptive subdivision below raises it where that may happen.
+   * 0 is marching tetrahedra on the input cells; 1 also follows a surface
+   * running nearly tangent to a face, which the refinement alone cannot (it
+   * keeps face points in their face so that both sides agree). The geometric
    * accuracy is left to the adaptive refinement below. Default 1.
    */
   vtkSetClampMacro(SubdivisionLevel, int, 0, 4);

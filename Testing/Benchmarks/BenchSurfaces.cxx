@@ -80,8 +80,10 @@ void NeutralSurface(benchmark::State& state)
   const int flow = static_cast<int>(state.range(0));
   const int n = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
-  // 0: the defaults (lattice level 1, adaptive refinement); 1: level 2 without
-  // refinement (the default before refinement); 2: plain marching tetrahedra.
+  // 0: the defaults (lattice level 1, adaptive A-patch subdivision up to
+  // level 3, adaptive refinement); 1: level 2 without refinement (the default
+  // before refinement); 2: plain marching tetrahedra; 3: the defaults without
+  // the adaptive subdivision (level 1 everywhere).
   const int mode = static_cast<int>(state.range(3));
   vtkDataSet* input = Strain(flow, n);
   vtkSMPTools::Initialize(threads);
@@ -92,12 +94,18 @@ void NeutralSurface(benchmark::State& state)
     if (mode == 1)
     {
       filter->SetSubdivisionLevel(2);
+      filter->SetMaximumSubdivisionLevel(2);
       filter->SetMaximumRefinementDepth(0);
     }
     else if (mode == 2)
     {
       filter->SetSubdivisionLevel(0);
+      filter->SetMaximumSubdivisionLevel(0);
       filter->SetMaximumRefinementDepth(0);
+    }
+    else if (mode == 3)
+    {
+      filter->SetMaximumSubdivisionLevel(filter->GetSubdivisionLevel());
     }
     filter->SetInputData(input);
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
@@ -109,6 +117,8 @@ void NeutralSurface(benchmark::State& state)
   state.counters["triangles"] = double(out->GetNumberOfCells());
   state.counters["tets"] = tets;
   state.counters["culled"] = tets > 0 ? Field(out, "CulledTetrahedra") / tets : 0.0;
+  state.counters["adaptive"] = Field(out, "AdaptiveTetrahedra");
+  state.counters["uncertified"] = Field(out, "UncertifiedSubTetrahedra");
   state.counters["threads"] = threads;
 }
 
@@ -136,7 +146,7 @@ void TracelessSurface(benchmark::State& state)
 
 BENCHMARK(NeutralSurface)
   ->ArgNames({ "flow", "n", "threads", "mode" })
-  ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2 } })
+  ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2, 3 } })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(1);

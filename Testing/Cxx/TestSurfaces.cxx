@@ -423,6 +423,62 @@ TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
   }
 }
 
+TEST(NeutralSurface, AdaptiveSubdivisionResolvesACylinderThinnerThanACell)
+{
+  // The cylinder of radius 1/2 on grids of 0.83 and 0.625 spacing (bounds
+  // exact in float): at 0.83 no grid point lies inside it, so marching
+  // tetrahedra on the cells (level 0) cannot see a surface that only cuts
+  // edges twice; adaptive A-patch subdivision
+  // from level 0 finds the annulus whole (one component, Euler 0, no cracks,
+  // every vertex on the cylinder), with every sub-tetrahedron certified
+  // single-sheeted and every finer face curve followed by its coarser side.
+  auto count = [](vtkPolyData* pd, const char* name) {
+    vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+    return a ? a->GetTuple1(0) : -1.0;
+  };
+  for (int dims : { 4, 5 })
+  {
+    for (int type : { 0, 1 })
+    {
+      SCOPED_TRACE("dims " + std::to_string(dims) + " type " + std::to_string(type));
+      auto source = Cylinder().Source(dims, -1.25, 1.25, type);
+      auto extract = [&](int maxLevel) {
+        auto neutral = vtkSmartPointer<vtkNeutralSurface>::New();
+        neutral->SetInputConnection(source->GetOutputPort());
+        neutral->SetSubdivisionLevel(0);
+        neutral->SetMaximumSubdivisionLevel(maxLevel);
+        EXPECT_EQ(tstest::UpdateAndReport(neutral), 1);
+        return vtkSmartPointer<vtkPolyData>(neutral->GetOutput());
+      };
+      vtkSmartPointer<vtkPolyData> plain = extract(0), adaptive = extract(4);
+      const MeshTopology tp = Topology(plain), ta = Topology(adaptive);
+      std::cout << "[ measured ] dims " << dims << " type " << type << ": level 0 "
+                << tp.Triangles << " triangles, " << tp.Components << " components, Euler "
+                << tp.Euler() << "; adaptive " << ta.Triangles << " triangles, "
+                << count(adaptive, "AdaptiveTetrahedra") << " tetrahedra subdivided\n";
+      EXPECT_EQ(count(plain, "AdaptiveTetrahedra"), 0.0);
+      EXPECT_GT(count(adaptive, "AdaptiveTetrahedra"), 0.0);
+      EXPECT_EQ(count(adaptive, "UncertifiedSubTetrahedra"), 0.0);
+      EXPECT_EQ(count(adaptive, "ChainMismatches"), 0.0);
+      EXPECT_EQ(ta.Components, 1);
+      EXPECT_EQ(ta.Euler(), 0);
+      ExpectWatertightInside(adaptive, ta, -1.25, 1.25);
+      EXPECT_LE(MaxDistance(adaptive, [](const Vec& x) { return std::abs(x.head<2>().norm() - 0.5); }),
+        0.01 * 2.5 / (dims - 1));
+      // Level 0 alone gets the topology wrong on at least one of them.
+      if (dims == 4)
+      {
+        int cracks = 0;
+        for (const auto& e : tp.BoundaryEdges)
+        {
+          cracks += OnBox(0.5 * (Point(plain, e[0]) + Point(plain, e[1])), -1.25, 1.25) ? 0 : 1;
+        }
+        EXPECT_TRUE(tp.Components != 1 || tp.Euler() != 0 || cracks > 0);
+      }
+    }
+  }
+}
+
 TEST(NeutralSurface, SameResultForAnyThreadCount)
 {
   vtkNew<vtkSullivanVortexSource> vortex;
