@@ -10,6 +10,7 @@
 #include "vtkContourFilter.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkExtractCells.h"
 #include "vtkFlyingEdges3D.h"
@@ -97,6 +98,10 @@ int vtkTracelessSurface::RequestData(
   };
   vtkSMPThreadLocal<Extremes> local;
   const int nc = n > 0 ? tensors->GetNumberOfComponents() : 9;
+  // Ghost points (another piece owns them) do not count in the extremes: a
+  // downstream filter's ghost request may bring points whose derived values
+  // (a gradient at the outer ghost layer) are one-sided.
+  vtkUnsignedCharArray* pointGhosts = input->GetPointGhostArray();
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     Extremes& e = local.Local();
     double c[9];
@@ -109,6 +114,10 @@ int vtkTracelessSurface::RequestData(
       tensorscope::TensorTo9(t, t9);
       tensor9->SetTypedTuple(i, t9);
       trace->SetValue(i, t.trace());
+      if (pointGhosts && (pointGhosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT))
+      {
+        continue;
+      }
       e.Trace = std::max(e.Trace, std::abs(t.trace()));
       e.Magnitude = std::max(e.Magnitude, t.norm());
     }

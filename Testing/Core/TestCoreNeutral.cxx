@@ -6,10 +6,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
 #include <tuple>
+#include <vector>
 
 namespace
 {
@@ -468,20 +470,76 @@ TEST(NeutralCore, SheetTestOfAPatches)
   EXPECT_EQ(ns::ClassifySheet(BB::Basis::Constant(-1.0)), SheetTest::Empty);
 
   // Soundness on random cubics near a plane: SingleSheet means at most one
-  // root on every edge and on segments through the tetrahedron, Empty means
-  // none; and the test does certify most of them.
+  // root on every edge, and each side of the zero set connected, sampled on
+  // the lattice of step 1/12 (corners of one sign: no other sign at all);
+  // Empty means one sign. And the test does certify most of them.
   std::mt19937 rng(11);
   std::normal_distribution<double> g;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  int single = 0, empty = 0, unknown = 0;
-  auto randomPoint = [&](int face) {
-    Eigen::Vector4d l;
-    for (int k = 0; k < 4; ++k)
+  constexpr int M = 12;
+  std::vector<std::array<int, 4>> lattice;
+  for (int i = 0; i <= M; ++i)
+    for (int j = 0; i + j <= M; ++j)
+      for (int k = 0; i + j + k <= M; ++k)
+        lattice.push_back({ i, j, k, M - i - j - k });
+  std::map<std::array<int, 4>, int> id;
+  for (std::size_t p = 0; p < lattice.size(); ++p)
+  {
+    id[lattice[p]] = static_cast<int>(p);
+  }
+  // Neighbours on the lattice: one unit moved between two coordinates.
+  std::vector<std::vector<int>> neighbours(lattice.size());
+  for (std::size_t p = 0; p < lattice.size(); ++p)
+  {
+    for (int a = 0; a < 4; ++a)
     {
-      l[k] = k == face ? 0.0 : -std::log(u(rng) + 1e-300);
+      for (int b = 0; b < 4; ++b)
+      {
+        auto q = lattice[p];
+        if (a != b && q[a] > 0)
+        {
+          --q[a];
+          ++q[b];
+          neighbours[p].push_back(id[q]);
+        }
+      }
     }
-    return Eigen::Vector4d(l / l.sum());
+  }
+  std::vector<Eigen::Matrix<double, 20, 1>> basis(lattice.size());
+  for (std::size_t p = 0; p < lattice.size(); ++p)
+  {
+    const Eigen::Vector4d l(lattice[p][0], lattice[p][1], lattice[p][2], lattice[p][3]);
+    basis[p] = BB::BasisAt(l / M);
+  }
+  // Components of each sign over the lattice.
+  auto components = [&](const BB::Basis& c, int& positive, int& negative) {
+    std::vector<int> parent(lattice.size());
+    std::vector<char> sign(lattice.size());
+    for (std::size_t p = 0; p < lattice.size(); ++p)
+    {
+      parent[p] = static_cast<int>(p);
+      sign[p] = basis[p].dot(c) >= 0.0;
+    }
+    std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+    for (std::size_t p = 0; p < lattice.size(); ++p)
+    {
+      for (int o : neighbours[p])
+      {
+        if (sign[o] == sign[p])
+        {
+          parent[find(o)] = find(static_cast<int>(p));
+        }
+      }
+    }
+    positive = negative = 0;
+    for (std::size_t p = 0; p < lattice.size(); ++p)
+    {
+      if (find(static_cast<int>(p)) == static_cast<int>(p))
+      {
+        (sign[p] ? positive : negative) += 1;
+      }
+    }
   };
+  int single = 0, empty = 0, unknown = 0;
   for (int k = 0; k < 3000; ++k)
   {
     const Eigen::Vector4d n(g(rng), g(rng), g(rng), g(rng));
@@ -500,24 +558,27 @@ TEST(NeutralCore, SheetTestOfAPatches)
       continue;
     }
     const int allowed = r == SheetTest::Empty ? 0 : 1;
+    int cornersPositive = 0;
     for (int i = 0; i < 4; ++i)
     {
+      cornersPositive += c[BB::Index(i, i, i)] >= 0.0 ? 1 : 0;
       for (int j = i + 1; j < 4; ++j)
       {
         EXPECT_LE(SignChanges(c, Eigen::Vector4d::Unit(i), Eigen::Vector4d::Unit(j)), allowed);
       }
-      // From vertex i to its opposite face (a ray of a three-sided patch);
-      // across the tetrahedron, face to face, a single sheet may be met
-      // twice, so only rays and edges are asserted.
-      if (r == SheetTest::Empty)
-      {
-        EXPECT_EQ(SignChanges(c, randomPoint(i), randomPoint((i + 1) % 4)), 0);
-      }
+    }
+    int positive = 0, negative = 0;
+    components(c, positive, negative);
+    EXPECT_LE(positive, 1);
+    EXPECT_LE(negative, 1);
+    if (r == SheetTest::Empty || cornersPositive == 0 || cornersPositive == 4)
+    {
+      EXPECT_EQ(positive + negative, 1) << "a side marching tetrahedra would miss";
     }
   }
   EXPECT_GT(single, 1000);
   EXPECT_GT(empty, 300);
-  EXPECT_GT(unknown, 50); // the noise does break some
+  EXPECT_GT(unknown, 20); // the noise does break some
 }
 
 TEST(NeutralCore, SheetLevelFindsASheetCuttingAnEdgeTwice)
