@@ -484,16 +484,18 @@
       <IntVectorProperty name="MaximumSubdivisionLevel"
                          command="SetMaximumSubdivisionLevel"
                          number_of_elements="1"
-                         default_values="3">
+                         default_values="2">
         <IntRangeDomain name="range" min="0" max="4" />
         <Documentation>
-          Adaptive A-patch subdivision (default 3): a tetrahedron some of
-          whose sub-tetrahedra may hold more than a single sheet of the
+          Adaptive A-patch subdivision (default 2): a tetrahedron one or two
+          of whose sub-tetrahedra may hold more than a single sheet of the
           surface (by the A-patch sign test on their Bernstein-Bezier
-          coefficients) is subdivided further, up to this level; neighbours
-          follow its finer curve on the shared faces, so the surface stays
-          crack-free. Field data UncertifiedSubTetrahedra counts those still
-          not single-sheeted at this level. Not above SubdivisionLevel: off.
+          coefficients, or monotonicity along a direction) is subdivided
+          further, to the first level up to this one that certifies them all;
+          neighbours follow its finer curve on the shared faces, so the
+          surface stays crack-free. Field data UncertifiedTetrahedra counts
+          those no level certifies (left as they are). Not above
+          SubdivisionLevel: off.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RefinementTolerance"

@@ -140,6 +140,7 @@ inline double ModeOfDeviator(const Tensor6& a)
 inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 a[4])
 {
   using BB = bernstein::CubicTetrahedron;
+  const auto& index = BB::GetTables().Index;
   BB::Basis c;
   for (int i = 0; i < 4; ++i)
   {
@@ -148,7 +149,7 @@ inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 
       const Tensor6 g = DeterminantPolar(a[i], a[j]);
       for (int k = j; k < 4; ++k)
       {
-        c[BB::Index(i, j, k)] = g.dot(a[k]);
+        c[index[i][j][k]] = g.dot(a[k]);
       }
     }
   }
@@ -516,13 +517,14 @@ namespace detail
 inline bool MonotoneSheet(const bernstein::CubicTetrahedron::Basis& c)
 {
   using BB = bernstein::CubicTetrahedron;
+  const auto& index = BB::GetTables().Index; // (once: the table lookups below are hot)
   // Edges: at most one sign change of c_iii, c_iij, c_ijj, c_jjj.
   for (int i = 0; i < 4; ++i)
   {
     for (int j = i + 1; j < 4; ++j)
     {
-      const double e[4] = { c[BB::Index(i, i, i)], c[BB::Index(i, i, j)], c[BB::Index(i, j, j)],
-        c[BB::Index(j, j, j)] };
+      const double e[4] = { c[index[i][i][i]], c[index[i][i][j]], c[index[i][j][j]],
+        c[index[j][j][j]] };
       int changes = 0;
       for (int k = 0; k < 3; ++k)
       {
@@ -545,7 +547,7 @@ inline bool MonotoneSheet(const bernstein::CubicTetrahedron::Basis& c)
         double q = 0.0;
         for (int k = 0; k < count; ++k)
         {
-          q += d[k] * c[BB::Index(verts[a], verts[b], verts[k])];
+          q += d[k] * c[index[verts[a]][verts[b]][verts[k]]];
         }
         pos = pos && q > 0.0;
         neg = neg && q < 0.0;
@@ -563,7 +565,7 @@ inline bool MonotoneSheet(const bernstein::CubicTetrahedron::Basis& c)
       {
         for (int b = a; b < count; ++b)
         {
-          g[k] += (a == b ? 1.0 : 2.0) * c[BB::Index(verts[a], verts[b], verts[k])];
+          g[k] += (a == b ? 1.0 : 2.0) * c[index[verts[a]][verts[b]][verts[k]]];
         }
       }
       mean += g[k] / count;
@@ -627,7 +629,7 @@ inline bool MonotoneSheet(const bernstein::CubicTetrahedron::Basis& c)
       {
         for (int k = b; k < 3; ++k)
         {
-          const double v = c[BB::Index(face[a], face[b], face[k])];
+          const double v = c[index[face[a]][face[b]][face[k]]];
           pos = pos && v >= 0.0;
           neg = neg && v < 0.0;
         }
@@ -655,6 +657,10 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
   if (nonNegative || negative)
   {
     return SheetTest::Empty;
+  }
+  if (detail::MonotoneSheet(c)) // (the common case: tried first)
+  {
+    return SheetTest::SingleSheet;
   }
   // Layer of coefficient m for the 7 patch types: vertex j (4), edge pairs
   // 01|23, 02|13, 03|12 (3).
@@ -713,24 +719,37 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
       }
     }
   }
-  return detail::MonotoneSheet(c) ? SheetTest::SingleSheet : SheetTest::Unknown;
+  return SheetTest::Unknown;
 }
 
 /**
  * Adaptive A-patch subdivision (thesis 6.1.1): the smallest lattice level in
  * [@p level, @p maximumLevel] at which every sub-tetrahedron of the
  * tetrahedron with vertex deviators @p dev is Empty or a SingleSheet
- * (ClassifySheet; a sub-tetrahedron culled by the Weyl bound is empty), or
- * @p maximumLevel, with the number of sub-tetrahedra still Unknown there in
- * @p unknown. A sub-tetrahedron's coefficients are the blossom at its corner
- * deviators (the field is linear in it).
+ * (ClassifySheet; a sub-tetrahedron culled by the Weyl bound is empty). When
+ * no level up to the maximum certifies them all, subdividing only multiplies
+ * triangles without a guarantee (near an isotropic point the surface is a
+ * cone at any scale; where the field is nearly neutral throughout, the cubic
+ * is noise), so @p level is returned: the tetrahedron stays as it is, with
+ * its number of uncertified sub-tetrahedra at @p level in @p unknown (0 when
+ * a level certified it). Likewise when more than MaximumUncertified are
+ * uncertified at @p level. A sub-tetrahedron's coefficients are the blossom at
+ * its corner deviators (the field is linear in it).
  */
+/// SheetLevel subdivides a tetrahedron further only when at most this many
+/// of its sub-tetrahedra are uncertified at the first level: a small feature
+/// (a sheet cutting an edge twice, a small closed piece) touches one or two;
+/// more means a surface that is intricate at the cell's scale (a nearly
+/// neutral region), which finer levels do not certify either (measured on
+/// the tornado: 3 in 10^4 of those certify by level 3, at 2.5 s).
+constexpr int MaximumUncertified = 2;
 inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr)
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
   level = std::clamp(level, 0, maximumLevel);
   thread_local std::vector<Tensor6> a; // (lattice deviators, reused)
-  for (int l = level;; ++l)
+  int atLevel = 0;
+  for (int l = level; l <= maximumLevel; ++l)
   {
     const Lattice& lt = Lattice::Get(l);
     const double inv = 1.0 / lt.N;
@@ -751,20 +770,33 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
         continue;
       }
       ++count;
-      if (l < maximumLevel)
+      if (l > level)
       {
-        break; // this level fails
+        break; // this level fails (only the first level's count is reported)
       }
     }
-    if (count == 0 || l == maximumLevel)
+    if (l == level)
+    {
+      atLevel = count;
+      if (count > MaximumUncertified)
+      {
+        break;
+      }
+    }
+    if (count == 0)
     {
       if (unknown)
       {
-        *unknown = count;
+        *unknown = 0;
       }
       return l;
     }
   }
+  if (unknown)
+  {
+    *unknown = atLevel;
+  }
+  return level;
 }
 
 /**

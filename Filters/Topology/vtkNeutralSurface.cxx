@@ -318,16 +318,17 @@ void vtkNeutralSurface::PrintSelf(ostream& os, vtkIndent indent)
 int vtkNeutralSurface::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // One ghost layer when the subdivision is adaptive: a distributed piece
+  // Two ghost layers when the subdivision is adaptive: a distributed piece
   // then knows the levels of the tetrahedra beyond its boundary faces and
-  // edges, and meets the neighbouring piece's surface as one process does.
+  // edges, and of their neighbours (which may keep them at the base level),
+  // and meets the neighbouring piece's surface as one process does.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int ghosts =
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
   const bool adaptive = this->MaximumSubdivisionLevel > this->SubdivisionLevel;
   inInfo->Set(
-    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (adaptive ? 1 : 0));
+    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (adaptive ? 2 : 0));
   return 1;
 }
 
@@ -555,8 +556,14 @@ int vtkNeutralSurface::RequestData(
 
   // Adaptive A-patch subdivision (thesis 6.1.1): each surviving tetrahedron
   // gets the smallest level at which every sub-tetrahedron is empty or a
-  // single sheet (ns::SheetLevel); a face or an edge gets the largest level
-  // of the tetrahedra around it (ghosts included, for distributed pieces).
+  // single sheet (ns::SheetLevel; it stays at the base level, uncertified,
+  // when no level up to the maximum achieves that). A coarser tetrahedron
+  // follows a finer neighbour's curve on their shared face, which takes a
+  // certified coarser side: so a finer tetrahedron sharing a face with an
+  // uncertified one stays at the base level too, and is then uncertified
+  // itself (repeated through the finer ones). Then a face or an edge gets the
+  // largest level of the tetrahedra around it. Ghost tetrahedra (another
+  // piece extracts them) take part, for distributed pieces.
   const int level = this->SubdivisionLevel;
   const int maxLevel = std::max(level, this->MaximumSubdivisionLevel);
   std::vector<std::int8_t> tetLevel(survivors.size(), static_cast<std::int8_t>(level));
@@ -566,30 +573,108 @@ int vtkNeutralSurface::RequestData(
   std::vector<char> touched; // per point: a vertex of a finer tetrahedron
   if (maxLevel > level)
   {
-    vtkSMPThreadLocal<vtkIdType> unknownSum(0);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(survivors.size()), [&](vtkIdType begin, vtkIdType end) {
+    const vtkIdType owned = static_cast<vtkIdType>(survivors.size());
+    std::vector<vtkIdType> all(survivors.begin(), survivors.end()); // then the ghosts
+    if (skipped > 0)
+    {
       ns::Tensor6 a[4];
       vtkIdType ids[4];
-      vtkIdType& sum = unknownSum.Local();
+      for (vtkIdType t = 0; t < tets; ++t)
+      {
+        if (mesh.Skipped(t))
+        {
+          mesh.Tet(t, ids);
+          for (int v = 0; v < 4; ++v)
+          {
+            a[v] = dev(ids[v]);
+          }
+          if (keep(a))
+          {
+            all.push_back(t);
+          }
+        }
+      }
+    }
+    std::vector<std::int8_t> levels(all.size());
+    std::vector<char> unsure(all.size()); // uncertified
+    vtkSMPTools::For(0, static_cast<vtkIdType>(all.size()), [&](vtkIdType begin, vtkIdType end) {
+      ns::Tensor6 a[4];
+      vtkIdType ids[4];
       for (vtkIdType s = begin; s < end; ++s)
       {
-        mesh.Tet(survivors[s], ids);
+        mesh.Tet(all[s], ids);
         for (int v = 0; v < 4; ++v)
         {
           a[v] = dev(ids[v]);
         }
         int unknown = 0;
-        tetLevel[s] = static_cast<std::int8_t>(ns::SheetLevel(a, level, maxLevel, &unknown));
-        sum += unknown;
+        levels[s] = static_cast<std::int8_t>(ns::SheetLevel(a, level, maxLevel, &unknown));
+        unsure[s] = unknown > 0 ? 1 : 0;
       }
     });
-    for (vtkIdType u : unknownSum)
-    {
-      uncertified += u;
-    }
-    auto mark = [&](vtkIdType t, int lv) {
+    auto facesOf = [&](vtkIdType s, FaceKey f[4]) {
       vtkIdType ids[4];
-      mesh.Tet(t, ids);
+      mesh.Tet(all[s], ids);
+      for (int k = 0; k < 4; ++k)
+      {
+        f[k] = SortedFace(ids[(k + 1) % 4], ids[(k + 2) % 4], ids[(k + 3) % 4]);
+      }
+    };
+    // The finer tetrahedra by face; those beside an uncertified one revert.
+    std::unordered_multimap<FaceKey, vtkIdType, KeyHash> finerByFace;
+    FaceKey f[4];
+    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()); ++s)
+    {
+      if (levels[s] > level)
+      {
+        facesOf(s, f);
+        for (const FaceKey& k : f)
+        {
+          finerByFace.emplace(k, s);
+        }
+      }
+    }
+    std::vector<vtkIdType> queue;
+    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()); ++s)
+    {
+      if (unsure[s])
+      {
+        queue.push_back(s);
+      }
+    }
+    while (!queue.empty() && !finerByFace.empty())
+    {
+      const vtkIdType s = queue.back();
+      queue.pop_back();
+      facesOf(s, f);
+      for (const FaceKey& k : f)
+      {
+        for (auto range = finerByFace.equal_range(k); range.first != range.second; ++range.first)
+        {
+          const vtkIdType o = range.first->second;
+          if (levels[o] > level)
+          {
+            levels[o] = static_cast<std::int8_t>(level);
+            unsure[o] = 1;
+            queue.push_back(o);
+          }
+        }
+      }
+    }
+    for (vtkIdType s = 0; s < owned; ++s)
+    {
+      tetLevel[s] = levels[s];
+      adaptive += levels[s] > level ? 1 : 0;
+      uncertified += unsure[s] ? 1 : 0;
+    }
+    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()); ++s)
+    {
+      if (levels[s] <= level)
+      {
+        continue;
+      }
+      vtkIdType ids[4];
+      mesh.Tet(all[s], ids);
       if (touched.empty())
       {
         touched.assign(mesh.NumberOfPoints(), 0);
@@ -600,47 +685,14 @@ int vtkNeutralSurface::RequestData(
         for (int j = i + 1; j < 4; ++j)
         {
           auto& e = edgeLevel[SortedEdge(ids[i], ids[j])];
-          e = std::max<std::int8_t>(e, static_cast<std::int8_t>(lv));
+          e = std::max(e, levels[s]);
         }
-        auto& f = faceLevel[SortedFace(ids[(i + 1) % 4], ids[(i + 2) % 4], ids[(i + 3) % 4])];
-        f = std::max<std::int8_t>(f, static_cast<std::int8_t>(lv));
-      }
-    };
-    for (std::size_t s = 0; s < survivors.size(); ++s)
-    {
-      if (tetLevel[s] > level)
-      {
-        ++adaptive;
-        mark(survivors[s], tetLevel[s]);
-      }
-    }
-    // Ghost tetrahedra (another piece extracts them) only lend their levels.
-    if (skipped > 0)
-    {
-      ns::Tensor6 a[4];
-      vtkIdType ids[4];
-      for (vtkIdType t = 0; t < tets; ++t)
-      {
-        if (!mesh.Skipped(t))
-        {
-          continue;
-        }
-        mesh.Tet(t, ids);
-        for (int v = 0; v < 4; ++v)
-        {
-          a[v] = dev(ids[v]);
-        }
-        if (keep(a))
-        {
-          const int lv = ns::SheetLevel(a, level, maxLevel);
-          if (lv > level)
-          {
-            mark(t, lv);
-          }
-        }
+        auto& fl = faceLevel[SortedFace(ids[(i + 1) % 4], ids[(i + 2) % 4], ids[(i + 3) % 4])];
+        fl = std::max(fl, levels[s]);
       }
     }
   }
+
   // The levels of a tetrahedron's faces and edges (nullptr: all its own).
   auto boundaryOf = [&](vtkIdType survivor, const vtkIdType ids[4], ns::BoundaryLevels& b) {
     const int own = tetLevel[survivor];
@@ -969,7 +1021,7 @@ int vtkNeutralSurface::RequestData(
   addCount("Tetrahedra", double(tets - skipped));
   addCount("CulledTetrahedra", double(tets - skipped - static_cast<vtkIdType>(survivors.size())));
   addCount("AdaptiveTetrahedra", double(adaptive));
-  addCount("UncertifiedSubTetrahedra", double(uncertified));
+  addCount("UncertifiedTetrahedra", double(uncertified));
   addCount("ChainMismatches", double(mismatches));
   this->UpdateProgress(1.0);
   return 1;

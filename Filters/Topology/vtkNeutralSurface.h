@@ -34,9 +34,10 @@
  * side, the planar side is behind it) and, with ComputeNormals, "Normals"
  * (area-weighted, towards the linear side). "Trace" is the active scalar.
  * Field data: "Tetrahedra", "CulledTetrahedra", "AdaptiveTetrahedra"
- * (subdivided beyond SubdivisionLevel), "UncertifiedSubTetrahedra" (not
- * single-sheeted at MaximumSubdivisionLevel) and "ChainMismatches" (face
- * curves of a finer neighbour the coarser side could not follow).
+ * (subdivided beyond SubdivisionLevel), "UncertifiedTetrahedra" (left at
+ * SubdivisionLevel with sub-tetrahedra not certified single-sheeted) and
+ * "ChainMismatches" (face curves of a finer neighbour that the coarser side
+ * could not follow; 0 unless something is wrong).
  *
  * A field whose deviator is neutral everywhere (e.g. the rate of strain of a
  * planar flow) has no neutral surface but a neutral volume: the filter warns
@@ -83,15 +84,18 @@ public:
   ///@{
   /**
    * Adaptive A-patch subdivision (thesis 6.1.1, after Luk): a tetrahedron
-   * some of whose sub-tetrahedra at SubdivisionLevel are neither empty nor a
-   * single sheet by the A-patch sign conditions on their 20 Bernstein-Bezier
-   * coefficients (several sheets, a sheet cutting an edge twice, a small
-   * closed piece) is subdivided further, level by level, up to this level.
-   * Its faces and edges take the finest level of the tetrahedra around them,
-   * and the coarser side follows the finer side's curve on a shared face, so
-   * the surface stays crack-free. Sub-tetrahedra still not single-sheeted at
-   * this level are counted in the field data "UncertifiedSubTetrahedra". A
-   * value not above SubdivisionLevel turns it off. Default 3.
+   * one or two of whose sub-tetrahedra at SubdivisionLevel are not certified
+   * empty or a single sheet (by the A-patch sign conditions on their 20
+   * Bernstein-Bezier coefficients, or by monotonicity along a direction; what
+   * they may hold: several sheets, a sheet cutting an edge twice, a small
+   * closed piece) is subdivided further, to the first level up to this one at
+   * which all its sub-tetrahedra are certified. Its faces and edges take the
+   * finest level of the tetrahedra around them, and the coarser side follows
+   * the finer side's curve on a shared face, so the surface stays
+   * crack-free. A tetrahedron that no level certifies (near an isotropic
+   * point, in a nearly neutral region), and a finer one beside it, keeps
+   * SubdivisionLevel; field data "UncertifiedTetrahedra" counts them. A
+   * value not above SubdivisionLevel turns it off. Default 2.
    */
   vtkSetClampMacro(MaximumSubdivisionLevel, int, 0, 4);
   vtkGetMacro(MaximumSubdivisionLevel, int);
@@ -156,7 +160,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SubdivisionLevel = 1;
-  int MaximumSubdivisionLevel = 3;
+  int MaximumSubdivisionLevel = 2;
   double RefinementTolerance = 3e-3;
   int MaximumRefinementDepth = 3;
   bool ComputeNormals = true;

@@ -118,7 +118,7 @@ void NeutralSurface(benchmark::State& state)
   state.counters["tets"] = tets;
   state.counters["culled"] = tets > 0 ? Field(out, "CulledTetrahedra") / tets : 0.0;
   state.counters["adaptive"] = Field(out, "AdaptiveTetrahedra");
-  state.counters["uncertified"] = Field(out, "UncertifiedSubTetrahedra");
+  state.counters["uncertified"] = Field(out, "UncertifiedTetrahedra");
   state.counters["threads"] = threads;
 }
 

@@ -458,7 +458,7 @@ TEST(NeutralSurface, AdaptiveSubdivisionResolvesACylinderThinnerThanACell)
                 << count(adaptive, "AdaptiveTetrahedra") << " tetrahedra subdivided\n";
       EXPECT_EQ(count(plain, "AdaptiveTetrahedra"), 0.0);
       EXPECT_GT(count(adaptive, "AdaptiveTetrahedra"), 0.0);
-      EXPECT_EQ(count(adaptive, "UncertifiedSubTetrahedra"), 0.0);
+      EXPECT_EQ(count(adaptive, "UncertifiedTetrahedra"), 0.0);
       EXPECT_EQ(count(adaptive, "ChainMismatches"), 0.0);
       EXPECT_EQ(ta.Components, 1);
       EXPECT_EQ(ta.Euler(), 0);

@@ -81,7 +81,7 @@ T.check(out.GetPointData().GetScalars() is not None and out.GetPointData().GetSc
 # XML defaults equal the C++ defaults; every property reaches the VTK object.
 for proxy, cpp, props in (
         (neutral, tensorscope.vtkNeutralSurface(),
-         {"SubdivisionLevel": 2, "MaximumSubdivisionLevel": 2, "RefinementTolerance": 0.0625, "MaximumRefinementDepth": 2,
+         {"SubdivisionLevel": 2, "MaximumSubdivisionLevel": 3, "RefinementTolerance": 0.0625, "MaximumRefinementDepth": 2,
           "ComputeNormals": 0, "NeutralTolerance": 0.25, "MinimumStrength": 0.125}),
         (plane, tensorscope.vtkTracelessSurface(), {"TraceTolerance": 0.125, "ComputeNormals": 0})):
     label = cpp.GetClassName()
