@@ -181,6 +181,11 @@ struct GeometryAwareOptions
   /// raise the mean deviation at the constrained vertices by at most this
   /// many degrees.
   double PairSmoothingDeviation = 4.0;
+  /// Step 9: iterations of (step 8 without the distance criterion, collapse
+  /// rounds of steps 3-5 on the clusters, step 8) that remove the swarms
+  /// step 8 leaves (CollapseSwarms); each kept only where it leaves fewer
+  /// opposite pairs and keeps the criteria (0: off).
+  int SwarmRounds = 3;
 };
 
 /// A node of the singularity graph.
@@ -212,6 +217,8 @@ struct GeometryAwareResult
   int Cancellations = 0; ///< close pairs cancelled (clean-up and alignment)
   /// Regions of step 8 kept (SmoothOppositeSingularityPairs).
   int PairSmoothings = 0;
+  /// Iterations of step 9 kept (CollapseSwarms).
+  int SwarmRounds = 0;
   /// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
   /// constraint directions of step 1 at the constrained vertices.
   double MeanDeviation = 0.0;
@@ -1004,6 +1011,26 @@ inline size_t ClusterLayout(
   return cl.size();
 }
 
+/// Mean deviation (degrees, modulo 2 pi / N) of @p field from the
+/// directional constraints of step 1 at the constrained vertices
+/// (@p constrained; @p constraintValue: the representation vectors, thesis
+/// 3.1); 0 without constrained vertices.
+inline double ConstraintDeviation(const std::vector<char>& constrained,
+  const std::vector<std::complex<double>>& constraintValue, int n, const RoSyField& field)
+{
+  double dev = 0.0;
+  int count = 0;
+  for (size_t v = 0; v < constrained.size() && v < field.W.size(); ++v)
+  {
+    if (constrained[v])
+    {
+      dev += std::abs(std::arg(field.W[v] / constraintValue[v])) / n;
+      ++count;
+    }
+  }
+  return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+}
+
 /// Step 8, the swarms (SmoothOppositePairs). The re-solves under the K-bar
 /// connection and the soft constraints of the alignment leave opposite
 /// first-order singular triangles side by side (measured with the true
@@ -1033,20 +1060,7 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
   const std::vector<std::complex<double>>& constraintValue, double maxDeviationIncrease, RoSyField& field)
 {
   const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles(), n = ropt.N;
-  // Mean deviation (degrees, modulo 2 pi / N) from the constraints of step 1.
-  auto deviation = [&](const RoSyField& f) {
-    double dev = 0.0;
-    int count = 0;
-    for (int v = 0; v < np && v < static_cast<int>(constrained.size()); ++v)
-    {
-      if (constrained[v])
-      {
-        dev += std::abs(std::arg(f.W[v] / constraintValue[v])) / n;
-        ++count;
-      }
-    }
-    return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
-  };
+  auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(constrained, constraintValue, n, f); };
   const double maxDeviation = deviation(field) + maxDeviationIncrease;
   RelaxationOptions o = ropt;
   o.Solver = RelaxationSolver::LDLT; // small regions
@@ -1466,6 +1480,169 @@ inline bool AdaptiveAlignment(const TriangleMesh& mesh, const RoSyConnection& fr
   return false;
 }
 
+/// Steps 3-5 (thesis 3.4, "Automatic Singularity Clustering"), in rounds:
+/// the singularity graph of @p nodes is collapsed below @p dsing
+/// (CollapseSingularityGraph), the field res.Final is re-solved around the
+/// collapsed nodes (ResolveAroundNodes, the directional constraints of
+/// @p cons soft with @p weight in R, 0: ignored as in the thesis), and the
+/// next round starts from the clusters of the new field (ClusterSingularities;
+/// a cluster of index 0, a tight opposite pair, is re-solved with K-bar 0),
+/// until no two clusters are closer than @p dsing, at most @p maxRounds
+/// rounds. @p pending: triangles to re-solve without a node; @p everCollapsed:
+/// the triangles collapsed so far (the constraints near them stay off in R).
+/// On return @p nodes are the nonzero clusters of res.Final; res.Region,
+/// res.Collapses, res.Rounds and res.Nodes are updated. Returns an error
+/// message (empty on success).
+inline std::string CollapseRounds(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RelaxationOptions& ropt, const GeometryAwareOptions& opt, double dsing, double linkage,
+  const std::vector<std::vector<int>>& vertexTriangles, const std::vector<double>& gauss,
+  const std::vector<RelaxationConstraint>& cons, double weight, int maxRounds, std::vector<SingularityNode>& nodes,
+  std::vector<int>& pending, std::vector<int>& everCollapsed, GeometryAwareResult& res)
+{
+  const int np = mesh.NumberOfPoints();
+  for (int round = 0; round < maxRounds; ++round)
+  {
+    std::vector<int> collapsedTriangles = pending;
+    const int collapses = CollapseSingularityGraph(mesh, gauss, dsing, nodes, collapsedTriangles);
+    if (collapsedTriangles.empty())
+    {
+      break;
+    }
+    res.Collapses += collapses;
+    everCollapsed.insert(everCollapsed.end(), collapsedTriangles.begin(), collapsedTriangles.end());
+    ++res.Rounds;
+    if (round == 0)
+    {
+      res.Nodes = nodes;
+    }
+    std::vector<char> region;
+    RoSyField next;
+    const std::string err = ResolveAroundNodes(mesh, frames, ropt, opt, dsing, vertexTriangles, nodes,
+      collapsedTriangles, everCollapsed, cons, weight, res.Final, next, region);
+    if (!err.empty())
+    {
+      return err;
+    }
+    res.Final.W.swap(next.W);
+    for (int v = 0; v < np; ++v)
+    {
+      res.Region[v] = res.Region[v] || region[v];
+    }
+    const auto sings = FindSingularities(mesh, frames, res.Final);
+    const auto clusters = ClusterSingularities(mesh, sings, linkage);
+    nodes.clear();
+    pending.clear();
+    for (const auto& c : clusters)
+    {
+      if (c.Index != 0)
+      {
+        nodes.push_back(c);
+      }
+      else
+      {
+        pending.push_back(c.Triangle); // a tight +- pair: cancelled next round
+      }
+    }
+    res.Nodes = nodes;
+    const auto graph = SingularityGraph(mesh, nodes);
+    const bool done = pending.empty() && (graph.empty() || std::get<0>(graph.front()) >= dsing);
+    if (done)
+    {
+      break;
+    }
+  }
+  return std::string();
+}
+
+/// Step 9, collapse rounds for the swarms (SwarmRounds). The pairs step 8
+/// leaves are swarms whose cancellation splits a single-linkage cluster:
+/// the chain of + and - triangles hides same-sign singularities closer than
+/// d_sing (fandisk N = 4: a cluster of index 2 becomes two +1/4
+/// singularities 0.39 apart, d_sing 0.76), so step 8 refuses it. Thesis 3.4
+/// merges singularities closer than d_sing by collapsing the edges of the
+/// singularity graph; here each iteration (a) runs step 8 without the
+/// distance criterion (SmoothOppositeSingularityPairs with d_sing 0: the
+/// pairs cancel, the hidden singularities show), (b) runs the collapse
+/// rounds of steps 3-5 on the clusters of that field (CollapseRounds: the
+/// exposed same-sign singularities merge into a node of higher order, a
+/// disk), (c) runs step 8 again with every criterion, and keeps the result
+/// only if it has fewer opposite pairs (OppositeSingularityPairs), at most
+/// max(the clusters before, @p maxClusters) clusters, none closer than
+/// min(d_sing, the minimum before), and a mean deviation of at most
+/// @p maxDeviation; otherwise res keeps its field, bit for bit, and the step
+/// ends. At most opt.SwarmRounds iterations; returns the number kept.
+inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames, const RelaxationOptions& ropt,
+  const GeometryAwareOptions& opt, double dsing, double linkage, const std::vector<std::vector<int>>& vertexTriangles,
+  const std::vector<double>& gauss, const std::vector<RelaxationConstraint>& cons, size_t maxClusters,
+  double maxDeviation, std::vector<int>& everCollapsed, GeometryAwareResult& res)
+{
+  const int n = ropt.N;
+  auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(res.Constrained, res.ConstraintValue, n, f); };
+  int kept = 0;
+  for (int it = 0; it < opt.SwarmRounds; ++it)
+  {
+    const auto sings = FindSingularities(mesh, frames, res.Final);
+    const size_t pairs0 = OppositeSingularityPairs(mesh, sings, linkage).size();
+    if (pairs0 == 0)
+    {
+      break;
+    }
+    double d0 = 0.0;
+    const size_t c0 = ClusterLayout(mesh, sings, linkage, d0);
+    GeometryAwareResult trial = res;
+    // (a) Step 8 without the distance criterion.
+    const int exposed = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, 0.0,
+      opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue,
+      maxDeviation - deviation(trial.Final), trial.Final);
+    if (exposed == 0)
+    {
+      break;
+    }
+    // (b) Collapse rounds (steps 3-5) on the clusters of that field.
+    std::vector<SingularityNode> nodes;
+    std::vector<int> pending;
+    for (const auto& c : ClusterSingularities(mesh, FindSingularities(mesh, frames, trial.Final), linkage))
+    {
+      if (c.Index != 0)
+      {
+        nodes.push_back(c);
+      }
+      else
+      {
+        pending.push_back(c.Triangle);
+      }
+    }
+    std::vector<int> ever = everCollapsed;
+    const std::string err = CollapseRounds(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+      opt.RegionConstraintWeight, opt.MaximumRounds, nodes, pending, ever, trial);
+    if (!err.empty())
+    {
+      break;
+    }
+    // (c) Step 8 with every criterion.
+    trial.PairSmoothings += exposed +
+      SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
+        maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(trial.Final), trial.Final);
+    const auto s1 = FindSingularities(mesh, frames, trial.Final);
+    double d1 = 0.0;
+    const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
+    const size_t pairs1 = OppositeSingularityPairs(mesh, s1, linkage).size();
+#ifdef TS_SWARM_DEBUG
+    std::printf("  swarm it %d: pairs %zu -> %zu, clusters %zu -> %zu (max %zu), d %.4f -> %.4f (dsing %.4f), dev %.2f (max %.2f), exposed %d\n",
+      it, pairs0, pairs1, c0, c1, maxClusters, d0, d1, dsing, deviation(trial.Final), maxDeviation, exposed);
+#endif
+    if (!(pairs1 < pairs0 && c1 <= std::max(c0, maxClusters) && (d1 >= dsing || d1 >= d0) &&
+          deviation(trial.Final) <= maxDeviation))
+    {
+      break;
+    }
+    res = std::move(trial);
+    everCollapsed.swap(ever);
+    ++kept;
+  }
+  return kept;
+}
+
 /// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
 inline GeometryAwareResult GeometryAwareFieldOnce(
   const TriangleMesh& mesh, const RoSyConnection& frames, const GeometryAwareOptions& opt)
@@ -1606,56 +1783,13 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   }
   std::vector<int> everCollapsed; // constraints near these stay off in R
   std::vector<int> pending; // triangles to re-solve without a node (tight pairs)
-  for (int round = 0; round < opt.MaximumRounds; ++round)
   {
-    std::vector<int> collapsedTriangles = pending;
-    const int collapses = CollapseSingularityGraph(mesh, gauss, dsing, nodes, collapsedTriangles);
-    if (collapsedTriangles.empty())
-    {
-      break;
-    }
-    res.Collapses += collapses;
-    everCollapsed.insert(everCollapsed.end(), collapsedTriangles.begin(), collapsedTriangles.end());
-    ++res.Rounds;
-    if (round == 0)
-    {
-      res.Nodes = nodes;
-    }
-    std::vector<char> region;
-    RoSyField next;
-    const std::string err = ResolveAroundNodes(mesh, frames, ropt, opt, dsing, vertexTriangles, nodes,
-      collapsedTriangles, everCollapsed, cons, opt.RegionConstraintWeight, res.Final, next, region);
+    const std::string err = CollapseRounds(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+      opt.RegionConstraintWeight, opt.MaximumRounds, nodes, pending, everCollapsed, res);
     if (!err.empty())
     {
       res.Error = "local re-solve: " + err;
       return res;
-    }
-    res.Final.W.swap(next.W);
-    for (int v = 0; v < np; ++v)
-    {
-      res.Region[v] = res.Region[v] || region[v];
-    }
-    const auto sings = FindSingularities(mesh, frames, res.Final);
-    const auto clusters = ClusterSingularities(mesh, sings, linkage);
-    nodes.clear();
-    pending.clear();
-    for (const auto& c : clusters)
-    {
-      if (c.Index != 0)
-      {
-        nodes.push_back(c);
-      }
-      else
-      {
-        pending.push_back(c.Triangle); // a tight +- pair: cancelled next round
-      }
-    }
-    res.Nodes = nodes;
-    const auto graph = SingularityGraph(mesh, nodes);
-    const bool done = pending.empty() && (graph.empty() || std::get<0>(graph.front()) >= dsing);
-    if (done)
-    {
-      break;
     }
   }
   // 6. Alignment: the rounds fixed the singularities with the directional
@@ -1817,25 +1951,21 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   }
   if (opt.SmoothOppositePairs && res.Rounds > 0) // else the initial field is kept (nothing collapsed)
   {
-    res.PairSmoothings =
-      SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
-        opt.AlignmentAddsSingularities ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0,
-        res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
+    const size_t maxClusters =
+      opt.AlignmentAddsSingularities ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0;
+    // Steps 8 and 9 together raise the mean deviation by at most
+    // PairSmoothingDeviation.
+    const double maxDeviation =
+      ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final) + opt.PairSmoothingDeviation;
+    res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
+      opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
+    res.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+      maxClusters, maxDeviation, everCollapsed, res);
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());
   res.MinimumFinalDistance = minimumDistance(finalSings);
-  double dev = 0.0;
-  int count = 0;
-  for (int v = 0; v < np; ++v)
-  {
-    if (res.Constrained[v])
-    {
-      dev += std::abs(std::arg(res.Final.W[v] / res.ConstraintValue[v])) / n;
-      ++count;
-    }
-  }
-  res.MeanDeviation = count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+  res.MeanDeviation = ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final);
   return res;
 }
 
