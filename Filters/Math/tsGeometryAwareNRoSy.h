@@ -186,6 +186,10 @@ struct GeometryAwareOptions
   /// step 8 leaves (CollapseSwarms); each kept only where it leaves fewer
   /// opposite pairs and keeps the criteria (0: off).
   int SwarmRounds = 3;
+  /// Step 9 keeps an iteration only while the mean deviation stays below
+  /// this many degrees (issue #8's criterion), besides the budget of
+  /// PairSmoothingDeviation that steps 8 and 9 share.
+  double SwarmDeviation = 10.0;
 };
 
 /// A node of the singularity graph.
@@ -1031,6 +1035,44 @@ inline double ConstraintDeviation(const std::vector<char>& constrained,
   return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
 }
 
+/// Connected components (vertices sharing a triangle) of the vertices with
+/// @p mask set: @p comp[v] is v's component, -1 off the mask. Returns their
+/// number.
+inline int VertexComponents(const TriangleMesh& mesh, const std::vector<std::vector<int>>& vertexTriangles,
+  const std::vector<char>& mask, std::vector<int>& comp)
+{
+  const int np = mesh.NumberOfPoints();
+  comp.assign(np, -1);
+  int ncomp = 0;
+  for (int v = 0; v < np; ++v)
+  {
+    if (!mask[v] || comp[v] >= 0)
+    {
+      continue;
+    }
+    std::vector<int> stack{ v };
+    comp[v] = ncomp;
+    while (!stack.empty())
+    {
+      const int a = stack.back();
+      stack.pop_back();
+      for (int t : vertexTriangles[a])
+      {
+        for (int w : mesh.Triangles[t])
+        {
+          if (mask[w] && comp[w] < 0)
+          {
+            comp[w] = ncomp;
+            stack.push_back(w);
+          }
+        }
+      }
+    }
+    ++ncomp;
+  }
+  return ncomp;
+}
+
 /// Step 8, the swarms (SmoothOppositePairs). The re-solves under the K-bar
 /// connection and the soft constraints of the alignment leave opposite
 /// first-order singular triangles side by side (measured with the true
@@ -1123,34 +1165,8 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
     }
     // Connected components of the free vertices (independent problems:
     // their boundaries are fixed) and the triangles each one touches.
-    std::vector<int> comp(np, -1);
-    int ncomp = 0;
-    for (int v = 0; v < np; ++v)
-    {
-      if (!freeVertex[v] || comp[v] >= 0)
-      {
-        continue;
-      }
-      std::vector<int> stack{ v };
-      comp[v] = ncomp;
-      while (!stack.empty())
-      {
-        const int a = stack.back();
-        stack.pop_back();
-        for (int t : vertexTriangles[a])
-        {
-          for (int w : mesh.Triangles[t])
-          {
-            if (freeVertex[w] && comp[w] < 0)
-            {
-              comp[w] = ncomp;
-              stack.push_back(w);
-            }
-          }
-        }
-      }
-      ++ncomp;
-    }
+    std::vector<int> comp;
+    const int ncomp = VertexComponents(mesh, vertexTriangles, freeVertex, comp);
     std::vector<int> before(ncomp, 0), now(ncomp, 0), after;
     FindSingularities(mesh, frames, trial, &after);
     for (int t = 0; t < nt; ++t)
@@ -1560,43 +1576,42 @@ inline std::string CollapseRounds(const TriangleMesh& mesh, const RoSyConnection
 /// d_sing (fandisk N = 4: a cluster of index 2 becomes two +1/4
 /// singularities 0.39 apart, d_sing 0.76), so step 8 refuses it. Thesis 3.4
 /// merges singularities closer than d_sing by collapsing the edges of the
-/// singularity graph; here each iteration (a) runs step 8 without the
-/// distance criterion (SmoothOppositeSingularityPairs with d_sing 0: the
-/// pairs cancel, the hidden singularities show), (b) runs the collapse
-/// rounds of steps 3-5 on the clusters of that field (CollapseRounds: the
+/// singularity graph and re-solving around the merged node; here each
+/// iteration (a) runs step 8 without the distance criterion
+/// (SmoothOppositeSingularityPairs with d_sing 0: the pairs cancel and the
+/// hidden singularities show), then, on the regions (a) changed, all
+/// together and else one connected region at a time (the first that passes
+/// is kept), (b) runs the collapse rounds of steps 3-5 on the clusters of
+/// that field (CollapseRounds, RegionConstraintWeight as in the rounds: the
 /// exposed same-sign singularities merge into a node of higher order, a
-/// disk), (c) runs step 8 again with every criterion, and keeps the result
-/// only if it has fewer opposite pairs (OppositeSingularityPairs), at most
-/// max(the clusters before, @p maxClusters) clusters, none closer than
-/// min(d_sing, the minimum before), and a mean deviation of at most
-/// @p maxDeviation; otherwise res keeps its field, bit for bit, and the step
-/// ends. At most opt.SwarmRounds iterations; returns the number kept.
+/// disk) and (c) step 8 with every criterion; a result is kept only if it
+/// has fewer opposite pairs (OppositeSingularityPairs), at most max(the
+/// clusters before, @p maxClusters) clusters, none closer than min(d_sing,
+/// the minimum before), and a mean deviation below @p maxDeviation.
+/// Otherwise res keeps its field, bit for bit, and the step ends. At most
+/// opt.SwarmRounds iterations; returns the number kept (res.Collapses,
+/// res.Rounds and res.PairSmoothings count those of the kept iterations).
 inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames, const RelaxationOptions& ropt,
   const GeometryAwareOptions& opt, double dsing, double linkage, const std::vector<std::vector<int>>& vertexTriangles,
   const std::vector<double>& gauss, const std::vector<RelaxationConstraint>& cons, size_t maxClusters,
   double maxDeviation, std::vector<int>& everCollapsed, GeometryAwareResult& res)
 {
-  const int n = ropt.N;
+  const int np = mesh.NumberOfPoints(), n = ropt.N;
   auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(res.Constrained, res.ConstraintValue, n, f); };
-  int kept = 0;
-  for (int it = 0; it < opt.SwarmRounds; ++it)
-  {
+  // (b) and (c) on res.Final with the values of @p exposed on @p take; kept
+  // in res when the result passes.
+  auto attempt = [&](const RoSyField& exposed, const std::vector<int>& comp, int take) {
     const auto sings = FindSingularities(mesh, frames, res.Final);
     const size_t pairs0 = OppositeSingularityPairs(mesh, sings, linkage).size();
-    if (pairs0 == 0)
-    {
-      break;
-    }
     double d0 = 0.0;
     const size_t c0 = ClusterLayout(mesh, sings, linkage, d0);
     GeometryAwareResult trial = res;
-    // (a) Step 8 without the distance criterion.
-    const int exposed = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, 0.0,
-      opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue,
-      maxDeviation - deviation(trial.Final), trial.Final);
-    if (exposed == 0)
+    for (int v = 0; v < np; ++v)
     {
-      break;
+      if (comp[v] >= 0 && (take < 0 || comp[v] == take))
+      {
+        trial.Final.W[v] = exposed.W[v];
+      }
     }
     // (b) Collapse rounds (steps 3-5) on the clusters of that field.
     std::vector<SingularityNode> nodes;
@@ -1617,28 +1632,57 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
       opt.RegionConstraintWeight, opt.MaximumRounds, nodes, pending, ever, trial);
     if (!err.empty())
     {
-      break;
+      return false;
     }
     // (c) Step 8 with every criterion.
-    trial.PairSmoothings += exposed +
+    trial.PairSmoothings +=
       SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
         maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(trial.Final), trial.Final);
     const auto s1 = FindSingularities(mesh, frames, trial.Final);
     double d1 = 0.0;
     const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
     const size_t pairs1 = OppositeSingularityPairs(mesh, s1, linkage).size();
-#ifdef TS_SWARM_DEBUG
-    std::printf("  swarm it %d: pairs %zu -> %zu, clusters %zu -> %zu (max %zu), d %.4f -> %.4f (dsing %.4f), dev %.2f (max %.2f), exposed %d\n",
-      it, pairs0, pairs1, c0, c1, maxClusters, d0, d1, dsing, deviation(trial.Final), maxDeviation, exposed);
-#endif
     if (!(pairs1 < pairs0 && c1 <= std::max(c0, maxClusters) && (d1 >= dsing || d1 >= d0) &&
-          deviation(trial.Final) <= maxDeviation))
+          deviation(trial.Final) < maxDeviation))
     {
-      break;
+      return false;
     }
     res = std::move(trial);
     everCollapsed.swap(ever);
-    ++kept;
+    return true;
+  };
+  int kept = 0;
+  for (int it = 0; it < opt.SwarmRounds; ++it)
+  {
+    if (OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty())
+    {
+      break;
+    }
+    // (a) Step 8 without the distance criterion.
+    RoSyField exposed = res.Final;
+    if (SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, 0.0, opt.PairSmoothingRings,
+          maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(exposed), exposed) == 0)
+    {
+      break;
+    }
+    // The regions it changed: all together, else one by one.
+    std::vector<char> changed(np, 0);
+    for (int v = 0; v < np; ++v)
+    {
+      changed[v] = exposed.W[v] != res.Final.W[v];
+    }
+    std::vector<int> comp;
+    const int ncomp = VertexComponents(mesh, vertexTriangles, changed, comp);
+    int keptNow = attempt(exposed, comp, -1) ? 1 : 0;
+    for (int c = 0; c < ncomp && ncomp > 1 && keptNow == 0; ++c)
+    {
+      keptNow = attempt(exposed, comp, c) ? 1 : 0;
+    }
+    if (keptNow == 0)
+    {
+      break;
+    }
+    kept += keptNow;
   }
   return kept;
 }
@@ -1960,7 +2004,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
       opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
     res.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
-      maxClusters, maxDeviation, everCollapsed, res);
+      maxClusters, std::min(maxDeviation, opt.SwarmDeviation), everCollapsed, res);
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());
