@@ -1119,8 +1119,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // filter shows): opposite-sign pairs closer than the clustering linkage
   // (2.5 mean edge lengths; OppositeSingularityPairs), measured (README).
   // Step 8 (SmoothOppositePairs) removes those whose cancellation keeps the
-  // clusters and their distance; the rest are swarms that hide singularities
-  // closer than d_sing (cancelling them splits a cluster). Exact, so that a
+  // clusters and their distance; step 9 (SwarmRounds) cancels the swarms that
+  // hide singularities closer than d_sing and collapses those, where the
+  // criteria and the deviation budget allow it (the cow keeps most of its
+  // pairs: the collapse re-solves raise the deviation). Exact, so that a
   // regression, or a fix, shows: update the list and the README together.
   struct Pairs
   {
@@ -1129,9 +1131,9 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     size_t Count;
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
-    { "bunny.off", 4, 2 }, { "bunny.off", 6, 110 }, { "cow.off", 4, 356 },
-    { "cow.off", 6, 1995 }, { "fandisk.off", 4, 11 }, { "fandisk.off", 6, 15 },
-    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 4 },
+    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 284 },
+    { "cow.off", 6, 1387 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 9 },
+    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
     { "rocker-arm2500.obj", 6, 23 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
@@ -1238,12 +1240,20 @@ TEST(GeometryAwareNRoSy, OppositePairs)
   EXPECT_TRUE(tensorscope::OppositeSingularityPairs(mesh, s, linkage).empty());
 }
 
-// ../shared/data/meshes/bumpy.off (TENSORSCOPE_DATA); false when absent.
-bool ReadBumpy(tensorscope::TriangleMesh& mesh)
+// ../shared/data/meshes/@p file (TENSORSCOPE_DATA; .off or .obj); false
+// when absent.
+bool ReadSharedMesh(const std::string& file, tensorscope::TriangleMesh& mesh)
 {
   const char* env = std::getenv("TENSORSCOPE_DATA");
-  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/bumpy.off";
-  return std::ifstream(path) && ReadOff(path, mesh);
+  const std::string path = std::string(env ? env : TENSORSCOPE_SHARED_DATA_DIR) + "/meshes/" + file;
+  const bool obj = path.size() > 4 && path.substr(path.size() - 4) == ".obj";
+  return std::ifstream(path) && (obj ? ReadObj(path, mesh) : ReadOff(path, mesh));
+}
+
+// ../shared/data/meshes/bumpy.off; false when absent.
+bool ReadBumpy(tensorscope::TriangleMesh& mesh)
+{
+  return ReadSharedMesh("bumpy.off", mesh);
 }
 
 // Step 8 on bumpy (fast): without it the final field holds opposite
@@ -1330,6 +1340,57 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
   EXPECT_TRUE(std::isinf(hard.AlignmentWeight));
   EXPECT_NE(hard.Final.W, base.Final.W);
   criteria(hard, "AlignmentHard");
+}
+
+// Step 9 (SwarmRounds) on rocker-arm2500 N = 4 (fast, about 0.5 s a run):
+// step 8 alone leaves 4 opposite pairs (a swarm whose cancellation brings two
+// same-sign singularities closer than d_sing); step 9 cancels them, collapses
+// what they hid and leaves none, with the four criteria kept. SwarmDeviation
+// below the deviation step 9 would reach keeps the field of step 8, bit for
+// bit.
+TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
+{
+  tensorscope::TriangleMesh mesh;
+  if (!ReadSharedMesh("rocker-arm2500.obj", mesh))
+  {
+    GTEST_SKIP() << "rocker-arm2500.obj not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  auto pairs = [&](const tensorscope::GeometryAwareResult& r) {
+    return tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, r.Final), linkage)
+      .size();
+  };
+  tensorscope::GeometryAwareOptions opt;
+  opt.N = 4;
+  opt.SwarmRounds = 0;
+  const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(off.Error, "");
+  EXPECT_EQ(off.SwarmRounds, 0);
+  EXPECT_GT(off.PairSmoothings, 0);
+  EXPECT_EQ(pairs(off), 4u);
+  opt.SwarmRounds = tensorscope::GeometryAwareOptions().SwarmRounds;
+  const auto on = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(on.Error, "");
+  EXPECT_GE(on.SwarmRounds, 1);
+  EXPECT_EQ(pairs(on), 0u);
+  EXPECT_GT(on.Collapses, off.Collapses); // the exposed singularities merged
+  EXPECT_EQ(IndexSum(tensorscope::FindSingularities(mesh, frames, on.Final)), 0); // chi = 0
+  EXPECT_LT(on.FinalSingularities, on.InitialSingularities);
+  EXPECT_LE(on.FinalSingularities, off.FinalSingularities);
+  EXPECT_GE(on.MinimumFinalDistance, on.SingularityDistance);
+  EXPECT_LT(on.MeanDeviation, 10.0);
+  EXPECT_LT(on.MeanDeviation, off.MeanDeviation + opt.PairSmoothingDeviation);
+  EXPECT_EQ(on.Initial.W, off.Initial.W);
+  // SwarmDeviation: an iteration above it is not kept.
+  opt.SwarmDeviation = 0.5 * (off.MeanDeviation + on.MeanDeviation);
+  ASSERT_LT(off.MeanDeviation, on.MeanDeviation);
+  const auto capped = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(capped.Error, "");
+  EXPECT_EQ(capped.SwarmRounds, 0);
+  EXPECT_EQ(capped.Final.W, off.Final.W);
 }
 
 // The clustering fix: a cancelled pair (index-0 node) leaves the singularity
