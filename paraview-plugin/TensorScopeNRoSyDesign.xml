@@ -443,6 +443,20 @@
           Degrees by which SmoothOppositePairs may raise the mean deviation from the constraint directions (it releases the constraints inside its regions). Default 4.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SwarmRounds" command="SetSwarmRounds"
+                         number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Iterations of the swarm collapse after SmoothOppositePairs: the pairs it refused (their cancellation shows same-sign singularities closer than d_sing) are cancelled anyway, those singularities are collapsed and re-solved as in the clustering rounds, and the smoothing runs again; an iteration is kept only when it leaves fewer opposite pairs, the clusters stay fewer than the initial singularities and no closer than d_sing, and the alignment stays within PairSmoothingDeviation and below SwarmDeviation (0: off). Default 3.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SwarmDeviation" command="SetSwarmDeviation"
+                            number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The swarm collapse keeps an iteration only while the mean deviation from the constraint directions stays below this many degrees. Default 10.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

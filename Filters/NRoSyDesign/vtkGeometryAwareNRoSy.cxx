@@ -33,6 +33,8 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothOppositePairs: " << this->SmoothOppositePairs << "\n";
   os << indent << "PairSmoothingRings: " << this->PairSmoothingRings << "\n";
   os << indent << "PairSmoothingDeviation: " << this->PairSmoothingDeviation << "\n";
+  os << indent << "SwarmRounds: " << this->SwarmRounds << "\n";
+  os << indent << "SwarmDeviation: " << this->SwarmDeviation << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -76,6 +78,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.SmoothOppositePairs = this->SmoothOppositePairs;
   opt.PairSmoothingRings = this->PairSmoothingRings;
   opt.PairSmoothingDeviation = this->PairSmoothingDeviation;
+  opt.SwarmRounds = this->SwarmRounds;
+  opt.SwarmDeviation = this->SwarmDeviation;
   this->UpdateProgress(0.1);
   const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
   if (!res.Error.empty())
@@ -118,6 +122,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   tensorscope::AddFieldValue(output, "MeanDeviation", res.MeanDeviation);
   tensorscope::AddFieldInt(output, "Cancellations", res.Cancellations);
   tensorscope::AddFieldInt(output, "PairSmoothings", res.PairSmoothings);
+  tensorscope::AddFieldInt(output, "SwarmRounds", res.SwarmRounds);
   tensorscope::AddFieldInt(output, "UsedGlobalSolve", res.UsedGlobalSolve ? 1 : 0);
   if (!res.Note.empty())
   {

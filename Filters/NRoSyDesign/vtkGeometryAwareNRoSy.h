@@ -21,7 +21,11 @@
  * global fallback (GlobalFallback); last, opposite singular triangles side
  * by side are cancelled by local smoothing under the true transport where
  * that keeps the clusters (SmoothOppositePairs, PairSmoothingRings,
- * PairSmoothingDeviation). Any N
+ * PairSmoothingDeviation); then the swarms that this refuses (their
+ * cancellation exposes same-sign singularities closer than d_sing) are
+ * cancelled anyway, the exposed singularities collapsed and re-solved, and
+ * the smoothing run again, kept only where that leaves fewer pairs and keeps
+ * the criteria (SwarmRounds, SwarmDeviation). Any N
  * (4 and 6 are the thesis' cases).
  *
  * Output: the input with point arrays "RoSyField" (final, unit length),
@@ -32,7 +36,8 @@
  * AlignmentWeight (kept; 0 none), SingularityDistance,
  * MinimumSingularityDistance, MeanDeviation (degrees from the constraint
  * directions at the constrained vertices), Cancellations, PairSmoothings
- * (regions of SmoothOppositePairs kept), UsedGlobalSolve.
+ * (regions of SmoothOppositePairs kept), SwarmRounds (iterations of the
+ * swarm collapse kept), UsedGlobalSolve.
  *
  * Errors: open meshes, several connected components, non-manifold,
  * degenerate triangles.
@@ -146,6 +151,23 @@ public:
   ///@}
 
   ///@{
+  /** Iterations of the swarm collapse after SmoothOppositePairs (step 9:
+   * cancel the pairs it refused, collapse and re-solve the singularities
+   * that shows closer than d_sing, smooth again; kept only with fewer pairs
+   * and the criteria kept; 0: off). Default 3. */
+  vtkSetClampMacro(SwarmRounds, int, 0, 1000);
+  vtkGetMacro(SwarmRounds, int);
+  ///@}
+
+  ///@{
+  /** The swarm collapse keeps an iteration only while the mean deviation
+   * from the constraint directions stays below this many degrees (besides
+   * PairSmoothingDeviation). Default 10. */
+  vtkSetClampMacro(SwarmDeviation, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SwarmDeviation, double);
+  ///@}
+
+  ///@{
   /** Re-solve globally with soft constraints when the rounds miss d_sing. Default off. */
   vtkSetMacro(GlobalFallback, bool);
   vtkGetMacro(GlobalFallback, bool);
@@ -173,6 +195,8 @@ protected:
   bool SmoothOppositePairs = true;
   int PairSmoothingRings = 4;
   double PairSmoothingDeviation = 4.0;
+  int SwarmRounds = 3;
+  double SwarmDeviation = 10.0;
 
 private:
   vtkGeometryAwareNRoSy(const vtkGeometryAwareNRoSy&) = delete;
