@@ -87,6 +87,30 @@
  *     with N |c_e| > pi / 2); the alignment doubles them (soft constraints
  *     of weight 1 that disagree; cow N = 4: 403 pairs after the rounds, 879
  *     after the alignment).
+ *  9. Swarm collapse (SwarmRounds, CollapseSwarms). Most pairs step 8 keeps
+ *     are swarms inside a single-linkage cluster whose cancellation splits
+ *     it into same-sign singularities closer than d_sing (fandisk N = 4: a
+ *     cluster of index 2 becomes two +1/4 singularities 0.39 apart, d_sing
+ *     0.76), which step 8 refuses. Each iteration runs step 8 without the
+ *     distance criterion, then the collapse rounds of steps 3-5 on the
+ *     clusters of that field (the thesis' merge of singularities closer
+ *     than d_sing: the exposed ones become one higher-order node, a disk),
+ *     then step 8 again; the regions step 8 changed are tried all together,
+ *     else one connected region at a time, and a result is kept only with
+ *     fewer opposite pairs, every criterion of step 8 (clusters fewer than
+ *     the initial singular triangles, none closer than d_sing, steps 8-9
+ *     together within PairSmoothingDeviation) and a mean deviation below
+ *     SwarmDeviation (10 degrees); the first iteration that is not kept
+ *     ends the step (at most 3). Measured (pairs after step 8 -> after
+ *     step 9): bunny N = 4 / 6: 2 -> 0 / 110 -> 2, fandisk 11 -> 0 /
+ *     15 -> 9, rocker-arm N = 4: 4 -> 0, cow 356 -> 284 / 1995 -> 1387;
+ *     rocker-arm N = 6 (23) is unchanged: no region of step 8 cancels
+ *     there without the distance criterion either. On the cow the collapse
+ *     re-solves under the K-bar connection (constraints off in R, as in
+ *     the rounds) make new pairs and raise the deviation (all regions
+ *     together: 14 degrees, 356 -> 643 pairs), so only single regions are
+ *     kept; soft constraints (AlignmentWeight) in these re-solves did no
+ *     better (14.2 degrees, 489 pairs) and are not used.
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
