@@ -87,6 +87,30 @@
  *     with N |c_e| > pi / 2); the alignment doubles them (soft constraints
  *     of weight 1 that disagree; cow N = 4: 403 pairs after the rounds, 879
  *     after the alignment).
+ *  9. Swarm collapse (SwarmRounds, CollapseSwarms). Most pairs step 8 keeps
+ *     are swarms inside a single-linkage cluster whose cancellation splits
+ *     it into same-sign singularities closer than d_sing (fandisk N = 4: a
+ *     cluster of index 2 becomes two +1/4 singularities 0.39 apart, d_sing
+ *     0.76), which step 8 refuses. Each iteration runs step 8 without the
+ *     distance criterion, then the collapse rounds of steps 3-5 on the
+ *     clusters of that field (the thesis' merge of singularities closer
+ *     than d_sing: the exposed ones become one higher-order node, a disk),
+ *     then step 8 again; the regions step 8 changed are tried all together,
+ *     else one connected region at a time, and a result is kept only with
+ *     fewer opposite pairs, every criterion of step 8 (clusters fewer than
+ *     the initial singular triangles, none closer than d_sing, steps 8-9
+ *     together within PairSmoothingDeviation) and a mean deviation below
+ *     SwarmDeviation (10 degrees); the first iteration that is not kept
+ *     ends the step (at most 3). Measured (pairs after step 8 -> after
+ *     step 9): bunny N = 4 / 6: 2 -> 0 / 110 -> 2, fandisk 11 -> 0 /
+ *     15 -> 9, rocker-arm N = 4: 4 -> 0, cow 356 -> 284 / 1995 -> 1387;
+ *     rocker-arm N = 6 (23) is unchanged: no region of step 8 cancels
+ *     there without the distance criterion either. On the cow the collapse
+ *     re-solves under the K-bar connection (constraints off in R, as in
+ *     the rounds) make new pairs and raise the deviation (all regions
+ *     together: 14 degrees, 356 -> 643 pairs), so only single regions are
+ *     kept; soft constraints (AlignmentWeight) in these re-solves did no
+ *     better (14.2 degrees, 489 pairs) and are not used.
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -181,6 +205,15 @@ struct GeometryAwareOptions
   /// raise the mean deviation at the constrained vertices by at most this
   /// many degrees.
   double PairSmoothingDeviation = 4.0;
+  /// Step 9: iterations of (step 8 without the distance criterion, collapse
+  /// rounds of steps 3-5 on the clusters, step 8) that remove the swarms
+  /// step 8 leaves (CollapseSwarms); each kept only where it leaves fewer
+  /// opposite pairs and keeps the criteria (0: off).
+  int SwarmRounds = 3;
+  /// Step 9 keeps an iteration only while the mean deviation stays below
+  /// this many degrees (issue #8's criterion), besides the budget of
+  /// PairSmoothingDeviation that steps 8 and 9 share.
+  double SwarmDeviation = 10.0;
 };
 
 /// A node of the singularity graph.
@@ -212,6 +245,8 @@ struct GeometryAwareResult
   int Cancellations = 0; ///< close pairs cancelled (clean-up and alignment)
   /// Regions of step 8 kept (SmoothOppositeSingularityPairs).
   int PairSmoothings = 0;
+  /// Iterations of step 9 kept (CollapseSwarms).
+  int SwarmRounds = 0;
   /// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
   /// constraint directions of step 1 at the constrained vertices.
   double MeanDeviation = 0.0;
@@ -1004,6 +1039,64 @@ inline size_t ClusterLayout(
   return cl.size();
 }
 
+/// Mean deviation (degrees, modulo 2 pi / N) of @p field from the
+/// directional constraints of step 1 at the constrained vertices
+/// (@p constrained; @p constraintValue: the representation vectors, thesis
+/// 3.1); 0 without constrained vertices.
+inline double ConstraintDeviation(const std::vector<char>& constrained,
+  const std::vector<std::complex<double>>& constraintValue, int n, const RoSyField& field)
+{
+  double dev = 0.0;
+  int count = 0;
+  for (size_t v = 0; v < constrained.size() && v < field.W.size(); ++v)
+  {
+    if (constrained[v])
+    {
+      dev += std::abs(std::arg(field.W[v] / constraintValue[v])) / n;
+      ++count;
+    }
+  }
+  return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+}
+
+/// Connected components (vertices sharing a triangle) of the vertices with
+/// @p mask set: @p comp[v] is v's component, -1 off the mask. Returns their
+/// number.
+inline int VertexComponents(const TriangleMesh& mesh, const std::vector<std::vector<int>>& vertexTriangles,
+  const std::vector<char>& mask, std::vector<int>& comp)
+{
+  const int np = mesh.NumberOfPoints();
+  comp.assign(np, -1);
+  int ncomp = 0;
+  for (int v = 0; v < np; ++v)
+  {
+    if (!mask[v] || comp[v] >= 0)
+    {
+      continue;
+    }
+    std::vector<int> stack{ v };
+    comp[v] = ncomp;
+    while (!stack.empty())
+    {
+      const int a = stack.back();
+      stack.pop_back();
+      for (int t : vertexTriangles[a])
+      {
+        for (int w : mesh.Triangles[t])
+        {
+          if (mask[w] && comp[w] < 0)
+          {
+            comp[w] = ncomp;
+            stack.push_back(w);
+          }
+        }
+      }
+    }
+    ++ncomp;
+  }
+  return ncomp;
+}
+
 /// Step 8, the swarms (SmoothOppositePairs). The re-solves under the K-bar
 /// connection and the soft constraints of the alignment leave opposite
 /// first-order singular triangles side by side (measured with the true
@@ -1033,20 +1126,7 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
   const std::vector<std::complex<double>>& constraintValue, double maxDeviationIncrease, RoSyField& field)
 {
   const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles(), n = ropt.N;
-  // Mean deviation (degrees, modulo 2 pi / N) from the constraints of step 1.
-  auto deviation = [&](const RoSyField& f) {
-    double dev = 0.0;
-    int count = 0;
-    for (int v = 0; v < np && v < static_cast<int>(constrained.size()); ++v)
-    {
-      if (constrained[v])
-      {
-        dev += std::abs(std::arg(f.W[v] / constraintValue[v])) / n;
-        ++count;
-      }
-    }
-    return count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
-  };
+  auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(constrained, constraintValue, n, f); };
   const double maxDeviation = deviation(field) + maxDeviationIncrease;
   RelaxationOptions o = ropt;
   o.Solver = RelaxationSolver::LDLT; // small regions
@@ -1109,34 +1189,8 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
     }
     // Connected components of the free vertices (independent problems:
     // their boundaries are fixed) and the triangles each one touches.
-    std::vector<int> comp(np, -1);
-    int ncomp = 0;
-    for (int v = 0; v < np; ++v)
-    {
-      if (!freeVertex[v] || comp[v] >= 0)
-      {
-        continue;
-      }
-      std::vector<int> stack{ v };
-      comp[v] = ncomp;
-      while (!stack.empty())
-      {
-        const int a = stack.back();
-        stack.pop_back();
-        for (int t : vertexTriangles[a])
-        {
-          for (int w : mesh.Triangles[t])
-          {
-            if (freeVertex[w] && comp[w] < 0)
-            {
-              comp[w] = ncomp;
-              stack.push_back(w);
-            }
-          }
-        }
-      }
-      ++ncomp;
-    }
+    std::vector<int> comp;
+    const int ncomp = VertexComponents(mesh, vertexTriangles, freeVertex, comp);
     std::vector<int> before(ncomp, 0), now(ncomp, 0), after;
     FindSingularities(mesh, frames, trial, &after);
     for (int t = 0; t < nt; ++t)
@@ -1466,6 +1520,197 @@ inline bool AdaptiveAlignment(const TriangleMesh& mesh, const RoSyConnection& fr
   return false;
 }
 
+/// Steps 3-5 (thesis 3.4, "Automatic Singularity Clustering"), in rounds:
+/// the singularity graph of @p nodes is collapsed below @p dsing
+/// (CollapseSingularityGraph), the field res.Final is re-solved around the
+/// collapsed nodes (ResolveAroundNodes, the directional constraints of
+/// @p cons soft with @p weight in R, 0: ignored as in the thesis), and the
+/// next round starts from the clusters of the new field (ClusterSingularities;
+/// a cluster of index 0, a tight opposite pair, is re-solved with K-bar 0),
+/// until no two clusters are closer than @p dsing, at most @p maxRounds
+/// rounds. @p pending: triangles to re-solve without a node; @p everCollapsed:
+/// the triangles collapsed so far (the constraints near them stay off in R).
+/// On return @p nodes are the nonzero clusters of res.Final; res.Region,
+/// res.Collapses, res.Rounds and res.Nodes are updated. Returns an error
+/// message (empty on success).
+inline std::string CollapseRounds(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RelaxationOptions& ropt, const GeometryAwareOptions& opt, double dsing, double linkage,
+  const std::vector<std::vector<int>>& vertexTriangles, const std::vector<double>& gauss,
+  const std::vector<RelaxationConstraint>& cons, double weight, int maxRounds, std::vector<SingularityNode>& nodes,
+  std::vector<int>& pending, std::vector<int>& everCollapsed, GeometryAwareResult& res)
+{
+  const int np = mesh.NumberOfPoints();
+  for (int round = 0; round < maxRounds; ++round)
+  {
+    std::vector<int> collapsedTriangles = pending;
+    const int collapses = CollapseSingularityGraph(mesh, gauss, dsing, nodes, collapsedTriangles);
+    if (collapsedTriangles.empty())
+    {
+      break;
+    }
+    res.Collapses += collapses;
+    everCollapsed.insert(everCollapsed.end(), collapsedTriangles.begin(), collapsedTriangles.end());
+    ++res.Rounds;
+    if (round == 0)
+    {
+      res.Nodes = nodes;
+    }
+    std::vector<char> region;
+    RoSyField next;
+    const std::string err = ResolveAroundNodes(mesh, frames, ropt, opt, dsing, vertexTriangles, nodes,
+      collapsedTriangles, everCollapsed, cons, weight, res.Final, next, region);
+    if (!err.empty())
+    {
+      return err;
+    }
+    res.Final.W.swap(next.W);
+    for (int v = 0; v < np; ++v)
+    {
+      res.Region[v] = res.Region[v] || region[v];
+    }
+    const auto sings = FindSingularities(mesh, frames, res.Final);
+    const auto clusters = ClusterSingularities(mesh, sings, linkage);
+    nodes.clear();
+    pending.clear();
+    for (const auto& c : clusters)
+    {
+      if (c.Index != 0)
+      {
+        nodes.push_back(c);
+      }
+      else
+      {
+        pending.push_back(c.Triangle); // a tight +- pair: cancelled next round
+      }
+    }
+    res.Nodes = nodes;
+    const auto graph = SingularityGraph(mesh, nodes);
+    const bool done = pending.empty() && (graph.empty() || std::get<0>(graph.front()) >= dsing);
+    if (done)
+    {
+      break;
+    }
+  }
+  return std::string();
+}
+
+/// Step 9, collapse rounds for the swarms (SwarmRounds). The pairs step 8
+/// leaves are swarms whose cancellation splits a single-linkage cluster:
+/// the chain of + and - triangles hides same-sign singularities closer than
+/// d_sing (fandisk N = 4: a cluster of index 2 becomes two +1/4
+/// singularities 0.39 apart, d_sing 0.76), so step 8 refuses it. Thesis 3.4
+/// merges singularities closer than d_sing by collapsing the edges of the
+/// singularity graph and re-solving around the merged node; here each
+/// iteration (a) runs step 8 without the distance criterion
+/// (SmoothOppositeSingularityPairs with d_sing 0: the pairs cancel and the
+/// hidden singularities show), then, on the regions (a) changed, all
+/// together and else one connected region at a time (the first that passes
+/// is kept), (b) runs the collapse rounds of steps 3-5 on the clusters of
+/// that field (CollapseRounds, RegionConstraintWeight as in the rounds: the
+/// exposed same-sign singularities merge into a node of higher order, a
+/// disk) and (c) step 8 with every criterion; a result is kept only if it
+/// has fewer opposite pairs (OppositeSingularityPairs), at most max(the
+/// clusters before, @p maxClusters) clusters, none closer than min(d_sing,
+/// the minimum before), and a mean deviation below @p maxDeviation.
+/// Otherwise res keeps its field, bit for bit, and the step ends. At most
+/// opt.SwarmRounds iterations; returns the number kept (res.Collapses,
+/// res.Rounds and res.PairSmoothings count those of the kept iterations).
+inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames, const RelaxationOptions& ropt,
+  const GeometryAwareOptions& opt, double dsing, double linkage, const std::vector<std::vector<int>>& vertexTriangles,
+  const std::vector<double>& gauss, const std::vector<RelaxationConstraint>& cons, size_t maxClusters,
+  double maxDeviation, std::vector<int>& everCollapsed, GeometryAwareResult& res)
+{
+  const int np = mesh.NumberOfPoints(), n = ropt.N;
+  auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(res.Constrained, res.ConstraintValue, n, f); };
+  // (b) and (c) on res.Final with the values of @p exposed on @p take; kept
+  // in res when the result passes.
+  auto attempt = [&](const RoSyField& exposed, const std::vector<int>& comp, int take) {
+    const auto sings = FindSingularities(mesh, frames, res.Final);
+    const size_t pairs0 = OppositeSingularityPairs(mesh, sings, linkage).size();
+    double d0 = 0.0;
+    const size_t c0 = ClusterLayout(mesh, sings, linkage, d0);
+    GeometryAwareResult trial = res;
+    for (int v = 0; v < np; ++v)
+    {
+      if (comp[v] >= 0 && (take < 0 || comp[v] == take))
+      {
+        trial.Final.W[v] = exposed.W[v];
+      }
+    }
+    // (b) Collapse rounds (steps 3-5) on the clusters of that field.
+    std::vector<SingularityNode> nodes;
+    std::vector<int> pending;
+    for (const auto& c : ClusterSingularities(mesh, FindSingularities(mesh, frames, trial.Final), linkage))
+    {
+      if (c.Index != 0)
+      {
+        nodes.push_back(c);
+      }
+      else
+      {
+        pending.push_back(c.Triangle);
+      }
+    }
+    std::vector<int> ever = everCollapsed;
+    const std::string err = CollapseRounds(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+      opt.RegionConstraintWeight, opt.MaximumRounds, nodes, pending, ever, trial);
+    if (!err.empty())
+    {
+      return false;
+    }
+    // (c) Step 8 with every criterion.
+    trial.PairSmoothings +=
+      SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
+        maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(trial.Final), trial.Final);
+    const auto s1 = FindSingularities(mesh, frames, trial.Final);
+    double d1 = 0.0;
+    const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
+    const size_t pairs1 = OppositeSingularityPairs(mesh, s1, linkage).size();
+    if (!(pairs1 < pairs0 && c1 <= std::max(c0, maxClusters) && (d1 >= dsing || d1 >= d0) &&
+          deviation(trial.Final) < maxDeviation))
+    {
+      return false;
+    }
+    res = std::move(trial);
+    everCollapsed.swap(ever);
+    return true;
+  };
+  int kept = 0;
+  for (int it = 0; it < opt.SwarmRounds; ++it)
+  {
+    if (OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty())
+    {
+      break;
+    }
+    // (a) Step 8 without the distance criterion.
+    RoSyField exposed = res.Final;
+    if (SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, 0.0, opt.PairSmoothingRings,
+          maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(exposed), exposed) == 0)
+    {
+      break;
+    }
+    // The regions it changed: all together, else one by one.
+    std::vector<char> changed(np, 0);
+    for (int v = 0; v < np; ++v)
+    {
+      changed[v] = exposed.W[v] != res.Final.W[v];
+    }
+    std::vector<int> comp;
+    const int ncomp = VertexComponents(mesh, vertexTriangles, changed, comp);
+    int keptNow = attempt(exposed, comp, -1) ? 1 : 0;
+    for (int c = 0; c < ncomp && ncomp > 1 && keptNow == 0; ++c)
+    {
+      keptNow = attempt(exposed, comp, c) ? 1 : 0;
+    }
+    if (keptNow == 0)
+    {
+      break;
+    }
+    kept += keptNow;
+  }
+  return kept;
+}
+
 /// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
 inline GeometryAwareResult GeometryAwareFieldOnce(
   const TriangleMesh& mesh, const RoSyConnection& frames, const GeometryAwareOptions& opt)
@@ -1606,56 +1851,13 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   }
   std::vector<int> everCollapsed; // constraints near these stay off in R
   std::vector<int> pending; // triangles to re-solve without a node (tight pairs)
-  for (int round = 0; round < opt.MaximumRounds; ++round)
   {
-    std::vector<int> collapsedTriangles = pending;
-    const int collapses = CollapseSingularityGraph(mesh, gauss, dsing, nodes, collapsedTriangles);
-    if (collapsedTriangles.empty())
-    {
-      break;
-    }
-    res.Collapses += collapses;
-    everCollapsed.insert(everCollapsed.end(), collapsedTriangles.begin(), collapsedTriangles.end());
-    ++res.Rounds;
-    if (round == 0)
-    {
-      res.Nodes = nodes;
-    }
-    std::vector<char> region;
-    RoSyField next;
-    const std::string err = ResolveAroundNodes(mesh, frames, ropt, opt, dsing, vertexTriangles, nodes,
-      collapsedTriangles, everCollapsed, cons, opt.RegionConstraintWeight, res.Final, next, region);
+    const std::string err = CollapseRounds(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+      opt.RegionConstraintWeight, opt.MaximumRounds, nodes, pending, everCollapsed, res);
     if (!err.empty())
     {
       res.Error = "local re-solve: " + err;
       return res;
-    }
-    res.Final.W.swap(next.W);
-    for (int v = 0; v < np; ++v)
-    {
-      res.Region[v] = res.Region[v] || region[v];
-    }
-    const auto sings = FindSingularities(mesh, frames, res.Final);
-    const auto clusters = ClusterSingularities(mesh, sings, linkage);
-    nodes.clear();
-    pending.clear();
-    for (const auto& c : clusters)
-    {
-      if (c.Index != 0)
-      {
-        nodes.push_back(c);
-      }
-      else
-      {
-        pending.push_back(c.Triangle); // a tight +- pair: cancelled next round
-      }
-    }
-    res.Nodes = nodes;
-    const auto graph = SingularityGraph(mesh, nodes);
-    const bool done = pending.empty() && (graph.empty() || std::get<0>(graph.front()) >= dsing);
-    if (done)
-    {
-      break;
     }
   }
   // 6. Alignment: the rounds fixed the singularities with the directional
@@ -1817,25 +2019,21 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   }
   if (opt.SmoothOppositePairs && res.Rounds > 0) // else the initial field is kept (nothing collapsed)
   {
-    res.PairSmoothings =
-      SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
-        opt.AlignmentAddsSingularities ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0,
-        res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
+    const size_t maxClusters =
+      opt.AlignmentAddsSingularities ? static_cast<size_t>(std::max(res.InitialSingularities - 1, 0)) : 0;
+    // Steps 8 and 9 together raise the mean deviation by at most
+    // PairSmoothingDeviation.
+    const double maxDeviation =
+      ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final) + opt.PairSmoothingDeviation;
+    res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
+      opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
+    res.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+      maxClusters, std::min(maxDeviation, opt.SwarmDeviation), everCollapsed, res);
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());
   res.MinimumFinalDistance = minimumDistance(finalSings);
-  double dev = 0.0;
-  int count = 0;
-  for (int v = 0; v < np; ++v)
-  {
-    if (res.Constrained[v])
-    {
-      dev += std::abs(std::arg(res.Final.W[v] / res.ConstraintValue[v])) / n;
-      ++count;
-    }
-  }
-  res.MeanDeviation = count > 0 ? dev / count * 180.0 / RoSyPi : 0.0;
+  res.MeanDeviation = ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final);
   return res;
 }
 
