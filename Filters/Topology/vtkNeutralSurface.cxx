@@ -393,6 +393,15 @@ int vtkNeutralSurface::RequestData(
   auto dev = [&](vtkIdType i) {
     return ns::Tensor6(Eigen::Map<const ns::Tensor6>(mesh.DeviatorAt(i).data()));
   };
+  // The vertex deviators of tetrahedron t.
+  auto deviators = [&](vtkIdType t, ns::Tensor6 a[4]) {
+    vtkIdType ids[4];
+    mesh.Tet(t, ids);
+    for (int v = 0; v < 4; ++v)
+    {
+      a[v] = dev(ids[v]);
+    }
+  };
   // Only whether some |mode| exceeds the tolerance matters: a field that is
   // not neutral everywhere usually shows it at its first points, so the
   // scan stops at the first that does.
@@ -435,7 +444,6 @@ int vtkNeutralSurface::RequestData(
   std::vector<std::vector<vtkIdType>> chunkSurvivors(chunks);
   auto cullTets = [&](vtkIdType c) {
     ns::Tensor6 a[4];
-    vtkIdType ids[4];
     auto& found = chunkSurvivors[c];
     const vtkIdType stop = std::min(tets, (c + 1) * chunk);
     for (vtkIdType t = c * chunk; t < stop; ++t)
@@ -444,11 +452,7 @@ int vtkNeutralSurface::RequestData(
       {
         continue;
       }
-      mesh.Tet(t, ids);
-      for (int v = 0; v < 4; ++v)
-      {
-        a[v] = dev(ids[v]);
-      }
+      deviators(t, a);
       if (keep(a))
       {
         found.push_back(t);
@@ -578,16 +582,11 @@ int vtkNeutralSurface::RequestData(
     if (skipped > 0)
     {
       ns::Tensor6 a[4];
-      vtkIdType ids[4];
       for (vtkIdType t = 0; t < tets; ++t)
       {
         if (mesh.Skipped(t))
         {
-          mesh.Tet(t, ids);
-          for (int v = 0; v < 4; ++v)
-          {
-            a[v] = dev(ids[v]);
-          }
+          deviators(t, a);
           if (keep(a))
           {
             all.push_back(t);
@@ -599,14 +598,9 @@ int vtkNeutralSurface::RequestData(
     std::vector<char> unsure(all.size()); // uncertified
     vtkSMPTools::For(0, static_cast<vtkIdType>(all.size()), [&](vtkIdType begin, vtkIdType end) {
       ns::Tensor6 a[4];
-      vtkIdType ids[4];
       for (vtkIdType s = begin; s < end; ++s)
       {
-        mesh.Tet(all[s], ids);
-        for (int v = 0; v < 4; ++v)
-        {
-          a[v] = dev(ids[v]);
-        }
+        deviators(all[s], a);
         int unknown = 0;
         levels[s] = static_cast<std::int8_t>(ns::SheetLevel(a, level, maxLevel, &unknown));
         unsure[s] = unknown > 0 ? 1 : 0;
