@@ -476,9 +476,10 @@
         <Documentation>
           Rounds of regular midpoint subdivision of each tetrahedron the
           surface crosses before marching (each edge split into 2^level;
-          default 1). It sets the smallest feature whose topology is
-          resolved; 0 is plain marching tetrahedra on the cells. The accuracy
-          comes from the adaptive refinement below.
+          default 1): the least level of every tetrahedron, raised by the
+          adaptive A-patch subdivision below where a sub-tetrahedron may hold
+          more than one sheet; 0 is plain marching tetrahedra on the cells.
+          The accuracy comes from the adaptive refinement below.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumSubdivisionLevel"
