@@ -837,7 +837,25 @@ int RunAnalyze(const AnalyzeOptions& o)
       std::cerr << "tensorscope: " << failure << "\n";
       return 1;
     }
-    surfaceSummary += std::string(label) + counts + "\n";
+    std::string adaptive;
+    if (which == 0)
+    {
+      // The adaptive A-patch subdivision (vtkNeutralSurface field data).
+      double subdivided = 0.0, uncertified = 0.0;
+      ForEachDataSet(filter->GetOutputDataObject(0), [&](vtkDataSet* ds) {
+        auto value = [&](const char* arrayName) {
+          vtkDataArray* a = ds->GetFieldData()->GetArray(arrayName);
+          return a ? a->GetComponent(0, 0) : 0.0;
+        };
+        subdivided += value("AdaptiveTetrahedra");
+        uncertified += value("UncertifiedTetrahedra");
+      });
+      std::ostringstream line;
+      line << "; A-patch subdivision: " << static_cast<long long>(subdivided)
+           << " tetrahedra subdivided, " << static_cast<long long>(uncertified) << " uncertified";
+      adaptive = line.str();
+    }
+    surfaceSummary += std::string(label) + counts + adaptive + "\n";
   }
 
   // ---- hyperstreamlines (thesis 6.3), evenly spaced (thesis 5.5.2)
