@@ -740,8 +740,8 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
 /// of its sub-tetrahedra are uncertified at the first level: a small feature
 /// (a sheet cutting an edge twice, a small closed piece) touches one or two;
 /// more means a surface that is intricate at the cell's scale (a nearly
-/// neutral region), which finer levels do not certify either (measured on
-/// the tornado: 3 in 10^4 of those certify by level 3, at 2.5 s).
+/// neutral region), which finer levels seldom certify (measured on the
+/// tornado at 128^3: about 1% of those certify by level 3, for 2.3 s).
 constexpr int MaximumUncertified = 2;
 inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr)
 {
