@@ -18,6 +18,7 @@
 #include "vtkRateOfStrainTensor.h"
 #include "vtkSMPTools.h"
 #include "vtkSullivanVortexSource.h"
+#include "vtkTornadoSource.h"
 #include "vtkTracelessSurface.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkUnstructuredGrid.h"
@@ -477,6 +478,38 @@ TEST(NeutralSurface, AdaptiveSubdivisionResolvesACylinderThinnerThanACell)
       }
     }
   }
+}
+
+TEST(NeutralSurface, AdaptiveSubdivisionOnTheTornadoStaysWatertight)
+{
+  // A real flow's rate of strain has both: tetrahedra that finer levels
+  // certify (subdivided) and nearly neutral ones no level certifies (left at
+  // level 1, with the finer ones beside them). The surface stays a manifold
+  // without cracks inside the domain, and every finer face curve is followed.
+  vtkNew<vtkTornadoSource> tornado;
+  tornado->SetDimensions(32, 32, 32);
+  vtkNew<vtkRateOfStrainTensor> strain;
+  strain->SetInputConnection(tornado->GetOutputPort());
+  vtkNew<vtkNeutralSurface> neutral;
+  neutral->SetInputConnection(strain->GetOutputPort());
+  neutral->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+  ASSERT_EQ(tstest::UpdateAndReport(neutral), 1);
+  vtkPolyData* out = neutral->GetOutput();
+  auto count = [&](const char* name) {
+    vtkDataArray* a = out->GetFieldData()->GetArray(name);
+    return a ? a->GetTuple1(0) : -1.0;
+  };
+  EXPECT_GT(count("AdaptiveTetrahedra"), 50.0);
+  EXPECT_GT(count("UncertifiedTetrahedra"), 1000.0);
+  EXPECT_EQ(count("ChainMismatches"), 0.0);
+  double b[6];
+  tornado->GetOutput()->GetBounds(b);
+  for (int k = 1; k < 3; ++k) // a cube (OnBox takes one interval for all axes)
+  {
+    ASSERT_EQ(b[2 * k], b[0]);
+    ASSERT_EQ(b[2 * k + 1], b[1]);
+  }
+  ExpectWatertightInside(out, Topology(out), b[0], b[1]);
 }
 
 TEST(NeutralSurface, SameResultForAnyThreadCount)
