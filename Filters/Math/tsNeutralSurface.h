@@ -36,8 +36,9 @@
  * The topology comes from adaptive A-patch subdivision (Luk's A-patches, as
  * the thesis extracts it; SheetLevel): a tetrahedron gets the smallest level
  * at which each of its sub-tetrahedra is empty or a single sheet by the
- * A-patch sign conditions on its 20 BB coefficients (ClassifySheet), which
- * make marching tetrahedra on its corners exact in topology. Levels differ
+ * A-patch sign conditions on its 20 BB coefficients, or by monotonicity
+ * along a direction (ClassifySheet), which make marching tetrahedra on its
+ * corners exact in topology. Levels differ
  * between neighbours; a face or an edge takes the finest level around it
  * (BoundaryLevels), its lattice edges are solved on that finer lattice, and
  * the coarser tetrahedron replaces each of its triangle edges on such a face
@@ -722,6 +723,14 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
   return SheetTest::Unknown;
 }
 
+/// SheetLevel subdivides a tetrahedron further only when at most this many
+/// of its sub-tetrahedra are uncertified at the first level: a small feature
+/// (a sheet cutting an edge twice, a small closed piece) touches one or two;
+/// more means a surface that is intricate at the cell's scale (a nearly
+/// neutral region), which finer levels seldom certify (measured on the
+/// tornado at 128^3: about 1% of those certify by level 3, for 2.3 s).
+constexpr int MaximumUncertified = 2;
+
 /**
  * Adaptive A-patch subdivision (thesis 6.1.1): the smallest lattice level in
  * [@p level, @p maximumLevel] at which every sub-tetrahedron of the
@@ -736,13 +745,6 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
  * uncertified at @p level. A sub-tetrahedron's coefficients are the blossom at
  * its corner deviators (the field is linear in it).
  */
-/// SheetLevel subdivides a tetrahedron further only when at most this many
-/// of its sub-tetrahedra are uncertified at the first level: a small feature
-/// (a sheet cutting an edge twice, a small closed piece) touches one or two;
-/// more means a surface that is intricate at the cell's scale (a nearly
-/// neutral region), which finer levels seldom certify (measured on the
-/// tornado at 128^3: about 1% of those certify by level 3, for 2.3 s).
-constexpr int MaximumUncertified = 2;
 inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr)
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
@@ -1090,15 +1092,21 @@ private:
 };
 } // namespace detail
 
+/// The field at a lattice point: position, tensor, deviator, det(deviator).
+struct LatticeValue
+{
+  Vector3 X;
+  Matrix3 T;
+  Tensor6 A;
+  double F;
+};
+
 /**
  * Per-thread scratch of ExtractInTetrahedron (reuse it across calls).
  */
 struct Workspace
 {
-  std::vector<Vector3> X;
-  std::vector<Matrix3> T;
-  std::vector<Tensor6> A;
-  std::vector<double> F;
+  std::vector<LatticeValue> Values; ///< at the lattice points
   std::vector<int> EdgePoint;
   std::vector<Eigen::Vector4d> Lambda; ///< barycentric coordinates of the output points
   detail::EdgeTable Split; ///< refinement: edge -> (level, point)
@@ -1481,7 +1489,11 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   // A lattice point of integer coordinates @p c (summing to 1 / inv): only
   // the face/edge holding it contributes, in the canonical order (the same
   // bits at any level: the weights c / 2^level are exact).
-  auto evaluate = [&](const Coord& c, double inv, Vector3& x, Matrix3& m, Tensor6& a) {
+  auto evaluate = [&](const Coord& c, double inv) {
+    LatticeValue value;
+    Vector3& x = value.X;
+    Matrix3& m = value.T;
+    Tensor6& a = value.A;
     x = Vector3::Zero();
     m = Matrix3::Zero();
     a = Tensor6::Zero();
@@ -1514,19 +1526,17 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
         }
       }
     }
+    value.F = Determinant(a);
+    return value;
   };
   const std::size_t np = lt.Points.size();
-  ws.X.resize(np);
-  ws.T.resize(np);
-  ws.A.resize(np);
-  ws.F.resize(np);
+  ws.Values.resize(np);
   const double inv = 1.0 / lt.N;
   int positive = 0;
   for (std::size_t i = 0; i < np; ++i)
   {
-    evaluate(lt.Points[i], inv, ws.X[i], ws.T[i], ws.A[i]);
-    ws.F[i] = Determinant(ws.A[i]);
-    positive += ws.F[i] >= 0.0 ? 1 : 0;
+    ws.Values[i] = evaluate(lt.Points[i], inv);
+    positive += ws.Values[i].F >= 0.0 ? 1 : 0;
   }
   if (positive == 0 || positive == static_cast<int>(np))
   {
@@ -1576,23 +1586,14 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     return std::clamp(target, coordLevel, 4);
   };
   // The crossing on the lattice segment cu -> cv (integer coordinates at
-  // coordLevel, end values xu.. and xv..; opposite signs): a new output point.
-  auto crossing = [&](Coord cu, Coord cv, int coordLevel, const Vector3& xu, const Matrix3& tu,
-                    const Tensor6& au, double fu, const Vector3& xv, const Matrix3& tv,
-                    const Tensor6& av, double fv) {
+  // coordLevel, values vu and vv of opposite signs): a new output point.
+  auto crossing = [&](Coord cu, Coord cv, int coordLevel, LatticeValue v0, LatticeValue v1) {
     const int target = targetLevel(cu, cv, coordLevel);
     const int scale = 1 << (target - coordLevel);
-    Vector3 x0 = xu, x1 = xv;
-    Matrix3 t0 = tu, t1 = tv;
-    Tensor6 a0 = au, a1 = av;
-    double f0 = fu, f1 = fv;
-    if (detail::Lexicographic(xv, xu))
+    if (detail::Lexicographic(v1.X, v0.X))
     {
       std::swap(cu, cv);
-      std::swap(x0, x1);
-      std::swap(t0, t1);
-      std::swap(a0, a1);
-      std::swap(f0, f1);
+      std::swap(v0, v1);
     }
     const double fine = 1.0 / (1 << target);
     Coord c0 = cu, step;
@@ -1605,9 +1606,6 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     if (scale > 1)
     {
       // The first sub-edge, from the canonical end, where the sign changes.
-      Vector3 xb;
-      Matrix3 tb;
-      Tensor6 ab;
       for (int i = 1; i <= scale; ++i)
       {
         Coord ci = c0;
@@ -1615,51 +1613,27 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
         {
           ci[k] += step[k];
         }
-        double fb;
-        if (i == scale)
-        {
-          xb = x1;
-          tb = t1;
-          ab = a1;
-          fb = f1;
-        }
-        else
-        {
-          evaluate(ci, fine, xb, tb, ab);
-          fb = Determinant(ab);
-        }
-        if ((f0 >= 0.0) != (fb >= 0.0))
+        const LatticeValue vi = i == scale ? v1 : evaluate(ci, fine);
+        if ((v0.F >= 0.0) != (vi.F >= 0.0))
         {
           c1 = ci;
-          x1 = xb;
-          t1 = tb;
-          a1 = ab;
-          f1 = fb;
+          v1 = vi;
           break;
         }
         c0 = ci;
-        x0 = xb;
-        t0 = tb;
-        a0 = ab;
-        f0 = fb;
+        v0 = vi;
       }
-      if (detail::Lexicographic(x1, x0)) // (rounding along a nearly flat edge)
+      if (detail::Lexicographic(v1.X, v0.X)) // (rounding along a nearly flat edge)
       {
         std::swap(c0, c1);
-        std::swap(x0, x1);
-        std::swap(t0, t1);
-        std::swap(a0, a1);
-        std::swap(f0, f1);
+        std::swap(v0, v1);
       }
     }
     else
     {
-      for (int k = 0; k < 4; ++k)
-      {
-        c1[k] = cv[k];
-      }
+      c1 = cv;
     }
-    const double s = EdgeRoot(a0, a1, f0, f1);
+    const double s = EdgeRoot(v0.A, v1.A, v0.F, v1.F);
     const int id = static_cast<int>(out.Points.size());
     Eigen::Vector4d l0, l1;
     for (int k = 0; k < 4; ++k)
@@ -1668,13 +1642,13 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       l1[k] = c1[k] * fine;
     }
     ws.Lambda.push_back((1.0 - s) * l0 + s * l1);
-    out.Points.push_back((1.0 - s) * x0 + s * x1);
+    out.Points.push_back((1.0 - s) * v0.X + s * v1.X);
     ws.PointEdge.push_back(-1);
     if (out.WithPointData)
     {
-      out.Tensors.push_back((1.0 - s) * t0 + s * t1);
+      out.Tensors.push_back((1.0 - s) * v0.T + s * v1.T);
       out.Gradients.push_back(
-        detail::DeterminantGradient((1.0 - s) * a0 + s * a1, gradComponents));
+        detail::DeterminantGradient((1.0 - s) * v0.A + s * v1.A, gradComponents));
     }
     return id;
   };
@@ -1686,8 +1660,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       return id;
     }
     const int u = lt.Edges[e][0], v = lt.Edges[e][1];
-    id = crossing(lt.Points[u], lt.Points[v], level, ws.X[u], ws.T[u], ws.A[u], ws.F[u], ws.X[v],
-      ws.T[v], ws.A[v], ws.F[v]);
+    id = crossing(lt.Points[u], lt.Points[v], level, ws.Values[u], ws.Values[v]);
     ws.PointEdge[id] = e;
     return id;
   };
@@ -1716,10 +1689,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     const int count = (m + 1) * (m + 2) / 2;
     auto gridId = [m](int i, int j) { return j * (m + 1) - j * (j - 1) / 2 + i; };
     std::vector<Coord> gc(count);
-    std::vector<Vector3> gx(count);
-    std::vector<Matrix3> gt(count);
-    std::vector<Tensor6> ga(count);
-    std::vector<double> gf(count);
+    std::vector<LatticeValue> gv(count);
     for (int j = 0; j <= m; ++j)
     {
       for (int i = 0; i + j <= m; ++i)
@@ -1730,11 +1700,10 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
           gc[g][q] = lt.Points[corner[0]][q] * (m - i - j) + lt.Points[corner[1]][q] * i +
             lt.Points[corner[2]][q] * j;
         }
-        evaluate(gc[g], fine, gx[g], gt[g], ga[g]);
-        gf[g] = Determinant(ga[g]);
+        gv[g] = evaluate(gc[g], fine);
       }
     }
-    auto side = [&](int g, int h) { return (gf[g] >= 0.0) != (gf[h] >= 0.0); };
+    auto side = [&](int g, int h) { return (gv[g].F >= 0.0) != (gv[h].F >= 0.0); };
     auto key = [count](int g, int h) { return std::min(g, h) * count + std::max(g, h); };
     // Boundary sub-edges along a lattice edge (its two corners c0, c1) that
     // change sign: exactly one when the coarse triangle is single-sheeted.
@@ -1820,8 +1789,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       if (current != stop)
       {
         const int g = current / count, h = current % count;
-        path.push_back(crossing(gc[g], gc[h], fineLevel, gx[g], gt[g], ga[g], gf[g], gx[h], gt[h],
-          ga[h], gf[h]));
+        path.push_back(crossing(gc[g], gc[h], fineLevel, gv[g], gv[h]));
       }
     }
     path.push_back(b);
@@ -1861,7 +1829,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     int pos[4], neg[4], np_ = 0, nn = 0;
     for (int v = 0; v < 4; ++v)
     {
-      if (ws.F[tv[v]] >= 0.0)
+      if (ws.Values[tv[v]].F >= 0.0)
       {
         pos[np_++] = v;
       }
@@ -1878,11 +1846,11 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     Vector3 dir = Vector3::Zero();
     for (int k = 0; k < np_; ++k)
     {
-      dir += ws.X[tv[pos[k]]] / np_;
+      dir += ws.Values[tv[pos[k]]].X / np_;
     }
     for (int k = 0; k < nn; ++k)
     {
-      dir -= ws.X[tv[neg[k]]] / nn;
+      dir -= ws.Values[tv[neg[k]]].X / nn;
     }
     auto edge = [&](int a, int b) { return edgePoint(te[edgeOf[a][b]]); };
     auto emit = [&](int a, int b, int c) {
