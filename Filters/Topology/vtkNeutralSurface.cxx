@@ -83,9 +83,10 @@ EdgeKey SortedEdge(vtkIdType a, vtkIdType b)
 {
   return { std::min(a, b), std::max(a, b) };
 }
-FaceKey SortedFace(vtkIdType a, vtkIdType b, vtkIdType c)
+/// Face k of a tetrahedron (points @p ids): the one opposite vertex k.
+FaceKey FaceOf(const vtkIdType ids[4], int k)
 {
-  FaceKey f = { a, b, c };
+  FaceKey f = { ids[(k + 1) % 4], ids[(k + 2) % 4], ids[(k + 3) % 4] };
   std::sort(f.begin(), f.end());
   return f;
 }
@@ -611,7 +612,7 @@ int vtkNeutralSurface::RequestData(
       mesh.Tet(all[s], ids);
       for (int k = 0; k < 4; ++k)
       {
-        f[k] = SortedFace(ids[(k + 1) % 4], ids[(k + 2) % 4], ids[(k + 3) % 4]);
+        f[k] = FaceOf(ids, k);
       }
     };
     // The finer tetrahedra by face; those beside an uncertified one revert.
@@ -629,14 +630,14 @@ int vtkNeutralSurface::RequestData(
       }
     }
     std::vector<vtkIdType> queue;
-    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()); ++s)
+    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()) && !finerByFace.empty(); ++s)
     {
       if (unsure[s])
       {
         queue.push_back(s);
       }
     }
-    while (!queue.empty() && !finerByFace.empty())
+    while (!queue.empty())
     {
       const vtkIdType s = queue.back();
       queue.pop_back();
@@ -681,7 +682,7 @@ int vtkNeutralSurface::RequestData(
           auto& e = edgeLevel[SortedEdge(ids[i], ids[j])];
           e = std::max(e, levels[s]);
         }
-        auto& fl = faceLevel[SortedFace(ids[(i + 1) % 4], ids[(i + 2) % 4], ids[(i + 3) % 4])];
+        auto& fl = faceLevel[FaceOf(ids, i)];
         fl = std::max(fl, levels[s]);
       }
     }
@@ -705,7 +706,7 @@ int vtkNeutralSurface::RequestData(
     }
     for (int k = 0; k < 4; ++k)
     {
-      auto it = faceLevel.find(SortedFace(ids[(k + 1) % 4], ids[(k + 2) % 4], ids[(k + 3) % 4]));
+      auto it = faceLevel.find(FaceOf(ids, k));
       b.Face[k] = std::max<int>(own, it == faceLevel.end() ? own : it->second);
     }
     return finer ? &b : static_cast<const ns::BoundaryLevels*>(nullptr);
