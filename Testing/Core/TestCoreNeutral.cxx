@@ -478,9 +478,15 @@ TEST(NeutralCore, SheetTestOfAPatches)
   constexpr int M = 12;
   std::vector<std::array<int, 4>> lattice;
   for (int i = 0; i <= M; ++i)
+  {
     for (int j = 0; i + j <= M; ++j)
+    {
       for (int k = 0; i + j + k <= M; ++k)
+      {
         lattice.push_back({ i, j, k, M - i - j - k });
+      }
+    }
+  }
   std::map<std::array<int, 4>, int> id;
   for (std::size_t p = 0; p < lattice.size(); ++p)
   {
