@@ -368,6 +368,14 @@ struct Lattice
   std::vector<std::array<int, 2>> Edges;
   std::vector<std::array<int, 4>> Tets;
   std::vector<std::array<int, 6>> TetEdges; ///< edges 01 02 03 12 13 23
+  /// The pairs of lattice points (p <= q) of some sub-tetrahedron, and each
+  /// sub-tetrahedron's 20 BB coefficients of det as (pair, point): c_m =
+  /// G(A_p, A_q) . A_point in the order of DeterminantCoefficients on its
+  /// corners (the same values up to rounding: G is symmetric), so the polar
+  /// form of a pair is computed once for all the sub-tetrahedra holding it
+  /// (SheetLevel: 35 instead of 80 at level 1).
+  std::vector<std::array<int, 2>> Pairs;
+  std::vector<std::array<std::array<int, 2>, 20>> Coefficients;
 
   /// Built once per level (thread-safe).
   static const Lattice& Get(int level)
@@ -460,6 +468,30 @@ private:
       }
       lt.Tets.push_back(ids);
       lt.TetEdges.push_back(edges);
+    }
+    std::map<std::array<int, 2>, int> pairIndex;
+    const auto& bbIndex = BB::GetTables().Index;
+    for (const auto& ids : lt.Tets)
+    {
+      std::array<std::array<int, 2>, 20> coefficients;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i; j < 4; ++j)
+        {
+          const std::array<int, 2> pair = { std::min(ids[i], ids[j]), std::max(ids[i], ids[j]) };
+          auto it = pairIndex.find(pair);
+          if (it == pairIndex.end())
+          {
+            it = pairIndex.emplace(pair, static_cast<int>(lt.Pairs.size())).first;
+            lt.Pairs.push_back(pair);
+          }
+          for (int k = j; k < 4; ++k)
+          {
+            coefficients[bbIndex[i][j][k]] = { it->second, ids[k] };
+          }
+        }
+      }
+      lt.Coefficients.push_back(coefficients);
     }
     return lt;
   }
@@ -749,7 +781,11 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
   level = std::clamp(level, 0, maximumLevel);
-  thread_local std::vector<Tensor6> a; // (lattice deviators, reused)
+  // (reused: the lattice deviators, the polar forms of the lattice's pairs,
+  // what the sub-tetrahedra of the previous and of this level hold)
+  thread_local std::vector<Tensor6> a, polars;
+  thread_local std::vector<char> have;
+  thread_local std::vector<SheetTest> parent, held;
   int atLevel = 0;
   for (int l = level; l <= maximumLevel; ++l)
   {
@@ -762,21 +798,62 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
       a[i] = (c[0] * inv) * dev[0] + (c[1] * inv) * dev[1] + (c[2] * inv) * dev[2] +
         (c[3] * inv) * dev[3];
     }
-    int count = 0;
-    for (const auto& tv : lt.Tets)
+    polars.resize(lt.Pairs.size());
+    have.assign(lt.Pairs.size(), 0);
+    // (not tested, as when a level fails early: Unknown, so the next level
+    // tests its sub-tetrahedra)
+    held.assign(lt.Tets.size(), SheetTest::Unknown);
+    for (std::size_t t = 0; l > level && t < lt.Tets.size(); ++t)
     {
+      held[t] = parent[t / 8] == SheetTest::Empty ? SheetTest::Empty : SheetTest::Unknown;
+    }
+    auto classify = [&](std::size_t t) {
+      const auto& tv = lt.Tets[t];
       const Tensor6 corner[4] = { a[tv[0]], a[tv[1]], a[tv[2]], a[tv[3]] };
-      if (CulledByBound(corner) ||
-        ClassifySheet(DeterminantCoefficients(corner)) != SheetTest::Unknown)
+      if (CulledByBound(corner))
       {
-        continue;
+        return SheetTest::Empty;
       }
-      ++count;
-      if (l > level)
+      bernstein::CubicTetrahedron::Basis c; // DeterminantCoefficients(corner)
+      for (int m = 0; m < bernstein::CubicTetrahedron::Size; ++m)
       {
-        break; // this level fails (only the first level's count is reported)
+        const auto& pc = lt.Coefficients[t][m];
+        if (!have[pc[0]])
+        {
+          polars[pc[0]] = DeterminantPolar(a[lt.Pairs[pc[0]][0]], a[lt.Pairs[pc[0]][1]]);
+          have[pc[0]] = 1;
+        }
+        c[m] = polars[pc[0]].dot(a[pc[1]]);
+      }
+      return ClassifySheet(c);
+    };
+    // Lattice::Build splits each sub-tetrahedron t of a level into 8 t + 0..7
+    // of the next: those of an empty one hold no zero either (their BB
+    // coefficients are convex combinations of its own) and are not tested;
+    // those of an uncertified one go first, as the likeliest to fail.
+    int count = 0;
+    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || l == level); ++pass)
+    {
+      const SheetTest wanted = pass == 0 ? SheetTest::Unknown : SheetTest::SingleSheet;
+      for (std::size_t t = 0; t < lt.Tets.size(); ++t)
+      {
+        if (l > level && parent[t / 8] != wanted)
+        {
+          continue;
+        }
+        held[t] = classify(t);
+        if (held[t] != SheetTest::Unknown)
+        {
+          continue;
+        }
+        ++count;
+        if (l > level)
+        {
+          break; // this level fails (only the first level's count is reported)
+        }
       }
     }
+    parent.swap(held);
     if (l == level)
     {
       atLevel = count;
@@ -906,12 +983,6 @@ inline bool Lexicographic(const Vector3& a, const Vector3& b)
   return a[0] != b[0] ? a[0] < b[0] : a[1] != b[1] ? a[1] < b[1] : a[2] < b[2];
 }
 
-/// tr(adj(A) G): the derivative of det along G, for symmetric 6-component A, G.
-inline double DeterminantDerivative(const Tensor6& a, const Tensor6& g)
-{
-  return 3.0 * DeterminantBlossom(a, a, g);
-}
-
 /// The gradient of the (linear) deviator in the tetrahedron @p p with vertex
 /// deviators @p dev: dA/dx_k as 6 components, k = 0, 1, 2 (zero when the
 /// tetrahedron is degenerate).
@@ -955,11 +1026,12 @@ inline void DeviatorGradient(const Matrix3& edgesInverse, bool invertible, const
   }
 }
 
-/// The gradient of det A at the point whose deviator is @p a.
+/// The gradient of det A at the point whose deviator is @p a: the
+/// derivatives tr(adj(A) G_k) = 3 F(A, A, G_k) along the deviator's gradient.
 inline Vector3 DeterminantGradient(const Tensor6& a, const Tensor6 gradient[3])
 {
-  return Vector3(DeterminantDerivative(a, gradient[0]), DeterminantDerivative(a, gradient[1]),
-    DeterminantDerivative(a, gradient[2]));
+  const Tensor6 g = 3.0 * DeterminantPolar(a, a); // (adj(A), once for the three derivatives)
+  return Vector3(g.dot(gradient[0]), g.dot(gradient[1]), g.dot(gradient[2]));
 }
 } // namespace detail
 
@@ -1254,9 +1326,7 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
   else
   {
     // Inside: along the gradient of det A at the midpoint.
-    const Tensor6 am = Combine(tet, mid, tet.D);
-    Vector3 g(DeterminantDerivative(am, tet.Gradient[0]), DeterminantDerivative(am, tet.Gradient[1]),
-      DeterminantDerivative(am, tet.Gradient[2]));
+    Vector3 g = DeterminantGradient(Combine(tet, mid, tet.D), tet.Gradient);
     const double gn = g.norm();
     if (!(gn > 0.0))
     {
@@ -1274,13 +1344,16 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
   const double unit = Combine(tet, step, tet.P).norm();
   const Tensor6 am = Combine(tet, mid, tet.D);
   const Tensor6 da = Combine(tet, step, tet.D);
+  // det(am + s da) = c0 + c1 s + c2 s^2 + c3 s^3 (the blossom expansion, as
+  // in EdgeRoot): Newton on the scalar cubic.
+  const double c0 = Determinant(am), c1 = 3.0 * DeterminantPolar(am, am).dot(da),
+               c2 = 3.0 * DeterminantPolar(da, da).dot(am), c3 = Determinant(da);
   double s = 0.0;
   bool converged = false;
   for (int it = 0; it < 40; ++it)
   {
-    const Tensor6 as = am + s * da;
-    const double g = Determinant(as);
-    const double dg = DeterminantDerivative(as, da);
+    const double g = ((c3 * s + c2) * s + c1) * s + c0;
+    const double dg = (3.0 * c3 * s + 2.0 * c2) * s + c1;
     if (!(std::abs(dg) > 0.0) || !std::isfinite(g))
     {
       return false;

@@ -3,7 +3,9 @@
 // neutral surface on 6 implicit tetrahedra per voxel), 1 and 2 threads
 // (issue #4); mode 0 the defaults (lattice level 1 and adaptive refinement),
 // mode 1 lattice level 2 without refinement (the default before adaptive
-// refinement), mode 2 plain marching tetrahedra. Prints time, triangles and, for the neutral surface, the
+// refinement), mode 2 plain marching tetrahedra, mode 3 the defaults without
+// the adaptive A-patch subdivision, mode 4 the defaults from lattice level 0
+// (the A-patch subdivision starting on the cells). Prints time, triangles and, for the neutral surface, the
 // fraction of tetrahedra culled. The traceless surface of these
 // incompressible flows is empty by design (the filter detects a traceless
 // field); it is timed on a compressible variant, the rate of strain plus
@@ -81,9 +83,10 @@ void NeutralSurface(benchmark::State& state)
   const int n = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
   // 0: the defaults (lattice level 1, adaptive A-patch subdivision up to
-  // level 3, adaptive refinement); 1: level 2 without refinement (the default
+  // level 2, adaptive refinement); 1: level 2 without refinement (the default
   // before refinement); 2: plain marching tetrahedra; 3: the defaults without
-  // the adaptive subdivision (level 1 everywhere).
+  // the adaptive subdivision (level 1 everywhere); 4: the defaults with
+  // SubdivisionLevel 0.
   const int mode = static_cast<int>(state.range(3));
   vtkDataSet* input = Strain(flow, n);
   vtkSMPTools::Initialize(threads);
@@ -106,6 +109,10 @@ void NeutralSurface(benchmark::State& state)
     else if (mode == 3)
     {
       filter->SetMaximumSubdivisionLevel(filter->GetSubdivisionLevel());
+    }
+    else if (mode == 4)
+    {
+      filter->SetSubdivisionLevel(0);
     }
     filter->SetInputData(input);
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
@@ -146,7 +153,7 @@ void TracelessSurface(benchmark::State& state)
 
 BENCHMARK(NeutralSurface)
   ->ArgNames({ "flow", "n", "threads", "mode" })
-  ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2, 3 } })
+  ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2, 3, 4 } })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(1);

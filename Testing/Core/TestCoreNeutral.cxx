@@ -641,6 +641,86 @@ TEST(NeutralCore, SheetLevelFindsASheetCuttingAnEdgeTwice)
     1);
 }
 
+TEST(NeutralCore, SheetLevelMatchesTheDirectTest)
+{
+  // SheetLevel shares the polar forms between sub-tetrahedra and skips the
+  // sub-tetrahedra of empty ones: the levels and uncertified counts are those
+  // of the plain definition (every sub-tetrahedron of every level, its own
+  // DeterminantCoefficients), on random deviators whose cubics cross the
+  // tetrahedron, for bases 0 and 1 and maximum levels up to 3.
+  auto direct = [](const ns::Tensor6 dev[4], int level, int maximum, int& unknown) {
+    unknown = 0;
+    for (int l = level; l <= maximum; ++l)
+    {
+      const ns::Lattice& lt = ns::Lattice::Get(l);
+      int count = 0;
+      for (const auto& tv : lt.Tets)
+      {
+        ns::Tensor6 corner[4];
+        for (int v = 0; v < 4; ++v)
+        {
+          corner[v].setZero();
+          for (int k = 0; k < 4; ++k)
+          {
+            corner[v] += (lt.Points[tv[v]][k] / double(lt.N)) * dev[k];
+          }
+        }
+        count += ns::CulledByBound(corner) ||
+            ns::ClassifySheet(ns::DeterminantCoefficients(corner)) != ns::SheetTest::Unknown
+          ? 0
+          : 1;
+      }
+      if (l == level)
+      {
+        unknown = count;
+        if (count > ns::MaximumUncertified)
+        {
+          return level;
+        }
+      }
+      if (count == 0)
+      {
+        unknown = 0;
+        return l;
+      }
+    }
+    return level;
+  };
+  std::mt19937 rng(11);
+  int tested = 0, finer = 0, uncertified = 0;
+  for (int trial = 0; trial < 4000; ++trial)
+  {
+    ns::Tensor6 dev[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      dev[v] = tensorscope::degenerate::detail::DeviatorComponents(RandomSymmetric(rng));
+    }
+    if (ns::CulledByBernstein(dev))
+    {
+      continue;
+    }
+    ++tested;
+    for (int level : { 0, 1 })
+    {
+      for (int maximum = level; maximum <= 3; ++maximum)
+      {
+        int expectedUnknown = -1, unknown = -1;
+        const int expected = direct(dev, level, maximum, expectedUnknown);
+        ASSERT_EQ(ns::SheetLevel(dev, level, maximum, &unknown), expected)
+          << "trial " << trial << " level " << level << " maximum " << maximum;
+        ASSERT_EQ(unknown, expectedUnknown) << "trial " << trial;
+        finer += expected > level ? 1 : 0;
+        uncertified += unknown > 0 ? 1 : 0;
+      }
+    }
+  }
+  std::cout << "[ measured ] " << tested << " tetrahedra, " << finer << " finer levels, "
+            << uncertified << " uncertified\n";
+  EXPECT_GT(tested, 1000);
+  EXPECT_GT(finer, 100); // the comparison covers the finer levels
+  EXPECT_GT(uncertified, 100);
+}
+
 TEST(NeutralCore, AdaptiveLevelsMeetOnSharedFaces)
 {
   // Two tetrahedra sharing face (p0, p1, p2), each at its own A-patch level:
