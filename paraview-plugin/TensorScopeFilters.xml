@@ -471,15 +471,16 @@
       <IntVectorProperty name="SubdivisionLevel"
                          command="SetSubdivisionLevel"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <IntRangeDomain name="range" min="0" max="4" />
         <Documentation>
           Rounds of regular midpoint subdivision of each tetrahedron the
           surface crosses before marching (each edge split into 2^level;
-          default 1): the least level of every tetrahedron, raised by the
-          adaptive A-patch subdivision below where a sub-tetrahedron may hold
-          more than one sheet; 0 is plain marching tetrahedra on the cells.
-          The accuracy comes from the adaptive refinement below.
+          default 0, the cells themselves): the least level of every
+          tetrahedron, raised by the adaptive A-patch subdivision below where
+          a sub-tetrahedron may hold more than one sheet, and by one where the
+          refinement cannot follow the surface within a face. The accuracy
+          comes from the adaptive refinement below.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumSubdivisionLevel"
@@ -494,9 +495,12 @@
           coefficients, or monotonicity along a direction) is subdivided
           further, to the first level up to this one that certifies them all;
           neighbours follow its finer curve on the shared faces, so the
-          surface stays crack-free. Field data UncertifiedTetrahedra counts
-          those no level certifies (left as they are). Not above
-          SubdivisionLevel: off.
+          surface stays crack-free. A tetrahedron whose refinement cannot
+          follow the surface within a face (the surface leaves the face
+          between two of its points) takes one level more (field data
+          RaisedTetrahedra). Field data UncertifiedTetrahedra counts those no
+          level certifies (left as they are). Not above SubdivisionLevel:
+          off.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RefinementTolerance"
@@ -515,11 +519,11 @@
       <IntVectorProperty name="MaximumRefinementDepth"
                          command="SetMaximumRefinementDepth"
                          number_of_elements="1"
-                         default_values="3">
+                         default_values="4">
         <IntRangeDomain name="range" min="0" max="8" />
         <Documentation>
           How many times an edge may be split by the adaptive refinement
-          (default 3; 0 turns refinement off).
+          (default 4; 0 turns refinement off).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeNormals"

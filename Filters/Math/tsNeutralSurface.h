@@ -45,7 +45,11 @@
  * by the chain of crossings that the finer lattice has there (walked through
  * the face's finer triangles: a single arc, as the coarser side is a single
  * sheet). Both sides then have the same points and the same edges on the
- * face, so the surface still merges exactly and stays crack-free.
+ * face, so the surface still merges exactly and stays crack-free. The
+ * coarser side also checks that the finer lattice of such a face or edge
+ * changes sign nowhere else (Workspace::Mismatches): on a degenerate surface
+ * (one containing a cell edge, where rounding decides the signs) it may,
+ * and the filter then extracts the coarser tetrahedron one level finer.
  *
  * Adaptivity comes after the lattice, on the triangles (RefineInTetrahedron):
  * an edge is split at its midpoint's projection onto the exact cubic when the
@@ -53,7 +57,10 @@
  * alone, and an edge lying in a face is projected within the face from the
  * face's data only, so the refinement is conforming across tetrahedra by
  * construction: red-green splits of the triangles, no cracks, still exact
- * merging. The lattice level then only has to resolve the topology.
+ * merging. The lattice level then only has to resolve the topology, except
+ * where the surface leaves a face between two of its points: an edge in the
+ * face cannot be split within it there (Workspace::Refused), and the filter
+ * extracts that tetrahedron one level finer.
  */
 #ifndef tsNeutralSurface_h
 #define tsNeutralSurface_h
@@ -70,6 +77,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <set>
 #include <mutex>
 #include <vector>
 
@@ -756,7 +764,7 @@ inline SheetTest ClassifySheet(const bernstein::CubicTetrahedron::Basis& c)
 }
 
 /// SheetLevel subdivides a tetrahedron further only when at most this many
-/// of its sub-tetrahedra are uncertified at the first level: a small feature
+/// of its sub-tetrahedra are uncertified at its base level: a small feature
 /// (a sheet cutting an edge twice, a small closed piece) touches one or two;
 /// more means a surface that is intricate at the cell's scale (a nearly
 /// neutral region), which finer levels seldom certify (measured on the
@@ -774,19 +782,34 @@ constexpr int MaximumUncertified = 2;
  * is noise), so @p level is returned: the tetrahedron stays as it is, with
  * its number of uncertified sub-tetrahedra at @p level in @p unknown (0 when
  * a level certified it). Likewise when more than MaximumUncertified are
- * uncertified at @p level. A sub-tetrahedron's coefficients are the blossom at
+ * uncertified at @p level (never at level 0, a single tetrahedron, which is
+ * always subdivided). A sub-tetrahedron's coefficients are the blossom at
  * its corner deviators (the field is linear in it).
  */
 inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr)
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
   level = std::clamp(level, 0, maximumLevel);
+  if (level == 0) // (the common case first: the tetrahedron itself certified)
+  {
+    const bool certified =
+      CulledByBound(dev) || ClassifySheet(DeterminantCoefficients(dev)) != SheetTest::Unknown;
+    if (certified || maximumLevel == 0)
+    {
+      if (unknown)
+      {
+        *unknown = certified ? 0 : 1;
+      }
+      return 0;
+    }
+  }
   // (reused: the lattice deviators, the polar forms of the lattice's pairs,
   // what the sub-tetrahedra of the previous and of this level hold)
   thread_local std::vector<Tensor6> a, polars;
   thread_local std::vector<char> have;
   thread_local std::vector<SheetTest> parent, held;
   int atLevel = 0;
+  const int gate = level; // (where MaximumUncertified applies)
   for (int l = level; l <= maximumLevel; ++l)
   {
     const Lattice& lt = Lattice::Get(l);
@@ -832,7 +855,7 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     // coefficients are convex combinations of its own) and are not tested;
     // those of an uncertified one go first, as the likeliest to fail.
     int count = 0;
-    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || l == level); ++pass)
+    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || l == gate); ++pass)
     {
       const SheetTest wanted = pass == 0 ? SheetTest::Unknown : SheetTest::SingleSheet;
       for (std::size_t t = 0; t < lt.Tets.size(); ++t)
@@ -847,9 +870,9 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
           continue;
         }
         ++count;
-        if (l > level)
+        if (l != gate)
         {
-          break; // this level fails (only the first level's count is reported)
+          break; // this level fails (only the gate level's count matters)
         }
       }
     }
@@ -857,10 +880,10 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     if (l == level)
     {
       atLevel = count;
-      if (count > MaximumUncertified)
-      {
-        break;
-      }
+    }
+    if (l == gate && count > MaximumUncertified)
+    {
+      break;
     }
     if (count == 0)
     {
@@ -1186,6 +1209,10 @@ struct Workspace
   std::vector<int> PointEdge; ///< lattice edge of each crossing point (-1: none)
   std::vector<std::array<int, 3>> Presplits; ///< edges (a, b) split at given points m
   int Mismatches = 0; ///< face chains that could not be matched (see BoundaryLevels)
+  /// Face edges the refinement could not split although their midpoint is
+  /// farther than the tolerance from the surface (see ProjectMidpoint), in the
+  /// last ExtractInTetrahedron: a finer lattice level is needed there.
+  int Refused = 0;
 };
 
 /**
@@ -1263,11 +1290,14 @@ V Combine(const RefinementTetrahedron& tet, const Eigen::Vector4d& lambda, const
  * bits), else along the gradient of det A. True, with the projected point's
  * barycentric coordinates, when the midpoint is farther than @p tolerance
  * from the surface and the projection converges within half the edge's
- * length: then the edge is split there.
+ * length: then the edge is split there. @p refused is set when a face edge
+ * cannot be split although its midpoint is farther than the tolerance from
+ * the surface (|det A| / |grad det A| there): the surface leaves the face
+ * between the two points, and only a finer lattice follows it.
  */
 inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronSurface& out,
   const std::vector<Eigen::Vector4d>& lambdas, int a, int b, double tolerance,
-  Eigen::Vector4d& lambda)
+  Eigen::Vector4d& lambda, bool* refused = nullptr)
 {
   if (Lexicographic(out.Points[b], out.Points[a]))
   {
@@ -1291,6 +1321,16 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
       break;
     }
   }
+  // A face edge that cannot be split: refused if its midpoint is far.
+  auto refuse = [&]() {
+    if (refused)
+    {
+      const Tensor6 am = Combine(tet, mid, tet.D);
+      const double gn = DeterminantGradient(am, tet.Gradient).norm();
+      *refused = std::abs(Determinant(am)) > tolerance * gn;
+    }
+    return false;
+  };
   Eigen::Vector4d step = Eigen::Vector4d::Zero();
   if (opposite >= 0)
   {
@@ -1308,14 +1348,14 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
     const double dn = d.norm();
     if (!(dn > 0.0))
     {
-      return false;
+      return refuse();
     }
     d /= dn;
     const double g11 = u1.dot(u1), g12 = u1.dot(u2), g22 = u2.dot(u2);
     const double det = g11 * g22 - g12 * g12;
     if (!(det > 0.0))
     {
-      return false;
+      return refuse();
     }
     const double r1 = u1.dot(d), r2 = u2.dot(d);
     const double alpha = (g22 * r1 - g12 * r2) / det, beta = (g11 * r2 - g12 * r1) / det;
@@ -1356,13 +1396,13 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
     const double dg = (3.0 * c3 * s + 2.0 * c2) * s + c1;
     if (!(std::abs(dg) > 0.0) || !std::isfinite(g))
     {
-      return false;
+      return refuse();
     }
     const double ds = g / dg;
     s -= ds;
     if (!(std::abs(s) * unit <= 0.5 * length))
     {
-      return false;
+      return refuse();
     }
     if (std::abs(ds) * unit <= 1e-13 * length)
     {
@@ -1379,7 +1419,11 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
       return false;
     }
   }
-  if (!converged || std::abs(s) * unit <= tolerance)
+  if (!converged)
+  {
+    return refuse();
+  }
+  if (std::abs(s) * unit <= tolerance)
   {
     return false;
   }
@@ -1433,8 +1477,9 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
     }
     e[1] = Kept;
     Eigen::Vector4d lambda;
+    bool refused = false;
     if (e[0] < refinement.MaximumDepth && refinement.Tolerance > 0.0 &&
-      detail::ProjectMidpoint(tet, out, ws.Lambda, a, b, refinement.Tolerance, lambda))
+      detail::ProjectMidpoint(tet, out, ws.Lambda, a, b, refinement.Tolerance, lambda, &refused))
     {
       const int id = static_cast<int>(out.Points.size());
       const int level = e[0] + 1;
@@ -1451,6 +1496,7 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
       info(id, b, level);
       return id;
     }
+    ws.Refused += refused ? 1 : 0;
     return static_cast<int>(Kept);
   };
   auto level = [&](int a, int b) { return info(a, b, 0)[0]; };
@@ -1471,7 +1517,18 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
       out.Triangles.push_back({ v[0], v[1], v[2] });
       continue;
     }
-    const int inner = 1 + std::max({ level(v[0], v[1]), level(v[1], v[2]), level(v[2], v[0]) });
+    // New edges are one deeper than the deepest edge split here (not than
+    // every edge of the triangle: a long new edge beside a much-split one
+    // would be left unrefined); every edge is deeper than the edge whose
+    // split made it, so the recursion ends at MaximumDepth.
+    int inner = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (m[k] >= 0)
+      {
+        inner = std::max(inner, 1 + level(v[k], v[(k + 1) % 3]));
+      }
+    }
     auto push = [&](int a, int b, int c) { ws.Work.push_back({ a, b, c }); };
     auto newEdge = [&](int a, int b) { info(a, b, inner); };
     if (splits == 3)
@@ -1549,6 +1606,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   ws.Lambda.clear();
   ws.PointEdge.clear();
   ws.Presplits.clear();
+  ws.Refused = 0;
   const Lattice& lt = Lattice::Get(level);
   using Coord = std::array<int, 4>;
   // Vertices in lexicographic order of position: the canonical order.
@@ -1611,9 +1669,9 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     ws.Values[i] = evaluate(lt.Points[i], inv);
     positive += ws.Values[i].F >= 0.0 ? 1 : 0;
   }
-  if (positive == 0 || positive == static_cast<int>(np))
+  if ((positive == 0 || positive == static_cast<int>(np)) && !boundary)
   {
-    return;
+    return; // (with finer faces, their lattices are checked below)
   }
   // The deviator's gradient in this tetrahedron (for the surface gradient),
   // from the inverse of its edge matrix (also the refinement's).
@@ -1678,23 +1736,36 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     Coord c1 = c0;
     if (scale > 1)
     {
-      // The first sub-edge, from the canonical end, where the sign changes.
+      // The first sub-edge, from the canonical end, where the sign changes;
+      // more than one change (the finer side has them all) is a mismatch.
+      Coord ca = c0;
+      LatticeValue va = v0;
+      const LatticeValue end = v1;
+      int changes = 0;
       for (int i = 1; i <= scale; ++i)
       {
-        Coord ci = c0;
+        Coord ci = ca;
         for (int k = 0; k < 4; ++k)
         {
           ci[k] += step[k];
         }
-        const LatticeValue vi = i == scale ? v1 : evaluate(ci, fine);
-        if ((v0.F >= 0.0) != (vi.F >= 0.0))
+        const LatticeValue vi = i == scale ? end : evaluate(ci, fine);
+        if ((va.F >= 0.0) != (vi.F >= 0.0))
         {
-          c1 = ci;
-          v1 = vi;
-          break;
+          if (changes++ == 0)
+          {
+            c0 = ca;
+            v0 = va;
+            c1 = ci;
+            v1 = vi;
+          }
         }
-        c0 = ci;
-        v0 = vi;
+        ca = ci;
+        va = vi;
+      }
+      if (changes != 1)
+      {
+        ++ws.Mismatches;
       }
       if (detail::Lexicographic(v1.X, v0.X)) // (rounding along a nearly flat edge)
       {
@@ -1866,6 +1937,19 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       }
     }
     path.push_back(b);
+    // Any other crossing in the triangle (a second arc or a loop, which a
+    // certified coarser side cannot hold but rounding on a degenerate surface
+    // can make) has no counterpart on the coarser side: a mismatch too.
+    std::size_t crossed = 0;
+    for (auto it = links.begin(); it != links.end(); it = links.upper_bound(it->first))
+    {
+      ++crossed;
+    }
+    if (crossed != path.size())
+    {
+      ++ws.Mismatches;
+      return;
+    }
     // Split (a, b) at the chain's middle point, recursively.
     auto split = [&](auto&& self, int lo, int hi) -> void {
       if (hi - lo < 2)
@@ -1975,6 +2059,100 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       }
       const int q[4] = { q0, q1, q2, q3 };
       chains(q, 4);
+    }
+  }
+  // A finer face or edge whose lattice changes sign where this tetrahedron's
+  // coarser one does not (a second crossing of a lattice edge, a small loop
+  // in a lattice triangle: what a certified side cannot hold, but rounding on
+  // a degenerate surface can make) has pieces the coarser side lacks: a
+  // mismatch. Lattice triangles and edges of one sign are sampled at the
+  // finer level (those that change sign are checked by the chains and by
+  // the crossings above).
+  if (boundary)
+  {
+    auto uniform = [&](const Coord* corners, int n, int fineLevel) {
+      const int m = 1 << (fineLevel - level);
+      const double fine = 1.0 / (1 << fineLevel);
+      bool first = true, positive = true;
+      for (int j = 0; j <= (n == 3 ? m : 0); ++j)
+      {
+        for (int i = 0; i + j <= m; ++i)
+        {
+          Coord c;
+          for (int q = 0; q < 4; ++q)
+          {
+            c[q] = corners[0][q] * (m - i - j) + corners[1][q] * i + (n == 3 ? corners[2][q] * j : 0);
+          }
+          const bool pos = evaluate(c, fine).F >= 0.0;
+          if (first)
+          {
+            positive = pos;
+            first = false;
+          }
+          else if (pos != positive)
+          {
+            return false;
+          }
+        }
+      }
+      return true;
+    };
+    auto sameSign = [&](const int* ids, int n) {
+      for (int r = 1; r < n; ++r)
+      {
+        if ((ws.Values[ids[r]].F >= 0.0) != (ws.Values[ids[0]].F >= 0.0))
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+    static const int faceOf[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+    std::set<std::array<int, 3>> seen;
+    for (const auto& tv : lt.Tets)
+    {
+      for (const auto& fv : faceOf)
+      {
+        std::array<int, 3> ids = { tv[fv[0]], tv[fv[1]], tv[fv[2]] };
+        for (int k = 0; k < 4; ++k)
+        {
+          if (boundary->Face[k] <= level || lt.Points[ids[0]][k] != 0 ||
+            lt.Points[ids[1]][k] != 0 || lt.Points[ids[2]][k] != 0)
+          {
+            continue;
+          }
+          std::array<int, 3> key = ids;
+          std::sort(key.begin(), key.end());
+          if (!seen.insert(key).second || !sameSign(ids.data(), 3))
+          {
+            continue;
+          }
+          const Coord corners[3] = { lt.Points[ids[0]], lt.Points[ids[1]], lt.Points[ids[2]] };
+          if (!uniform(corners, 3, boundary->Face[k]))
+          {
+            ++ws.Mismatches;
+          }
+        }
+      }
+    }
+    for (const auto& e : lt.Edges)
+    {
+      const Coord& cu = lt.Points[e[0]];
+      const Coord& cv = lt.Points[e[1]];
+      const int target = targetLevel(cu, cv, level);
+      int zeros = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        zeros += cu[k] == 0 && cv[k] == 0 ? 1 : 0;
+      }
+      if (zeros == 2 && target > level && sameSign(e.data(), 2))
+      {
+        const Coord corners[2] = { cu, cv };
+        if (!uniform(corners, 2, target))
+        {
+          ++ws.Mismatches;
+        }
+      }
     }
   }
   const bool refine = refinement.Tolerance > 0.0 && refinement.MaximumDepth > 0;

@@ -59,6 +59,7 @@ struct Block
   const std::array<std::int32_t, 3>* Triangles = nullptr; // ids into this block's points
   vtkIdType NumberOfPoints = 0, NumberOfTriangles = 0;
   vtkIdType Kept = 0; // triangles left after merging
+  int Mismatches = 0; // face chains that could not be walked (ns::Workspace)
 };
 constexpr vtkIdType BlockSize = 256;
 
@@ -561,64 +562,80 @@ int vtkNeutralSurface::RequestData(
 
   // Adaptive A-patch subdivision (thesis 6.1.1): each surviving tetrahedron
   // gets the smallest level at which every sub-tetrahedron is empty or a
-  // single sheet (ns::SheetLevel; it stays at the base level, uncertified,
+  // single sheet (ns::SheetLevel; it stays at its base level, uncertified,
   // when no level up to the maximum achieves that). A coarser tetrahedron
   // follows a finer neighbour's curve on their shared face, which takes a
   // certified coarser side: so a finer tetrahedron sharing a face with an
-  // uncertified one stays at the base level too, and is then uncertified
-  // itself (repeated through the finer ones). Then a face or an edge gets the
+  // uncertified one takes its level too, and is then uncertified itself
+  // (repeated through the finer ones). Then a face or an edge gets the
   // largest level of the tetrahedra around it. Ghost tetrahedra (another
-  // piece extracts them) take part, for distributed pieces.
+  // piece extracts them) take part, for distributed pieces. The base level
+  // is SubdivisionLevel, one more for the tetrahedra whose refinement could
+  // not follow the surface within a face (found by the extraction below).
   const int level = this->SubdivisionLevel;
   const int maxLevel = std::max(level, this->MaximumSubdivisionLevel);
-  std::vector<std::int8_t> tetLevel(survivors.size(), static_cast<std::int8_t>(level));
-  vtkIdType uncertified = 0, adaptive = 0, mismatches = 0;
-  std::unordered_map<FaceKey, std::int8_t, KeyHash> faceLevel;
-  std::unordered_map<EdgeKey, std::int8_t, KeyHash> edgeLevel;
-  std::vector<char> touched; // per point: a vertex of a finer tetrahedron
-  if (maxLevel > level)
+  const bool adaptiveOn = maxLevel > level;
+  const vtkIdType owned = static_cast<vtkIdType>(survivors.size());
+  std::vector<vtkIdType> all(survivors.begin(), survivors.end()); // then the ghosts
+  if (adaptiveOn && skipped > 0)
   {
-    const vtkIdType owned = static_cast<vtkIdType>(survivors.size());
-    std::vector<vtkIdType> all(survivors.begin(), survivors.end()); // then the ghosts
-    if (skipped > 0)
+    ns::Tensor6 a[4];
+    for (vtkIdType t = 0; t < tets; ++t)
     {
-      ns::Tensor6 a[4];
-      for (vtkIdType t = 0; t < tets; ++t)
+      if (mesh.Skipped(t))
       {
-        if (mesh.Skipped(t))
+        deviators(t, a);
+        if (keep(a))
         {
-          deviators(t, a);
-          if (keep(a))
-          {
-            all.push_back(t);
-          }
+          all.push_back(t);
         }
       }
     }
-    std::vector<std::int8_t> levels(all.size());
-    std::vector<char> unsure(all.size()); // uncertified
-    vtkSMPTools::For(0, static_cast<vtkIdType>(all.size()), [&](vtkIdType begin, vtkIdType end) {
+  }
+  const vtkIdType allCount = static_cast<vtkIdType>(all.size());
+  std::vector<std::int8_t> tetLevel(survivors.size(), static_cast<std::int8_t>(level));
+  std::vector<std::int8_t> levels(allCount, static_cast<std::int8_t>(level)); // of all
+  std::vector<std::int8_t> sheetLevel(allCount); // SheetLevel's answer
+  std::vector<char> sheetUnsure(allCount);
+  std::vector<char> raised(allCount, 0); // levels added to the base (see below)
+  vtkIdType uncertified = 0, adaptive = 0, raisedCount = 0;
+  std::unordered_map<FaceKey, std::int8_t, KeyHash> faceLevel;
+  std::unordered_map<EdgeKey, std::int8_t, KeyHash> edgeLevel;
+  std::vector<char> touched; // per point: a vertex of a finer tetrahedron
+  auto sheetLevels = [&](const std::vector<char>* only) {
+    vtkSMPTools::For(0, allCount, [&](vtkIdType begin, vtkIdType end) {
       ns::Tensor6 a[4];
       for (vtkIdType s = begin; s < end; ++s)
       {
+        if (only && !(*only)[s])
+        {
+          continue;
+        }
         deviators(all[s], a);
         int unknown = 0;
-        levels[s] = static_cast<std::int8_t>(ns::SheetLevel(a, level, maxLevel, &unknown));
-        unsure[s] = unknown > 0 ? 1 : 0;
+        sheetLevel[s] =
+          static_cast<std::int8_t>(ns::SheetLevel(a, level + raised[s], maxLevel, &unknown));
+        sheetUnsure[s] = unknown > 0 ? 1 : 0;
       }
     });
-    auto facesOf = [&](vtkIdType s, FaceKey f[4]) {
-      vtkIdType ids[4];
-      mesh.Tet(all[s], ids);
-      for (int k = 0; k < 4; ++k)
-      {
-        f[k] = FaceOf(ids, k);
-      }
-    };
+  };
+  auto facesOf = [&](vtkIdType s, FaceKey f[4]) {
+    vtkIdType ids[4];
+    mesh.Tet(all[s], ids);
+    for (int k = 0; k < 4; ++k)
+    {
+      f[k] = FaceOf(ids, k);
+    }
+  };
+  // From SheetLevel's answers: the revert cascade, the counts, the levels of
+  // the faces and edges.
+  auto assignLevels = [&]() {
+    levels = sheetLevel;
+    std::vector<char> unsure(sheetUnsure);
     // The finer tetrahedra by face; those beside an uncertified one revert.
     std::unordered_multimap<FaceKey, vtkIdType, KeyHash> finerByFace;
     FaceKey f[4];
-    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()); ++s)
+    for (vtkIdType s = 0; s < allCount; ++s)
     {
       if (levels[s] > level)
       {
@@ -629,12 +646,30 @@ int vtkNeutralSurface::RequestData(
         }
       }
     }
+    // (only uncertified tetrahedra with a vertex of a finer one can share a
+    // face with it)
     std::vector<vtkIdType> queue;
-    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()) && !finerByFace.empty(); ++s)
+    if (!finerByFace.empty())
     {
-      if (unsure[s])
+      std::vector<char> finerVertex(mesh.NumberOfPoints(), 0);
+      for (const auto& entry : finerByFace)
       {
-        queue.push_back(s);
+        for (const vtkIdType id : entry.first)
+        {
+          finerVertex[id] = 1;
+        }
+      }
+      for (vtkIdType s = 0; s < allCount; ++s)
+      {
+        if (unsure[s])
+        {
+          vtkIdType ids[4];
+          mesh.Tet(all[s], ids);
+          if (finerVertex[ids[0]] || finerVertex[ids[1]] || finerVertex[ids[2]] || finerVertex[ids[3]])
+          {
+            queue.push_back(s);
+          }
+        }
       }
     }
     while (!queue.empty())
@@ -647,22 +682,27 @@ int vtkNeutralSurface::RequestData(
         for (auto range = finerByFace.equal_range(k); range.first != range.second; ++range.first)
         {
           const vtkIdType o = range.first->second;
-          if (levels[o] > level)
+          if (levels[o] > levels[s])
           {
-            levels[o] = static_cast<std::int8_t>(level);
+            levels[o] = levels[s];
             unsure[o] = 1;
             queue.push_back(o);
           }
         }
       }
     }
+    adaptive = uncertified = raisedCount = 0;
     for (vtkIdType s = 0; s < owned; ++s)
     {
       tetLevel[s] = levels[s];
       adaptive += levels[s] > level ? 1 : 0;
       uncertified += unsure[s] ? 1 : 0;
+      raisedCount += raised[s] > 0 && levels[s] > level ? 1 : 0; // (kept raised)
     }
-    for (vtkIdType s = 0; s < static_cast<vtkIdType>(all.size()); ++s)
+    faceLevel.clear();
+    edgeLevel.clear();
+    touched.clear();
+    for (vtkIdType s = 0; s < allCount; ++s)
     {
       if (levels[s] <= level)
       {
@@ -686,6 +726,11 @@ int vtkNeutralSurface::RequestData(
         fl = std::max(fl, levels[s]);
       }
     }
+  };
+  if (adaptiveOn)
+  {
+    sheetLevels(nullptr);
+    assignLevels();
   }
 
   // The levels of a tetrahedron's faces and edges (nullptr: all its own).
@@ -733,74 +778,195 @@ int vtkNeutralSurface::RequestData(
   // written.
   // (a pointer each: thread-local exemplars are copied, arenas are not)
   vtkSMPThreadLocal<std::shared_ptr<tensorscope::LargeArena>> arenas;
-  auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4], vtkIdType ids[4]) {
-    mesh.Tet(survivors[survivor], ids);
+  auto tetrahedronOf = [&](vtkIdType t, Vector3 p[4], Matrix3 tensor[4], vtkIdType ids[4]) {
+    mesh.Tet(t, ids);
     for (int v = 0; v < 4; ++v)
     {
       p[v] = mesh.Point(ids[v]);
-      t[v] = mesh.Tensor(ids[v]);
+      tensor[v] = mesh.Tensor(ids[v]);
     }
   };
+  auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4], vtkIdType ids[4]) {
+    tetrahedronOf(survivors[survivor], p, t, ids);
+  };
+  // Whether the refinement of tetrahedron @p t at @p tl, on its own (without
+  // its neighbours' levels: the same answer in every piece), could not follow
+  // the surface within a face (ns::Workspace::Refused).
+  const bool probe = adaptiveOn && level + 1 <= maxLevel && refinement.Tolerance > 0.0 &&
+    refinement.MaximumDepth > 0;
   {
     vtkSMPThreadLocal<Scratch> scratch; // (freed after the extraction)
-    // (Workspace::Mismatches counts across calls: summed below)
-    for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
-    {
-      const vtkIdType b1 = std::min(blocks, b0 + 64);
-      vtkSMPTools::For(b0, b1, 1, [&](vtkIdType begin, vtkIdType end) {
-        Scratch& sc = scratch.Local();
-        sc.Piece.WithPointData = false;
-        Collected& collect = sc.Collect;
-        auto& arenaPointer = arenas.Local();
-        if (!arenaPointer)
+    std::vector<char> mismatched(owned, 0); // a face chain could not be walked
+    // Extracts the blocks (all, or those of @p redo); in the first pass, notes
+    // the tetrahedra to raise.
+    auto extract = [&](const std::vector<char>* redo, double progress0, double progress1) {
+      for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
+      {
+        const vtkIdType b1 = std::min(blocks, b0 + 64);
+        vtkSMPTools::For(b0, b1, 1, [&](vtkIdType begin, vtkIdType end) {
+          Scratch& sc = scratch.Local();
+          sc.Piece.WithPointData = false;
+          Collected& collect = sc.Collect;
+          auto& arenaPointer = arenas.Local();
+          if (!arenaPointer)
+          {
+            arenaPointer = std::make_shared<tensorscope::LargeArena>();
+          }
+          tensorscope::LargeArena& arena = *arenaPointer;
+          Vector3 p[4];
+          Matrix3 t[4];
+          vtkIdType ids[4];
+          ns::BoundaryLevels boundary;
+          for (vtkIdType b = begin; b < end; ++b)
+          {
+            if (redo && !(*redo)[b])
+            {
+              continue;
+            }
+            collect.Points.clear();
+            collect.Tet.clear();
+            collect.Triangles.clear();
+            const int mismatches = sc.Work.Mismatches;
+            const vtkIdType start = b * BlockSize;
+            const vtkIdType stop =
+              std::min(static_cast<vtkIdType>(survivors.size()), start + BlockSize);
+            for (vtkIdType s = start; s < stop; ++s)
+            {
+              tetrahedron(s, p, t, ids);
+              const ns::BoundaryLevels* bl = boundaryOf(s, ids, boundary);
+              const int before = sc.Work.Mismatches;
+              ns::ExtractInTetrahedron(p, t, tetLevel[s], sc.Piece, sc.Work, refinement, bl);
+              mismatched[s] = sc.Work.Mismatches > before ? 1 : 0;
+              if (probe && !redo && tetLevel[s] == level && !sheetUnsure[s])
+              {
+                if (bl)
+                {
+                  ns::TetrahedronSurface alone;
+                  alone.WithPointData = false;
+                  ns::Workspace work;
+                  ns::ExtractInTetrahedron(p, t, level, alone, work, refinement);
+                  raised[s] = work.Refused > 0 ? 1 : 0;
+                }
+                else
+                {
+                  raised[s] = sc.Work.Refused > 0 ? 1 : 0;
+                }
+              }
+              const auto offset = static_cast<std::int32_t>(collect.Points.size());
+              collect.Points.insert(
+                collect.Points.end(), sc.Piece.Points.begin(), sc.Piece.Points.end());
+              collect.Tet.resize(collect.Points.size(), static_cast<std::uint8_t>(s - start));
+              for (const auto& tri : sc.Piece.Triangles)
+              {
+                collect.Triangles.push_back({ offset + tri[0], offset + tri[1], offset + tri[2] });
+              }
+            }
+            Block& block = results[b];
+            block.NumberOfPoints = static_cast<vtkIdType>(collect.Points.size());
+            block.NumberOfTriangles = static_cast<vtkIdType>(collect.Triangles.size());
+            block.Points = arena.Copy(collect.Points.data(), collect.Points.size());
+            block.Tet = arena.Copy(collect.Tet.data(), collect.Tet.size());
+            block.Triangles = arena.Copy(collect.Triangles.data(), collect.Triangles.size());
+            block.Mismatches = sc.Work.Mismatches - mismatches;
+          }
+        });
+        this->UpdateProgress(progress0 + (progress1 - progress0) * double(b1) / double(blocks));
+        if (this->CheckAbort())
         {
-          arenaPointer = std::make_shared<tensorscope::LargeArena>();
+          return false;
         }
-        tensorscope::LargeArena& arena = *arenaPointer;
+      }
+      return true;
+    };
+    if (!extract(nullptr, 0.5, 0.8))
+    {
+      return 1;
+    }
+    // The ghosts' answers (the pieces beside this one decide theirs alike).
+    if (probe)
+    {
+      vtkSMPTools::For(owned, allCount, [&](vtkIdType begin, vtkIdType end) {
         Vector3 p[4];
         Matrix3 t[4];
         vtkIdType ids[4];
-        ns::BoundaryLevels boundary;
-        for (vtkIdType b = begin; b < end; ++b)
+        ns::TetrahedronSurface alone;
+        alone.WithPointData = false;
+        ns::Workspace work;
+        for (vtkIdType s = begin; s < end; ++s)
         {
-          collect.Points.clear();
-          collect.Tet.clear();
-          collect.Triangles.clear();
-          const vtkIdType start = b * BlockSize;
-          const vtkIdType stop =
-            std::min(static_cast<vtkIdType>(survivors.size()), start + BlockSize);
-          for (vtkIdType s = start; s < stop; ++s)
+          if (levels[s] == level && !sheetUnsure[s])
           {
-            tetrahedron(s, p, t, ids);
-            ns::ExtractInTetrahedron(
-              p, t, tetLevel[s], sc.Piece, sc.Work, refinement, boundaryOf(s, ids, boundary));
-            const auto offset = static_cast<std::int32_t>(collect.Points.size());
-            collect.Points.insert(
-              collect.Points.end(), sc.Piece.Points.begin(), sc.Piece.Points.end());
-            collect.Tet.resize(collect.Points.size(), static_cast<std::uint8_t>(s - start));
-            for (const auto& tri : sc.Piece.Triangles)
-            {
-              collect.Triangles.push_back({ offset + tri[0], offset + tri[1], offset + tri[2] });
-            }
+            tetrahedronOf(all[s], p, t, ids);
+            ns::ExtractInTetrahedron(p, t, level, alone, work, refinement);
+            raised[s] = work.Refused > 0 ? 1 : 0;
           }
-          Block& block = results[b];
-          block.NumberOfPoints = static_cast<vtkIdType>(collect.Points.size());
-          block.NumberOfTriangles = static_cast<vtkIdType>(collect.Triangles.size());
-          block.Points = arena.Copy(collect.Points.data(), collect.Points.size());
-          block.Tet = arena.Copy(collect.Tet.data(), collect.Tet.size());
-          block.Triangles = arena.Copy(collect.Triangles.data(), collect.Triangles.size());
         }
       });
-      this->UpdateProgress(0.5 + 0.35 * double(b1) / double(blocks));
-      if (this->CheckAbort())
+    }
+    // Raised tetrahedra: their levels again, then the blocks whose
+    // tetrahedra changed level or touch one that did. A coarser tetrahedron
+    // that cannot walk a finer neighbour's face chain (a degenerate surface,
+    // such as one containing a cell edge, where rounding decides the signs)
+    // is raised too, at most three more times.
+    std::vector<char> changed(raised.begin(), raised.end());
+    for (vtkIdType s = 0; adaptiveOn && s < owned; ++s)
+    {
+      if (mismatched[s] && !raised[s])
+      {
+        raised[s] = changed[s] = 1;
+      }
+    }
+    for (int round = 0; adaptiveOn && round < 4; ++round)
+    {
+      if (std::find(changed.begin(), changed.end(), 1) == changed.end())
+      {
+        break;
+      }
+      const std::vector<std::int8_t> before(levels);
+      sheetLevels(&changed);
+      assignLevels();
+      std::vector<char> moved(mesh.NumberOfPoints(), 0); // vertices of changed tetrahedra
+      for (vtkIdType s = 0; s < allCount; ++s)
+      {
+        if (levels[s] != before[s])
+        {
+          vtkIdType ids[4];
+          mesh.Tet(all[s], ids);
+          for (const vtkIdType id : ids)
+          {
+            moved[id] = 1;
+          }
+        }
+      }
+      std::vector<char> redo(blocks, 0);
+      for (vtkIdType s = 0; s < owned; ++s)
+      {
+        vtkIdType ids[4];
+        mesh.Tet(survivors[s], ids);
+        if (moved[ids[0]] || moved[ids[1]] || moved[ids[2]] || moved[ids[3]])
+        {
+          redo[s / BlockSize] = 1;
+        }
+      }
+      if (!extract(&redo, 0.8, 0.85))
       {
         return 1;
       }
+      std::fill(changed.begin(), changed.end(), 0);
+      for (vtkIdType s = 0; s < owned; ++s)
+      {
+        if (mismatched[s] && level + raised[s] < maxLevel)
+        {
+          ++raised[s];
+          changed[s] = 1;
+        }
+      }
     }
-    for (const Scratch& sc : scratch)
-    {
-      mismatches += sc.Work.Mismatches;
-    }
+  }
+  vtkIdType mismatches = 0;
+  for (const Block& block : results)
+  {
+    mismatches += block.Mismatches;
   }
 
   // Merge the shared points exactly (raw points numbered in block order).
@@ -1017,6 +1183,7 @@ int vtkNeutralSurface::RequestData(
   addCount("CulledTetrahedra", double(tets - skipped - static_cast<vtkIdType>(survivors.size())));
   addCount("AdaptiveTetrahedra", double(adaptive));
   addCount("UncertifiedTetrahedra", double(uncertified));
+  addCount("RaisedTetrahedra", double(raisedCount));
   addCount("ChainMismatches", double(mismatches));
   this->UpdateProgress(1.0);
   return 1;

@@ -14,17 +14,20 @@
  *
  * Method: a tetrahedron is culled by a Weyl bound on its centroid deviator
  * and then by the signs of the 20 Bernstein-Bezier coefficients of the cubic;
- * the others are subdivided regularly (SubdivisionLevel rounds of the 8-child
- * midpoint split, more where the A-patch test finds a sub-tetrahedron that
- * may hold more than a single sheet, up to MaximumSubdivisionLevel) and the
- * cubic's zero set is extracted by marching
- * tetrahedra with every crossing solved on the exact cubic along its edge;
- * then triangle edges whose midpoints are farther than RefinementTolerance
- * from the exact surface are split at their projection onto it, adaptively
- * (tsNeutralSurface.h). Points on shared faces are computed from the face's
- * data alone, so the surface is crack-free and merged exactly; output
- * vertices lie on the exact surface, and with the defaults the triangles
- * stay within 0.5% of a cell of it on curvature radii of 5 cells.
+ * the others are subdivided (the 8-child midpoint split) where the A-patch
+ * test finds a piece that may hold more than a single sheet, from
+ * SubdivisionLevel (0: the cells) up to MaximumSubdivisionLevel, and the
+ * cubic's zero set is extracted by marching tetrahedra with every crossing
+ * solved on the exact cubic along its edge; then triangle edges whose
+ * midpoints are farther than RefinementTolerance from the exact surface are
+ * split at their projection onto it, adaptively (tsNeutralSurface.h). A
+ * tetrahedron where that projection cannot follow the surface within a face
+ * (the surface leaves the face between two of its points, as a cylinder
+ * through grid lines does) is extracted again one level finer. Points on
+ * shared faces are computed from the face's data alone, so the surface is
+ * crack-free and merged exactly; output vertices lie on the exact surface,
+ * and with the defaults the triangles stay within 0.75% of a cell of it on
+ * the closed-form fields of the tests (curvature radii of 5 cells).
  *
  * Output (vtkPolyData, triangles oriented so that their normals point to the
  * linear side). Point data: "Tensor" (the interpolated symmetric tensor),
@@ -35,14 +38,16 @@
  * (area-weighted, towards the linear side). "Trace" is the active scalar.
  * Field data: "Tetrahedra", "CulledTetrahedra", "AdaptiveTetrahedra"
  * (subdivided beyond SubdivisionLevel), "UncertifiedTetrahedra" (left at
- * SubdivisionLevel with sub-tetrahedra not certified single-sheeted) and
- * "ChainMismatches" (face curves of a finer neighbour that the coarser side
- * could not follow; 0 unless something is wrong).
+ * their base level with sub-tetrahedra not certified single-sheeted),
+ * "RaisedTetrahedra" (one level finer for the refinement, or because they
+ * could not follow a finer neighbour's face curve) and "ChainMismatches"
+ * (face curves of a finer neighbour that the coarser side could not follow,
+ * left after raising; 0 unless something is wrong).
  *
  * A field whose deviator is neutral everywhere (e.g. the rate of strain of a
  * planar flow) has no neutral surface but a neutral volume: the filter warns
  * and outputs nothing. Composite inputs are processed block by block; ghost
- * cells are skipped (one ghost layer is requested, for the levels of the
+ * cells are skipped (two ghost layers are requested, for the levels of the
  * adaptive subdivision across piece boundaries), so distributed pieces give
  * the serial surface.
  *
@@ -72,10 +77,12 @@ public:
    * above it) it sets the smallest feature whose topology is resolved:
    * sheets and loops that cross no lattice edge of a tetrahedron are
    * missed; the adaptive subdivision below raises it where that may happen.
-   * 0 is marching tetrahedra on the input cells; 1 also follows a surface
-   * running nearly tangent to a face, which the refinement alone cannot (it
-   * keeps face points in their face so that both sides agree). The geometric
-   * accuracy is left to the adaptive refinement below. Default 1.
+   * 0 is marching tetrahedra on the input cells, and with the adaptive
+   * subdivision the A-patch method of the thesis (subdivide only where a
+   * piece is not certified single-sheeted). The geometric accuracy is left
+   * to the adaptive refinement below. Default 0 (1 gives about twice the
+   * triangles for a little more accuracy, and follows surfaces that leave a
+   * face between two of its points without the raised level).
    */
   vtkSetClampMacro(SubdivisionLevel, int, 0, 4);
   vtkGetMacro(SubdivisionLevel, int);
@@ -94,8 +101,15 @@ public:
    * the finer side's curve on a shared face, so the surface stays
    * crack-free. A tetrahedron that no level certifies (near an isotropic
    * point, in a nearly neutral region), and a finer one beside it, keeps
-   * SubdivisionLevel; field data "UncertifiedTetrahedra" counts them. A
-   * value not above SubdivisionLevel turns it off. Default 2.
+   * its base level; field data "UncertifiedTetrahedra" counts them. The base
+   * level is SubdivisionLevel, one more for a certified tetrahedron whose
+   * refinement cannot split a triangle edge whose midpoint is farther than
+   * the tolerance from the surface (the surface leaves the face between the
+   * edge's ends) and for a coarser tetrahedron that cannot follow a finer
+   * neighbour's face curve (only on degenerate surfaces, where rounding
+   * decides signs); those are extracted again, and "RaisedTetrahedra"
+   * counts them. A value not above SubdivisionLevel turns it all off.
+   * Default 2.
    */
   vtkSetClampMacro(MaximumSubdivisionLevel, int, 0, 4);
   vtkGetMacro(MaximumSubdivisionLevel, int);
@@ -109,9 +123,10 @@ public:
    * every edge passes or has been split MaximumRefinementDepth times. Only the
    * curved parts of the surface get small triangles; decisions depend on an
    * edge alone, so the surface stays crack-free and merges exactly. A
-   * tolerance or a depth of 0 turns refinement off. Defaults 3e-3 and 3
-   * (with SubdivisionLevel 1: chord errors below 0.5% of the cell size on a
-   * cylinder of radius 5 cells, with a third of level 2's triangles).
+   * tolerance or a depth of 0 turns refinement off. Defaults 3e-3 and 4
+   * (chord errors below 0.75% of the cell size on a cylinder of radius 5
+   * cells and a general cubic, with a fifth to a tenth of regular level 2's
+   * triangles).
    */
   vtkSetClampMacro(RefinementTolerance, double, 0.0, 1.0);
   vtkGetMacro(RefinementTolerance, double);
@@ -159,10 +174,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SubdivisionLevel = 1;
+  int SubdivisionLevel = 0;
   int MaximumSubdivisionLevel = 2;
   double RefinementTolerance = 3e-3;
-  int MaximumRefinementDepth = 3;
+  int MaximumRefinementDepth = 4;
   bool ComputeNormals = true;
   double NeutralTolerance = 1e-6;
   double MinimumStrength = 0.0;

@@ -1,11 +1,12 @@
 // vtkNeutralSurface and vtkTracelessSurface on the rate of strain of the
 // Sullivan vortex and of the tornado at 64^3 and 128^3 (image data; the
 // neutral surface on 6 implicit tetrahedra per voxel), 1 and 2 threads
-// (issue #4); mode 0 the defaults (lattice level 1 and adaptive refinement),
-// mode 1 lattice level 2 without refinement (the default before adaptive
-// refinement), mode 2 plain marching tetrahedra, mode 3 the defaults without
-// the adaptive A-patch subdivision, mode 4 the defaults from lattice level 0
-// (the A-patch subdivision starting on the cells). Prints time, triangles and, for the neutral surface, the
+// (issue #4); mode 0 the defaults (the adaptive A-patch subdivision from the
+// cells, adaptive refinement), mode 1 lattice level 2 without refinement (the
+// default before adaptive refinement), mode 2 plain marching tetrahedra, mode
+// 3 the defaults without the adaptive A-patch subdivision, mode 4 the
+// previous defaults (lattice level 1, refinement depth 3). Prints time,
+// triangles and, for the neutral surface, the
 // fraction of tetrahedra culled. The traceless surface of these
 // incompressible flows is empty by design (the filter detects a traceless
 // field); it is timed on a compressible variant, the rate of strain plus
@@ -82,11 +83,11 @@ void NeutralSurface(benchmark::State& state)
   const int flow = static_cast<int>(state.range(0));
   const int n = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
-  // 0: the defaults (lattice level 1, adaptive A-patch subdivision up to
-  // level 2, adaptive refinement); 1: level 2 without refinement (the default
+  // 0: the defaults (adaptive A-patch subdivision from level 0 up to level
+  // 2, adaptive refinement); 1: level 2 without refinement (the default
   // before refinement); 2: plain marching tetrahedra; 3: the defaults without
-  // the adaptive subdivision (level 1 everywhere); 4: the defaults with
-  // SubdivisionLevel 0.
+  // the adaptive subdivision (level 0 everywhere); 4: the previous defaults
+  // (base level 1, refinement depth 3).
   const int mode = static_cast<int>(state.range(3));
   vtkDataSet* input = Strain(flow, n);
   vtkSMPTools::Initialize(threads);
@@ -112,7 +113,8 @@ void NeutralSurface(benchmark::State& state)
     }
     else if (mode == 4)
     {
-      filter->SetSubdivisionLevel(0);
+      filter->SetSubdivisionLevel(1);
+      filter->SetMaximumRefinementDepth(3);
     }
     filter->SetInputData(input);
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
@@ -126,6 +128,7 @@ void NeutralSurface(benchmark::State& state)
   state.counters["culled"] = tets > 0 ? Field(out, "CulledTetrahedra") / tets : 0.0;
   state.counters["adaptive"] = Field(out, "AdaptiveTetrahedra");
   state.counters["uncertified"] = Field(out, "UncertifiedTetrahedra");
+  state.counters["raised"] = Field(out, "RaisedTetrahedra");
   state.counters["threads"] = threads;
 }
 

@@ -650,6 +650,7 @@ TEST(NeutralCore, SheetLevelMatchesTheDirectTest)
   // tetrahedron, for bases 0 and 1 and maximum levels up to 3.
   auto direct = [](const ns::Tensor6 dev[4], int level, int maximum, int& unknown) {
     unknown = 0;
+    const int gate = level;
     for (int l = level; l <= maximum; ++l)
     {
       const ns::Lattice& lt = ns::Lattice::Get(l);
@@ -673,15 +674,15 @@ TEST(NeutralCore, SheetLevelMatchesTheDirectTest)
       if (l == level)
       {
         unknown = count;
-        if (count > ns::MaximumUncertified)
-        {
-          return level;
-        }
       }
       if (count == 0)
       {
         unknown = 0;
         return l;
+      }
+      if (l == gate && count > ns::MaximumUncertified)
+      {
+        return level;
       }
     }
     return level;

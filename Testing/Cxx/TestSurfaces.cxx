@@ -355,17 +355,21 @@ TEST(NeutralSurface, GeneralLinearFieldSeparatesLinearFromPlanar)
 
 TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
 {
-  // The cylinder of radius 5 cells (through grid points, where it runs
-  // tangent to faces) and a general curved cubic: the defaults (lattice level
-  // 1, refinement) meet the 1% bound with far fewer triangles than the regular
-  // level 2, refine where level 1 alone is not accurate enough, and stay
-  // crack-free.
+  // The cylinder of radius 5 cells (through grid lines, where the surface
+  // leaves the faces between two of their points) and a general curved
+  // cubic: the defaults (A-patch subdivision from the cells, refinement, one
+  // level more where the refinement cannot follow the surface within a face)
+  // meet the 1% bound with fewer triangles than lattice level 1 with
+  // refinement (the previous defaults) and far fewer than the regular level
+  // 2, and stay crack-free. Without the raised level, the chords across the
+  // cylinder's grid lines stay 5% of a cell off.
   struct Run
   {
     vtkIdType Triangles;
     double Distance;
+    double Raised;
   };
-  auto run = [](vtkAlgorithm* source, int level, int depth,
+  auto run = [](vtkAlgorithm* source, int level, int depth, int maxLevel,
                const std::function<double(const Vec&)>& distance, double lo, double hi) {
     vtkNew<vtkNeutralSurface> neutral;
     neutral->SetInputConnection(source->GetOutputPort());
@@ -373,6 +377,7 @@ TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
     {
       neutral->SetSubdivisionLevel(level);
       neutral->SetMaximumRefinementDepth(depth);
+      neutral->SetMaximumSubdivisionLevel(maxLevel);
     }
     EXPECT_EQ(tstest::UpdateAndReport(neutral), 1);
     vtkPolyData* out = neutral->GetOutput();
@@ -380,7 +385,9 @@ TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
     {
       ExpectWatertightInside(out, Topology(out), lo, hi);
     }
-    return Run{ out->GetNumberOfCells(), MaxDistance(out, distance) };
+    vtkDataArray* raised = out->GetFieldData()->GetArray("RaisedTetrahedra");
+    return Run{ out->GetNumberOfCells(), MaxDistance(out, distance),
+      raised ? raised->GetTuple1(0) : -1.0 };
   };
   LinearField general;
   general.T0 = { 0.4, 0.3, -0.2, 0.3, -0.1, 0.5, -0.2, 0.5, 0.2 };
@@ -408,18 +415,28 @@ TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
       const double cell = field == 0 ? 0.1 : 2.0 / 24.0;
       const std::function<double(const Vec&)> distance =
         field == 0 ? std::function<double(const Vec&)>(cylinderDistance) : generalDistance;
-      const Run defaults = run(source, -1, 0, distance, -1.0, 1.0);
-      const Run level2 = run(source, 2, 0, distance, -1.0, 1.0);
-      const Run level1 = run(source, 1, 0, distance, -1.0, 1.0);
+      const Run defaults = run(source, -1, 0, 0, distance, -1.0, 1.0);
+      const Run level2 = run(source, 2, 0, 2, distance, -1.0, 1.0);
+      const Run level1 = run(source, 1, 0, 1, distance, -1.0, 1.0);
+      const Run level1Refined = run(source, 1, 3, 2, distance, -1.0, 1.0);
+      const Run level0Refined = run(source, 0, 4, 0, distance, -1.0, 1.0);
       EXPECT_LE(defaults.Distance, 0.01 * cell);
       EXPECT_LT(defaults.Distance, 0.6 * level1.Distance); // refinement pays off
-      EXPECT_GT(defaults.Triangles, level1.Triangles);
+      EXPECT_LT(defaults.Triangles, level1Refined.Triangles);
       EXPECT_LT(defaults.Triangles, 0.5 * level2.Triangles);
+      if (type == 0 && field == 0)
+      {
+        EXPECT_GT(level0Refined.Distance, 0.04 * cell); // chords across the grid lines
+        EXPECT_GT(defaults.Raised, 0.0);
+      }
       std::cout << "[ measured ] type " << type << " field " << field << ": defaults "
                 << defaults.Triangles << " triangles, " << 100 * defaults.Distance / cell
-                << "% of a cell; level 2 " << level2.Triangles << ", "
-                << 100 * level2.Distance / cell << "%; level 1 " << level1.Triangles << ", "
-                << 100 * level1.Distance / cell << "%\n";
+                << "% of a cell, " << defaults.Raised << " raised; level 1 refined "
+                << level1Refined.Triangles << ", " << 100 * level1Refined.Distance / cell
+                << "%; level 0 refined, not adaptive " << level0Refined.Triangles << ", "
+                << 100 * level0Refined.Distance / cell << "%; level 2 " << level2.Triangles
+                << ", " << 100 * level2.Distance / cell << "%; level 1 " << level1.Triangles
+                << ", " << 100 * level1.Distance / cell << "%\n";
     }
   }
 }
@@ -587,6 +604,7 @@ TEST(NeutralSurface, LargeOutputsLiveInHugePageBuffers)
   vtkNew<vtkNeutralSurface> neutral;
   neutral->SetInputConnection(strain->GetOutputPort());
   neutral->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+  neutral->SetSubdivisionLevel(1); // (a denser surface than the defaults')
   neutral->Update();
   vtkPolyData* out = neutral->GetOutput();
   ASSERT_GT(out->GetNumberOfPoints(), 100000);
