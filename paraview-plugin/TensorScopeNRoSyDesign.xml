@@ -457,6 +457,13 @@
           The swarm collapse keeps an iteration only while the mean deviation from the constraint directions stays below this many degrees. Default 10.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SpreadDiskZeros" command="SetSpreadDiskZeros"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Realise a merged singularity of order |k| >= 3 as |k| same-sign first-order zeros on a spiral in a disk one ring wider, instead of the sampled singular element whose inner rings alias into zeros of both signs. Default off: on the shared meshes it moves the opposite pairs around rather than removing them (cow N=6 fewer, cow N=4 misses the alignment criterion).
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

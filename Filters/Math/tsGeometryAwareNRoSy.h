@@ -214,6 +214,14 @@ struct GeometryAwareOptions
   /// this many degrees (issue #8's criterion), besides the budget of
   /// PairSmoothingDeviation that steps 8 and 9 share.
   double SwarmDeviation = 10.0;
+  /// Step 4: a node of order |k| >= 3 is realised on a disk one ring wider
+  /// as |k| same-sign first-order zeros on a spiral (SpiralDiskElement)
+  /// instead of the sampled element r^|k| e^{i k alpha}, whose inner rings
+  /// alias into zeros of both signs. Off by default: on the shared meshes it
+  /// moves the pairs around rather than removing them (cow N = 6: 1387 ->
+  /// 596 opposite pairs, but cow N = 4 misses the deviation criterion and
+  /// fandisk N = 6 has 46 instead of 9; see the file comment, step 10).
+  bool SpreadDiskZeros = false;
 };
 
 /// A node of the singularity graph.
@@ -743,6 +751,35 @@ inline std::vector<double> SmoothedHolonomy(const TriangleMesh& mesh, const RoSy
   return kbar;
 }
 
+/// SpreadDiskZeros: the singular element of a node of order k (|k| >= 3) as
+/// |k| first-order zeros (index sign(k)/N each, thesis 3.2.1) on a spiral
+/// around the disk's centre, w(z) = prod_j (z - z_j) with z the position
+/// @p x (in mean edge lengths) in the centre's tangent plane (@p e1, @p e2;
+/// conjugated for k < 0), |z_j| = 0.5 + 0.5 j and 1.2 mean edge lengths of
+/// arc between consecutive zeros. The element r^|k| e^{i k alpha} sampled at
+/// the vertices aliases: a ring of m edges around the centre sees a turn of
+/// 2 pi |k| / m per edge, more than pi on every ring with m < 2 |k| (the
+/// inner rings of the disk: ring r has about 6 r edges), where the wrapped
+/// turn has the wrong sign, so the disk holds zeros of both signs (on the
+/// sphere, two nodes of index 4/4: 16 singular triangles, 24 opposite
+/// pairs). Along the spiral a ring of radius r encloses about 2 r zeros,
+/// fewer than its 6 r edges can carry, and consecutive zeros lie within
+/// the clustering linkage (ClusterSingularities sees one singularity).
+inline std::complex<double> SpiralDiskElement(
+  int order, const Eigen::Vector3d& x, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2)
+{
+  const std::complex<double> z(x.dot(e1), order > 0 ? x.dot(e2) : -x.dot(e2));
+  std::complex<double> w(1.0, 0.0);
+  double theta = 0.0;
+  for (int j = 0; j < std::abs(order); ++j)
+  {
+    const double rho = 0.5 + 0.5 * j;
+    theta += j > 0 ? 1.2 / rho : 0.0;
+    w *= z - std::polar(rho, theta);
+  }
+  return w;
+}
+
 /// Steps 4-5 of one round: K-bar = 2 pi k / N at the nodes, 0 elsewhere; the
 /// field is re-solved under that connection in R = {d(p, collapsed) <
 /// dsing} with @p current fixed outside. A vertex-based field is linear in
@@ -810,7 +847,7 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
     }
     Disk d;
     d.Order = nd.Index;
-    d.Rings = 1 + std::abs(nd.Index) / 3;
+    d.Rings = 1 + std::abs(nd.Index) / 3 + (opt.SpreadDiskZeros && std::abs(nd.Index) >= 3 ? 1 : 0);
     d.Vertices = VertexDisk(mesh, vertexTriangles, mesh.Triangles[nd.Triangle][0], d.Rings);
     std::vector<char> mark(np, 0);
     for (const auto& [v, r] : d.Vertices)
@@ -915,6 +952,7 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
   for (const auto& d : disks)
   {
     const int c = d.Vertices.front().first;
+    const bool spread = opt.SpreadDiskZeros && std::abs(d.Order) >= 3;
     std::complex<double> z(0.0, 0.0);
     double mag = 0.0;
     int count = 0;
@@ -923,8 +961,10 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
     {
       const Eigen::Vector3d x = mesh.Points[v] - mesh.Points[c];
       const double alpha = std::atan2(x.dot(frames.E2[c]), x.dot(frames.E1[c]));
-      const std::complex<double> e = std::polar(static_cast<double>(r) / d.Rings,
-        d.Order * alpha + n * FrameTransport(frames, c, v));
+      const double tau = n * FrameTransport(frames, c, v);
+      const std::complex<double> e = spread
+        ? SpiralDiskElement(d.Order, x / mesh.MeanEdgeLength(), frames.E1[c], frames.E2[c]) * std::polar(1.0, tau)
+        : std::polar(static_cast<double>(r) / d.Rings, d.Order * alpha + tau);
       shape.push_back(e);
       if (r == d.Rings)
       {
@@ -934,7 +974,22 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
       }
     }
     const std::complex<double> phase = std::abs(z) > 0.0 ? z / std::abs(z) : std::complex<double>(1.0, 0.0);
-    const double scale = count > 0 && mag > 0.0 ? mag / count : 1.0;
+    double scale = count > 0 && mag > 0.0 ? mag / count : 1.0;
+    {
+      // The shape's mean magnitude on the outer ring (1 for the sampled
+      // element) becomes the field's there.
+      double sm = 0.0;
+      int sc = 0;
+      for (size_t i = 0; i < d.Vertices.size(); ++i)
+      {
+        if (d.Vertices[i].second == d.Rings)
+        {
+          sm += std::abs(shape[i]);
+          ++sc;
+        }
+      }
+      scale /= sc > 0 && sm > 0.0 ? sm / sc : 1.0;
+    }
     for (size_t i = 0; i < d.Vertices.size(); ++i)
     {
       second.push_back({ d.Vertices[i].first, shape[i] * phase * scale, 0.0 });

@@ -35,6 +35,7 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PairSmoothingDeviation: " << this->PairSmoothingDeviation << "\n";
   os << indent << "SwarmRounds: " << this->SwarmRounds << "\n";
   os << indent << "SwarmDeviation: " << this->SwarmDeviation << "\n";
+  os << indent << "SpreadDiskZeros: " << this->SpreadDiskZeros << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -80,6 +81,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.PairSmoothingDeviation = this->PairSmoothingDeviation;
   opt.SwarmRounds = this->SwarmRounds;
   opt.SwarmDeviation = this->SwarmDeviation;
+  opt.SpreadDiskZeros = this->SpreadDiskZeros;
   this->UpdateProgress(0.1);
   const tensorscope::GeometryAwareResult res = tensorscope::GeometryAwareField(mesh, frames, opt);
   if (!res.Error.empty())

@@ -25,7 +25,8 @@
  * cancellation exposes same-sign singularities closer than d_sing) are
  * cancelled anyway, the exposed singularities collapsed and re-solved, and
  * the smoothing run again, kept only where that leaves fewer pairs and keeps
- * the criteria (SwarmRounds, SwarmDeviation). Any N
+ * the criteria (SwarmRounds, SwarmDeviation). Optionally higher-order
+ * nodes are realised as spirals of first-order zeros (SpreadDiskZeros, off). Any N
  * (4 and 6 are the thesis' cases).
  *
  * Output: the input with point arrays "RoSyField" (final, unit length),
@@ -168,6 +169,17 @@ public:
   ///@}
 
   ///@{
+  /** Realise a merged node of order |k| >= 3 as |k| same-sign first-order
+   * zeros on a spiral in a disk one ring wider, instead of the sampled
+   * singular element whose inner rings alias into zeros of both signs.
+   * Default off (on the shared meshes it moves the opposite pairs around
+   * rather than removing them; see tsGeometryAwareNRoSy.h). */
+  vtkSetMacro(SpreadDiskZeros, bool);
+  vtkGetMacro(SpreadDiskZeros, bool);
+  vtkBooleanMacro(SpreadDiskZeros, bool);
+  ///@}
+
+  ///@{
   /** Re-solve globally with soft constraints when the rounds miss d_sing. Default off. */
   vtkSetMacro(GlobalFallback, bool);
   vtkGetMacro(GlobalFallback, bool);
@@ -197,6 +209,7 @@ protected:
   double PairSmoothingDeviation = 4.0;
   int SwarmRounds = 3;
   double SwarmDeviation = 10.0;
+  bool SpreadDiskZeros = false;
 
 private:
   vtkGeometryAwareNRoSy(const vtkGeometryAwareNRoSy&) = delete;

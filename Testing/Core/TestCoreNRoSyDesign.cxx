@@ -1393,6 +1393,96 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   EXPECT_EQ(capped.Final.W, off.Final.W);
 }
 
+// SpreadDiskZeros (step 4, fast): two antipodal nodes of index 4/4 on a
+// sphere (their sum is 2 chi), the whole sphere re-solved. The sampled
+// element of a disk aliases on its inner rings: 16 singular triangles, 12 of
+// index +1/4 and 4 of index -1/4, 24 opposite pairs. The spiral of
+// SpiralDiskElement gives the 8 first-order zeros of index +1/4 and no pair,
+// still two clusters of index 4/4. N = 6, two nodes of 6/6: fewer pairs
+// (54 -> 12), the same two clusters.
+TEST(GeometryAwareNRoSy, SpreadDiskZerosOnSphere)
+{
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const int np = mesh.NumberOfPoints();
+  std::vector<std::vector<int>> vertexTriangles(np);
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      vertexTriangles[v].push_back(t);
+    }
+  }
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  const int a = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(0.1, 0.2, 1.0).normalized());
+  const int b = tensorscope::NearestTriangle(mesh, Eigen::Vector3d(-0.1, 0.1, -1.0).normalized());
+  struct Result
+  {
+    size_t Raw = 0, Negative = 0, Pairs = 0;
+    std::vector<tensorscope::SingularityNode> Clusters;
+  };
+  auto run = [&](int n, bool spread) {
+    tensorscope::GeometryAwareOptions opt;
+    opt.N = n;
+    opt.SpreadDiskZeros = spread;
+    tensorscope::RelaxationOptions ropt;
+    ropt.N = n;
+    tensorscope::RoSyField current;
+    current.W.assign(np, { 1.0, 0.0 });
+    const std::vector<tensorscope::SingularityNode> nodes = { { a, n }, { b, n } };
+    std::vector<char> all(np, 1), region;
+    tensorscope::RoSyField out;
+    EXPECT_EQ(tensorscope::ResolveAroundNodes(mesh, frames, ropt, opt, 10.0, vertexTriangles, nodes, { a, b }, {}, {},
+                0.0, current, out, region, &all),
+      "");
+    const auto sings = tensorscope::FindSingularities(mesh, frames, out);
+    Result r;
+    r.Raw = sings.size();
+    r.Negative = static_cast<size_t>(std::count_if(
+      sings.begin(), sings.end(), [](const tensorscope::RoSySingularity& s) { return s.IndexNumerator < 0; }));
+    r.Pairs = tensorscope::OppositeSingularityPairs(mesh, sings, linkage).size();
+    r.Clusters = tensorscope::ClusterSingularities(mesh, sings, linkage);
+    EXPECT_EQ(IndexSum(sings), 2 * n);
+    return r;
+  };
+  const Result sampled = run(4, false), spiral = run(4, true);
+  EXPECT_EQ(sampled.Raw, 16u);
+  EXPECT_EQ(sampled.Negative, 4u);
+  EXPECT_EQ(sampled.Pairs, 24u);
+  EXPECT_EQ(spiral.Raw, 8u);
+  EXPECT_EQ(spiral.Negative, 0u);
+  EXPECT_EQ(spiral.Pairs, 0u);
+  for (const Result* r : { &sampled, &spiral })
+  {
+    ASSERT_EQ(r->Clusters.size(), 2u);
+    EXPECT_EQ(r->Clusters[0].Index, 4);
+    EXPECT_EQ(r->Clusters[1].Index, 4);
+  }
+  const Result sampled6 = run(6, false), spiral6 = run(6, true);
+  EXPECT_EQ(sampled6.Pairs, 54u);
+  EXPECT_EQ(spiral6.Pairs, 12u);
+  EXPECT_EQ(spiral6.Clusters.size(), 2u);
+  // Nodes of order |k| <= 2 keep the sampled element, bit for bit.
+  tensorscope::GeometryAwareOptions on;
+  on.N = 4;
+  on.SpreadDiskZeros = true;
+  tensorscope::RelaxationOptions ropt;
+  ropt.N = 4;
+  tensorscope::RoSyField current, f0, f1;
+  current.W.assign(np, { 1.0, 0.0 });
+  std::vector<char> all(np, 1), region;
+  const std::vector<tensorscope::SingularityNode> low = { { a, 2 }, { b, 2 }, { mesh.Neighbour[a][0], 2 },
+    { mesh.Neighbour[b][0], 2 } };
+  ASSERT_EQ(tensorscope::ResolveAroundNodes(mesh, frames, ropt, on, 10.0, vertexTriangles, low, { a, b }, {}, {}, 0.0,
+              current, f1, region, &all),
+    "");
+  ASSERT_EQ(tensorscope::ResolveAroundNodes(mesh, frames, ropt, tensorscope::GeometryAwareOptions(), 10.0,
+              vertexTriangles, low, { a, b }, {}, {}, 0.0, current, f0, region, &all),
+    "");
+  EXPECT_EQ(f0.W, f1.W);
+}
+
 // The clustering fix: a cancelled pair (index-0 node) leaves the singularity
 // graph, so two singularities on either side of it are collapsed too.
 TEST(GeometryAwareNRoSy, CancelledNodeLeavesTheGraph)
