@@ -111,6 +111,42 @@
  *     together: 14 degrees, 356 -> 643 pairs), so only single regions are
  *     kept; soft constraints (AlignmentWeight) in these re-solves did no
  *     better (14.2 degrees, 489 pairs) and are not used.
+ * 10. Where the cow's remaining pairs are (measured on the final fields,
+ *     defaults): not between the clusters but inside the higher-order ones.
+ *     N = 4: 144 of the 188 singular triangles are in an opposite pair, 128
+ *     of them in 5 clusters of index -8, -3, +3, +4, -4 (quarters) at the
+ *     head between horns and ears (index -2: 77 triangles, all paired), the
+ *     muzzle, the tail and under the belly; N = 6: 348 of 393, most in
+ *     clusters of index +-5 / +-6 (sixths). Under the K-bar connection of
+ *     the final clusters 662 (N = 4) / 1341 (N = 6) of the 8280 edges have
+ *     N |c_e| > pi / 2, 151 / 528 more than pi (a point node of index k
+ *     puts N |2 pi k / N - H| through the few edges around it, up to
+ *     N |c_e| = 17 there); 81 / 268 paired triangles touch such an edge.
+ *     One cause is step 4's sampled element r^|k| e^{i k alpha} of a disk:
+ *     a ring of m edges sees a turn of 2 pi |k| / m per edge, more than pi
+ *     (wrapped with the wrong sign) on every inner ring with m < 2 |k|, so
+ *     the disk holds zeros of both signs (sphere, two nodes of index 4/4:
+ *     16 singular triangles, 24 opposite pairs; 6/6 for N = 6: 54 pairs).
+ *     SpreadDiskZeros (off) realises such a node (|k| >= 3) as |k| same-sign
+ *     zeros on a spiral in a disk one ring wider (SpiralDiskElement; sphere:
+ *     8 triangles, 0 pairs / 12 pairs). It does not help the shared meshes
+ *     as a default: downstream the rounds, the alignment and steps 8-9 move
+ *     the pairs around (cow N = 6: 1387 -> 596 pairs, criteria kept; cow
+ *     N = 4: 284 -> 183 but 11.1 degrees of deviation, missing the 10 of
+ *     the criterion; fandisk N = 6: 9 -> 46; see the README table). A
+ *     circle of zeros instead of the spiral either aliases (radius below
+ *     |k| / 3 edges) or splits into several clusters (above); a disk one
+ *     ring smaller for the spiral leaves the zeros outside it. Also
+ *     measured and not kept: Laplacian re-solves under the true transport
+ *     (thesis 3.3.2) of every higher-order cluster with its members
+ *     dilated by 0-3 rings, the constraints off or soft (weight 0.01-0.3),
+ *     kept one cluster at a time only with fewer pairs and the criteria:
+ *     at best 284 -> 260 pairs on the cow N = 4 (the head cluster alone
+ *     goes to 104 pairs but splits into singularities closer than d_sing
+ *     and raises the deviation to 11.5-14 degrees; with the constraints
+ *     soft the true transport makes them disagree: more pairs); cones of
+ *     KeepConeHolonomy at lower thresholds (N |H_t| > 0.5-1.5 in the rounds
+ *     and the alignment) leave 367-865 pairs (cow N = 4).
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
