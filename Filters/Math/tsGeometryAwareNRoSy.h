@@ -133,7 +133,8 @@
  *     as a default: downstream the rounds, the alignment and steps 8-9 move
  *     the pairs around (cow N = 6: 1387 -> 596 pairs, criteria kept; cow
  *     N = 4: 284 -> 183 but 11.1 degrees of deviation, missing the 10 of
- *     the criterion; fandisk N = 6: 9 -> 46; see the README table). A
+ *     the criterion; bunny N = 6: 2 -> 1 but a tight pair, distance 0;
+ *     fandisk N = 6: 9 -> 46; see the README table). A
  *     circle of zeros instead of the spiral either aliases (radius below
  *     |k| / 3 edges) or splits into several clusters (above); a disk one
  *     ring smaller for the spiral leaves the zeros outside it. Also
