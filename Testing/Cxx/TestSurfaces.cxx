@@ -295,6 +295,38 @@ TEST(NeutralSurface, CylinderOnImageAndTetrahedra)
   }
 }
 
+TEST(NeutralSurface, DegenerateCylinderRaisesCoarserSides)
+{
+  // The cylinder through grid lines: the field's determinant is 0 up to
+  // rounding along whole cell edges, so rounding decides the signs there and
+  // a coarser tetrahedron beside a subdivided one may see no sign change
+  // where the finer face lattice has one. Those tetrahedra are raised (and
+  // extracted again) until no face curve is left unmatched: the surface
+  // stays watertight without the refinement too (before the raise: 16
+  // mismatched chains, 29 open edges).
+  const LinearField f = Cylinder();
+  auto source = f.Source(21, -1.0, 1.0, 0);
+  for (int depth : { 0, 4 })
+  {
+    SCOPED_TRACE("depth " + std::to_string(depth));
+    vtkNew<vtkNeutralSurface> neutral;
+    neutral->SetInputConnection(source->GetOutputPort());
+    neutral->SetMaximumRefinementDepth(depth);
+    ASSERT_EQ(tstest::UpdateAndReport(neutral), 1);
+    vtkPolyData* out = neutral->GetOutput();
+    auto count = [&](const char* name) {
+      vtkDataArray* a = out->GetFieldData()->GetArray(name);
+      return a ? a->GetTuple1(0) : -1.0;
+    };
+    EXPECT_GT(count("RaisedTetrahedra"), 0.0);
+    EXPECT_EQ(count("ChainMismatches"), 0.0);
+    const MeshTopology t = Topology(out);
+    EXPECT_EQ(t.Components, 1);
+    EXPECT_EQ(t.Euler(), 0);
+    ExpectWatertightInside(out, t, -1.0, 1.0);
+  }
+}
+
 TEST(NeutralSurface, TwoPlanes)
 {
   const LinearField f = TwoPlanes();
