@@ -77,7 +77,6 @@
 #include <cstdint>
 #include <limits>
 #include <map>
-#include <set>
 #include <mutex>
 #include <vector>
 
@@ -809,7 +808,6 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
   thread_local std::vector<char> have;
   thread_local std::vector<SheetTest> parent, held;
   int atLevel = 0;
-  const int gate = level; // (where MaximumUncertified applies)
   for (int l = level; l <= maximumLevel; ++l)
   {
     const Lattice& lt = Lattice::Get(l);
@@ -855,7 +853,7 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     // coefficients are convex combinations of its own) and are not tested;
     // those of an uncertified one go first, as the likeliest to fail.
     int count = 0;
-    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || l == gate); ++pass)
+    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || l == level); ++pass)
     {
       const SheetTest wanted = pass == 0 ? SheetTest::Unknown : SheetTest::SingleSheet;
       for (std::size_t t = 0; t < lt.Tets.size(); ++t)
@@ -870,9 +868,9 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
           continue;
         }
         ++count;
-        if (l != gate)
+        if (l > level)
         {
-          break; // this level fails (only the gate level's count matters)
+          break; // this level fails (only the first level's count is reported)
         }
       }
     }
@@ -880,10 +878,10 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     if (l == level)
     {
       atLevel = count;
-    }
-    if (l == gate && count > MaximumUncertified)
-    {
-      break;
+      if (count > MaximumUncertified)
+      {
+        break;
+      }
     }
     if (count == 0)
     {
@@ -1209,9 +1207,9 @@ struct Workspace
   std::vector<int> PointEdge; ///< lattice edge of each crossing point (-1: none)
   std::vector<std::array<int, 3>> Presplits; ///< edges (a, b) split at given points m
   int Mismatches = 0; ///< face chains that could not be matched (see BoundaryLevels)
-  /// Face edges the refinement could not split although their midpoint is
-  /// farther than the tolerance from the surface (see ProjectMidpoint), in the
-  /// last ExtractInTetrahedron: a finer lattice level is needed there.
+  /// Edges the refinement could not split although their midpoint is farther
+  /// than the tolerance from the surface (see ProjectMidpoint), in the last
+  /// ExtractInTetrahedron: a finer lattice level is needed there.
   int Refused = 0;
 };
 
@@ -1290,10 +1288,11 @@ V Combine(const RefinementTetrahedron& tet, const Eigen::Vector4d& lambda, const
  * bits), else along the gradient of det A. True, with the projected point's
  * barycentric coordinates, when the midpoint is farther than @p tolerance
  * from the surface and the projection converges within half the edge's
- * length: then the edge is split there. @p refused is set when a face edge
+ * length: then the edge is split there. @p refused is set when the edge
  * cannot be split although its midpoint is farther than the tolerance from
- * the surface (|det A| / |grad det A| there): the surface leaves the face
- * between the two points, and only a finer lattice follows it.
+ * the surface (|det A| / |grad det A| there): typically a face edge where
+ * the surface leaves the face between the two points, which only a finer
+ * lattice follows.
  */
 inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronSurface& out,
   const std::vector<Eigen::Vector4d>& lambdas, int a, int b, double tolerance,
@@ -1321,7 +1320,7 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
       break;
     }
   }
-  // A face edge that cannot be split: refused if its midpoint is far.
+  // An edge that cannot be split: refused if its midpoint is far.
   auto refuse = [&]() {
     if (refused)
     {
@@ -1796,6 +1795,16 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
     }
     return id;
   };
+  // The point (i, j) of the grid of step 1/m on the lattice triangle c0 c1
+  // c2 (integer coordinates m times finer): c0 (m - i - j) + c1 i + c2 j.
+  auto gridPoint = [](const Coord& c0, const Coord& c1, const Coord& c2, int m, int i, int j) {
+    Coord c;
+    for (int q = 0; q < 4; ++q)
+    {
+      c[q] = c0[q] * (m - i - j) + c1[q] * i + c2[q] * j;
+    }
+    return c;
+  };
   ws.EdgePoint.assign(lt.Edges.size(), -1);
   auto edgePoint = [&](int e) {
     int& id = ws.EdgePoint[e];
@@ -1839,11 +1848,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       for (int i = 0; i + j <= m; ++i)
       {
         const int g = gridId(i, j);
-        for (int q = 0; q < 4; ++q)
-        {
-          gc[g][q] = lt.Points[corner[0]][q] * (m - i - j) + lt.Points[corner[1]][q] * i +
-            lt.Points[corner[2]][q] * j;
-        }
+        gc[g] = gridPoint(lt.Points[corner[0]], lt.Points[corner[1]], lt.Points[corner[2]], m, i, j);
         gv[g] = evaluate(gc[g], fine);
       }
     }
@@ -2070,20 +2075,17 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
   // the crossings above).
   if (boundary)
   {
-    auto uniform = [&](const Coord* corners, int n, int fineLevel) {
+    // (a lattice edge is the triangle c0 c1 c0 with j = 0)
+    auto uniform = [&](const Coord& c0, const Coord& c1, const Coord& c2, bool triangle,
+                     int fineLevel) {
       const int m = 1 << (fineLevel - level);
       const double fine = 1.0 / (1 << fineLevel);
       bool first = true, positive = true;
-      for (int j = 0; j <= (n == 3 ? m : 0); ++j)
+      for (int j = 0; j <= (triangle ? m : 0); ++j)
       {
         for (int i = 0; i + j <= m; ++i)
         {
-          Coord c;
-          for (int q = 0; q < 4; ++q)
-          {
-            c[q] = corners[0][q] * (m - i - j) + corners[1][q] * i + (n == 3 ? corners[2][q] * j : 0);
-          }
-          const bool pos = evaluate(c, fine).F >= 0.0;
+          const bool pos = evaluate(gridPoint(c0, c1, c2, m, i, j), fine).F >= 0.0;
           if (first)
           {
             positive = pos;
@@ -2107,8 +2109,9 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       }
       return true;
     };
+    // (a lattice triangle in a face of the tetrahedron belongs to one
+    // sub-tetrahedron: each is met once)
     static const int faceOf[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
-    std::set<std::array<int, 3>> seen;
     for (const auto& tv : lt.Tets)
     {
       for (const auto& fv : faceOf)
@@ -2121,14 +2124,12 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
           {
             continue;
           }
-          std::array<int, 3> key = ids;
-          std::sort(key.begin(), key.end());
-          if (!seen.insert(key).second || !sameSign(ids.data(), 3))
+          if (!sameSign(ids.data(), 3))
           {
             continue;
           }
-          const Coord corners[3] = { lt.Points[ids[0]], lt.Points[ids[1]], lt.Points[ids[2]] };
-          if (!uniform(corners, 3, boundary->Face[k]))
+          if (!uniform(lt.Points[ids[0]], lt.Points[ids[1]], lt.Points[ids[2]], true,
+                boundary->Face[k]))
           {
             ++ws.Mismatches;
           }
@@ -2147,8 +2148,7 @@ inline void ExtractInTetrahedron(const Vector3 p[4], const Matrix3 t[4], int lev
       }
       if (zeros == 2 && target > level && sameSign(e.data(), 2))
       {
-        const Coord corners[2] = { cu, cv };
-        if (!uniform(corners, 2, target))
+        if (!uniform(cu, cv, cu, false, target))
         {
           ++ws.Mismatches;
         }

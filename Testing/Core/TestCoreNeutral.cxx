@@ -651,7 +651,6 @@ TEST(NeutralCore, SheetLevelMatchesTheDirectTest)
   // tetrahedra: about 200 finer levels).
   auto direct = [](const ns::Tensor6 dev[4], int level, int maximum, int& unknown) {
     unknown = 0;
-    const int gate = level;
     for (int l = level; l <= maximum; ++l)
     {
       const ns::Lattice& lt = ns::Lattice::Get(l);
@@ -675,15 +674,15 @@ TEST(NeutralCore, SheetLevelMatchesTheDirectTest)
       if (l == level)
       {
         unknown = count;
+        if (count > ns::MaximumUncertified)
+        {
+          return level;
+        }
       }
       if (count == 0)
       {
         unknown = 0;
         return l;
-      }
-      if (l == gate && count > ns::MaximumUncertified)
-      {
-        return level;
       }
     }
     return level;
