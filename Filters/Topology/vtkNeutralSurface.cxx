@@ -593,8 +593,8 @@ int vtkNeutralSurface::RequestData(
     }
   }
   const vtkIdType allCount = static_cast<vtkIdType>(all.size());
-  std::vector<std::int8_t> tetLevel(survivors.size(), static_cast<std::int8_t>(level));
-  std::vector<std::int8_t> levels(allCount, static_cast<std::int8_t>(level)); // of all
+  // (the survivors first: levels[s] is survivor s's)
+  std::vector<std::int8_t> levels(allCount, static_cast<std::int8_t>(level));
   std::vector<std::int8_t> sheetLevel(allCount); // SheetLevel's answer
   std::vector<char> sheetUnsure(allCount);
   std::vector<char> raised(allCount, 0); // levels added to the base (see below)
@@ -694,7 +694,6 @@ int vtkNeutralSurface::RequestData(
     adaptive = uncertified = raisedCount = 0;
     for (vtkIdType s = 0; s < owned; ++s)
     {
-      tetLevel[s] = levels[s];
       adaptive += levels[s] > level ? 1 : 0;
       uncertified += unsure[s] ? 1 : 0;
       raisedCount += raised[s] > 0 && levels[s] > level ? 1 : 0; // (kept raised)
@@ -735,7 +734,7 @@ int vtkNeutralSurface::RequestData(
 
   // The levels of a tetrahedron's faces and edges (nullptr: all its own).
   auto boundaryOf = [&](vtkIdType survivor, const vtkIdType ids[4], ns::BoundaryLevels& b) {
-    const int own = tetLevel[survivor];
+    const int own = levels[survivor];
     if (touched.empty() ||
       !(touched[ids[0]] || touched[ids[1]] || touched[ids[2]] || touched[ids[3]]))
     {
@@ -773,6 +772,8 @@ int vtkNeutralSurface::RequestData(
     ns::Workspace Work;
     ns::TetrahedronSurface Piece;
     Collected Collect;
+    ns::Workspace ProbeWork; // (refusedAlone)
+    ns::TetrahedronSurface ProbePiece;
   };
   // The blocks' storage, one arena per thread, kept until the point data is
   // written.
@@ -789,13 +790,21 @@ int vtkNeutralSurface::RequestData(
   auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4], vtkIdType ids[4]) {
     tetrahedronOf(survivors[survivor], p, t, ids);
   };
-  // Whether the refinement of tetrahedron @p t at @p tl, on its own (without
-  // its neighbours' levels: the same answer in every piece), could not follow
-  // the surface within a face (ns::Workspace::Refused).
+  // Certified tetrahedra at the base level are raised where their
+  // refinement refuses a split (ns::Workspace::Refused).
   const bool probe = adaptiveOn && level + 1 <= maxLevel && refinement.Tolerance > 0.0 &&
     refinement.MaximumDepth > 0;
   {
     vtkSMPThreadLocal<Scratch> scratch; // (freed after the extraction)
+    // Whether the tetrahedron (p, t) on its own, at the base level and
+    // without its neighbours' levels (the same answer in every piece),
+    // refuses a split.
+    auto refusedAlone = [&](const Vector3 p[4], const Matrix3 t[4]) -> char {
+      Scratch& sc = scratch.Local();
+      sc.ProbePiece.WithPointData = false;
+      ns::ExtractInTetrahedron(p, t, level, sc.ProbePiece, sc.ProbeWork, refinement);
+      return sc.ProbeWork.Refused > 0 ? 1 : 0;
+    };
     std::vector<char> mismatched(owned, 0); // a face chain could not be walked
     // Extracts the blocks (all, or those of @p redo); in the first pass, notes
     // the tetrahedra to raise.
@@ -835,22 +844,12 @@ int vtkNeutralSurface::RequestData(
               tetrahedron(s, p, t, ids);
               const ns::BoundaryLevels* bl = boundaryOf(s, ids, boundary);
               const int before = sc.Work.Mismatches;
-              ns::ExtractInTetrahedron(p, t, tetLevel[s], sc.Piece, sc.Work, refinement, bl);
+              ns::ExtractInTetrahedron(p, t, levels[s], sc.Piece, sc.Work, refinement, bl);
               mismatched[s] = sc.Work.Mismatches > before ? 1 : 0;
-              if (probe && !redo && tetLevel[s] == level && !sheetUnsure[s])
+              if (probe && !redo && levels[s] == level && !sheetUnsure[s])
               {
-                if (bl)
-                {
-                  ns::TetrahedronSurface alone;
-                  alone.WithPointData = false;
-                  ns::Workspace work;
-                  ns::ExtractInTetrahedron(p, t, level, alone, work, refinement);
-                  raised[s] = work.Refused > 0 ? 1 : 0;
-                }
-                else
-                {
-                  raised[s] = sc.Work.Refused > 0 ? 1 : 0;
-                }
+                // (without finer neighbours this extraction is the probe)
+                raised[s] = bl ? refusedAlone(p, t) : (sc.Work.Refused > 0 ? 1 : 0);
               }
               const auto offset = static_cast<std::int32_t>(collect.Points.size());
               collect.Points.insert(
@@ -889,16 +888,12 @@ int vtkNeutralSurface::RequestData(
         Vector3 p[4];
         Matrix3 t[4];
         vtkIdType ids[4];
-        ns::TetrahedronSurface alone;
-        alone.WithPointData = false;
-        ns::Workspace work;
         for (vtkIdType s = begin; s < end; ++s)
         {
           if (levels[s] == level && !sheetUnsure[s])
           {
             tetrahedronOf(all[s], p, t, ids);
-            ns::ExtractInTetrahedron(p, t, level, alone, work, refinement);
-            raised[s] = work.Refused > 0 ? 1 : 0;
+            raised[s] = refusedAlone(p, t);
           }
         }
       });
