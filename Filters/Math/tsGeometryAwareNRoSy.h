@@ -986,6 +986,7 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
   }
   // Second solve with the disks fixed to singular elements.
   std::vector<RelaxationConstraint> second = cons;
+  const double meanEdge = opt.SpreadDiskZeros ? mesh.MeanEdgeLength() : 1.0; // (once: O(edges))
   for (const auto& d : disks)
   {
     const int c = d.Vertices.front().first;
@@ -1000,7 +1001,7 @@ inline std::string ResolveAroundNodes(const TriangleMesh& mesh, const RoSyConnec
       const double alpha = std::atan2(x.dot(frames.E2[c]), x.dot(frames.E1[c]));
       const double tau = n * FrameTransport(frames, c, v);
       const std::complex<double> e = spread
-        ? SpiralDiskElement(d.Order, x / mesh.MeanEdgeLength(), frames.E1[c], frames.E2[c]) * std::polar(1.0, tau)
+        ? SpiralDiskElement(d.Order, x / meanEdge, frames.E1[c], frames.E2[c]) * std::polar(1.0, tau)
         : std::polar(static_cast<double>(r) / d.Rings, d.Order * alpha + tau);
       shape.push_back(e);
       if (r == d.Rings)
