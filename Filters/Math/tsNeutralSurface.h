@@ -789,6 +789,13 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
   level = std::clamp(level, 0, maximumLevel);
+  // (reused: the lattice deviators, the polar forms of the lattice's pairs,
+  // what the sub-tetrahedra of the previous and of this level hold)
+  thread_local std::vector<Tensor6> a, polars;
+  thread_local std::vector<char> have;
+  thread_local std::vector<SheetTest> parent, held;
+  int atLevel = 0;
+  int first = level;
   if (level == 0) // (the common case first: the tetrahedron itself certified)
   {
     const bool certified =
@@ -801,14 +808,12 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
       }
       return 0;
     }
+    // (level 0 is this answer: one uncertified tetrahedron; level 1 next)
+    parent.assign(1, SheetTest::Unknown);
+    atLevel = 1;
+    first = 1;
   }
-  // (reused: the lattice deviators, the polar forms of the lattice's pairs,
-  // what the sub-tetrahedra of the previous and of this level hold)
-  thread_local std::vector<Tensor6> a, polars;
-  thread_local std::vector<char> have;
-  thread_local std::vector<SheetTest> parent, held;
-  int atLevel = 0;
-  for (int l = level; l <= maximumLevel; ++l)
+  for (int l = first; l <= maximumLevel; ++l)
   {
     const Lattice& lt = Lattice::Get(l);
     const double inv = 1.0 / lt.N;
