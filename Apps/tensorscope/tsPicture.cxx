@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 namespace tensorscope::cli
 {
@@ -290,20 +291,44 @@ std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
   if (surface && surface->GetNumberOfCells() > 0)
   {
     // Color: the trace (diverging, symmetric range) unless it is negligible
-    // next to the magnitude, then the magnitude.
+    // next to the magnitude (a mean |trace| under a tenth of the mean
+    // magnitude: the numerical divergence of an incompressible flow's rate
+    // of strain), then the magnitude. The ranges end at the 98th percentile,
+    // so that a few extreme points (at walls, at a notch's tip) do not wash
+    // out the rest of the surface.
     vtkDataArray* trace = surface->GetPointData()->GetArray("Trace");
     vtkDataArray* magnitude = surface->GetPointData()->GetArray("Magnitude");
-    double tr[2] = { 0, 0 }, mg[2] = { 0, 1 };
+    auto statistics = [](vtkDataArray* a, bool absolute, double& mean, double& low, double& high) {
+      std::vector<double> v(static_cast<std::size_t>(a->GetNumberOfTuples()));
+      double sum = 0.0;
+      for (std::size_t i = 0; i < v.size(); ++i)
+      {
+        const double x = a->GetComponent(static_cast<vtkIdType>(i), 0);
+        v[i] = absolute ? std::abs(x) : x;
+        sum += v[i];
+      }
+      mean = v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+      low = v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+      high = 0.0;
+      if (!v.empty())
+      {
+        auto k = v.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(v.size() - 1));
+        std::nth_element(v.begin(), k, v.end());
+        high = *k;
+      }
+    };
+    double traceMean = 0.0, traceLow = 0.0, traceScale = 0.0;
+    double magnitudeMean = 0.0, mg[2] = { 0, 1 };
     if (trace)
     {
-      trace->GetRange(tr);
+      statistics(trace, true, traceMean, traceLow, traceScale);
     }
     if (magnitude)
     {
-      magnitude->GetRange(mg);
+      statistics(magnitude, false, magnitudeMean, mg[0], mg[1]);
+      mg[1] = std::max(mg[1], mg[0] + 1e-300);
     }
-    const double traceScale = std::max(std::abs(tr[0]), std::abs(tr[1]));
-    const bool byTrace = trace && traceScale > 0.02 * mg[1];
+    const bool byTrace = trace && traceScale > 0.0 && traceMean > 0.1 * magnitudeMean;
     vtkNew<vtkColorTransferFunction> colors;
     if (byTrace)
     {
