@@ -26,6 +26,11 @@
  * maximum principal direction in the vertex frame (tsNRoSy.h). Fig. 3.9:
  * planar if rho < delta; elliptic if |phi| > 3pi/8; hyperbolic if
  * |phi| < pi/8; cylindrical otherwise.
+ *
+ * Smoothing (SmoothCurvature): the per-vertex tensors are noisy on coarse
+ * meshes; they may be averaged over a few vertex rings before (rho, phi,
+ * theta) are taken, the neighbours' tensors parallel-transported into the
+ * vertex frame (the traceless part of eq. 3.17 is a 2-RoSy).
  */
 #ifndef tsCurvatureTensor_h
 #define tsCurvatureTensor_h
@@ -89,6 +94,27 @@ inline SurfaceClass ClassifyCurvature(double rho, double phi, double planarThres
     return SurfaceClass::Hyperbolic;
   }
   return SurfaceClass::Cylindrical;
+}
+
+/// Sets theta (wrapped to [0, pi)), the principal directions E1, E2, the
+/// tensor T and (rho, phi) of eq. 3.17 of @p cv at vertex @p i from the
+/// angle @p theta of the maximum direction in the vertex frame and cv's
+/// kappa1 >= kappa2.
+inline void SetPrincipalFrame(const RoSyConnection& frames, int i, double theta, CurvatureAtVertex& cv)
+{
+  if (theta < 0.0)
+  {
+    theta += RoSyPi;
+  }
+  if (theta >= RoSyPi)
+  {
+    theta -= RoSyPi;
+  }
+  cv.Theta = theta;
+  cv.E1 = frames.FromFrame(i, Eigen::Vector2d(std::cos(theta), std::sin(theta)));
+  cv.E2 = frames.Normal[i].cross(cv.E1);
+  cv.Tensor = cv.Kappa1 * cv.E1 * cv.E1.transpose() + cv.Kappa2 * cv.E2 * cv.E2.transpose();
+  CurvatureRhoPhi(cv.Kappa1, cv.Kappa2, cv.Rho, cv.Phi);
 }
 
 /// Curvature of every vertex (Meyer et al.); theta is measured in
@@ -200,22 +226,99 @@ inline std::vector<CurvatureAtVertex> ComputeCurvature(const TriangleMesh& mesh,
     B << b[0], b[1], b[1], b[2];
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(B);
     const Eigen::Vector2d e1 = es.eigenvectors().col(1); // largest eigenvalue
-    double theta = std::atan2(e1.y(), e1.x());
-    if (theta < 0.0)
-    {
-      theta += RoSyPi;
-    }
-    if (theta >= RoSyPi)
-    {
-      theta -= RoSyPi;
-    }
-    cv.Theta = theta;
-    cv.E1 = frames.FromFrame(i, Eigen::Vector2d(std::cos(theta), std::sin(theta)));
-    cv.E2 = n.cross(cv.E1);
-    cv.Tensor = cv.Kappa1 * cv.E1 * cv.E1.transpose() + cv.Kappa2 * cv.E2 * cv.E2.transpose();
-    CurvatureRhoPhi(cv.Kappa1, cv.Kappa2, cv.Rho, cv.Phi);
+    SetPrincipalFrame(frames, i, std::atan2(e1.y(), e1.x()), cv);
   }
   return out;
+}
+
+/// The traceless part of the shape operator at a vertex in its frame, as a
+/// 2-RoSy (eq. 3.17: the tensor is its mean curvature (kappa1 + kappa2) / 2
+/// plus this part, of modulus (kappa1 - kappa2) / 2 and angle 2 theta).
+inline std::complex<double> TracelessCurvature(const CurvatureAtVertex& c)
+{
+  return std::polar(0.5 * (c.Kappa1 - c.Kappa2), 2.0 * c.Theta);
+}
+
+/// The curvature tensors of @p curv averaged over geodesic neighbourhoods
+/// (as Hertzmann-Zorin, Alliez et al. and Cohen-Steiner-Morvan average the
+/// tensor over a disk): each of @p iterations replaces the shape operator of
+/// every vertex by the area-weighted (mixed Voronoi area) mean over the
+/// vertex and its one-ring, the neighbours' tensors transported into the
+/// vertex frame along the edge (tsNRoSy.h): the mean curvature as it is, the
+/// traceless 2-RoSy (TracelessCurvature) turned by twice the edge angle.
+/// kappa1,2 = H +- |D|, theta = arg(D) / 2, then the directions, the tensor
+/// and (rho, phi) as ComputeCurvature sets them; K = kappa1 kappa2. Vertices
+/// without area keep their values and add nothing.
+inline std::vector<CurvatureAtVertex> SmoothCurvature(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const std::vector<CurvatureAtVertex>& curv, int iterations)
+{
+  std::vector<CurvatureAtVertex> out = curv;
+  if (iterations <= 0)
+  {
+    return out;
+  }
+  const int np = mesh.NumberOfPoints();
+  std::vector<double> h(np), hs(np), ws(np);
+  std::vector<std::complex<double>> d(np), ds(np);
+  for (int i = 0; i < np; ++i)
+  {
+    h[i] = 0.5 * (curv[i].Kappa1 + curv[i].Kappa2);
+    d[i] = TracelessCurvature(curv[i]);
+  }
+  for (int it = 0; it < iterations; ++it)
+  {
+    for (int i = 0; i < np; ++i)
+    {
+      const double a = std::max(curv[i].Area, 0.0);
+      ws[i] = a;
+      hs[i] = a * h[i];
+      ds[i] = a * d[i];
+    }
+    for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      // theta at a corresponds to theta + EdgeAngle at b: D turns by twice.
+      const int a = mesh.Edges[e][0], b = mesh.Edges[e][1];
+      const std::complex<double> turn = std::polar(1.0, 2.0 * frames.EdgeAngle[e]);
+      const double wa = std::max(curv[a].Area, 0.0), wb = std::max(curv[b].Area, 0.0);
+      ws[b] += wa;
+      hs[b] += wa * h[a];
+      ds[b] += wa * d[a] * turn;
+      ws[a] += wb;
+      hs[a] += wb * h[b];
+      ds[a] += wb * d[b] * std::conj(turn);
+    }
+    for (int i = 0; i < np; ++i)
+    {
+      if (curv[i].Area > 0.0 && ws[i] > 0.0)
+      {
+        h[i] = hs[i] / ws[i];
+        d[i] = ds[i] / ws[i];
+      }
+    }
+  }
+  for (int i = 0; i < np; ++i)
+  {
+    CurvatureAtVertex& cv = out[i];
+    if (!(cv.Area > 0.0))
+    {
+      continue;
+    }
+    const double r = std::abs(d[i]);
+    cv.MeanCurvature = h[i];
+    cv.Kappa1 = h[i] + r;
+    cv.Kappa2 = h[i] - r;
+    cv.GaussCurvature = cv.Kappa1 * cv.Kappa2;
+    SetPrincipalFrame(frames, i, r > 0.0 ? 0.5 * std::arg(d[i]) : cv.Theta, cv);
+  }
+  return out;
+}
+
+/// ComputeCurvature, then SmoothCurvature with @p tensorSmoothing
+/// iterations (0: the per-vertex tensors of Meyer et al.).
+inline std::vector<CurvatureAtVertex> ComputeCurvature(
+  const TriangleMesh& mesh, const RoSyConnection& frames, int tensorSmoothing)
+{
+  return SmoothCurvature(mesh, frames, ComputeCurvature(mesh, frames), tensorSmoothing);
 }
 
 /// Representation vector of the principal-direction N-RoSy at a vertex:

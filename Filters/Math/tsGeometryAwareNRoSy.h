@@ -259,6 +259,10 @@ struct GeometryAwareOptions
   /// 596 opposite pairs, but cow N = 4 misses the deviation criterion and
   /// fandisk N = 6 has 46 instead of 9; see the file comment, step 10).
   bool SpreadDiskZeros = false;
+  /// Step 1: iterations of SmoothCurvature (tsCurvatureTensor.h) on the
+  /// per-vertex curvature tensors before the strong vertices and the
+  /// constraint directions are taken (0: the raw tensors of Meyer et al.).
+  int CurvatureTensorSmoothing = 0;
 };
 
 /// A node of the singularity graph.
@@ -273,7 +277,7 @@ struct GeometryAwareResult
   std::string Error; ///< empty on success
   std::string Note;  ///< what happened (fallbacks)
   RoSyField Initial, Final;
-  std::vector<CurvatureAtVertex> Curvature;
+  std::vector<CurvatureAtVertex> Curvature; ///< what step 1 used (smoothed)
   std::vector<char> Constrained; ///< per vertex
   std::vector<std::complex<double>> ConstraintValue; ///< per vertex (0 if not)
   std::vector<char> Region; ///< per vertex: re-solved in step 4
@@ -295,6 +299,12 @@ struct GeometryAwareResult
   /// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
   /// constraint directions of step 1 at the constrained vertices.
   double MeanDeviation = 0.0;
+  /// The same against the raw per-vertex principal directions of Meyer et
+  /// al. (CurvatureTensorSmoothing 0) at the same vertices, the maximum or
+  /// the minimum one as the constraint; equal to MeanDeviation without
+  /// smoothing.
+  double RawMeanDeviation = 0.0;
+  std::vector<std::complex<double>> RawConstraintValue; ///< per vertex (0 if not)
 };
 
 /// Signed holonomy of every triangle, wrapped: H_t = S_t - 2 pi h_t.
@@ -1839,7 +1849,8 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   const double linkage = opt.ClusterLinkage * mesh.MeanEdgeLength();
 
   // 1. Curvature and constraints.
-  res.Curvature = ComputeCurvature(mesh, frames);
+  const std::vector<CurvatureAtVertex> rawCurvature = ComputeCurvature(mesh, frames);
+  res.Curvature = SmoothCurvature(mesh, frames, rawCurvature, opt.CurvatureTensorSmoothing);
   std::vector<int> order;
   double totalArea = 0.0;
   for (int v = 0; v < np; ++v)
@@ -1855,6 +1866,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   });
   res.Constrained.assign(np, 0);
   res.ConstraintValue.assign(np, { 0.0, 0.0 });
+  res.RawConstraintValue.assign(np, { 0.0, 0.0 });
   std::vector<RelaxationConstraint> cons;
   double acc = 0.0;
   for (int v : order)
@@ -1868,9 +1880,10 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     const double a = std::abs(c.Phi);
     if (a >= RoSyPi / 8.0 && a <= 3.0 * RoSyPi / 8.0)
     {
-      const double dir = c.Phi > 0.0 ? c.Theta : c.Theta + 0.5 * RoSyPi;
+      const double turn = c.Phi > 0.0 ? 0.0 : 0.5 * RoSyPi;
       res.Constrained[v] = 1;
-      res.ConstraintValue[v] = std::polar(1.0, n * dir);
+      res.ConstraintValue[v] = std::polar(1.0, n * (c.Theta + turn));
+      res.RawConstraintValue[v] = std::polar(1.0, n * (rawCurvature[v].Theta + turn));
       cons.push_back({ v, res.ConstraintValue[v], 0.0 });
     }
   }
@@ -1891,6 +1904,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     }
     res.Constrained[best] = 1;
     res.ConstraintValue[best] = std::polar(1.0, n * res.Curvature[best].Theta);
+    res.RawConstraintValue[best] = std::polar(1.0, n * rawCurvature[best].Theta);
     cons.push_back({ best, res.ConstraintValue[best], 0.0 });
     res.Note += "no strongly curved cylindrical region: one direction constraint at vertex " +
       std::to_string(best) + ". ";
@@ -1920,7 +1934,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   {
     for (int v : mesh.Triangles[t])
     {
-      gauss[t] += std::abs(res.Curvature[v].GaussCurvature) / 3.0;
+      gauss[t] += std::abs(rawCurvature[v].GaussCurvature) / 3.0; // the angle defect, not smoothed
     }
   }
 
@@ -2127,6 +2141,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());
   res.MinimumFinalDistance = minimumDistance(finalSings);
   res.MeanDeviation = ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final);
+  res.RawMeanDeviation = ConstraintDeviation(res.Constrained, res.RawConstraintValue, n, res.Final);
   return res;
 }
 

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -704,6 +705,149 @@ TEST(CurvatureTensor, PrincipalCrossFieldOnCylinderIsSmooth)
       f.W.push_back(tensorscope::PrincipalRepresentation(c, n, false));
     }
     EXPECT_TRUE(tensorscope::FindSingularities(mesh, frames, f).empty());
+  }
+}
+
+// SmoothCurvature (tsCurvatureTensor.h): averaging the tensors over a few
+// rings keeps the principal curvatures and directions of smooth surfaces
+// (the tolerances of the tests above) and is the identity for 0 iterations.
+TEST(CurvatureTensor, SmoothingKeepsSphereCylinderTorus)
+{
+  for (const int iterations : { 1, 2, 3 })
+  {
+    for (double radius : { 0.5, 2.0 })
+    {
+      const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, radius));
+      tensorscope::RoSyConnection frames;
+      frames.Build(mesh);
+      double maxErr = 0.0;
+      for (const auto& c : tensorscope::ComputeCurvature(mesh, frames, iterations))
+      {
+        maxErr = std::max({ maxErr, std::abs(c.Kappa1 * radius - 1.0), std::abs(c.Kappa2 * radius - 1.0) });
+        EXPECT_EQ(tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3), tensorscope::SurfaceClass::Elliptic);
+      }
+      EXPECT_LT(maxErr, 0.02) << "radius " << radius << ", " << iterations << " iterations";
+    }
+    {
+      const double r = 0.5;
+      const tensorscope::TriangleMesh mesh = Built(MakeCylinder(64, 60, r, 3.0));
+      tensorscope::RoSyConnection frames;
+      frames.Build(mesh);
+      const auto curv = tensorscope::ComputeCurvature(mesh, frames, iterations);
+      double maxErr1 = 0.0, maxErr2 = 0.0, maxAngle = 0.0;
+      for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+      {
+        const Eigen::Vector3d& p = mesh.Points[v];
+        if (p.z() < 0.3 || p.z() > 2.7) // the open ends, a few rings more than unsmoothed
+        {
+          continue;
+        }
+        const auto& c = curv[v];
+        maxErr1 = std::max(maxErr1, std::abs(c.Kappa1 * r - 1.0));
+        maxErr2 = std::max(maxErr2, std::abs(c.Kappa2 * r));
+        maxAngle = std::max(maxAngle, AngleBetweenLines(c.E1, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
+        EXPECT_EQ(tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3), tensorscope::SurfaceClass::Cylindrical);
+      }
+      EXPECT_LT(maxErr1, 0.02) << iterations << " iterations";
+      EXPECT_LT(maxErr2, 0.02) << iterations << " iterations";
+      EXPECT_LT(maxAngle, 5.0) << iterations << " iterations";
+    }
+    {
+      const double R = 1.0, r = 0.4;
+      const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeTorus(160, 64, R, r));
+      tensorscope::RoSyConnection frames;
+      frames.Build(mesh);
+      const auto curv = tensorscope::ComputeCurvature(mesh, frames, iterations);
+      double maxErr = 0.0, maxAngle = 0.0;
+      for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+      {
+        const Eigen::Vector3d& p = mesh.Points[v];
+        const double cosv = (std::hypot(p.x(), p.y()) - R) / r;
+        const double k1 = 1.0 / r, k2 = cosv / (R + r * cosv);
+        const auto& c = curv[v];
+        maxErr = std::max({ maxErr, std::abs(c.Kappa1 - k1) / k1, std::abs(c.Kappa2 - k2) / k1 });
+        maxAngle = std::max(maxAngle, AngleBetweenLines(c.E2, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
+      }
+      EXPECT_LT(maxErr, 0.02) << iterations << " iterations";
+      EXPECT_LT(maxAngle, 5.0) << iterations << " iterations";
+    }
+  }
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeTorus(48, 24, 1.0, 0.4));
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const auto raw = tensorscope::ComputeCurvature(mesh, frames);
+  const auto same = tensorscope::ComputeCurvature(mesh, frames, 0);
+  ASSERT_EQ(same.size(), raw.size());
+  for (size_t v = 0; v < raw.size(); ++v)
+  {
+    EXPECT_EQ(same[v].Theta, raw[v].Theta);
+    EXPECT_EQ(same[v].Kappa1, raw[v].Kappa1);
+    EXPECT_EQ(same[v].Tensor, raw[v].Tensor);
+  }
+}
+
+// On a noisy mesh (a torus, vertices moved along the normal by up to 0.1
+// mean edge lengths) the smoothed principal directions agree better with
+// their neighbours (after transport) and with the true ones.
+TEST(CurvatureTensor, SmoothingReducesDirectionNoise)
+{
+  const double R = 1.0, r = 0.4;
+  tensorscope::TriangleMesh mesh = tensorscope::MakeTorus(96, 40, R, r);
+  const tensorscope::TriangleMesh clean = Built(mesh);
+  const double h = clean.MeanEdgeLength();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> noise(-0.1 * h, 0.1 * h);
+  std::vector<Eigen::Vector3d> truth(mesh.Points.size());
+  for (size_t v = 0; v < mesh.Points.size(); ++v)
+  {
+    const Eigen::Vector3d p = mesh.Points[v];
+    truth[v] = Eigen::Vector3d(-p.y(), p.x(), 0.0); // the parallel: minimum direction
+    const Eigen::Vector3d c(R * p.x() / std::hypot(p.x(), p.y()), R * p.y() / std::hypot(p.x(), p.y()), 0.0);
+    mesh.Points[v] += noise(rng) * (p - c).normalized();
+  }
+  mesh = Built(mesh);
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  // Mean angle (degrees) between the maximum directions of the two ends of
+  // every edge, transported, and mean angle to the true directions.
+  auto measure = [&](const std::vector<tensorscope::CurvatureAtVertex>& curv, double& neighbours, double& error) {
+    neighbours = 0.0;
+    for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      const int a = mesh.Edges[e][0], b = mesh.Edges[e][1];
+      const double d = tensorscope::WrapAngle(2.0 * (curv[a].Theta + frames.EdgeAngle[e] - curv[b].Theta));
+      neighbours += std::abs(d) / 2.0 * 180.0 / RoSyPi;
+    }
+    neighbours /= mesh.NumberOfEdges();
+    error = 0.0;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      error += AngleBetweenLines(curv[v].E2, truth[v]);
+    }
+    error /= mesh.NumberOfPoints();
+  };
+  const auto raw = tensorscope::ComputeCurvature(mesh, frames);
+  double rawNeighbours = 0.0, rawError = 0.0;
+  measure(raw, rawNeighbours, rawError);
+  double previous = rawNeighbours;
+  for (const int iterations : { 1, 2, 3 })
+  {
+    double neighbours = 0.0, error = 0.0;
+    measure(tensorscope::SmoothCurvature(mesh, frames, raw, iterations), neighbours, error);
+    std::printf("[ info ] noisy torus, %d iterations: neighbours %.2f deg (raw %.2f), error %.2f deg (raw %.2f)\n",
+      iterations, neighbours, rawNeighbours, error, rawError);
+    EXPECT_LT(neighbours, previous) << iterations << " iterations";
+    EXPECT_LT(error, rawError) << iterations << " iterations";
+    previous = neighbours;
+    if (iterations == 2)
+    {
+      // Measured: 43.7 -> 4.6 degrees between neighbours, 32.0 -> 9.3 to
+      // the true directions.
+      EXPECT_GT(rawNeighbours, 40.0);
+      EXPECT_LT(neighbours, 6.0);
+      EXPECT_GT(rawError, 30.0);
+      EXPECT_LT(error, 11.0);
+    }
   }
 }
 
