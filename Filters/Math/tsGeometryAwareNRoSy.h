@@ -4,7 +4,8 @@
  * (thesis 3.4). VTK-free C++17 on Eigen, header-only.
  *
  * Pipeline:
- *  1. Curvature (tsCurvatureTensor.h, Meyer et al.). Vertices with the
+ *  1. Curvature (tsCurvatureTensor.h, Meyer et al.; averaged over two
+ *     vertex rings, CurvatureTensorSmoothing, step 11). Vertices with the
  *     largest rho covering StrongAreaFraction (35%) of the area are "strong";
  *     the strong cylindrical ones (pi/8 <= |phi| <= 3pi/8) are hard
  *     constraints: the maximum direction theta where phi > 0, the minimum
@@ -148,6 +149,62 @@
  *     soft the true transport makes them disagree: more pairs); cones of
  *     KeepConeHolonomy at lower thresholds (N |H_t| > 0.5-1.5 in the rounds
  *     and the alignment) leave 367-865 pairs (cow N = 4).
+ * 11. Smoothed curvature tensors (CurvatureTensorSmoothing, 2). Sources (1)
+ *     and (3) of step 8 are the raw per-vertex tensors of Meyer et al.,
+ *     noisy on these coarse meshes: edges between two constrained vertices
+ *     whose constraints differ by more than pi / 2 in representation space
+ *     (N = 4): cow 718 of 2249, fandisk 1551 of 4225. Step 1 takes rho, phi,
+ *     theta (eq. 3.17), hence the strong vertices, the classification and
+ *     the directions, from the tensors averaged over two area-weighted
+ *     one-ring passes (SmoothCurvature: the traceless part is a 2-RoSy
+ *     transported with the connection; Hertzmann-Zorin, Cohen-Steiner-Morvan
+ *     average the tensor over a disk): cow 135 of 3127, fandisk 32 of 5376;
+ *     the initial field has 2-20x fewer singular triangles (cow N = 4: 414
+ *     -> 154, fandisk 706 -> 34). The merge weights of step 3 keep the raw
+ *     angle defect. Measured, smoothing 0 -> 2 (opposite pairs of the final
+ *     field, singular triangles of the initial one, clusters of the final
+ *     one, MeanDeviation in degrees; then RawMeanDeviation and in brackets
+ *     RawConstraintDeviation at 2):
+ *       mesh       N  pairs        init        clusters  deviation  raw dirs
+ *       sphere     4  0 -> 0       8 -> 8      7 -> 6    0.0 -> 0.0 0.0 (0.0)
+ *       sphere     6  0 -> 0       12 -> 12    12 -> 11  0.0 -> 0.0 0.0 (0.0)
+ *       bumpy      4  0 -> 0       56 -> 56    38 -> 38  2.6 -> 2.3 5.2 (3.8)
+ *       bumpy      6  0 -> 0       60 -> 60    6 -> 28   2.6 -> 3.8 5.4 (3.8)
+ *       bunny      4  0 -> 0       274 -> 72   26 -> 19  8.6 -> 5.6 11.9 (9.4)
+ *       bunny      6  2 -> 2       392 -> 122  29 -> 28  9.6 -> 5.1 10.2 (8.6)
+ *       cow        4  284 -> 93    414 -> 154  22 -> 22  9.7 -> 6.6 15.3 (13.3)
+ *       cow        6  1387 -> 314  563 -> 263  28 -> 26  9.2 -> 8.0 13.2 (11.4)
+ *       fandisk    4  0 -> 0       706 -> 34   19 -> 22  6.7 -> 0.8 13.8 (13.6)
+ *       fandisk    6  9 -> 58      730 -> 73   34 -> 23  6.2 -> 2.4 11.2 (10.7)
+ *       torus      4  0 -> 0       0 -> 0      0 -> 0    0.0 -> 0.0 0.3 (0.3)
+ *       torus      6  0 -> 0       0 -> 0      0 -> 0    0.0 -> 0.0 0.3 (0.3)
+ *       rocker-arm 4  0 -> 1       142 -> 44   18 -> 15  7.7 -> 1.4 9.5 (8.9)
+ *       rocker-arm 6  23 -> 5      296 -> 76   23 -> 22  7.8 -> 2.4 8.9 (8.2)
+ *       eight      4  0 -> 0       18 -> 8     8 -> 6    0.7 -> 0.0 7.6 (7.6)
+ *       eight      6  0 -> 0       138 -> 12   13 -> 10  3.5 -> 0.0 7.3 (7.3)
+ *     In all 1705 -> 473 pairs, every criterion kept (index sum, fewer
+ *     clusters than the initial singular triangles, none closer than d_sing,
+ *     deviation under 10 degrees); the 16 cases run in 20 s instead of 53
+ *     (fewer initial singularities to collapse); fandisk N = 6 and
+ *     rocker-arm N = 4 have more pairs, bumpy N = 6 and fandisk N = 4 more
+ *     clusters. MeanDeviation is against the smoothed directions (at most
+ *     8.0 degrees, cow N = 6); against the raw ones at the same vertices
+ *     (RawMeanDeviation, the maximum or minimum direction as the constraint)
+ *     it is 0-15.3 degrees, above 10 on the bunny, the cow and fandisk, where
+ *     the smoothed constraints themselves are 8.6-13.6 degrees from the raw
+ *     ones (RawConstraintDeviation, the deviation of the hard-constrained
+ *     initial field): the field adds at most 2.6 degrees to what the
+ *     smoothing moved (on a noisy torus, tsCurvatureTensor.h's test, the
+ *     smoothed directions are 9 degrees from the true ones, the raw 32).
+ *     Other values (total pairs; misses): 1: 1627, distance on bunny and
+ *     fandisk N = 6 (a tight pair); 3: 432, fandisk N = 6; 4: 318 and 6:
+ *     385, bunny and fandisk N = 6. Also measured at 2 and not kept: the
+ *     strong cylindrical vertices from the raw tensors with the smoothed
+ *     directions (cow N = 4: 21 degrees); SpreadDiskZeros (cow N = 6 314 ->
+ *     578, a tight pair on bunny N = 6); without step 9 more pairs (bunny
+ *     64 / 29, cow N = 6 402, fandisk N = 6 73, rocker-arm N = 6 8), without
+ *     the cone retry of step 7 bunny and fandisk N = 6 miss the distance;
+ *     SwarmRounds 5 or PairSmoothingRings 6 on fandisk N = 6: 45 / 61 pairs.
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -257,12 +314,15 @@ struct GeometryAwareOptions
   /// alias into zeros of both signs. Off by default: on the shared meshes it
   /// moves the pairs around rather than removing them (cow N = 6: 1387 ->
   /// 596 opposite pairs, but cow N = 4 misses the deviation criterion and
-  /// fandisk N = 6 has 46 instead of 9; see the file comment, step 10).
+  /// fandisk N = 6 has 46 instead of 9; see the file comment, step 10;
+  /// raw tensors; with CurvatureTensorSmoothing 2 also worse, step 11).
   bool SpreadDiskZeros = false;
   /// Step 1: iterations of SmoothCurvature (tsCurvatureTensor.h) on the
   /// per-vertex curvature tensors before the strong vertices and the
   /// constraint directions are taken (0: the raw tensors of Meyer et al.).
-  int CurvatureTensorSmoothing = 0;
+  /// 2: the value that meets the criteria on every shared mesh with the
+  /// fewest opposite pairs (step 11).
+  int CurvatureTensorSmoothing = 2;
 };
 
 /// A node of the singularity graph.
@@ -304,6 +364,10 @@ struct GeometryAwareResult
   /// the minimum one as the constraint; equal to MeanDeviation without
   /// smoothing.
   double RawMeanDeviation = 0.0;
+  /// Mean angle (degrees, modulo 2 pi / N) between the constraint directions
+  /// and the raw ones at the constrained vertices: what the smoothing moved
+  /// them (the initial field, hard-constrained, has this RawMeanDeviation).
+  double RawConstraintDeviation = 0.0;
   std::vector<std::complex<double>> RawConstraintValue; ///< per vertex (0 if not)
 };
 
@@ -2142,6 +2206,12 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
   res.MinimumFinalDistance = minimumDistance(finalSings);
   res.MeanDeviation = ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final);
   res.RawMeanDeviation = ConstraintDeviation(res.Constrained, res.RawConstraintValue, n, res.Final);
+  {
+    RoSyField constraints;
+    constraints.N = n;
+    constraints.W.assign(res.ConstraintValue.begin(), res.ConstraintValue.end());
+    res.RawConstraintDeviation = ConstraintDeviation(res.Constrained, res.RawConstraintValue, n, constraints);
+  }
   return res;
 }
 

@@ -1266,8 +1266,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // clusters and their distance; step 9 (SwarmRounds) cancels the swarms that
   // hide singularities closer than d_sing and collapses those, where the
   // criteria and the deviation budget allow it (the cow keeps most of its
-  // pairs: the collapse re-solves raise the deviation). Exact, so that a
-  // regression, or a fix, shows: update the list and the README together.
+  // pairs: the collapse re-solves raise the deviation). With the default
+  // CurvatureTensorSmoothing (2; with the raw tensors: cow 284 / 1387,
+  // fandisk N = 6 9, rocker-arm 0 / 23). Exact, so that a regression, or a
+  // fix, shows: update the list and the README together.
   struct Pairs
   {
     const char* File;
@@ -1275,10 +1277,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     size_t Count;
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
-    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 284 },
-    { "cow.off", 6, 1387 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 9 },
-    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
-    { "rocker-arm2500.obj", 6, 23 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
+    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 93 },
+    { "cow.off", 6, 314 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 58 },
+    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 1 },
+    { "rocker-arm2500.obj", 6, 5 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1343,6 +1345,14 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
       EXPECT_NE(alignmentOk, alignmentMiss) << file << " N=" << n << ": mean deviation " << dev << " deg";
       // Known misses must not get much worse than measured (README).
       EXPECT_LT(dev, 25.0) << file << " N=" << n;
+      // Against the raw (unsmoothed) principal directions at the same
+      // vertices: reported, bounded by the deviation plus what the smoothing
+      // moved the constraints (README: at most 15.3 degrees, cow N = 4).
+      std::printf("[ info ] %s N=%d: deviation %.2f deg, from the raw directions %.2f deg (constraints %.2f deg "
+                  "from them)\n",
+        file, n, dev, res.RawMeanDeviation, res.RawConstraintDeviation);
+      EXPECT_LE(res.RawMeanDeviation, dev + res.RawConstraintDeviation + 1e-9) << file << " N=" << n;
+      EXPECT_LT(res.RawMeanDeviation, 20.0) << file << " N=" << n;
     }
   }
   if (tested == 0)
@@ -1401,8 +1411,9 @@ bool ReadBumpy(tensorscope::TriangleMesh& mesh)
 }
 
 // Step 8 on bumpy (fast): without it the final field holds opposite
-// singular triangles side by side (N = 4: 25 pairs, N = 6: 2); with it none,
-// and the four criteria still hold.
+// singular triangles side by side (N = 4: 25 pairs, N = 6: 2, with the raw
+// curvature tensors, CurvatureTensorSmoothing 0; N = 6 with the default
+// smoothing: 212); with it none, and the four criteria still hold.
 TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
 {
   tensorscope::TriangleMesh mesh;
@@ -1418,6 +1429,7 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
   {
     tensorscope::GeometryAwareOptions opt;
     opt.N = n;
+    opt.CurvatureTensorSmoothing = 0;
     opt.SmoothOppositePairs = false;
     const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
     ASSERT_EQ(off.Error, "");
@@ -1441,12 +1453,66 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
   }
 }
 
+// CurvatureTensorSmoothing on bumpy (fast): 0 gives the raw tensors (the
+// deviation from the raw directions is the deviation); with smoothing the
+// constraints are the directions of SmoothCurvature, the hard-constrained
+// initial field deviates from the raw ones by exactly what the smoothing
+// moved them, and the criteria hold.
+TEST(GeometryAwareNRoSy, CurvatureTensorSmoothingOnBumpy)
+{
+  tensorscope::TriangleMesh mesh;
+  if (!ReadBumpy(mesh))
+  {
+    GTEST_SKIP() << "bumpy.off not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  for (int n : { 4, 6 })
+  {
+    tensorscope::GeometryAwareOptions opt;
+    opt.N = n;
+    opt.CurvatureTensorSmoothing = 0;
+    const auto raw = tensorscope::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(raw.Error, "");
+    EXPECT_EQ(raw.RawMeanDeviation, raw.MeanDeviation) << "N=" << n;
+    EXPECT_EQ(raw.RawConstraintDeviation, 0.0) << "N=" << n;
+    opt.CurvatureTensorSmoothing = 2;
+    const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(res.Error, "");
+    const auto smoothed =
+      tensorscope::SmoothCurvature(mesh, frames, tensorscope::ComputeCurvature(mesh, frames), 2);
+    int constrained = 0;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      EXPECT_EQ(res.Curvature[v].Theta, smoothed[v].Theta);
+      if (res.Constrained[v])
+      {
+        ++constrained;
+        const double turn = smoothed[v].Phi > 0.0 ? 0.0 : 0.5 * RoSyPi;
+        EXPECT_NEAR(std::abs(res.ConstraintValue[v] - std::polar(1.0, n * (smoothed[v].Theta + turn))), 0.0, 1e-12);
+      }
+    }
+    EXPECT_GT(constrained, 100) << "N=" << n;
+    EXPECT_GT(res.RawConstraintDeviation, 0.0) << "N=" << n;
+    EXPECT_NEAR(tensorscope::ConstraintDeviation(res.Constrained, res.RawConstraintValue, n, res.Initial),
+      res.RawConstraintDeviation, 1e-6) << "N=" << n;
+    EXPECT_EQ(IndexSum(tensorscope::FindSingularities(mesh, frames, res.Final)), 2 * n);
+    EXPECT_LT(res.FinalSingularities, res.InitialSingularities);
+    EXPECT_GE(res.MinimumFinalDistance, res.SingularityDistance);
+    EXPECT_LT(res.MeanDeviation, 10.0);
+    EXPECT_LT(res.RawMeanDeviation, 10.0);
+  }
+}
+
 // Two of the alignment's options on bumpy N = 6 (fast), as documented:
 // AlignmentCancelsPairs off cancels nothing (default: 7 tight pairs
 // cancelled), AlignmentHard keeps hard constraints (the kept weight is
 // infinite); both keep the criteria. (AlignmentAddsSingularities,
 // AlignmentRounds, ConeHolonomy and AlignmentConeHolonomy change nothing on
-// bumpy, the sphere or eight: they act on the larger meshes only.)
+// bumpy, the sphere or eight: they act on the larger meshes only.) With the
+// raw curvature tensors (CurvatureTensorSmoothing 0), where these figures
+// were measured.
 TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 {
   tensorscope::TriangleMesh mesh;
@@ -1459,6 +1525,7 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
   frames.Build(mesh);
   tensorscope::GeometryAwareOptions opt;
   opt.N = 6;
+  opt.CurvatureTensorSmoothing = 0;
   const auto base = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(base.Error, "");
   EXPECT_EQ(base.Cancellations, 7);
@@ -1491,7 +1558,8 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 // same-sign singularities closer than d_sing); step 9 cancels them, collapses
 // what they hid and leaves none, with the four criteria kept. SwarmDeviation
 // below the deviation step 9 would reach keeps the field of step 8, bit for
-// bit.
+// bit. With the raw curvature tensors (CurvatureTensorSmoothing 0): with the
+// default smoothing step 8 leaves 1 pair there, which step 9 keeps.
 TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
 {
   tensorscope::TriangleMesh mesh;
@@ -1509,6 +1577,7 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   };
   tensorscope::GeometryAwareOptions opt;
   opt.N = 4;
+  opt.CurvatureTensorSmoothing = 0;
   opt.SwarmRounds = 0;
   const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(off.Error, "");
