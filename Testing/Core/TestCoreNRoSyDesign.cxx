@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -707,6 +708,149 @@ TEST(CurvatureTensor, PrincipalCrossFieldOnCylinderIsSmooth)
   }
 }
 
+// SmoothCurvature (tsCurvatureTensor.h): averaging the tensors over a few
+// rings keeps the principal curvatures and directions of smooth surfaces
+// (the tolerances of the tests above) and is the identity for 0 iterations.
+TEST(CurvatureTensor, SmoothingKeepsSphereCylinderTorus)
+{
+  for (const int iterations : { 1, 2, 3 })
+  {
+    for (double radius : { 0.5, 2.0 })
+    {
+      const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, radius));
+      tensorscope::RoSyConnection frames;
+      frames.Build(mesh);
+      double maxErr = 0.0;
+      for (const auto& c : tensorscope::ComputeCurvature(mesh, frames, iterations))
+      {
+        maxErr = std::max({ maxErr, std::abs(c.Kappa1 * radius - 1.0), std::abs(c.Kappa2 * radius - 1.0) });
+        EXPECT_EQ(tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3), tensorscope::SurfaceClass::Elliptic);
+      }
+      EXPECT_LT(maxErr, 0.02) << "radius " << radius << ", " << iterations << " iterations";
+    }
+    {
+      const double r = 0.5;
+      const tensorscope::TriangleMesh mesh = Built(MakeCylinder(64, 60, r, 3.0));
+      tensorscope::RoSyConnection frames;
+      frames.Build(mesh);
+      const auto curv = tensorscope::ComputeCurvature(mesh, frames, iterations);
+      double maxErr1 = 0.0, maxErr2 = 0.0, maxAngle = 0.0;
+      for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+      {
+        const Eigen::Vector3d& p = mesh.Points[v];
+        if (p.z() < 0.3 || p.z() > 2.7) // the open ends, a few rings more than unsmoothed
+        {
+          continue;
+        }
+        const auto& c = curv[v];
+        maxErr1 = std::max(maxErr1, std::abs(c.Kappa1 * r - 1.0));
+        maxErr2 = std::max(maxErr2, std::abs(c.Kappa2 * r));
+        maxAngle = std::max(maxAngle, AngleBetweenLines(c.E1, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
+        EXPECT_EQ(tensorscope::ClassifyCurvature(c.Rho, c.Phi, 1e-3), tensorscope::SurfaceClass::Cylindrical);
+      }
+      EXPECT_LT(maxErr1, 0.02) << iterations << " iterations";
+      EXPECT_LT(maxErr2, 0.02) << iterations << " iterations";
+      EXPECT_LT(maxAngle, 5.0) << iterations << " iterations";
+    }
+    {
+      const double R = 1.0, r = 0.4;
+      const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeTorus(160, 64, R, r));
+      tensorscope::RoSyConnection frames;
+      frames.Build(mesh);
+      const auto curv = tensorscope::ComputeCurvature(mesh, frames, iterations);
+      double maxErr = 0.0, maxAngle = 0.0;
+      for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+      {
+        const Eigen::Vector3d& p = mesh.Points[v];
+        const double cosv = (std::hypot(p.x(), p.y()) - R) / r;
+        const double k1 = 1.0 / r, k2 = cosv / (R + r * cosv);
+        const auto& c = curv[v];
+        maxErr = std::max({ maxErr, std::abs(c.Kappa1 - k1) / k1, std::abs(c.Kappa2 - k2) / k1 });
+        maxAngle = std::max(maxAngle, AngleBetweenLines(c.E2, Eigen::Vector3d(-p.y(), p.x(), 0.0)));
+      }
+      EXPECT_LT(maxErr, 0.02) << iterations << " iterations";
+      EXPECT_LT(maxAngle, 5.0) << iterations << " iterations";
+    }
+  }
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeTorus(48, 24, 1.0, 0.4));
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const auto raw = tensorscope::ComputeCurvature(mesh, frames);
+  const auto same = tensorscope::ComputeCurvature(mesh, frames, 0);
+  ASSERT_EQ(same.size(), raw.size());
+  for (size_t v = 0; v < raw.size(); ++v)
+  {
+    EXPECT_EQ(same[v].Theta, raw[v].Theta);
+    EXPECT_EQ(same[v].Kappa1, raw[v].Kappa1);
+    EXPECT_EQ(same[v].Tensor, raw[v].Tensor);
+  }
+}
+
+// On a noisy mesh (a torus, vertices moved along the normal by up to 0.1
+// mean edge lengths) the smoothed principal directions agree better with
+// their neighbours (after transport) and with the true ones.
+TEST(CurvatureTensor, SmoothingReducesDirectionNoise)
+{
+  const double R = 1.0, r = 0.4;
+  tensorscope::TriangleMesh mesh = tensorscope::MakeTorus(96, 40, R, r);
+  const tensorscope::TriangleMesh clean = Built(mesh);
+  const double h = clean.MeanEdgeLength();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> noise(-0.1 * h, 0.1 * h);
+  std::vector<Eigen::Vector3d> truth(mesh.Points.size());
+  for (size_t v = 0; v < mesh.Points.size(); ++v)
+  {
+    const Eigen::Vector3d p = mesh.Points[v];
+    truth[v] = Eigen::Vector3d(-p.y(), p.x(), 0.0); // the parallel: minimum direction
+    const Eigen::Vector3d c(R * p.x() / std::hypot(p.x(), p.y()), R * p.y() / std::hypot(p.x(), p.y()), 0.0);
+    mesh.Points[v] += noise(rng) * (p - c).normalized();
+  }
+  mesh = Built(mesh);
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  // Mean angle (degrees) between the maximum directions of the two ends of
+  // every edge, transported, and mean angle to the true directions.
+  auto measure = [&](const std::vector<tensorscope::CurvatureAtVertex>& curv, double& neighbours, double& error) {
+    neighbours = 0.0;
+    for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      const int a = mesh.Edges[e][0], b = mesh.Edges[e][1];
+      const double d = tensorscope::WrapAngle(2.0 * (curv[a].Theta + frames.EdgeAngle[e] - curv[b].Theta));
+      neighbours += std::abs(d) / 2.0 * 180.0 / RoSyPi;
+    }
+    neighbours /= mesh.NumberOfEdges();
+    error = 0.0;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      error += AngleBetweenLines(curv[v].E2, truth[v]);
+    }
+    error /= mesh.NumberOfPoints();
+  };
+  const auto raw = tensorscope::ComputeCurvature(mesh, frames);
+  double rawNeighbours = 0.0, rawError = 0.0;
+  measure(raw, rawNeighbours, rawError);
+  double previous = rawNeighbours;
+  for (const int iterations : { 1, 2, 3 })
+  {
+    double neighbours = 0.0, error = 0.0;
+    measure(tensorscope::SmoothCurvature(mesh, frames, raw, iterations), neighbours, error);
+    std::printf("[ info ] noisy torus, %d iterations: neighbours %.2f deg (raw %.2f), error %.2f deg (raw %.2f)\n",
+      iterations, neighbours, rawNeighbours, error, rawError);
+    EXPECT_LT(neighbours, previous) << iterations << " iterations";
+    EXPECT_LT(error, rawError) << iterations << " iterations";
+    previous = neighbours;
+    if (iterations == 2)
+    {
+      // Measured: 43.7 -> 4.6 degrees between neighbours, 32.0 -> 9.3 to
+      // the true directions.
+      EXPECT_GT(rawNeighbours, 40.0);
+      EXPECT_LT(neighbours, 6.0);
+      EXPECT_GT(rawError, 30.0);
+      EXPECT_LT(error, 11.0);
+    }
+  }
+}
+
 // --- topology editing -----------------------------------------------------
 
 struct EditFixture
@@ -1122,8 +1266,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // clusters and their distance; step 9 (SwarmRounds) cancels the swarms that
   // hide singularities closer than d_sing and collapses those, where the
   // criteria and the deviation budget allow it (the cow keeps most of its
-  // pairs: the collapse re-solves raise the deviation). Exact, so that a
-  // regression, or a fix, shows: update the list and the README together.
+  // pairs: the collapse re-solves raise the deviation). With the default
+  // CurvatureTensorSmoothing (2; with the raw tensors: cow 284 / 1387,
+  // fandisk N = 6 9, rocker-arm 0 / 23). Exact, so that a regression, or a
+  // fix, shows: update the list and the README together.
   struct Pairs
   {
     const char* File;
@@ -1131,10 +1277,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     size_t Count;
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
-    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 284 },
-    { "cow.off", 6, 1387 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 9 },
-    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
-    { "rocker-arm2500.obj", 6, 23 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
+    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 93 },
+    { "cow.off", 6, 314 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 58 },
+    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 1 },
+    { "rocker-arm2500.obj", 6, 5 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1199,6 +1345,14 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
       EXPECT_NE(alignmentOk, alignmentMiss) << file << " N=" << n << ": mean deviation " << dev << " deg";
       // Known misses must not get much worse than measured (README).
       EXPECT_LT(dev, 25.0) << file << " N=" << n;
+      // Against the raw (unsmoothed) principal directions at the same
+      // vertices: reported, bounded by the deviation plus what the smoothing
+      // moved the constraints (README: at most 15.3 degrees, cow N = 4).
+      std::printf("[ info ] %s N=%d: deviation %.2f deg, from the raw directions %.2f deg (constraints %.2f deg "
+                  "from them)\n",
+        file, n, dev, res.RawMeanDeviation, res.RawConstraintDeviation);
+      EXPECT_LE(res.RawMeanDeviation, dev + res.RawConstraintDeviation + 1e-9) << file << " N=" << n;
+      EXPECT_LT(res.RawMeanDeviation, 20.0) << file << " N=" << n;
     }
   }
   if (tested == 0)
@@ -1257,8 +1411,9 @@ bool ReadBumpy(tensorscope::TriangleMesh& mesh)
 }
 
 // Step 8 on bumpy (fast): without it the final field holds opposite
-// singular triangles side by side (N = 4: 25 pairs, N = 6: 2); with it none,
-// and the four criteria still hold.
+// singular triangles side by side (N = 4: 25 pairs, N = 6: 2, with the raw
+// curvature tensors, CurvatureTensorSmoothing 0; N = 6 with the default
+// smoothing: 212); with it none, and the four criteria still hold.
 TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
 {
   tensorscope::TriangleMesh mesh;
@@ -1274,6 +1429,7 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
   {
     tensorscope::GeometryAwareOptions opt;
     opt.N = n;
+    opt.CurvatureTensorSmoothing = 0;
     opt.SmoothOppositePairs = false;
     const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
     ASSERT_EQ(off.Error, "");
@@ -1297,12 +1453,66 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
   }
 }
 
+// CurvatureTensorSmoothing on bumpy (fast): 0 gives the raw tensors (the
+// deviation from the raw directions is the deviation); with smoothing the
+// constraints are the directions of SmoothCurvature, the hard-constrained
+// initial field deviates from the raw ones by exactly what the smoothing
+// moved them, and the criteria hold.
+TEST(GeometryAwareNRoSy, CurvatureTensorSmoothingOnBumpy)
+{
+  tensorscope::TriangleMesh mesh;
+  if (!ReadBumpy(mesh))
+  {
+    GTEST_SKIP() << "bumpy.off not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  for (int n : { 4, 6 })
+  {
+    tensorscope::GeometryAwareOptions opt;
+    opt.N = n;
+    opt.CurvatureTensorSmoothing = 0;
+    const auto raw = tensorscope::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(raw.Error, "");
+    EXPECT_EQ(raw.RawMeanDeviation, raw.MeanDeviation) << "N=" << n;
+    EXPECT_EQ(raw.RawConstraintDeviation, 0.0) << "N=" << n;
+    opt.CurvatureTensorSmoothing = 2;
+    const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
+    ASSERT_EQ(res.Error, "");
+    const auto smoothed =
+      tensorscope::SmoothCurvature(mesh, frames, tensorscope::ComputeCurvature(mesh, frames), 2);
+    int constrained = 0;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      EXPECT_EQ(res.Curvature[v].Theta, smoothed[v].Theta);
+      if (res.Constrained[v])
+      {
+        ++constrained;
+        const double turn = smoothed[v].Phi > 0.0 ? 0.0 : 0.5 * RoSyPi;
+        EXPECT_NEAR(std::abs(res.ConstraintValue[v] - std::polar(1.0, n * (smoothed[v].Theta + turn))), 0.0, 1e-12);
+      }
+    }
+    EXPECT_GT(constrained, 100) << "N=" << n;
+    EXPECT_GT(res.RawConstraintDeviation, 0.0) << "N=" << n;
+    EXPECT_NEAR(tensorscope::ConstraintDeviation(res.Constrained, res.RawConstraintValue, n, res.Initial),
+      res.RawConstraintDeviation, 1e-6) << "N=" << n;
+    EXPECT_EQ(IndexSum(tensorscope::FindSingularities(mesh, frames, res.Final)), 2 * n);
+    EXPECT_LT(res.FinalSingularities, res.InitialSingularities);
+    EXPECT_GE(res.MinimumFinalDistance, res.SingularityDistance);
+    EXPECT_LT(res.MeanDeviation, 10.0);
+    EXPECT_LT(res.RawMeanDeviation, 10.0);
+  }
+}
+
 // Two of the alignment's options on bumpy N = 6 (fast), as documented:
 // AlignmentCancelsPairs off cancels nothing (default: 7 tight pairs
 // cancelled), AlignmentHard keeps hard constraints (the kept weight is
 // infinite); both keep the criteria. (AlignmentAddsSingularities,
 // AlignmentRounds, ConeHolonomy and AlignmentConeHolonomy change nothing on
-// bumpy, the sphere or eight: they act on the larger meshes only.)
+// bumpy, the sphere or eight: they act on the larger meshes only.) With the
+// raw curvature tensors (CurvatureTensorSmoothing 0), where these figures
+// were measured.
 TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 {
   tensorscope::TriangleMesh mesh;
@@ -1315,6 +1525,7 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
   frames.Build(mesh);
   tensorscope::GeometryAwareOptions opt;
   opt.N = 6;
+  opt.CurvatureTensorSmoothing = 0;
   const auto base = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(base.Error, "");
   EXPECT_EQ(base.Cancellations, 7);
@@ -1347,7 +1558,8 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 // same-sign singularities closer than d_sing); step 9 cancels them, collapses
 // what they hid and leaves none, with the four criteria kept. SwarmDeviation
 // below the deviation step 9 would reach keeps the field of step 8, bit for
-// bit.
+// bit. With the raw curvature tensors (CurvatureTensorSmoothing 0): with the
+// default smoothing step 8 leaves 1 pair there, which step 9 keeps.
 TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
 {
   tensorscope::TriangleMesh mesh;
@@ -1365,6 +1577,7 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   };
   tensorscope::GeometryAwareOptions opt;
   opt.N = 4;
+  opt.CurvatureTensorSmoothing = 0;
   opt.SwarmRounds = 0;
   const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(off.Error, "");
