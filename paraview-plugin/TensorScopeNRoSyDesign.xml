@@ -173,6 +173,13 @@
           delta of Fig. 3.9: rho below it is planar. Default 0: 0.1 / bounding-box diagonal.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="TensorSmoothing" command="SetTensorSmoothing"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Area-weighted one-ring smoothing passes over the curvature tensors (the traceless part transported with the connection); every output comes from the smoothed tensors. Default 0: the per-vertex tensors of Meyer et al.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="OutputRoSyOrder" command="SetOutputRoSyOrder"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -371,6 +378,13 @@
                          number_of_elements="1" default_values="10">
         <Documentation>
           Diffusion steps of the initial smoothed Gauss curvature K-bar. Default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CurvatureTensorSmoothing" command="SetCurvatureTensorSmoothing"
+                         number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Area-weighted one-ring passes over the per-vertex curvature tensors before the strongly curved cylindrical vertices and their constraint directions are taken (0: the raw tensors of Meyer et al., noisy on coarse meshes, where neighbouring constraints that disagree make opposite singularity pairs). Field data RawMeanDeviation gives the deviation from the raw principal directions. Default 2.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CancelClosePairs" command="SetCancelClosePairs"

@@ -74,6 +74,9 @@ const char* const DesignUsage =
   "                      exits with status 3\n"
   "  --order N           order of the field (default 4)\n"
   "  --d-sing D          singularity distance of --method geometry (default 0.1 x bbox diagonal)\n"
+  "  --curvature-smoothing K  one-ring smoothing passes over the curvature tensors of\n"
+  "                      --method geometry (its constraints; default 2) or curvature\n"
+  "                      (default 0: the per-vertex tensors)\n"
   "  --output FILE.vtp   the surface with the field (default design.vtp)\n"
   "  --hatching          pen-and-ink hatch strokes of the field (3.5.1; N = 2 or 4): writes\n"
   "                      --lines (default hatching.vtp)\n"
@@ -252,6 +255,7 @@ int RunRoSyDesign(int argc, char* argv[])
 {
   std::string mesh = "sphere", method = "geometry", output = "design.vtp", linesFile, picture;
   int order = 4;
+  int curvatureSmoothing = -1; // (-1: the filter's default)
   double dsing = 0.0, separation = 0.0;
   double light[3] = { 1.0, 1.0, 1.0 };
   bool hatching = false, remeshing = false;
@@ -283,6 +287,14 @@ int RunRoSyDesign(int argc, char* argv[])
       order = std::atoi(v);
     else if (a == "--d-sing")
       dsing = std::atof(v);
+    else if (a == "--curvature-smoothing")
+    {
+      char* end = nullptr;
+      const long k = std::strtol(v, &end, 10);
+      if (*v == '\0' || *end != '\0' || k < 0 || k > 1000)
+        return DesignFail("--curvature-smoothing needs an integer K in [0, 1000]", 2);
+      curvatureSmoothing = static_cast<int>(k);
+    }
     else if (a == "--output")
       output = v;
     else if (a == "--lines")
@@ -335,6 +347,8 @@ int RunRoSyDesign(int argc, char* argv[])
     return DesignFail("--order must be at least 1", 2);
   if (method != "geometry" && method != "curvature" && method != "relax")
     return DesignFail("unknown method " + method, 2);
+  if (method == "relax" && curvatureSmoothing >= 0)
+    return DesignFail("--curvature-smoothing needs --method geometry or curvature", 2);
   if (method == "relax" && constraints.empty() && elements.empty())
     return DesignFail("--method relax needs at least one --constraint or --singular-element", 2);
   if (method != "relax" && (!constraints.empty() || !elements.empty()))
@@ -367,6 +381,8 @@ int RunRoSyDesign(int argc, char* argv[])
     auto g = vtkSmartPointer<vtkGeometryAwareNRoSy>::New();
     g->SetOrder(order);
     g->SetSingularityDistance(dsing);
+    if (curvatureSmoothing >= 0)
+      g->SetCurvatureTensorSmoothing(curvatureSmoothing);
     filter = g;
   }
   else if (method == "relax")
@@ -411,6 +427,8 @@ int RunRoSyDesign(int argc, char* argv[])
     auto c = vtkSmartPointer<vtkCurvatureTensor>::New();
     c->SetOutputRoSyOrder(order);
     c->SmoothRoSyFieldOn();
+    if (curvatureSmoothing >= 0)
+      c->SetTensorSmoothing(curvatureSmoothing);
     filter = c;
   }
   filter->SetInputData(surface);
@@ -461,6 +479,20 @@ int RunRoSyDesign(int argc, char* argv[])
   sing->Update();
   std::cout << "singularities: " << sing->GetOutput()->GetNumberOfPoints() << ", index sum "
             << sing->GetOutput()->GetFieldData()->GetArray("IndexSum")->GetComponent(0, 0) << "\n";
+  if (method == "geometry")
+  {
+    // The geometry-aware criteria (thesis 3.4) as the filter measured them.
+    vtkFieldData* fd = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0))->GetFieldData();
+    auto number = [&](const char* name) {
+      vtkDataArray* a = fd->GetArray(name);
+      return a ? a->GetComponent(0, 0) : 0.0;
+    };
+    std::cout << "geometry-aware: " << number("FinalSingularities") << " singularities (clusters; "
+              << number("InitialSingularities") << " initially), closest "
+              << number("MinimumSingularityDistance") << " / d_sing " << number("SingularityDistance")
+              << ", mean deviation " << number("MeanDeviation") << " degrees ("
+              << number("RawMeanDeviation") << " from the raw principal directions)\n";
+  }
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetFileName(output.c_str());
   w->SetInputConnection(filter->GetOutputPort());

@@ -21,6 +21,7 @@ void vtkCurvatureTensor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PlanarThreshold: " << this->PlanarThreshold << "\n";
+  os << indent << "TensorSmoothing: " << this->TensorSmoothing << "\n";
   os << indent << "OutputRoSyOrder: " << this->OutputRoSyOrder << "\n";
   os << indent << "SmoothRoSyField: " << this->SmoothRoSyField << "\n";
   os << indent << "SmoothingWeight: " << this->SmoothingWeight << "\n";
@@ -53,7 +54,7 @@ int vtkCurvatureTensor::RequestData(
   }
   tensorscope::RoSyConnection frames;
   frames.Build(mesh);
-  const std::vector<tensorscope::CurvatureAtVertex> curv = tensorscope::ComputeCurvature(mesh, frames);
+  const std::vector<tensorscope::CurvatureAtVertex> curv = tensorscope::ComputeCurvature(mesh, frames, this->TensorSmoothing);
   this->UpdateProgress(0.5);
   double bounds[6];
   input->GetBounds(bounds);

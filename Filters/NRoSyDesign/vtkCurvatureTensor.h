@@ -6,7 +6,10 @@
  * mean curvature normal, angle-deficit Gauss curvature, principal
  * directions from the least-squares tensor of the edges' normal curvatures.
  * Curvatures are signed against the angle-weighted vertex normals (positive
- * on a sphere whose triangles are oriented outwards).
+ * on a sphere whose triangles are oriented outwards). With TensorSmoothing
+ * the tensors are averaged over that many area-weighted one-ring passes
+ * (the traceless part transported with the connection), which steadies the
+ * directions of coarse or noisy meshes.
  *
  * Output: the input with point arrays
  *  - CurvatureTensor (9 components, T = k1 e1 e1^T + k2 e2 e2^T),
@@ -49,6 +52,15 @@ public:
   ///@}
 
   ///@{
+  /** Area-weighted one-ring smoothing passes over the curvature tensors
+   * (tsCurvatureTensor.h, SmoothCurvature); every output array comes from
+   * the smoothed tensors. Default 0: the per-vertex tensors of Meyer et al.
+   * (vtkGeometryAwareNRoSy uses 2 for its constraints). */
+  vtkSetClampMacro(TensorSmoothing, int, 0, 1000);
+  vtkGetMacro(TensorSmoothing, int);
+  ///@}
+
+  ///@{
   /** 0 (default): no N-RoSy output; 2: principal line field; 4: cross field. */
   vtkSetMacro(OutputRoSyOrder, int);
   vtkGetMacro(OutputRoSyOrder, int);
@@ -75,6 +87,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double PlanarThreshold = 0.0;
+  int TensorSmoothing = 0;
   int OutputRoSyOrder = 0;
   bool SmoothRoSyField = false;
   double SmoothingWeight = 0.1;

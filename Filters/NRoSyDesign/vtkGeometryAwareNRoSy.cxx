@@ -23,6 +23,7 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StrongAreaFraction: " << this->StrongAreaFraction << "\n";
   os << indent << "SingularityDistance: " << this->SingularityDistance << "\n";
   os << indent << "CurvatureSmoothing: " << this->CurvatureSmoothing << "\n";
+  os << indent << "CurvatureTensorSmoothing: " << this->CurvatureTensorSmoothing << "\n";
   os << indent << "CancelClosePairs: " << this->CancelClosePairs << "\n";
   os << indent << "MaximumRounds: " << this->MaximumRounds << "\n";
   os << indent << "AlignmentWeight: " << this->AlignmentWeight << "\n";
@@ -69,6 +70,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.StrongAreaFraction = this->StrongAreaFraction;
   opt.SingularityDistance = this->SingularityDistance;
   opt.CurvatureSmoothing = this->CurvatureSmoothing;
+  opt.CurvatureTensorSmoothing = this->CurvatureTensorSmoothing;
   opt.CancelClosePairs = this->CancelClosePairs;
   opt.MaximumRounds = this->MaximumRounds;
   opt.AlignmentWeight = this->AlignmentWeight;
@@ -122,6 +124,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   tensorscope::AddFieldValue(output, "SingularityDistance", res.SingularityDistance);
   tensorscope::AddFieldValue(output, "MinimumSingularityDistance", res.MinimumFinalDistance);
   tensorscope::AddFieldValue(output, "MeanDeviation", res.MeanDeviation);
+  tensorscope::AddFieldValue(output, "RawMeanDeviation", res.RawMeanDeviation);
+  tensorscope::AddFieldValue(output, "RawConstraintDeviation", res.RawConstraintDeviation);
   tensorscope::AddFieldInt(output, "Cancellations", res.Cancellations);
   tensorscope::AddFieldInt(output, "PairSmoothings", res.PairSmoothings);
   tensorscope::AddFieldInt(output, "SwarmRounds", res.SwarmRounds);

@@ -5,7 +5,8 @@
  * Input: a closed, connected vtkPolyData of triangles. The pipeline of
  * tsGeometryAwareNRoSy.h: directional constraints at the strongly curved
  * (largest rho over StrongAreaFraction = 35% of the area) cylindrical
- * vertices (maximum direction where phi > 0, minimum where phi < 0); an
+ * vertices (maximum direction where phi > 0, minimum where phi < 0) of the
+ * curvature tensors smoothed over CurvatureTensorSmoothing one-rings; an
  * initial field relaxed under a connection whose triangle holonomies are a
  * smoothed Gauss curvature K-bar (CurvatureSmoothing diffusion steps);
  * the singularity graph (dual of the geodesic Voronoi diagram of the
@@ -36,7 +37,10 @@
  * higher-order singularity counts once), Collapses, Rounds,
  * AlignmentWeight (kept; 0 none), SingularityDistance,
  * MinimumSingularityDistance, MeanDeviation (degrees from the constraint
- * directions at the constrained vertices), Cancellations, PairSmoothings
+ * directions at the constrained vertices), RawMeanDeviation (the same from
+ * the raw, unsmoothed principal directions), RawConstraintDeviation (how far
+ * the smoothing moved the constraints from the raw directions),
+ * Cancellations, PairSmoothings
  * (regions of SmoothOppositePairs kept), SwarmRounds (iterations of the
  * swarm collapse kept), UsedGlobalSolve.
  *
@@ -80,6 +84,19 @@ public:
   /** Diffusion steps of the initial K-bar. Default 10. */
   vtkSetClampMacro(CurvatureSmoothing, int, 0, 100000);
   vtkGetMacro(CurvatureSmoothing, int);
+  ///@}
+
+  ///@{
+  /** Area-weighted one-ring passes over the per-vertex curvature tensors
+   * (Meyer et al.) before the strongly curved cylindrical vertices and their
+   * constraint directions are taken: the raw per-vertex tensors of coarse
+   * meshes are noisy, and neighbouring constraints that disagree make
+   * opposite singularity pairs. 0: the raw tensors. Default 2 (the value
+   * that meets the criteria on every shared mesh with the fewest pairs; see
+   * tsGeometryAwareNRoSy.h, step 11). The field data RawMeanDeviation gives
+   * the deviation from the raw principal directions. */
+  vtkSetClampMacro(CurvatureTensorSmoothing, int, 0, 1000);
+  vtkGetMacro(CurvatureTensorSmoothing, int);
   ///@}
 
   ///@{
@@ -197,6 +214,7 @@ protected:
   double StrongAreaFraction = 0.35;
   double SingularityDistance = 0.0;
   int CurvatureSmoothing = 10;
+  int CurvatureTensorSmoothing = 2;
   bool CancelClosePairs = false;
   int MaximumRounds = 10;
   double AlignmentWeight = 1.0;

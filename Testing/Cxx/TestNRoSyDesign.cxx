@@ -38,6 +38,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace
@@ -290,6 +291,57 @@ TEST(NRoSyDesignFilters, CurvatureTensorSphere)
   EXPECT_EQ(sum, 8);
 }
 
+// TensorSmoothing on a torus (radii 1 and 0.4) whose vertices are moved
+// along their normals by deterministic noise of 4% of the minor radius: the
+// minimum direction is the azimuthal one (k = cos v / (R + r cos v) < 1 / r
+// everywhere). Two smoothing passes bring the raw per-vertex directions
+// measurably closer to it; 0 (the default) leaves the output as it was.
+TEST(NRoSyDesignFilters, CurvatureTensorSmoothingSteadiesNoisyDirections)
+{
+  auto torus = Mesh(vtkNRoSyMeshSource::TORUS, 12);
+  vtkPoints* pts = torus->GetPoints();
+  for (vtkIdType v = 0; v < pts->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    pts->GetPoint(v, p);
+    const double rho = std::hypot(p[0], p[1]);
+    const double c[3] = { p[0] / rho, p[1] / rho, 0.0 }; // tube centre direction
+    const double n[3] = { p[0] - c[0], p[1] - c[1], p[2] };
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double noise = 0.016 * std::sin(12.9898 * v + 78.233 * std::sin(0.5 * v));
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] += noise * n[k] / nn;
+    }
+    pts->SetPoint(v, p);
+  }
+  auto meanError = [&](int smoothing) {
+    vtkNew<vtkCurvatureTensor> c;
+    c->SetInputData(torus);
+    c->SetTensorSmoothing(smoothing);
+    c->Update();
+    vtkDataArray* dir = c->GetOutput()->GetPointData()->GetArray("MinimumDirection");
+    EXPECT_NE(dir, nullptr);
+    double sum = 0.0;
+    for (vtkIdType v = 0; dir && v < dir->GetNumberOfTuples(); ++v)
+    {
+      double p[3], d[3];
+      torus->GetPoint(v, p);
+      dir->GetTuple(v, d);
+      const double rho = std::hypot(p[0], p[1]);
+      const double dot = (-p[1] * d[0] + p[0] * d[1]) / rho; // against the azimuthal direction
+      sum += std::acos(std::min(1.0, std::abs(dot)));
+    }
+    return dir ? sum / double(dir->GetNumberOfTuples()) * 180.0 / M_PI : 1e9;
+  };
+  const double raw = meanError(0), smoothed = meanError(2);
+  EXPECT_GT(raw, 10.0); // the noise matters at this scale
+  std::cout << "minimum direction error (degrees): raw " << raw << ", smoothed " << smoothed << "\n";
+  EXPECT_LT(smoothed, 0.6 * raw);
+  vtkNew<vtkCurvatureTensor> d;
+  EXPECT_EQ(d->GetTensorSmoothing(), 0);
+}
+
 TEST(NRoSyDesignFilters, BadInputCurvature)
 {
   vtkNew<vtkCurvatureTensor> c;
@@ -516,6 +568,19 @@ TEST(NRoSyDesignFilters, GeometryAwareBumpy)
     int sum = 0;
     SingularityCount(g->GetOutput(), sum);
     EXPECT_EQ(sum, 2 * n);
+    // Smoothed constraints (default 2) sit some degrees from the raw
+    // directions; without smoothing the two deviations are one.
+    EXPECT_EQ(g->GetCurvatureTensorSmoothing(), 2);
+    ASSERT_NE(fd->GetArray("RawMeanDeviation"), nullptr);
+    ASSERT_NE(fd->GetArray("RawConstraintDeviation"), nullptr);
+    EXPECT_GT(fd->GetArray("RawConstraintDeviation")->GetComponent(0, 0), 0.5);
+    EXPECT_LT(fd->GetArray("MeanDeviation")->GetComponent(0, 0), 10.0);
+    g->SetCurvatureTensorSmoothing(0);
+    g->Update();
+    fd = g->GetOutput()->GetFieldData();
+    EXPECT_EQ(fd->GetArray("RawConstraintDeviation")->GetComponent(0, 0), 0.0);
+    EXPECT_EQ(fd->GetArray("RawMeanDeviation")->GetComponent(0, 0),
+      fd->GetArray("MeanDeviation")->GetComponent(0, 0));
   }
 }
 

@@ -190,7 +190,11 @@ def cli():
                          (["--method", "relax", "--constraint", "0,0,1,1,0,0", "--cancel", "0,0,1,0,0,1",
                            "--move", "0,0,1,0,1,0"], "exclude each other"),
                          (["--method", "relax", "--constraint", "0,0,1,1,0,0", "--edit-region", "disk"],
-                          "conley, rings or auto")):
+                          "conley, rings or auto"),
+                         (["--curvature-smoothing", "-1"], "integer K in [0, 1000]"),
+                         (["--curvature-smoothing", "2x"], "integer K in [0, 1000]"),
+                         (["--method", "relax", "--constraint", "0,0,1,1,0,0", "--curvature-smoothing", "1"],
+                          "needs --method geometry or curvature")):
         p = subprocess.run([exe, "rosy-design"] + bad, capture_output=True, text=True)
         check(p.returncode == 2 and message in p.stderr, "%s not refused (%s)" % (bad, p.stderr))
     # A constraint normal to the surface is refused by the filter.
