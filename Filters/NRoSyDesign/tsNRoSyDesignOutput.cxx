@@ -25,9 +25,13 @@ vtkSmartPointer<vtkDoubleArray> FieldToArray(
   for (size_t v = 0; v < field.W.size(); ++v)
   {
     std::complex<double> w = field.W[v];
-    if (normalize && std::abs(w) > 0.0)
+    if (normalize)
     {
-      w /= std::abs(w);
+      // A zero vector (the centre of a sampled singular element r^|k|
+      // e^{i k alpha}) has no direction: it gets angle 0 in its frame, the
+      // angle vtkNRoSySingularities gives a zero vector, so the output is
+      // unit length and has the same singularities.
+      w = std::abs(w) > 0.0 ? w / std::abs(w) : std::complex<double>(1.0, 0.0);
     }
     const Eigen::Vector3d m = frames.FromFrame(static_cast<int>(v), tensorscope::MemberOf(w, field.N, 0));
     a->SetTuple3(static_cast<vtkIdType>(v), m.x(), m.y(), m.z());

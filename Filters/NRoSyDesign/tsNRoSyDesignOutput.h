@@ -24,7 +24,8 @@ namespace tensorscope
 {
 
 /// Member vector 0 of every vertex of @p field as a point array @p name;
-/// unit length when @p normalize.
+/// unit length when @p normalize (a zero vector gets angle 0 in its frame,
+/// the angle vtkNRoSySingularities gives zero vectors).
 TENSORSCOPEFILTERSNROSYDESIGN_EXPORT vtkSmartPointer<vtkDoubleArray> FieldToArray(
   const tensorscope::RoSyConnection& frames, const tensorscope::RoSyField& field, const std::string& name, bool normalize);
 

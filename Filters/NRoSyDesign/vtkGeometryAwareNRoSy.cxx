@@ -113,7 +113,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   }
   pd->AddArray(mask);
   pd->AddArray(region);
-  pd->AddArray(tensorscope::FieldToArray(frames, cons, "ConstraintVectors", true));
+  // (unit at the constrained vertices, zero elsewhere)
+  pd->AddArray(tensorscope::FieldToArray(frames, cons, "ConstraintVectors", false));
   pd->SetActiveVectors("RoSyField");
   tensorscope::SetRoSyOrder(output, this->Order);
   tensorscope::AddFieldInt(output, "InitialSingularities", res.InitialSingularities);

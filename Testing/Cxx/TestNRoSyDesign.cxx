@@ -568,6 +568,21 @@ TEST(NRoSyDesignFilters, GeometryAwareBumpy)
     int sum = 0;
     SingularityCount(g->GetOutput(), sum);
     EXPECT_EQ(sum, 2 * n);
+    // Unit length everywhere, the centres of the sampled singular elements
+    // too; constraint vectors only at the constrained vertices.
+    vtkPointData* pd = g->GetOutput()->GetPointData();
+    vtkDataArray* field = pd->GetArray("RoSyField");
+    vtkDataArray* cons = pd->GetArray("ConstraintVectors");
+    vtkDataArray* mask = pd->GetArray("ConstraintMask");
+    ASSERT_TRUE(field && cons && mask);
+    for (vtkIdType v = 0; v < field->GetNumberOfTuples(); ++v)
+    {
+      double f[3], c[3];
+      field->GetTuple(v, f);
+      cons->GetTuple(v, c);
+      ASSERT_NEAR(std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]), 1.0, 1e-12) << "vertex " << v;
+      ASSERT_NEAR(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]), mask->GetComponent(v, 0), 1e-12);
+    }
     // Smoothed constraints (default 2) sit some degrees from the raw
     // directions; without smoothing the two deviations are one.
     EXPECT_EQ(g->GetCurvatureTensorSmoothing(), 2);
