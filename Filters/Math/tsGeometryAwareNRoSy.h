@@ -76,7 +76,8 @@
  *     Then the swarms (SmoothOppositePairs, on): opposite first-order
  *     singular triangles closer than the linkage, which the clusters of 5
  *     hide, are cancelled by Laplacian smoothing under the true transport
- *     in small regions around them (thesis 3.3.2), each region kept only
+ *     (the diffused holonomy's connection since step 13) in small regions
+ *     around them (thesis 3.3.2), each region kept only
  *     where it cancels and keeps the clusters, their distance and the
  *     alignment (SmoothOppositeSingularityPairs). Where they come from
  *     (measured): the initial field's pairs sit on hard constraints that
@@ -205,6 +206,74 @@
  *     64 / 29, cow N = 6 402, fandisk N = 6 73, rocker-arm N = 6 8), without
  *     the cone retry of step 7 bunny and fandisk N = 6 miss the distance;
  *     SwarmRounds 5 or PairSmoothingRings 6 on fandisk N = 6: 45 / 61 pairs.
+ * 12. Where the 473 pairs of step 11 are (measured, cow N = 4 / cow N = 6 /
+ *     fandisk N = 6): opposite pairs of the initial field 146 / 381 / 38,
+ *     after the rounds (steps 3-5) 717 / 1576 / 36 (fandisk: and a tight
+ *     pair), after the alignment 889 / 1125 / 88, after steps 8-9 93 / 314 /
+ *     58. Of the 106 / 192 / 35 paired triangles of the initial field 49 /
+ *     116 / 29 touch a constrained vertex with a constrained neighbour more
+ *     than pi / 2 away in representation space. Of the 76 / 161 / 42 paired
+ *     triangles of the final field 27 / 91 / 15 touch such a vertex, 33 / 93
+ *     / 18 an edge with N |c_e| > pi under the K-bar connection of the final
+ *     clusters, 51 / 105 / 27 lie in the disk of a cluster of index 0 or
+ *     |k| >= 2 (the swarms), and 31 / 100 / 4 are themselves triangles of
+ *     discrete holonomy N |H_t| > 3 pi / 4 (57 / 137 / 16 touch one; 72 of
+ *     the cow's 5520 triangles are such for N = 4, 192 for N = 6). Step 8's
+ *     Laplacian smoothing of these regions under the true transport lowers
+ *     the sum of |index| in none of the cow's regions up to its 4 rings (14
+ *     / 6 / 5 regions at 0 / 2 / 4 rings for N = 4, 18 / 8 / 5 for N = 6;
+ *     at 6-8 rings in one or two of 2-4): the
+ *     field that is smooth under the true transport is itself singular at
+ *     such a triangle (where the field hardly turns its index is N H_t / 2 pi
+ *     rounded), with the opposite index next to it. A consistency filter on
+ *     the constraint set (measured, not kept: a constraint dropped
+ *     where fewer than a third, half, two thirds or all of its constrained
+ *     neighbours agree within pi / 2 in representation space, or made soft
+ *     in the initial field with weight 0.1 / 0.01) lowers the initial pairs
+ *     (cow N = 4 146 -> 115 at a half) but the final ones only with misses:
+ *     a half: 473 -> 354 (fandisk N = 6 58 -> 4), but a tight pair on bunny
+ *     N = 6 and fandisk N = 6 at triangles with N |H_t| of 340-380 degrees
+ *     and 10.2 degrees on bunny N = 4; a third: 454, bunny and fandisk N = 6
+ *     miss the distance; all: cow N = 6 957 pairs at 13.2 degrees; soft 0.1:
+ *     415, bunny misses; a half with step 13: 249, bunny N = 4 10.4 degrees,
+ *     bunny N = 6 a tight pair.
+ * 13. The smoothing's connection (PairSmoothingHolonomy, 3). Steps 8-9
+ *     smooth under the connection whose triangle holonomies are the true ones
+ *     diffused by 3 sum-preserving steps over the triangle adjacency
+ *     (SmoothedHolonomy, as K-bar of step 2 with its 10 steps; least-norm
+ *     corrections, ConnectionForCurvature): a triangle's excess holonomy is
+ *     spread over a few rings, so the smoothed field turns across it instead
+ *     of holding a pair there (thesis 3.4's K-bar, applied to the smoothing
+ *     of 3.3.2); singularities are still measured with the true transport.
+ *     On the final cow N = 4 field of step 11 the same call of step 8
+ *     cancels pairs in 6 regions (93 -> 48) where the true transport cancels
+ *     none. Measured, 0 (the true transport) -> 3 (opposite pairs, clusters /
+ *     initial singular triangles, minimum distance / d_sing, MeanDeviation
+ *     and RawMeanDeviation in degrees, seconds on the 2-core machine while
+ *     other work ran):
+ *       mesh       N  pairs       clusters     distance / d_sing         dev        raw dev      time
+ *       sphere     4  0           6/8          1.1555 / 0.3464           0.0        0.0          0.2 -> 0.0
+ *       bumpy      4  0           38/56        1.5554 / 1.5167           2.3        5.2          0.1
+ *       bunny      4  0           19 -> 20/72  0.0251 / 0.0250           5.6 -> 4.2 11.9 -> 11.2 1.2 -> 0.6
+ *       cow        4  93 -> 68    22 -> 21/154 0.1457 -> 0.1332 / 0.1271 6.6 -> 6.9 15.3 -> 15.6 1.2 -> 2.0
+ *       fandisk    4  0           22/34        0.8060 / 0.7616           0.8 -> 0.9 13.8 -> 13.9 0.8 -> 0.6
+ *       torus      4  0           0/0          - / 0.3571                0.0        0.3          0.0
+ *       rocker-arm 4  1 -> 0      15/44        0.1397 -> 0.1173 / 0.1165 1.4 -> 1.3 9.5          0.2 -> 0.1
+ *       eight      4  0           6/8          0.2438 / 0.1120           0.0        7.6          0.2 -> 0.1
+ *       sphere     6  0           11/12        0.9289 / 0.3464           0.0        0.0          0.0
+ *       bumpy      6  0           28/60        1.5946 / 1.5167           3.8 -> 3.9 5.4          0.2 -> 0.1
+ *       bunny      6  2           28/122       0.0263 / 0.0250           5.1 -> 4.6 10.2 -> 9.9  10.4 -> 5.6
+ *       cow        6  314 -> 167  26 -> 24/263 0.1318 -> 0.1313 / 0.1271 8.0 -> 8.3 13.2         6.1 -> 2.1
+ *       fandisk    6  58 -> 62    23 -> 22/73  0.7662 / 0.7616           2.4 -> 1.9 11.2 -> 11.1 14.3 -> 6.8
+ *       torus      6  0           0/0          - / 0.3571                0.0        0.3          0.0
+ *       rocker-arm 6  5 -> 2      22 -> 23/76  0.1182 / 0.1165           2.4        8.9          1.1 -> 0.5
+ *       eight      6  0           10/12        0.1182 / 0.1120           0.0        7.3          0.3 -> 0.1
+ *     In all 473 -> 301 pairs, every criterion kept; fandisk N = 6 has 4
+ *     more, rocker-arm N = 4 a distance just above d_sing. Other values
+ *     (total pairs, all with the criteria kept): 1: 541 and more (cow N = 4
+ *     314: step 9 then runs its rounds on other fields); 2: 339; 5: 321
+ *     (bunny 19 / 20); 10: 311 (cow 80 / 164, rocker-arm N = 6 0, fandisk
+ *     N = 6 65).
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -323,6 +392,14 @@ struct GeometryAwareOptions
   /// 2: the value that meets the criteria on every shared mesh with the
   /// fewest opposite pairs (step 11).
   int CurvatureTensorSmoothing = 2;
+  /// Steps 8-9 (step 13 of the file comment): the Laplacian smoothing of
+  /// the pairs runs under the connection whose triangle holonomies are the
+  /// true ones diffused by this many sum-preserving steps (SmoothedHolonomy,
+  /// like K-bar in step 2) instead of the true transport, so that triangles
+  /// with N |H_t| > pi do not force a pair onto the smoothed field.
+  /// 0: the true transport (as before). 3: the fewest opposite pairs on the
+  /// shared meshes with every criterion kept (step 13).
+  int PairSmoothingHolonomy = 3;
 };
 
 /// A node of the singularity graph.
@@ -1275,7 +1352,9 @@ inline int VertexComponents(const TriangleMesh& mesh, const std::vector<std::vec
 /// sum inside (a zero-sum pair can vanish, a cluster of index k keeps k).
 /// Here the region is the corners of every singular triangle that has an
 /// opposite one within @p linkage, dilated by r vertex rings (r = 0 ...
-/// @p maxRings); it is relaxed once under the true transport with the
+/// @p maxRings); it is relaxed once under the true transport (or the edge
+/// angles @p connection, e.g. of the diffused holonomy, step 13; indices are
+/// measured with the true transport either way) with the
 /// directional constraints released inside, and each connected component of
 /// the free vertices is kept only if the sum of |index| over the triangles
 /// it touches decreased (opposite zeros cancelled), the clusters number at
@@ -1290,14 +1369,15 @@ inline int VertexComponents(const TriangleMesh& mesh, const std::vector<std::vec
 inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyConnection& frames,
   const RelaxationOptions& ropt, const std::vector<std::vector<int>>& vertexTriangles, double linkage, double dsing,
   int maxRings, size_t maxClusters, const std::vector<char>& constrained,
-  const std::vector<std::complex<double>>& constraintValue, double maxDeviationIncrease, RoSyField& field)
+  const std::vector<std::complex<double>>& constraintValue, double maxDeviationIncrease, RoSyField& field,
+  const std::vector<double>* connection = nullptr)
 {
   const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles(), n = ropt.N;
   auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(constrained, constraintValue, n, f); };
   const double maxDeviation = deviation(field) + maxDeviationIncrease;
   RelaxationOptions o = ropt;
   o.Solver = RelaxationSolver::LDLT; // small regions
-  const RoSyRelaxation relax(mesh, frames, o); // the true transport
+  const RoSyRelaxation relax(mesh, frames, o, connection); // the true transport unless given
   int kept = 0;
   for (int rings = 0; rings <= maxRings;)
   {
@@ -1779,13 +1859,15 @@ inline std::string CollapseRounds(const TriangleMesh& mesh, const RoSyConnection
 /// has fewer opposite pairs (OppositeSingularityPairs), at most max(the
 /// clusters before, @p maxClusters) clusters, none closer than min(d_sing,
 /// the minimum before), and a mean deviation below @p maxDeviation.
-/// Otherwise res keeps its field, bit for bit, and the step ends. At most
+/// Otherwise res keeps its field, bit for bit, and the step ends. Step 8's
+/// smoothing runs under @p connection (see there). At most
 /// opt.SwarmRounds iterations; returns the number kept (res.Collapses,
 /// res.Rounds and res.PairSmoothings count those of the kept iterations).
 inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames, const RelaxationOptions& ropt,
   const GeometryAwareOptions& opt, double dsing, double linkage, const std::vector<std::vector<int>>& vertexTriangles,
   const std::vector<double>& gauss, const std::vector<RelaxationConstraint>& cons, size_t maxClusters,
-  double maxDeviation, std::vector<int>& everCollapsed, GeometryAwareResult& res)
+  double maxDeviation, std::vector<int>& everCollapsed, GeometryAwareResult& res,
+  const std::vector<double>* connection = nullptr)
 {
   const int np = mesh.NumberOfPoints(), n = ropt.N;
   auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(res.Constrained, res.ConstraintValue, n, f); };
@@ -1828,7 +1910,8 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
     // (c) Step 8 with every criterion.
     trial.PairSmoothings +=
       SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing, opt.PairSmoothingRings,
-        maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(trial.Final), trial.Final);
+        maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(trial.Final), trial.Final,
+        connection);
     const auto s1 = FindSingularities(mesh, frames, trial.Final);
     double d1 = 0.0;
     const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
@@ -1852,7 +1935,8 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
     // (a) Step 8 without the distance criterion.
     RoSyField exposed = res.Final;
     if (SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, 0.0, opt.PairSmoothingRings,
-          maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(exposed), exposed) == 0)
+          maxClusters, res.Constrained, res.ConstraintValue, maxDeviation - deviation(exposed), exposed,
+          connection) == 0)
     {
       break;
     }
@@ -2196,10 +2280,19 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     // PairSmoothingDeviation.
     const double maxDeviation =
       ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final) + opt.PairSmoothingDeviation;
+    // Step 13: the smoothing's connection (PairSmoothingHolonomy).
+    std::vector<double> pairConnection;
+    if (opt.PairSmoothingHolonomy > 0)
+    {
+      pairConnection =
+        ConnectionForCurvature(mesh, frames, SmoothedHolonomy(mesh, frames, opt.PairSmoothingHolonomy));
+    }
+    const std::vector<double>* pc = pairConnection.empty() ? nullptr : &pairConnection;
     res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
-      opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final);
+      opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final,
+      pc);
     res.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
-      maxClusters, std::min(maxDeviation, opt.SwarmDeviation), everCollapsed, res);
+      maxClusters, std::min(maxDeviation, opt.SwarmDeviation), everCollapsed, res, pc);
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());

@@ -1268,8 +1268,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // criteria and the deviation budget allow it (the cow keeps most of its
   // pairs: the collapse re-solves raise the deviation). With the default
   // CurvatureTensorSmoothing (2; with the raw tensors: cow 284 / 1387,
-  // fandisk N = 6 9, rocker-arm 0 / 23). Exact, so that a regression, or a
-  // fix, shows: update the list and the README together.
+  // fandisk N = 6 9, rocker-arm 0 / 23) and PairSmoothingHolonomy (3; with
+  // the true transport in steps 8-9: bunny N = 6 2, cow 93 / 314, fandisk
+  // N = 6 58, rocker-arm 1 / 5). Exact, so that a regression, or a fix,
+  // shows: update the list and the README together.
   struct Pairs
   {
     const char* File;
@@ -1277,10 +1279,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     size_t Count;
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
-    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 93 },
-    { "cow.off", 6, 314 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 58 },
-    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 1 },
-    { "rocker-arm2500.obj", 6, 5 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
+    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 68 },
+    { "cow.off", 6, 167 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 62 },
+    { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
+    { "rocker-arm2500.obj", 6, 2 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1347,7 +1349,7 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
       EXPECT_LT(dev, 25.0) << file << " N=" << n;
       // Against the raw (unsmoothed) principal directions at the same
       // vertices: reported, bounded by the deviation plus what the smoothing
-      // moved the constraints (README: at most 15.3 degrees, cow N = 4).
+      // moved the constraints (README: at most 15.6 degrees, cow N = 4).
       std::printf("[ info ] %s N=%d: deviation %.2f deg, from the raw directions %.2f deg (constraints %.2f deg "
                   "from them)\n",
         file, n, dev, res.RawMeanDeviation, res.RawConstraintDeviation);
@@ -1413,7 +1415,9 @@ bool ReadBumpy(tensorscope::TriangleMesh& mesh)
 // Step 8 on bumpy (fast): without it the final field holds opposite
 // singular triangles side by side (N = 4: 25 pairs, N = 6: 2, with the raw
 // curvature tensors, CurvatureTensorSmoothing 0; N = 6 with the default
-// smoothing: 212); with it none, and the four criteria still hold.
+// smoothing: 212); with it none, and the four criteria still hold. With
+// step 8's smoothing under the true transport (PairSmoothingHolonomy 0),
+// where it was measured.
 TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
 {
   tensorscope::TriangleMesh mesh;
@@ -1430,6 +1434,7 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
     tensorscope::GeometryAwareOptions opt;
     opt.N = n;
     opt.CurvatureTensorSmoothing = 0;
+    opt.PairSmoothingHolonomy = 0; // the true transport, where it was measured
     opt.SmoothOppositePairs = false;
     const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
     ASSERT_EQ(off.Error, "");
@@ -1558,8 +1563,10 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 // same-sign singularities closer than d_sing); step 9 cancels them, collapses
 // what they hid and leaves none, with the four criteria kept. SwarmDeviation
 // below the deviation step 9 would reach keeps the field of step 8, bit for
-// bit. With the raw curvature tensors (CurvatureTensorSmoothing 0): with the
-// default smoothing step 8 leaves 1 pair there, which step 9 keeps.
+// bit. With the raw curvature tensors (CurvatureTensorSmoothing 0) and the
+// true transport in steps 8-9 (PairSmoothingHolonomy 0): with the default
+// tensor smoothing step 8 leaves 1 pair there, which step 9 keeps (none
+// with the default PairSmoothingHolonomy).
 TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
 {
   tensorscope::TriangleMesh mesh;
@@ -1578,6 +1585,7 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   tensorscope::GeometryAwareOptions opt;
   opt.N = 4;
   opt.CurvatureTensorSmoothing = 0;
+  opt.PairSmoothingHolonomy = 0; // the true transport, where it was measured
   opt.SwarmRounds = 0;
   const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(off.Error, "");
@@ -1604,6 +1612,64 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   ASSERT_EQ(capped.Error, "");
   EXPECT_EQ(capped.SwarmRounds, 0);
   EXPECT_EQ(capped.Final.W, off.Final.W);
+}
+
+// PairSmoothingHolonomy (step 13, about 2 s): the cow N = 4 with step 8's
+// smoothing under the true transport (PairSmoothingHolonomy 0, as before)
+// keeps 93 opposite pairs, and smoothing that field once more under the true
+// transport cancels none (the smooth field is singular at the triangles with
+// N |H_t| > pi). Under the connection of the holonomy diffused by 3 steps the
+// same call cancels pairs in 6 regions (93 -> 48) with the criteria kept.
+TEST(GeometryAwareNRoSy, PairSmoothingHolonomyOnCow)
+{
+  tensorscope::TriangleMesh mesh;
+  if (!ReadSharedMesh("cow.off", mesh))
+  {
+    GTEST_SKIP() << "cow.off not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const int n = 4;
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  auto pairs = [&](const tensorscope::RoSyField& f) {
+    return tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, f), linkage).size();
+  };
+  tensorscope::GeometryAwareOptions opt;
+  opt.N = n;
+  opt.PairSmoothingHolonomy = 0;
+  const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(res.Error, "");
+  ASSERT_EQ(pairs(res.Final), 93u);
+  std::vector<std::vector<int>> vertexTriangles(mesh.NumberOfPoints());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      vertexTriangles[v].push_back(t);
+    }
+  }
+  tensorscope::RelaxationOptions ropt;
+  ropt.N = n;
+  auto smooth = [&](const std::vector<double>* connection, tensorscope::RoSyField& f) {
+    return tensorscope::SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage,
+      res.SingularityDistance, opt.PairSmoothingRings, res.InitialSingularities - 1, res.Constrained,
+      res.ConstraintValue, opt.PairSmoothingDeviation, f, connection);
+  };
+  tensorscope::RoSyField same = res.Final;
+  EXPECT_EQ(smooth(nullptr, same), 0);
+  EXPECT_EQ(same.W, res.Final.W);
+  const std::vector<double> diffused = tensorscope::ConnectionForCurvature(
+    mesh, frames, tensorscope::SmoothedHolonomy(mesh, frames, 3));
+  tensorscope::RoSyField cancelled = res.Final;
+  EXPECT_EQ(smooth(&diffused, cancelled), 6);
+  EXPECT_EQ(pairs(cancelled), 48u);
+  const auto sings = tensorscope::FindSingularities(mesh, frames, cancelled);
+  EXPECT_EQ(IndexSum(sings), n * mesh.EulerCharacteristic());
+  double minDistance = 0.0;
+  EXPECT_LT(tensorscope::ClusterLayout(mesh, sings, linkage, minDistance), static_cast<size_t>(res.InitialSingularities));
+  EXPECT_GE(minDistance, res.SingularityDistance);
+  EXPECT_LT(tensorscope::ConstraintDeviation(res.Constrained, res.ConstraintValue, n, cancelled), 10.0);
 }
 
 // SpreadDiskZeros (step 4, fast): two antipodal nodes of index 4/4 on a
