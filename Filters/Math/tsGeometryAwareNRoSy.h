@@ -274,6 +274,21 @@
  *     314: step 9 then runs its rounds on other fields); 2: 339; 5: 321
  *     (bunny 19 / 20); 10: 311 (cow 80 / 164, rocker-arm N = 6 0, fandisk
  *     N = 6 65).
+ * 14. The cascade (PairSmoothingCascade, {10, 5, 2, 1, 0}). After steps
+ *     8-9, step 8 runs once more under the holonomy diffused by 10, 5, 2 and 1
+ *     steps and then under the true transport, coarse to fine, each within
+ *     what is left of the deviation budget of steps 8-9 (PairSmoothingDeviation
+ *     above the field before step 8, and SwarmDeviation): a pair that the
+ *     smoothing under one connection keeps may cancel under another.
+ *     Measured (step 13 -> 14; the other cases are unchanged): cow N = 4
+ *     68 -> 50 pairs (21 clusters, distance 0.1332 -> 0.1278 / 0.1271, 6.9 ->
+ *     7.3 degrees, raw 15.6 -> 15.7), cow N = 6 167 -> 82 (24 clusters, 8.3
+ *     -> 8.4 degrees, raw 13.3 -> 13.4), bunny N = 6 2 -> 1; 301 -> 197 in
+ *     all (473 before step 13), every criterion kept. Outside the pipeline
+ *     (the same calls on the final fields of step 13, a budget of 4 degrees
+ *     each): 10, 5, 2, 1, 0: cow 35 / 82, bunny N = 6 1; 0, 1, 2, 5, 10: cow
+ *     45 / 85, bunny N = 6 1; fandisk N = 6 and rocker-arm N = 6 keep theirs
+ *     (62 / 2) under 10, 0, 1, 5 too.
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -400,6 +415,11 @@ struct GeometryAwareOptions
   /// 0: the true transport (as before). 3: the fewest opposite pairs on the
   /// shared meshes with every criterion kept (step 13).
   int PairSmoothingHolonomy = 3;
+  /// Step 14: after steps 8-9, step 8 runs once more under each of these
+  /// connections in turn (the holonomy diffused by that many steps, 0: the
+  /// true transport), coarse to fine, within what is left of the deviation
+  /// budget of steps 8-9 and SwarmDeviation (empty: off).
+  std::vector<int> PairSmoothingCascade = { 10, 5, 2, 1, 0 };
 };
 
 /// A node of the singularity graph.
@@ -2280,19 +2300,34 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     // PairSmoothingDeviation.
     const double maxDeviation =
       ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final) + opt.PairSmoothingDeviation;
-    // Step 13: the smoothing's connection (PairSmoothingHolonomy).
-    std::vector<double> pairConnection;
-    if (opt.PairSmoothingHolonomy > 0)
-    {
-      pairConnection =
-        ConnectionForCurvature(mesh, frames, SmoothedHolonomy(mesh, frames, opt.PairSmoothingHolonomy));
-    }
+    // Step 13: the smoothing's connection (PairSmoothingHolonomy; 0 steps:
+    // the true transport, nullptr).
+    auto diffusedConnection = [&](int steps) {
+      return steps > 0 ? ConnectionForCurvature(mesh, frames, SmoothedHolonomy(mesh, frames, steps))
+                       : std::vector<double>();
+    };
+    const std::vector<double> pairConnection = diffusedConnection(opt.PairSmoothingHolonomy);
     const std::vector<double>* pc = pairConnection.empty() ? nullptr : &pairConnection;
     res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
       opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final,
       pc);
     res.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
       maxClusters, std::min(maxDeviation, opt.SwarmDeviation), everCollapsed, res, pc);
+    // Step 14: step 8 again under the connections of PairSmoothingCascade.
+    for (int steps : opt.PairSmoothingCascade)
+    {
+      const double left = std::min(maxDeviation, opt.SwarmDeviation) -
+        ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final);
+      if (!(left > 0.0) ||
+        OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty())
+      {
+        break;
+      }
+      const std::vector<double> connection = diffusedConnection(steps);
+      res.PairSmoothings += SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
+        opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, left, res.Final,
+        connection.empty() ? nullptr : &connection);
+    }
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);
   res.FinalSingularities = static_cast<int>(ClusterSingularities(mesh, finalSings, linkage).size());

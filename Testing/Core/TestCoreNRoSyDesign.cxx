@@ -1268,10 +1268,11 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // criteria and the deviation budget allow it (the cow keeps most of its
   // pairs: the collapse re-solves raise the deviation). With the default
   // CurvatureTensorSmoothing (2; with the raw tensors: cow 284 / 1387,
-  // fandisk N = 6 9, rocker-arm 0 / 23) and PairSmoothingHolonomy (3; with
+  // fandisk N = 6 9, rocker-arm 0 / 23), PairSmoothingHolonomy (3; with
   // the true transport in steps 8-9: bunny N = 6 2, cow 93 / 314, fandisk
-  // N = 6 58, rocker-arm 1 / 5). Exact, so that a regression, or a fix,
-  // shows: update the list and the README together.
+  // N = 6 58, rocker-arm 1 / 5) and PairSmoothingCascade (without it: bunny
+  // N = 6 2, cow 68 / 167). Exact, so that a regression, or a fix, shows:
+  // update the list and the README together.
   struct Pairs
   {
     const char* File;
@@ -1279,8 +1280,8 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     size_t Count;
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
-    { "bunny.off", 4, 0 }, { "bunny.off", 6, 2 }, { "cow.off", 4, 68 },
-    { "cow.off", 6, 167 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 62 },
+    { "bunny.off", 4, 0 }, { "bunny.off", 6, 1 }, { "cow.off", 4, 50 },
+    { "cow.off", 6, 82 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 62 },
     { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
     { "rocker-arm2500.obj", 6, 2 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
@@ -1349,7 +1350,7 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
       EXPECT_LT(dev, 25.0) << file << " N=" << n;
       // Against the raw (unsmoothed) principal directions at the same
       // vertices: reported, bounded by the deviation plus what the smoothing
-      // moved the constraints (README: at most 15.6 degrees, cow N = 4).
+      // moved the constraints (README: at most 15.7 degrees, cow N = 4).
       std::printf("[ info ] %s N=%d: deviation %.2f deg, from the raw directions %.2f deg (constraints %.2f deg "
                   "from them)\n",
         file, n, dev, res.RawMeanDeviation, res.RawConstraintDeviation);
@@ -1435,6 +1436,7 @@ TEST(GeometryAwareNRoSy, SmoothOppositePairsOnBumpy)
     opt.N = n;
     opt.CurvatureTensorSmoothing = 0;
     opt.PairSmoothingHolonomy = 0; // the true transport, where it was measured
+    opt.PairSmoothingCascade.clear();
     opt.SmoothOppositePairs = false;
     const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
     ASSERT_EQ(off.Error, "");
@@ -1586,6 +1588,7 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   opt.N = 4;
   opt.CurvatureTensorSmoothing = 0;
   opt.PairSmoothingHolonomy = 0; // the true transport, where it was measured
+  opt.PairSmoothingCascade.clear();
   opt.SwarmRounds = 0;
   const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(off.Error, "");
@@ -1614,9 +1617,9 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   EXPECT_EQ(capped.Final.W, off.Final.W);
 }
 
-// PairSmoothingHolonomy (step 13, about 2 s): the cow N = 4 with step 8's
-// smoothing under the true transport (PairSmoothingHolonomy 0, as before)
-// keeps 93 opposite pairs, and smoothing that field once more under the true
+// PairSmoothingHolonomy (step 13, about 1 s): the cow N = 4 with step 8's
+// smoothing under the true transport (PairSmoothingHolonomy 0, as before,
+// without the cascade of step 14) keeps 93 opposite pairs, and smoothing that field once more under the true
 // transport cancels none (the smooth field is singular at the triangles with
 // N |H_t| > pi). Under the connection of the holonomy diffused by 3 steps the
 // same call cancels pairs in 6 regions (93 -> 48) with the criteria kept.
@@ -1638,6 +1641,7 @@ TEST(GeometryAwareNRoSy, PairSmoothingHolonomyOnCow)
   tensorscope::GeometryAwareOptions opt;
   opt.N = n;
   opt.PairSmoothingHolonomy = 0;
+  opt.PairSmoothingCascade.clear();
   const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(res.Error, "");
   ASSERT_EQ(pairs(res.Final), 93u);
@@ -1670,6 +1674,45 @@ TEST(GeometryAwareNRoSy, PairSmoothingHolonomyOnCow)
   EXPECT_LT(tensorscope::ClusterLayout(mesh, sings, linkage, minDistance), static_cast<size_t>(res.InitialSingularities));
   EXPECT_GE(minDistance, res.SingularityDistance);
   EXPECT_LT(tensorscope::ConstraintDeviation(res.Constrained, res.ConstraintValue, n, cancelled), 10.0);
+}
+
+// PairSmoothingCascade (step 14, two runs, 4-5.5 s on the loaded 2-core
+// machine): on the cow N = 4 steps 8-9
+// under the diffused holonomy leave 68 opposite pairs; step 8 once more
+// under the holonomy diffused by 10, 5, 2, 1 steps and the true transport
+// leaves 50, with the criteria kept; the initial field is the same.
+TEST(GeometryAwareNRoSy, PairSmoothingCascadeOnCow)
+{
+  tensorscope::TriangleMesh mesh;
+  if (!ReadSharedMesh("cow.off", mesh))
+  {
+    GTEST_SKIP() << "cow.off not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const int n = 4;
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  auto pairs = [&](const tensorscope::RoSyField& f) {
+    return tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, f), linkage).size();
+  };
+  tensorscope::GeometryAwareOptions opt;
+  opt.N = n;
+  opt.PairSmoothingCascade.clear();
+  const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(off.Error, "");
+  EXPECT_EQ(pairs(off.Final), 68u);
+  opt.PairSmoothingCascade = tensorscope::GeometryAwareOptions().PairSmoothingCascade;
+  ASSERT_FALSE(opt.PairSmoothingCascade.empty());
+  const auto on = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(on.Error, "");
+  EXPECT_EQ(pairs(on.Final), 50u);
+  EXPECT_GT(on.PairSmoothings, off.PairSmoothings);
+  EXPECT_EQ(on.Initial.W, off.Initial.W);
+  EXPECT_EQ(IndexSum(tensorscope::FindSingularities(mesh, frames, on.Final)), n * mesh.EulerCharacteristic());
+  EXPECT_LT(on.FinalSingularities, on.InitialSingularities);
+  EXPECT_GE(on.MinimumFinalDistance, on.SingularityDistance);
+  EXPECT_LT(on.MeanDeviation, 10.0);
 }
 
 // SpreadDiskZeros (step 4, fast): two antipodal nodes of index 4/4 on a
