@@ -440,7 +440,7 @@
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Cancel opposite +-1/N singular triangles closer than 2.5 mean edge lengths (swarms inside the clusters) by Laplacian smoothing under the true parallel transport in small regions around them; a region is kept only when it cancels, the clusters stay fewer than the initial singularities and no closer than d_sing (or than before), and the alignment stays within PairSmoothingDeviation. Default on.
+          Cancel opposite +-1/N singular triangles closer than 2.5 mean edge lengths (swarms inside the clusters) by Laplacian smoothing (under the holonomy diffused by PairSmoothingHolonomy steps) in small regions around them; a region is kept only when it cancels, the clusters stay fewer than the initial singularities and no closer than d_sing (or than before), and the alignment stays within PairSmoothingDeviation. Default on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PairSmoothingRings" command="SetPairSmoothingRings"
@@ -457,6 +457,20 @@
           Degrees by which SmoothOppositePairs may raise the mean deviation from the constraint directions (it releases the constraints inside its regions). Default 4.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PairSmoothingHolonomy" command="SetPairSmoothingHolonomy"
+                         number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          The connection SmoothOppositePairs and the swarm collapse smooth under: the true triangle holonomies diffused by this many sum-preserving steps (a smooth field under the true transport is itself singular at triangles of large discrete holonomy). 0: the true transport. Singularities are always measured with the true transport. Default 3.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PairSmoothingCascade" command="SetPairSmoothingCascade"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          After the swarm collapse, run SmoothOppositePairs once more under the holonomy diffused by 10, 5, 2, 1 and 0 steps in turn, within what is left of the deviation budget. Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SwarmRounds" command="SetSwarmRounds"
                          number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="1000" />

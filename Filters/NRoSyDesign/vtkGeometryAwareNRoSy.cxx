@@ -34,6 +34,8 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothOppositePairs: " << this->SmoothOppositePairs << "\n";
   os << indent << "PairSmoothingRings: " << this->PairSmoothingRings << "\n";
   os << indent << "PairSmoothingDeviation: " << this->PairSmoothingDeviation << "\n";
+  os << indent << "PairSmoothingHolonomy: " << this->PairSmoothingHolonomy << "\n";
+  os << indent << "PairSmoothingCascade: " << (this->PairSmoothingCascade ? "On" : "Off") << "\n";
   os << indent << "SwarmRounds: " << this->SwarmRounds << "\n";
   os << indent << "SwarmDeviation: " << this->SwarmDeviation << "\n";
   os << indent << "SpreadDiskZeros: " << this->SpreadDiskZeros << "\n";
@@ -81,6 +83,11 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.SmoothOppositePairs = this->SmoothOppositePairs;
   opt.PairSmoothingRings = this->PairSmoothingRings;
   opt.PairSmoothingDeviation = this->PairSmoothingDeviation;
+  opt.PairSmoothingHolonomy = this->PairSmoothingHolonomy;
+  if (!this->PairSmoothingCascade)
+  {
+    opt.PairSmoothingCascade.clear();
+  }
   opt.SwarmRounds = this->SwarmRounds;
   opt.SwarmDeviation = this->SwarmDeviation;
   opt.SpreadDiskZeros = this->SpreadDiskZeros;

@@ -20,13 +20,14 @@
  * AlignmentRelease); a retry with the large-holonomy triangles kept as
  * cones in K-bar when a pair stays too close (ConeFallback); optionally a
  * global fallback (GlobalFallback); last, opposite singular triangles side
- * by side are cancelled by local smoothing under the true transport where
- * that keeps the clusters (SmoothOppositePairs, PairSmoothingRings,
- * PairSmoothingDeviation); then the swarms that this refuses (their
+ * by side are cancelled by local smoothing (under the holonomy diffused by
+ * PairSmoothingHolonomy steps) where that keeps the clusters
+ * (SmoothOppositePairs, PairSmoothingRings, PairSmoothingDeviation); then the swarms that this refuses (their
  * cancellation exposes same-sign singularities closer than d_sing) are
  * cancelled anyway, the exposed singularities collapsed and re-solved, and
  * the smoothing run again, kept only where that leaves fewer pairs and keeps
- * the criteria (SwarmRounds, SwarmDeviation). Optionally higher-order
+ * the criteria (SwarmRounds, SwarmDeviation), and the smoothing once more
+ * under less and less diffused holonomies (PairSmoothingCascade). Optionally higher-order
  * nodes are realised as spirals of first-order zeros (SpreadDiskZeros, off). Any N
  * (4 and 6 are the thesis' cases).
  *
@@ -145,7 +146,8 @@ public:
 
   ///@{
   /** Cancel opposite +-1/N singular triangles closer than 2.5 mean edge
-   * lengths by Laplacian smoothing under the true transport in small regions
+   * lengths by Laplacian smoothing (under the connection of
+   * PairSmoothingHolonomy) in small regions
    * around them, each kept only when it cancels and keeps the clusters and
    * their distance (step 8). Default on. */
   vtkSetMacro(SmoothOppositePairs, bool);
@@ -166,6 +168,26 @@ public:
    * its regions). Default 4. */
   vtkSetClampMacro(PairSmoothingDeviation, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(PairSmoothingDeviation, double);
+  ///@}
+
+  ///@{
+  /** The connection SmoothOppositePairs and the swarm collapse smooth
+   * under: triangle holonomies the true ones diffused by this many
+   * sum-preserving steps (a smooth field under the true transport is itself
+   * singular at triangles of large discrete holonomy, which a coarse mesh's
+   * sharp vertices have). 0: the true transport. Singularities are always
+   * measured with the true transport. Default 3. */
+  vtkSetClampMacro(PairSmoothingHolonomy, int, 0, 1000);
+  vtkGetMacro(PairSmoothingHolonomy, int);
+  ///@}
+
+  ///@{
+  /** After the swarm collapse, run SmoothOppositePairs once more under the
+   * holonomy diffused by 10, 5, 2, 1 and 0 steps in turn, within what is
+   * left of the deviation budget. Default on. */
+  vtkSetMacro(PairSmoothingCascade, bool);
+  vtkGetMacro(PairSmoothingCascade, bool);
+  vtkBooleanMacro(PairSmoothingCascade, bool);
   ///@}
 
   ///@{
@@ -225,6 +247,8 @@ protected:
   bool SmoothOppositePairs = true;
   int PairSmoothingRings = 4;
   double PairSmoothingDeviation = 4.0;
+  int PairSmoothingHolonomy = 3;
+  bool PairSmoothingCascade = true;
   int SwarmRounds = 3;
   double SwarmDeviation = 10.0;
   bool SpreadDiskZeros = false;

@@ -599,6 +599,48 @@ TEST(NRoSyDesignFilters, GeometryAwareBumpy)
   }
 }
 
+// PairSmoothingHolonomy and PairSmoothingCascade reach the core: on the
+// cow (N = 4) the smoothing under the true transport without the cascade
+// leaves more singular triangles (opposite pairs side by side) than the
+// defaults; the criteria hold either way.
+TEST(NRoSyDesignFilters, GeometryAwarePairSmoothingOptions)
+{
+  const char* data = std::getenv("TENSORSCOPE_DATA");
+  const std::string path = std::string(data ? data : "") + "/meshes/cow.off";
+  if (!data || !std::ifstream(path))
+  {
+    GTEST_SKIP() << "no " << path;
+  }
+  std::string err;
+  auto mesh = tensorscope::ReadSurfaceMesh(path, err);
+  ASSERT_TRUE(mesh) << err;
+  int counts[2] = { 0, 0 };
+  for (int defaults : { 1, 0 })
+  {
+    vtkNew<vtkGeometryAwareNRoSy> g;
+    g->SetInputData(mesh);
+    g->SetOrder(4);
+    EXPECT_EQ(g->GetPairSmoothingHolonomy(), 3);
+    EXPECT_TRUE(g->GetPairSmoothingCascade());
+    if (!defaults)
+    {
+      g->SetPairSmoothingHolonomy(0);
+      g->PairSmoothingCascadeOff();
+    }
+    g->Update();
+    vtkFieldData* fd = g->GetOutput()->GetFieldData();
+    EXPECT_LT(fd->GetArray("MeanDeviation")->GetComponent(0, 0), 10.0);
+    EXPECT_GE(fd->GetArray("MinimumSingularityDistance")->GetComponent(0, 0),
+      fd->GetArray("SingularityDistance")->GetComponent(0, 0));
+    int sum = 0;
+    counts[defaults] = SingularityCount(g->GetOutput(), sum);
+    EXPECT_EQ(sum, 8);
+  }
+  std::cout << "cow N = 4 singular triangles: defaults " << counts[1] << ", true transport, no cascade "
+            << counts[0] << "\n";
+  EXPECT_LT(counts[1] + 10, counts[0]); // (measured: 110 against 128)
+}
+
 TEST(NRoSyDesignFilters, BadInputGeometryAware)
 {
   vtkNew<vtkGeometryAwareNRoSy> open;
