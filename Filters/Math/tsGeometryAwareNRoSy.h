@@ -289,6 +289,34 @@
  *     each): 10, 5, 2, 1, 0: cow 35 / 82, bunny N = 6 1; 0, 1, 2, 5, 10: cow
  *     45 / 85, bunny N = 6 1; fandisk N = 6 and rocker-arm N = 6 keep theirs
  *     (62 / 2) under 10, 0, 1, 5 too.
+ * 15. Every passing region of step 9 (SwarmAccumulate, on). Why step 9
+ *     left fandisk N = 6 at 62 (measured, per attempt of step 9 on the cone
+ *     retry's field of step 8, 88 pairs, d_sing 0.7616): all five regions
+ *     together reach 1 pair, but the collapse rounds end at MaximumRounds
+ *     with a tight pair (a cluster of index 0, distance 0) that neither step
+ *     8, the cascade of step 14 nor the topology editor (CancelTightPairs)
+ *     cancels: the distance criterion refuses it in each iteration; a
+ *     single region's collapse re-solve (K-bar, constraints off) makes new
+ *     pairs (68 -> 73-79 before step 8 cancels them), so only the first
+ *     passing region per iteration (88 -> 73 -> 66 -> 62) was kept while the
+ *     budget (5.35 degrees) was barely used (1.86). Now steps 9 and 14 run a
+ *     second time from the field of step 8 with step 9 trying every region
+ *     of an iteration in turn on the field the ones before left (fandisk: 88
+ *     -> 73 -> 66 -> 62 -> 36 in the first iteration, four regions kept;
+ *     those that reach 0 or 5 pairs are refused at distances 0.30-0.48),
+ *     and the result with fewer opposite pairs is kept (none closer than
+ *     min(d_sing, the first's distance)). The second pass alone is not the
+ *     default because it spends the cow N = 6's budget in step 9 (188 pairs
+ *     at 8.27 of 8.41 degrees) and leaves step 14 less: 118 against 82.
+ *     Measured (pairs; the other 15 cases, criteria and counts unchanged):
+ *       mesh       N  pairs     raw +/-             clusters  distance / d_sing  dev          raw dev
+ *       fandisk    6  62 -> 36  61 (37/24) -> 47    22/73     0.7662 / 0.7616    1.86 -> 2.18 11.12 -> 11.34
+ *                               (30/17)
+ *     197 -> 171 in all, every criterion kept; the second pass runs only
+ *     where pairs are left (cow, bunny N = 6, rocker-arm N = 6, fandisk
+ *     N = 6). Also measured and not kept: step 14's cascade inside each
+ *     attempt of step 9 (fandisk 53, cow N = 6 124); the single region with
+ *     the fewest pairs instead of the first (unchanged: 62 / 82).
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h
@@ -420,6 +448,12 @@ struct GeometryAwareOptions
   /// true transport), coarse to fine, within what is left of the deviation
   /// budget of steps 8-9 and SwarmDeviation (empty: off).
   std::vector<int> PairSmoothingCascade = { 10, 5, 2, 1, 0 };
+  /// Step 15: steps 9 and 14 run a second time from the field of step 8
+  /// with step 9 keeping, in each iteration, every single region that
+  /// passes (each tried on the field the previous ones left) instead of
+  /// the first one; the result with fewer opposite pairs is kept (ties and
+  /// a smaller distance keep the first). false: only the first pass.
+  bool SwarmAccumulate = true;
 };
 
 /// A node of the singularity graph.
@@ -1872,7 +1906,8 @@ inline std::string CollapseRounds(const TriangleMesh& mesh, const RoSyConnection
 /// (SmoothOppositeSingularityPairs with d_sing 0: the pairs cancel and the
 /// hidden singularities show), then, on the regions (a) changed, all
 /// together and else one connected region at a time (the first that passes
-/// is kept), (b) runs the collapse rounds of steps 3-5 on the clusters of
+/// is kept; with @p accumulate, step 15, every one that passes, each tried
+/// on the field the ones before left), (b) runs the collapse rounds of steps 3-5 on the clusters of
 /// that field (CollapseRounds, RegionConstraintWeight as in the rounds: the
 /// exposed same-sign singularities merge into a node of higher order, a
 /// disk) and (c) step 8 with every criterion; a result is kept only if it
@@ -1887,7 +1922,7 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
   const GeometryAwareOptions& opt, double dsing, double linkage, const std::vector<std::vector<int>>& vertexTriangles,
   const std::vector<double>& gauss, const std::vector<RelaxationConstraint>& cons, size_t maxClusters,
   double maxDeviation, std::vector<int>& everCollapsed, GeometryAwareResult& res,
-  const std::vector<double>* connection = nullptr)
+  const std::vector<double>* connection = nullptr, bool accumulate = false)
 {
   const int np = mesh.NumberOfPoints(), n = ropt.N;
   auto deviation = [&](const RoSyField& f) { return ConstraintDeviation(res.Constrained, res.ConstraintValue, n, f); };
@@ -1969,9 +2004,9 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
     std::vector<int> comp;
     const int ncomp = VertexComponents(mesh, vertexTriangles, changed, comp);
     int keptNow = attempt(exposed, comp, -1) ? 1 : 0;
-    for (int c = 0; c < ncomp && ncomp > 1 && keptNow == 0; ++c)
+    for (int c = 0; c < ncomp && ncomp > 1 && (keptNow == 0 || accumulate); ++c)
     {
-      keptNow = attempt(exposed, comp, c) ? 1 : 0;
+      keptNow += attempt(exposed, comp, c) ? 1 : 0;
     }
     if (keptNow == 0)
     {
@@ -2311,22 +2346,43 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
       opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final,
       pc);
-    res.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
-      maxClusters, std::min(maxDeviation, opt.SwarmDeviation), everCollapsed, res, pc);
-    // Step 14: step 8 again under the connections of PairSmoothingCascade.
-    for (int steps : opt.PairSmoothingCascade)
-    {
-      const double left = std::min(maxDeviation, opt.SwarmDeviation) -
-        ConstraintDeviation(res.Constrained, res.ConstraintValue, n, res.Final);
-      if (!(left > 0.0) ||
-        OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty())
+    // Steps 9 and 14 on r (step 15: with accumulate, a second pass).
+    auto swarmsAndCascade = [&](GeometryAwareResult& r, std::vector<int>& ever, bool accumulate) {
+      r.SwarmRounds = CollapseSwarms(mesh, frames, ropt, opt, dsing, linkage, vertexTriangles, gauss, cons,
+        maxClusters, std::min(maxDeviation, opt.SwarmDeviation), ever, r, pc, accumulate);
+      // Step 14: step 8 again under the connections of PairSmoothingCascade.
+      for (int steps : opt.PairSmoothingCascade)
       {
-        break;
+        const double left = std::min(maxDeviation, opt.SwarmDeviation) -
+          ConstraintDeviation(r.Constrained, r.ConstraintValue, n, r.Final);
+        if (!(left > 0.0) ||
+          OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, r.Final), linkage).empty())
+        {
+          break;
+        }
+        const std::vector<double> connection = diffusedConnection(steps);
+        r.PairSmoothings += SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
+          opt.PairSmoothingRings, maxClusters, r.Constrained, r.ConstraintValue, left, r.Final,
+          connection.empty() ? nullptr : &connection);
       }
-      const std::vector<double> connection = diffusedConnection(steps);
-      res.PairSmoothings += SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
-        opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, left, res.Final,
-        connection.empty() ? nullptr : &connection);
+    };
+    GeometryAwareResult second = opt.SwarmAccumulate ? res : GeometryAwareResult();
+    std::vector<int> secondEver = opt.SwarmAccumulate ? everCollapsed : std::vector<int>();
+    swarmsAndCascade(res, everCollapsed, false);
+    const auto firstSings = FindSingularities(mesh, frames, res.Final);
+    const size_t firstPairs = OppositeSingularityPairs(mesh, firstSings, linkage).size();
+    if (opt.SwarmAccumulate && firstPairs > 0)
+    {
+      // Step 15: every passing region of an iteration of step 9 kept.
+      swarmsAndCascade(second, secondEver, true);
+      const auto s2 = FindSingularities(mesh, frames, second.Final);
+      if (OppositeSingularityPairs(mesh, s2, linkage).size() < firstPairs &&
+        minimumDistance(s2) >= std::min(dsing, minimumDistance(firstSings)))
+      {
+        res = std::move(second);
+        everCollapsed.swap(secondEver);
+        res.Note += "step 9 kept every passing region (step 15). ";
+      }
     }
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);

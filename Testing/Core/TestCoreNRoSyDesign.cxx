@@ -1271,7 +1271,8 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // fandisk N = 6 9, rocker-arm 0 / 23), PairSmoothingHolonomy (3; with
   // the true transport in steps 8-9: bunny N = 6 2, cow 93 / 314, fandisk
   // N = 6 58, rocker-arm 1 / 5) and PairSmoothingCascade (without it: bunny
-  // N = 6 2, cow 68 / 167). Exact, so that a regression, or a fix, shows:
+  // N = 6 2, cow 68 / 167) and SwarmAccumulate (step 15; without it:
+  // fandisk N = 6 62). Exact, so that a regression, or a fix, shows:
   // update the list and the README together.
   struct Pairs
   {
@@ -1281,7 +1282,7 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
     { "bunny.off", 4, 0 }, { "bunny.off", 6, 1 }, { "cow.off", 4, 50 },
-    { "cow.off", 6, 82 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 62 },
+    { "cow.off", 6, 82 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 36 },
     { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
     { "rocker-arm2500.obj", 6, 2 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
