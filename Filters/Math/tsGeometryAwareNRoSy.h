@@ -314,7 +314,11 @@
  *                               (30/17)
  *     197 -> 171 in all, every criterion kept; the second pass runs only
  *     where pairs are left (cow, bunny N = 6, rocker-arm N = 6, fandisk
- *     N = 6). Also measured and not kept: step 14's cascade inside each
+ *     N = 6), at a cost: paired runs on the 2-core machine during a build,
+ *     seconds before -> after: cow N = 4 2.6-4.1 -> 4.2-8.4, cow N = 6
+ *     2.3-3.8 -> 5.6-7.2, fandisk N = 6 6.0-10.9 -> 9.1-15.7, bunny N = 6
+ *     8.5-9.8 -> 7.7-10.9, rocker-arm N = 6 0.5-0.8 -> 0.7-1.1 (ctest
+ *     SharedMeshes 22 -> 28 s). Also measured and not kept: step 14's cascade inside each
  *     attempt of step 9 (fandisk 53, cow N = 6 124); the single region with
  *     the fewest pairs instead of the first (unchanged: 62 / 82).
  */
