@@ -471,6 +471,13 @@
           After the swarm collapse, run SmoothOppositePairs once more under the holonomy diffused by 10, 5, 2, 1 and 0 steps in turn, within what is left of the deviation budget. Default on.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SwarmAccumulate" command="SetSwarmAccumulate"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Where opposite pairs are left, run the swarm collapse and the cascade a second time, keeping in each swarm iteration every region that passes (each on the field the earlier ones left) instead of the first, and keep the result with fewer pairs (about twice the time where pairs are left). Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SwarmRounds" command="SetSwarmRounds"
                          number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="1000" />

@@ -36,6 +36,7 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PairSmoothingDeviation: " << this->PairSmoothingDeviation << "\n";
   os << indent << "PairSmoothingHolonomy: " << this->PairSmoothingHolonomy << "\n";
   os << indent << "PairSmoothingCascade: " << (this->PairSmoothingCascade ? "On" : "Off") << "\n";
+  os << indent << "SwarmAccumulate: " << (this->SwarmAccumulate ? "On" : "Off") << "\n";
   os << indent << "SwarmRounds: " << this->SwarmRounds << "\n";
   os << indent << "SwarmDeviation: " << this->SwarmDeviation << "\n";
   os << indent << "SpreadDiskZeros: " << this->SpreadDiskZeros << "\n";
@@ -84,6 +85,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   opt.PairSmoothingRings = this->PairSmoothingRings;
   opt.PairSmoothingDeviation = this->PairSmoothingDeviation;
   opt.PairSmoothingHolonomy = this->PairSmoothingHolonomy;
+  opt.SwarmAccumulate = this->SwarmAccumulate;
   if (!this->PairSmoothingCascade)
   {
     opt.PairSmoothingCascade.clear();

@@ -27,7 +27,9 @@
  * cancelled anyway, the exposed singularities collapsed and re-solved, and
  * the smoothing run again, kept only where that leaves fewer pairs and keeps
  * the criteria (SwarmRounds, SwarmDeviation), and the smoothing once more
- * under less and less diffused holonomies (PairSmoothingCascade). Optionally higher-order
+ * under less and less diffused holonomies (PairSmoothingCascade), a second
+ * pass keeping every passing swarm region where pairs are left
+ * (SwarmAccumulate). Optionally higher-order
  * nodes are realised as spirals of first-order zeros (SpreadDiskZeros, off). Any N
  * (4 and 6 are the thesis' cases).
  *
@@ -191,6 +193,17 @@ public:
   ///@}
 
   ///@{
+  /** Where opposite pairs are left, run the swarm collapse and the cascade
+   * a second time, keeping in each swarm iteration every region that passes
+   * (each on the field the earlier ones left) instead of the first, and keep
+   * the result with fewer pairs (fandisk, N = 6: 62 -> 36 pairs; about 2x
+   * the time where pairs are left). Default on. */
+  vtkSetMacro(SwarmAccumulate, bool);
+  vtkGetMacro(SwarmAccumulate, bool);
+  vtkBooleanMacro(SwarmAccumulate, bool);
+  ///@}
+
+  ///@{
   /** Iterations of the swarm collapse after SmoothOppositePairs (step 9:
    * cancel the pairs it refused, collapse and re-solve the singularities
    * that shows closer than d_sing, smooth again; kept only with fewer pairs
@@ -249,6 +262,7 @@ protected:
   double PairSmoothingDeviation = 4.0;
   int PairSmoothingHolonomy = 3;
   bool PairSmoothingCascade = true;
+  bool SwarmAccumulate = true;
   int SwarmRounds = 3;
   double SwarmDeviation = 10.0;
   bool SpreadDiskZeros = false;
