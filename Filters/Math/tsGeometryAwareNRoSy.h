@@ -2347,6 +2347,17 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
     };
     const std::vector<double> pairConnection = diffusedConnection(opt.PairSmoothingHolonomy);
     const std::vector<double>* pc = pairConnection.empty() ? nullptr : &pairConnection;
+    // The cascade's connections, each solved once (step 15 runs the cascade
+    // a second time); nullptr: the true transport.
+    std::map<int, std::vector<double>> cascadeConnections;
+    auto cascadeConnection = [&](int steps) -> const std::vector<double>* {
+      auto it = cascadeConnections.find(steps);
+      if (it == cascadeConnections.end())
+      {
+        it = cascadeConnections.emplace(steps, diffusedConnection(steps)).first;
+      }
+      return it->second.empty() ? nullptr : &it->second;
+    };
     res.PairSmoothings = SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
       opt.PairSmoothingRings, maxClusters, res.Constrained, res.ConstraintValue, opt.PairSmoothingDeviation, res.Final,
       pc);
@@ -2364,10 +2375,9 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
         {
           break;
         }
-        const std::vector<double> connection = diffusedConnection(steps);
         r.PairSmoothings += SmoothOppositeSingularityPairs(mesh, frames, ropt, vertexTriangles, linkage, dsing,
           opt.PairSmoothingRings, maxClusters, r.Constrained, r.ConstraintValue, left, r.Final,
-          connection.empty() ? nullptr : &connection);
+          cascadeConnection(steps));
       }
     };
     GeometryAwareResult second = opt.SwarmAccumulate ? res : GeometryAwareResult();
