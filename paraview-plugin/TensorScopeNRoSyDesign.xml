@@ -478,6 +478,20 @@
           Where opposite pairs are left, run the swarm collapse and the cascade a second time, keeping in each swarm iteration every region that passes (each on the field the earlier ones left) instead of the first, and keep the result with fewer pairs (about twice the time where pairs are left). Default on.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PeriodJumpCancellation" command="SetPeriodJumpCancellation"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Last, cancel the opposite pairs still left on the representation angles: a period jump moved along the dual path between the pair's two triangles, the angles relaxed around that path (up to PeriodJumpRings vertex rings; the constraints soft, then released) with the rest of the field fixed; an edit is kept only with exactly the intended singularities (the pair gone, every other one in place), fewer pairs, and the clusters, their distance and the deviation budget kept. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PeriodJumpRings" command="SetPeriodJumpRings"
+                         number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Largest region of PeriodJumpCancellation, in vertex rings around the dual path between the pair. Default 5.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SwarmRounds" command="SetSwarmRounds"
                          number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="1000" />

@@ -327,6 +327,7 @@
 
 #include "tsCurvatureTensor.h"
 #include "tsNRoSy.h"
+#include "tsNRoSyPeriodJumps.h"
 #include "tsNRoSyRelaxation.h"
 #include "tsNRoSySingularities.h"
 #include "tsNRoSyTopologyEdit.h"
@@ -458,6 +459,14 @@ struct GeometryAwareOptions
   /// the first one; the result with fewer opposite pairs is kept (ties and
   /// a smaller distance keep the first). false: only the first pass.
   bool SwarmAccumulate = true;
+  /// Step 16: opposite pairs left after steps 8-15 are cancelled on the
+  /// representation angles by a period jump moved along the dual path
+  /// between them (CancelPairsByPeriodJumps), in regions of up to
+  /// PeriodJumpRings vertex rings, the constraints soft with AlignmentWeight
+  /// and then released, within the deviation budget of steps 8-9 (false:
+  /// off).
+  bool PeriodJumpCancellation = true;
+  int PeriodJumpRings = 5;
 };
 
 /// A node of the singularity graph.
@@ -491,6 +500,8 @@ struct GeometryAwareResult
   int PairSmoothings = 0;
   /// Iterations of step 9 kept (CollapseSwarms).
   int SwarmRounds = 0;
+  /// Pairs cancelled by period jumps in step 16 (CancelPairsByPeriodJumps).
+  int PeriodJumpCancellations = 0;
   /// Mean deviation (degrees, modulo 2 pi / N) of the final field from the
   /// constraint directions of step 1 at the constrained vertices.
   double MeanDeviation = 0.0;
@@ -697,16 +708,10 @@ void TrianglesWithin(const TriangleMesh& mesh, int start, double radius, const V
   }
 }
 
-/// Singularities grouped into clusters: singular triangles that share a
-/// vertex, or (when @p linkage > 0) whose centroids are closer than
-/// @p linkage over the triangle adjacency, belong to one cluster (single
-/// linkage). A cluster is one singularity of the field: a higher-order
-/// singularity (a vertex-based field is linear in each triangle, so it
-/// realises index k/N, |k| > 1, as |k| first-order zeros within a few
-/// rings), or, with index sum 0, a tight pair of opposite singularities.
-/// The cluster's triangle is its member nearest to the members' mean
-/// centroid, its index the sum.
-inline std::vector<SingularityNode> ClusterSingularities(
+/// The cluster of every singularity of @p sings (ClusterSingularities: a
+/// shared vertex, or centroids closer than @p linkage > 0 over the triangle
+/// adjacency, single linkage): the id of its cluster's first member.
+inline std::vector<int> ClusterMembership(
   const TriangleMesh& mesh, const std::vector<RoSySingularity>& sings, double linkage = 0.0)
 {
   const int m = static_cast<int>(sings.size());
@@ -716,6 +721,11 @@ inline std::vector<SingularityNode> ClusterSingularities(
     parent[i] = i;
   }
   std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+  auto unite = [&](int a, int b) {
+    a = find(a);
+    b = find(b);
+    parent[std::max(a, b)] = std::min(a, b);
+  };
   std::map<int, int> byVertex;
   for (int i = 0; i < m; ++i)
   {
@@ -728,7 +738,7 @@ inline std::vector<SingularityNode> ClusterSingularities(
       }
       else
       {
-        parent[find(i)] = find(it->second);
+        unite(i, it->second);
       }
     }
   }
@@ -745,15 +755,36 @@ inline std::vector<SingularityNode> ClusterSingularities(
         const auto it = byTriangle.find(t);
         if (it != byTriangle.end())
         {
-          parent[find(it->second)] = find(i);
+          unite(it->second, i);
         }
       });
     }
   }
+  for (int i = 0; i < m; ++i)
+  {
+    parent[i] = find(i);
+  }
+  return parent;
+}
+
+/// Singularities grouped into clusters: singular triangles that share a
+/// vertex, or (when @p linkage > 0) whose centroids are closer than
+/// @p linkage over the triangle adjacency, belong to one cluster (single
+/// linkage; ClusterMembership). A cluster is one singularity of the field: a higher-order
+/// singularity (a vertex-based field is linear in each triangle, so it
+/// realises index k/N, |k| > 1, as |k| first-order zeros within a few
+/// rings), or, with index sum 0, a tight pair of opposite singularities.
+/// The cluster's triangle is its member nearest to the members' mean
+/// centroid, its index the sum.
+inline std::vector<SingularityNode> ClusterSingularities(
+  const TriangleMesh& mesh, const std::vector<RoSySingularity>& sings, double linkage = 0.0)
+{
+  const int m = static_cast<int>(sings.size());
+  const std::vector<int> root = ClusterMembership(mesh, sings, linkage);
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < m; ++i)
   {
-    members[find(i)].push_back(i);
+    members[root[i]].push_back(i);
   }
   std::vector<SingularityNode> out;
   for (const auto& [root, list] : members)
@@ -2022,6 +2053,107 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
 }
 
 /// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
+/// Step 16, pairs cancelled on the angles (PeriodJumpCancellation). Steps 8,
+/// 9 and 14 smooth the representation vectors, whose Laplacian may keep or
+/// open a pair of zeros where the field turns fast; here each opposite pair
+/// of @p field closer than twice @p linkage (closest first) is cancelled by
+/// moving a period jump along the dual path between its triangles and
+/// relaxing the representation angles of that path's vertices, dilated by
+/// 0 ... @p maxRings rings, with every other vertex fixed
+/// (tsNRoSyPeriodJumps.h, RealiseIndices), the constrained vertices there
+/// soft with @p constraintWeight, then released. An edit is kept only if the
+/// field then has exactly the intended indices (the pair gone, every other
+/// singular triangle as it was), fewer opposite pairs, at most
+/// @p maxClusters clusters, none closer than min(d_sing, their present
+/// distance), and a mean deviation from the constraints of step 1 of at most
+/// @p maxDeviation degrees; else the field stays bit for bit. Passes repeat
+/// while one keeps an edit. Returns the number of edits kept.
+inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnection& frames,
+  const RelaxationOptions& ropt, const std::vector<std::vector<int>>& vertexTriangles, double linkage, double dsing,
+  int maxRings, size_t maxClusters, const std::vector<char>& constrained,
+  const std::vector<std::complex<double>>& constraintValue, double maxDeviation, double constraintWeight,
+  RoSyField& field)
+{
+  const int np = mesh.NumberOfPoints(), n = field.N;
+  const RoSyRelaxation relax(mesh, frames, ropt); // for its symmetric edge weights
+  std::vector<AngleTarget> targets;
+  for (int v = 0; v < np && constraintWeight > 0.0; ++v)
+  {
+    if (constrained[v])
+    {
+      targets.push_back({ v, constraintValue[v], constraintWeight });
+    }
+  }
+  std::vector<int> index;
+  auto sings = FindSingularities(mesh, frames, field, &index);
+  size_t pairs = OppositeSingularityPairs(mesh, sings, linkage).size();
+  double dist = 0.0;
+  ClusterLayout(mesh, sings, linkage, dist);
+  auto attempt = [&](const std::vector<int>& target) {
+    for (int rings = 0; rings <= maxRings; ++rings)
+    {
+      for (const bool soft : { true, false })
+      {
+        if (soft && targets.empty())
+        {
+          continue;
+        }
+        RoSyField trial = field;
+        if (!RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, index,
+              target, rings, soft ? targets : std::vector<AngleTarget>(), trial)
+               .empty())
+        {
+          continue; // a residual reached pi: the indices are not the intended ones
+        }
+        const auto s1 = FindSingularities(mesh, frames, trial);
+        double d1 = 0.0;
+        const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
+        const size_t p1 = OppositeSingularityPairs(mesh, s1, linkage).size();
+        if (p1 < pairs && c1 <= maxClusters && (d1 >= dsing || d1 >= dist) &&
+          ConstraintDeviation(constrained, constraintValue, n, trial) <= maxDeviation)
+        {
+          field.W.swap(trial.W);
+          sings = FindSingularities(mesh, frames, field, &index);
+          pairs = p1;
+          dist = d1;
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  int kept = 0;
+  for (bool progress = true; progress && pairs > 0;)
+  {
+    progress = false;
+    std::vector<std::tuple<double, int, int>> candidates; // (distance, positive, negative triangle)
+    // Partners up to twice the linkage: a pair's positive zero may sit on a
+    // triangle whose holonomy holds it, its negative one cancel with another.
+    for (const auto& [i, j] : OppositeSingularityPairs(mesh, sings, 2.0 * linkage))
+    {
+      candidates.emplace_back((mesh.Centroid(sings[i].Triangle) - mesh.Centroid(sings[j].Triangle)).norm(),
+        sings[i].Triangle, sings[j].Triangle);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    for (const auto& [d, p, q] : candidates)
+    {
+      if (index[p] <= 0 || index[q] >= 0)
+      {
+        continue; // an earlier edit of this pass changed them
+      }
+      std::vector<int> target = index;
+      --target[p];
+      ++target[q];
+      if (attempt(target))
+      {
+        ++kept;
+        progress = true;
+      }
+    }
+  }
+  return kept;
+}
+
 inline GeometryAwareResult GeometryAwareFieldOnce(
   const TriangleMesh& mesh, const RoSyConnection& frames, const GeometryAwareOptions& opt)
 {
@@ -2397,6 +2529,14 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
         everCollapsed.swap(secondEver);
         res.Note += "step 9 kept every passing region (step 15). ";
       }
+    }
+    // Step 16: the pairs left, cancelled on the angles.
+    if (opt.PeriodJumpCancellation &&
+      !OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty())
+    {
+      res.PeriodJumpCancellations = CancelPairsByPeriodJumps(mesh, frames, ropt, vertexTriangles, linkage, dsing,
+        opt.PeriodJumpRings, maxClusters, res.Constrained, res.ConstraintValue,
+        std::min(maxDeviation, opt.SwarmDeviation), opt.AlignmentWeight, res.Final);
     }
   }
   const auto finalSings = FindSingularities(mesh, frames, res.Final);

@@ -37,6 +37,8 @@ void vtkGeometryAwareNRoSy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PairSmoothingHolonomy: " << this->PairSmoothingHolonomy << "\n";
   os << indent << "PairSmoothingCascade: " << (this->PairSmoothingCascade ? "On" : "Off") << "\n";
   os << indent << "SwarmAccumulate: " << (this->SwarmAccumulate ? "On" : "Off") << "\n";
+  os << indent << "PeriodJumpCancellation: " << (this->PeriodJumpCancellation ? "On" : "Off") << "\n";
+  os << indent << "PeriodJumpRings: " << this->PeriodJumpRings << "\n";
   os << indent << "SwarmRounds: " << this->SwarmRounds << "\n";
   os << indent << "SwarmDeviation: " << this->SwarmDeviation << "\n";
   os << indent << "SpreadDiskZeros: " << this->SpreadDiskZeros << "\n";
@@ -90,6 +92,8 @@ int vtkGeometryAwareNRoSy::RequestData(
   {
     opt.PairSmoothingCascade.clear();
   }
+  opt.PeriodJumpCancellation = this->PeriodJumpCancellation;
+  opt.PeriodJumpRings = this->PeriodJumpRings;
   opt.SwarmRounds = this->SwarmRounds;
   opt.SwarmDeviation = this->SwarmDeviation;
   opt.SpreadDiskZeros = this->SpreadDiskZeros;
@@ -139,6 +143,7 @@ int vtkGeometryAwareNRoSy::RequestData(
   tensorscope::AddFieldInt(output, "Cancellations", res.Cancellations);
   tensorscope::AddFieldInt(output, "PairSmoothings", res.PairSmoothings);
   tensorscope::AddFieldInt(output, "SwarmRounds", res.SwarmRounds);
+  tensorscope::AddFieldInt(output, "PeriodJumpCancellations", res.PeriodJumpCancellations);
   tensorscope::AddFieldInt(output, "UsedGlobalSolve", res.UsedGlobalSolve ? 1 : 0);
   if (!res.Note.empty())
   {

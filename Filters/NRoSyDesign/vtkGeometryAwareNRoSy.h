@@ -29,7 +29,11 @@
  * the criteria (SwarmRounds, SwarmDeviation), and the smoothing once more
  * under less and less diffused holonomies (PairSmoothingCascade), a second
  * pass keeping every passing swarm region where pairs are left
- * (SwarmAccumulate). Optionally higher-order
+ * (SwarmAccumulate); the pairs still left are cancelled on the
+ * representation angles, by moving a period jump along the dual path
+ * between the two triangles and relaxing the angles around it, each edit
+ * kept only when it gives exactly the intended singularities and keeps the
+ * criteria (PeriodJumpCancellation, PeriodJumpRings). Optionally higher-order
  * nodes are realised as spirals of first-order zeros (SpreadDiskZeros, off). Any N
  * (4 and 6 are the thesis' cases).
  *
@@ -45,7 +49,8 @@
  * the smoothing moved the constraints from the raw directions),
  * Cancellations, PairSmoothings
  * (regions of SmoothOppositePairs kept), SwarmRounds (iterations of the
- * swarm collapse kept), UsedGlobalSolve.
+ * swarm collapse kept), PeriodJumpCancellations (pairs cancelled on the
+ * angles), UsedGlobalSolve.
  *
  * Errors: open meshes, several connected components, non-manifold,
  * degenerate triangles.
@@ -204,6 +209,27 @@ public:
   ///@}
 
   ///@{
+  /** Last, cancel the opposite pairs still left on the representation
+   * angles: a period jump moved along the dual path between the pair's two
+   * triangles, the angles relaxed around that path (0 ... PeriodJumpRings
+   * vertex rings; the constraints soft, then released) with the rest of the
+   * field fixed; kept only with exactly the intended singularities (the pair
+   * gone, every other one in place), fewer pairs, and the clusters, their
+   * distance and the deviation budget kept (shared meshes: 171 -> 94
+   * opposite pairs). Default on. */
+  vtkSetMacro(PeriodJumpCancellation, bool);
+  vtkGetMacro(PeriodJumpCancellation, bool);
+  vtkBooleanMacro(PeriodJumpCancellation, bool);
+  ///@}
+
+  ///@{
+  /** Largest region of PeriodJumpCancellation, in vertex rings around the
+   * dual path. Default 5. */
+  vtkSetClampMacro(PeriodJumpRings, int, 0, 100);
+  vtkGetMacro(PeriodJumpRings, int);
+  ///@}
+
+  ///@{
   /** Iterations of the swarm collapse after SmoothOppositePairs (step 9:
    * cancel the pairs it refused, collapse and re-solve the singularities
    * that shows closer than d_sing, smooth again; kept only with fewer pairs
@@ -263,6 +289,8 @@ protected:
   int PairSmoothingHolonomy = 3;
   bool PairSmoothingCascade = true;
   bool SwarmAccumulate = true;
+  bool PeriodJumpCancellation = true;
+  int PeriodJumpRings = 5;
   int SwarmRounds = 3;
   double SwarmDeviation = 10.0;
   bool SpreadDiskZeros = false;

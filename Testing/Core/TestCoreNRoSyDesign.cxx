@@ -1,10 +1,11 @@
 // Unit tests of the VTK-free N-RoSy design core (thesis 3.3-3.4):
 // tsNRoSyRelaxation.h, tsCurvatureTensor.h, tsNRoSyTopologyEdit.h,
-// tsGeometryAwareNRoSy.h.
+// tsNRoSyPeriodJumps.h, tsGeometryAwareNRoSy.h.
 #include "tsCurvatureTensor.h"
 #include "tsGeometryAwareNRoSy.h"
 #include "tsNRoSy.h"
 #include "tsNRoSyBasisField.h"
+#include "tsNRoSyPeriodJumps.h"
 #include "tsNRoSyRelaxation.h"
 #include "tsNRoSySingularities.h"
 #include "tsNRoSyTopologyEdit.h"
@@ -914,6 +915,173 @@ TEST(NRoSyTopologyEdit, CancellationRemovesExactlyThePair)
   }
 }
 
+// tsNRoSyPeriodJumps.h: the indices are the coboundary of the period jumps
+// (the file comment's formula against FindSingularities' own count).
+TEST(NRoSyPeriodJumps, JumpsGiveTheIndices)
+{
+  for (int n : { 1, 4, 6 })
+  {
+    EditFixture f = MakeEditFixture(n);
+    std::vector<int> index;
+    const auto sings = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+    ASSERT_FALSE(sings.empty());
+    const auto jumps = tensorscope::PeriodJumps(f.Mesh, f.Frames, f.Field);
+    EXPECT_EQ(tensorscope::IndicesOfJumps(f.Mesh, f.Frames, jumps, n), index) << "N=" << n;
+    // Moving one unit along a dual path: -1 at its start, +1 at its end.
+    auto moved = jumps;
+    const std::vector<int> path =
+      tensorscope::TrianglePath(f.Mesh, f.Plus, f.Minus, [](int) { return true; });
+    ASSERT_GE(path.size(), 2u);
+    ASSERT_TRUE(tensorscope::MoveJumpAlongPath(f.Mesh, path, moved));
+    std::vector<int> expected = index;
+    --expected[f.Plus];
+    ++expected[f.Minus];
+    EXPECT_EQ(tensorscope::IndicesOfJumps(f.Mesh, f.Frames, moved, n), expected) << "N=" << n;
+    // Not a path of adjacent triangles: refused, jumps unchanged.
+    auto refused = jumps;
+    EXPECT_FALSE(tensorscope::MoveJumpAlongPath(f.Mesh, { f.Plus, f.Minus }, refused));
+    EXPECT_EQ(refused, jumps);
+  }
+}
+
+// RelaxAngles on a plane: a constant field with its boundary fixed stays
+// constant (the Dirichlet energy of the angles is zero there), and a soft
+// target pulls the field towards it without a singularity.
+TEST(NRoSyPeriodJumps, RelaxAnglesOnPlane)
+{
+  const tensorscope::TriangleMesh mesh = Built(tensorscope::MakePlane(16, 2.0));
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  for (int n : { 1, 4, 6 })
+  {
+    tensorscope::RelaxationOptions ro;
+    ro.N = n;
+    const tensorscope::RoSyRelaxation relax(mesh, frames, ro);
+    tensorscope::RoSyField field;
+    field.N = n;
+    const std::complex<double> c = std::polar(1.0, n * 0.3);
+    field.W.assign(mesh.NumberOfPoints(), c);
+    std::vector<char> freeMask(mesh.NumberOfPoints(), 0);
+    int inner = 0;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      const Eigen::Vector3d& p = mesh.Points[v];
+      freeMask[v] = std::abs(p.x()) < 0.9 && std::abs(p.y()) < 0.9;
+      inner += freeMask[v];
+    }
+    ASSERT_GT(inner, 100);
+    const auto jumps = tensorscope::PeriodJumps(mesh, frames, field);
+    tensorscope::RoSyField out = field;
+    std::vector<double> phi;
+    ASSERT_EQ(tensorscope::RelaxAngles(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), jumps, freeMask,
+                {}, out, &phi),
+      "");
+    double maxDev = 0.0;
+    for (const auto& w : out.W)
+    {
+      maxDev = std::max(maxDev, std::abs(w - c));
+    }
+    EXPECT_LT(maxDev, 1e-12) << "N=" << n;
+    // A target of another angle at the centre: the field turns towards it
+    // there, continuously (no singularity), and the fixed vertices keep
+    // their values bit for bit.
+    int centre = 0;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      centre = mesh.Points[v].norm() < mesh.Points[centre].norm() ? v : centre;
+    }
+    const std::complex<double> t = std::polar(1.0, n * 0.3 + 1.0);
+    tensorscope::RoSyField pulled = field;
+    ASSERT_EQ(tensorscope::RelaxAngles(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), jumps, freeMask,
+                { { centre, t, 10.0 } }, pulled),
+      "");
+    const double turned = std::arg(pulled.W[centre] / c);
+    EXPECT_GT(turned, 0.1) << "N=" << n; // measured 0.27 of the 1.0
+    EXPECT_LT(turned, 0.9) << "N=" << n;
+    EXPECT_TRUE(tensorscope::FindSingularities(mesh, frames, pulled).empty()) << "N=" << n;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      if (!freeMask[v])
+      {
+        EXPECT_EQ(pulled.W[v], field.W[v]);
+      }
+    }
+  }
+}
+
+// RealiseIndices cancels the fixture's +1/-1 pair on the angles: the pair
+// is gone, every other singular triangle keeps its place and index
+// (Poincare-Hopf), the vertices outside the relaxed region keep their
+// values bit for bit; targets it cannot realise are refused and leave the
+// field as it was.
+TEST(NRoSyPeriodJumps, RealiseIndicesCancelsAPair)
+{
+  for (int n : { 1, 4, 6 })
+  {
+    EditFixture f = MakeEditFixture(n);
+    const int np = f.Mesh.NumberOfPoints(), nt = f.Mesh.NumberOfTriangles();
+    std::vector<std::vector<int>> vertexTriangles(np);
+    for (int t = 0; t < nt; ++t)
+    {
+      for (int v : f.Mesh.Triangles[t])
+      {
+        vertexTriangles[v].push_back(t);
+      }
+    }
+    tensorscope::RelaxationOptions ro;
+    ro.N = n;
+    const tensorscope::RoSyRelaxation relax(f.Mesh, f.Frames, ro);
+    std::vector<int> index;
+    const auto before = tensorscope::FindSingularities(f.Mesh, f.Frames, f.Field, &index);
+    ASSERT_EQ(index[f.Plus], 1);
+    ASSERT_EQ(index[f.Minus], -1);
+    std::vector<int> target = index;
+    target[f.Plus] = target[f.Minus] = 0;
+    tensorscope::RoSyField field = f.Field;
+    std::vector<char> freeMask;
+    ASSERT_EQ(tensorscope::RealiseIndices(f.Mesh, f.Frames, relax.EdgeWeights(), relax.EdgesOfVertices(),
+                vertexTriangles, index, target, 2, {}, field, &freeMask),
+      "")
+      << "N=" << n;
+    std::vector<int> after;
+    const auto sings = tensorscope::FindSingularities(f.Mesh, f.Frames, field, &after);
+    EXPECT_EQ(after, target) << "N=" << n;
+    EXPECT_EQ(sings.size() + 2, before.size()) << "N=" << n;
+    EXPECT_EQ(IndexSum(sings), 2 * n);
+    int relaxed = 0;
+    for (int v = 0; v < np; ++v)
+    {
+      relaxed += freeMask[v];
+      if (!freeMask[v])
+      {
+        EXPECT_EQ(field.W[v], f.Field.W[v]);
+      }
+    }
+    EXPECT_GT(relaxed, 3);
+    EXPECT_LT(relaxed, np / 4);
+    // Refused: another index sum, and a +2 on a single triangle (its
+    // residuals would have to turn by 4 pi around it, so one passes pi).
+    for (int bad = 0; bad < 2; ++bad)
+    {
+      std::vector<int> t2 = index;
+      if (bad == 0)
+      {
+        t2[f.Plus] = 0;
+      }
+      else
+      {
+        t2[f.Plus] = 2;
+        t2[f.Minus] = -2;
+      }
+      tensorscope::RoSyField same = f.Field;
+      const std::string err = tensorscope::RealiseIndices(f.Mesh, f.Frames, relax.EdgeWeights(),
+        relax.EdgesOfVertices(), vertexTriangles, index, t2, 2, {}, same);
+      EXPECT_NE(err.find(bad == 0 ? "index sum" : "residual reached pi"), std::string::npos) << err;
+      EXPECT_EQ(same.W, f.Field.W);
+    }
+  }
+}
+
 TEST(NRoSyTopologyEdit, MovementMovesExactlyOneSingularity)
 {
   EditFixture f = MakeEditFixture(4);
@@ -1272,7 +1440,9 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // the true transport in steps 8-9: bunny N = 6 2, cow 93 / 314, fandisk
   // N = 6 58, rocker-arm 1 / 5) and PairSmoothingCascade (without it: bunny
   // N = 6 2, cow 68 / 167) and SwarmAccumulate (step 15; without it:
-  // fandisk N = 6 62). Exact, so that a regression, or a fix, shows:
+  // fandisk N = 6 62) and PeriodJumpCancellation (step 16; without it:
+  // bunny N = 6 1, cow 50 / 82, fandisk N = 6 36, rocker-arm N = 6 2).
+  // Exact, so that a regression, or a fix, shows:
   // update the list and the README together.
   struct Pairs
   {
@@ -1281,10 +1451,10 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     size_t Count;
   };
   const Pairs pairs[] = { { "sphere.obj", 4, 0 }, { "sphere.obj", 6, 0 }, { "bumpy.off", 4, 0 }, { "bumpy.off", 6, 0 },
-    { "bunny.off", 4, 0 }, { "bunny.off", 6, 1 }, { "cow.off", 4, 50 },
-    { "cow.off", 6, 82 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 36 },
+    { "bunny.off", 4, 0 }, { "bunny.off", 6, 0 }, { "cow.off", 4, 27 },
+    { "cow.off", 6, 62 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 4 },
     { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
-    { "rocker-arm2500.obj", 6, 2 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
+    { "rocker-arm2500.obj", 6, 1 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1590,6 +1760,7 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
   opt.CurvatureTensorSmoothing = 0;
   opt.PairSmoothingHolonomy = 0; // the true transport, where it was measured
   opt.PairSmoothingCascade.clear();
+  opt.PeriodJumpCancellation = false; // step 9 alone
   opt.SwarmRounds = 0;
   const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(off.Error, "");
@@ -1643,6 +1814,7 @@ TEST(GeometryAwareNRoSy, PairSmoothingHolonomyOnCow)
   opt.N = n;
   opt.PairSmoothingHolonomy = 0;
   opt.PairSmoothingCascade.clear();
+  opt.PeriodJumpCancellation = false; // steps 8-9 alone
   const auto res = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(res.Error, "");
   ASSERT_EQ(pairs(res.Final), 93u);
@@ -1700,6 +1872,7 @@ TEST(GeometryAwareNRoSy, PairSmoothingCascadeOnCow)
   tensorscope::GeometryAwareOptions opt;
   opt.N = n;
   opt.PairSmoothingCascade.clear();
+  opt.PeriodJumpCancellation = false; // step 14 alone
   const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
   ASSERT_EQ(off.Error, "");
   EXPECT_EQ(pairs(off.Final), 68u);
@@ -1723,6 +1896,58 @@ TEST(GeometryAwareNRoSy, PairSmoothingCascadeOnCow)
 // SpiralDiskElement gives the 8 first-order zeros of index +1/4 and no pair,
 // still two clusters of index 4/4. N = 6, two nodes of 6/6: fewer pairs
 // (54 -> 12), the same two clusters.
+// PeriodJumpCancellation (step 16, two runs of about 1 s): rocker-arm2500
+// N = 6 keeps 2 opposite pairs after steps 8-15; step 16, which runs last,
+// cancels one of them on the angles and leaves every other singular
+// triangle where it was, with the criteria kept (the other pair's
+// cancellation would bring two clusters closer than d_sing).
+TEST(GeometryAwareNRoSy, PeriodJumpCancellationOnRockerArm)
+{
+  tensorscope::TriangleMesh mesh;
+  if (!ReadSharedMesh("rocker-arm2500.obj", mesh))
+  {
+    GTEST_SKIP() << "rocker-arm2500.obj not available";
+  }
+  ASSERT_EQ(mesh.Build(), "");
+  tensorscope::RoSyConnection frames;
+  frames.Build(mesh);
+  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  tensorscope::GeometryAwareOptions opt;
+  opt.N = 6;
+  ASSERT_TRUE(opt.PeriodJumpCancellation);
+  opt.PeriodJumpCancellation = false;
+  const auto off = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(off.Error, "");
+  EXPECT_EQ(off.PeriodJumpCancellations, 0);
+  opt.PeriodJumpCancellation = true;
+  const auto on = tensorscope::GeometryAwareField(mesh, frames, opt);
+  ASSERT_EQ(on.Error, "");
+  std::vector<int> before, after;
+  const auto s0 = tensorscope::FindSingularities(mesh, frames, off.Final, &before);
+  const auto s1 = tensorscope::FindSingularities(mesh, frames, on.Final, &after);
+  EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s0, linkage).size(), 2u);
+  EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s1, linkage).size(), 1u);
+  EXPECT_EQ(on.PeriodJumpCancellations, 1);
+  // Exactly one +1/6 and one -1/6 triangle gone; every other one unchanged.
+  int gone = 0, moved = 0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    if (after[t] != before[t])
+    {
+      gone += after[t] == 0 && std::abs(before[t]) == 1;
+      ++moved;
+    }
+  }
+  EXPECT_EQ(gone, 2);
+  EXPECT_EQ(moved, 2);
+  EXPECT_EQ(s1.size() + 2, s0.size());
+  EXPECT_EQ(IndexSum(s1), 0); // chi = 0
+  EXPECT_EQ(on.FinalSingularities, off.FinalSingularities);
+  EXPECT_GE(on.MinimumFinalDistance, on.SingularityDistance);
+  EXPECT_LT(on.MeanDeviation, 10.0);
+  EXPECT_EQ(on.Initial.W, off.Initial.W);
+}
+
 TEST(GeometryAwareNRoSy, SpreadDiskZerosOnSphere)
 {
   const tensorscope::TriangleMesh mesh = Built(tensorscope::MakeSphere(4, 1.0));
