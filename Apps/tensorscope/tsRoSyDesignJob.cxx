@@ -491,7 +491,8 @@ int RunRoSyDesign(int argc, char* argv[])
               << number("InitialSingularities") << " initially), closest "
               << number("MinimumSingularityDistance") << " / d_sing " << number("SingularityDistance")
               << ", mean deviation " << number("MeanDeviation") << " degrees ("
-              << number("RawMeanDeviation") << " from the raw principal directions)\n";
+              << number("RawMeanDeviation") << " from the raw principal directions), "
+              << number("PeriodJumpCancellations") << " opposite pairs cancelled on the angles\n";
   }
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetFileName(output.c_str());

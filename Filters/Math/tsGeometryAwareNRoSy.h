@@ -321,6 +321,50 @@
  *     SharedMeshes 22 -> 28 s). Also measured and not kept: step 14's cascade inside each
  *     attempt of step 9 (fandisk 53, cow N = 6 124); the single region with
  *     the fewest pairs instead of the first (unchanged: 62 / 82).
+ * 16. Pairs cancelled on the angles (PeriodJumpCancellation, on;
+ *     CancelPairsByPeriodJumps, tsNRoSyPeriodJumps.h). Steps 8, 9 and 14
+ *     relax the representation vectors, whose Laplacian may keep a pair of
+ *     zeros where the field turns fast. A field's indices are the coboundary
+ *     of its period jumps; moving one jump along the dual path from a
+ *     pair's positive triangle to its negative one and relaxing the
+ *     representation angles of the path's vertices (dilated by 0-5 rings;
+ *     the constraints of step 1 soft with AlignmentWeight, then released)
+ *     with the jumps fixed gives a field without that pair and with every
+ *     other singular triangle in place, as long as no angle residual
+ *     reaches pi; each edit is measured (FindSingularities) and kept only
+ *     with exactly the intended indices, fewer opposite pairs, at most the
+ *     clusters of step 8, none closer than min(d_sing, their distance) and
+ *     the deviation within the budget of steps 8-9. Partners up to twice the
+ *     linkage (within the linkage only: cow 31 / 63 pairs instead of 27 /
+ *     62; four times: 24 / 61 at 1.5-4 s more). Measured (pairs after step
+ *     15 -> 16; the other cases have none; every criterion kept, clusters
+ *     unchanged):
+ *       mesh       N  pairs    edits  distance / d_sing         dev          raw dev
+ *       cow        4  50 -> 27  9     0.1278 -> 0.1401 / 0.1271 7.30 -> 7.80 15.70 -> 15.70
+ *       cow        6  82 -> 62  5     0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31
+ *       fandisk    6  36 -> 4   6     0.7662 / 0.7616           2.18 -> 2.22 11.34 -> 11.31
+ *       rocker-arm 6  2 -> 1    1     0.1182 / 0.1165           2.42 -> 2.33 8.87 -> 8.91
+ *       bunny      6  1 -> 0    1     0.0263 -> 0.0261 / 0.0250 4.57 -> 4.64 9.92 -> 9.93
+ *     171 -> 94 in all, for 0.1-1.5 s more. What is left: on fandisk and
+ *     rocker-arm the cancellations that pass (0-8 rings) bring two clusters
+ *     closer than d_sing (fandisk 0.41-0.67 / 0.76, rocker-arm 0.080 /
+ *     0.1165), so they are refused. On the cow the refusals are residuals
+ *     reaching pi: the pairs sit where this coarse mesh does not resolve the
+ *     surface: 25 of its 27 / 62 of 62 pairs have a member or a neighbour
+ *     triangle whose corner normals differ by more than 60 degrees (8% of
+ *     its triangles; the other two: 41), where the discrete transport's
+ *     holonomy is not the angle defect (triangle 736: H_t = +1.79 against
+ *     an angle defect of -1.82; 2266: -2.90 against +1.08); 11 / 30 pairs
+ *     have a member whose index is its holonomy's (N H_t / 2 pi rounded,
+ *     N |H_t| > pi), which a field could only lose by turning more than
+ *     pi on one of its edges. Also measured and not kept: the whole
+ *     cluster of a pair re-realised at once (its index sum on the members
+ *     nearest its centre, or on the ones whose holonomy holds them):
+ *     residuals reach pi in every cow cluster; reweighted least squares
+ *     (edges with residuals above 3 pi / 4 weighted up, 3-8 times): cow
+ *     N = 4 32 and fandisk N = 6 7 pairs; moving the zeros of a cluster that
+ *     a cancellation brings closer than d_sing next to the other cluster:
+ *     no case changes.
  */
 #ifndef tsGeometryAwareNRoSy_h
 #define tsGeometryAwareNRoSy_h

@@ -599,10 +599,11 @@ TEST(NRoSyDesignFilters, GeometryAwareBumpy)
   }
 }
 
-// PairSmoothingHolonomy and PairSmoothingCascade reach the core: on the
-// cow (N = 4) the smoothing under the true transport without the cascade
-// leaves more singular triangles (opposite pairs side by side) than the
-// defaults; the criteria hold either way.
+// PairSmoothingHolonomy, PairSmoothingCascade and PeriodJumpCancellation
+// reach the core: on the cow (N = 4) the smoothing under the true transport
+// without the cascade and the period jumps leaves more singular triangles
+// (opposite pairs side by side) than the defaults without the period jumps,
+// and these more than the defaults; the criteria hold in all three.
 TEST(NRoSyDesignFilters, GeometryAwarePairSmoothingOptions)
 {
   const char* data = std::getenv("TENSORSCOPE_DATA");
@@ -614,15 +615,21 @@ TEST(NRoSyDesignFilters, GeometryAwarePairSmoothingOptions)
   std::string err;
   auto mesh = tensorscope::ReadSurfaceMesh(path, err);
   ASSERT_TRUE(mesh) << err;
-  int counts[2] = { 0, 0 };
-  for (int defaults : { 1, 0 })
+  int counts[3] = { 0, 0, 0 }; // defaults, no period jumps, none of the three
+  for (int config : { 0, 1, 2 })
   {
     vtkNew<vtkGeometryAwareNRoSy> g;
     g->SetInputData(mesh);
     g->SetOrder(4);
     EXPECT_EQ(g->GetPairSmoothingHolonomy(), 3);
     EXPECT_TRUE(g->GetPairSmoothingCascade());
-    if (!defaults)
+    EXPECT_TRUE(g->GetPeriodJumpCancellation());
+    EXPECT_EQ(g->GetPeriodJumpRings(), 5);
+    if (config >= 1)
+    {
+      g->PeriodJumpCancellationOff();
+    }
+    if (config == 2)
     {
       g->SetPairSmoothingHolonomy(0);
       g->PairSmoothingCascadeOff();
@@ -632,13 +639,24 @@ TEST(NRoSyDesignFilters, GeometryAwarePairSmoothingOptions)
     EXPECT_LT(fd->GetArray("MeanDeviation")->GetComponent(0, 0), 10.0);
     EXPECT_GE(fd->GetArray("MinimumSingularityDistance")->GetComponent(0, 0),
       fd->GetArray("SingularityDistance")->GetComponent(0, 0));
+    const int edits = static_cast<int>(fd->GetArray("PeriodJumpCancellations")->GetComponent(0, 0));
+    if (config == 0)
+    {
+      EXPECT_GT(edits, 0);
+    }
+    else
+    {
+      EXPECT_EQ(edits, 0);
+    }
     int sum = 0;
-    counts[defaults] = SingularityCount(g->GetOutput(), sum);
+    counts[config] = SingularityCount(g->GetOutput(), sum);
     EXPECT_EQ(sum, 8);
   }
-  std::cout << "cow N = 4 singular triangles: defaults " << counts[1] << ", true transport, no cascade "
-            << counts[0] << "\n";
-  EXPECT_LT(counts[1] + 10, counts[0]); // (measured: 110 against 128)
+  std::cout << "cow N = 4 singular triangles: defaults " << counts[0] << ", no period jumps " << counts[1]
+            << ", true transport, no cascade, no period jumps " << counts[2] << "\n";
+  // (measured: 92, 110 and 128)
+  EXPECT_LT(counts[0] + 10, counts[1]);
+  EXPECT_LT(counts[1] + 10, counts[2]);
 }
 
 TEST(NRoSyDesignFilters, BadInputGeometryAware)
