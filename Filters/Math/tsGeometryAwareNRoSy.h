@@ -332,29 +332,33 @@
  *     with the jumps fixed gives a field without that pair and with every
  *     other singular triangle in place, as long as no angle residual
  *     reaches pi; each edit is measured (FindSingularities) and kept only
- *     with exactly the intended indices, fewer opposite pairs, at most the
- *     clusters of step 8, none closer than min(d_sing, their distance) and
- *     the deviation within the budget of steps 8-9. Partners up to twice the
- *     linkage (within the linkage only: cow 31 / 63 pairs instead of 27 /
- *     62; four times: 24 / 61 at 1.5-4 s more). Measured (pairs after step
- *     15 -> 16; the other cases have none; every criterion kept, clusters
- *     unchanged):
- *       mesh       N  pairs    edits  distance / d_sing         dev          raw dev
- *       cow        4  50 -> 27  9     0.1278 -> 0.1401 / 0.1271 7.30 -> 7.80 15.70 -> 15.70
- *       cow        6  82 -> 62  5     0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31
- *       fandisk    6  36 -> 4   6     0.7662 / 0.7616           2.18 -> 2.22 11.34 -> 11.31
- *       rocker-arm 6  2 -> 1    1     0.1182 / 0.1165           2.42 -> 2.33 8.87 -> 8.91
- *       bunny      6  1 -> 0    1     0.0263 -> 0.0261 / 0.0250 4.57 -> 4.64 9.92 -> 9.93
- *     171 -> 94 in all, for 0.1-1.5 s more. What is left: on fandisk and
- *     rocker-arm the cancellations that pass (0-8 rings) bring two clusters
- *     closer than d_sing (fandisk 0.41-0.67 / 0.76, rocker-arm 0.080 /
- *     0.1165), so they are refused. On the cow the refusals are residuals
+ *     with exactly the intended indices, fewer opposite pairs, fewer
+ *     clusters than the initial singular triangles (as steps 8-9), none
+ *     closer than min(d_sing, their distance) and
+ *     the deviation within the budget of steps 8-9; an edit that passes but
+ *     brings two clusters closer than d_sing is tried together with a second
+ *     cancellation within d_sing of it (rocker-arm N = 6: cancelled alone,
+ *     its last pair left a +3/6 cluster 0.080 from a -1/6 one). Partners up
+ *     to twice the linkage (within the linkage only: cow 31 / 63 pairs
+ *     instead of 27 / 62; four times: 24 / 61 at 1.5-4 s more). Measured
+ *     (pairs after step 15 -> 16, edits kept; the other cases have none;
+ *     every criterion kept; seconds on the quiet 2-core machine):
+ *       mesh       N  pairs    edits  clusters  distance / d_sing         dev          raw dev        time
+ *       cow        4  50 -> 27  8     21 -> 22  0.1278 / 0.1271           7.30 -> 7.98 15.70 -> 15.89 4.0 -> 7.9
+ *       cow        6  82 -> 62  5     24        0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31 4.0 -> 6.4
+ *       fandisk    6  36 -> 4   6     22        0.7662 / 0.7616           2.18 -> 2.22 11.34 -> 11.31 8.7 -> 9.9
+ *       rocker-arm 6  2 -> 0    2     23 -> 22  0.1182 / 0.1165           2.42 -> 2.28 8.87          0.6
+ *       bunny      6  1 -> 0    1     28        0.0263 -> 0.0261 / 0.0250 4.57 -> 4.64 9.92 -> 9.93   6.2 -> 6.8
+ *     171 -> 93 in all. What is left: on fandisk N = 6 one cluster of index
+ *     -4/6 over a chain of 7 singular triangles, which every passing
+ *     cancellation splits into same-sign clusters 0.26-0.67 apart (d_sing
+ *     0.76). On the cow the refusals are residuals
  *     reaching pi: the pairs sit where this coarse mesh does not resolve the
  *     surface: 25 of its 27 / 62 of 62 pairs have a member or a neighbour
  *     triangle whose corner normals differ by more than 60 degrees (8% of
  *     its triangles; the other two: 41), where the discrete transport's
  *     holonomy is not the angle defect (triangle 736: H_t = +1.79 against
- *     an angle defect of -1.82; 2266: -2.90 against +1.08); 11 / 30 pairs
+ *     an angle defect of -1.82; 2266: -2.90 against +1.08); 12 / 30 pairs
  *     have a member whose index is its holonomy's (N H_t / 2 pi rounded,
  *     N |H_t| > pi), which a field could only lose by turning more than
  *     pi on one of its edges. Also measured and not kept: the whole
@@ -2096,7 +2100,6 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
   return kept;
 }
 
-/// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
 /// Step 16, pairs cancelled on the angles (PeriodJumpCancellation). Steps 8,
 /// 9 and 14 smooth the representation vectors, whose Laplacian may keep or
 /// open a pair of zeros where the field turns fast; here each opposite pair
@@ -2110,8 +2113,11 @@ inline int CollapseSwarms(const TriangleMesh& mesh, const RoSyConnection& frames
 /// singular triangle as it was), fewer opposite pairs, at most
 /// @p maxClusters clusters, none closer than min(d_sing, their present
 /// distance), and a mean deviation from the constraints of step 1 of at most
-/// @p maxDeviation degrees; else the field stays bit for bit. Passes repeat
-/// while one keeps an edit. Returns the number of edits kept.
+/// @p maxDeviation degrees; else the field stays bit for bit. An edit that
+/// is refused only by the layout is tried together with each second
+/// cancellation within d_sing of it (one cancellation may leave zeros of
+/// its cluster closer than d_sing to an opposite one that a second removes).
+/// Passes repeat while one keeps an edit. Returns the number of edits kept.
 inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnection& frames,
   const RelaxationOptions& ropt, const std::vector<std::vector<int>>& vertexTriangles, double linkage, double dsing,
   int maxRings, size_t maxClusters, const std::vector<char>& constrained,
@@ -2133,7 +2139,27 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
   size_t pairs = OppositeSingularityPairs(mesh, sings, linkage).size();
   double dist = 0.0;
   ClusterLayout(mesh, sings, linkage, dist);
-  auto attempt = [&](const std::vector<int>& target) {
+  // The opposite pairs of @p s within twice the linkage (a pair's positive
+  // zero may sit on a triangle whose holonomy holds it, its negative one
+  // cancel with another), closest first: (distance, positive, negative).
+  auto candidatesOf = [&](const std::vector<RoSySingularity>& s) {
+    std::vector<std::tuple<double, int, int>> c;
+    for (const auto& [i, j] : OppositeSingularityPairs(mesh, s, 2.0 * linkage))
+    {
+      c.emplace_back((mesh.Centroid(s[i].Triangle) - mesh.Centroid(s[j].Triangle)).norm(), s[i].Triangle,
+        s[j].Triangle);
+    }
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  auto acceptable = [&](const RoSyField& f, size_t& p1, double& d1) {
+    const auto s1 = FindSingularities(mesh, frames, f);
+    const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
+    p1 = OppositeSingularityPairs(mesh, s1, linkage).size();
+    return p1 < pairs && c1 <= maxClusters && (d1 >= dsing || d1 >= dist) &&
+      ConstraintDeviation(constrained, constraintValue, n, f) <= maxDeviation;
+  };
+  auto attempt = [&](const std::vector<int>& target, int p0, int q0) {
     for (int rings = 0; rings <= maxRings; ++rings)
     {
       for (const bool soft : { true, false })
@@ -2142,19 +2168,48 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
         {
           continue;
         }
+        const std::vector<AngleTarget>& t1 = soft ? targets : std::vector<AngleTarget>();
         RoSyField trial = field;
         if (!RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, index,
-              target, rings, soft ? targets : std::vector<AngleTarget>(), trial)
+              target, rings, t1, trial)
                .empty())
         {
           continue; // a residual reached pi: the indices are not the intended ones
         }
-        const auto s1 = FindSingularities(mesh, frames, trial);
+        size_t p1 = 0;
         double d1 = 0.0;
-        const size_t c1 = ClusterLayout(mesh, s1, linkage, d1);
-        const size_t p1 = OppositeSingularityPairs(mesh, s1, linkage).size();
-        if (p1 < pairs && c1 <= maxClusters && (d1 >= dsing || d1 >= dist) &&
-          ConstraintDeviation(constrained, constraintValue, n, trial) <= maxDeviation)
+        bool ok = acceptable(trial, p1, d1);
+        if (!ok && ConstraintDeviation(constrained, constraintValue, n, trial) <= maxDeviation)
+        {
+          // Two cancellations together: one may leave a cluster whose
+          // remaining zeros come closer than d_sing to an opposite one
+          // nearby, which a second cancellation within d_sing of the first
+          // (same region size) removes.
+          std::vector<int> index1;
+          const auto s1 = FindSingularities(mesh, frames, trial, &index1);
+          const Eigen::Vector3d c0 = 0.5 * (mesh.Centroid(p0) + mesh.Centroid(q0));
+          for (const auto& [d, p, q] : candidatesOf(s1))
+          {
+            if ((mesh.Centroid(p) - c0).norm() > dsing && (mesh.Centroid(q) - c0).norm() > dsing)
+            {
+              continue; // far from the first one: it cannot be what the first one exposed
+            }
+            std::vector<int> target2 = index1;
+            --target2[p];
+            ++target2[q];
+            RoSyField second = trial;
+            if (RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, index1,
+                  target2, rings, t1, second)
+                  .empty() &&
+              acceptable(second, p1, d1))
+            {
+              trial.W.swap(second.W);
+              ok = true;
+              break;
+            }
+          }
+        }
+        if (ok)
         {
           field.W.swap(trial.W);
           sings = FindSingularities(mesh, frames, field, &index);
@@ -2170,16 +2225,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
   for (bool progress = true; progress && pairs > 0;)
   {
     progress = false;
-    std::vector<std::tuple<double, int, int>> candidates; // (distance, positive, negative triangle)
-    // Partners up to twice the linkage: a pair's positive zero may sit on a
-    // triangle whose holonomy holds it, its negative one cancel with another.
-    for (const auto& [i, j] : OppositeSingularityPairs(mesh, sings, 2.0 * linkage))
-    {
-      candidates.emplace_back((mesh.Centroid(sings[i].Triangle) - mesh.Centroid(sings[j].Triangle)).norm(),
-        sings[i].Triangle, sings[j].Triangle);
-    }
-    std::sort(candidates.begin(), candidates.end());
-    for (const auto& [d, p, q] : candidates)
+    for (const auto& [d, p, q] : candidatesOf(sings))
     {
       if (index[p] <= 0 || index[q] >= 0)
       {
@@ -2188,7 +2234,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
       std::vector<int> target = index;
       --target[p];
       ++target[q];
-      if (attempt(target))
+      if (attempt(target, p, q))
       {
         ++kept;
         progress = true;
@@ -2198,6 +2244,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
   return kept;
 }
 
+/// Runs the pipeline of thesis 3.4 on a closed, connected mesh.
 inline GeometryAwareResult GeometryAwareFieldOnce(
   const TriangleMesh& mesh, const RoSyConnection& frames, const GeometryAwareOptions& opt)
 {

@@ -215,7 +215,7 @@ public:
    * vertex rings; the constraints soft, then released) with the rest of the
    * field fixed; kept only with exactly the intended singularities (the pair
    * gone, every other one in place), fewer pairs, and the clusters, their
-   * distance and the deviation budget kept (shared meshes: 171 -> 94
+   * distance and the deviation budget kept (shared meshes: 171 -> 93
    * opposite pairs). Default on. */
   vtkSetMacro(PeriodJumpCancellation, bool);
   vtkGetMacro(PeriodJumpCancellation, bool);

@@ -1454,7 +1454,7 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     { "bunny.off", 4, 0 }, { "bunny.off", 6, 0 }, { "cow.off", 4, 27 },
     { "cow.off", 6, 62 }, { "fandisk.off", 4, 0 }, { "fandisk.off", 6, 4 },
     { "torus.obj", 4, 0 }, { "torus.obj", 6, 0 }, { "rocker-arm2500.obj", 4, 0 },
-    { "rocker-arm2500.obj", 6, 1 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
+    { "rocker-arm2500.obj", 6, 0 }, { "eight.off", 4, 0 }, { "eight.off", 6, 0 } };
   // Under AddressSanitizer (CoreTestScale < 1) only the small meshes: the
   // large ones take minutes in a sanitized Debug build.
   const char* large[] = { "bunny.off", "cow.off", "fandisk.off", "rocker-arm2500.obj", "eight.off" };
@@ -1898,9 +1898,10 @@ TEST(GeometryAwareNRoSy, PairSmoothingCascadeOnCow)
 // (54 -> 12), the same two clusters.
 // PeriodJumpCancellation (step 16, two runs of about 1 s): rocker-arm2500
 // N = 6 keeps 2 opposite pairs after steps 8-15; step 16, which runs last,
-// cancels one of them on the angles and leaves every other singular
-// triangle where it was, with the criteria kept (the other pair's
-// cancellation would bring two clusters closer than d_sing).
+// cancels both on the angles (the second together with a pair at twice the
+// linkage: cancelled alone it brings two clusters closer than d_sing) and
+// leaves every other singular triangle where it was, with the criteria
+// kept.
 TEST(GeometryAwareNRoSy, PeriodJumpCancellationOnRockerArm)
 {
   tensorscope::TriangleMesh mesh;
@@ -1926,23 +1927,27 @@ TEST(GeometryAwareNRoSy, PeriodJumpCancellationOnRockerArm)
   const auto s0 = tensorscope::FindSingularities(mesh, frames, off.Final, &before);
   const auto s1 = tensorscope::FindSingularities(mesh, frames, on.Final, &after);
   EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s0, linkage).size(), 2u);
-  EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s1, linkage).size(), 1u);
-  EXPECT_EQ(on.PeriodJumpCancellations, 1);
-  // Exactly one +1/6 and one -1/6 triangle gone; every other one unchanged.
-  int gone = 0, moved = 0;
+  EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s1, linkage).size(), 0u);
+  EXPECT_EQ(on.PeriodJumpCancellations, 2);
+  // Exactly three +1/6 and three -1/6 triangles gone (the two pairs and the
+  // one at twice the linkage); every other one unchanged.
+  int gone = 0, moved = 0, plus = 0;
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     if (after[t] != before[t])
     {
       gone += after[t] == 0 && std::abs(before[t]) == 1;
+      plus += before[t] == 1;
       ++moved;
     }
   }
-  EXPECT_EQ(gone, 2);
-  EXPECT_EQ(moved, 2);
-  EXPECT_EQ(s1.size() + 2, s0.size());
+  EXPECT_EQ(gone, 6);
+  EXPECT_EQ(moved, 6);
+  EXPECT_EQ(plus, 3);
+  EXPECT_EQ(s1.size() + 6, s0.size());
   EXPECT_EQ(IndexSum(s1), 0); // chi = 0
-  EXPECT_EQ(on.FinalSingularities, off.FinalSingularities);
+  EXPECT_EQ(on.FinalSingularities + 1, off.FinalSingularities); // the +-1 clusters at twice the linkage
+  EXPECT_LT(on.FinalSingularities, on.InitialSingularities);
   EXPECT_GE(on.MinimumFinalDistance, on.SingularityDistance);
   EXPECT_LT(on.MeanDeviation, 10.0);
   EXPECT_EQ(on.Initial.W, off.Initial.W);
