@@ -1541,25 +1541,7 @@ inline int SmoothOppositeSingularityPairs(const TriangleMesh& mesh, const RoSyCo
         }
       }
     }
-    for (int r = 0; r < rings; ++r)
-    {
-      std::vector<int> next;
-      for (int v : front)
-      {
-        for (int t : vertexTriangles[v])
-        {
-          for (int w : mesh.Triangles[t])
-          {
-            if (!freeVertex[w])
-            {
-              freeVertex[w] = 1;
-              next.push_back(w);
-            }
-          }
-        }
-      }
-      front.swap(next);
-    }
+    DilateVertexMask(mesh, vertexTriangles, rings, freeVertex, front);
     // One trial: the free Laplace solution under the true transport, the
     // constraints released (a field of the region's own boundary values).
     // Fixing the higher-order clusters to sampled singular elements as the

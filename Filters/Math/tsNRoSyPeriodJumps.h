@@ -333,25 +333,7 @@ inline std::string RealiseIndices(const TriangleMesh& mesh, const RoSyConnection
       addTriangle(t);
     }
   }
-  for (int r = 0; r < rings; ++r)
-  {
-    std::vector<int> next;
-    for (int v : front)
-    {
-      for (int t : vertexTriangles[v])
-      {
-        for (int w : mesh.Triangles[t])
-        {
-          if (!mask[w])
-          {
-            mask[w] = 1;
-            next.push_back(w);
-          }
-        }
-      }
-    }
-    front.swap(next);
-  }
+  DilateVertexMask(mesh, vertexTriangles, rings, mask, front);
   RoSyField trial = field;
   const std::string err = RelaxAngles(mesh, frames, edgeWeight, vertexEdges, jumps, mask, targets, trial);
   if (!err.empty())

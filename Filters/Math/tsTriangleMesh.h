@@ -401,6 +401,34 @@ inline void SubdivideMidpoint(TriangleMesh& mesh, bool projectToSphere = false, 
   mesh.Triangles.swap(tris);
 }
 
+/// Grows the vertex set @p mask by @p rings vertex rings (vertices that
+/// share a triangle; @p vertexTriangles: the triangles of every vertex),
+/// starting from @p front, the vertices last added, which it leaves as the
+/// outermost ring.
+inline void DilateVertexMask(const TriangleMesh& mesh, const std::vector<std::vector<int>>& vertexTriangles,
+  int rings, std::vector<char>& mask, std::vector<int>& front)
+{
+  for (int r = 0; r < rings; ++r)
+  {
+    std::vector<int> next;
+    for (int v : front)
+    {
+      for (int t : vertexTriangles[v])
+      {
+        for (int w : mesh.Triangles[t])
+        {
+          if (!mask[w])
+          {
+            mask[w] = 1;
+            next.push_back(w);
+          }
+        }
+      }
+    }
+    front.swap(next);
+  }
+}
+
 } // namespace tensorscope
 
 #endif

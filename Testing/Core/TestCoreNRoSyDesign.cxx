@@ -1578,6 +1578,34 @@ bool ReadSharedMesh(const std::string& file, tensorscope::TriangleMesh& mesh)
   return std::ifstream(path) && (obj ? ReadObj(path, mesh) : ReadOff(path, mesh));
 }
 
+// A shared mesh with its frames and the clustering linkage of the
+// geometry-aware defaults (2.5 mean edge lengths).
+struct SharedCase
+{
+  tensorscope::TriangleMesh Mesh;
+  tensorscope::RoSyConnection Frames;
+  double Linkage = 0.0;
+  /// Opposite pairs of singular triangles of @p f within the linkage.
+  size_t Pairs(const tensorscope::RoSyField& f) const
+  {
+    return tensorscope::OppositeSingularityPairs(Mesh, tensorscope::FindSingularities(Mesh, Frames, f), Linkage)
+      .size();
+  }
+};
+
+// ../shared/data/meshes/@p file into @p c; false when absent.
+bool LoadSharedCase(const std::string& file, SharedCase& c)
+{
+  if (!ReadSharedMesh(file, c.Mesh))
+  {
+    return false;
+  }
+  EXPECT_EQ(c.Mesh.Build(), "");
+  c.Frames.Build(c.Mesh);
+  c.Linkage = 2.5 * c.Mesh.MeanEdgeLength();
+  return true;
+}
+
 // ../shared/data/meshes/bumpy.off; false when absent.
 bool ReadBumpy(tensorscope::TriangleMesh& mesh)
 {
@@ -1742,19 +1770,14 @@ TEST(GeometryAwareNRoSy, AlignmentOptionsOnBumpy)
 // with the default PairSmoothingHolonomy).
 TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
 {
-  tensorscope::TriangleMesh mesh;
-  if (!ReadSharedMesh("rocker-arm2500.obj", mesh))
+  SharedCase c;
+  if (!LoadSharedCase("rocker-arm2500.obj", c))
   {
     GTEST_SKIP() << "rocker-arm2500.obj not available";
   }
-  ASSERT_EQ(mesh.Build(), "");
-  tensorscope::RoSyConnection frames;
-  frames.Build(mesh);
-  const double linkage = 2.5 * mesh.MeanEdgeLength();
-  auto pairs = [&](const tensorscope::GeometryAwareResult& r) {
-    return tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, r.Final), linkage)
-      .size();
-  };
+  const auto& mesh = c.Mesh;
+  const auto& frames = c.Frames;
+  auto pairs = [&](const tensorscope::GeometryAwareResult& r) { return c.Pairs(r.Final); };
   tensorscope::GeometryAwareOptions opt;
   opt.N = 4;
   opt.CurvatureTensorSmoothing = 0;
@@ -1797,19 +1820,16 @@ TEST(GeometryAwareNRoSy, SwarmRoundsOnRockerArm)
 // same call cancels pairs in 6 regions (93 -> 48) with the criteria kept.
 TEST(GeometryAwareNRoSy, PairSmoothingHolonomyOnCow)
 {
-  tensorscope::TriangleMesh mesh;
-  if (!ReadSharedMesh("cow.off", mesh))
+  SharedCase c;
+  if (!LoadSharedCase("cow.off", c))
   {
     GTEST_SKIP() << "cow.off not available";
   }
-  ASSERT_EQ(mesh.Build(), "");
-  tensorscope::RoSyConnection frames;
-  frames.Build(mesh);
+  const auto& mesh = c.Mesh;
+  const auto& frames = c.Frames;
+  const double linkage = c.Linkage;
   const int n = 4;
-  const double linkage = 2.5 * mesh.MeanEdgeLength();
-  auto pairs = [&](const tensorscope::RoSyField& f) {
-    return tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, f), linkage).size();
-  };
+  auto pairs = [&](const tensorscope::RoSyField& f) { return c.Pairs(f); };
   tensorscope::GeometryAwareOptions opt;
   opt.N = n;
   opt.PairSmoothingHolonomy = 0;
@@ -1856,19 +1876,15 @@ TEST(GeometryAwareNRoSy, PairSmoothingHolonomyOnCow)
 // leaves 50, with the criteria kept; the initial field is the same.
 TEST(GeometryAwareNRoSy, PairSmoothingCascadeOnCow)
 {
-  tensorscope::TriangleMesh mesh;
-  if (!ReadSharedMesh("cow.off", mesh))
+  SharedCase c;
+  if (!LoadSharedCase("cow.off", c))
   {
     GTEST_SKIP() << "cow.off not available";
   }
-  ASSERT_EQ(mesh.Build(), "");
-  tensorscope::RoSyConnection frames;
-  frames.Build(mesh);
+  const auto& mesh = c.Mesh;
+  const auto& frames = c.Frames;
   const int n = 4;
-  const double linkage = 2.5 * mesh.MeanEdgeLength();
-  auto pairs = [&](const tensorscope::RoSyField& f) {
-    return tensorscope::OppositeSingularityPairs(mesh, tensorscope::FindSingularities(mesh, frames, f), linkage).size();
-  };
+  auto pairs = [&](const tensorscope::RoSyField& f) { return c.Pairs(f); };
   tensorscope::GeometryAwareOptions opt;
   opt.N = n;
   opt.PairSmoothingCascade.clear();
@@ -1904,15 +1920,13 @@ TEST(GeometryAwareNRoSy, PairSmoothingCascadeOnCow)
 // kept.
 TEST(GeometryAwareNRoSy, PeriodJumpCancellationOnRockerArm)
 {
-  tensorscope::TriangleMesh mesh;
-  if (!ReadSharedMesh("rocker-arm2500.obj", mesh))
+  SharedCase c;
+  if (!LoadSharedCase("rocker-arm2500.obj", c))
   {
     GTEST_SKIP() << "rocker-arm2500.obj not available";
   }
-  ASSERT_EQ(mesh.Build(), "");
-  tensorscope::RoSyConnection frames;
-  frames.Build(mesh);
-  const double linkage = 2.5 * mesh.MeanEdgeLength();
+  const auto& mesh = c.Mesh;
+  const auto& frames = c.Frames;
   tensorscope::GeometryAwareOptions opt;
   opt.N = 6;
   ASSERT_TRUE(opt.PeriodJumpCancellation);
@@ -1926,8 +1940,8 @@ TEST(GeometryAwareNRoSy, PeriodJumpCancellationOnRockerArm)
   std::vector<int> before, after;
   const auto s0 = tensorscope::FindSingularities(mesh, frames, off.Final, &before);
   const auto s1 = tensorscope::FindSingularities(mesh, frames, on.Final, &after);
-  EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s0, linkage).size(), 2u);
-  EXPECT_EQ(tensorscope::OppositeSingularityPairs(mesh, s1, linkage).size(), 0u);
+  EXPECT_EQ(c.Pairs(off.Final), 2u);
+  EXPECT_EQ(c.Pairs(on.Final), 0u);
   EXPECT_EQ(on.PeriodJumpCancellations, 2);
   // Exactly three +1/6 and three -1/6 triangles gone (the two pairs and the
   // one at twice the linkage); every other one unchanged.
