@@ -120,7 +120,8 @@ struct AngleTarget
 /// vertex. Soft targets are lifted to the nearest of the solution without
 /// them, then the system is solved again. The free vertices get unit
 /// vectors e^{i phi}; @p angles (optional) receives phi (arg W at the fixed
-/// vertices). Returns "" or why nothing was written.
+/// vertices). Every free vertex must reach a fixed one through free ones.
+/// Returns "" or why nothing was written.
 inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& frames,
   const std::vector<double>& edgeWeight, const std::vector<std::vector<int>>& vertexEdges,
   const LargeVector<int>& jumps, const std::vector<char>& freeMask, const std::vector<AngleTarget>& targets,
@@ -128,6 +129,13 @@ inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& f
 {
   const int np = mesh.NumberOfPoints();
   const int n = field.N;
+  if (static_cast<int>(field.W.size()) != np || static_cast<int>(freeMask.size()) != np ||
+    static_cast<int>(vertexEdges.size()) != np || static_cast<int>(jumps.size()) != mesh.NumberOfEdges() ||
+    static_cast<int>(edgeWeight.size()) != mesh.NumberOfEdges())
+  {
+    return "the field, the mask and the vertex edges need one entry per vertex, the jumps and the weights one "
+           "per edge";
+  }
   std::vector<int> unknown(np, -1);
   int nu = 0;
   for (int v = 0; v < np; ++v)
@@ -140,6 +148,41 @@ inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& f
   if (nu == 0)
   {
     return "";
+  }
+  {
+    // Every free vertex must reach a fixed one through free vertices, or its
+    // component's angles are determined only up to a constant.
+    std::vector<char> reached(np, 0);
+    std::vector<int> stack;
+    for (int v = 0; v < np; ++v)
+    {
+      if (unknown[v] < 0 && !vertexEdges[v].empty())
+      {
+        reached[v] = 1;
+        stack.push_back(v);
+      }
+    }
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int e : vertexEdges[v])
+      {
+        const int o = mesh.Edges[e][0] == v ? mesh.Edges[e][1] : mesh.Edges[e][0];
+        if (!reached[o])
+        {
+          reached[o] = 1;
+          stack.push_back(o);
+        }
+      }
+    }
+    for (int v = 0; v < np; ++v)
+    {
+      if (unknown[v] >= 0 && !reached[v])
+      {
+        return "the free vertices around vertex " + std::to_string(v) + " reach no fixed vertex";
+      }
+    }
   }
   std::vector<double> lambda(np, 0.0);
   std::vector<std::complex<double>> target(np, { 0.0, 0.0 });
@@ -203,7 +246,7 @@ inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& f
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
   if (solver.info() != Eigen::Success)
   {
-    return "the angle system is singular: a free region reaches no fixed vertex";
+    return "the angle system could not be factorized";
   }
   Eigen::VectorXd phi = solver.solve(b);
   if (!targets.empty())

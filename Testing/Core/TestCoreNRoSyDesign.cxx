@@ -1006,6 +1006,17 @@ TEST(NRoSyPeriodJumps, RelaxAnglesOnPlane)
         EXPECT_EQ(pulled.W[v], field.W[v]);
       }
     }
+    // Bad input: every vertex free without a target (the angles are
+    // determined up to a constant), a mask of the wrong size; the field is
+    // left as it was.
+    tensorscope::RoSyField same = field;
+    const std::vector<char> all(mesh.NumberOfPoints(), 1);
+    EXPECT_NE(tensorscope::RelaxAngles(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), jumps, all, {}, same),
+      "");
+    EXPECT_NE(tensorscope::RelaxAngles(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), jumps,
+                std::vector<char>(3, 1), {}, same),
+      "");
+    EXPECT_EQ(same.W, field.W);
   }
 }
 
