@@ -344,11 +344,11 @@
  *     (pairs after step 15 -> 16, edits kept; the other cases have none;
  *     every criterion kept; seconds on the quiet 2-core machine):
  *       mesh       N  pairs    edits  clusters  distance / d_sing         dev          raw dev        time
- *       cow        4  50 -> 27  8     21 -> 22  0.1278 / 0.1271           7.30 -> 7.98 15.70 -> 15.89 4.0 -> 7.9
- *       cow        6  82 -> 62  5     24        0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31 4.0 -> 6.4
- *       fandisk    6  36 -> 4   6     22        0.7662 / 0.7616           2.18 -> 2.22 11.34 -> 11.31 8.7 -> 9.9
+ *       cow        4  50 -> 27  8     21 -> 22  0.1278 / 0.1271           7.30 -> 7.98 15.70 -> 15.89 2.9 -> 6.2
+ *       cow        6  82 -> 62  5     24        0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31 2.5 -> 5.2
+ *       fandisk    6  36 -> 4   6     22        0.7662 / 0.7616           2.18 -> 2.22 11.34 -> 11.31 8.6 -> 9.6-10.1
  *       rocker-arm 6  2 -> 0    2     23 -> 22  0.1182 / 0.1165           2.42 -> 2.28 8.87          0.6
- *       bunny      6  1 -> 0    1     28        0.0263 -> 0.0261 / 0.0250 4.57 -> 4.64 9.92 -> 9.93   6.2 -> 6.8
+ *       bunny      6  1 -> 0    1     28        0.0263 -> 0.0261 / 0.0250 4.57 -> 4.64 9.92 -> 9.93   5.6 -> 6.3
  *     171 -> 93 in all. What is left: on fandisk N = 6 one cluster of index
  *     -4/6 over a chain of 7 singular triangles, which every passing
  *     cancellation splits into same-sign clusters 0.26-0.67 apart (d_sing
@@ -725,10 +725,19 @@ inline std::vector<std::tuple<double, int, int>> SingularityGraph(
 template <typename Visit>
 void TrianglesWithin(const TriangleMesh& mesh, int start, double radius, const Visit& visit)
 {
-  std::map<int, double> dist;
+  // Distances in a dense scratch array (reset through the touched list):
+  // this search runs for every singular triangle of every candidate field.
+  thread_local std::vector<double> dist;
+  thread_local std::vector<int> touched;
+  const size_t nt = static_cast<size_t>(mesh.NumberOfTriangles());
+  if (dist.size() < nt)
+  {
+    dist.assign(nt, std::numeric_limits<double>::infinity());
+  }
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
   dist[start] = 0.0;
+  touched.push_back(start);
   pq.push({ 0.0, start });
   while (!pq.empty())
   {
@@ -746,14 +755,22 @@ void TrianglesWithin(const TriangleMesh& mesh, int start, double radius, const V
         continue;
       }
       const double nd = d + (mesh.Centroid(o) - mesh.Centroid(t)).norm();
-      const auto jt = dist.find(o);
-      if (nd < radius && (jt == dist.end() || nd < jt->second))
+      if (nd < radius && nd < dist[o])
       {
+        if (dist[o] == std::numeric_limits<double>::infinity())
+        {
+          touched.push_back(o);
+        }
         dist[o] = nd;
         pq.push({ nd, o });
       }
     }
   }
+  for (int t : touched)
+  {
+    dist[t] = std::numeric_limits<double>::infinity();
+  }
+  touched.clear();
 }
 
 /// The cluster of every singularity of @p sings (ClusterSingularities: a
