@@ -722,6 +722,8 @@ inline std::vector<std::tuple<double, int, int>> SingularityGraph(
 /// Calls @p visit(t) for every triangle t whose centroid lies closer than
 /// @p radius to the centroid of @p start along centroid paths over the
 /// triangle adjacency (Dijkstra cut at the radius; start included).
+/// @p visit must not call TrianglesWithin itself (the distances are a
+/// per-thread scratch array).
 template <typename Visit>
 void TrianglesWithin(const TriangleMesh& mesh, int start, double radius, const Visit& visit)
 {
