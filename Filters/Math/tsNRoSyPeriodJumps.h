@@ -119,13 +119,13 @@ struct AngleTarget
 /// RoSyRelaxation::EdgeWeights()); @p vertexEdges: the edges of every
 /// vertex. Soft targets are lifted to the nearest of the solution without
 /// them, then the system is solved again. The free vertices get unit
-/// vectors e^{i phi}; @p angles (optional) receives phi (arg W at the fixed
-/// vertices). Every free vertex must reach a fixed one through free ones.
+/// vectors e^{i phi}. Every free vertex must reach a fixed one through free
+/// ones.
 /// Returns "" or why nothing was written.
 inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& frames,
   const std::vector<double>& edgeWeight, const std::vector<std::vector<int>>& vertexEdges,
   const LargeVector<int>& jumps, const std::vector<char>& freeMask, const std::vector<AngleTarget>& targets,
-  RoSyField& field, std::vector<double>* angles = nullptr)
+  RoSyField& field)
 {
   const int np = mesh.NumberOfPoints();
   const int n = field.N;
@@ -150,37 +150,40 @@ inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& f
     return "";
   }
   {
-    // Every free vertex must reach a fixed one through free vertices, or its
-    // component's angles are determined only up to a constant.
-    std::vector<char> reached(np, 0);
-    std::vector<int> stack;
-    for (int v = 0; v < np; ++v)
+    // Every connected component of the free vertices must touch a fixed
+    // vertex, or its angles are determined only up to a constant (searched
+    // over the free vertices only: the regions are small).
+    std::vector<char> seen(np, 0);
+    for (int start = 0; start < np; ++start)
     {
-      if (unknown[v] < 0 && !vertexEdges[v].empty())
+      if (unknown[start] < 0 || seen[start])
       {
-        reached[v] = 1;
-        stack.push_back(v);
+        continue;
       }
-    }
-    while (!stack.empty())
-    {
-      const int v = stack.back();
-      stack.pop_back();
-      for (int e : vertexEdges[v])
+      bool anchored = false;
+      std::vector<int> stack{ start };
+      seen[start] = 1;
+      while (!stack.empty())
       {
-        const int o = mesh.Edges[e][0] == v ? mesh.Edges[e][1] : mesh.Edges[e][0];
-        if (!reached[o])
+        const int v = stack.back();
+        stack.pop_back();
+        for (int e : vertexEdges[v])
         {
-          reached[o] = 1;
-          stack.push_back(o);
+          const int o = mesh.Edges[e][0] == v ? mesh.Edges[e][1] : mesh.Edges[e][0];
+          if (unknown[o] < 0)
+          {
+            anchored = true;
+          }
+          else if (!seen[o])
+          {
+            seen[o] = 1;
+            stack.push_back(o);
+          }
         }
       }
-    }
-    for (int v = 0; v < np; ++v)
-    {
-      if (unknown[v] >= 0 && !reached[v])
+      if (!anchored)
       {
-        return "the free vertices around vertex " + std::to_string(v) + " reach no fixed vertex";
+        return "the free vertices around vertex " + std::to_string(start) + " reach no fixed vertex";
       }
     }
   }
@@ -264,14 +267,6 @@ inline std::string RelaxAngles(const TriangleMesh& mesh, const RoSyConnection& f
   if (!phi.allFinite())
   {
     return "the angle solve is not finite";
-  }
-  if (angles)
-  {
-    angles->resize(np);
-    for (int v = 0; v < np; ++v)
-    {
-      (*angles)[v] = unknown[v] >= 0 ? phi[unknown[v]] : std::arg(field.W[v]);
-    }
   }
   for (int v = 0; v < np; ++v)
   {

@@ -972,9 +972,8 @@ TEST(NRoSyPeriodJumps, RelaxAnglesOnPlane)
     ASSERT_GT(inner, 100);
     const auto jumps = tensorscope::PeriodJumps(mesh, frames, field);
     tensorscope::RoSyField out = field;
-    std::vector<double> phi;
     ASSERT_EQ(tensorscope::RelaxAngles(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), jumps, freeMask,
-                {}, out, &phi),
+                {}, out),
       "");
     double maxDev = 0.0;
     for (const auto& w : out.W)
