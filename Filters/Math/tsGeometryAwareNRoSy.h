@@ -344,8 +344,8 @@
  *     (pairs after step 15 -> 16, edits kept; the other cases have none;
  *     every criterion kept; seconds on the quiet 2-core machine):
  *       mesh       N  pairs    edits  clusters  distance / d_sing         dev          raw dev        time
- *       cow        4  50 -> 27  8     21 -> 22  0.1278 / 0.1271           7.30 -> 7.98 15.70 -> 15.89 2.9 -> 6.2
- *       cow        6  82 -> 62  5     24        0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31 2.5 -> 5.2
+ *       cow        4  50 -> 27  8     21 -> 22  0.1278 / 0.1271           7.30 -> 7.98 15.70 -> 15.89 2.9 -> 5.8
+ *       cow        6  82 -> 62  5     24        0.1313 / 0.1271           8.38 -> 8.30 13.36 -> 13.31 2.5 -> 4.7
  *       fandisk    6  36 -> 4   6     22        0.7662 / 0.7616           2.18 -> 2.22 11.34 -> 11.31 8.6 -> 9.6-10.1
  *       rocker-arm 6  2 -> 0    2     23 -> 22  0.1182 / 0.1165           2.42 -> 2.28 8.87          0.6
  *       bunny      6  1 -> 0    1     28        0.0263 -> 0.0261 / 0.0250 4.57 -> 4.64 9.92 -> 9.93   5.6 -> 6.3
@@ -2126,7 +2126,6 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
   RoSyField& field)
 {
   const int np = mesh.NumberOfPoints(), n = field.N;
-  const RoSyRelaxation relax(mesh, frames, ropt); // for its symmetric edge weights
   std::vector<AngleTarget> targets;
   for (int v = 0; v < np && constraintWeight > 0.0; ++v)
   {
@@ -2138,6 +2137,12 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
   std::vector<int> index;
   auto sings = FindSingularities(mesh, frames, field, &index);
   size_t pairs = OppositeSingularityPairs(mesh, sings, linkage).size();
+  if (pairs == 0)
+  {
+    return 0;
+  }
+  LargeVector<int> jumps = PeriodJumps(mesh, frames, field); // of field, kept with it
+  const RoSyRelaxation relax(mesh, frames, ropt); // for its symmetric edge weights
   double dist = 0.0;
   ClusterLayout(mesh, sings, linkage, dist);
   // The opposite pairs of @p s within twice the linkage (a pair's positive
@@ -2171,7 +2176,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
         }
         const std::vector<AngleTarget>& t1 = soft ? targets : std::vector<AngleTarget>();
         RoSyField trial = field;
-        if (!RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, index,
+        if (!RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, jumps,
               target, rings, t1, trial)
                .empty())
         {
@@ -2179,8 +2184,9 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
         }
         size_t p1 = 0;
         double d1 = 0.0;
-        bool ok = acceptable(trial, p1, d1);
-        if (!ok && ConstraintDeviation(constrained, constraintValue, n, trial) <= maxDeviation)
+        const bool withinBudget = ConstraintDeviation(constrained, constraintValue, n, trial) <= maxDeviation;
+        bool ok = withinBudget && acceptable(trial, p1, d1);
+        if (!ok && withinBudget)
         {
           // Two cancellations together: one may leave a cluster whose
           // remaining zeros come closer than d_sing to an opposite one
@@ -2188,6 +2194,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
           // (same region size) removes.
           std::vector<int> index1;
           const auto s1 = FindSingularities(mesh, frames, trial, &index1);
+          const LargeVector<int> jumps1 = PeriodJumps(mesh, frames, trial);
           const Eigen::Vector3d c0 = 0.5 * (mesh.Centroid(p0) + mesh.Centroid(q0));
           for (const auto& [d, p, q] : candidatesOf(s1))
           {
@@ -2199,7 +2206,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
             --target2[p];
             ++target2[q];
             RoSyField second = trial;
-            if (RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, index1,
+            if (RealiseIndices(mesh, frames, relax.EdgeWeights(), relax.EdgesOfVertices(), vertexTriangles, jumps1,
                   target2, rings, t1, second)
                   .empty() &&
               acceptable(second, p1, d1))
@@ -2214,6 +2221,7 @@ inline int CancelPairsByPeriodJumps(const TriangleMesh& mesh, const RoSyConnecti
         {
           field.W.swap(trial.W);
           sings = FindSingularities(mesh, frames, field, &index);
+          jumps = PeriodJumps(mesh, frames, field);
           pairs = p1;
           dist = d1;
           return true;
@@ -2604,12 +2612,16 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
           cascadeConnection(steps));
       }
     };
-    GeometryAwareResult second = opt.SwarmAccumulate ? res : GeometryAwareResult();
-    std::vector<int> secondEver = opt.SwarmAccumulate ? everCollapsed : std::vector<int>();
+    // Step 15 starts from this field; without pairs left here neither pass
+    // changes it (both keep only fewer pairs), so no copy is needed.
+    const bool accumulate =
+      opt.SwarmAccumulate && !OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty();
+    GeometryAwareResult second = accumulate ? res : GeometryAwareResult();
+    std::vector<int> secondEver = accumulate ? everCollapsed : std::vector<int>();
     swarmsAndCascade(res, everCollapsed, false);
     const auto firstSings = FindSingularities(mesh, frames, res.Final);
     const size_t firstPairs = OppositeSingularityPairs(mesh, firstSings, linkage).size();
-    if (opt.SwarmAccumulate && firstPairs > 0)
+    if (accumulate && firstPairs > 0)
     {
       // Step 15: every passing region of an iteration of step 9 kept.
       swarmsAndCascade(second, secondEver, true);
@@ -2623,8 +2635,7 @@ inline GeometryAwareResult GeometryAwareFieldOnce(
       }
     }
     // Step 16: the pairs left, cancelled on the angles.
-    if (opt.PeriodJumpCancellation &&
-      !OppositeSingularityPairs(mesh, FindSingularities(mesh, frames, res.Final), linkage).empty())
+    if (opt.PeriodJumpCancellation)
     {
       res.PeriodJumpCancellations = CancelPairsByPeriodJumps(mesh, frames, ropt, vertexTriangles, linkage, dsing,
         opt.PeriodJumpRings, maxClusters, res.Constrained, res.ConstraintValue,

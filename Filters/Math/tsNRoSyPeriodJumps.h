@@ -296,8 +296,9 @@ inline std::vector<int> IndicesOfJumps(
   return k;
 }
 
-/// Gives @p field the index numerators @p target per triangle (same sum as
-/// @p current, the field's own, FindSingularities) by period jumps: every
+/// Gives @p field the index numerators @p target per triangle by period
+/// jumps, starting from @p jumps, the field's own (PeriodJumps; its indices,
+/// IndicesOfJumps, must have the same sum as @p target): every
 /// unit of index that a triangle loses goes along the shortest dual path
 /// (TrianglePath) to the nearest triangle that gains one (greedy, closest
 /// pairs first; MoveJumpAlongPath), and the angles of the vertices of those
@@ -309,11 +310,16 @@ inline std::vector<int> IndicesOfJumps(
 /// vertices.
 inline std::string RealiseIndices(const TriangleMesh& mesh, const RoSyConnection& frames,
   const std::vector<double>& edgeWeight, const std::vector<std::vector<int>>& vertexEdges,
-  const std::vector<std::vector<int>>& vertexTriangles, const std::vector<int>& current,
+  const std::vector<std::vector<int>>& vertexTriangles, const LargeVector<int>& fieldJumps,
   const std::vector<int>& target, int rings, const std::vector<AngleTarget>& targets, RoSyField& field,
   std::vector<char>* freeMask = nullptr)
 {
   const int np = mesh.NumberOfPoints(), nt = mesh.NumberOfTriangles();
+  if (static_cast<int>(fieldJumps.size()) != mesh.NumberOfEdges() || static_cast<int>(target.size()) != nt)
+  {
+    return "the jumps need one entry per edge and the target one per triangle";
+  }
+  const std::vector<int> current = IndicesOfJumps(mesh, frames, fieldJumps, field.N);
   std::vector<int> losers, gainers;
   for (int t = 0; t < nt; ++t)
   {
@@ -341,7 +347,7 @@ inline std::string RealiseIndices(const TriangleMesh& mesh, const RoSyConnection
   }
   std::sort(unitPairs.begin(), unitPairs.end());
   std::vector<char> lostDone(losers.size(), 0), gainDone(gainers.size(), 0);
-  LargeVector<int> jumps = PeriodJumps(mesh, frames, field);
+  LargeVector<int> jumps = fieldJumps;
   std::vector<char> mask(np, 0);
   std::vector<int> front;
   auto addTriangle = [&](int t) {

@@ -1049,8 +1049,9 @@ TEST(NRoSyPeriodJumps, RealiseIndicesCancelsAPair)
     target[f.Plus] = target[f.Minus] = 0;
     tensorscope::RoSyField field = f.Field;
     std::vector<char> freeMask;
+    const auto jumps = tensorscope::PeriodJumps(f.Mesh, f.Frames, f.Field);
     ASSERT_EQ(tensorscope::RealiseIndices(f.Mesh, f.Frames, relax.EdgeWeights(), relax.EdgesOfVertices(),
-                vertexTriangles, index, target, 2, {}, field, &freeMask),
+                vertexTriangles, jumps, target, 2, {}, field, &freeMask),
       "")
       << "N=" << n;
     std::vector<int> after;
@@ -1085,7 +1086,7 @@ TEST(NRoSyPeriodJumps, RealiseIndicesCancelsAPair)
       }
       tensorscope::RoSyField same = f.Field;
       const std::string err = tensorscope::RealiseIndices(f.Mesh, f.Frames, relax.EdgeWeights(),
-        relax.EdgesOfVertices(), vertexTriangles, index, t2, 2, {}, same);
+        relax.EdgesOfVertices(), vertexTriangles, jumps, t2, 2, {}, same);
       EXPECT_NE(err.find(bad == 0 ? "index sum" : "residual reached pi"), std::string::npos) << err;
       EXPECT_EQ(same.W, f.Field.W);
     }
