@@ -21,8 +21,47 @@
  * the boundary), a degenerate point (the chosen eigenvalue becomes repeated:
  * its relative eigenvalue gap, see RelativeGap(), falls below a threshold;
  * also approached by halving), the maximum length, the maximum number of
- * steps, the chosen eigenvalue leaving a range, and (evenly spaced placement)
- * coming closer than a test distance to another line.
+ * steps, the chosen eigenvalue leaving a range, (evenly spaced placement)
+ * coming closer than a test distance to another line, and closed orbits.
+ *
+ * Closed orbits (Options::DetectClosedOrbits, on by default). An eigenvector
+ * line may close on itself (the major lines around a vortex core): traced
+ * on, it would wind round until the maximum length or number of steps. The
+ * tolerance tau (Options::ClosedOrbitTolerance, world units) is a length at
+ * the data's resolution, never a fixed world length: by default a tenth of
+ * MaximumStep; vtkHyperstreamlines sets a tenth of the cell size, and
+ * EvenlySpacedLines caps it at a tenth of its test distance. A direction of
+ * a line has gone a meaningful arc length once it has taken ClosedOrbitSteps
+ * steps, has been farther than 2 tau from its seed, and its tangent has
+ * turned by ClosedOrbitTurning (half a turn; the turning is the sum of the
+ * angles between the tangents of consecutive points). Every closed curve
+ * turns by at least a full turn (Fenchel's theorem), so half a turn never
+ * misses a closed orbit, while it excludes the start of the line. From then
+ * on, after every accepted step:
+ *
+ * - ClosedOrbit: the step's chord passes within tau of the seed (the seed
+ *   projects onto the chord; a seed beyond the chord's end is left to the
+ *   next step, so the orbit is not cut short), with the tangent there
+ *   (interpolated along the chord) parallel to the seed's tangent in the
+ *   same sense of travel (cosine >= ClosedOrbitAlignment: eigenvectors have
+ *   no sign, but a trajectory that returns to its seed returns with its own
+ *   orientation). The line ends exactly at the seed (the direction's first
+ *   point repeated: the polyline is closed), and the other direction, the
+ *   same orbit, is not integrated (with Both, both report ClosedOrbit).
+ *   Tested before the stop test and the maximum length of the same step.
+ * - LimitCycle: the new point lies within tau of the direction's own earlier
+ *   polyline, where the tangent is parallel in the same sense and from where
+ *   the line has turned by ClosedOrbitTurning since (in effect a turn ago):
+ *   the line winds onto a closed curve that misses its seed (a limit cycle,
+ *   or a focus whose turns shrink below tau). It stops at that point, not
+ *   closed; the other direction is traced as usual.
+ *
+ * Both tests are cheap: the seed test is O(1) per step, and the earlier
+ * points of a direction are kept in a uniform grid hash (OrbitHistory, cells
+ * of tau + MaximumStep / 2), so each new point looks only at the few points
+ * in its 27 neighbouring cells. Both are deterministic and travel with the
+ * integration state: a line continued elsewhere (HandedOver) detects what
+ * the same tracer would have.
  */
 #ifndef tsHyperstreamline_h
 #define tsHyperstreamline_h
@@ -62,9 +101,23 @@ enum StopReason : int
   MaximumSteps = 4,    ///< reached the maximum number of steps
   EigenvalueRange = 5, ///< the chosen eigenvalue left the allowed range
   TooClose = 6,        ///< came closer than the test distance to another line (or itself)
-  HandedOver = 7       ///< entered a region this tracer does not own (a distributed
+  HandedOver = 7,      ///< entered a region this tracer does not own (a distributed
                        ///< data set's ghost cells): continued by its owner
+  ClosedOrbit = 8,     ///< came back to its seed with the seed's tangent: a closed
+                       ///< orbit, ended exactly at the seed (see the file comment)
+  LimitCycle = 9       ///< came back onto its own earlier turn away from the seed
+                       ///< (spirals onto a limit cycle): stopped there
 };
+
+/// Tangents count as parallel for closed-orbit detection when the cosine of
+/// their angle, in the sense of travel, is at least this (8.1 degrees).
+constexpr double ClosedOrbitAlignment = 0.99;
+/// Turning (radians, the sum of the angles between consecutive tangents) a
+/// direction must have done before it can close on its seed, and between an
+/// earlier point and a new one for a limit cycle: half a turn.
+constexpr double ClosedOrbitTurning = 3.14159265358979323846;
+/// Steps a direction must have taken before it can close on its seed.
+constexpr int ClosedOrbitSteps = 4;
 
 /// Integration direction relative to the seed's eigenvector (canonical sign).
 enum Direction : int
@@ -114,7 +167,28 @@ struct Options
   bool UseEigenvalueRange = false;
   double EigenvalueRange[2] = { 0.0, 1.0 };
   int IntegrationDirection = Both;
+  /// Stop lines that close on their seed (ClosedOrbit) or wind onto an
+  /// earlier turn of themselves (LimitCycle); see the file comment.
+  bool DetectClosedOrbits = true;
+  /// tau, the distance within which a line counts as back on its seed or on
+  /// its earlier turn (world units); <= 0: a tenth of MaximumStep.
+  double ClosedOrbitTolerance = 0.0;
 };
+
+/// tau of @p o (world units): Options::ClosedOrbitTolerance, or where that
+/// is <= 0 a tenth of the largest step.
+inline double ClosedOrbitTolerance(const Options& o)
+{
+  const double hMax = std::max(o.MaximumStep, std::max(o.MinimumStep, 1e-12));
+  return o.ClosedOrbitTolerance > 0.0 ? o.ClosedOrbitTolerance : 0.1 * hMax;
+}
+
+/// The cell size of an OrbitHistory for @p tau and the largest step of @p o:
+/// tau + MaximumStep / 2 (see OrbitHistory).
+inline double OrbitHistoryCell(const Options& o, double tau)
+{
+  return tau + 0.5 * std::max(o.MaximumStep, std::max(o.MinimumStep, 1e-12));
+}
 
 /// One point of a line: position, decomposition there, tangent (the followed
 /// eigenvector with the sign of travel along the polyline) and arc length
@@ -143,6 +217,175 @@ struct Line
 };
 
 /**
+ * Uniform grid hash of line points for proximity queries (cells of a given
+ * size; unbounded, keyed by the integer cell coordinates).
+ */
+class PointHash
+{
+public:
+  explicit PointHash(double cell)
+    : Cell(cell > 0.0 ? cell : 1.0)
+  {
+  }
+
+  void Insert(const Vector3& p, int line, double arcLength)
+  {
+    this->Buckets[this->Key(this->Index(p))].push_back(static_cast<int>(this->Points.size()));
+    this->Points.push_back(p);
+    this->Lines.push_back(line);
+    this->Arcs.push_back(arcLength);
+  }
+
+  /// Calls @p visit(position, line, arcLength) for points within @p radius
+  /// (at most the cell size) of @p p until it returns true; returns whether it did.
+  template <typename V>
+  bool AnyWithin(const Vector3& p, double radius, V&& visit) const
+  {
+    const std::array<std::int64_t, 3> c = this->Index(p);
+    const double r2 = radius * radius;
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+    {
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+      {
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+        {
+          auto it = this->Buckets.find(this->Key({ { c[0] + dx, c[1] + dy, c[2] + dz } }));
+          if (it == this->Buckets.end())
+          {
+            continue;
+          }
+          for (int id : it->second)
+          {
+            if ((this->Points[id] - p).squaredNorm() < r2 &&
+              visit(this->Points[id], this->Lines[id], this->Arcs[id]))
+            {
+              return true;
+            }
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  /// Distance from @p p to the nearest stored point, if closer than the cell size.
+  double NearestDistance(const Vector3& p) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    this->AnyWithin(p, this->Cell, [&](const Vector3& q, int, double) {
+      best = std::min(best, (q - p).norm());
+      return false;
+    });
+    return best;
+  }
+
+  std::size_t Size() const { return this->Points.size(); }
+
+private:
+  std::array<std::int64_t, 3> Index(const Vector3& p) const
+  {
+    return { { static_cast<std::int64_t>(std::floor(p[0] / this->Cell)),
+      static_cast<std::int64_t>(std::floor(p[1] / this->Cell)),
+      static_cast<std::int64_t>(std::floor(p[2] / this->Cell)) } };
+  }
+  static std::uint64_t Key(const std::array<std::int64_t, 3>& c)
+  {
+    const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
+    return ((std::uint64_t(c[0]) & m) << 42) | ((std::uint64_t(c[1]) & m) << 21) |
+      (std::uint64_t(c[2]) & m);
+  }
+
+  double Cell;
+  std::unordered_map<std::uint64_t, std::vector<int>> Buckets;
+  std::vector<Vector3> Points;
+  std::vector<int> Lines;
+  std::vector<double> Arcs;
+};
+
+/**
+ * The points one direction of a line has passed, for the LimitCycle test
+ * (file comment): position, tangent in the sense of travel and turning so
+ * far, in a PointHash whose cells (tau + MaximumStep / 2) are large enough
+ * that a point within tau of the chord between two consecutive entries finds
+ * the nearer end of that chord among the points of its 27 neighbouring cells.
+ */
+class OrbitHistory
+{
+public:
+  struct Entry
+  {
+    Vector3 Position = Vector3::Zero();
+    Vector3 Tangent = Vector3::Zero(); ///< unit, in the sense of travel
+    double Turning = 0.0;              ///< of the direction, up to this point
+  };
+
+  explicit OrbitHistory(double cell = 1.0)
+    : Hash(cell)
+    , Cell(cell > 0.0 ? cell : 1.0)
+  {
+  }
+
+  void Add(const Entry& entry)
+  {
+    this->Hash.Insert(entry.Position, static_cast<int>(this->Entries.size()), entry.Turning);
+    this->Entries.push_back(entry);
+  }
+  const std::vector<Entry>& GetEntries() const { return this->Entries; }
+  double GetCell() const { return this->Cell; }
+
+  /**
+   * True when @p point lies within @p tau (at most the cell size minus half
+   * the longest chord) of the polyline through the entries, on a chord where
+   * the interpolated tangent is parallel to the point's in the same sense
+   * (cosine >= ClosedOrbitAlignment) and from whose later end the line has
+   * turned by at least ClosedOrbitTurning. Entry 0 is the seed: a point
+   * that comes back to it from behind is left to the ClosedOrbit test.
+   */
+  bool Returns(const Entry& point, double tau) const
+  {
+    const int n = static_cast<int>(this->Entries.size());
+    return this->Hash.AnyWithin(point.Position, this->Cell, [&](const Vector3&, int i, double) {
+      for (int j = i - 1; j <= i; ++j) // the chords (j, j + 1) that end at entry i
+      {
+        if (j < 0 || j + 1 >= n)
+        {
+          continue;
+        }
+        const Entry& a = this->Entries[j];
+        const Entry& b = this->Entries[j + 1];
+        if (point.Turning - b.Turning < ClosedOrbitTurning)
+        {
+          continue;
+        }
+        const Vector3 d = b.Position - a.Position;
+        const double dd = d.squaredNorm();
+        const double along = dd > 0.0 ? (point.Position - a.Position).dot(d) / dd : 0.0;
+        if (j == 0 && along <= 0.0)
+        {
+          continue; // back at the seed (entry 0) from behind: the seed test decides
+        }
+        const double u = std::min(1.0, std::max(0.0, along));
+        if ((a.Position + u * d - point.Position).norm() > tau)
+        {
+          continue;
+        }
+        const Vector3 tangent = (1.0 - u) * a.Tangent + u * b.Tangent;
+        if (tangent.dot(point.Tangent) >= ClosedOrbitAlignment * tangent.norm())
+        {
+          return true;
+        }
+      }
+      return false;
+    });
+  }
+
+private:
+  PointHash Hash;
+  double Cell;
+  std::vector<Entry> Entries;
+};
+
+/**
  * Where one direction of a line stands after an accepted step: enough to
  * continue it elsewhere (on the piece of a distributed data set that owns the
  * next region) exactly as the same tracer would have gone on.
@@ -154,6 +397,12 @@ struct IntegrationState
   double Step = 0.0;                   ///< the step to try next (world units)
   double Length = 0.0;                 ///< arc length integrated so far (unsigned)
   int Steps = 0;                       ///< accepted steps so far
+  // Closed-orbit detection (file comment).
+  Vector3 Seed = Vector3::Zero();          ///< where this direction started
+  Vector3 SeedDirection = Vector3::Zero(); ///< unit tangent there, in the sense of travel
+  double Turning = 0.0;                    ///< sum of the angles between consecutive tangents
+  bool LeftSeed = false;                   ///< has been farther than 2 tau from the seed
+  OrbitHistory History;                    ///< the points so far (LimitCycle)
 };
 
 /**
@@ -164,9 +413,10 @@ template <typename F>
 class Tracer
 {
 public:
-  /// Optional stop test: called with each new point and its signed arc length;
-  /// returns true when the line must stop there (TooClose).
-  using StopTest = std::function<bool(const Vector3&, double)>;
+  /// Optional stop test: called with each new point, its signed arc length
+  /// and its tangent in the sense of travel; returns true when the line must
+  /// stop there (TooClose).
+  using StopTest = std::function<bool(const Vector3&, double, const Vector3&)>;
   /// Optional ownership test: true when a point lies where another tracer
   /// must continue (ghost cells of a distributed piece). Checked at the seed
   /// and before every step; a line stops there with HandedOver.
@@ -176,9 +426,23 @@ public:
     : Field(field)
     , Opt(options)
   {
+    this->Tau = ClosedOrbitTolerance(this->Opt);
   }
 
   void SetLeaveTest(const LeaveTest& leave) { this->Leave = leave; }
+
+  const Options& GetOptions() const { return this->Opt; }
+
+  /// tau of closed-orbit detection, world units (Options::ClosedOrbitTolerance).
+  double GetClosedOrbitTolerance() const { return this->Tau; }
+  /// Lowers tau to at most @p cap (EvenlySpacedLines: a tenth of its test distance).
+  void CapClosedOrbitTolerance(double cap)
+  {
+    if (cap > 0.0)
+    {
+      this->Tau = std::min(this->Tau, cap);
+    }
+  }
 
   /// Evaluates the decomposition at @p p; false outside the domain.
   bool Sample(const Vector3& p, EigenDecomposition& frame)
@@ -216,6 +480,9 @@ public:
    * forward direction is the seed's eigenvector with its canonical sign.
    * @p ends, when given, receives the states where the backward (ends[0])
    * and forward (ends[1]) directions stopped (to continue them elsewhere).
+   * A closed orbit (ClosedOrbit, traced by the backward direction when both
+   * are asked for) is the orbit once: its first and last points are the
+   * seed, and with Both directions both reasons are ClosedOrbit.
    */
   Line Trace(const Vector3& seed, const StopTest& stop = StopTest(), IntegrationState* ends = nullptr)
   {
@@ -241,13 +508,26 @@ public:
     const Vector3 e = frame.Vectors.col(this->Opt.Field);
     std::vector<LinePoint> backward, forward;
     IntegrationState states[2] = { this->Start(seed, -e), this->Start(seed, e) };
-    if (this->Opt.IntegrationDirection != Forward)
+    const int direction = this->Opt.IntegrationDirection;
+    if (direction != Forward)
     {
       line.BackwardReason = this->Continue(states[0], -1.0, backward, stop);
     }
-    if (this->Opt.IntegrationDirection != Backward)
+    if (line.BackwardReason == ClosedOrbit)
+    {
+      // The forward direction would trace the same orbit.
+      line.ForwardReason = direction == Both ? ClosedOrbit : NotIntegrated;
+    }
+    else if (direction != Backward)
     {
       line.ForwardReason = this->Continue(states[1], 1.0, forward, stop);
+      if (line.ForwardReason == ClosedOrbit && direction == Both && line.BackwardReason != HandedOver)
+      {
+        // The orbit runs through the backward part again: keep it once (a
+        // backward direction handed over is decided where it ends).
+        backward.clear();
+        line.BackwardReason = ClosedOrbit;
+      }
     }
     if (ends)
     {
@@ -279,14 +559,25 @@ public:
     state.Position = seed;
     state.Direction = direction.normalized();
     state.Step = std::min(std::max(this->Opt.InitialStep, hMin), hMax);
+    state.Seed = seed;
+    state.SeedDirection = state.Direction;
+    if (this->Opt.DetectClosedOrbits)
+    {
+      state.History = this->NewHistory();
+      state.History.Add({ seed, state.Direction, 0.0 });
+    }
     return state;
   }
+
+  /// An empty OrbitHistory for this tracer's tau and steps.
+  OrbitHistory NewHistory() const { return OrbitHistory(OrbitHistoryCell(this->Opt, this->Tau)); }
 
   /**
    * Goes on from @p state (updated to the last accepted point) and appends
    * the new points to @p out: Dormand-Prince 5(4), first same as last. A
    * line continued from the state another tracer stopped at (HandedOver)
-   * takes the same steps that tracer would have taken.
+   * takes the same steps that tracer would have taken, and detects the same
+   * closed orbits (the state carries the seed, the turning and the history).
    */
   StopReason Continue(
     IntegrationState& state, double sign, std::vector<LinePoint>& out, const StopTest& stop)
@@ -309,6 +600,10 @@ public:
     k[0] = state.Direction;
     double length = state.Length;
     int steps = state.Steps;
+    double turning = state.Turning;
+    bool leftSeed = state.LeftSeed;
+    const bool orbits = o.DetectClosedOrbits;
+    const double tau = this->Tau;
     // The step tried when the domain's edge was first met (kept in the state
     // so that a continuation elsewhere starts with it, not the halved one).
     double hBeforeEdge = -1.0;
@@ -319,6 +614,8 @@ public:
       state.Step = next;
       state.Length = length;
       state.Steps = steps;
+      state.Turning = turning;
+      state.LeftSeed = leftSeed;
     };
     for (;;)
     {
@@ -414,8 +711,32 @@ public:
         return bad;
       }
       // Accept.
+      const double turn = std::acos(std::min(1.0, std::max(-1.0, k[0].dot(k[6]))));
+      double u = 0.0;
+      if (orbits && leftSeed && steps + 1 >= ClosedOrbitSteps &&
+        turning + turn >= ClosedOrbitTurning && this->PassesSeed(state, p, next, k[0], k[6], u))
+      {
+        // ClosedOrbit: end exactly at the seed, u h along this step.
+        length += u * h;
+        ++steps;
+        turning += u * turn;
+        LinePoint closing;
+        closing.Position = state.Seed;
+        if (!this->Sample(state.Seed, closing.Frame))
+        {
+          closing.Frame = frames[6];
+        }
+        closing.Tangent = state.SeedDirection;
+        closing.ArcLength = sign * length;
+        out.push_back(closing);
+        p = state.Seed;
+        k[0] = state.SeedDirection;
+        save(h);
+        return ClosedOrbit;
+      }
       length += h;
       ++steps;
+      turning += turn;
       p = next;
       k[0] = k[6];
       hBeforeEdge = -1.0;
@@ -424,7 +745,7 @@ public:
       point.Frame = frames[6];
       point.Tangent = k[6];
       point.ArcLength = sign * length;
-      if (stop && stop(p, point.ArcLength))
+      if (stop && stop(p, point.ArcLength, k[6]))
       {
         save(h);
         return TooClose;
@@ -432,6 +753,17 @@ public:
       out.push_back(point);
       const double grow = error > 0.0 ? 0.9 * std::pow(o.Tolerance / error, 0.2) : 5.0;
       h = std::min(hMax, std::max(hMin, h * std::min(5.0, std::max(0.2, grow))));
+      if (orbits)
+      {
+        const OrbitHistory::Entry entry{ p, k[6], turning };
+        if (state.History.Returns(entry, tau))
+        {
+          save(h);
+          return LimitCycle;
+        }
+        state.History.Add(entry);
+        leftSeed = leftSeed || (p - state.Seed).norm() > 2.0 * tau;
+      }
       save(h);
       if (clipped)
       {
@@ -441,95 +773,38 @@ public:
   }
 
 private:
+  /**
+   * True when the step from @p p to @p next (tangents @p t0, @p t1 in the
+   * sense of travel) passes within tau of the seed of @p state (the seed
+   * projects onto the chord, or lies behind p), its tangent there
+   * (interpolated along the chord) parallel to the seed's in the same sense;
+   * @p u receives where along the chord (0 at p, 1 at next). A seed beyond
+   * next is left to the next step, so that the line ends at the seed without
+   * cutting the orbit short.
+   */
+  bool PassesSeed(const IntegrationState& state, const Vector3& p, const Vector3& next,
+    const Vector3& t0, const Vector3& t1, double& u) const
+  {
+    const Vector3 d = next - p;
+    const double dd = d.squaredNorm();
+    u = dd > 0.0 ? (state.Seed - p).dot(d) / dd : 0.0;
+    if (u > 1.0)
+    {
+      return false; // the seed is still ahead: the next step passes it
+    }
+    u = std::max(u, 0.0);
+    if ((p + u * d - state.Seed).norm() > this->Tau)
+    {
+      return false;
+    }
+    const Vector3 tangent = (1.0 - u) * t0 + u * t1;
+    return tangent.dot(state.SeedDirection) >= ClosedOrbitAlignment * tangent.norm();
+  }
+
   F& Field;
   Options Opt;
   LeaveTest Leave;
-};
-
-/**
- * Uniform grid hash of line points for proximity queries (cells of a given
- * size; unbounded, keyed by the integer cell coordinates).
- */
-class PointHash
-{
-public:
-  explicit PointHash(double cell)
-    : Cell(cell > 0.0 ? cell : 1.0)
-  {
-  }
-
-  void Insert(const Vector3& p, int line, double arcLength)
-  {
-    this->Buckets[this->Key(this->Index(p))].push_back(static_cast<int>(this->Points.size()));
-    this->Points.push_back(p);
-    this->Lines.push_back(line);
-    this->Arcs.push_back(arcLength);
-  }
-
-  /// Calls @p visit(position, line, arcLength) for points within @p radius
-  /// (at most the cell size) of @p p until it returns true; returns whether it did.
-  template <typename V>
-  bool AnyWithin(const Vector3& p, double radius, V&& visit) const
-  {
-    const std::array<std::int64_t, 3> c = this->Index(p);
-    const double r2 = radius * radius;
-    for (std::int64_t dz = -1; dz <= 1; ++dz)
-    {
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-      {
-        for (std::int64_t dx = -1; dx <= 1; ++dx)
-        {
-          auto it = this->Buckets.find(this->Key({ { c[0] + dx, c[1] + dy, c[2] + dz } }));
-          if (it == this->Buckets.end())
-          {
-            continue;
-          }
-          for (int id : it->second)
-          {
-            if ((this->Points[id] - p).squaredNorm() < r2 &&
-              visit(this->Points[id], this->Lines[id], this->Arcs[id]))
-            {
-              return true;
-            }
-          }
-        }
-      }
-    }
-    return false;
-  }
-
-  /// Distance from @p p to the nearest stored point, if closer than the cell size.
-  double NearestDistance(const Vector3& p) const
-  {
-    double best = std::numeric_limits<double>::infinity();
-    this->AnyWithin(p, this->Cell, [&](const Vector3& q, int, double) {
-      best = std::min(best, (q - p).norm());
-      return false;
-    });
-    return best;
-  }
-
-  std::size_t Size() const { return this->Points.size(); }
-
-private:
-  std::array<std::int64_t, 3> Index(const Vector3& p) const
-  {
-    return { { static_cast<std::int64_t>(std::floor(p[0] / this->Cell)),
-      static_cast<std::int64_t>(std::floor(p[1] / this->Cell)),
-      static_cast<std::int64_t>(std::floor(p[2] / this->Cell)) } };
-  }
-  static std::uint64_t Key(const std::array<std::int64_t, 3>& c)
-  {
-    const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
-    return ((std::uint64_t(c[0]) & m) << 42) | ((std::uint64_t(c[1]) & m) << 21) |
-      (std::uint64_t(c[2]) & m);
-  }
-
-  double Cell;
-  std::unordered_map<std::uint64_t, std::vector<int>> Buckets;
-  std::vector<Vector3> Points;
-  std::vector<int> Lines;
-  std::vector<double> Arcs;
+  double Tau = 0.0; ///< closed-orbit tolerance (world units)
 };
 
 /// Parameters of the evenly spaced placement.
@@ -553,7 +828,14 @@ struct SeedingOptions
  *
  * A uniform grid hash (cells of d_sep) holds the points of the lines traced
  * so far. A line stops when it comes closer than d_test to another line, or
- * to a part of itself more than 3 d_sep of arc length away (closed loops).
+ * to a part of itself more than 3 d_sep of arc length away. With closed-orbit
+ * detection on (Options::DetectClosedOrbits), the tracer's tau is capped at
+ * d_test / 10, and a line that comes back along its own start (its points
+ * within 3 d_sep of arc length from the seed), in its own sense of travel
+ * (positive dot product of the tangents) and with the seed still ahead of
+ * it, is not stopped there: it goes on until it closes on its seed
+ * (ClosedOrbit) or passes the seed, and is then stopped as before. So closed
+ * orbits come out closed, each the orbit once.
  * Lines are processed first in first out: from every point of a line, four
  * candidate seeds at distance d_sep along plus and minus the two other
  * eigenvectors are tried; a candidate at least d_sep (up to 1 %) from every
@@ -573,6 +855,11 @@ std::vector<Line> EvenlySpacedLines(Tracer<F>& tracer, const SeedingOptions& see
   const double dtest = seeding.TestRatio * dsep;
   PointHash hash(dsep);
   const double loopWindow = 3.0 * dsep;
+  const bool orbits = tracer.GetOptions().DetectClosedOrbits;
+  if (orbits)
+  {
+    tracer.CapClosedOrbitTolerance(0.1 * dtest);
+  }
   auto isFree = [&](const Vector3& candidate) {
     return !hash.AnyWithin(candidate, 0.99 * dsep, [](const Vector3&, int, double) { return true; });
   };
@@ -582,19 +869,32 @@ std::vector<Line> EvenlySpacedLines(Tracer<F>& tracer, const SeedingOptions& see
     {
       return false;
     }
+    // The line's own points; their ids index ownTangents (the seed: -1).
     PointHash own(dsep);
-    own.Insert(seed, 0, 0.0);
-    auto stop = [&](const Vector3& p, double s) {
+    std::vector<Vector3> ownTangents;
+    own.Insert(seed, -1, 0.0);
+    auto stop = [&](const Vector3& p, double s, const Vector3& t) {
       if (hash.AnyWithin(p, dtest, [](const Vector3&, int, double) { return true; }))
       {
         return true;
       }
-      if (own.AnyWithin(p, dtest,
-            [&](const Vector3&, int, double arc) { return std::abs(arc - s) > loopWindow; }))
+      const bool seedAhead = orbits && (seed - p).dot(t) > 0.0;
+      if (own.AnyWithin(p, dtest, [&](const Vector3&, int id, double arc) {
+            if (std::abs(arc - s) <= loopWindow)
+            {
+              return false; // its own neighbourhood along the line
+            }
+            // Back along its own start towards the seed, in the same sense:
+            // the closed-orbit test decides.
+            const bool returning =
+              seedAhead && std::abs(arc) <= loopWindow && (id < 0 || ownTangents[id].dot(t) > 0.0);
+            return !returning;
+          }))
       {
         return true;
       }
-      own.Insert(p, 0, s);
+      own.Insert(p, static_cast<int>(ownTangents.size()), s);
+      ownTangents.push_back(t);
       return false;
     };
     Line line = tracer.Trace(seed, stop);
