@@ -36,7 +36,9 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkHyperstreamlines);
@@ -304,18 +306,32 @@ struct OutputLine
   int BackwardReason = hs::NotIntegrated;
   int ForwardReason = hs::NotIntegrated;
   double Length = 0.0;
+  /// A closed orbit (a stop reason ClosedOrbit).
+  bool Closed() const
+  {
+    return this->BackwardReason == hs::ClosedOrbit || this->ForwardReason == hs::ClosedOrbit;
+  }
+  /// The polyline repeats its first point id instead of its last point: a
+  /// closed orbit held whole (it ends exactly where it starts).
+  bool ReusesFirstPoint() const
+  {
+    return this->Closed() && this->Points->size() >= 3 &&
+      this->Points->front().Position == this->Points->back().Position;
+  }
 };
 
 /// The output of all lines, in order.
 void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* output)
 {
-  vtkIdType total = 0;
+  vtkIdType total = 0; // points
+  vtkIdType ids = 0;   // point ids of the polylines
   vtkIdType kept = 0;
   for (const OutputLine& l : lines)
   {
     if (l.Points->size() >= 2)
     {
-      total += static_cast<vtkIdType>(l.Points->size());
+      ids += static_cast<vtkIdType>(l.Points->size());
+      total += static_cast<vtkIdType>(l.Points->size()) - (l.ReusesFirstPoint() ? 1 : 0);
       ++kept;
     }
   }
@@ -347,11 +363,12 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
   auto fieldArray = intArray("EigenvectorField");
   auto backward = intArray("StopReasonBackward");
   auto forward = intArray("StopReasonForward");
+  auto closed = intArray("Closed");
   auto length = vtkSmartPointer<vtkDoubleArray>::New();
   length->SetName("Length");
   length->SetNumberOfTuples(kept);
   vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(kept, total);
+  cells->AllocateExact(kept, ids);
   const int o1 = field == hs::Major ? hs::Medium : hs::Major;
   const int o2 = field == hs::Minor ? hs::Medium : hs::Minor;
   vtkIdType next = 0, cell = 0;
@@ -363,8 +380,11 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
       continue;
     }
     cells->InsertNextCell(static_cast<vtkIdType>(linePoints.size()));
+    const bool reuse = l.ReusesFirstPoint();
+    const vtkIdType firstId = next;
+    const std::size_t written = linePoints.size() - (reuse ? 1 : 0);
     Vector3 previous1 = Vector3::Zero();
-    for (std::size_t i = 0; i < linePoints.size(); ++i, ++next)
+    for (std::size_t i = 0; i < written; ++i, ++next)
     {
       const hs::LinePoint& q = linePoints[i];
       cells->InsertCellPoint(next);
@@ -384,10 +404,15 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
       tvalues->SetTuple2(next, q.Frame.Values[o1], q.Frame.Values[o2]);
       arc->SetValue(next, q.ArcLength);
     }
+    if (reuse)
+    {
+      cells->InsertCellPoint(firstId); // closed: ends on its first point
+    }
     seedArray->SetValue(cell, l.Seed);
     fieldArray->SetValue(cell, field);
     backward->SetValue(cell, l.BackwardReason);
     forward->SetValue(cell, l.ForwardReason);
+    closed->SetValue(cell, l.Closed() ? 1 : 0);
     length->SetValue(cell, l.Length);
     ++cell;
   }
@@ -405,6 +430,7 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
   output->GetCellData()->AddArray(fieldArray);
   output->GetCellData()->AddArray(backward);
   output->GetCellData()->AddArray(forward);
+  output->GetCellData()->AddArray(closed);
   output->GetCellData()->AddArray(length);
 }
 
@@ -445,20 +471,39 @@ struct Pending
   int Forward = 1; ///< 1 forward, 0 backward
   int Edge = 0;    ///< 0: entered a ghost cell (its owner goes on); 1: met the piece's edge
   int From = 0;    ///< the rank where it stopped
-  hs::IntegrationState State;
+  hs::IntegrationState State; ///< (its History is not sent: see Delta)
+  /// The points of the closed-orbit history this piece added (all of them
+  /// on the first piece): every rank appends them to its copy of the
+  /// direction's history, so the history reaches each rank once.
+  std::vector<hs::OrbitHistory::Entry> Delta;
 
-  static constexpr int Size = 13;
+  static constexpr int Header = 22;
+  static constexpr int EntrySize = 7;
   void Pack(std::vector<double>& out) const
   {
     const hs::IntegrationState& st = this->State;
-    const double v[Size] = { double(this->Seed), double(this->Forward), double(this->Edge),
+    const double v[Header] = { double(this->Seed), double(this->Forward), double(this->Edge),
       double(this->From), st.Position[0], st.Position[1], st.Position[2], st.Direction[0],
-      st.Direction[1], st.Direction[2], st.Step, st.Length, double(st.Steps) };
-    out.insert(out.end(), v, v + Size);
+      st.Direction[1], st.Direction[2], st.Step, st.Length, double(st.Steps), st.Seed[0],
+      st.Seed[1], st.Seed[2], st.SeedDirection[0], st.SeedDirection[1], st.SeedDirection[2],
+      st.Turning, st.LeftSeed ? 1.0 : 0.0, double(this->Delta.size()) };
+    out.insert(out.end(), v, v + Header);
+    for (const hs::OrbitHistory::Entry& e : this->Delta)
+    {
+      const double w[EntrySize] = { e.Position[0], e.Position[1], e.Position[2], e.Tangent[0],
+        e.Tangent[1], e.Tangent[2], e.Turning };
+      out.insert(out.end(), w, w + EntrySize);
+    }
   }
-  static Pending Unpack(const double* v)
+  /// The record at @p v (of at most @p available doubles); @p used receives its size.
+  static Pending Unpack(const double* v, std::size_t available, std::size_t& used)
   {
     Pending q;
+    used = available;
+    if (available < std::size_t(Header))
+    {
+      return q;
+    }
     q.Seed = static_cast<vtkIdType>(v[0]);
     q.Forward = static_cast<int>(v[1]);
     q.Edge = static_cast<int>(v[2]);
@@ -468,6 +513,25 @@ struct Pending
     q.State.Step = v[10];
     q.State.Length = v[11];
     q.State.Steps = static_cast<int>(v[12]);
+    q.State.Seed = Vector3(v[13], v[14], v[15]);
+    q.State.SeedDirection = Vector3(v[16], v[17], v[18]);
+    q.State.Turning = v[19];
+    q.State.LeftSeed = v[20] != 0.0;
+    const std::size_t entries = static_cast<std::size_t>(v[21]);
+    const std::size_t size = Header + EntrySize * entries;
+    if (size > available)
+    {
+      return q;
+    }
+    used = size;
+    q.Delta.resize(entries);
+    for (std::size_t i = 0; i < entries; ++i)
+    {
+      const double* w = v + Header + EntrySize * i;
+      q.Delta[i].Position = Vector3(w[0], w[1], w[2]);
+      q.Delta[i].Tangent = Vector3(w[3], w[4], w[5]);
+      q.Delta[i].Turning = w[6];
+    }
     return q;
   }
 };
@@ -489,7 +553,14 @@ struct DistributedLines
  * point where it stopped (or, at a piece edge, any other rank holding it)
  * goes on from the exact integration state (tsHyperstreamline.h Continue),
  * so the steps are those of one process; rounds of exchange go on until no
- * line is left to continue. Stop reasons and lengths are reduced per line.
+ * line is left to continue. A pending direction carries the points it added
+ * to its closed-orbit history; every rank keeps each direction's history
+ * (appended in the order of the rounds, as one tracer builds it), and the
+ * rank that goes on starts from it, so closed orbits and limit cycles are
+ * detected as in one process. Stop reasons are reduced per line; where a
+ * direction closed (ClosedOrbit with both directions traced), the parts of
+ * the other direction are dropped as one process never traces them
+ * (tsHyperstreamline.h Trace), then lengths are reduced.
  * @p withField(body) calls body(field) with a field of this piece
  * (interpolation, Inside(p), Owned(p)); @p hasData false for an empty piece.
  */
@@ -544,27 +615,25 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
     claim(n, [&](auto& field, vtkIdType i) { return field.Owned(seedPoint(i)); });
 
   std::vector<int> backward(n, hs::NotIntegrated), forward(n, hs::NotIntegrated);
-  std::vector<double> lowArc(n, std::numeric_limits<double>::infinity());
-  std::vector<double> highArc(n, -std::numeric_limits<double>::infinity());
   std::vector<Pending> pending;
   vtkIdType degenerate = 0;
   auto setReason = [&](vtkIdType seed, int isForward, int reason) {
     (isForward ? forward : backward)[seed] = reason;
   };
   auto keep = [&](Segment&& segment) {
-    for (const hs::LinePoint& q : segment.Points)
-    {
-      lowArc[segment.Seed] = std::min(lowArc[segment.Seed], q.ArcLength);
-      highArc[segment.Seed] = std::max(highArc[segment.Seed], q.ArcLength);
-    }
     if (segment.Points.size() >= 2)
     {
       result.Segments.push_back(std::move(segment));
     }
   };
-  // What a direction that stopped here with @p reason becomes.
+  // Every rank's copy of the closed-orbit history of each handed-over direction.
+  std::map<std::pair<vtkIdType, int>, hs::OrbitHistory> histories;
+  const double historyCell =
+    hs::OrbitHistoryCell(options, hs::ClosedOrbitTolerance(options));
+  // What a direction that stopped here with @p reason becomes; @p known:
+  // the size of its history on every rank before this piece traced it.
   auto stopped = [&](vtkIdType seed, int isForward, hs::StopReason reason,
-                   const hs::IntegrationState& state, bool progressed) {
+                   hs::IntegrationState& state, bool progressed, std::size_t known) {
     if (reason == hs::HandedOver || (reason == hs::OutOfDomain && progressed))
     {
       Pending q;
@@ -572,8 +641,11 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
       q.Forward = isForward;
       q.Edge = reason == hs::OutOfDomain ? 1 : 0;
       q.From = rank;
+      const std::vector<hs::OrbitHistory::Entry>& entries = state.History.GetEntries();
+      q.Delta.assign(entries.begin() + std::min(known, entries.size()), entries.end());
+      state.History = hs::OrbitHistory();
       q.State = state;
-      pending.push_back(q);
+      pending.push_back(std::move(q));
     }
     else
     {
@@ -618,11 +690,11 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
       }
       if (options.IntegrationDirection != hs::Forward)
       {
-        stopped(seed, 0, line.BackwardReason, ends[k][0], true);
+        stopped(seed, 0, line.BackwardReason, ends[k][0], true, 0);
       }
       if (options.IntegrationDirection != hs::Backward)
       {
-        stopped(seed, 1, line.ForwardReason, ends[k][1], true);
+        stopped(seed, 1, line.ForwardReason, ends[k][1], true, 0);
       }
       Segment segment;
       segment.Seed = seed;
@@ -641,16 +713,31 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
     }
     pending.clear();
     const std::vector<double> gathered = AllGatherDoubles(controller, packed);
-    const vtkIdType count = static_cast<vtkIdType>(gathered.size() / Pending::Size);
-    if (count == 0)
+    if (gathered.empty())
     {
       break;
     }
-    std::vector<Pending> items(count);
-    for (vtkIdType j = 0; j < count; ++j)
+    std::vector<Pending> items;
+    for (std::size_t offset = 0; offset < gathered.size();)
     {
-      items[j] = Pending::Unpack(gathered.data() + j * Pending::Size);
+      std::size_t used = 0;
+      items.push_back(
+        Pending::Unpack(gathered.data() + offset, gathered.size() - offset, used));
+      offset += used;
+      // Every rank extends its copy of the direction's history alike.
+      Pending& q = items.back();
+      if (options.DetectClosedOrbits)
+      {
+        auto it = histories.emplace(std::make_pair(q.Seed, q.Forward), hs::OrbitHistory(historyCell))
+                    .first;
+        for (const hs::OrbitHistory::Entry& e : q.Delta)
+        {
+          it->second.Add(e);
+        }
+      }
+      q.Delta.clear();
     }
+    const vtkIdType count = static_cast<vtkIdType>(items.size());
     const std::vector<int> owner = claim(count, [&](auto& field, vtkIdType j) {
       const Pending& q = items[j];
       return q.Edge ? (q.From != rank && field.Inside(q.State.Position))
@@ -674,6 +761,18 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
     std::vector<hs::StopReason> reasons(m, hs::NotIntegrated);
     std::vector<hs::IntegrationState> states(m);
     std::vector<int> progressed(m, 0);
+    std::vector<std::size_t> known(m, 0);
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      const Pending& q = items[mine[k]];
+      states[k] = q.State;
+      auto it = histories.find(std::make_pair(q.Seed, q.Forward));
+      if (it != histories.end())
+      {
+        states[k].History = it->second; // the points before, as one tracer has them
+        known[k] = it->second.GetEntries().size();
+      }
+    }
     vtkSMPTools::For(0, m, [&](vtkIdType first, vtkIdType last) {
       withField([&](auto& field) {
         hs::Tracer<std::remove_reference_t<decltype(field)>> tracer(field, options);
@@ -689,7 +788,6 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
           start.Tangent = q.State.Direction;
           start.ArcLength = sign * q.State.Length;
           std::vector<hs::LinePoint> points{ start };
-          states[k] = q.State;
           reasons[k] = tracer.Continue(states[k], sign, points, {});
           progressed[k] = states[k].Steps > q.State.Steps;
           if (!q.Forward)
@@ -708,7 +806,7 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
     for (vtkIdType k = 0; k < m; ++k)
     {
       const Pending& q = items[mine[k]];
-      stopped(q.Seed, q.Forward, reasons[k], states[k], progressed[k] != 0);
+      stopped(q.Seed, q.Forward, reasons[k], states[k], progressed[k] != 0, known[k]);
       keep(std::move(parts[k]));
     }
     if (round > 100000)
@@ -718,9 +816,52 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
   }
 
   // Per line over all ranks: stop reasons (set by the one rank where each
-  // direction ended) and arc-length extent.
+  // direction ended), closed orbits kept once, and arc-length extent.
   controller->AllReduce(backward.data(), result.BackwardReason.data(), n, vtkCommunicator::MAX_OP);
   controller->AllReduce(forward.data(), result.ForwardReason.data(), n, vtkCommunicator::MAX_OP);
+  if (options.IntegrationDirection == hs::Both)
+  {
+    // As Trace: a closed backward direction is the orbit (the forward
+    // direction is not traced), else a closed forward one is.
+    std::vector<int> drop(n, 0); // 1: the forward points, -1: the backward points
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      int& b = result.BackwardReason[i];
+      int& f = result.ForwardReason[i];
+      if (b == hs::ClosedOrbit || f == hs::ClosedOrbit)
+      {
+        drop[i] = b == hs::ClosedOrbit ? 1 : -1;
+        b = f = hs::ClosedOrbit;
+      }
+    }
+    std::vector<Segment> kept;
+    for (Segment& segment : result.Segments)
+    {
+      const int d = drop[segment.Seed];
+      if (d != 0)
+      {
+        auto& points = segment.Points;
+        points.erase(std::remove_if(points.begin(), points.end(),
+                       [d](const hs::LinePoint& q) { return d * q.ArcLength > 0.0; }),
+          points.end());
+      }
+      if (segment.Points.size() >= 2)
+      {
+        kept.push_back(std::move(segment));
+      }
+    }
+    result.Segments = std::move(kept);
+  }
+  std::vector<double> lowArc(n, std::numeric_limits<double>::infinity());
+  std::vector<double> highArc(n, -std::numeric_limits<double>::infinity());
+  for (const Segment& segment : result.Segments)
+  {
+    for (const hs::LinePoint& q : segment.Points)
+    {
+      lowArc[segment.Seed] = std::min(lowArc[segment.Seed], q.ArcLength);
+      highArc[segment.Seed] = std::max(highArc[segment.Seed], q.ArcLength);
+    }
+  }
   std::vector<double> low(n), high(n);
   controller->AllReduce(lowArc.data(), low.data(), n, vtkCommunicator::MIN_OP);
   controller->AllReduce(highArc.data(), high.data(), n, vtkCommunicator::MAX_OP);
@@ -770,6 +911,8 @@ void vtkHyperstreamlines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EigenvalueRange: " << this->EigenvalueRange[0] << " "
      << this->EigenvalueRange[1] << "\n";
   os << indent << "IntegrationDirection: " << directions[this->IntegrationDirection] << "\n";
+  os << indent << "DetectClosedOrbits: " << this->DetectClosedOrbits << "\n";
+  os << indent << "ClosedOrbitTolerance: " << this->ClosedOrbitTolerance << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -948,6 +1091,9 @@ int vtkHyperstreamlines::RequestData(
   options.EigenvalueRange[0] = this->EigenvalueRange[0];
   options.EigenvalueRange[1] = this->EigenvalueRange[1];
   options.IntegrationDirection = this->IntegrationDirection;
+  options.DetectClosedOrbits = this->DetectClosedOrbits;
+  options.ClosedOrbitTolerance = this->ClosedOrbitTolerance * cellSize;
+  double orbitTolerance = this->DetectClosedOrbits ? options.ClosedOrbitTolerance : 0.0;
   if (this->SeedingMode == EVENLY_SPACED)
   {
     const double cap = 0.5 * this->TestDistanceRatio * separation;
@@ -1134,6 +1280,10 @@ int vtkHyperstreamlines::RequestData(
         tracer.SetLeaveTest([&field](const Vector3& p) { return !field.Owned(p); });
       }
       lines = hs::EvenlySpacedLines(tracer, seeding, initial, this->EigenvectorField, abort);
+      if (this->DetectClosedOrbits)
+      {
+        orbitTolerance = tracer.GetClosedOrbitTolerance(); // capped by the test distance
+      }
     });
     if (this->GetAbortExecute())
     {
@@ -1163,6 +1313,7 @@ int vtkHyperstreamlines::RequestData(
   output->GetFieldData()->AddArray(fieldValue);
   addValue("CellSize", cellSize);
   addValue("SeparationDistance", this->SeedingMode == EVENLY_SPACED ? separation : 0.0);
+  addValue("ClosedOrbitTolerance", orbitTolerance);
   addValue("RejectedSeeds", double(rejected));
   this->UpdateProgress(1.0);
   return 1;

@@ -26,6 +26,25 @@
  * UseEigenvalueRange on), or, with evenly spaced seeding, closer than the test
  * distance to another line.
  *
+ * Closed orbits (DetectClosedOrbits, on by default; tsHyperstreamline.h): a
+ * line that, after a meaningful arc length (at least 4 steps, farther than
+ * 2 tau from its seed, its tangent turned by half a turn), passes within tau
+ * of its seed with the seed's tangent in the same sense (cosine >= 0.99)
+ * is a closed orbit: it ends exactly on its seed, its other direction (the
+ * same orbit) is not integrated, both stop reasons are CLOSED_ORBIT, and its
+ * polyline ends on its first point (the first point id repeated; that point
+ * carries the data of the polyline's first point, e.g. ArcLength -Length for
+ * an orbit traced backward). A line that comes within tau of its own
+ * earlier turn elsewhere, tangent parallel in the same sense, having turned
+ * by half a turn since, winds onto a closed curve that misses its seed (a
+ * limit cycle, or a focus its turns shrink into): that direction stops there
+ * with LIMIT_CYCLE (the line is not closed). tau = ClosedOrbitTolerance cell
+ * sizes (default 0.1), with evenly spaced seeding at most a tenth of the
+ * test distance; field data "ClosedOrbitTolerance" holds it in world units.
+ * Evenly spaced lines do not stop as too close to themselves while they run
+ * back along their own start towards their seed, so closed orbits close
+ * there too.
+ *
  * Seeds (SeedingMode): SOURCE, the points of a data set on input port 1
  * (SetSourceConnection), traced in parallel with vtkSMPTools, output in seed
  * order and bit-identical for any number of threads; or EVENLY_SPACED, the
@@ -44,10 +63,11 @@
  * right-handed frame: the cross-sections of vtkHyperstreamlineTubes),
  * "TransverseEigenvalues" (their eigenvalues), "ArcLength" (signed, 0 at the
  * seed); cell data "SeedId", "EigenvectorField" (0 major, 1 medium, 2 minor),
- * "StopReasonBackward", "StopReasonForward" (StopReasons values) and
- * "Length"; field data "EigenvectorField", "CellSize", "SeparationDistance"
- * and "RejectedSeeds" (seeds outside the domain or degenerate). Composite
- * input is processed block by block.
+ * "StopReasonBackward", "StopReasonForward" (StopReasons values), "Closed"
+ * (1 for a closed orbit, else 0) and "Length"; field data
+ * "EigenvectorField", "CellSize", "SeparationDistance", "ClosedOrbitTolerance"
+ * (world units; 0 with detection off) and "RejectedSeeds" (seeds outside the
+ * domain or degenerate). Composite input is processed block by block.
  *
  * Distributed pipelines (pvbatch or pvserver under MPI): the filter asks
  * for two ghost layers. With SOURCE seeding the lines are those of one
@@ -57,8 +77,13 @@
  * one process), in rounds of exchange until every line has ended. Each rank
  * outputs the parts of lines it traced (polylines in the order of SeedId and
  * ArcLength; a hand-over point ends one part and starts the next), with the
- * whole line's stop reasons and Length; lengths in cell sizes refer to the
- * whole data set.
+ * whole line's stop reasons, Closed and Length; lengths in cell sizes refer
+ * to the whole data set. Closed-orbit detection gives the same lines as in
+ * one process: a handed-over line carries its seed and turning, and the
+ * points it traced on the way are sent to every rank once (the limit-cycle
+ * test looks at all of them); both directions of a seed are traced at once,
+ * and where one closes the other's parts are dropped. A closed line split
+ * between ranks has parts that end on its seed rather than a repeated id.
  *
  * @warning Bad input (no tensor array, a wrong component count, cell data,
  * NaN/Inf tensors, a tensor field that is zero everywhere, an empty or 2D data
@@ -111,7 +136,9 @@ public:
     MAXIMUM_STEPS = 4,
     EIGENVALUE_RANGE = 5,
     TOO_CLOSE = 6,
-    PIECE_BOUNDARY = 7
+    PIECE_BOUNDARY = 7,
+    CLOSED_ORBIT = 8, ///< back on its seed with the seed's tangent: closed, ended on the seed
+    LIMIT_CYCLE = 9   ///< wound onto its own earlier turn away from the seed: stopped there
   };
 
   /// The seeds (points of any data set) for SeedingMode SOURCE.
@@ -217,6 +244,26 @@ public:
   vtkGetMacro(IntegrationDirection, int);
   ///@}
 
+  ///@{
+  /**
+   * Stop lines that close on their seed (CLOSED_ORBIT, closed polylines) or
+   * wind onto their own earlier turn (LIMIT_CYCLE). Default on.
+   */
+  vtkSetMacro(DetectClosedOrbits, bool);
+  vtkGetMacro(DetectClosedOrbits, bool);
+  vtkBooleanMacro(DetectClosedOrbits, bool);
+  ///@}
+
+  ///@{
+  /**
+   * tau of closed-orbit detection: how close a line must come back to its
+   * seed, or to its earlier turn, in cell sizes, in (0, 1]. Default 0.1.
+   * Evenly spaced seeding also caps it at a tenth of the test distance.
+   */
+  vtkSetClampMacro(ClosedOrbitTolerance, double, 1e-6, 1.0);
+  vtkGetMacro(ClosedOrbitTolerance, double);
+  ///@}
+
 protected:
   vtkHyperstreamlines();
   ~vtkHyperstreamlines() override = default;
@@ -239,6 +286,8 @@ protected:
   bool UseEigenvalueRange = false;
   double EigenvalueRange[2] = { 0.0, 1.0 };
   int IntegrationDirection = BOTH;
+  bool DetectClosedOrbits = true;
+  double ClosedOrbitTolerance = 0.1;
 
 private:
   vtkHyperstreamlines(const vtkHyperstreamlines&) = delete;

@@ -1,7 +1,8 @@
 // vtkHyperstreamlines and vtkHyperstreamlineTubes (issue #6): lines on a
-// sampled circular eigenvector field, the stop at the degenerate axis of the
-// linear field, threads, evenly spaced seeding, tetrahedral meshes,
-// composite input, tubes and every kind of bad input.
+// sampled circular eigenvector field, closed orbits and limit cycles, the
+// stop at the degenerate axis of the linear field, threads, evenly spaced
+// seeding, tetrahedral meshes, composite input, tubes and every kind of bad
+// input.
 #include "tsTestUtilities.h"
 
 #include "vtkCellData.h"
@@ -28,11 +29,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
 #include <functional>
 #include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -191,6 +196,7 @@ TEST(Hyperstreamlines, CircularFieldOnAnImage)
         f->SetIntegrationDirection(vtkHyperstreamlines::FORWARD);
         f->SetTolerance(1e-7);
         f->SetMaximumLength(2.0 * vtkMath::Pi() * radii[which]);
+        f->SetDetectClosedOrbits(false); // the integration over exactly one turn
       });
     ASSERT_EQ(one->GetNumberOfCells(), 1);
     double worst = 0.0;
@@ -219,8 +225,8 @@ TEST(Hyperstreamlines, CircularFieldOnAnImage)
   {
     EXPECT_NE(lines->GetPointData()->GetArray(name), nullptr) << name;
   }
-  for (const char* name :
-    { "SeedId", "EigenvectorField", "StopReasonBackward", "StopReasonForward", "Length" })
+  for (const char* name : { "SeedId", "EigenvectorField", "StopReasonBackward",
+         "StopReasonForward", "Closed", "Length" })
   {
     EXPECT_NE(lines->GetCellData()->GetArray(name), nullptr) << name;
   }
@@ -243,6 +249,253 @@ TEST(Hyperstreamlines, CircularFieldOnAnImage)
     EXPECT_NEAR(vtkMath::Dot(cross, c), 1.0, 1e-9);
     EXPECT_NEAR(std::abs(b[2]), 1.0, 1e-9); // medium: the axis
   }
+}
+
+namespace
+{
+/// The point ids of line @p c.
+std::vector<vtkIdType> LineIds(vtkPolyData* lines, vtkIdType c)
+{
+  vtkNew<vtkIdList> ids;
+  lines->GetCellPoints(c, ids);
+  return std::vector<vtkIdType>(ids->begin(), ids->end());
+}
+
+double CellValue(vtkPolyData* lines, const char* name, vtkIdType c)
+{
+  vtkDataArray* a = lines->GetCellData()->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetComponent(c, 0) : -1.0;
+}
+
+/// [-2, 2]^2 x [-0.2, 0.2], spacing 0.05, T = d d^T / |d|^2 + 0.1 I with
+/// d = e_theta + kappa (1 - r) e_r: lines spiralling onto the circle r = 1.
+vtkSmartPointer<vtkImageData> SpiralImage(double kappa)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(81, 81, 9);
+  image->SetOrigin(-2.0, -2.0, -0.2);
+  image->SetSpacing(0.05, 0.05, 0.05);
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("T");
+  t->SetNumberOfComponents(9);
+  t->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    image->GetPoint(i, p);
+    const double r = std::hypot(p[0], p[1]);
+    const double er[2] = { r > 0 ? p[0] / r : 1.0, r > 0 ? p[1] / r : 0.0 };
+    double d[3] = { -er[1] + kappa * (1.0 - r) * er[0], er[0] + kappa * (1.0 - r) * er[1], 0.0 };
+    vtkMath::Normalize(d);
+    double c[9];
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        c[3 * a + b] = d[a] * d[b] + (a == b ? 0.1 : 0.0);
+      }
+    }
+    t->SetTuple(i, c);
+  }
+  image->GetPointData()->SetTensors(t);
+  return image;
+}
+} // namespace
+
+// Closed orbits (the major lines of the circular field, radius > 0.5): one
+// turn, both stop reasons CLOSED_ORBIT, Closed 1, the polyline ends on its
+// first point, the length of the circle; a straight axial line (radius <
+// 0.5, where the major eigenvector is e_z) is unchanged; the same for one
+// and two threads; without detection the circles wind on.
+TEST(Hyperstreamlines, ClosedOrbitsOnAnImage)
+{
+  const double h = 0.05;
+  auto image = CircularImage(h);
+  const double radii[4] = { 0.8, 1.2, 1.7, 0.3 };
+  auto seeds = Seeds({ { { 0.8, 0.0, 0.0 } }, { { 0.0, 1.2, 0.1 } },
+    { { -1.7 * std::cos(0.3), -1.7 * std::sin(0.3), -0.05 } }, { { 0.3, 0.0, 0.0 } } });
+  auto lines = Trace(image, seeds);
+  ASSERT_EQ(lines->GetNumberOfCells(), 4);
+  EXPECT_DOUBLE_EQ(
+    lines->GetFieldData()->GetArray("ClosedOrbitTolerance")->GetComponent(0, 0), 0.1 * h);
+  for (vtkIdType c = 0; c < 3; ++c)
+  {
+    const std::vector<vtkIdType> ids = LineIds(lines, c);
+    ASSERT_GT(ids.size(), 20u);
+    EXPECT_EQ(CellValue(lines, "StopReasonBackward", c), vtkHyperstreamlines::CLOSED_ORBIT);
+    EXPECT_EQ(CellValue(lines, "StopReasonForward", c), vtkHyperstreamlines::CLOSED_ORBIT);
+    EXPECT_EQ(CellValue(lines, "Closed", c), 1);
+    EXPECT_EQ(ids.front(), ids.back()) << "line " << c << " is not closed";
+    // the other ids are distinct points
+    std::vector<vtkIdType> sorted(ids.begin(), ids.end() - 1);
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    const double circle = 2.0 * vtkMath::Pi() * radii[c];
+    EXPECT_NEAR(CellValue(lines, "Length", c), circle, 0.01 * circle);
+    double polyline = 0.0, worst = 0.0;
+    for (std::size_t k = 1; k < ids.size(); ++k)
+    {
+      double a[3], b[3];
+      lines->GetPoint(ids[k - 1], a);
+      lines->GetPoint(ids[k], b);
+      polyline += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      worst = std::max(worst, std::abs(std::hypot(b[0], b[1]) - radii[c]));
+    }
+    EXPECT_NEAR(polyline, circle, 0.01 * circle);
+    EXPECT_LE(worst, 0.01 * h);
+    // The first point is the seed.
+    double first[3];
+    lines->GetPoint(ids.front(), first);
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_EQ(first[a], seeds->GetPoint(c)[a]);
+    }
+    std::cout << "radius " << radii[c] << ": closed, " << ids.size() - 1 << " points, length error "
+              << (CellValue(lines, "Length", c) - circle) / circle << "\n";
+  }
+  // The axial line: out of the domain both ways, not closed.
+  const std::vector<vtkIdType> axial = LineIds(lines, 3);
+  EXPECT_EQ(CellValue(lines, "StopReasonBackward", 3), vtkHyperstreamlines::OUT_OF_DOMAIN);
+  EXPECT_EQ(CellValue(lines, "StopReasonForward", 3), vtkHyperstreamlines::OUT_OF_DOMAIN);
+  EXPECT_EQ(CellValue(lines, "Closed", 3), 0);
+  EXPECT_NE(axial.front(), axial.back());
+  ExpectNoTangentReversal(lines);
+
+  // Without detection: MaximumNumberOfSteps, many turns, not closed.
+  auto open = Trace(image, seeds, [](vtkHyperstreamlines* f) {
+    f->SetDetectClosedOrbits(false);
+    f->SetMaximumNumberOfSteps(3000);
+  });
+  ASSERT_EQ(open->GetNumberOfCells(), 4);
+  EXPECT_EQ(open->GetFieldData()->GetArray("ClosedOrbitTolerance")->GetComponent(0, 0), 0.0);
+  for (vtkIdType c = 0; c < 3; ++c)
+  {
+    EXPECT_EQ(CellValue(open, "StopReasonForward", c), vtkHyperstreamlines::MAXIMUM_STEPS);
+    EXPECT_EQ(CellValue(open, "Closed", c), 0);
+    const double turns = CellValue(open, "Length", c) / (2.0 * vtkMath::Pi() * radii[c]);
+    EXPECT_GT(turns, 5.0);
+    std::cout << "radius " << radii[c] << " without detection: " << turns << " turns\n";
+  }
+
+  // Many seeds on circles: the same output for one and two threads.
+  vtkNew<vtkPoints> ring;
+  for (int i = 0; i < 60; ++i)
+  {
+    const double r = 0.6 + 0.021 * i, a = 0.37 * i;
+    ring->InsertNextPoint(r * std::cos(a), r * std::sin(a), -0.15 + 0.005 * i);
+  }
+  vtkNew<vtkPolyData> many;
+  many->SetPoints(ring);
+  const std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "";
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSmartPointer<vtkPolyData> results[2];
+  for (int threads : { 1, 2 })
+  {
+    vtkSMPTools::Initialize(threads);
+    results[threads - 1] = Trace(image, many);
+  }
+  vtkSMPTools::Initialize(0);
+  if (!backend.empty())
+  {
+    vtkSMPTools::SetBackend(backend.c_str());
+  }
+  ASSERT_EQ(results[0]->GetNumberOfCells(), 60);
+  ASSERT_EQ(results[0]->GetNumberOfPoints(), results[1]->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < results[0]->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    results[0]->GetPoint(i, p);
+    results[1]->GetPoint(i, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+  }
+  for (vtkIdType c = 0; c < 60; ++c)
+  {
+    EXPECT_EQ(LineIds(results[0], c), LineIds(results[1], c));
+    EXPECT_EQ(CellValue(results[0], "Closed", c), 1) << "seed " << c;
+  }
+
+  // Tubes around closed lines.
+  vtkNew<vtkHyperstreamlineTubes> tubes;
+  tubes->SetInputData(lines);
+  tubes->SetRadius(0.02);
+  ASSERT_EQ(tstest::UpdateAndReport(tubes), 1);
+  EXPECT_GT(tubes->GetOutput()->GetNumberOfPolys(), 0);
+}
+
+// A spiral onto the circle r = 1: the converging direction stops with
+// LIMIT_CYCLE near the circle, the line is not closed; the other direction
+// spirals out of the image.
+TEST(Hyperstreamlines, LimitCycleOnAnImage)
+{
+  auto image = SpiralImage(0.5);
+  auto lines = Trace(image, Seeds({ { { 1.3, 0.0, 0.0 } } }));
+  ASSERT_EQ(lines->GetNumberOfCells(), 1);
+  const double back = CellValue(lines, "StopReasonBackward", 0);
+  const double fwd = CellValue(lines, "StopReasonForward", 0);
+  const bool forwardIn = fwd == vtkHyperstreamlines::LIMIT_CYCLE;
+  EXPECT_EQ(forwardIn ? fwd : back, vtkHyperstreamlines::LIMIT_CYCLE);
+  EXPECT_EQ(forwardIn ? back : fwd, vtkHyperstreamlines::OUT_OF_DOMAIN);
+  EXPECT_EQ(CellValue(lines, "Closed", 0), 0);
+  const std::vector<vtkIdType> ids = LineIds(lines, 0);
+  EXPECT_NE(ids.front(), ids.back());
+  double end[3];
+  lines->GetPoint(forwardIn ? ids.back() : ids.front(), end);
+  EXPECT_NEAR(std::hypot(end[0], end[1]), 1.0, 0.02);
+  ExpectNoTangentReversal(lines);
+}
+
+// Evenly spaced seeding on the circular field: the loops close too (reason
+// CLOSED_ORBIT, Closed 1, polylines ending on their first point), with tau at
+// most a tenth of the test distance, and lines still keep their distance.
+TEST(Hyperstreamlines, EvenlySpacedClosedOrbits)
+{
+  auto image = CircularImage(0.05);
+  const double d = 0.3;
+  auto lines = Trace(image, nullptr, [&](vtkHyperstreamlines* f) {
+    f->SetSeedingModeToEvenlySpaced();
+    f->SetSeparationDistance(d);
+    f->SetClosedOrbitTolerance(1.0); // 0.05 world units: capped at 0.1 d_test = 0.015
+  });
+  ASSERT_GT(lines->GetNumberOfCells(), 5);
+  const double tau = lines->GetFieldData()->GetArray("ClosedOrbitTolerance")->GetComponent(0, 0);
+  EXPECT_DOUBLE_EQ(tau, 0.1 * 0.5 * d);
+  int closed = 0;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    const std::vector<vtkIdType> ids = LineIds(lines, c);
+    const bool isClosed = CellValue(lines, "Closed", c) == 1;
+    EXPECT_EQ(isClosed, CellValue(lines, "StopReasonBackward", c) == vtkHyperstreamlines::CLOSED_ORBIT);
+    EXPECT_EQ(isClosed, ids.front() == ids.back()) << "line " << c;
+    if (isClosed)
+    {
+      ++closed;
+      EXPECT_EQ(CellValue(lines, "StopReasonForward", c), vtkHyperstreamlines::CLOSED_ORBIT);
+      double p[3];
+      lines->GetPoint(ids.front(), p);
+      const double circle = 2.0 * vtkMath::Pi() * std::hypot(p[0], p[1]);
+      EXPECT_NEAR(CellValue(lines, "Length", c), circle, 0.01 * circle);
+    }
+  }
+  std::cout << lines->GetNumberOfCells() << " evenly spaced lines, " << closed << " closed\n";
+  EXPECT_GE(closed, 3);
+  ExpectNoTangentReversal(lines);
+}
+
+TEST(Hyperstreamlines, PrintSelfListsEveryProperty)
+{
+  vtkNew<vtkHyperstreamlines> filter;
+  std::ostringstream s;
+  filter->Print(s);
+  for (const char* p : { "EigenvectorField", "SeedingMode", "SeparationDistance",
+         "TestDistanceRatio", "StepSize", "MinimumStep", "MaximumStep", "Tolerance",
+         "MaximumLength", "MaximumNumberOfSteps", "DegenerateThreshold", "UseEigenvalueRange",
+         "EigenvalueRange", "IntegrationDirection", "DetectClosedOrbits", "ClosedOrbitTolerance" })
+  {
+    EXPECT_NE(s.str().find(std::string(p) + ":"), std::string::npos) << p;
+  }
+  EXPECT_TRUE(filter->GetDetectClosedOrbits());
+  EXPECT_DOUBLE_EQ(filter->GetClosedOrbitTolerance(), 0.1);
 }
 
 TEST(Hyperstreamlines, StopsAtTheDegenerateAxisOfTheLinearField)
