@@ -308,6 +308,9 @@ private:
  * far, in a PointHash whose cells (tau + MaximumStep / 2) are large enough
  * that a point within tau of the chord between two consecutive entries finds
  * the nearer end of that chord among the points of its 27 neighbouring cells.
+ * An entry enters the hash only once the line has turned by
+ * ClosedOrbitTurning past it (before, no point can return to it), so a line
+ * that does not turn costs one stored entry per point and no lookup.
  */
 class OrbitHistory
 {
@@ -325,11 +328,8 @@ public:
   {
   }
 
-  void Add(const Entry& entry)
-  {
-    this->Hash.Insert(entry.Position, static_cast<int>(this->Entries.size()), entry.Turning);
-    this->Entries.push_back(entry);
-  }
+  /// Appends @p entry (its turning at least that of the entries before).
+  void Add(const Entry& entry) { this->Entries.push_back(entry); }
   const std::vector<Entry>& GetEntries() const { return this->Entries; }
   double GetCell() const { return this->Cell; }
 
@@ -341,8 +341,22 @@ public:
    * turned by at least ClosedOrbitTurning. Entry 0 is the seed: a point
    * that comes back to it from behind is left to the ClosedOrbit test.
    */
-  bool Returns(const Entry& point, double tau) const
+  bool Returns(const Entry& point, double tau)
   {
+    // Admit the entries the line has turned past by ClosedOrbitTurning (the
+    // turning only grows along the line: the same entries whatever the
+    // order of queries and copies).
+    const double admit = point.Turning - ClosedOrbitTurning;
+    while (this->Admitted < this->Entries.size() && this->Entries[this->Admitted].Turning <= admit)
+    {
+      const Entry& e = this->Entries[this->Admitted];
+      this->Hash.Insert(e.Position, static_cast<int>(this->Admitted), e.Turning);
+      ++this->Admitted;
+    }
+    if (this->Admitted == 0)
+    {
+      return false;
+    }
     const int n = static_cast<int>(this->Entries.size());
     return this->Hash.AnyWithin(point.Position, this->Cell, [&](const Vector3&, int i, double) {
       for (int j = i - 1; j <= i; ++j) // the chords (j, j + 1) that end at entry i
@@ -383,6 +397,7 @@ private:
   PointHash Hash;
   double Cell;
   std::vector<Entry> Entries;
+  std::size_t Admitted = 0; ///< entries [0, Admitted) are in Hash
 };
 
 /**
