@@ -380,11 +380,20 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
       continue;
     }
     cells->InsertNextCell(static_cast<vtkIdType>(linePoints.size()));
+    // A closed line is written without the copy of its seed that closes it
+    // (the first point of an orbit traced backward, else the last), and the
+    // polyline starts and ends on the seed's id.
     const bool reuse = l.ReusesFirstPoint();
-    const vtkIdType firstId = next;
-    const std::size_t written = linePoints.size() - (reuse ? 1 : 0);
+    const bool closedBackward = reuse && linePoints.front().ArcLength != 0.0;
+    const std::size_t begin = closedBackward ? 1 : 0;
+    const std::size_t end = linePoints.size() - (reuse && !closedBackward ? 1 : 0);
+    const vtkIdType seedId = closedBackward ? next + vtkIdType(end - begin) - 1 : next;
+    if (closedBackward)
+    {
+      cells->InsertCellPoint(seedId);
+    }
     Vector3 previous1 = Vector3::Zero();
-    for (std::size_t i = 0; i < written; ++i, ++next)
+    for (std::size_t i = begin; i < end; ++i, ++next)
     {
       const hs::LinePoint& q = linePoints[i];
       cells->InsertCellPoint(next);
@@ -393,7 +402,7 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
       tangent->SetTuple(next, q.Tangent.data());
       // Transverse frame: signs continuous along the line, right-handed.
       Vector3 e1 = q.Frame.Vectors.col(o1);
-      if (i > 0 && e1.dot(previous1) < 0.0)
+      if (i > begin && e1.dot(previous1) < 0.0)
       {
         e1 = -e1;
       }
@@ -404,9 +413,9 @@ void BuildOutput(const std::vector<OutputLine>& lines, int field, vtkPolyData* o
       tvalues->SetTuple2(next, q.Frame.Values[o1], q.Frame.Values[o2]);
       arc->SetValue(next, q.ArcLength);
     }
-    if (reuse)
+    if (reuse && !closedBackward)
     {
-      cells->InsertCellPoint(firstId); // closed: ends on its first point
+      cells->InsertCellPoint(seedId); // closed: ends on its first point
     }
     seedArray->SetValue(cell, l.Seed);
     fieldArray->SetValue(cell, field);
@@ -728,8 +737,7 @@ void TraceDistributed(vtkMultiProcessController* controller, vtkDataSet* seeds, 
       Pending& q = items.back();
       if (options.DetectClosedOrbits)
       {
-        auto it = histories.emplace(std::make_pair(q.Seed, q.Forward), hs::OrbitHistory(historyCell))
-                    .first;
+        auto it = histories.try_emplace(std::make_pair(q.Seed, q.Forward), historyCell).first;
         for (const hs::OrbitHistory::Entry& e : q.Delta)
         {
           it->second.Add(e);

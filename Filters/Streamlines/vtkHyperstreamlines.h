@@ -32,13 +32,13 @@
  * of its seed with the seed's tangent in the same sense (cosine >= 0.99)
  * is a closed orbit: it ends exactly on its seed, its other direction (the
  * same orbit) is not integrated, both stop reasons are CLOSED_ORBIT, and its
- * polyline ends on its first point (the first point id repeated; that point
- * carries the data of the polyline's first point, e.g. ArcLength -Length for
- * an orbit traced backward). A line that comes within tau of its own
- * earlier turn elsewhere, tangent parallel in the same sense, having turned
- * by half a turn since, winds onto a closed curve that misses its seed (a
- * limit cycle, or a focus its turns shrink into): that direction stops there
- * with LIMIT_CYCLE (the line is not closed). tau = ClosedOrbitTolerance cell
+ * polyline starts and ends on the seed's point id (ArcLength 0 there; along
+ * the orbit it runs to +-Length, negative for an orbit traced backward, the
+ * direction traced first). A line that comes within tau of its own earlier
+ * turn elsewhere, tangent parallel in the same sense, having turned by half
+ * a turn since, winds onto a closed curve that misses its seed (a limit
+ * cycle, or a focus its turns shrink into): that direction stops there with
+ * LIMIT_CYCLE (the line is not closed). tau = ClosedOrbitTolerance cell
  * sizes (default 0.1), with evenly spaced seeding at most a tenth of the
  * test distance; field data "ClosedOrbitTolerance" holds it in world units.
  * Evenly spaced lines do not stop as too close to themselves while they run

@@ -344,13 +344,18 @@ TEST(Hyperstreamlines, ClosedOrbitsOnAnImage)
     }
     EXPECT_NEAR(polyline, circle, 0.01 * circle);
     EXPECT_LE(worst, 0.01 * h);
-    // The first point is the seed.
+    // It starts and ends on the seed, arc length 0; the rest runs to -Length
+    // (traced backward, the first direction).
     double first[3];
     lines->GetPoint(ids.front(), first);
     for (int a = 0; a < 3; ++a)
     {
       EXPECT_EQ(first[a], seeds->GetPoint(c)[a]);
     }
+    vtkDataArray* arc = lines->GetPointData()->GetArray("ArcLength");
+    EXPECT_EQ(arc->GetComponent(ids.front(), 0), 0.0);
+    EXPECT_NEAR(arc->GetComponent(ids[1], 0), -CellValue(lines, "Length", c), 1.5 * h);
+    EXPECT_LT(arc->GetComponent(ids[ids.size() - 2], 0), 0.0);
     std::cout << "radius " << radii[c] << ": closed, " << ids.size() - 1 << " points, length error "
               << (CellValue(lines, "Length", c) - circle) / circle << "\n";
   }
@@ -361,6 +366,24 @@ TEST(Hyperstreamlines, ClosedOrbitsOnAnImage)
   EXPECT_EQ(CellValue(lines, "Closed", 3), 0);
   EXPECT_NE(axial.front(), axial.back());
   ExpectNoTangentReversal(lines);
+
+  // Forward only: the orbit traced forward, ArcLength from 0 to Length.
+  auto forward = Trace(image, Seeds({ { { 0.0, 1.2, 0.1 } } }),
+    [](vtkHyperstreamlines* f) { f->SetIntegrationDirection(vtkHyperstreamlines::FORWARD); });
+  ASSERT_EQ(forward->GetNumberOfCells(), 1);
+  {
+    const std::vector<vtkIdType> ids = LineIds(forward, 0);
+    vtkDataArray* arc = forward->GetPointData()->GetArray("ArcLength");
+    EXPECT_EQ(CellValue(forward, "StopReasonForward", 0), vtkHyperstreamlines::CLOSED_ORBIT);
+    EXPECT_EQ(CellValue(forward, "StopReasonBackward", 0), vtkHyperstreamlines::NOT_INTEGRATED);
+    EXPECT_EQ(CellValue(forward, "Closed", 0), 1);
+    ASSERT_GT(ids.size(), 3u);
+    EXPECT_EQ(ids.front(), ids.back());
+    EXPECT_EQ(arc->GetComponent(ids.front(), 0), 0.0);
+    EXPECT_GT(arc->GetComponent(ids[1], 0), 0.0);
+    EXPECT_NEAR(arc->GetComponent(ids[ids.size() - 2], 0), CellValue(forward, "Length", 0), 1.5 * h);
+    EXPECT_EQ(forward->GetNumberOfPoints(), vtkIdType(ids.size()) - 1);
+  }
 
   // Without detection: MaximumNumberOfSteps, many turns, not closed.
   auto open = Trace(image, seeds, [](vtkHyperstreamlines* f) {
