@@ -653,8 +653,12 @@
           stage takes the sign closest to the current direction
           and the tangent never reverses. Lines end at the
           boundary, at degenerate points (the followed eigenvalue
-          repeated), at the maximum length or number of steps, or
-          when the eigenvalue leaves a range. Seeds are the points
+          repeated), at the maximum length or number of steps,
+          when the eigenvalue leaves a range, or when they close on
+          themselves: a line back on its seed with the seed's
+          tangent ends there, closed, after one turn (closed orbit);
+          a line back on its own earlier turn elsewhere stops there
+          (limit cycle). Seeds are the points
           of the Source input, traced in parallel, or evenly
           spaced lines (Jobard and Lefer adapted to volumes,
           thesis 5.5.2; sequential). Output: polylines with point
@@ -665,7 +669,9 @@
           EigenvectorField, StopReasonBackward, StopReasonForward
           (0 not integrated, 1 out of domain, 2 degenerate, 3
           maximum length, 4 maximum steps, 5 eigenvalue range, 6
-          too close, 7 piece boundary) and Length. Under MPI, lines
+          too close, 7 piece boundary, 8 closed orbit, 9 limit
+          cycle), Closed (1 for a closed orbit, whose polyline ends
+          on its first point) and Length. Under MPI, lines
           from the Source seeds are handed over between the pieces
           (two ghost layers are requested) and equal the lines of
           one process; each rank outputs the parts it traced.
@@ -882,6 +888,37 @@
           canonical sign), backward, or both (default).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="DetectClosedOrbits"
+                         command="SetDetectClosedOrbits"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Stop lines that close on themselves (default on). A line
+          that, after at least 4 steps and half a turn, comes back
+          within Closed Orbit Tolerance of its seed with the seed's
+          tangent in the same sense is a closed orbit: it ends
+          exactly on its seed after one turn, its other direction
+          (the same orbit) is not traced, both stop reasons are 8
+          and Closed is 1. A line that comes back onto its own
+          earlier turn elsewhere (it spirals onto a limit cycle)
+          stops there with reason 9. Off: such lines wind round
+          until the maximum length or number of steps.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ClosedOrbitTolerance"
+                            command="SetClosedOrbitTolerance"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="1e-06" max="1" />
+        <Documentation>
+          How close a line must come back to its seed, or to its
+          earlier turn, to count as closed, in cell sizes (default
+          0.1); Evenly Spaced seeding also caps it at a tenth of the
+          test distance. Field data ClosedOrbitTolerance holds the
+          value used, in world units.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

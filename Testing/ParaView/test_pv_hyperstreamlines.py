@@ -115,7 +115,7 @@ T.check(worst == 0.0, "ParaView and Python lines differ by %g" % worst)
 for array in ("Eigenvalues", "Tangent", "TransverseEigenvector1", "TransverseEigenvector2",
               "TransverseEigenvalues", "ArcLength"):
     T.check(pv_out.GetPointData().GetArray(array) is not None, "no point array %s" % array)
-for array in ("SeedId", "EigenvectorField", "StopReasonBackward", "StopReasonForward", "Length"):
+for array in ("SeedId", "EigenvectorField", "StopReasonBackward", "StopReasonForward", "Closed", "Length"):
     T.check(pv_out.GetCellData().GetArray(array) is not None, "no cell array %s" % array)
 
 # Evenly spaced, with the default (unset) array: falls back to the tensors.
@@ -136,7 +136,8 @@ check_defaults_and_round_trip(
     {"EigenvectorField": 2, "SeedingMode": 1, "SeparationDistance": 1.25, "TestDistanceRatio": 0.75,
      "StepSize": 0.25, "MinimumStep": 0.02, "MaximumStep": 0.5, "Tolerance": 1e-5,
      "MaximumLength": 4.0, "MaximumNumberOfSteps": 500, "DegenerateThreshold": 0.05,
-     "UseEigenvalueRange": 1, "EigenvalueRange": [-1.0, 2.0], "IntegrationDirection": 0},
+     "UseEigenvalueRange": 1, "EigenvalueRange": [-1.0, 2.0], "IntegrationDirection": 0,
+     "DetectClosedOrbits": 0, "ClosedOrbitTolerance": 0.25},
     "Hyperstreamlines")
 check_defaults_and_round_trip(
     HyperstreamlineTubes(Input=even), tensorscope.vtkHyperstreamlineTubes(),
