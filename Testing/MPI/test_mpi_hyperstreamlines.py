@@ -6,9 +6,12 @@ integration state. For every seed the parts of its line on both ranks,
 joined at the hand-over points, are the serial line (same points to 1e-9
 cells, same stop reasons, same length), some lines cross the piece boundary
 more than once, and both ranks trace. The same for the grid split into
-tetrahedra (cell locator path, ghost cells from the cell data). Evenly
-spaced seeding runs piece by piece: its lines stop at the other piece's
-cells (stop reason 7, piece boundary). Bad input stops every rank cleanly."""
+tetrahedra (cell locator path, ghost cells from the cell data). Closed
+orbits and limit cycles that cross the piece boundary (circular and
+spiralling major lines about the vertical axis) are detected as in one process:
+the same points bit for bit, the same stop reasons 8 and 9. Evenly spaced
+seeding runs piece by piece: its lines stop at the other piece's cells (stop
+reason 7, piece boundary). Bad input stops every rank cleanly."""
 import builtins
 import os
 import sys
@@ -17,7 +20,8 @@ import numpy as np
 
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkLineSource
 
@@ -65,7 +69,7 @@ def hausdorff(p, q):
     return builtins.max(polyline_distance(p, q), polyline_distance(q, p))
 
 
-def compare(label, proxy, serial, cell, tolerance, exact):
+def compare(label, proxy, serial, cell, tolerance, exact, reasons=None):
     pieces = [servermanager.Fetch(proxy, k) for k in range(ranks)]
     counts = [q.GetNumberOfCells() for q in pieces]
     print("%s: parts per rank %s, serial lines %d" % (label, counts, serial.GetNumberOfCells()))
@@ -82,6 +86,19 @@ def compare(label, proxy, serial, cell, tolerance, exact):
         if s not in par:
             continue
         (sp, sarc, sback, sfwd, slen), = ser[s]
+        if reasons is not None:
+            check(reasons(sback, sfwd), "%s: seed %d stop reasons %s" % (label, s, (sback, sfwd)))
+        closed = 8 in (sback, sfwd)
+        if closed and len(par[s]) > 1:
+            # A closed serial line starts and ends on its seed's id (arc
+            # length 0); split between the ranks its parts end on the seed's
+            # copy (arc length -+Length): compare that end by its point only.
+            backward_closed = sarc[1] < 0.0
+            sarc = sarc.copy()
+            if backward_closed:
+                sarc[0] = -slen
+            else:
+                sarc[-1] = slen
         parts = sorted(par[s], key=lambda t: t[1][0])
         crossings = builtins.max(crossings, len(parts) - 1)
         # join the parts, dropping the hand-over point that starts each next part
@@ -181,5 +198,65 @@ bad = Hyperstreamlines(Input=cells, Source=seeds, SeedingMode="Source")
 bad.Tensors = ["CELLS", "RateOfStrain"]
 bad.UpdatePipeline()
 check(bad.GetDataInformation().GetNumberOfCells() == 0, "cell-data tensors: output not empty")
+
+# Closed orbits and limit cycles across the piece boundary: T = d d^T + 0.1 I
+# with d = e_theta + kappa (R0 - r) e_r about the z axis (the pieces split
+# the box across x or y, its longer sides), from the point coordinates:
+# kappa 0 gives circles, 0.5 spirals onto the circle r = R0 = 1.8. The seeds
+# lie on the x axis, a mirror line of the sampled field, so the sampled
+# circles close.
+ORBIT_FIELD = '''
+import numpy as np
+def orbit_tensors(points, kappa):
+    r = np.hypot(points[:, 0], points[:, 1])
+    er = np.zeros_like(points)
+    er[:, 0] = points[:, 0] / np.maximum(r, 1e-300)
+    er[:, 1] = points[:, 1] / np.maximum(r, 1e-300)
+    d = np.cross(np.array([0.0, 0.0, 1.0]), er) + (kappa * (1.8 - r))[:, None] * er
+    d /= np.sqrt((d * d).sum(axis=1))[:, None]
+    return np.ascontiguousarray((d[:, :, None] * d[:, None, :] + 0.1 * np.eye(3)).reshape(-1, 9))
+'''
+exec(ORBIT_FIELD)
+# (ProgrammableFilter scripts run in __main__ and shadow names such as
+# strain: these cases come last.) The spiral's seeds lie outside the cycle:
+# inside, the other direction winds into the focus on the z axis, which is
+# on the piece boundary.
+for kappa, r0, r1, want in ((0.0, 0.9, 2.7, lambda b, f: b == 8 and f == 8),
+                            (0.5, 2.0, 2.8, lambda b, f: 9 in (b, f))):
+    O1, O2 = [r0, 0.0, 2.0], [r1, 0.0, 2.0]
+    orbit = ProgrammableFilter(Input=vortex)
+    orbit.Script = ORBIT_FIELD + '''
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+inp = self.GetInputDataObject(0, 0)
+out = self.GetOutputDataObject(0)
+out.ShallowCopy(inp)
+points = np.array([inp.GetPoint(i) for i in range(inp.GetNumberOfPoints())]).reshape(-1, 3)
+dsa.WrapDataObject(out).PointData.append(orbit_tensors(points, %r), "T")
+''' % kappa
+    ring = Line(Point1=O1, Point2=O2, Resolution=4)
+    olines = Hyperstreamlines(Input=orbit, Source=ring, SeedingMode="Source", EigenvectorField="Major")
+    olines.Tensors = ["POINTS", "T"]
+    olines.UpdatePipeline()
+    src.Update()
+    whole = vtkImageData()
+    whole.ShallowCopy(src.GetOutput())
+    pts = np.array([whole.GetPoint(i) for i in range(whole.GetNumberOfPoints())]).reshape(-1, 3)
+    tens = numpy_to_vtk(orbit_tensors(pts, kappa), deep=1)
+    tens.SetName("T")
+    whole.GetPointData().AddArray(tens)
+    oline = vtkLineSource()
+    oline.SetPoint1(O1)
+    oline.SetPoint2(O2)
+    oline.SetResolution(4)
+    ohl = tensorscope.vtkHyperstreamlines()
+    ohl.SetInputData(whole)
+    ohl.SetInputArrayToProcess(0, 0, 0, 0, "T")
+    ohl.SetSourceConnection(oline.GetOutputPort())
+    ohl.SetSeedingModeToSource()
+    ohl.Update()
+    compare("orbits kappa %g" % kappa, olines, ohl.GetOutput(), cell, 0.0, True, want)
+    closed = [servermanager.Fetch(olines, k).GetCellData().GetArray("Closed") for k in range(ranks)]
+    flags = set(int(a.GetValue(i)) for a in closed for i in range(a.GetNumberOfTuples()))
+    check(flags == ({1} if kappa == 0.0 else {0}), "orbits kappa %g: Closed values %s" % (kappa, sorted(flags)))
 
 finish("MPI.Hyperstreamlines")
