@@ -3,6 +3,7 @@ add_executable(tensorscope
   main.cxx
   tsCommandLine.cxx
   tsAnalyzeJob.cxx
+  tsReaders.cxx
   tsProgressBar.cxx
   tsPicture.cxx
   tsLicCommand.cxx

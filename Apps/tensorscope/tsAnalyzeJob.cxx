@@ -2,6 +2,7 @@
 
 #include "tsPicture.h"
 #include "tsProgressBar.h"
+#include "tsReaders.h"
 
 #include "vtkABCFlowSource.h"
 #include "vtkBenardConvectionSource.h"
@@ -235,39 +236,6 @@ ArrayChoice ChooseArray(vtkDataSet* ds, const std::string& requested, std::strin
     return {};
   }
   return choice;
-}
-
-/// Reader for @p file chosen by its extension (nullptr: unknown format).
-vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& file)
-{
-  std::string ext = fs::path(file).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  if (ext == ".vtk")
-  {
-    auto r = vtkSmartPointer<vtkGenericDataObjectReader>::New();
-    r->SetFileName(file.c_str());
-    r->ReadAllScalarsOn();
-    r->ReadAllVectorsOn();
-    r->ReadAllTensorsOn();
-    r->ReadAllFieldsOn();
-    return r;
-  }
-  if (ext == ".ex2" || ext == ".exo" || ext == ".e" || ext == ".g" || ext == ".exii")
-  {
-    auto r = vtkSmartPointer<vtkExodusIIReader>::New();
-    r->SetFileName(file.c_str());
-    r->UpdateInformation();
-    r->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
-    r->SetAllArrayStatus(vtkExodusIIReader::ELEM_BLOCK, 1);
-    return r;
-  }
-  if (ext.size() >= 3 && (ext.rfind(".vt", 0) == 0 || ext.rfind(".pvt", 0) == 0))
-  {
-    auto r = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
-    r->SetFileName(file.c_str());
-    return r;
-  }
-  return nullptr;
 }
 
 /// A copy of @p tree without its empty branches (children that hold no data
@@ -640,11 +608,11 @@ int RunAnalyze(const AnalyzeOptions& o)
       std::cerr << "tensorscope: cannot open input file '" << o.Input << "'\n";
       return 2;
     }
-    producer = MakeReader(o.Input);
+    std::string unreadable;
+    producer = MakeReader(o, unreadable); // tsReaders.h
     if (!producer)
     {
-      std::cerr << "tensorscope: unsupported file format '" << o.Input
-                << "' (XML .vt?/.pvt?, legacy .vtk and Exodus II .ex2/.exo/.e are read)\n";
+      std::cerr << "tensorscope: " << unreadable << "\n";
       return 2;
     }
     title = fs::path(o.Input).filename().string();
