@@ -34,12 +34,20 @@ options it analyzes the built-in Sullivan vortex.
 Input (one of):
   --source NAME     built-in dataset: sullivan (default), twosullivan, abc,
                     tornado, benard
-  --input FILE      any file a VTK reader handles: XML (.vti .vtu .vts .vtr .vtp
-                    .vtm .pvti ...), legacy .vtk, Exodus II (.ex2 .exo .e)
+  --input FILE      a data file, its format chosen by the extension: XML (.vti
+                    .vtu .vts .vtr .vtp .vtm .pvti ...), legacy .vtk, Exodus II
+                    (.ex2 .exo .e .g) or a PLOT3D grid (.xyz .x .g .p3d, or
+                    any name with --plot3d-q)
   --array NAME      the point or cell array to analyze: a 3-component velocity
                     or a 6/9-component tensor (default: "Velocity" for built-in
                     data; for files the active vectors, else the first
                     3-component array, else the first tensor array)
+
+PLOT3D input (with --input):
+  --plot3d-q FILE   the PLOT3D solution (q) file of the grid in --input (binary:
+                    byte order, precision, byte counts, blanking and multigrid
+                    detected; ASCII: one 3D grid); the velocity analyzed is
+                    momentum / density, array "Velocity"
 
 Options:
   --dims N          samples per axis of a built-in dataset (default 64)
@@ -155,6 +163,13 @@ ParseResult Parse(int argc, char* argv[])
       if (!value(o.Array) || o.Array.empty())
       {
         return Fail("--array needs an array name");
+      }
+    }
+    else if (arg == "--plot3d-q")
+    {
+      if (!value(o.Plot3DQ) || o.Plot3DQ.empty())
+      {
+        return Fail("--plot3d-q needs the PLOT3D solution (q) file name");
       }
     }
     else if (arg == "--dims")
@@ -278,6 +293,13 @@ ParseResult Parse(int argc, char* argv[])
   if (haveSource && !o.Input.empty())
   {
     return Fail("give either --source or --input, not both");
+  }
+  {
+    // PLOT3D input: a companion of --input.
+    if (!o.Plot3DQ.empty() && o.Input.empty())
+    {
+      return Fail("--plot3d-q needs its grid file: --input GRID --plot3d-q SOLUTION");
+    }
   }
   return result;
 }

@@ -17,6 +17,8 @@ struct AnalyzeOptions
   std::string Source = "sullivan"; ///< built-in dataset, when no Input is given
   std::string Input;               ///< a file any VTK reader handles
   std::string Array;               ///< input array (velocity or tensor); empty: automatic
+  // Input formats that need more than a file name (tsReaders.h).
+  std::string Plot3DQ;             ///< PLOT3D solution (q) file; Input is then its grid file
   int Dimensions = 64;             ///< samples per axis of a built-in dataset
   std::string OutputDirectory = "tensorscope-output";
   bool Picture = true;

@@ -6,8 +6,15 @@
  * Formats:
  * - VTK XML (.vt? .pvt?, vtkXMLGenericDataObjectReader), legacy .vtk
  *   (vtkGenericDataObjectReader, every scalar, vector, tensor and field array);
- * - Exodus II (.ex2 .exo .e .g .exii: vtkExodusIIReader, every nodal and
- *   element-block array).
+ * - Exodus II (.ex2 .exo .e .exii, and .g when the file is netCDF or HDF5:
+ *   vtkExodusIIReader, every nodal and element-block array);
+ * - PLOT3D (vtkMultiBlockPLOT3DReader): the grid file in --input (.xyz .x
+ *   .g .p3d, or any name when --plot3d-q is given) plus the solution (q) file;
+ *   binary files with their format detected (byte order, precision, byte
+ *   counts, blanking, 2D/3D, multigrid), ASCII files read as one 3D grid
+ *   without blanking, in double precision; the velocity is momentum /
+ *   density (the reader's function 200), point array "Velocity", made the
+ *   active vectors (the reader itself makes "Momentum" active).
  */
 #ifndef tsReaders_h
 #define tsReaders_h
@@ -23,9 +30,10 @@ class vtkAlgorithm;
 namespace tensorscope::cli
 {
 
-/// The reader of @p options.Input, set up but not yet updated. nullptr, with
-/// the reason in @p problem (a sentence naming the file), when the input
-/// cannot be read (an unknown format).
+/// The reader of @p options.Input (with options.Plot3DQ where given), set up
+/// but not yet updated. nullptr, with the reason in @p problem (a sentence
+/// naming the file), when the input cannot be read: an unknown format, a
+/// missing or unopenable companion file.
 vtkSmartPointer<vtkAlgorithm> MakeReader(const AnalyzeOptions& options, std::string& problem);
 
 } // namespace tensorscope::cli

@@ -49,10 +49,10 @@ def errors():
         f.write("this is not a VTK file\n")
     rc, _, err = run("--input", junk, "--out", out_dir, "--no-picture", "--quiet")
     check(rc == 2 and "cannot read" in err, err)
-    rc, _, err = run("--input", junk.replace(".vti", ".xyz"), "--no-picture")
+    rc, _, err = run("--input", junk.replace(".vti", ".xyzw"), "--no-picture")
     check(rc == 2, err)
-    open(junk.replace(".vti", ".xyz"), "w").close()
-    rc, _, err = run("--input", junk.replace(".vti", ".xyz"), "--no-picture")
+    open(junk.replace(".vti", ".xyzw"), "w").close()
+    rc, _, err = run("--input", junk.replace(".vti", ".xyzw"), "--no-picture")
     check(rc == 2 and "unsupported file format" in err, err)
     # Missing array and wrong component count, on a file written here.
     from vtkmodules.vtkCommonCore import vtkDoubleArray
