@@ -47,7 +47,7 @@ set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 set(_tensorscope_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
   FiltersCore FiltersGeneral FiltersGeometry FiltersExtraction FiltersModeling FiltersSources
-  IOCore IOLegacy IOXML IOParallelXML IOExodus IOImage IOParallel ImagingCore
+  IOCore IOLegacy IOXML IOParallelXML IOExodus IOImage IOParallel IOEnSight ImagingCore
   RenderingCore RenderingOpenGL2 RenderingLICOpenGL2 glew RenderingFreeType RenderingAnnotation InteractionStyle
   ParallelCore)
 if (TENSORSCOPE_USE_PARAVIEW)

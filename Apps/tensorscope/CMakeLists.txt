@@ -25,7 +25,7 @@ target_link_libraries(tensorscope PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources
   VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage
-  VTK::IOParallel
+  VTK::IOParallel VTK::IOEnSight
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::RenderingAnnotation VTK::InteractionStyle)
 target_compile_options(tensorscope PRIVATE ${TENSORSCOPE_WARNING_FLAGS})

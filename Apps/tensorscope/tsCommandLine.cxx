@@ -36,8 +36,8 @@ Input (one of):
                     tornado, benard
   --input FILE      a data file, its format chosen by the extension: XML (.vti
                     .vtu .vts .vtr .vtp .vtm .pvti ...), legacy .vtk, Exodus II
-                    (.ex2 .exo .e .g) or a PLOT3D grid (.xyz .x .g .p3d, or
-                    any name with --plot3d-q)
+                    (.ex2 .exo .e .g), EnSight (.case) or a PLOT3D grid (.xyz
+                    .x .g .p3d, or any name with --plot3d-q)
   --array NAME      the point or cell array to analyze: a 3-component velocity
                     or a 6/9-component tensor (default: "Velocity" for built-in
                     data; for files the active vectors, else the first

@@ -8,6 +8,7 @@
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkExodusIIReader.h"
 #include "vtkGenericDataObjectReader.h"
+#include "vtkGenericEnSightReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockPLOT3DReader.h"
@@ -174,6 +175,13 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const AnalyzeOptions& o, std::string& p
     r->SetFileName(file.c_str());
     return r;
   }
+  if (ext == ".case")
+  {
+    auto r = vtkSmartPointer<vtkGenericEnSightReader>::New();
+    r->SetCaseFileName(file.c_str());
+    r->ReadAllVariablesOn(); // every point and cell array
+    return r;
+  }
   if (ext == ".xyz" || ext == ".x" || ext == ".g" || ext == ".p3d")
   {
     problem = "'" + file + "' is a PLOT3D grid: give its solution with --plot3d-q FILE";
@@ -187,8 +195,8 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const AnalyzeOptions& o, std::string& p
     return nullptr;
   }
   problem = "unsupported file format '" + file +
-    "' (XML .vt?/.pvt?, legacy .vtk, Exodus II .ex2/.exo/.e/.g, PLOT3D .xyz/.x/.g/.p3d or any "
-    "grid with --plot3d-q)";
+    "' (XML .vt?/.pvt?, legacy .vtk, Exodus II .ex2/.exo/.e/.g, EnSight .case, PLOT3D "
+    ".xyz/.x/.g/.p3d or any grid with --plot3d-q)";
   return nullptr;
 }
 

@@ -8,6 +8,8 @@
  *   (vtkGenericDataObjectReader, every scalar, vector, tensor and field array);
  * - Exodus II (.ex2 .exo .e .exii, and .g when the file is netCDF or HDF5:
  *   vtkExodusIIReader, every nodal and element-block array);
+ * - EnSight (.case: vtkGenericEnSightReader, every point and cell array,
+ *   multiblock output, the first time step);
  * - PLOT3D (vtkMultiBlockPLOT3DReader): the grid file in --input (.xyz .x
  *   .g .p3d, or any name when --plot3d-q is given) plus the solution (q) file;
  *   binary files with their format detected (byte order, precision, byte

@@ -10,6 +10,7 @@ tensorscope_add_python_test(NAME CLI.RealData SCRIPT test_cli.py ARGS realdata L
 # Input formats (Apps/tensorscope/tsReaders.h).
 tensorscope_add_python_test(NAME CLI.Readers.PLOT3D SCRIPT test_cli_readers.py ARGS plot3d LABELS data)
 tensorscope_add_python_test(NAME CLI.Readers.PLOT3DLinear SCRIPT test_cli_readers.py ARGS plot3dlinear)
+tensorscope_add_python_test(NAME CLI.Readers.EnSight SCRIPT test_cli_readers.py ARGS ensight)
 tensorscope_add_python_test(NAME CLI.Readers.Errors SCRIPT test_cli_readers.py ARGS errors)
 tensorscope_add_python_test(NAME CLI.Picture SCRIPT test_cli_picture.py LABELS rendering)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesSullivan SCRIPT test_degenerate_sullivan.py)

@@ -9,6 +9,9 @@ each against a known answer:
   plot3dlinear  u = A x on a skewed PLOT3D grid with a varying density, written
                 here (binary double precision with Fortran byte counts, and
                 ASCII): S = (A + A^T)/2;
+  ensight       u = A x in EnSight Gold case files written here (binary by
+                vtkEnSightWriter on tetrahedra, ASCII by hand on two
+                curvilinear blocks): S = (A + A^T)/2, every array read;
   errors        bad PLOT3D input: exit status 2, a message naming the
                 problem.
 """
@@ -116,7 +119,8 @@ def plot3d():
     reader.AutoDetectFormatOn()
     reader.Update()
     grid = reader.GetOutput().GetBlock(0)
-    dims = grid.GetDimensions()
+    dims = [0, 0, 0]
+    grid.GetDimensions(dims)
     check(tuple(dims) == (40, 32, 32), "blunt fin dimensions %s" % (dims,))
     velocity = point_array(grid, "Momentum") / point_array(grid, "Density")
     (ds,) = leaves(out_dir)
@@ -217,6 +221,111 @@ def plot3d_linear():
     check_linear(out_dir, "PLOT3D ASCII", np.prod(n))
 
 
+# ---------------------------------------------------------------- EnSight
+def lattice(n, origin, spacing):
+    """Points of an image, x fastest."""
+    k, j, i = np.meshgrid(*(np.arange(m, dtype=float) for m in n[::-1]), indexing="ij")
+    ijk = np.stack([i, j, k], axis=-1).reshape(-1, 3)
+    return np.asarray(origin) + ijk * np.asarray(spacing)
+
+
+def ensight():
+    from vtkmodules.vtkCommonCore import vtkIntArray
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+    from vtkmodules.vtkIOParallel import vtkEnSightWriter
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    # Binary EnSight Gold by vtkEnSightWriter: tetrahedra of a 5 x 4 x 3 image
+    # (the writer skips voxels and needs a BlockId cell array).
+    folder = os.path.join(TEMP, "ensight-binary")
+    os.makedirs(folder, exist_ok=True)
+    image = vtkImageData()
+    image.SetDimensions(5, 4, 3)
+    image.SetOrigin(-1.0, 0.5, 2.0)
+    image.SetSpacing(0.5, 0.25, 1.0)
+    tets = vtkDataSetTriangleFilter()
+    tets.SetInputData(image)
+    tets.Update()
+    grid = tets.GetOutput()
+    points = np.array([grid.GetPoint(i) for i in range(grid.GetNumberOfPoints())])
+    velocity = numpy_to_vtk(points @ A.T, deep=1)
+    velocity.SetName("velocity")
+    grid.GetPointData().AddArray(velocity)
+    block = vtkIntArray()
+    block.SetName("BlockId")
+    block.SetNumberOfTuples(grid.GetNumberOfCells())
+    block.Fill(1)
+    grid.GetCellData().AddArray(block)
+    writer = vtkEnSightWriter()
+    writer.SetInputData(grid)
+    writer.SetPath(folder)
+    writer.SetBaseName("flow")
+    writer.SetNumberOfBlocks(1)
+    writer.Write()
+    # The case file by hand: VTK 9.2's WriteCaseFile leaves it unflushed
+    # until the writer is gone.
+    case = os.path.join(folder, "flow.case")
+    with open(case, "w") as f:
+        f.write("FORMAT\ntype: ensight gold\n\nGEOMETRY\nmodel: flow.0.00000.geo\n\n"
+                "VARIABLE\nvector per node: velocity flow.0.00000_n.velocity\n")
+    out_dir, out = analyze("ensight-binary", "--input", case)
+    check("input array:         velocity (velocity, point data)\n" in out, out)
+    check_linear(out_dir, "EnSight binary", 60)
+
+    # ASCII EnSight Gold by hand: two curvilinear (sheared) blocks, a vector
+    # and a scalar per node, a scalar per element. Positions are multiples of
+    # 1/4, velocities of 1/16: exact in the format's 6 digits.
+    folder = os.path.join(TEMP, "ensight-ascii")
+    os.makedirs(folder, exist_ok=True)
+    shear = np.array([[0.5, 0.25, 0.0], [0.0, 0.5, 0.0], [0.25, 0.0, 0.5]])
+    parts = [(n, lattice(n, origin, (1, 1, 1)) @ shear.T)
+             for n, origin in (((5, 4, 3), (0, 0, 0)), ((4, 3, 3), (4, -2, 1)))]
+
+    def column(f, values):
+        for v in values:
+            check(float("%12.5e" % v) == v, "EnSight ASCII: %r is not exact in 6 digits" % v)
+            f.write("%12.5e\n" % v)
+    with open(os.path.join(folder, "flow.geo"), "w") as f:
+        f.write("linear flow u = A x\nfor the tensorscope reader test\nnode id off\nelement id off\n")
+        for p, (n, xyz) in enumerate(parts, 1):
+            f.write("part\n%10d\nblock %d\nblock\n%10d%10d%10d\n" % ((p, p) + n))
+            for c in range(3):
+                column(f, xyz[:, c])
+    with open(os.path.join(folder, "flow.vel"), "w") as f:
+        f.write("velocity\n")
+        for p, (n, xyz) in enumerate(parts, 1):
+            f.write("part\n%10d\nblock\n" % p)
+            for c in range(3):
+                column(f, (xyz @ A.T)[:, c])
+    with open(os.path.join(folder, "flow.pres"), "w") as f:
+        f.write("pressure\n")
+        for p, (n, xyz) in enumerate(parts, 1):
+            f.write("part\n%10d\nblock\n" % p)
+            column(f, 1.0 + xyz[:, 2])
+    with open(os.path.join(folder, "flow.cell"), "w") as f:
+        f.write("cell number\n")
+        for p, (n, xyz) in enumerate(parts, 1):
+            f.write("part\n%10d\nblock\n" % p)
+            column(f, np.arange((n[0] - 1) * (n[1] - 1) * (n[2] - 1)) + 100 * p)
+    case = os.path.join(folder, "flow.case")
+    with open(case, "w") as f:
+        f.write("FORMAT\ntype: ensight gold\n\nGEOMETRY\nmodel: flow.geo\n\nVARIABLE\n"
+                "scalar per node: pressure flow.pres\n"
+                "vector per node: velocity flow.vel\n"
+                "scalar per element: cellnumber flow.cell\n")
+    out_dir, out = analyze("ensight-ascii", "--input", case)
+    check("input array:         velocity (velocity, point data)\n" in out, out)
+    check("blocks:              2\n" in out, out)
+    check_linear(out_dir, "EnSight ASCII", 60 + 36)
+    for p, ds in enumerate(leaves(out_dir), 1):
+        check(np.allclose(point_array(ds, "pressure").ravel(), 1.0 + parts[p - 1][1][:, 2],
+                          atol=1e-5), "EnSight ASCII: pressure of part %d" % p)
+        cells = ds.GetCellData().GetArray("cellnumber")
+        check(cells is not None and cells.GetRange() == (100.0 * p, 100.0 * p + ds.GetNumberOfCells() - 1),
+              "EnSight ASCII: cell array of part %d" % p)
+
+
 # ---------------------------------------------------------------- errors
 def errors():
     out_dir = os.path.join(TEMP, "cli-readers-errors")
@@ -245,5 +354,5 @@ def errors():
     fails(["--plot3d-q"], "--plot3d-q needs the PLOT3D solution")
 
 
-{"plot3d": plot3d, "plot3dlinear": plot3d_linear, "errors": errors}[sys.argv[1]]()
+{"plot3d": plot3d, "plot3dlinear": plot3d_linear, "ensight": ensight, "errors": errors}[sys.argv[1]]()
 print(sys.argv[1], "OK")
