@@ -1,5 +1,8 @@
 #include "tsCommandLine.h"
 
+#include "tsReaders.h"
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -36,18 +39,30 @@ Input (one of):
                     tornado, benard
   --input FILE      a data file, its format chosen by the extension: XML (.vti
                     .vtu .vts .vtr .vtp .vtm .pvti ...), legacy .vtk, Exodus II
-                    (.ex2 .exo .e .g), EnSight (.case) or a PLOT3D grid (.xyz
-                    .x .g .p3d, or any name with --plot3d-q)
+                    (.ex2 .exo .e .g), EnSight (.case), a PLOT3D grid (.xyz .x
+                    .g .p3d, or any name with --plot3d-q) or a raw volume (any
+                    name, with --raw-dims); examples in docs/cli.md
   --array NAME      the point or cell array to analyze: a 3-component velocity
                     or a 6/9-component tensor (default: "Velocity" for built-in
                     data; for files the active vectors, else the first
                     3-component array, else the first tensor array)
 
-PLOT3D input (with --input):
+PLOT3D and raw input (with --input):
   --plot3d-q FILE   the PLOT3D solution (q) file of the grid in --input (binary:
                     byte order, precision, byte counts, blanking and multigrid
                     detected; ASCII: one 3D grid); the velocity analyzed is
                     momentum / density, array "Velocity"
+  --raw-dims NX,NY,NZ  --input is a raw binary volume of NX x NY x NZ points
+                    (each >= 2): the values of a point interleaved, x fastest,
+                    then y, then z; its size must be H + NX*NY*NZ*C*bytes
+  --raw-type TYPE   float32, float64, int8, uint8, int16, uint16, int32, uint32
+  --raw-components C  values per point (default 1): 3 is a velocity (array
+                    "Velocity"), 6 (XX YY ZZ XY YZ XZ) or 9 (row-major) a tensor
+                    ("Tensor"), other counts "Scalars"
+  --raw-spacing DX,DY,DZ  distance between points (default 1,1,1)
+  --raw-origin X,Y,Z      position of the first point (default 0,0,0)
+  --raw-endian E    byte order: little (default) or big
+  --raw-header H    bytes to skip at the start of the file (default 0)
 
 Options:
   --dims N          samples per axis of a built-in dataset (default 64)
@@ -103,6 +118,41 @@ ParseResult Fail(const std::string& message)
   r.ExitCode = 2;
   r.Message = "tensorscope: " + message + "\nTry 'tensorscope --help'.";
   return r;
+}
+
+/// "A,B,C" as three finite numbers.
+bool ParseTriple(const std::string& text, std::array<double, 3>& out)
+{
+  const char* p = text.c_str();
+  for (int k = 0; k < 3; ++k)
+  {
+    char* end = nullptr;
+    out[k] = std::strtod(p, &end);
+    if (end == p || !std::isfinite(out[k]) || *end != (k < 2 ? ',' : '\0'))
+    {
+      return false;
+    }
+    p = end + 1;
+  }
+  return true;
+}
+
+/// "A,B,C" as three integers in [lo, hi].
+bool ParseIntTriple(const std::string& text, long long lo, long long hi, std::array<int, 3>& out)
+{
+  const char* p = text.c_str();
+  for (int k = 0; k < 3; ++k)
+  {
+    char* end = nullptr;
+    const long long v = std::strtoll(p, &end, 10);
+    if (end == p || *end != (k < 2 ? ',' : '\0') || v < lo || v > hi)
+    {
+      return false;
+    }
+    out[k] = static_cast<int>(v);
+    p = end + 1;
+  }
+  return true;
 }
 }
 
@@ -171,6 +221,73 @@ ParseResult Parse(int argc, char* argv[])
       {
         return Fail("--plot3d-q needs the PLOT3D solution (q) file name");
       }
+    }
+    else if (arg == "--raw-dims")
+    {
+      if (!value(v) || !ParseIntTriple(v, 2, 100000, o.RawDims))
+      {
+        return Fail("--raw-dims needs NX,NY,NZ: three integers >= 2 (points per axis of a "
+                    "volume, at most 100000)");
+      }
+    }
+    else if (arg == "--raw-type")
+    {
+      if (!value(o.RawType) || RawTypeSize(o.RawType) == 0)
+      {
+        return Fail("--raw-type needs one of: " + RawTypeNames() +
+          (o.RawType.empty() ? std::string() : " (not '" + o.RawType + "')"));
+      }
+    }
+    else if (arg == "--raw-components")
+    {
+      char* end = nullptr;
+      long c = 0;
+      if (value(v))
+      {
+        c = std::strtol(v.c_str(), &end, 10);
+      }
+      if (v.empty() || !end || *end || c < 1 || c > 9)
+      {
+        return Fail("--raw-components needs an integer between 1 and 9 (3: a velocity)");
+      }
+      o.RawComponents = static_cast<int>(c);
+    }
+    else if (arg == "--raw-spacing")
+    {
+      if (!value(v) || !ParseTriple(v, o.RawSpacing) ||
+        !(o.RawSpacing[0] > 0 && o.RawSpacing[1] > 0 && o.RawSpacing[2] > 0))
+      {
+        return Fail("--raw-spacing needs DX,DY,DZ: three numbers > 0");
+      }
+    }
+    else if (arg == "--raw-origin")
+    {
+      if (!value(v) || !ParseTriple(v, o.RawOrigin))
+      {
+        return Fail("--raw-origin needs X,Y,Z: three numbers");
+      }
+    }
+    else if (arg == "--raw-endian")
+    {
+      if (!value(v) || (v != "little" && v != "big"))
+      {
+        return Fail("--raw-endian needs little or big");
+      }
+      o.RawBigEndian = v == "big";
+    }
+    else if (arg == "--raw-header")
+    {
+      char* end = nullptr;
+      long long h = -1;
+      if (value(v))
+      {
+        h = std::strtoll(v.c_str(), &end, 10);
+      }
+      if (v.empty() || !end || *end || h < 0)
+      {
+        return Fail("--raw-header needs a number of bytes >= 0");
+      }
+      o.RawHeader = h;
     }
     else if (arg == "--dims")
     {
@@ -295,10 +412,31 @@ ParseResult Parse(int argc, char* argv[])
     return Fail("give either --source or --input, not both");
   }
   {
-    // PLOT3D input: a companion of --input.
+    // PLOT3D and raw input: companions of --input, complete, not mixed.
+    const AnalyzeOptions defaults;
+    const bool raw = o.RawDims != defaults.RawDims || o.RawType != defaults.RawType ||
+      o.RawComponents != defaults.RawComponents || o.RawSpacing != defaults.RawSpacing ||
+      o.RawOrigin != defaults.RawOrigin || o.RawBigEndian != defaults.RawBigEndian ||
+      o.RawHeader != defaults.RawHeader;
     if (!o.Plot3DQ.empty() && o.Input.empty())
     {
       return Fail("--plot3d-q needs its grid file: --input GRID --plot3d-q SOLUTION");
+    }
+    if (raw && o.Input.empty())
+    {
+      return Fail("the --raw-* options describe a raw volume given with --input FILE");
+    }
+    if (raw && !o.Plot3DQ.empty())
+    {
+      return Fail("give either --plot3d-q or the --raw-* options, not both");
+    }
+    if (raw && o.RawDims[0] == 0)
+    {
+      return Fail("a raw volume needs --raw-dims NX,NY,NZ");
+    }
+    if (raw && o.RawType.empty())
+    {
+      return Fail("a raw volume needs --raw-type TYPE (" + RawTypeNames() + ")");
     }
   }
   return result;

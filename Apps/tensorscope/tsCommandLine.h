@@ -17,8 +17,15 @@ struct AnalyzeOptions
   std::string Source = "sullivan"; ///< built-in dataset, when no Input is given
   std::string Input;               ///< a file any VTK reader handles
   std::string Array;               ///< input array (velocity or tensor); empty: automatic
-  // Input formats that need more than a file name (tsReaders.h).
+  // Input formats that need more than a file name (tsReaders.h, docs/cli.md).
   std::string Plot3DQ;             ///< PLOT3D solution (q) file; Input is then its grid file
+  std::array<int, 3> RawDims = { { 0, 0, 0 } }; ///< raw volume: points per axis; 0: not raw
+  std::string RawType;             ///< raw value type: float32, float64, int8 ... uint32
+  int RawComponents = 1;           ///< raw values per point (interleaved; 3: a velocity)
+  std::array<double, 3> RawSpacing = { { 1.0, 1.0, 1.0 } }; ///< raw point spacing
+  std::array<double, 3> RawOrigin = { { 0.0, 0.0, 0.0 } };  ///< raw first point
+  bool RawBigEndian = false;       ///< raw byte order (default little endian)
+  long long RawHeader = 0;         ///< raw bytes skipped at the start of the file
   int Dimensions = 64;             ///< samples per axis of a built-in dataset
   std::string OutputDirectory = "tensorscope-output";
   bool Picture = true;

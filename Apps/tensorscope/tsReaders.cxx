@@ -9,6 +9,8 @@
 #include "vtkExodusIIReader.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkGenericEnSightReader.h"
+#include "vtkImageData.h"
+#include "vtkImageReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockPLOT3DReader.h"
@@ -18,8 +20,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace tensorscope::cli
 {
@@ -70,6 +74,56 @@ private:
   void operator=(const tsPLOT3DVelocityReader&) = delete;
 };
 vtkStandardNewMacro(tsPLOT3DVelocityReader);
+
+/// vtkImageReader whose point array is named ArrayName (the plain reader
+/// calls it "ImageFile").
+class tsRawVolumeReader : public vtkImageReader
+{
+public:
+  static tsRawVolumeReader* New();
+  vtkTypeMacro(tsRawVolumeReader, vtkImageReader);
+  std::string ArrayName = "Scalars";
+
+protected:
+  tsRawVolumeReader() = default;
+  ~tsRawVolumeReader() override = default;
+  void ExecuteDataWithInformation(vtkDataObject* output, vtkInformation* outInfo) override
+  {
+    this->Superclass::ExecuteDataWithInformation(output, outInfo);
+    auto* image = vtkImageData::SafeDownCast(output);
+    if (vtkDataArray* values = image ? image->GetPointData()->GetScalars() : nullptr)
+    {
+      values->SetName(this->ArrayName.c_str());
+    }
+  }
+
+private:
+  tsRawVolumeReader(const tsRawVolumeReader&) = delete;
+  void operator=(const tsRawVolumeReader&) = delete;
+};
+vtkStandardNewMacro(tsRawVolumeReader);
+
+struct RawType
+{
+  const char* Name;
+  int VTKType;
+  int Size;
+};
+constexpr RawType RawTypes[] = { { "float32", VTK_FLOAT, 4 }, { "float64", VTK_DOUBLE, 8 },
+  { "int8", VTK_SIGNED_CHAR, 1 }, { "uint8", VTK_UNSIGNED_CHAR, 1 }, { "int16", VTK_SHORT, 2 },
+  { "uint16", VTK_UNSIGNED_SHORT, 2 }, { "int32", VTK_INT, 4 }, { "uint32", VTK_UNSIGNED_INT, 4 } };
+
+const RawType* FindRawType(const std::string& name)
+{
+  for (const RawType& t : RawTypes)
+  {
+    if (name == t.Name)
+    {
+      return &t;
+    }
+  }
+  return nullptr;
+}
 
 /// The first @p n bytes of @p file (fewer when it is shorter).
 std::string FirstBytes(const std::string& file, std::size_t n)
@@ -138,11 +192,87 @@ vtkSmartPointer<vtkAlgorithm> MakePLOT3DReader(
   return r;
 }
 
+vtkSmartPointer<vtkAlgorithm> MakeRawReader(const AnalyzeOptions& o, std::string& problem)
+{
+  const RawType* type = FindRawType(o.RawType);
+  if (!type)
+  {
+    problem = "unknown raw value type '" + o.RawType + "' (" + RawTypeNames() + ")";
+    return nullptr;
+  }
+  std::uintmax_t expected = static_cast<std::uintmax_t>(o.RawHeader);
+  std::uintmax_t values = static_cast<std::uintmax_t>(o.RawComponents);
+  for (int d : o.RawDims)
+  {
+    values *= static_cast<std::uintmax_t>(d);
+  }
+  expected += values * static_cast<std::uintmax_t>(type->Size);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(o.Input, ec);
+  if (ec)
+  {
+    problem = "cannot read the size of raw volume '" + o.Input + "': " + ec.message();
+    return nullptr;
+  }
+  if (size != expected)
+  {
+    std::ostringstream s;
+    s << "raw volume '" << o.Input << "' has " << size << " bytes, but --raw-dims "
+      << o.RawDims[0] << "," << o.RawDims[1] << "," << o.RawDims[2] << " with "
+      << o.RawComponents << " " << type->Name << " value(s) per point after a " << o.RawHeader
+      << "-byte header need " << expected << " bytes (header + NX*NY*NZ*C*" << type->Size << ")";
+    problem = s.str();
+    return nullptr;
+  }
+  auto r = vtkSmartPointer<tsRawVolumeReader>::New();
+  r->SetFileName(o.Input.c_str());
+  r->SetFileDimensionality(3);
+  r->SetDataScalarType(type->VTKType);
+  r->SetNumberOfScalarComponents(o.RawComponents);
+  r->SetDataExtent(0, o.RawDims[0] - 1, 0, o.RawDims[1] - 1, 0, o.RawDims[2] - 1);
+  r->SetDataSpacing(o.RawSpacing[0], o.RawSpacing[1], o.RawSpacing[2]);
+  r->SetDataOrigin(o.RawOrigin[0], o.RawOrigin[1], o.RawOrigin[2]);
+  r->SetHeaderSize(static_cast<unsigned long>(o.RawHeader));
+  r->FileLowerLeftOn(); // rows in file order (the default flips y)
+  if (o.RawBigEndian)
+  {
+    r->SetDataByteOrderToBigEndian();
+  }
+  else
+  {
+    r->SetDataByteOrderToLittleEndian();
+  }
+  r->ArrayName = o.RawComponents == 3 ? "Velocity"
+    : o.RawComponents == 6 || o.RawComponents == 9 ? "Tensor"
+                                                   : "Scalars";
+  return r;
+}
+
 } // namespace
+
+int RawTypeSize(const std::string& type)
+{
+  const RawType* t = FindRawType(type);
+  return t ? t->Size : 0;
+}
+
+std::string RawTypeNames()
+{
+  std::string names;
+  for (const RawType& t : RawTypes)
+  {
+    names += (names.empty() ? "" : ", ") + std::string(t.Name);
+  }
+  return names;
+}
 
 vtkSmartPointer<vtkAlgorithm> MakeReader(const AnalyzeOptions& o, std::string& problem)
 {
   const std::string& file = o.Input;
+  if (o.RawDims[0] > 0)
+  {
+    return MakeRawReader(o, problem);
+  }
   if (!o.Plot3DQ.empty())
   {
     return MakePLOT3DReader(file, o.Plot3DQ, problem);
@@ -194,9 +324,15 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const AnalyzeOptions& o, std::string& p
       file;
     return nullptr;
   }
+  if (ext == ".raw")
+  {
+    problem =
+      "'" + file + "' is a raw volume: describe it with --raw-dims NX,NY,NZ and --raw-type TYPE";
+    return nullptr;
+  }
   problem = "unsupported file format '" + file +
     "' (XML .vt?/.pvt?, legacy .vtk, Exodus II .ex2/.exo/.e/.g, EnSight .case, PLOT3D "
-    ".xyz/.x/.g/.p3d or any grid with --plot3d-q)";
+    ".xyz/.x/.g/.p3d or any grid with --plot3d-q, raw volumes with --raw-dims; see docs/cli.md)";
   return nullptr;
 }
 

@@ -7,10 +7,11 @@ tensorscope_add_python_test(NAME CLI.Usage SCRIPT test_cli.py ARGS usage)
 tensorscope_add_python_test(NAME CLI.Errors SCRIPT test_cli.py ARGS errors)
 tensorscope_add_python_test(NAME CLI.Sources SCRIPT test_cli.py ARGS sources)
 tensorscope_add_python_test(NAME CLI.RealData SCRIPT test_cli.py ARGS realdata LABELS data)
-# Input formats (Apps/tensorscope/tsReaders.h).
+# Input formats (Apps/tensorscope/tsReaders.h): PLOT3D, EnSight, raw volumes.
 tensorscope_add_python_test(NAME CLI.Readers.PLOT3D SCRIPT test_cli_readers.py ARGS plot3d LABELS data)
 tensorscope_add_python_test(NAME CLI.Readers.PLOT3DLinear SCRIPT test_cli_readers.py ARGS plot3dlinear)
 tensorscope_add_python_test(NAME CLI.Readers.EnSight SCRIPT test_cli_readers.py ARGS ensight)
+tensorscope_add_python_test(NAME CLI.Readers.Raw SCRIPT test_cli_readers.py ARGS raw)
 tensorscope_add_python_test(NAME CLI.Readers.Errors SCRIPT test_cli_readers.py ARGS errors)
 tensorscope_add_python_test(NAME CLI.Picture SCRIPT test_cli_picture.py LABELS rendering)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesSullivan SCRIPT test_degenerate_sullivan.py)

@@ -12,7 +12,10 @@ each against a known answer:
   ensight       u = A x in EnSight Gold case files written here (binary by
                 vtkEnSightWriter on tetrahedra, ASCII by hand on two
                 curvilinear blocks): S = (A + A^T)/2, every array read;
-  errors        bad PLOT3D input: exit status 2, a message naming the
+  raw           u = A x in raw volumes written with numpy (float32, float64,
+                big-endian float64 after a header, big-endian int16) and a
+                6-component tensor: S = (A + A^T)/2, the tensor's eigenvalues;
+  errors        bad raw and PLOT3D input: exit status 2, a message naming the
                 problem.
 """
 import os
@@ -222,13 +225,6 @@ def plot3d_linear():
 
 
 # ---------------------------------------------------------------- EnSight
-def lattice(n, origin, spacing):
-    """Points of an image, x fastest."""
-    k, j, i = np.meshgrid(*(np.arange(m, dtype=float) for m in n[::-1]), indexing="ij")
-    ijk = np.stack([i, j, k], axis=-1).reshape(-1, 3)
-    return np.asarray(origin) + ijk * np.asarray(spacing)
-
-
 def ensight():
     from vtkmodules.vtkCommonCore import vtkIntArray
     from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -326,9 +322,70 @@ def ensight():
               "EnSight ASCII: cell array of part %d" % p)
 
 
+# ---------------------------------------------------------------- raw
+def lattice(n, origin, spacing):
+    """Points of an image, x fastest."""
+    k, j, i = np.meshgrid(*(np.arange(m, dtype=float) for m in n[::-1]), indexing="ij")
+    ijk = np.stack([i, j, k], axis=-1).reshape(-1, 3)
+    return np.asarray(origin) + ijk * np.asarray(spacing)
+
+
+def raw_option(name, values):
+    return ["--raw-" + name, ",".join(str(v) for v in values)]
+
+
+def raw():
+    cases = [
+        # label, dtype, dims, origin, spacing, header, gradient
+        ("float32", "<f4", (6, 5, 4), (1.0, -2.0, 0.5), (1.0, 0.5, 0.25), 0, A),
+        ("float64", "<f8", (5, 6, 4), (-1.1, 0.2, 3.3), (0.3, 0.7, 0.45), 0, A),
+        ("float64-big", ">f8", (4, 6, 5), (0.0, 0.0, 0.0), (0.5, 0.5, 2.0), 100, A),
+        ("int16-big", ">i2", (5, 5, 5), (-2.0, -2.0, -2.0), (1.0, 1.0, 1.0), 0,
+         np.array([[1.0, 3.0, -2.0], [2.0, -1.0, 4.0], [0.0, 1.0, 2.0]])),
+    ]
+    for label, dtype, n, origin, spacing, header, gradient in cases:
+        points = lattice(n, origin, spacing)
+        path = os.path.join(TEMP, "linear-%s.raw" % label)
+        with open(path, "wb") as f:
+            f.write(b"\xab" * header)
+            f.write((points @ gradient.T).astype(dtype).tobytes())  # u, v, w per point
+        args = ["--input", path, "--raw-type", {"<f4": "float32", "<f8": "float64", ">f8": "float64",
+                                                ">i2": "int16"}[dtype],
+                "--raw-components", "3"] + raw_option("dims", n) + raw_option("origin", origin) + \
+            raw_option("spacing", spacing)
+        if dtype.startswith(">"):
+            args += ["--raw-endian", "big"]
+        if header:
+            args += ["--raw-header", str(header)]
+        out_dir, out = analyze("raw-" + label, *args)
+        check("input array:         Velocity (velocity, point data)\n" in out, label + ":\n" + out)
+        (ds,) = leaves(out_dir)
+        check(np.allclose(ds.GetBounds(), [origin[a] + s * spacing[a] * (n[a] - 1)
+                                           for a in range(3) for s in (0, 1)]), label + " bounds")
+        check_linear(out_dir, "raw " + label, np.prod(n), gradient)
+
+    # A constant 6-component tensor, XX YY ZZ XY YZ XZ: its eigenvalues.
+    tensor = np.array([[2.0, 0.5, -1.0], [0.5, 1.0, 0.25], [-1.0, 0.25, -0.5]])
+    six = [tensor[0, 0], tensor[1, 1], tensor[2, 2], tensor[0, 1], tensor[1, 2], tensor[0, 2]]
+    n = (4, 4, 3)
+    path = os.path.join(TEMP, "tensor-six.raw")
+    np.tile(six, np.prod(n)).astype("<f4").tofile(path)
+    out_dir, out = analyze("raw-tensor", "--input", path, "--raw-type", "float32",
+                           "--raw-components", "6", "--raw-dims", "4,4,3", "--no-curves",
+                           "--no-neutral", "--no-traceless", "--no-glyphs")
+    check("input array:         Tensor (tensor, point data)\n" in out, out)
+    (ds,) = leaves(out_dir)
+    expected = np.sort(np.linalg.eigvalsh(tensor))[::-1]
+    error = np.abs(point_array(ds, "Eigenvalues") - expected).max()
+    check(error < 1e-5, "raw tensor: eigenvalues off by %g" % error)
+
+
 # ---------------------------------------------------------------- errors
 def errors():
     out_dir = os.path.join(TEMP, "cli-readers-errors")
+    path = os.path.join(TEMP, "errors-volume.raw")
+    np.zeros((4, 5, 6, 3), dtype="<f4").tofile(path)  # 1440 bytes
+    base = ["--input", path, "--out", out_dir, "--no-picture", "--quiet"]
 
     def fails(args, *words):
         rc, out, err = run(*args)
@@ -336,6 +393,33 @@ def errors():
         for w in words:
             check(w in err, "%s: '%s' not in the message:\n%s" % (" ".join(args), w, err))
 
+    # Wrong file size: both numbers named.
+    fails(base + ["--raw-dims", "6,5,4", "--raw-components", "3", "--raw-type", "float64"],
+          "has 1440 bytes", "need 2880 bytes")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-components", "3", "--raw-type", "float32",
+                  "--raw-header", "8"], "has 1440 bytes", "need 1448 bytes")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float32"], "has 1440 bytes",
+          "need 480 bytes")
+    # Unknown type, missing or bad dimensions and values.
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float16"], "--raw-type needs one of",
+          "float32", "'float16'")
+    fails(base + ["--raw-type", "float32", "--raw-components", "3"], "needs --raw-dims")
+    fails(base + ["--raw-dims", "6,5,4"], "needs --raw-type")
+    fails(base + ["--raw-dims", "6,5", "--raw-type", "float32"], "--raw-dims needs NX,NY,NZ")
+    fails(base + ["--raw-dims", "6,5,1", "--raw-type", "float32"], "three integers >= 2")
+    fails(base + ["--raw-dims", "6,five,4", "--raw-type", "float32"], "--raw-dims needs")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float32", "--raw-components", "0"],
+          "--raw-components needs")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float32", "--raw-spacing", "1,0,1"],
+          "--raw-spacing needs")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float32", "--raw-origin", "1,2"],
+          "--raw-origin needs")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float32", "--raw-endian", "middle"],
+          "--raw-endian needs little or big")
+    fails(base + ["--raw-dims", "6,5,4", "--raw-type", "float32", "--raw-header", "-4"],
+          "--raw-header needs")
+    fails(base, "is a raw volume", "--raw-dims")
+    fails(["--raw-dims", "6,5,4", "--raw-type", "float32", "--no-picture"], "--input FILE")
     # PLOT3D: a solution without its grid, a grid without its solution, a
     # solution that is not there, a q file given as the grid.
     grid = os.path.join(TEMP, "errors-grid.xyz")
@@ -351,8 +435,11 @@ def errors():
           "PLOT3D solution (q) file", "is empty")
     fails(["--input", empty, "--no-picture", "--out", out_dir], "PLOT3D solution (q) file",
           "--input GRID --plot3d-q")
+    fails(["--input", grid, "--plot3d-q", empty, "--raw-dims", "2,2,2", "--raw-type", "uint8"],
+          "not both")
     fails(["--plot3d-q"], "--plot3d-q needs the PLOT3D solution")
 
 
-{"plot3d": plot3d, "plot3dlinear": plot3d_linear, "ensight": ensight, "errors": errors}[sys.argv[1]]()
+{"plot3d": plot3d, "plot3dlinear": plot3d_linear, "ensight": ensight, "raw": raw,
+ "errors": errors}[sys.argv[1]]()
 print(sys.argv[1], "OK")
