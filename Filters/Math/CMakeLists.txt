@@ -7,6 +7,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsBernstein.h
     tsCurvatureTensor.h
     tsCurveAssembly.h
+    tsCurveSignificance.h
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
     tsGeometryAwareNRoSy.h
@@ -23,6 +24,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsNRoSyStrokes.h
     tsNRoSyTopologyEdit.h
     tsNeutralSurface.h
+    tsNoiseFloor.h
     tsProceduralMeshes.h
     tsSmoothedAggregation.h
     tsSullivanVortex.h
