@@ -3,5 +3,5 @@ set(classes
   vtkTensorInvariants)
 vtk_module_add_module(TensorScope::FiltersCore
   CLASSES ${classes}
-  SOURCES tsFilterSupport.cxx
-  NOWRAP_HEADERS tsFilterSupport.h tsLargeArrays.h)
+  SOURCES tsFilterSupport.cxx tsNoiseEstimate.cxx
+  NOWRAP_HEADERS tsFilterSupport.h tsLargeArrays.h tsNoiseEstimate.h)

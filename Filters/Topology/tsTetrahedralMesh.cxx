@@ -480,3 +480,171 @@ void WholeDataScale(const TetrahedralMesh* mesh, bool distributed, double& maxDe
 }
 
 } // namespace tensorscope
+
+namespace tensorscope
+{
+
+TetrahedralField::TetrahedralField(const TetrahedralMesh& mesh)
+  : Mesh(mesh)
+{
+  if (mesh.NumberOfTets == 0)
+  {
+    return;
+  }
+  if (mesh.Structured && mesh.Points.empty())
+  {
+    this->Image = true;
+    this->InverseAxes = mesh.ImageAxes.inverse();
+    return;
+  }
+  Vector3 hi;
+  mesh.Bounds(this->Lo, hi);
+  const Vector3 extent = (hi - this->Lo).cwiseMax(Vector3::Constant(1e-300));
+  // About one tetrahedron per grid cell.
+  this->Step = std::cbrt(extent.prod() / double(mesh.NumberOfTets)) * 1.5;
+  if (!(this->Step > 0.0) || !std::isfinite(this->Step))
+  {
+    this->Step = extent.maxCoeff();
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Size[a] = std::clamp<long long>(
+      static_cast<long long>(std::ceil(extent[a] / this->Step)), 1, 1 << 20);
+  }
+  const long long cells = this->Size[0] * this->Size[1] * this->Size[2];
+  auto range = [&](vtkIdType t, long long lo[3], long long up[3]) {
+    vtkIdType ids[4];
+    mesh.Tet(t, ids);
+    Vector3 a = mesh.Point(ids[0]), b = a;
+    for (int v = 1; v < 4; ++v)
+    {
+      a = a.cwiseMin(mesh.Point(ids[v]));
+      b = b.cwiseMax(mesh.Point(ids[v]));
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::clamp<long long>(
+        static_cast<long long>(std::floor((a[k] - this->Lo[k]) / this->Step)), 0, this->Size[k] - 1);
+      up[k] = std::clamp<long long>(
+        static_cast<long long>(std::floor((b[k] - this->Lo[k]) / this->Step)), 0, this->Size[k] - 1);
+    }
+  };
+  this->Start.assign(cells + 1, 0);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    std::vector<long long> fill;
+    if (pass == 1)
+    {
+      for (long long c = 0; c < cells; ++c)
+      {
+        this->Start[c + 1] += this->Start[c];
+      }
+      this->Items.resize(this->Start[cells]);
+      fill.assign(this->Start.begin(), this->Start.end() - 1);
+    }
+    for (vtkIdType t = 0; t < mesh.NumberOfTets; ++t)
+    {
+      long long lo[3], up[3];
+      range(t, lo, up);
+      for (long long z = lo[2]; z <= up[2]; ++z)
+      {
+        for (long long y = lo[1]; y <= up[1]; ++y)
+        {
+          for (long long x = lo[0]; x <= up[0]; ++x)
+          {
+            const long long c = x + this->Size[0] * (y + this->Size[1] * z);
+            if (pass == 0)
+            {
+              ++this->Start[c + 1];
+            }
+            else
+            {
+              this->Items[fill[c]++] = t;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
+{
+  const TetrahedralMesh& mesh = this->Mesh;
+  if (mesh.NumberOfTets == 0)
+  {
+    return false;
+  }
+  constexpr double slack = 1e-9;
+  if (this->Image)
+  {
+    // Index coordinates; the voxel and, from the order of the fractions,
+    // the Kuhn tetrahedron along the path 0 -> e_p0 -> e_p0 + e_p1 -> (1,1,1).
+    const Vector3 u = this->InverseAxes * (x - mesh.ImageOrigin);
+    vtkIdType corner[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double top = double(mesh.Dims[a] - 1);
+      if (!(u[a] >= -slack && u[a] <= top + slack) || mesh.Dims[a] < 2)
+      {
+        return false;
+      }
+      corner[a] = std::clamp<vtkIdType>(static_cast<vtkIdType>(std::floor(u[a])), 0, mesh.Dims[a] - 2);
+      f[a] = std::clamp(u[a] - double(corner[a]), 0.0, 1.0);
+    }
+    int p[3] = { 0, 1, 2 };
+    std::sort(p, p + 3, [&](int a, int b) { return f[a] > f[b] || (f[a] == f[b] && a < b); });
+    const double w[4] = { 1.0 - f[p[0]], f[p[0]] - f[p[1]], f[p[1]] - f[p[2]], f[p[2]] };
+    vtkIdType ijk[3] = { corner[0], corner[1], corner[2] };
+    auto id = [&]() { return ijk[0] + mesh.Dims[0] * (ijk[1] + mesh.Dims[1] * ijk[2]); };
+    deviator = w[0] * mesh.Deviator(id());
+    for (int step = 0; step < 3; ++step)
+    {
+      ++ijk[p[step]];
+      deviator += w[step + 1] * mesh.Deviator(id());
+    }
+    return true;
+  }
+  long long cell[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double c = std::floor((x[k] - this->Lo[k]) / this->Step);
+    if (!(c >= -1.0 && c <= double(this->Size[k])))
+    {
+      return false;
+    }
+    cell[k] = std::clamp<long long>(static_cast<long long>(c), 0, this->Size[k] - 1);
+  }
+  const long long c = cell[0] + this->Size[0] * (cell[1] + this->Size[1] * cell[2]);
+  for (long long i = this->Start[c]; i < this->Start[c + 1]; ++i)
+  {
+    vtkIdType ids[4];
+    mesh.Tet(this->Items[i], ids);
+    const Vector3 p0 = mesh.Point(ids[0]);
+    Matrix3 m;
+    for (int v = 0; v < 3; ++v)
+    {
+      m.col(v) = mesh.Point(ids[v + 1]) - p0;
+    }
+    const Eigen::PartialPivLU<Matrix3> lu(m);
+    if (!(std::abs(m.determinant()) > 0.0))
+    {
+      continue;
+    }
+    const Vector3 b = lu.solve(x - p0);
+    if (b.minCoeff() < -slack || b.sum() > 1.0 + slack)
+    {
+      continue;
+    }
+    deviator = (1.0 - b.sum()) * mesh.Deviator(ids[0]);
+    for (int v = 0; v < 3; ++v)
+    {
+      deviator += b[v] * mesh.Deviator(ids[v + 1]);
+    }
+    return true;
+  }
+  return false;
+}
+
+} // namespace tensorscope

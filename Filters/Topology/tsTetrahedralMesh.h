@@ -189,6 +189,34 @@ struct TetrahedralMesh
 };
 
 /**
+ * The piecewise-linear deviator field of a TetrahedralMesh at any point (for
+ * probes off the mesh's vertices, e.g. the circles of a curve's robustness,
+ * tsCurveSignificance.h): on image data through the point's voxel and its
+ * Kuhn tetrahedron, in constant time; on other meshes through a uniform grid
+ * of the tetrahedra's bounding boxes. Ghost tetrahedra are included (a piece
+ * sees its ghost layers' field). Thread-safe once built; the mesh must
+ * outlive it.
+ */
+class TetrahedralField
+{
+public:
+  explicit TetrahedralField(const TetrahedralMesh& mesh);
+  /// The deviator at @p x; false where no tetrahedron of the mesh holds it.
+  bool Deviator(const Vector3& x, Matrix3& deviator) const;
+
+private:
+  const TetrahedralMesh& Mesh;
+  bool Image = false;
+  Matrix3 InverseAxes = Matrix3::Identity();
+  // The grid of other meshes: cell c holds Items[Start[c]..Start[c + 1]).
+  Vector3 Lo = Vector3::Zero();
+  double Step = 1.0;
+  long long Size[3] = { 0, 0, 0 };
+  std::vector<long long> Start;
+  std::vector<vtkIdType> Items;
+};
+
+/**
  * Builds the tetrahedral view of @p input with the (9- or 6-component) point
  * tensors @p tensors: points, deviators, ghost flags and the largest
  * deviator norm (the tensors themselves are read through Tensor()). Returns

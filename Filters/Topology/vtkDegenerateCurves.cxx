@@ -3,8 +3,10 @@
 #include "tsTetrahedralMesh.h"
 
 #include "tsCurveAssembly.h"
+#include "tsCurveSignificance.h"
 #include "tsDegenerateCurves.h"
 #include "tsFilterSupport.h"
+#include "tsNoiseEstimate.h"
 #include "tsSymmetricTensor.h"
 
 #include "vtkCellArray.h"
@@ -116,6 +118,8 @@ struct Soup
   /// Per point: 1 when every face holding it is shared by two searched
   /// tetrahedra (a curve ending there ends inside the searched domain).
   std::vector<unsigned char> Interior;
+  /// Per point: the robustness bound (tsCurveSignificance.h; 0: none).
+  std::vector<double> Robustness;
 };
 } // namespace
 
@@ -136,6 +140,10 @@ void vtkDegenerateCurves::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
   os << indent << "MaximumGap: " << this->MaximumGap << "\n";
+  os << indent << "NoiseFloor: " << this->NoiseFloor << "\n";
+  os << indent << "MinimumSignificance: " << this->MinimumSignificance << "\n";
+  os << indent << "MinimumSignalToNoise: " << this->MinimumSignalToNoise << "\n";
+  os << indent << "MaximumSignificanceRadius: " << this->MaximumSignificanceRadius << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -171,14 +179,18 @@ vtkLookupTable* vtkDegenerateCurves::NewDegenerateTypeLookupTable()
 int vtkDegenerateCurves::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // One ghost layer: a distributed piece then sees whether the faces on its
+  // Ghost layers: one tells a distributed piece whether the faces on its
   // boundary are shared with searched tetrahedra of the neighbouring piece
-  // (where curve ends may be joined, see MaximumGap), as one process does.
+  // (where curve ends may be joined, see MaximumGap), as one process does;
+  // the robustness circles of points near the boundary reach
+  // MaximumSignificanceRadius cells beyond it.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int ghosts =
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + 1);
+  const int circles = static_cast<int>(std::ceil(this->MaximumSignificanceRadius)) + 1;
+  inInfo->Set(
+    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + std::max(1, circles));
   return 1;
 }
 
@@ -283,7 +295,7 @@ void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
   const int rank = controller->GetLocalProcessId();
   const int ranks = controller->GetNumberOfProcesses();
   vtkNew<vtkDoubleArray> points;
-  constexpr int width = 40; // 3 position + 9 tensor + 27 gradient + interior flag
+  constexpr int width = 41; // 3 position + 9 tensor + 27 gradient + interior flag + robustness
   points->SetNumberOfComponents(width);
   points->SetNumberOfTuples(static_cast<vtkIdType>(soup.Positions.size()));
   for (std::size_t i = 0; i < soup.Positions.size(); ++i)
@@ -296,6 +308,7 @@ void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
       std::copy_n(soup.Gradients[i][k].data(), 9, r + 12 + 9 * k);
     }
     r[39] = soup.Interior[i];
+    r[40] = soup.Robustness[i];
   }
   vtkNew<vtkIdTypeArray> segments;
   segments->SetNumberOfComponents(2);
@@ -322,10 +335,12 @@ void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
   soup.Tensors.resize(totalPoints);
   soup.Gradients.resize(totalPoints);
   soup.Interior.resize(totalPoints);
+  soup.Robustness.resize(totalPoints);
   for (vtkIdType i = 0; i < totalPoints; ++i)
   {
     const double* r = allPoints->GetPointer(width * i);
     soup.Interior[i] = r[39] != 0.0 ? 1 : 0;
+    soup.Robustness[i] = r[40];
     soup.Positions[i] = Vector3(r[0], r[1], r[2]);
     soup.Tensors[i] = Eigen::Map<const Matrix3>(r + 3);
     for (int k = 0; k < 3; ++k)
@@ -348,18 +363,36 @@ void GatherSoup(vtkMultiProcessController* controller, Soup& soup)
 
 namespace
 {
-/// This piece's contribution: culling, face points, segments (thesis 6.2).
-/// False when aborted.
-bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxDeviator,
-  double cellSize, Soup& soup, vtkIdType& culledCount, std::vector<vtkIdType>& tripleTets)
+/// What the search skips and how the robustness of its points is measured.
+struct SearchSettings
+{
+  /// Tetrahedra with a vertex whose deviator norm is at most this are not
+  /// searched (nearly isotropic, or indistinguishable from the noise).
+  double Threshold = 0.0;
+  /// The part of it that is the triple-degenerate threshold (what is above
+  /// it and below Threshold is below the noise).
+  double IsotropicThreshold = 0.0;
+  dg::RobustnessOptions Circles;
+  /// A box domain: circles continue into its mirror image (Lo, Hi: the whole
+  /// data set's box).
+  bool Mirror = false;
+  Vector3 Lo = Vector3::Zero(), Hi = Vector3::Zero();
+};
+
+/// This piece's contribution: culling, face points, segments (thesis 6.2),
+/// and the robustness of every point. False when aborted.
+bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const SearchSettings& settings,
+  double cellSize, Soup& soup, vtkIdType& culledCount, std::vector<vtkIdType>& tripleTets,
+  vtkIdType& noiseCount)
 {
   // Culling (thesis 6.2), in parallel; survivors in ascending order.
-  const double tripleThreshold = self->GetTripleDegenerateThreshold() * maxDeviator;
+  const double tripleThreshold = settings.Threshold;
   const int level = self->GetMaximumSubdivisionLevel();
   vtkSMPThreadLocal<std::vector<vtkIdType>> localSurvivors;
   vtkSMPThreadLocal<std::vector<vtkIdType>> localGhostSurvivors;
   vtkSMPThreadLocal<std::vector<vtkIdType>> localTriple;
   vtkSMPThreadLocal<vtkIdType> localSkipped(0);
+  vtkSMPThreadLocal<vtkIdType> localNoise(0);
   // Structured meshes are culled a voxel at a time first: the linear field
   // of each of its 6 tetrahedra takes values in the convex hull of the
   // voxel's 8 tensors, so the cheap bound over those 8 culls all 6 at once
@@ -420,6 +453,12 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
             if (!ghost)
             {
               triple.push_back(k);
+              bool isotropic = false;
+              for (int v = 0; v < 4; ++v)
+              {
+                isotropic = isotropic || t[v].norm() <= settings.IsotropicThreshold;
+              }
+              localNoise.Local() += isotropic ? 0 : 1;
             }
           }
           else if (dg::TetrahedronMayBeDegenerate(t, level))
@@ -452,6 +491,11 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
   for (vtkIdType t : localSkipped)
   {
     skipped += t;
+  }
+  noiseCount = 0;
+  for (vtkIdType t : localNoise)
+  {
+    noiseCount += t;
   }
   culledCount = mesh.NumberOfTets - skipped - tripleCount - static_cast<vtkIdType>(survivors.size());
 
@@ -629,6 +673,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
   soup.Tensors.resize(pointCount);
   soup.Gradients.resize(pointCount);
   soup.Interior.assign(pointCount, 1);
+  soup.Robustness.assign(pointCount, 0.0);
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     if (!faceShared[f])
@@ -654,6 +699,65 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, double maxD
       soup.Positions[i] = rawPosition[representative[i]];
       soup.Tensors[i] = rawTensor[representative[i]];
       dg::LinearFieldGradient(p, t, soup.Gradients[i].data());
+    }
+  });
+  self->UpdateProgress(0.8);
+  if (self->CheckAbort())
+  {
+    return false;
+  }
+
+  // Robustness (tsCurveSignificance.h): circles around each point, of radii
+  // in units of the cell size there (the cube root of six times its
+  // tetrahedron's volume: a voxel's edge for structured grids).
+  const tensorscope::TetrahedralField field(mesh);
+  auto deviatorAt = [&](const Vector3& q, Matrix3& d) {
+    if (!settings.Mirror)
+    {
+      return field.Deviator(q, d);
+    }
+    Vector3 r = q, sign = Vector3::Ones();
+    for (int a = 0; a < 3; ++a)
+    {
+      if (r[a] < settings.Lo[a])
+      {
+        r[a] = 2.0 * settings.Lo[a] - r[a];
+        sign[a] = -1.0;
+      }
+      else if (r[a] > settings.Hi[a])
+      {
+        r[a] = 2.0 * settings.Hi[a] - r[a];
+        sign[a] = -1.0;
+      }
+    }
+    if (!field.Deviator(r, d))
+    {
+      return false;
+    }
+    d = sign.asDiagonal() * d * sign.asDiagonal(); // the reflected tensor
+    return true;
+  };
+  vtkSMPTools::For(0, pointCount, 64, [&](vtkIdType begin, vtkIdType end) {
+    Vector3 p[4];
+    vtkIdType tet[4];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      mesh.Tet(owner[i], tet);
+      for (int v = 0; v < 4; ++v)
+      {
+        p[v] = mesh.Point(tet[v]);
+      }
+      Matrix3 edges;
+      for (int v = 0; v < 3; ++v)
+      {
+        edges.col(v) = p[v + 1] - p[0];
+      }
+      const double size = std::cbrt(std::abs(edges.determinant()));
+      const Matrix3 deviator = tensorscope::Deviator(soup.Tensors[i]);
+      const dg::PointClassification c = dg::Classify(deviator, soup.Gradients[i].data());
+      soup.Robustness[i] = dg::LocalRobustness(
+        soup.Positions[i], c.Tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
+                             .Value;
     }
   });
   self->UpdateProgress(0.85);
@@ -703,14 +807,6 @@ void BuildRegion(const TetMesh& mesh, const std::vector<vtkIdType>& tets, vtkUns
 }
 
 
-/// A one-value field data array of @p data.
-void AddFieldValue(vtkDataObject* data, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  data->GetFieldData()->AddArray(a);
-}
 
 /// Distance to the boundary of the domain, for ends near it: a box's faces,
 /// or (any other whole data set) its boundary surface (vtkDataSetSurfaceFilter),
@@ -772,8 +868,8 @@ private:
 /// to the domain's boundary (null: unknown, as for the pieces of a
 /// distributed unstructured grid).
 void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
-  double maxDeviator, double cellSize, BoundaryDistance* boundary, vtkPolyData* curvesOut,
-  vtkPolyData* transitionsOut)
+  double maxDeviator, double searchThreshold, double noiseFloor, double cellSize,
+  BoundaryDistance* boundary, vtkPolyData* curvesOut, vtkPolyData* transitionsOut)
 {
   using Types = vtkDegenerateCurves::DegenerateTypes;
   // Merge the points of all pieces. One piece's points were merged with the
@@ -900,12 +996,13 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
     return std::binary_search(joinKeys.begin(), joinKeys.end(), key);
   };
   // Ends still inside the domain after joining (not junctions). An end where
-  // the interpolated deviator is below the triple-degenerate threshold lies
-  // in that region (which the cells detect at their vertices only, so thin
-  // triple-degenerate lines, like those of Benard's rolls, slip through):
-  // it ends on the region's boundary, not dangling.
+  // the interpolated deviator is below the search threshold lies in the
+  // region not searched (nearly isotropic or below the noise; the cells
+  // detect it at their vertices only, so thin triple-degenerate lines, like
+  // those of Benard's rolls, slip through): it ends on the region's boundary,
+  // not dangling.
   const std::vector<std::int64_t> singleEnds = tensorscope::SingleEnds(curves);
-  const double tripleStrength = self->GetTripleDegenerateThreshold() * maxDeviator;
+  const double tripleStrength = searchThreshold;
   std::vector<unsigned char> insideEnd(pointCount, 0); // (for the fragments below)
   std::vector<unsigned char> dangling(pointCount, 0);
   for (std::int64_t id : singleEnds)
@@ -973,6 +1070,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
     }
   }
   long long danglingEnds = 0, fragments = 0, tripleEnds = 0, nearBoundaryEnds = 0;
+  long long insignificant = 0;
+  auto robustness = [&](std::int64_t id) { return raw.Robustness[representative[id]]; };
 
   // Output arrays.
   vtkNew<vtkPoints> points;
@@ -999,6 +1098,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
   auto lpOut = makeInt("LinearPlanar");
   auto wtOut = makeInt("WedgeTrisector");
   auto endTypeOut = makeInt("EndType");
+  auto robustnessOut = makeArray("Robustness", 1);
+  auto significanceOut = makeArray("Significance", 1);
   auto typeOut = makeInt("DegenerateType");
   auto curveIdOut = makeInt("CurveId");
   auto closedOut = makeInt("Closed");
@@ -1008,6 +1109,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
   auto meanStrengthOut = makeArray("MeanStrength", 1);
   auto windingOut = makeInt("Winding");
   auto joinedOut = makeInt("JoinedGaps");
+  auto curveRobustnessOut = makeArray("Robustness", 1);
+  auto curveSignificanceOut = makeArray("Significance", 1);
 
   vtkNew<vtkPoints> transitionPoints;
   transitionPoints->SetDataTypeToDouble();
@@ -1083,6 +1186,19 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
     {
       continue;
     }
+    // Significance: the median robustness of the points over the noise floor.
+    std::vector<double> bounds(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      bounds[i] = robustness(curve.Points[i]);
+    }
+    const double curveRobustness = dg::CurveSignificance(bounds, 1.0);
+    const double significance = dg::CurveSignificance(std::move(bounds), noiseFloor);
+    if (significance < self->GetMinimumSignificance())
+    {
+      ++insignificant;
+      continue;
+    }
     const bool curveLinear = 2 * linear >= int(n);
 
     // Transition points (computed above).
@@ -1125,6 +1241,10 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
       eigenOut->InsertNextTuple(c.NonDegenerate.data());
       tangentOut->InsertNextTuple(c.Tangent.data());
       strengthOut->InsertNextValue(c.Strength);
+      robustnessOut->InsertNextValue(robustness(id));
+      significanceOut->InsertNextValue(noiseFloor > 0.0
+          ? robustness(id) / noiseFloor
+          : (robustness(id) > 0.0 ? std::numeric_limits<double>::max() : 0.0));
       deltaOut->InsertNextValue(c.Delta);
       lpOut->InsertNextValue(c.Linear ? 0 : 1);
       const bool wedge = c.Delta > 0.0;
@@ -1161,6 +1281,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
     meanStrengthOut->InsertNextValue(strength);
     windingOut->InsertNextValue(winding);
     joinedOut->InsertNextValue(joined);
+    curveRobustnessOut->InsertNextValue(curveRobustness);
+    curveSignificanceOut->InsertNextValue(significance);
     ++curveId;
   }
 
@@ -1168,7 +1290,8 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
   curvesOut->SetLines(lines);
   vtkPointData* pd = curvesOut->GetPointData();
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ tensorOut, traceOut, magnitudeOut,
-         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut, endTypeOut })
+         eigenOut, tangentOut, strengthOut, deltaOut, lpOut, wtOut, endTypeOut, robustnessOut,
+         significanceOut })
   {
     pd->AddArray(a);
   }
@@ -1176,18 +1299,20 @@ void AssembleOutput(vtkDegenerateCurves* self, const Soup& raw, bool gathered,
   pd->SetTensors(tensorOut);
   vtkCellData* cd = curvesOut->GetCellData();
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ curveIdOut, closedOut, curveLpOut,
-         lengthOut, transitionsCountOut, meanStrengthOut, windingOut, joinedOut })
+         lengthOut, transitionsCountOut, meanStrengthOut, windingOut, joinedOut,
+         curveRobustnessOut, curveSignificanceOut })
   {
     cd->AddArray(a);
   }
   // Before the length / strength filters: what the extraction left.
-  AddFieldValue(curvesOut, "JoinedGaps", double(joins.size()));
-  AddFieldValue(curvesOut, "RemovedFragments", double(fragments));
-  AddFieldValue(curvesOut, "RemovedDuplicateBranches", double(pruned.Duplicates));
-  AddFieldValue(curvesOut, "RemovedSpurs", double(pruned.Spurs));
-  AddFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
-  AddFieldValue(curvesOut, "TripleDegenerateEnds", double(tripleEnds));
-  AddFieldValue(curvesOut, "NearBoundaryEnds", double(nearBoundaryEnds));
+  tensorscope::SetFieldValue(curvesOut, "JoinedGaps", double(joins.size()));
+  tensorscope::SetFieldValue(curvesOut, "RemovedFragments", double(fragments));
+  tensorscope::SetFieldValue(curvesOut, "RemovedDuplicateBranches", double(pruned.Duplicates));
+  tensorscope::SetFieldValue(curvesOut, "RemovedSpurs", double(pruned.Spurs));
+  tensorscope::SetFieldValue(curvesOut, "DanglingEnds", double(danglingEnds));
+  tensorscope::SetFieldValue(curvesOut, "TripleDegenerateEnds", double(tripleEnds));
+  tensorscope::SetFieldValue(curvesOut, "NearBoundaryEnds", double(nearBoundaryEnds));
+  tensorscope::SetFieldValue(curvesOut, "InsignificantCurves", double(insignificant));
   transitionsOut->SetPoints(transitionPoints);
   transitionsOut->SetVerts(transitionVerts);
   transitionsOut->GetPointData()->AddArray(transitionCurve);
@@ -1251,11 +1376,36 @@ int vtkDegenerateCurves::RequestData(
     emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize, &boxLo, &boxHi);
   const Eigen::AlignedBox3d box(boxLo, boxHi);
 
+  // ---- the noise floor (collective) and what is not searched below it
+  int noiseSource = 0;
+  const double noiseFloor = tensorscope::ResolveNoiseFloor(this->NoiseFloor,
+    emptyPiece ? nullptr : input, emptyPiece ? nullptr : tensors, parallel ? controller : nullptr,
+    noiseSource);
+  SearchSettings settings;
+  settings.IsotropicThreshold = this->TripleDegenerateThreshold * maxDeviator;
+  settings.Threshold =
+    std::max(settings.IsotropicThreshold, this->MinimumSignalToNoise * noiseFloor);
+  settings.Circles.Radii.clear();
+  for (double r = 0.5; r <= this->MaximumSignificanceRadius * (1.0 + 1e-12); r *= 2.0)
+  {
+    settings.Circles.Radii.push_back(r);
+  }
+  auto* image = vtkImageData::SafeDownCast(input);
+  bool axisAligned = true; // (a rotated image's box is not its domain)
+  for (int e = 0; image && e < 9; ++e)
+  {
+    axisAligned = axisAligned && image->GetDirectionMatrix()->GetData()[e] == (e % 4 == 0 ? 1.0 : 0.0);
+  }
+  settings.Mirror = boxDomain && axisAligned;
+  settings.Lo = boxLo;
+  settings.Hi = boxHi;
+
   // ---- culling, face points, segments; the nearly isotropic region
   Soup soup;
   std::vector<vtkIdType> tripleTets;
-  vtkIdType culled = 0;
-  if (!emptyPiece && !ExtractSegments(this, mesh, maxDeviator, cellSize, soup, culled, tripleTets))
+  vtkIdType culled = 0, noiseTets = 0;
+  if (!emptyPiece &&
+    !ExtractSegments(this, mesh, settings, cellSize, soup, culled, tripleTets, noiseTets))
   {
     return 1; // aborted
   }
@@ -1264,12 +1414,13 @@ int vtkDegenerateCurves::RequestData(
   if (parallel)
   {
     // (ghost tetrahedra are counted by the piece that owns them)
-    vtkIdType local[3] = { emptyPiece ? 0 : mesh.NumberOfOwnedTets(), culled, triple },
-              global[3] = { 0, 0, 0 };
-    controller->AllReduce(local, global, 3, vtkCommunicator::SUM_OP);
+    vtkIdType local[4] = { emptyPiece ? 0 : mesh.NumberOfOwnedTets(), culled, triple, noiseTets },
+              global[4] = { 0, 0, 0, 0 };
+    controller->AllReduce(local, global, 4, vtkCommunicator::SUM_OP);
     mesh.NumberOfTets = global[0];
     culled = global[1];
     triple = global[2];
+    noiseTets = global[3];
     GatherSoup(controller, soup);
     if (controller->GetLocalProcessId() != 0)
     {
@@ -1281,10 +1432,16 @@ int vtkDegenerateCurves::RequestData(
   BoundaryDistance boxDistance(box), surfaceDistance(input);
   BoundaryDistance* boundary =
     boxDomain ? &boxDistance : (parallel || emptyPiece ? nullptr : &surfaceDistance);
-  AssembleOutput(this, soup, parallel, maxDeviator, cellSize, boundary, curvesOut, transitionsOut);
-  AddFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
-  AddFieldValue(curvesOut, "CulledTetrahedra", double(culled));
-  AddFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));
+  AssembleOutput(this, soup, parallel, maxDeviator, settings.Threshold, noiseFloor, cellSize,
+    boundary, curvesOut, transitionsOut);
+  tensorscope::SetFieldValue(curvesOut, "Tetrahedra", double(mesh.NumberOfTets));
+  tensorscope::SetFieldValue(curvesOut, "CulledTetrahedra", double(culled));
+  tensorscope::SetFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));
+  tensorscope::SetFieldValue(curvesOut, "NoiseTetrahedra", double(noiseTets));
+  tensorscope::SetFieldValue(curvesOut, tensorscope::NoiseFloorArrayName, noiseFloor);
+  tensorscope::SetFieldValue(curvesOut, "NoiseFloorSource", double(noiseSource));
+  tensorscope::SetFieldValue(curvesOut, "SearchThreshold", settings.Threshold);
+  tensorscope::SetFieldValue(curvesOut, "MinimumSignificance", this->MinimumSignificance);
   this->UpdateProgress(1.0);
   return 1;
 }

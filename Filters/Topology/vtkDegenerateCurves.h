@@ -58,6 +58,32 @@
  * vertex): a BOUNDARY_END, not dangling.
  * MinimumLength and MinimumStrength filter the curves. Composite inputs are processed block by block.
  *
+ * Noise and significance. Measured fields carry noise, and below its level
+ * the curves are the noise's (a heap of small loops). The filter works with
+ * a noise floor: the typical spectral norm of the noise in the deviator (see
+ * NoiseFloor: the property, else the input's field data "NoiseFloor" that
+ * vtkRateOfStrainTensor or vtkTensorSmoothing estimated from the velocity or
+ * tensors before they were differentiated or smoothed, else estimated here
+ * from the tensors by tensorscope::EstimateNoise). Tetrahedra with a vertex
+ * whose deviator (Frobenius norm) is below MinimumSignalToNoise times the
+ * noise floor are not searched, like the nearly isotropic ones (the region of
+ * output 2, field data "NoiseTetrahedra" of them). Every curve point gets a
+ * robustness (point data "Robustness"): a lower bound of the perturbation of
+ * the field, in eigenvalue units, that removes the curve there, from the
+ * winding of the curve's index on circles around it of up to
+ * MaximumSignificanceRadius cells (tsCurveSignificance.h; thesis 2.2.2 and
+ * eq. 5.3); point data "Significance" is robustness over the noise floor.
+ * A curve's "Significance" (cell data; "Robustness" likewise) is the median
+ * over its points; curves below MinimumSignificance are dropped (field data
+ * "InsignificantCurves" counts them), with their transition points. Circles
+ * leaving a box domain (image data, rectilinear grids) continue into its
+ * mirror image, the field reflected with it (as if the boundary were a
+ * symmetry plane); on other domains a circle that leaves the data is not
+ * used. Field data "NoiseFloor", "NoiseFloorSource" (0 estimated from the
+ * tensors, 1 the input's field data, 2 the property), "SearchThreshold" (the
+ * deviator magnitude below which tetrahedra are not searched) and
+ * "MinimumSignificance" record what was used.
+ *
  * @warning Bad input (no tensor array, a wrong component count, NaN/Inf
  * tensors, an empty or 2D data set) is rejected with an error.
  *
@@ -186,6 +212,53 @@ public:
   vtkGetMacro(MaximumGap, double);
   ///@}
 
+  ///@{
+  /**
+   * The noise floor: the typical spectral norm of the noise in the deviator
+   * (eigenvalue units). Negative (the default, -1): the input's field data
+   * "NoiseFloor" when it has one (written by vtkRateOfStrainTensor or
+   * vtkTensorSmoothing), else estimated from the tensors' independent
+   * components (tensorscope::EstimateNoise; white noise assumed). 0: an
+   * exact field (every curve with a positive robustness is significant).
+   */
+  vtkSetMacro(NoiseFloor, double);
+  vtkGetMacro(NoiseFloor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Curves whose significance (median over their points of the robustness
+   * over the noise floor) is below this are dropped. A curve of
+   * significance s cannot be removed by noise of the floor's size, and moves
+   * under it by at most 1/s of the circle that proved it, so the default 3
+   * keeps what stands three noise levels above the noise. 0 keeps every
+   * curve (with the "Significance" arrays, to threshold later). Default 3.
+   */
+  vtkSetClampMacro(MinimumSignificance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumSignificance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Tetrahedra with a vertex whose deviator magnitude is below this times
+   * the noise floor are not searched (their field is indistinguishable from
+   * noise). 0 searches everywhere the TripleDegenerateThreshold allows.
+   * Default 3.
+   */
+  vtkSetClampMacro(MinimumSignalToNoise, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumSignalToNoise, double);
+  ///@}
+
+  ///@{
+  /**
+   * The largest circle of the robustness, in cell sizes (the circles have
+   * radii 0.5, 1, 2, 4, ... cells up to it). Distributed pieces ask for
+   * this many ghost levels and one more. Default 4.
+   */
+  vtkSetClampMacro(MaximumSignificanceRadius, double, 0.5, 16.0);
+  vtkGetMacro(MaximumSignificanceRadius, double);
+  ///@}
+
 protected:
   vtkDegenerateCurves();
   ~vtkDegenerateCurves() override = default;
@@ -200,6 +273,10 @@ protected:
   double MinimumLength = 0.0;
   double MinimumStrength = 0.0;
   double MaximumGap = 2.0;
+  double NoiseFloor = -1.0;
+  double MinimumSignificance = 3.0;
+  double MinimumSignalToNoise = 3.0;
+  double MaximumSignificanceRadius = 4.0;
 
 private:
   vtkDegenerateCurves(const vtkDegenerateCurves&) = delete;

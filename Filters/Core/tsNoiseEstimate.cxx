@@ -1,0 +1,388 @@
+#include "tsNoiseEstimate.h"
+
+#include "tsNoiseFloor.h"
+
+#include "vtkCellData.h"
+#include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStructuredGrid.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace tensorscope
+{
+const char* const NoiseFloorArrayName = "NoiseFloor";
+const char* const VelocityNoiseArrayName = "VelocityNoise";
+
+namespace
+{
+/// Centres used at most (a deterministic subsample beyond): the median of
+/// this many residuals is within a fraction of a percent of the whole's.
+constexpr long long MaximumStructuredCentres = 1LL << 21;
+constexpr long long MaximumScatteredCentres = 1LL << 15;
+
+/// Reads component c of tuple i, fast for double and float arrays.
+struct ValueReader
+{
+  explicit ValueReader(vtkDataArray* a)
+    : Array(a)
+    , Doubles(vtkDoubleArray::FastDownCast(a))
+    , Floats(vtkFloatArray::FastDownCast(a))
+    , Width(a ? a->GetNumberOfComponents() : 0)
+  {
+  }
+  double operator()(vtkIdType i, int c) const
+  {
+    if (this->Doubles)
+    {
+      return this->Doubles->GetPointer(0)[i * this->Width + c];
+    }
+    if (this->Floats)
+    {
+      return this->Floats->GetPointer(0)[i * this->Width + c];
+    }
+    return this->Array->GetComponent(i, c);
+  }
+  vtkDataArray* Array;
+  vtkDoubleArray* Doubles;
+  vtkFloatArray* Floats;
+  int Width;
+};
+
+bool StructuredExtent(vtkDataSet* input, int extent[6])
+{
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    image->GetExtent(extent);
+    return true;
+  }
+  if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rect->GetExtent(extent);
+    return true;
+  }
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    grid->GetExtent(extent);
+    return true;
+  }
+  return false;
+}
+
+/// Per point: counted as a centre (not a ghost). Point ghosts when present;
+/// else, on structured grids, the point whose lowest-corner cell is not a
+/// ghost (each cell has one owner, so each point gets one); else a point of
+/// an owned cell and of no ghost cell.
+std::vector<char> OwnedPoints(vtkDataSet* input, const int* extent)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<char> owned(n, 1);
+  if (vtkUnsignedCharArray* ghosts = input->GetPointGhostArray())
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      owned[i] = (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) ? 0 : 1;
+    }
+    return owned;
+  }
+  vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
+  if (!cellGhosts)
+  {
+    return owned;
+  }
+  auto ghostCell = [&](vtkIdType c) {
+    return (cellGhosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) != 0;
+  };
+  if (extent)
+  {
+    const vtkIdType d[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+      extent[5] - extent[4] + 1 };
+    const vtkIdType c[3] = { std::max<vtkIdType>(d[0] - 1, 1), std::max<vtkIdType>(d[1] - 1, 1),
+      std::max<vtkIdType>(d[2] - 1, 1) };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType x = std::min(i % d[0], c[0] - 1), y = std::min((i / d[0]) % d[1], c[1] - 1),
+                      z = std::min(i / (d[0] * d[1]), c[2] - 1);
+      owned[i] = ghostCell(x + c[0] * (y + c[1] * z)) ? 0 : 1;
+    }
+    return owned;
+  }
+  std::vector<char> inOwned(n, 0), inGhost(n, 0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
+  {
+    input->GetCellPoints(cell, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      (ghostCell(cell) ? inGhost : inOwned)[ids->GetId(k)] = 1;
+    }
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    owned[i] = inOwned[i] && !inGhost[i];
+  }
+  return owned;
+}
+
+double AllReduce(vtkMultiProcessController* controller, double value, int op)
+{
+  if (!controller)
+  {
+    return value;
+  }
+  double out = value;
+  controller->AllReduce(&value, &out, 1, op);
+  return out;
+}
+
+long long AllReduceSum(vtkMultiProcessController* controller, long long value)
+{
+  if (!controller)
+  {
+    return value;
+  }
+  long long out = value;
+  controller->AllReduce(&value, &out, 1, vtkCommunicator::SUM_OP);
+  return out;
+}
+} // namespace
+
+NoiseEstimate EstimateNoise(vtkDataSet* input, vtkDataArray* array,
+  const std::vector<int>& components, vtkMultiProcessController* controller)
+{
+  const bool have = input && array && input->GetNumberOfPoints() > 0 &&
+    array->GetNumberOfTuples() == input->GetNumberOfPoints();
+  const vtkIdType n = have ? input->GetNumberOfPoints() : 0;
+  const ValueReader value(have ? array : nullptr);
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
+  const bool structured = have && StructuredExtent(input, extent);
+  const std::vector<char> owned = have ? OwnedPoints(input, structured ? extent : nullptr)
+                                       : std::vector<char>();
+  std::vector<char> valid(n, 1);
+  double largest = 0.0;
+  long long centres = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int c : components)
+    {
+      const double v = value(i, c);
+      if (!std::isfinite(v))
+      {
+        valid[i] = 0;
+      }
+      else
+      {
+        largest = std::max(largest, std::abs(v));
+      }
+    }
+    centres += owned[i] && valid[i] ? 1 : 0;
+  }
+  // The histogram's range: residuals of either kind stay below 4 times the
+  // largest value (|fourth difference| / sqrt(70) <= 16 / sqrt(70) max|f|; a
+  // fit's residual is a combination of the values of similar size).
+  const double top = 4.0 * AllReduce(controller, largest, vtkCommunicator::MAX_OP);
+  // Structured and scattered data may meet across pieces of a composite
+  // data set; each subsamples by its own rule.
+  const long long total = AllReduceSum(controller, centres);
+  const long long limit = structured ? MaximumStructuredCentres : MaximumScatteredCentres;
+  const std::uint64_t stride = static_cast<std::uint64_t>(std::max<long long>(1, (total + limit - 1) / limit));
+
+  noise::LogHistogram histogram(top);
+  if (n > 0 && top > 0.0)
+  {
+    const int nc = static_cast<int>(components.size());
+    auto read = [&](long long p, int k) { return value(p, components[k]); };
+    auto isValid = [&](long long p) { return valid[p] != 0; };
+    if (structured)
+    {
+      const std::array<long long, 3> dims = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+        extent[5] - extent[4] + 1 };
+      // The subsample by global grid index, the same on every piece.
+      auto counted = [&](long long p) {
+        if (!owned[p])
+        {
+          return false;
+        }
+        if (stride == 1)
+        {
+          return true;
+        }
+        const std::uint64_t key = (std::uint64_t(p % dims[0] + extent[0]) * 73856093ULL) ^
+          (std::uint64_t((p / dims[0]) % dims[1] + extent[2]) * 19349663ULL) ^
+          (std::uint64_t(p / (dims[0] * dims[1]) + extent[4]) * 83492791ULL);
+        return noise::detail::Mix(key) % stride == 0;
+      };
+      noise::StructuredResiduals(dims, nc, read, isValid, counted,
+        [&](double r) { histogram.Add(std::abs(r)); });
+    }
+    else
+    {
+      std::vector<Vector3> positions(n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        input->GetPoint(i, positions[i].data());
+      }
+      std::vector<vtkIdType> chosen;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (owned[i] && valid[i] &&
+          (stride == 1 || noise::PositionKey(positions[i].data()) % stride == 0))
+        {
+          chosen.push_back(i);
+        }
+      }
+      if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
+      {
+        grid->BuildLinks();
+      }
+      else if (auto* poly = vtkPolyData::SafeDownCast(input))
+      {
+        poly->BuildLinks();
+      }
+      // Two-ring neighbourhoods and fits, in parallel; residuals in the
+      // order of the centres (the histogram's counts do not depend on it).
+      std::vector<std::vector<double>> residuals(chosen.size());
+      vtkSMPTools::For(0, static_cast<vtkIdType>(chosen.size()), [&](vtkIdType begin, vtkIdType end) {
+        vtkNew<vtkIdList> cells, points, cells2, points2;
+        std::vector<long long> ring;
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          const vtkIdType centre = chosen[k];
+          ring.clear();
+          input->GetPointCells(centre, cells);
+          for (vtkIdType c = 0; c < cells->GetNumberOfIds(); ++c)
+          {
+            input->GetCellPoints(cells->GetId(c), points);
+            for (vtkIdType q = 0; q < points->GetNumberOfIds(); ++q)
+            {
+              ring.push_back(points->GetId(q));
+            }
+          }
+          std::sort(ring.begin(), ring.end());
+          ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+          const std::vector<long long> first = ring;
+          for (long long p : first)
+          {
+            input->GetPointCells(p, cells2);
+            for (vtkIdType c = 0; c < cells2->GetNumberOfIds(); ++c)
+            {
+              input->GetCellPoints(cells2->GetId(c), points2);
+              for (vtkIdType q = 0; q < points2->GetNumberOfIds(); ++q)
+              {
+                ring.push_back(points2->GetId(q));
+              }
+            }
+          }
+          std::sort(ring.begin(), ring.end());
+          ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+          ring.erase(std::remove_if(ring.begin(), ring.end(),
+                       [&](long long p) { return p == centre || !valid[p]; }),
+            ring.end());
+          noise::QuadraticFitResidual(positions, centre, ring, nc, read,
+            [&](double r) { residuals[k].push_back(std::abs(r)); });
+        }
+      });
+      for (const auto& r : residuals)
+      {
+        for (double x : r)
+        {
+          histogram.Add(x);
+        }
+      }
+    }
+  }
+  if (controller && top > 0.0)
+  {
+    std::vector<long long> merged(histogram.Counts().size(), 0);
+    controller->AllReduce(histogram.Counts().data(), merged.data(),
+      static_cast<vtkIdType>(merged.size()), vtkCommunicator::SUM_OP);
+    histogram.Counts() = merged;
+  }
+  NoiseEstimate estimate;
+  estimate.Residuals = histogram.Total();
+  estimate.Sigma = noise::StandardDeviationFromResiduals(histogram);
+  return estimate;
+}
+
+std::vector<int> IndependentTensorComponents(int numberOfComponents)
+{
+  if (numberOfComponents == 9)
+  {
+    return { 0, 4, 8, 1, 2, 5 };
+  }
+  return { 0, 1, 2, 3, 5, 4 };
+}
+
+double TensorNoiseFloor(double sigma)
+{
+  static const double unit = noise::MedianDeviatorNorm({ 1.0, 1.0, 1.0 }, true);
+  return sigma * unit;
+}
+
+bool GetFieldValue(vtkDataObject* data, const char* name, double& value)
+{
+  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
+  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+  if (!a || a->GetNumberOfTuples() < 1)
+  {
+    return false;
+  }
+  value = a->GetComponent(0, 0);
+  return std::isfinite(value);
+}
+
+void SetFieldValue(vtkDataObject* data, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  data->GetFieldData()->RemoveArray(name);
+  data->GetFieldData()->AddArray(a);
+}
+
+double ResolveNoiseFloor(double requested, vtkDataSet* input, vtkDataArray* tensors,
+  vtkMultiProcessController* controller, int& source)
+{
+  if (requested >= 0.0)
+  {
+    source = 2;
+    return requested;
+  }
+  double upstream = 0.0;
+  const bool local = GetFieldValue(input, NoiseFloorArrayName, upstream) && upstream >= 0.0;
+  // Every piece must take the same branch (the estimate is collective).
+  const double all = AllReduce(controller, local ? 1.0 : 0.0, vtkCommunicator::MIN_OP);
+  const double value = AllReduce(controller, local ? upstream : 0.0, vtkCommunicator::MAX_OP);
+  if (all > 0.0)
+  {
+    source = 1;
+    return value;
+  }
+  source = 0;
+  const int nc = tensors ? tensors->GetNumberOfComponents() : 9;
+  return TensorNoiseFloor(
+    EstimateNoise(input, tensors, IndependentTensorComponents(nc), controller).Sigma);
+}
+
+} // namespace tensorscope
