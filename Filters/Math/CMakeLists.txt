@@ -9,6 +9,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsCurveAssembly.h
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
+    tsGaussianSmoothing.h
     tsGeometryAwareNRoSy.h
     tsHugePages.h
     tsHyperstreamline.h

@@ -53,7 +53,8 @@ add_executable(TensorScopeCoreTests
   TestCoreNRoSyLIC.cxx
   TestCoreNRoSyDesign.cxx
   TestCoreNRoSyStrokes.cxx
-  TestCoreHugePages.cxx)
+  TestCoreHugePages.cxx
+  TestCoreSmoothing.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})
