@@ -1,6 +1,7 @@
 set(classes
   vtkRateOfStrainTensor
-  vtkTensorInvariants)
+  vtkTensorInvariants
+  vtkTensorSmoothing)
 vtk_module_add_module(TensorScope::FiltersCore
   CLASSES ${classes}
   SOURCES tsFilterSupport.cxx

@@ -3,6 +3,7 @@ add_executable(TensorScopeFilterTests
   TestSources.cxx
   TestRateOfStrainTensor.cxx
   TestTensorInvariants.cxx
+  TestTensorSmoothing.cxx
   TestBadInput.cxx
   TestComposite.cxx
   TestDegenerateCurves.cxx
@@ -15,7 +16,7 @@ target_link_libraries(TensorScopeFilterTests PRIVATE
   TensorScope::FiltersNRoSy
   TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::FiltersGeneral
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
   GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeFilterTests PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
 include(GoogleTest)
