@@ -1,8 +1,9 @@
 <ServerManagerConfiguration>
   <!--
-    TensorScope filters: from flow to tensors (thesis 6.4.1) and the tensor
-    invariants used by the topology filters (thesis 2.2, 6.1). One proxy per
-    VTK class. Both accept any vtkDataSet; composite inputs (multiblock,
+    TensorScope filters: from flow to tensors (thesis 6.4.1), the tensor
+    invariants used by the topology filters (thesis 2.2, 6.1) and the
+    smoothing of noisy fields at a scale (6.4). One proxy per VTK class.
+    Each accepts any vtkDataSet; composite inputs (multiblock,
     partitioned) are processed block by block by the pipeline.
   -->
   <ProxyGroup name="filters">
@@ -203,6 +204,119 @@
           tensors are always neutral. Values are clamped to [0, 1].
         </Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="TensorScope" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="TensorSmoothing" class="vtkTensorSmoothing"
+                 label="Tensor Smoothing">
+      <Documentation short_help="Gaussian smoothing of a point array: a tensor or vector field analysed at a scale."
+                     long_help="Smooths a point array of any component count (tensors, velocities, scalars) with a truncated Gaussian by normalized convolution: missing values (NaN/Inf) and the outside of the domain carry no weight, so boundaries and holes are not pulled toward zero.">
+        Measured flow data is noisy (thesis 6.4); this filter smooths one
+        point array (9- or 6-component tensors, 3-component velocities,
+        scalars: any component count) with a Gaussian of standard deviation
+        s truncated at Cutoff s, so that the field can be analysed at that
+        scale. The output is the input with the smoothed array in place of
+        the original (same name, still the active tensors if it was; float
+        stays float, other types become double); everything else passes
+        through. The smoothing is a normalized convolution, u_i = sum w_ij
+        m_j v_j / sum w_ij m_j with m_j = 0 for missing values (a tuple with
+        a NaN or Inf component, or a hidden point) and 1 otherwise: holes
+        are filled from their neighbours and boundaries are not pulled
+        toward zero; a point with no valid value within the cutoff stays
+        NaN. The field data MissingValues and UnfilledValues count the
+        missing input tuples and the output tuples left NaN, SmoothingWidth
+        holds s. On image data, rectilinear and structured grids s is
+        StandardDeviation in cells (index units, whatever the spacing;
+        2D grids are smoothed in 2D); on other data sets s is
+        StandardDeviation times the mean edge length of the cells, with a
+        ball of radius Cutoff s. In parallel the filter asks for ceil(Cutoff
+        StandardDeviation) ghost levels on structured grids (2 ceil(Cutoff
+        StandardDeviation) + 1 on others), so that every owned point equals
+        the serial result. Empty inputs, a missing array, cell arrays and an
+        array whose values are all missing are rejected with an error.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" />
+        <Documentation>
+          The data set holding the field (any vtkDataSet; composite data is
+          processed block by block).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            label="Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array to smooth, with any number of components (default:
+          the active point tensors, e.g. RateOfStrain). It is replaced in the
+          output by its smoothed version under the same name.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="StandardDeviation"
+                            command="SetStandardDeviation"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Standard deviation s of the Gaussian (default 1): in cells (index
+          units) on image data, rectilinear and structured grids; in mean
+          cell edge lengths on other data sets. 0 passes the array through
+          unchanged. Negative values are clamped to 0; the slider's range
+          (0 to 10) is only a hint, larger values are accepted.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Cutoff"
+                            command="SetCutoff"
+                            number_of_elements="1"
+                            default_values="3.0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Where the kernel ends, in standard deviations (default 3: the
+          Gaussian's weight beyond is below 1 %). On grids the kernel is the
+          box of half-width floor(Cutoff s) points along each axis, elsewhere
+          the ball of radius Cutoff s. Clamped to [0, 10].
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KeepUnsmoothed"
+                         command="SetKeepUnsmoothed"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also keep the original array, as "&lt;name&gt;_Unsmoothed"
+          (default off).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeNoiseGain"
+                         command="SetComputeNoiseGain"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also output the point array NoiseGain (default off): the factor
+          sum_j (w_ij m_j)^2 / (sum_j w_ij m_j)^2 by which the smoothing
+          multiplies the variance of uncorrelated noise at each point; about
+          (1 / (2 sqrt(pi) s))^3 = 0.0225 in the interior of a 3D grid for
+          s = 1, larger near boundaries and holes.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

@@ -1,5 +1,7 @@
 // Rate of strain + tensor invariants on Crawfis' tornado at 128^3 (issue #2),
 // with 1 and 2 threads. Prints points per second for each stage and for both.
+// Also the Gaussian smoothing of the 9-component rate of strain at
+// StandardDeviation 1 and 2 (vtkTensorSmoothing).
 //   BenchFlowToTensors [--benchmark_filter=...] [--dims=N]
 #include "vtkDataSet.h"
 #include "vtkImageData.h"
@@ -8,6 +10,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTensorInvariants.h"
+#include "vtkTensorSmoothing.h"
 #include "vtkTornadoSource.h"
 
 #include <benchmark/benchmark.h>
@@ -90,11 +93,33 @@ void RateOfStrainAndInvariants(benchmark::State& state)
   }
   Report(state, input->GetNumberOfPoints());
 }
+
+void Smoothing(benchmark::State& state)
+{
+  vtkSMPTools::Initialize(static_cast<int>(state.range(0)));
+  vtkNew<vtkRateOfStrainTensor> strain;
+  strain->SetInputData(Tornado());
+  strain->Update();
+  vtkSmartPointer<vtkDataSet> tensors = strain->GetOutput();
+  for (auto _ : state)
+  {
+    vtkNew<vtkTensorSmoothing> smooth;
+    smooth->SetInputData(tensors);
+    smooth->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+    smooth->SetStandardDeviation(static_cast<double>(state.range(1)));
+    smooth->Update();
+    benchmark::DoNotOptimize(smooth->GetOutput());
+  }
+  Report(state, tensors->GetNumberOfPoints());
+  state.counters["sigma"] = double(state.range(1));
+}
 }
 
 BENCHMARK(RateOfStrain)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Invariants)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(RateOfStrainAndInvariants)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Smoothing)->Args({ 1, 1 })->Args({ 2, 1 })->Args({ 1, 2 })->Args({ 2, 2 })
+  ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv)
 {

@@ -8,6 +8,9 @@
 #                           triangles (ghost cells skipped, no duplicates)
 #   MPI.Hyperstreamlines    lines handed over between the pieces == serial
 #                           lines (bit for bit on image data), seeds on rank 0
+#   MPI.TensorSmoothing     TensorSmoothing over 2 pieces == serial on every
+#                           owned point (ceil(Cutoff s) ghost levels), NaN
+#                           holes across the piece boundary, counts once
 find_program(TENSORSCOPE_PVBATCH NAMES pvbatch
   HINTS "${ParaView_PREFIX_PATH}/bin" "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}"
   DOC "pvbatch used by the ParaView tests")
@@ -39,3 +42,4 @@ tensorscope_add_mpi_test(MPI.RateOfStrainGhosts test_mpi_rate_of_strain.py)
 tensorscope_add_mpi_test(MPI.DegenerateCurves test_mpi_degenerate.py)
 tensorscope_add_mpi_test(MPI.Surfaces test_mpi_surfaces.py)
 tensorscope_add_mpi_test(MPI.Hyperstreamlines test_mpi_hyperstreamlines.py)
+tensorscope_add_mpi_test(MPI.TensorSmoothing test_mpi_smoothing.py)

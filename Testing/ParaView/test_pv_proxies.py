@@ -29,6 +29,7 @@ PROXIES = {
     ("sources", "LinearTensorField"): ("Linear Tensor Field", "vtkLinearTensorFieldSource"),
     ("filters", "RateOfStrainTensor"): ("Rate Of Strain Tensor", "vtkRateOfStrainTensor"),
     ("filters", "TensorInvariants"): ("Tensor Invariants", "vtkTensorInvariants"),
+    ("filters", "TensorSmoothing"): ("Tensor Smoothing", "vtkTensorSmoothing"),
     ("filters", "NeutralSurface"): ("Neutral Surface", "vtkNeutralSurface"),
     ("filters", "TracelessSurface"): ("Traceless Surface", "vtkTracelessSurface"),
     ("filters", "Hyperstreamlines"): ("Hyperstreamlines", "vtkHyperstreamlines"),
@@ -319,6 +320,47 @@ T.check(builtins.all(n in names for n in ("MajorEigenvector", "MediumEigenvector
                                  "DeviatorMagnitude", "LPTypeAngle", "Discriminant",
                                  "DeviatorDeterminant")),
         "TensorInvariants: output arrays %s" % names)
+
+# Tensor Smoothing: point arrays of any component count are offered; the
+# default is the active point tensors; the smoothed array keeps its name.
+sm = TensorSmoothing(ros)
+check_definition(sm, "filters", "TensorSmoothing")
+check_defaults(sm, "TensorSmoothing", tensorscope.vtkTensorSmoothing(), skip=("Array",))
+domain = sm.GetProperty("Array").SMProperty.GetDomain("array_list")
+offered = [(domain.GetString(i), domain.GetFieldAssociation(i)) for i in range(domain.GetNumberOfStrings())]
+for wanted in ("S", "SDeviator", "Velocity", "Vorticity", "Temperature", "Divergence"):
+    T.check((wanted, vtkDataObject.FIELD_ASSOCIATION_POINTS) in offered,
+            "TensorSmoothing: point array %s (any component count) not offered: %s" % (wanted, offered))
+T.check(list(sm.Array) == ["POINTS", "S"],
+        "TensorSmoothing: default Array %s, expected the active point tensors" % list(sm.Array))
+out = round_trip(sm, "TensorSmoothing",
+                 {"Array": ["POINTS", "Velocity"], "StandardDeviation": 1.5, "Cutoff": 2.5,
+                  "KeepUnsmoothed": 1, "ComputeNoiseGain": 1},
+                 {"StandardDeviation": 1.5, "Cutoff": 2.5, "KeepUnsmoothed": 1, "ComputeNoiseGain": 1})
+names = tspv.array_names(out.GetPointData())
+T.check("Velocity" in names and "Velocity_Unsmoothed" in names and "NoiseGain" in names and "S" in names,
+        "TensorSmoothing: output arrays %s with KeepUnsmoothed and ComputeNoiseGain on" % names)
+info = sm.GetClientSideObject().GetInputArrayInformation(0)
+T.check(info.Get(vtkDataObject.FIELD_NAME()) == "Velocity", "TensorSmoothing: input array not Velocity")
+fd = out.GetFieldData()
+T.check(fd.GetArray("SmoothingWidth") is not None and fd.GetArray("SmoothingWidth").GetTuple1(0) == 1.5
+        and fd.GetArray("MissingValues").GetTuple1(0) == 0,
+        "TensorSmoothing: field data SmoothingWidth 1.5 and MissingValues 0 expected")
+# The smoothed velocity differs from the original and equals the C++ class.
+flow_out = flow.GetClientSideObject().GetOutputDataObject(0)
+direct = tensorscope.vtkTensorSmoothing()
+direct.SetInputData(flow_out)
+direct.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "Velocity")
+direct.SetStandardDeviation(1.5)
+direct.SetCutoff(2.5)
+direct.Update()
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+got = vtk_to_numpy(out.GetPointData().GetArray("Velocity"))
+want = vtk_to_numpy(direct.GetOutput().GetPointData().GetArray("Velocity"))
+orig = vtk_to_numpy(out.GetPointData().GetArray("Velocity_Unsmoothed"))
+T.check(got.shape == want.shape and bool((got == want).all()),
+        "TensorSmoothing: proxy result differs from vtkTensorSmoothing")
+T.check(float(abs(got - orig).max()) > 1e-3, "TensorSmoothing: the velocity was not smoothed")
 
 # 6-component tensors are offered too (XX, YY, ZZ, XY, YZ, XZ).
 six = ProgrammableFilter(ros)
