@@ -42,6 +42,8 @@
 #ifndef tsGaussianSmoothing_h
 #define tsGaussianSmoothing_h
 
+#include "tsHugePages.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -49,6 +51,8 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -162,6 +166,33 @@ inline std::string CheckSmoothingInput(std::int64_t n, int components, const voi
   return {};
 }
 
+/// Resizes @p buffer to @p size uninitialised doubles (huge pages when large;
+/// every entry is written, in parallel, before it is read). False when out
+/// of memory.
+inline bool AllocateWork(UninitializedLargeVector<double>& buffer, std::int64_t size)
+{
+  try
+  {
+    buffer.resize(static_cast<std::size_t>(size));
+  }
+  catch (const std::bad_alloc&)
+  {
+    return false;
+  }
+  catch (const std::length_error&)
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The error message of a failed AllocateWork.
+inline std::string OutOfMemory(std::int64_t doubles)
+{
+  return "out of memory: the smoothing needs " +
+    std::to_string(static_cast<long long>(doubles * 8 / (1 << 20)) + 1) + " MiB of work space";
+}
+
 /// m_i: the caller's mask (nonzero = usable, null = all) and every component finite.
 template <class T>
 bool IsValidPoint(const T* values, const unsigned char* mask, std::int64_t i, int nc)
@@ -273,7 +304,7 @@ inline void ConvolveLine(double* base, std::int64_t length, std::int64_t points,
 /// u = A / M (NaN where M = 0) and g = Q / M^2 from the work buffer's
 /// channels (A: 0..nc-1, M: nc, Q: nc + 1).
 template <class U, class For>
-bool FinishSmoothing(std::int64_t n, int nc, int channels, const std::vector<double>& work,
+bool FinishSmoothing(std::int64_t n, int nc, int channels, const double* work,
   U* smoothed, double* gain, const For& parallelFor, const std::function<bool(double)>& progress,
   double base, GaussianSmoothingResult& result)
 {
@@ -284,7 +315,7 @@ bool FinishSmoothing(std::int64_t n, int nc, int channels, const std::vector<dou
       std::int64_t local = 0;
       for (std::int64_t i = begin; i < end; ++i)
       {
-        const double* a = work.data() + i * channels;
+        const double* a = work + i * channels;
         const double m = a[nc];
         U* u = smoothed + i * nc;
         if (m > 0.0)
@@ -370,7 +401,11 @@ std::string SmoothGrid(const std::array<std::int64_t, 3>& dims, int components, 
   const double span = 1.0 / (axes + 2);
 
   // ---- work buffer: m v, m (and m again for the gain's w^2 sums)
-  std::vector<double> work(static_cast<std::size_t>(n * channels));
+  UninitializedLargeVector<double> work;
+  if (!detail::AllocateWork(work, n * channels))
+  {
+    return detail::OutOfMemory(n * channels);
+  }
   std::atomic<std::int64_t> missing{ 0 };
   bool ok = detail::ForInBlocks(n, parallelFor, progress, 0.0, span,
     [&](std::int64_t begin, std::int64_t end) {
@@ -460,7 +495,7 @@ std::string SmoothGrid(const std::array<std::int64_t, 3>& dims, int components, 
   }
 
   detail::FinishSmoothing(
-    n, nc, channels, work, smoothed, gain, parallelFor, progress, span * pass, result);
+    n, nc, channels, work.data(), smoothed, gain, parallelFor, progress, span * pass, result);
   return {};
 }
 
@@ -511,7 +546,11 @@ std::string SmoothPoints(std::int64_t n, const double* points, int components, c
   const double inverse2 = radius > 0.0 ? 1.0 / (2.0 * sigma * sigma) : 0.0;
 
   // ---- m v and m per point (as in SmoothGrid), read by the sums
-  std::vector<double> input(static_cast<std::size_t>(n * (nc + 1)));
+  UninitializedLargeVector<double> input, work;
+  if (!detail::AllocateWork(input, n * (nc + 1)) || !detail::AllocateWork(work, n * channels))
+  {
+    return detail::OutOfMemory(n * (nc + 1 + channels));
+  }
   std::atomic<std::int64_t> missing{ 0 };
   bool ok = detail::ForInBlocks(n, parallelFor, progress, 0.0, 0.1,
     [&](std::int64_t begin, std::int64_t end) {
@@ -600,7 +639,6 @@ std::string SmoothPoints(std::int64_t n, const double* points, int components, c
   }
 
   // ---- sums per point (A, M, Q as in SmoothGrid), then the division
-  std::vector<double> work(static_cast<std::size_t>(n * channels));
   ok = detail::ForInBlocks(n, parallelFor, progress, 0.1, 0.8,
     [&](std::int64_t begin, std::int64_t end) {
       for (std::int64_t i = begin; i < end; ++i)
@@ -669,7 +707,8 @@ std::string SmoothPoints(std::int64_t n, const double* points, int components, c
     result.Aborted = true;
     return {};
   }
-  detail::FinishSmoothing(n, nc, channels, work, smoothed, gain, parallelFor, progress, 0.9, result);
+  detail::FinishSmoothing(
+    n, nc, channels, work.data(), smoothed, gain, parallelFor, progress, 0.9, result);
   return {};
 }
 

@@ -4,7 +4,10 @@ proxy works again once the input is fixed.
 
 Cases: RateOfStrainTensor given a 2-component array, a missing array, a
 1-component array, an array with a NaN, a 2D image (not volumetric);
-TensorInvariants given a 3-component array and a missing array. Errors are
+TensorInvariants given a 3-component array and a missing array;
+TensorSmoothing given a missing array and an array whose values are all
+NaN (a NaN in some values is no error: they are filled and counted in the
+field data MissingValues). Errors are
 captured with ErrorEvent observers on the VTK object behind the proxy and on
 the vtkOutputWindow."""
 import builtins  # ProgrammableFilter scripts shadow all/max/abs in __main__ (pvbatch)
@@ -36,6 +39,7 @@ o.PointData.append(np.ascontiguousarray(np.linalg.norm(v, axis=1)), 'Speed')
 bad = v.copy()
 bad[17, 1] = np.nan
 o.PointData.append(bad, 'VelocityNaN')
+o.PointData.append(np.full(len(v), np.nan), 'AllNaN')
 """
 extra.UpdatePipeline()
 
@@ -95,6 +99,17 @@ inv.UpdatePipeline()
 out = inv.GetClientSideObject().GetOutputDataObject(0)
 T.check(out.GetNumberOfPoints() == 1000 and out.GetPointData().GetArray("Mode") is not None,
         "TensorInvariants does not recover after bad input")
+
+sm = TensorSmoothing(extra)
+expect_failure(sm, "Array", ["POINTS", "NoSuchArray"], "TensorSmoothing, missing array", ["NoSuchArray"])
+expect_failure(sm, "Array", ["POINTS", "AllNaN"], "TensorSmoothing, every value NaN", ["AllNaN", "missing"])
+sm.Array = ["POINTS", "VelocityNaN"]
+sm.UpdatePipeline()
+out = sm.GetClientSideObject().GetOutputDataObject(0)
+T.check(out.GetNumberOfPoints() == 1000 and out.GetFieldData().GetArray("MissingValues") is not None
+        and out.GetFieldData().GetArray("MissingValues").GetTuple1(0) == 1
+        and out.GetFieldData().GetArray("UnfilledValues").GetTuple1(0) == 0,
+        "TensorSmoothing: one NaN should be filled and counted (MissingValues 1, UnfilledValues 0)")
 
 # Downstream of a failed filter: the error is reported and a TensorInvariants
 # fed by the failed RateOfStrainTensor has an empty output. (An existing

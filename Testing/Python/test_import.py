@@ -4,7 +4,7 @@ import sys
 import tensorscope
 
 EXPECTED = [
-    "vtkRateOfStrainTensor", "vtkTensorInvariants",
+    "vtkRateOfStrainTensor", "vtkTensorInvariants", "vtkTensorSmoothing",
     "vtkAnalyticFlowSource", "vtkSullivanVortexSource", "vtkABCFlowSource",
     "vtkTornadoSource", "vtkBenardConvectionSource", "vtkLinearTensorFieldSource",
     "vtkDegenerateCurves", "vtkDegenerateCurveTubes",
