@@ -506,7 +506,9 @@ std::string SmoothGrid(const std::array<std::int64_t, 3>& dims, int components, 
  * SmoothGrid. Neighbours are found with a uniform grid hash of about half
  * the cutoff radius (at most 2n + 64 bins; coarser when the points are
  * sparse in their bounding box); each point sums them bin by bin in a fixed
- * order, points of a bin in increasing index.
+ * order, points of a bin in increasing index. A zero radius (s or Cutoff 0)
+ * keeps every valid value as it is (coincident points are not averaged).
+ * Memory: (2 components + 2, + 1 with gain) doubles and 3 indices per point.
  */
 template <class T, class U, class For = SmoothingSerialFor>
 std::string SmoothPoints(std::int64_t n, const double* points, int components, const T* values,

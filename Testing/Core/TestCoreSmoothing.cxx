@@ -538,7 +538,8 @@ TEST(CoreSmoothing, PointSetEqualsBruteForce)
 
 TEST(CoreSmoothing, BitIdenticalForAnyThreadCount)
 {
-  const Dims d = { 37, 29, 23 };
+  // (Smaller under AddressSanitizer; odd sizes so that the ranges split unevenly.)
+  const Dims d = tstest::CoreTestScale() < 1.0 ? Dims{ 23, 19, 13 } : Dims{ 37, 29, 23 };
   const int nc = 9;
   std::vector<double> v = Noise(Count(d) * nc, 17);
   v[100 * nc + 3] = NaN;
