@@ -2,6 +2,7 @@
 
 #include "tsFilterSupport.h"
 #include "tsGaussianSmoothing.h"
+#include "tsLargeArrays.h"
 
 #include "vtkCellType.h"
 #include "vtkCommunicator.h"
@@ -258,6 +259,48 @@ std::string Smooth(bool structured, const std::array<std::int64_t, 3>& dims,
     values, mask, parameters, out, gain, result, SMPLoop(), progress);
 }
 
+/// finite(i): whether every component of tuple i of @p array is finite,
+/// reading float and double arrays directly (the counts below visit every
+/// tuple, twice).
+template <class F>
+void WithFiniteTest(vtkDataArray* array, F&& body)
+{
+  const int nc = array->GetNumberOfComponents();
+  auto test = [nc](const auto* v) {
+    return [v, nc](vtkIdType i) {
+      for (int c = 0; c < nc; ++c)
+      {
+        if (!std::isfinite(static_cast<double>(v[i * nc + c])))
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+  };
+  if (auto* floats = vtkFloatArray::FastDownCast(array))
+  {
+    body(test(floats->GetPointer(0)));
+  }
+  else if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+  {
+    body(test(doubles->GetPointer(0)));
+  }
+  else
+  {
+    body([array, nc](vtkIdType i) {
+      for (int c = 0; c < nc; ++c)
+      {
+        if (!std::isfinite(array->GetComponent(i, c)))
+        {
+          return false;
+        }
+      }
+      return true;
+    });
+  }
+}
+
 void AddCount(vtkFieldData* fd, const char* name, long long value)
 {
   vtkNew<vtkIdTypeArray> a;
@@ -451,35 +494,24 @@ int vtkTensorSmoothing::RequestData(
   }
 
   // ---- counts of the whole data set: missing and valid values, cell edges
-  auto isFinite = [&](vtkIdType i, double* tuple) {
-    array->GetTuple(i, tuple);
-    for (int c = 0; c < nc; ++c)
-    {
-      if (!std::isfinite(tuple[c]))
-      {
-        return false;
-      }
-    }
-    return true;
-  };
   std::atomic<long long> missingCount{ 0 }, validCount{ 0 };
   if (hasData)
   {
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      std::vector<double> tuple(nc);
-      long long missing = 0, valid = 0;
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        if (!counted[i])
+    WithFiniteTest(array, [&](auto finite) {
+      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+        long long missing = 0, valid = 0;
+        for (vtkIdType i = b; i < e; ++i)
         {
-          continue;
+          if (counted[i])
+          {
+            const bool ok = finite(i);
+            missing += ok ? 0 : 1;
+            valid += ok && (mask.empty() || mask[i]) ? 1 : 0;
+          }
         }
-        const bool finite = isFinite(i, tuple.data());
-        missing += finite ? 0 : 1;
-        valid += finite && (mask.empty() || mask[i]) ? 1 : 0;
-      }
-      missingCount += missing;
-      validCount += valid;
+        missingCount += missing;
+        validCount += valid;
+      });
     });
   }
   double edgeSum = 0.0;
@@ -542,18 +574,22 @@ int vtkTensorSmoothing::RequestData(
   gain->SetName("NoiseGain");
   if (this->ComputeNoiseGain)
   {
-    gain->SetNumberOfTuples(n);
+    tensorscope::AllocateLargeArray(gain.Get(), 1, n);
   }
   int aborted = 0;
   if (copy)
   {
     smoothed = array;
     // The gain of "no smoothing": 1 where the value is usable.
-    std::vector<double> tuple(nc);
-    for (vtkIdType i = 0; this->ComputeNoiseGain && i < n; ++i)
+    if (this->ComputeNoiseGain && hasData)
     {
-      const bool ok = isFinite(i, tuple.data()) && (mask.empty() || mask[i]);
-      gain->SetValue(i, ok ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+      WithFiniteTest(array, [&](auto finite) {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          const bool ok = finite(i) && (mask.empty() || mask[i]);
+          gain->SetValue(i, ok ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+        }
+      });
     }
   }
   else if (hasData)
@@ -562,8 +598,15 @@ int vtkTensorSmoothing::RequestData(
     smoothed = vtk::TakeSmartPointer(
       vtkDataArray::CreateDataArray(isFloat ? VTK_FLOAT : VTK_DOUBLE));
     smoothed->SetName(array->GetName() ? array->GetName() : "Smoothed");
-    smoothed->SetNumberOfComponents(nc);
-    smoothed->SetNumberOfTuples(n);
+    // Huge pages (tsLargeArrays.h): the core's parallel division touches it first.
+    if (isFloat)
+    {
+      tensorscope::AllocateLargeArray(vtkFloatArray::FastDownCast(smoothed), nc, n);
+    }
+    else
+    {
+      tensorscope::AllocateLargeArray(vtkDoubleArray::FastDownCast(smoothed), nc, n);
+    }
     smoothed->CopyComponentNames(array);
     const std::array<std::int64_t, 3> gridDims = { dims[0], dims[1], dims[2] };
     const unsigned char* maskData = mask.empty() ? nullptr : mask.data();
@@ -627,24 +670,15 @@ int vtkTensorSmoothing::RequestData(
   std::atomic<long long> unfilledCount{ 0 };
   if (hasData)
   {
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      long long local = 0;
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        if (!counted[i])
+    WithFiniteTest(smoothed, [&](auto finite) {
+      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+        long long local = 0;
+        for (vtkIdType i = b; i < e; ++i)
         {
-          continue;
+          local += counted[i] && !finite(i) ? 1 : 0;
         }
-        for (int c = 0; c < nc; ++c)
-        {
-          if (!std::isfinite(smoothed->GetComponent(i, c)))
-          {
-            ++local;
-            break;
-          }
-        }
-      }
-      unfilledCount += local;
+        unfilledCount += local;
+      });
     });
   }
   long long unfilled = unfilledCount.load();
