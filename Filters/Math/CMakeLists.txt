@@ -10,6 +10,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsCurveSignificance.h
     tsDegenerateConstraints.h
     tsDegenerateCurves.h
+    tsGaussianSmoothing.h
     tsGeometryAwareNRoSy.h
     tsHugePages.h
     tsHyperstreamline.h

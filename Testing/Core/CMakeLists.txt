@@ -54,7 +54,8 @@ add_executable(TensorScopeCoreTests
   TestCoreNRoSyDesign.cxx
   TestCoreNRoSyStrokes.cxx
   TestCoreHugePages.cxx
-  TestCoreNoise.cxx)
+  TestCoreNoise.cxx
+  TestCoreSmoothing.cxx)
 target_link_libraries(TensorScopeCoreTests
   PRIVATE ${_core_math_target} GTest::gtest GTest::gtest_main)
 target_compile_options(TensorScopeCoreTests PRIVATE ${_core_warning_flags})
