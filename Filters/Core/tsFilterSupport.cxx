@@ -261,9 +261,47 @@ std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int ass
   }
   if (problem.empty())
   {
-    problem = CheckFinite(tensors, name);
+    problem = CheckNotAllMissing(tensors, name);
   }
   return problem;
+}
+
+vtkIdType CountMissing(vtkDataArray* array)
+{
+  const vtkIdType n = array ? array->GetNumberOfTuples() : 0;
+  const int nc = array ? array->GetNumberOfComponents() : 0;
+  std::atomic<vtkIdType> count{ 0 };
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<double> t(nc);
+    vtkIdType local = 0;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      array->GetTuple(i, t.data());
+      for (int c = 0; c < nc; ++c)
+      {
+        if (!std::isfinite(t[c]))
+        {
+          ++local;
+          break;
+        }
+      }
+    }
+    count += local;
+  });
+  return count.load();
+}
+
+std::string CheckNotAllMissing(vtkDataArray* array, const std::string& name)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  if (n > 0 && CountMissing(array) == n)
+  {
+    std::ostringstream s;
+    s << "every one of the " << n << " tuples of input array " << name
+      << " is NaN or Inf (missing): nothing is left to analyze";
+    return s.str();
+  }
+  return {};
 }
 
 bool IsDistributed(vtkInformationVector* outputVector)

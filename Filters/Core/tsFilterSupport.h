@@ -11,6 +11,7 @@
 #define tsFilterSupport_h
 
 #include "TensorScopeFiltersCoreModule.h"
+#include "vtkType.h"
 
 #include <string>
 
@@ -57,10 +58,19 @@ TENSORSCOPEFILTERSCORE_EXPORT std::string CheckArray(vtkDataArray* array, const 
 /// Error if @p array holds NaN or Inf values; names how many and the first.
 TENSORSCOPEFILTERSCORE_EXPORT std::string CheckFinite(vtkDataArray* array, const std::string& name);
 
+/// Tuples of @p array with a NaN or Inf component: missing values (masked
+/// solid regions, PIV gaps, absorbing layers), not a reason to refuse data.
+TENSORSCOPEFILTERSCORE_EXPORT vtkIdType CountMissing(vtkDataArray* array);
+
+/// Error if every tuple of @p array is missing (NaN or Inf): nothing is left.
+TENSORSCOPEFILTERSCORE_EXPORT std::string CheckNotAllMissing(vtkDataArray* array, const std::string& name);
+
 /**
  * The checks of a tensor-field filter's input (tsFilterSupport.h): a
- * non-empty volumetric data set with a finite 9- or 6-component point tensor
- * array (input array 0 of @p self). An empty piece of a distributed data set
+ * non-empty volumetric data set with a 9- or 6-component point tensor array
+ * (input array 0 of @p self) that is not missing everywhere (tuples with
+ * NaN or Inf are missing values: the filters leave out the cells touching
+ * them). An empty piece of a distributed data set
  * passes when @p emptyPieceAllowed. @p what names the result in the message
  * for cell data (e.g. "the surface needs"). Sets @p tensors and @p name;
  * returns an error message or an empty string.

@@ -97,10 +97,12 @@ void FillPoints(vtkDataSet* geometry, TetrahedralMesh& mesh)
 }
 
 /// The deviators of the symmetric parts of @p tensors into @p deviators (in
-/// parallel), with each thread's largest Frobenius norm in @p localMax.
-/// With @p deviators empty only the largest norm is computed.
+/// parallel), with each thread's largest Frobenius norm in @p localMax
+/// (over finite deviators) and its count of missing ones (a NaN or Inf
+/// component) in @p localMissing. With @p deviators empty only the largest
+/// norm and the count are computed.
 void FillDeviators(vtkDataArray* tensors, UninitializedLargeVector<std::array<double, 6>>& deviators,
-  vtkSMPThreadLocal<double>& localMax)
+  vtkSMPThreadLocal<double>& localMax, vtkSMPThreadLocal<vtkIdType>& localMissing)
 {
   const int nc = tensors->GetNumberOfComponents();
   const bool store = !deviators.empty();
@@ -118,7 +120,15 @@ void FillDeviators(vtkDataArray* tensors, UninitializedLargeVector<std::array<do
         {
           deviators[i] = TetrahedralMesh::Pack(d);
         }
-        m = std::max(m, d.norm());
+        const double norm = d.norm();
+        if (std::isfinite(norm))
+        {
+          m = std::max(m, norm);
+        }
+        else
+        {
+          ++localMissing.Local();
+        }
       }
     });
   };
@@ -381,10 +391,31 @@ std::string BuildTetrahedralMesh(
     mesh.Deviators.resize(mesh.TensorArray->GetNumberOfTuples());
   }
   vtkSMPThreadLocal<double> localMax(0.0);
-  FillDeviators(mesh.TensorArray, mesh.Deviators, localMax);
+  vtkSMPThreadLocal<vtkIdType> localMissing(0);
+  FillDeviators(mesh.TensorArray, mesh.Deviators, localMax, localMissing);
   for (double m : localMax)
   {
     mesh.MaxDeviator = std::max(mesh.MaxDeviator, m);
+  }
+  for (vtkIdType m : localMissing)
+  {
+    mesh.MissingPoints += m;
+  }
+  if (mesh.MissingPoints > 0)
+  {
+    // Missing values (NaN or Inf): the tetrahedra touching them take no part.
+    const vtkIdType n = mesh.NumberOfPoints();
+    mesh.Missing.assign(n, 0);
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const std::array<double, 6> d = mesh.DeviatorAt(i);
+        for (double v : d)
+        {
+          mesh.Missing[i] = mesh.Missing[i] || !std::isfinite(v);
+        }
+      }
+    });
   }
   return {};
 }
@@ -598,13 +629,15 @@ bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
     const double w[4] = { 1.0 - f[p[0]], f[p[0]] - f[p[1]], f[p[1]] - f[p[2]], f[p[2]] };
     vtkIdType ijk[3] = { corner[0], corner[1], corner[2] };
     auto id = [&]() { return ijk[0] + mesh.Dims[0] * (ijk[1] + mesh.Dims[1] * ijk[2]); };
+    bool missing = !mesh.Missing.empty() && mesh.Missing[id()];
     deviator = w[0] * mesh.Deviator(id());
     for (int step = 0; step < 3; ++step)
     {
       ++ijk[p[step]];
+      missing = missing || (!mesh.Missing.empty() && mesh.Missing[id()]);
       deviator += w[step + 1] * mesh.Deviator(id());
     }
-    return true;
+    return !missing;
   }
   long long cell[3];
   for (int k = 0; k < 3; ++k)
@@ -636,6 +669,10 @@ bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
     if (b.minCoeff() < -slack || b.sum() > 1.0 + slack)
     {
       continue;
+    }
+    if (mesh.TetMissing(this->Items[i]))
+    {
+      return false;
     }
     deviator = (1.0 - b.sum()) * mesh.Deviator(ids[0]);
     for (int v = 0; v < 3; ++v)

@@ -101,7 +101,24 @@ struct TetrahedralMesh
   }
   vtkSmartPointer<vtkDataArray> TensorArray; // the input tensors on Points
   std::vector<unsigned char> SkipCell; // per input cell: ghost (another piece owns it)
-  double MaxDeviator = 0.0;
+  /// Per mesh point: 1 where the tensor is missing (a NaN or Inf component);
+  /// empty when none is. Tetrahedra with a missing vertex take no part.
+  std::vector<unsigned char> Missing;
+  vtkIdType MissingPoints = 0;
+  double MaxDeviator = 0.0; ///< over the points that are not missing
+
+  /// True when a vertex of tetrahedron @p t is missing.
+  bool TetMissing(vtkIdType t) const
+  {
+    if (this->Missing.empty())
+    {
+      return false;
+    }
+    vtkIdType ids[4];
+    this->Tet(t, ids);
+    return this->Missing[ids[0]] || this->Missing[ids[1]] || this->Missing[ids[2]] ||
+      this->Missing[ids[3]];
+  }
 
   void Tet(vtkIdType t, vtkIdType ids[4]) const
   {

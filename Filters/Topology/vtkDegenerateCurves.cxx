@@ -383,7 +383,7 @@ struct SearchSettings
 /// and the robustness of every point. False when aborted.
 bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const SearchSettings& settings,
   double cellSize, Soup& soup, vtkIdType& culledCount, std::vector<vtkIdType>& tripleTets,
-  vtkIdType& noiseCount)
+  vtkIdType& noiseCount, vtkIdType& missingCount)
 {
   // Culling (thesis 6.2), in parallel; survivors in ascending order.
   const double tripleThreshold = settings.Threshold;
@@ -393,6 +393,7 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
   vtkSMPThreadLocal<std::vector<vtkIdType>> localTriple;
   vtkSMPThreadLocal<vtkIdType> localSkipped(0);
   vtkSMPThreadLocal<vtkIdType> localNoise(0);
+  vtkSMPThreadLocal<vtkIdType> localMissing(0);
   // Structured meshes are culled a voxel at a time first: the linear field
   // of each of its 6 tetrahedra takes values in the convex hull of the
   // voxel's 8 tensors, so the cheap bound over those 8 culls all 6 at once
@@ -432,7 +433,8 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
             std::copy_n(d, 6, voxel + 6 * c);
             const double norm2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] +
               2.0 * (d[3] * d[3] + d[4] * d[4] + d[5] * d[5]);
-            anyNearlyIsotropic = anyNearlyIsotropic || norm2 <= tripleThreshold * tripleThreshold;
+            // (a missing corner, NaN, is looked at tetrahedron by tetrahedron)
+            anyNearlyIsotropic = anyNearlyIsotropic || !(norm2 > tripleThreshold * tripleThreshold);
           }
           if (!anyNearlyIsotropic && dg::detail::CulledByBound<8>(voxel))
           {
@@ -441,6 +443,11 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
         }
         for (vtkIdType k = item * tetsPerItem; k < (item + 1) * tetsPerItem; ++k)
         {
+          if (mesh.TetMissing(k))
+          {
+            localMissing.Local() += ghost ? 0 : 1;
+            continue; // a missing value at a vertex: no field here
+          }
           mesh.Tet(k, ids);
           bool nearlyIsotropic = false;
           for (int v = 0; v < 4; ++v)
@@ -497,7 +504,13 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
   {
     noiseCount += t;
   }
-  culledCount = mesh.NumberOfTets - skipped - tripleCount - static_cast<vtkIdType>(survivors.size());
+  missingCount = 0;
+  for (vtkIdType t : localMissing)
+  {
+    missingCount += t;
+  }
+  culledCount = mesh.NumberOfTets - skipped - tripleCount - missingCount -
+    static_cast<vtkIdType>(survivors.size());
 
   // Degenerate points on the faces of the surviving tets, each face once.
   std::vector<Face> faces;
@@ -1403,9 +1416,9 @@ int vtkDegenerateCurves::RequestData(
   // ---- culling, face points, segments; the nearly isotropic region
   Soup soup;
   std::vector<vtkIdType> tripleTets;
-  vtkIdType culled = 0, noiseTets = 0;
+  vtkIdType culled = 0, noiseTets = 0, missingTets = 0;
   if (!emptyPiece &&
-    !ExtractSegments(this, mesh, settings, cellSize, soup, culled, tripleTets, noiseTets))
+    !ExtractSegments(this, mesh, settings, cellSize, soup, culled, tripleTets, noiseTets, missingTets))
   {
     return 1; // aborted
   }
@@ -1414,13 +1427,15 @@ int vtkDegenerateCurves::RequestData(
   if (parallel)
   {
     // (ghost tetrahedra are counted by the piece that owns them)
-    vtkIdType local[4] = { emptyPiece ? 0 : mesh.NumberOfOwnedTets(), culled, triple, noiseTets },
-              global[4] = { 0, 0, 0, 0 };
-    controller->AllReduce(local, global, 4, vtkCommunicator::SUM_OP);
+    vtkIdType local[5] = { emptyPiece ? 0 : mesh.NumberOfOwnedTets(), culled, triple, noiseTets,
+      missingTets },
+              global[5] = { 0, 0, 0, 0, 0 };
+    controller->AllReduce(local, global, 5, vtkCommunicator::SUM_OP);
     mesh.NumberOfTets = global[0];
     culled = global[1];
     triple = global[2];
     noiseTets = global[3];
+    missingTets = global[4];
     GatherSoup(controller, soup);
     if (controller->GetLocalProcessId() != 0)
     {
@@ -1438,6 +1453,7 @@ int vtkDegenerateCurves::RequestData(
   tensorscope::SetFieldValue(curvesOut, "CulledTetrahedra", double(culled));
   tensorscope::SetFieldValue(curvesOut, "TripleDegenerateTetrahedra", double(triple));
   tensorscope::SetFieldValue(curvesOut, "NoiseTetrahedra", double(noiseTets));
+  tensorscope::SetFieldValue(curvesOut, "MissingTetrahedra", double(missingTets));
   tensorscope::SetFieldValue(curvesOut, tensorscope::NoiseFloorArrayName, noiseFloor);
   tensorscope::SetFieldValue(curvesOut, "NoiseFloorSource", double(noiseSource));
   tensorscope::SetFieldValue(curvesOut, "SearchThreshold", settings.Threshold);
