@@ -1,9 +1,19 @@
 #include "tsFilterSupport.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkHexahedron.h"
+#include "vtkPyramid.h"
+#include "vtkTetra.h"
+#include "vtkVoxel.h"
+#include "vtkWedge.h"
+#include "vtkCellType.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkIdList.h"
+#include "vtkGenericCell.h"
 #include "vtkCellData.h"
 #include "vtkPointData.h"
 #include "vtkCellTypes.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -29,6 +39,154 @@
 
 namespace tensorscope
 {
+namespace
+{
+/// Calls edge(a, b) for the point ids of every edge of a cell of @p type with
+/// points @p pts; false for types without a table here (higher order cells,
+/// polyhedra, ...), which the caller handles through vtkGenericCell.
+template <class F>
+bool ForEachEdge(int type, vtkIdType npts, const vtkIdType* pts, F&& edge)
+{
+  auto table = [&](const vtkIdType* (*array)(vtkIdType), int edges) {
+    for (int e = 0; e < edges; ++e)
+    {
+      const vtkIdType* ab = array(e);
+      edge(pts[ab[0]], pts[ab[1]]);
+    }
+  };
+  switch (type)
+  {
+    case VTK_EMPTY_CELL:
+    case VTK_VERTEX:
+    case VTK_POLY_VERTEX:
+      return true;
+    case VTK_LINE:
+    case VTK_POLY_LINE:
+      for (vtkIdType i = 0; i + 1 < npts; ++i)
+      {
+        edge(pts[i], pts[i + 1]);
+      }
+      return true;
+    case VTK_TRIANGLE:
+    case VTK_QUAD:
+    case VTK_POLYGON:
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        edge(pts[i], pts[(i + 1) % npts]);
+      }
+      return true;
+    case VTK_PIXEL:
+      if (npts == 4)
+      {
+        edge(pts[0], pts[1]);
+        edge(pts[1], pts[3]);
+        edge(pts[3], pts[2]);
+        edge(pts[2], pts[0]);
+      }
+      return true;
+    case VTK_TRIANGLE_STRIP:
+      for (vtkIdType i = 0; i + 1 < npts; ++i)
+      {
+        edge(pts[i], pts[i + 1]);
+        if (i + 2 < npts)
+        {
+          edge(pts[i], pts[i + 2]);
+        }
+      }
+      return true;
+    case VTK_TETRA:
+      table(&vtkTetra::GetEdgeArray, 6);
+      return true;
+    case VTK_HEXAHEDRON:
+      table(&vtkHexahedron::GetEdgeArray, 12);
+      return true;
+    case VTK_VOXEL:
+      table(&vtkVoxel::GetEdgeArray, 12);
+      return true;
+    case VTK_WEDGE:
+      table(&vtkWedge::GetEdgeArray, 9);
+      return true;
+    case VTK_PYRAMID:
+      table(&vtkPyramid::GetEdgeArray, 8);
+      return true;
+    default:
+      return false;
+  }
+}
+
+} // namespace
+
+void EdgeLengths(vtkDataSet* input, const std::vector<double>& xyz, double& sum, long long& count)
+{
+  const vtkIdType cells = input->GetNumberOfCells();
+  sum = 0.0;
+  count = 0;
+  if (cells == 0)
+  {
+    return;
+  }
+  vtkUnsignedCharArray* ghostArray = input->GetCellGhostArray();
+  const unsigned char* ghosts = ghostArray ? ghostArray->GetPointer(0) : nullptr;
+  const unsigned char skip = vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
+  // The first calls from one thread build the cell links that make the
+  // queries below thread-safe (vtkPolyData's BuildCells, ...).
+  input->GetCellType(0);
+  {
+    vtkNew<vtkIdList> ids;
+    input->GetCellPoints(0, ids);
+    vtkNew<vtkGenericCell> cell;
+    input->GetCell(0, cell);
+  }
+  const vtkIdType block = 4096;
+  const vtkIdType blocks = (cells + block - 1) / block;
+  std::vector<double> blockSum(blocks, 0.0);
+  std::vector<long long> blockCount(blocks, 0);
+  vtkSMPThreadLocalObject<vtkIdList> idLists;
+  vtkSMPThreadLocalObject<vtkGenericCell> genericCells;
+  vtkSMPTools::For(0, blocks, [&](vtkIdType first, vtkIdType last) {
+    vtkIdList* ids = idLists.Local();
+    vtkGenericCell* cell = genericCells.Local();
+    for (vtkIdType b = first; b < last; ++b)
+    {
+      double s = 0.0;
+      long long c = 0;
+      auto add = [&](vtkIdType p, vtkIdType q) {
+        const double dx = xyz[3 * q] - xyz[3 * p], dy = xyz[3 * q + 1] - xyz[3 * p + 1],
+                     dz = xyz[3 * q + 2] - xyz[3 * p + 2];
+        s += std::sqrt(dx * dx + dy * dy + dz * dz);
+        ++c;
+      };
+      for (vtkIdType id = b * block; id < std::min(cells, (b + 1) * block); ++id)
+      {
+        if (ghosts && (ghosts[id] & skip))
+        {
+          continue;
+        }
+        vtkIdType npts = 0;
+        const vtkIdType* pts = nullptr;
+        input->GetCellPoints(id, npts, pts, ids);
+        if (!ForEachEdge(input->GetCellType(id), npts, pts, add))
+        {
+          input->GetCell(id, cell);
+          for (int e = 0; e < cell->GetNumberOfEdges(); ++e)
+          {
+            vtkCell* edge = cell->GetEdge(e);
+            add(edge->GetPointId(0), edge->GetPointId(1));
+          }
+        }
+      }
+      blockSum[b] = s;
+      blockCount[b] = c;
+    }
+  });
+  for (vtkIdType b = 0; b < blocks; ++b)
+  {
+    sum += blockSum[b];
+    count += blockCount[b];
+  }
+}
+
+
 
 std::string InputArrayName(vtkAlgorithm* algorithm, int idx)
 {
@@ -302,6 +460,37 @@ std::string CheckNotAllMissing(vtkDataArray* array, const std::string& name)
     return s.str();
   }
   return {};
+}
+
+bool GridExtent(vtkDataSet* input, int extent[6])
+{
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    image->GetExtent(extent);
+    return true;
+  }
+  if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rect->GetExtent(extent);
+    return true;
+  }
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    grid->GetExtent(extent);
+    return true;
+  }
+  return false;
+}
+
+bool AnyProcess(bool flag, vtkMultiProcessController* controller)
+{
+  if (!controller)
+  {
+    return flag;
+  }
+  int local = flag ? 1 : 0, any = local;
+  controller->AllReduce(&local, &any, 1, vtkCommunicator::MAX_OP);
+  return any != 0;
 }
 
 bool IsDistributed(vtkInformationVector* outputVector)

@@ -11,14 +11,19 @@
 #define tsFilterSupport_h
 
 #include "TensorScopeFiltersCoreModule.h"
+#include "vtkSMPTools.h"
 #include "vtkType.h"
 
+#include <cstdint>
+
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
 class vtkInformationVector;
+class vtkMultiProcessController;
 
 namespace tensorscope
 {
@@ -78,6 +83,38 @@ TENSORSCOPEFILTERSCORE_EXPORT std::string CheckNotAllMissing(vtkDataArray* array
 TENSORSCOPEFILTERSCORE_EXPORT std::string CheckTensorInput(vtkAlgorithm* self, vtkDataArray* selected, int association,
   vtkDataSet* input, bool emptyPieceAllowed, vtkDataArray*& tensors, std::string& name,
   const char* what = "the filter needs");
+
+/**
+ * Sum and number of the edge lengths of the cells of @p input that are not
+ * ghost (DUPLICATECELL) or hidden cells, with @p xyz the point coordinates
+ * (x, y, z per point). Sums run over fixed blocks of cells in order, then
+ * over the blocks in order: the same bits for any number of threads. (The
+ * width unit of the smoothing filters on data sets that are not grids: the
+ * mean edge length.)
+ */
+TENSORSCOPEFILTERSCORE_EXPORT void EdgeLengths(
+  vtkDataSet* input, const std::vector<double>& xyz, double& sum, long long& count);
+
+/// The point extent of image data, rectilinear and structured grids; false
+/// for other data sets.
+TENSORSCOPEFILTERSCORE_EXPORT bool GridExtent(vtkDataSet* input, int extent[6]);
+
+/// True when @p flag holds on any process (all of them when @p controller is
+/// null: just @p flag). Collective: lets every process leave together when
+/// one of them meets bad input, so none waits in a later collective.
+TENSORSCOPEFILTERSCORE_EXPORT bool AnyProcess(bool flag, vtkMultiProcessController* controller);
+
+/// vtkSMPTools::For as the parallel loop of the VTK-free cores (their
+/// `parallelFor(begin, end, f)` parameter).
+struct SMPRange
+{
+  template <class F>
+  void operator()(std::int64_t begin, std::int64_t end, F&& f) const
+  {
+    vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end),
+      [&f](vtkIdType b, vtkIdType e) { f(static_cast<std::int64_t>(b), static_cast<std::int64_t>(e)); });
+  }
+};
 
 /// True when the pipeline asks for one of several pieces under an MPI
 /// controller with several processes (a serial pipeline inside an MPI program

@@ -1,5 +1,6 @@
 #include "tsNoiseEstimate.h"
 
+#include "tsFilterSupport.h"
 #include "tsNoiseFloor.h"
 
 #include "vtkCellData.h"
@@ -69,31 +70,7 @@ struct ValueReader
   int Width;
 };
 
-bool StructuredExtent(vtkDataSet* input, int extent[6])
-{
-  if (auto* image = vtkImageData::SafeDownCast(input))
-  {
-    image->GetExtent(extent);
-    return true;
-  }
-  if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
-  {
-    rect->GetExtent(extent);
-    return true;
-  }
-  if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
-  {
-    grid->GetExtent(extent);
-    return true;
-  }
-  return false;
-}
-
-/// Per point: counted as a centre (not a ghost). Point ghosts when present;
-/// else, on structured grids, the point whose lowest-corner cell is not a
-/// ghost (each cell has one owner, so each point gets one); else a point of
-/// an owned cell and of no ghost cell.
-std::vector<char> OwnedPoints(vtkDataSet* input, const int* extent)
+std::vector<char> OwnedPointsOf(vtkDataSet* input, const int* extent)
 {
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<char> owned(n, 1);
@@ -175,8 +152,8 @@ NoiseEstimate EstimateNoise(vtkDataSet* input, vtkDataArray* array,
   const vtkIdType n = have ? input->GetNumberOfPoints() : 0;
   const ValueReader value(have ? array : nullptr);
   int extent[6] = { 0, -1, 0, -1, 0, -1 };
-  const bool structured = have && StructuredExtent(input, extent);
-  const std::vector<char> owned = have ? OwnedPoints(input, structured ? extent : nullptr)
+  const bool structured = have && GridExtent(input, extent);
+  const std::vector<char> owned = have ? OwnedPointsOf(input, structured ? extent : nullptr)
                                        : std::vector<char>();
   std::vector<char> valid(n, 1);
   double largest = 0.0;
@@ -322,6 +299,46 @@ NoiseEstimate EstimateNoise(vtkDataSet* input, vtkDataArray* array,
   estimate.Residuals = histogram.Total();
   estimate.Sigma = noise::StandardDeviationFromResiduals(histogram);
   return estimate;
+}
+
+std::vector<char> OwnedPoints(vtkDataSet* input)
+{
+  int extent[6];
+  return OwnedPointsOf(input, GridExtent(input, extent) ? extent : nullptr);
+}
+
+double DistributedQuantile(
+  const std::vector<double>& values, double q, vtkMultiProcessController* controller)
+{
+  double largest = 0.0;
+  for (double v : values)
+  {
+    if (std::isfinite(v))
+    {
+      largest = std::max(largest, v);
+    }
+  }
+  const double top = AllReduce(controller, largest, vtkCommunicator::MAX_OP);
+  if (!(top > 0.0))
+  {
+    return 0.0;
+  }
+  noise::LogHistogram histogram(top);
+  for (double v : values)
+  {
+    if (std::isfinite(v))
+    {
+      histogram.Add(v);
+    }
+  }
+  if (controller)
+  {
+    std::vector<long long> merged(histogram.Counts().size(), 0);
+    controller->AllReduce(histogram.Counts().data(), merged.data(),
+      static_cast<vtkIdType>(merged.size()), vtkCommunicator::SUM_OP);
+    histogram.Counts() = merged;
+  }
+  return histogram.Quantile(q);
 }
 
 std::vector<int> IndependentTensorComponents(int numberOfComponents)

@@ -48,6 +48,22 @@ struct NoiseEstimate
 TENSORSCOPEFILTERSCORE_EXPORT NoiseEstimate EstimateNoise(vtkDataSet* input, vtkDataArray* array,
   const std::vector<int>& components, vtkMultiProcessController* controller);
 
+/**
+ * Per point of @p input: 1 when this piece counts it (not a ghost). Point
+ * ghosts when present; else, on structured grids, the point whose
+ * lowest-corner cell is not a ghost (each cell has one owner, so each point
+ * gets one); else a point of an owned cell and of no ghost cell.
+ */
+TENSORSCOPEFILTERSCORE_EXPORT std::vector<char> OwnedPoints(vtkDataSet* input);
+
+/**
+ * The @p q quantile of the finite, non-negative @p values (of the points a
+ * piece counts), over all pieces (tsNoiseFloor.h's LogHistogram, so that it
+ * equals the serial value). @p controller null: serial. Collective.
+ */
+TENSORSCOPEFILTERSCORE_EXPORT double DistributedQuantile(
+  const std::vector<double>& values, double q, vtkMultiProcessController* controller);
+
 /// The independent components (xx yy zz xy xz yz) of a 9-component
 /// (row-major) or 6-component (XX YY ZZ XY YZ XZ) tensor array.
 TENSORSCOPEFILTERSCORE_EXPORT std::vector<int> IndependentTensorComponents(int numberOfComponents);

@@ -14,13 +14,42 @@
  * (6 components XX, YY, ZZ, XY, YZ, XZ); the output is then its symmetric part
  * (and the vorticity of its antisymmetric part).
  *
+ * Scale (SmoothingWidth > 0): the velocity gradient is that of the
+ * Gaussian-weighted least-squares linear fit around every point (first-order
+ * normalized convolution, tsLocalLinearFit.h), of standard deviation
+ * SmoothingWidth cells: in index units on image data, rectilinear and
+ * structured grids (the fit of the coordinates gives the Jacobian, so the
+ * chain rule is exact for linear fields), SmoothingWidth times the mean
+ * edge length of the cells on other data sets. It is exact for linear fields
+ * at boundaries and around holes, where smoothing and then differencing would
+ * bend them, and averages white noise over about (2 sqrt(pi) s)^3 samples.
+ *
+ * Noise (EstimateNoise, on by default): the velocity's white-noise level is
+ * estimated from the data before it is differentiated (tsNoiseEstimate.h:
+ * fourth differences on grids, quadratic-fit residuals elsewhere) and
+ * pushed through the very same gradient (a synthetic white noise of that
+ * level, hashed from the point positions, differentiated like the
+ * velocity): field data "VelocityNoise" (its standard deviation), "NoiseFloor"
+ * (the median spectral norm of the noise's rate-of-strain deviator, which the
+ * topology filters take as their noise floor) and "TraceNoiseFloor" (the
+ * median |trace| of the noise's rate of strain, for vtkTracelessSurface). For
+ * a tensor input the levels come from its independent components.
+ *
+ * Missing values: velocity tuples with a NaN or Inf component are missing
+ * (masked solid regions, PIV gaps); they and the points whose gradient
+ * needs them get NaN tensors (with SmoothingWidth > 0 only the points left
+ * without valid neighbours), which the topology filters leave out. Field data
+ * "MissingValues" and "MissingTensors" count them; an array missing
+ * everywhere is an error.
+ *
  * Composite inputs (multiblock, partitioned) are processed block by block. In
- * parallel the filter asks for one extra ghost level so that gradients at
- * piece boundaries equal those of a serial run.
+ * parallel the filter asks for the ghost levels its gradient reaches (one,
+ * or the fit's cutoff) so that gradients at piece boundaries equal those of
+ * a serial run.
  *
  * @warning The input must be volumetric: a 3D grid or a data set with 3D
  * cells. Empty inputs, missing arrays, arrays with other component counts and
- * arrays with NaN/Inf values are rejected with an error.
+ * arrays missing everywhere are rejected with an error.
  *
  * @sa vtkGradientFilter vtkTensorInvariants
  */
@@ -75,6 +104,27 @@ public:
   vtkBooleanMacro(ComputeDivergence, bool);
   ///@}
 
+  ///@{
+  /**
+   * Standard deviation, in cells, of the Gaussian-weighted linear fit whose
+   * gradient is taken (see the class comment); 0 (the default) uses
+   * vtkGradientFilter's. Needs a point-data velocity.
+   */
+  vtkSetClampMacro(SmoothingWidth, double, 0.0, 64.0);
+  vtkGetMacro(SmoothingWidth, double);
+  ///@}
+
+  ///@{
+  /**
+   * Estimate the input's noise and the noise floor of the rate of strain
+   * (field data "VelocityNoise", "NoiseFloor", "TraceNoiseFloor"). It costs a
+   * second gradient computation. Default on.
+   */
+  vtkSetMacro(EstimateNoise, bool);
+  vtkGetMacro(EstimateNoise, bool);
+  vtkBooleanMacro(EstimateNoise, bool);
+  ///@}
+
 protected:
   vtkRateOfStrainTensor();
   ~vtkRateOfStrainTensor() override = default;
@@ -86,6 +136,8 @@ protected:
   bool ComputeDeviator = false;
   bool ComputeVorticity = true;
   bool ComputeDivergence = true;
+  double SmoothingWidth = 0.0;
+  bool EstimateNoise = true;
 
 private:
   vtkRateOfStrainTensor(const vtkRateOfStrainTensor&) = delete;

@@ -51,16 +51,7 @@ vtkStandardNewMacro(vtkTensorSmoothing);
 namespace
 {
 
-/// The core's parallel loop on vtkSMPTools.
-struct SMPLoop
-{
-  template <class F>
-  void operator()(std::int64_t begin, std::int64_t end, F&& f) const
-  {
-    vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end),
-      [&f](vtkIdType b, vtkIdType e) { f(static_cast<std::int64_t>(b), static_cast<std::int64_t>(e)); });
-  }
-};
+using SMPLoop = tensorscope::SMPRange;
 
 /// Point dimensions and extent of the three structured types; false otherwise.
 bool StructuredGrid(vtkDataSet* input, int dims[3], int extent[6])
@@ -92,155 +83,6 @@ int GhostLevels(double standardDeviation, double cutoff, bool structured)
   const double layers = std::ceil(cutoff * standardDeviation);
   const double wanted = structured ? layers : 2.0 * layers + 1.0;
   return static_cast<int>(std::min(wanted, 10000.0)); // far beyond any useful width
-}
-
-/// Calls edge(a, b) for the point ids of every edge of a cell of @p type with
-/// points @p pts; false for types without a table here (higher order cells,
-/// polyhedra, ...), which the caller handles through vtkGenericCell.
-template <class F>
-bool ForEachEdge(int type, vtkIdType npts, const vtkIdType* pts, F&& edge)
-{
-  auto table = [&](const vtkIdType* (*array)(vtkIdType), int edges) {
-    for (int e = 0; e < edges; ++e)
-    {
-      const vtkIdType* ab = array(e);
-      edge(pts[ab[0]], pts[ab[1]]);
-    }
-  };
-  switch (type)
-  {
-    case VTK_EMPTY_CELL:
-    case VTK_VERTEX:
-    case VTK_POLY_VERTEX:
-      return true;
-    case VTK_LINE:
-    case VTK_POLY_LINE:
-      for (vtkIdType i = 0; i + 1 < npts; ++i)
-      {
-        edge(pts[i], pts[i + 1]);
-      }
-      return true;
-    case VTK_TRIANGLE:
-    case VTK_QUAD:
-    case VTK_POLYGON:
-      for (vtkIdType i = 0; i < npts; ++i)
-      {
-        edge(pts[i], pts[(i + 1) % npts]);
-      }
-      return true;
-    case VTK_PIXEL:
-      if (npts == 4)
-      {
-        edge(pts[0], pts[1]);
-        edge(pts[1], pts[3]);
-        edge(pts[3], pts[2]);
-        edge(pts[2], pts[0]);
-      }
-      return true;
-    case VTK_TRIANGLE_STRIP:
-      for (vtkIdType i = 0; i + 1 < npts; ++i)
-      {
-        edge(pts[i], pts[i + 1]);
-        if (i + 2 < npts)
-        {
-          edge(pts[i], pts[i + 2]);
-        }
-      }
-      return true;
-    case VTK_TETRA:
-      table(&vtkTetra::GetEdgeArray, 6);
-      return true;
-    case VTK_HEXAHEDRON:
-      table(&vtkHexahedron::GetEdgeArray, 12);
-      return true;
-    case VTK_VOXEL:
-      table(&vtkVoxel::GetEdgeArray, 12);
-      return true;
-    case VTK_WEDGE:
-      table(&vtkWedge::GetEdgeArray, 9);
-      return true;
-    case VTK_PYRAMID:
-      table(&vtkPyramid::GetEdgeArray, 8);
-      return true;
-    default:
-      return false;
-  }
-}
-
-/**
- * Sum and number of the edge lengths of the cells of @p input that are not
- * ghost (DUPLICATECELL) or hidden cells. Sums run over fixed blocks of cells
- * in order, then over the blocks in order: the same bits for any number of
- * threads.
- */
-void EdgeLengths(vtkDataSet* input, const std::vector<double>& xyz, double& sum, long long& count)
-{
-  const vtkIdType cells = input->GetNumberOfCells();
-  sum = 0.0;
-  count = 0;
-  if (cells == 0)
-  {
-    return;
-  }
-  vtkUnsignedCharArray* ghostArray = input->GetCellGhostArray();
-  const unsigned char* ghosts = ghostArray ? ghostArray->GetPointer(0) : nullptr;
-  const unsigned char skip = vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
-  // The first calls from one thread build the cell links that make the
-  // queries below thread-safe (vtkPolyData's BuildCells, ...).
-  input->GetCellType(0);
-  {
-    vtkNew<vtkIdList> ids;
-    input->GetCellPoints(0, ids);
-    vtkNew<vtkGenericCell> cell;
-    input->GetCell(0, cell);
-  }
-  const vtkIdType block = 4096;
-  const vtkIdType blocks = (cells + block - 1) / block;
-  std::vector<double> blockSum(blocks, 0.0);
-  std::vector<long long> blockCount(blocks, 0);
-  vtkSMPThreadLocalObject<vtkIdList> idLists;
-  vtkSMPThreadLocalObject<vtkGenericCell> genericCells;
-  vtkSMPTools::For(0, blocks, [&](vtkIdType first, vtkIdType last) {
-    vtkIdList* ids = idLists.Local();
-    vtkGenericCell* cell = genericCells.Local();
-    for (vtkIdType b = first; b < last; ++b)
-    {
-      double s = 0.0;
-      long long c = 0;
-      auto add = [&](vtkIdType p, vtkIdType q) {
-        const double dx = xyz[3 * q] - xyz[3 * p], dy = xyz[3 * q + 1] - xyz[3 * p + 1],
-                     dz = xyz[3 * q + 2] - xyz[3 * p + 2];
-        s += std::sqrt(dx * dx + dy * dy + dz * dz);
-        ++c;
-      };
-      for (vtkIdType id = b * block; id < std::min(cells, (b + 1) * block); ++id)
-      {
-        if (ghosts && (ghosts[id] & skip))
-        {
-          continue;
-        }
-        vtkIdType npts = 0;
-        const vtkIdType* pts = nullptr;
-        input->GetCellPoints(id, npts, pts, ids);
-        if (!ForEachEdge(input->GetCellType(id), npts, pts, add))
-        {
-          input->GetCell(id, cell);
-          for (int e = 0; e < cell->GetNumberOfEdges(); ++e)
-          {
-            vtkCell* edge = cell->GetEdge(e);
-            add(edge->GetPointId(0), edge->GetPointId(1));
-          }
-        }
-      }
-      blockSum[b] = s;
-      blockCount[b] = c;
-    }
-  });
-  for (vtkIdType b = 0; b < blocks; ++b)
-  {
-    sum += blockSum[b];
-    count += blockCount[b];
-  }
 }
 
 /// Runs the core on @p values (T) writing @p out (U).
@@ -518,7 +360,7 @@ int vtkTensorSmoothing::RequestData(
   long long edgeCount = 0;
   if (!structured && hasData)
   {
-    EdgeLengths(input, xyz, edgeSum, edgeCount);
+    tensorscope::EdgeLengths(input, xyz, edgeSum, edgeCount);
   }
   long long counts[4] = { missingCount.load(), validCount.load(), edgeCount, hasData ? 1 : 0 };
   if (distributed)
