@@ -3,6 +3,8 @@ add_executable(tensorscope
   main.cxx
   tsCommandLine.cxx
   tsAnalyzeJob.cxx
+  tsAnalyzeSummary.cxx
+  tsAnalyzeSupport.cxx
   tsReaders.cxx
   tsProgressBar.cxx
   tsPicture.cxx

@@ -1,5 +1,7 @@
 #include "tsAnalyzeJob.h"
 
+#include "tsAnalyzeSummary.h"
+#include "tsAnalyzeSupport.h"
 #include "tsPicture.h"
 #include "tsProgressBar.h"
 #include "tsReaders.h"
@@ -7,56 +9,37 @@
 #include "vtkABCFlowSource.h"
 #include "vtkBenardConvectionSource.h"
 #include "vtkDegenerateCurves.h"
-#include "vtkNeutralSurface.h"
-#include "vtkTracelessSurface.h"
-#include "vtkTriangle.h"
-#include "vtkCallbackCommand.h"
 #include "vtkHyperstreamlines.h"
-#include "vtkTracelessSuperquadricGlyphs.h"
-#include "vtkCompositeDataProbeFilter.h"
-#include "vtkPlaneSource.h"
+#include "vtkNeutralSurface.h"
 #include "vtkRateOfStrainTensor.h"
 #include "vtkSullivanVortexSource.h"
 #include "vtkTensorInvariants.h"
+#include "vtkTensorSmoothing.h"
 #include "vtkTornadoSource.h"
+#include "vtkTracelessSuperquadricGlyphs.h"
+#include "vtkTracelessSurface.h"
 
-#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
-#include "vtkCompositeDataSet.h"
+#include "vtkCompositeDataProbeFilter.h"
 #include "vtkDataArray.h"
-#include "vtkFieldData.h"
-#include "vtkCellType.h"
-#include "vtkUnstructuredGrid.h"
-#include "vtkIdList.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkDataObjectTreeIterator.h"
-#include "vtkPolyData.h"
 #include "vtkDataSet.h"
-#include "vtkExodusIIReader.h"
-#include "vtkGenericDataObjectReader.h"
-#include "vtkInformation.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkPartitionedDataSet.h"
-#include "vtkPartitionedDataSetCollection.h"
-#include "vtkXMLDataObjectWriter.h"
-#include "vtkXMLMultiBlockDataWriter.h"
-#include "vtkXMLPartitionedDataSetCollectionWriter.h"
-#include "vtkXMLPartitionedDataSetWriter.h"
-#include "vtkXMLGenericDataObjectReader.h"
-#include "vtkXMLWriterBase.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -65,374 +48,6 @@ namespace tensorscope::cli
 namespace
 {
 namespace fs = std::filesystem;
-
-/// Collects the ErrorEvents of the algorithms it watches (instead of VTK's
-/// output window) so that the program reports them in its own words.
-class ErrorCollector
-{
-public:
-  ErrorCollector()
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
-      static_cast<ErrorCollector*>(self)->Messages.emplace_back(
-        message ? static_cast<const char*>(message) : "unknown error");
-    });
-  }
-  void Watch(vtkObject* object) { object->AddObserver(vtkCommand::ErrorEvent, this->Callback); }
-  bool Empty() const { return this->Messages.empty(); }
-  std::string Text() const
-  {
-    std::string text;
-    for (const auto& m : this->Messages)
-    {
-      // Drop VTK's "ERROR: In file, line ... vtkClass (0x...): " prefix.
-      std::string line = m;
-      const auto pos = line.find("): ");
-      if (line.rfind("ERROR:", 0) == 0 && pos != std::string::npos)
-      {
-        line = line.substr(pos + 3);
-      }
-      while (!line.empty() && (line.back() == '\n' || line.back() == ' '))
-      {
-        line.pop_back();
-      }
-      text += (text.empty() ? "" : "\n  ") + line;
-    }
-    return text;
-  }
-
-private:
-  vtkNew<vtkCallbackCommand> Callback;
-  std::vector<std::string> Messages;
-};
-
-/// Calls @p f on every non-empty leaf data set of @p data.
-void ForEachDataSet(vtkDataObject* data, const std::function<void(vtkDataSet*)>& f)
-{
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it =
-      vtk::TakeSmartPointer(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        if (ds->GetNumberOfPoints() > 0)
-        {
-          f(ds);
-        }
-      }
-    }
-  }
-  else if (auto* ds = vtkDataSet::SafeDownCast(data))
-  {
-    f(ds);
-  }
-}
-
-vtkDataSet* FirstDataSet(vtkDataObject* data)
-{
-  vtkDataSet* first = nullptr;
-  ForEachDataSet(data, [&](vtkDataSet* ds) {
-    if (!first)
-    {
-      first = ds;
-    }
-  });
-  return first;
-}
-
-struct ArrayChoice
-{
-  std::string Name;
-  int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  int Components = 0;
-};
-
-std::string ListArrays(vtkDataSet* ds)
-{
-  std::ostringstream s;
-  auto list = [&](vtkDataSetAttributes* attributes, const char* where) {
-    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
-    {
-      vtkDataArray* a = attributes->GetArray(i);
-      if (a && a->GetName())
-      {
-        s << (s.tellp() > 0 ? ", " : "") << a->GetName() << " (" << where << ", "
-          << a->GetNumberOfComponents() << ")";
-      }
-    }
-  };
-  list(ds->GetPointData(), "point");
-  list(ds->GetCellData(), "cell");
-  return s.tellp() > 0 ? s.str() : "none";
-}
-
-/// Finds the array to analyze; an empty Name plus @p error on failure.
-ArrayChoice ChooseArray(vtkDataSet* ds, const std::string& requested, std::string& error)
-{
-  ArrayChoice choice;
-  auto take = [&](vtkDataArray* a, int association) {
-    choice.Name = a->GetName() ? a->GetName() : "";
-    choice.Association = association;
-    choice.Components = a->GetNumberOfComponents();
-  };
-  if (!requested.empty())
-  {
-    if (vtkDataArray* a = ds->GetPointData()->GetArray(requested.c_str()))
-    {
-      take(a, vtkDataObject::FIELD_ASSOCIATION_POINTS);
-    }
-    else if (vtkDataArray* c = ds->GetCellData()->GetArray(requested.c_str()))
-    {
-      take(c, vtkDataObject::FIELD_ASSOCIATION_CELLS);
-    }
-    else
-    {
-      error = "no point or cell array named '" + requested + "'; arrays: " + ListArrays(ds);
-      return {};
-    }
-  }
-  else
-  {
-    // Active vectors, then any 3-component array, then any tensor array.
-    vtkDataArray* vectors = ds->GetPointData()->GetVectors();
-    if (vectors && vectors->GetName())
-    {
-      take(vectors, vtkDataObject::FIELD_ASSOCIATION_POINTS);
-    }
-    for (int wanted : { 3, 9, 6 })
-    {
-      for (auto association :
-        { vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataObject::FIELD_ASSOCIATION_CELLS })
-      {
-        vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_POINTS
-          ? static_cast<vtkDataSetAttributes*>(ds->GetPointData())
-          : static_cast<vtkDataSetAttributes*>(ds->GetCellData());
-        for (int i = 0; i < attributes->GetNumberOfArrays() && choice.Name.empty(); ++i)
-        {
-          vtkDataArray* a = attributes->GetArray(i);
-          if (a && a->GetName() && a->GetNumberOfComponents() == wanted)
-          {
-            take(a, association);
-          }
-        }
-      }
-    }
-    if (choice.Name.empty())
-    {
-      error = "no velocity (3-component) or tensor (6/9-component) array found; arrays: " +
-        ListArrays(ds) + ". Choose one with --array NAME";
-      return {};
-    }
-  }
-  if (choice.Components != 3 && choice.Components != 6 && choice.Components != 9)
-  {
-    std::ostringstream s;
-    s << "array '" << choice.Name << "' has " << choice.Components
-      << " components; expected 3 (a velocity) or 6/9 (a tensor)";
-    error = s.str();
-    return {};
-  }
-  return choice;
-}
-
-/// A copy of @p tree without its empty branches (children that hold no data
-/// set at all). VTK 9.2's vtkXMLMultiBlockDataWriter fails on a multiblock with
-/// an empty child multiblock, which is how vtkExodusIIReader reports absent
-/// face, edge and set blocks.
-vtkSmartPointer<vtkMultiBlockDataSet> PruneEmptyBranches(vtkMultiBlockDataSet* tree)
-{
-  auto pruned = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  for (unsigned int i = 0; i < tree->GetNumberOfBlocks(); ++i)
-  {
-    vtkDataObject* child = tree->GetBlock(i);
-    vtkSmartPointer<vtkDataObject> kept = child;
-    if (auto* branch = vtkMultiBlockDataSet::SafeDownCast(child))
-    {
-      auto sub = PruneEmptyBranches(branch);
-      kept = sub->GetNumberOfBlocks() > 0 ? sub : nullptr;
-    }
-    if (!kept)
-    {
-      continue;
-    }
-    const unsigned int index = pruned->GetNumberOfBlocks();
-    pruned->SetBlock(index, kept);
-    if (tree->HasMetaData(i))
-    {
-      pruned->GetMetaData(index)->Copy(tree->GetMetaData(i));
-    }
-  }
-  return pruned;
-}
-
-/// XML writer for @p data's type (nullptr: none).
-vtkSmartPointer<vtkXMLWriterBase> MakeWriter(vtkDataObject* data)
-{
-  if (vtkMultiBlockDataSet::SafeDownCast(data))
-  {
-    return vtkSmartPointer<vtkXMLMultiBlockDataWriter>::New();
-  }
-  if (vtkPartitionedDataSetCollection::SafeDownCast(data))
-  {
-    return vtkSmartPointer<vtkXMLPartitionedDataSetCollectionWriter>::New();
-  }
-  if (vtkPartitionedDataSet::SafeDownCast(data))
-  {
-    return vtkSmartPointer<vtkXMLPartitionedDataSetWriter>::New();
-  }
-  return vtk::TakeSmartPointer(vtkXMLDataObjectWriter::NewWriter(data->GetDataObjectType()));
-}
-
-/// Writes @p data as XML (inline binary, see below) to DIR/stem.<ext>;
-/// returns the file name, or an empty string (and @p error) on failure.
-std::string WriteXML(vtkDataObject* data, const std::string& directory, const std::string& stem,
-  ErrorCollector& errors, ProgressBar& progress, std::string& error)
-{
-  vtkSmartPointer<vtkXMLWriterBase> writer = MakeWriter(data);
-  if (!writer)
-  {
-    error = std::string("no XML writer for ") + data->GetClassName();
-    return {};
-  }
-  const std::string file =
-    (fs::path(directory) / (stem + "." + writer->GetDefaultFileExtension())).string();
-  vtkSmartPointer<vtkDataObject> toWrite = data;
-  if (auto* tree = vtkMultiBlockDataSet::SafeDownCast(data))
-  {
-    toWrite = PruneEmptyBranches(tree);
-  }
-  writer->SetInputDataObject(toWrite);
-  writer->SetFileName(file.c_str());
-  // Inline (not appended) data: Debian 12's expat security update breaks VTK 9.2's
-  // reading of appended XML data, so files written that way would not load.
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  errors.Watch(writer);
-  progress.Watch(writer, "writing " + stem);
-  const bool written = writer->Write() != 0;
-  progress.Done();
-  if (!errors.Empty() || !written)
-  {
-    error = "cannot write '" + file + "': " + errors.Text();
-    return {};
-  }
-  return file;
-}
-
-/// Triangles and area of a surface (vtkNeutralSurface/vtkTracelessSurface output), over all blocks.
-std::string SummarizeSurface(vtkDataObject* surface)
-{
-  vtkIdType triangles = 0;
-  double area = 0.0;
-  ForEachDataSet(surface, [&](vtkDataSet* ds) {
-    auto* poly = vtkPolyData::SafeDownCast(ds);
-    if (!poly || !poly->GetPolys())
-    {
-      return;
-    }
-    vtkIdType n;
-    const vtkIdType* ids;
-    double p[3][3];
-    vtkCellArray* polys = poly->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-    {
-      if (n != 3)
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        poly->GetPoint(ids[k], p[k]);
-      }
-      area += vtkTriangle::TriangleArea(p[0], p[1], p[2]);
-      ++triangles;
-    }
-  });
-  std::ostringstream s;
-  s << triangles << " triangles, area " << area;
-  return s.str();
-}
-
-/// Per-type counts of the degenerate curves, over all blocks.
-std::string SummarizeCurves(vtkDataObject* curves, vtkDataObject* transitions)
-{
-  int count[2] = { 0, 0 }, closed = 0, linked = 0;
-  vtkIdType transitionCount = 0;
-  double length = 0.0;
-  std::ostringstream list;
-  int listed = 0;
-  ForEachDataSet(curves, [&](vtkDataSet* poly) {
-    vtkCellData* cd = poly->GetCellData();
-    vtkDataArray* lp = cd->GetArray("LinearPlanar");
-    vtkDataArray* isClosed = cd->GetArray("Closed");
-    vtkDataArray* len = cd->GetArray("Length");
-    vtkDataArray* tp = cd->GetArray("NumberOfTransitionPoints");
-    vtkDataArray* winding = cd->GetArray("Winding");
-    if (!lp || !isClosed || !len || !tp || !winding)
-    {
-      return;
-    }
-    for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
-    {
-      const int planar = static_cast<int>(lp->GetComponent(c, 0));
-      count[planar ? 1 : 0]++;
-      closed += static_cast<int>(isClosed->GetComponent(c, 0));
-      linked += winding->GetComponent(c, 0) != 0 ? 1 : 0;
-      length += len->GetComponent(c, 0);
-      if (listed < 12)
-      {
-        char line[160];
-        std::snprintf(line, sizeof line,
-          "  curve %3lld: %-7s %-6s length %9.4g, %d transition point(s), winding %+d\n",
-          static_cast<long long>(c), planar ? "planar" : "linear",
-          isClosed->GetComponent(c, 0) ? "loop" : "open", len->GetComponent(c, 0),
-          static_cast<int>(tp->GetComponent(c, 0)),
-          static_cast<int>(winding->GetComponent(c, 0)));
-        list << line;
-        ++listed;
-      }
-    }
-  });
-  ForEachDataSet(transitions, [&](vtkDataSet* poly) { transitionCount += poly->GetNumberOfPoints(); });
-  double tets = 0.0, triple = 0.0, joined = 0.0, dangling = 0.0, tripleEnds = 0.0, nearBoundary = 0.0;
-  ForEachDataSet(curves, [&](vtkDataSet* poly) {
-    auto value = [&](const char* name) {
-      vtkDataArray* a = poly->GetFieldData()->GetArray(name);
-      return a ? a->GetComponent(0, 0) : 0.0;
-    };
-    tets += value("Tetrahedra");
-    triple += value("TripleDegenerateTetrahedra");
-    joined += value("JoinedGaps");
-    dangling += value("DanglingEnds");
-    tripleEnds += value("TripleDegenerateEnds");
-    nearBoundary += value("NearBoundaryEnds");
-  });
-  std::ostringstream s;
-  if (triple > 0.0)
-  {
-    char line[160];
-    std::snprintf(line, sizeof line,
-      "nearly isotropic:    %.0f of %.0f tetrahedra (%.1f%%), not searched for curves\n", triple,
-      tets, tets > 0.0 ? 100.0 * triple / tets : 0.0);
-    s << line;
-  }
-  s << "degenerate curves:   " << count[0] + count[1] << " (" << count[0] << " linear, " << count[1]
-    << " planar; " << closed << " closed, " << linked << " with nonzero winding), total length "
-    << length << "\n";
-  s << "transition points:   " << transitionCount << "\n";
-  s << "curve gaps joined:   " << joined << " (ends left inside the domain: " << dangling
-    << "; at triple-degenerate points: " << tripleEnds << "; near the boundary: " << nearBoundary
-    << ")\n";
-  s << list.str();
-  if (count[0] + count[1] > listed)
-  {
-    s << "  ...\n";
-  }
-  return s.str();
-}
 
 vtkSmartPointer<vtkAlgorithm> MakeSource(const AnalyzeOptions& o, std::string& title)
 {
@@ -473,123 +88,170 @@ vtkSmartPointer<vtkAlgorithm> MakeSource(const AnalyzeOptions& o, std::string& t
   return source;
 }
 
-/// Per point of @p ds: 1 when a cell interpolates it. Cells listing more
-/// ids than their linear type has (e.g. 20-node hexahedra stored as
-/// VTK_HEXAHEDRON) use only their corners, as VTK does; points of no cell
-/// count as unused. Data sets without explicit cells use every point.
-std::vector<char> CornerPoints(vtkDataSet* ds)
+/**
+ * --mask ARRAY>VALUE: the analysed array becomes NaN (a missing value) at the
+ * points where the point array ARRAY does not compare so with VALUE, in
+ * every block of @p data. Returns the masked-out count, or -1 and
+ * @p error when the rule or the array is wrong.
+ */
+long long ApplyMask(vtkDataObject* data, const std::string& rule, const ArrayChoice& array,
+  std::string& error)
 {
-  const vtkIdType n = ds->GetNumberOfPoints();
-  auto* grid = vtkUnstructuredGrid::SafeDownCast(ds);
-  if (!grid || grid->GetNumberOfCells() == 0)
+  const std::size_t at = rule.find_first_of("<>");
+  const bool greater = rule[at] == '>';
+  const bool orEqual = at + 1 < rule.size() && rule[at + 1] == '=';
+  const std::string name = rule.substr(0, at);
+  const std::string number = rule.substr(at + (orEqual ? 2 : 1));
+  char* end = nullptr;
+  const double threshold = std::strtod(number.c_str(), &end);
+  if (name.empty() || number.empty() || end == number.c_str() || *end != '\0')
   {
-    return std::vector<char>(n, 1);
+    error = "--mask needs ARRAY>VALUE (or >=, <, <=) with a number, got '" + rule + "'";
+    return -1;
   }
-  std::vector<char> used(n, 0);
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  if (array.Association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
-    grid->GetCellPoints(c, ids);
-    vtkIdType corners = ids->GetNumberOfIds();
-    switch (grid->GetCellType(c))
-    {
-      case VTK_TETRA:
-        corners = 4;
-        break;
-      case VTK_HEXAHEDRON:
-      case VTK_VOXEL:
-        corners = 8;
-        break;
-      case VTK_WEDGE:
-        corners = 6;
-        break;
-      case VTK_PYRAMID:
-        corners = 5;
-        break;
-      default:
-        break;
-    }
-    for (vtkIdType k = 0; k < std::min(corners, ids->GetNumberOfIds()); ++k)
-    {
-      used[ids->GetId(k)] = 1;
-    }
+    error = "--mask works on point data, and '" + array.Name + "' is cell data";
+    return -1;
   }
-  return used;
-}
-
-/// Summary statistics over all blocks.
-std::string Summarize(vtkDataObject* result, const std::string& title, const ArrayChoice& input,
-  bool velocity)
-{
-  vtkIdType points = 0, counts[3] = { 0, 0, 0 };
-  double maxDivergence = 0.0, sumDivergence2 = 0.0, maxStrain = 0.0;
-  double modeMin = 1.0, modeMax = -1.0;
-  vtkIdType blocks = 0;
-  ForEachDataSet(result, [&](vtkDataSet* ds) {
-    vtkDataSetAttributes* attributes = input.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS
-      ? static_cast<vtkDataSetAttributes*>(ds->GetCellData())
-      : static_cast<vtkDataSetAttributes*>(ds->GetPointData());
-    vtkDataArray* mode = attributes->GetArray("Mode");
-    vtkDataArray* cls = attributes->GetArray("TensorClass");
-    vtkDataArray* magnitude = attributes->GetArray("DeviatorMagnitude");
-    vtkDataArray* divergence = attributes->GetArray("Divergence");
-    if (!mode || !cls || !magnitude)
+  long long masked = 0;
+  ForEachDataSet(data, [&](vtkDataSet* ds) {
+    if (!error.empty())
     {
       return;
     }
-    ++blocks;
-    const vtkIdType n = mode->GetNumberOfTuples();
-    const std::vector<char> used = input.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS
-      ? CornerPoints(ds)
-      : std::vector<char>(n, 1);
-    for (vtkIdType i = 0; i < n; ++i)
+    vtkDataArray* mask = ds->GetPointData()->GetArray(name.c_str());
+    vtkDataArray* field = ds->GetPointData()->GetArray(array.Name.c_str());
+    if (!mask || !field)
     {
-      if (!used[i])
+      error = "--mask: no point array named '" + name + "'; arrays: " + ListArrays(ds);
+      return;
+    }
+    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(field->NewInstance());
+    copy->DeepCopy(field);
+    for (vtkIdType i = 0; i < copy->GetNumberOfTuples(); ++i)
+    {
+      const double m = mask->GetComponent(i, 0);
+      const bool inside = greater ? (orEqual ? m >= threshold : m > threshold)
+                                  : (orEqual ? m <= threshold : m < threshold);
+      if (!inside)
       {
-        continue; // e.g. a mid-side node the linear cells do not interpolate
-      }
-      ++points;
-      const int c = static_cast<int>(cls->GetComponent(i, 0));
-      counts[c < 0 || c > 2 ? 0 : c]++;
-      modeMin = std::min(modeMin, mode->GetComponent(i, 0));
-      modeMax = std::max(modeMax, mode->GetComponent(i, 0));
-      maxStrain = std::max(maxStrain, magnitude->GetComponent(i, 0));
-      if (divergence)
-      {
-        const double d = divergence->GetComponent(i, 0);
-        maxDivergence = std::max(maxDivergence, std::abs(d));
-        sumDivergence2 += d * d;
+        ++masked;
+        for (int c = 0; c < copy->GetNumberOfComponents(); ++c)
+        {
+          copy->SetComponent(i, c, std::numeric_limits<double>::quiet_NaN());
+        }
       }
     }
+    ds->GetPointData()->AddArray(copy); // replaces the array of that name
   });
-  std::ostringstream s;
-  const double total = points > 0 ? double(points) : 1.0;
-  s << "dataset:             " << title << "\n";
-  s << "input array:         " << input.Name << " (" << (velocity ? "velocity" : "tensor") << ", "
-    << (input.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point")
-    << " data)\n";
-  s << "blocks:              " << blocks << "\n";
-  s << "samples:             " << points << "\n";
-  char line[256];
-  std::snprintf(line, sizeof line,
-    "linear / planar / neutral: %.1f%% / %.1f%% / %.1f%%\n", 100.0 * counts[1] / total,
-    100.0 * counts[2] / total, 100.0 * counts[0] / total);
-  s << line;
-  std::snprintf(line, sizeof line, "mode range:          [%+.4f, %+.4f]\n", modeMin, modeMax);
-  s << line;
-  std::snprintf(line, sizeof line, "max |deviator|:      %.6g\n", maxStrain);
-  s << line;
-  if (velocity)
-  {
-    std::snprintf(line, sizeof line,
-      "divergence:          max |div u| = %.3g, rms = %.3g (relative to max |dev S|: %.3g)\n",
-      maxDivergence, std::sqrt(sumDivergence2 / total),
-      maxStrain > 0 ? maxDivergence / maxStrain : 0.0);
-    s << line;
-  }
-  return s.str();
+  return error.empty() ? masked : -1;
 }
 
+/// The tensors at a scale: the rate of strain of a velocity (its Gaussian
+/// fit of SmoothingWidth cells) or a smoothed tensor, then the invariants.
+struct TensorPipeline
+{
+  TensorPipeline(vtkDataObject* data, const ArrayChoice& array, bool velocity)
+    : Velocity(velocity)
+  {
+    if (velocity)
+    {
+      this->Strain->SetInputData(data);
+      this->Strain->SetInputArrayToProcess(0, 0, 0, array.Association, array.Name.c_str());
+      this->TensorName = this->Strain->GetResultArrayName();
+      this->Invariants->SetInputConnection(this->Strain->GetOutputPort());
+    }
+    else
+    {
+      this->Smoothing->SetInputData(data);
+      this->Smoothing->SetInputArrayToProcess(0, 0, 0, array.Association, array.Name.c_str());
+      this->Smoothing->SetStandardDeviation(0.0);
+      this->TensorName = array.Name;
+      this->Invariants->SetInputConnection(this->Smoothing->GetOutputPort());
+    }
+    this->Invariants->SetInputArrayToProcess(
+      0, 0, 0, array.Association, this->TensorName.c_str());
+  }
+  void SetWidth(double width)
+  {
+    if (this->Velocity)
+    {
+      this->Strain->SetSmoothingWidth(width);
+    }
+    else
+    {
+      this->Smoothing->SetStandardDeviation(width);
+    }
+  }
+  /// The tensors alone (what the curves need).
+  vtkAlgorithm* Tensors()
+  {
+    return this->Velocity ? static_cast<vtkAlgorithm*>(this->Strain)
+                          : static_cast<vtkAlgorithm*>(this->Smoothing);
+  }
+
+  bool Velocity;
+  std::string TensorName;
+  vtkNew<vtkRateOfStrainTensor> Strain;
+  vtkNew<vtkTensorSmoothing> Smoothing;
+  vtkNew<vtkTensorInvariants> Invariants;
+};
+
+/// The degenerate-curve filter with the job's options (noise, repairs).
+void ConfigureCurves(vtkDegenerateCurves* curves, const AnalyzeOptions& o, double diagonal,
+  const std::string& tensorName)
+{
+  curves->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensorName.c_str());
+  curves->SetMinimumLength(o.MinCurveLength * diagonal);
+  curves->SetMinimumStrength(o.MinCurveStrength);
+  curves->SetMaximumGap(o.MaxCurveGap);
+  curves->SetTripleDegenerateThreshold(o.TripleThreshold);
+  curves->SetNoiseFloor(o.NoiseFloor);
+  curves->SetMinimumSignalToNoise(o.SignalToNoise);
+}
+
+/// The field-data value @p name of the first leaf that has it (-1: none).
+double FirstFieldValue(vtkDataObject* data, const char* name)
+{
+  double value = -1.0;
+  ForEachDataSet(data, [&](vtkDataSet* ds) {
+    vtkDataArray* a = ds->GetFieldData()->GetArray(name);
+    if (value < 0.0 && a)
+    {
+      value = a->GetComponent(0, 0);
+    }
+  });
+  return value;
+}
+
+/// What a stage reports: its summary lines and the files it wrote.
+struct StageResult
+{
+  std::string Summary;
+  std::vector<std::string> Files;
+  int Exit = 0; ///< nonzero: the job stops with this status
+};
+
+/// Writes @p data; a failure ends the job, a file over the budget is skipped.
+bool Write(vtkDataObject* data, const AnalyzeOptions& o, const std::string& stem,
+  ErrorCollector& errors, ProgressBar& progress, OutputBudget& budget, StageResult& stage)
+{
+  std::string failure;
+  const std::string file = WriteXML(data, o.OutputDirectory, stem, errors, progress, budget, failure);
+  if (!failure.empty())
+  {
+    std::cerr << "tensorscope: " << failure << "\n";
+    stage.Exit = 1;
+    return false;
+  }
+  if (!file.empty())
+  {
+    stage.Files.push_back(file);
+  }
+  return true;
+}
 } // namespace
 
 int RunAnalyze(const AnalyzeOptions& o)
@@ -635,7 +297,7 @@ int RunAnalyze(const AnalyzeOptions& o)
     return 2;
   }
 
-  // ---- array
+  // ---- array, region of interest
   std::string problem;
   const std::string requested = o.Array.empty() && o.Input.empty() ? "Velocity" : o.Array;
   const ArrayChoice array = ChooseArray(first, requested, problem);
@@ -645,29 +307,95 @@ int RunAnalyze(const AnalyzeOptions& o)
     return 2;
   }
   const bool velocity = array.Components == 3;
-
-  // ---- rate of strain (velocity input) and invariants
-  vtkNew<vtkRateOfStrainTensor> strain;
-  vtkNew<vtkTensorInvariants> invariants;
-  errors.Watch(strain);
-  errors.Watch(invariants);
-  if (velocity)
+  const bool pointTensors = array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  long long masked = 0;
+  if (!o.Mask.empty())
   {
-    strain->SetInputData(data);
-    strain->SetInputArrayToProcess(0, 0, 0, array.Association, array.Name.c_str());
-    progress.Watch(strain, "rate of strain");
-    invariants->SetInputConnection(strain->GetOutputPort());
-    invariants->SetInputArrayToProcess(0, 0, 0, array.Association, strain->GetResultArrayName());
+    masked = ApplyMask(data, o.Mask, array, problem);
+    if (masked < 0)
+    {
+      std::cerr << "tensorscope: " << problem << "\n";
+      return 2;
+    }
+  }
+  double b[6];
+  DataBounds(data, b);
+  const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+
+  // ---- scale: the smoothing width (auto: the width of the most significant
+  // curve length, widening only while that grows)
+  TensorPipeline tensors(data, array, velocity);
+  errors.Watch(tensors.Strain);
+  errors.Watch(tensors.Smoothing);
+  errors.Watch(tensors.Invariants);
+  double width = o.SmoothingWidth;
+  std::string scaleNote;
+  if (width < 0.0)
+  {
+    if (!o.Curves || !pointTensors)
+    {
+      width = 0.0;
+      scaleNote = "no smoothing (auto needs the degenerate curves of point data)";
+    }
+    else
+    {
+      std::ostringstream ladder;
+      double bestLength = -1.0;
+      int worse = 0;
+      for (double w : { 0.0, 1.0, 2.0, 3.0, 4.0 })
+      {
+        tensors.SetWidth(w);
+        vtkNew<vtkDegenerateCurves> trial;
+        ConfigureCurves(trial, o, diagonal, tensors.TensorName);
+        trial->SetMinimumSignificance(o.MinSignificance);
+        trial->SetInputConnection(tensors.Tensors()->GetOutputPort());
+        errors.Watch(trial);
+        progress.Watch(trial, "scale " + std::to_string(static_cast<int>(w)));
+        trial->Update();
+        progress.Done();
+        if (!errors.Empty())
+        {
+          std::cerr << "tensorscope: choosing the scale failed:\n  " << errors.Text() << "\n";
+          return 1;
+        }
+        const double length = SignificantLength(trial->GetOutputDataObject(0), o.MinSignificance);
+        ladder << (w > 0.0 ? ", " : "") << static_cast<int>(w) << ": " << length;
+        // A wider scale must add a tenth to be worth its blur; the ladder
+        // stops two widths after the best one (but not before anything is
+        // significant: noisy data may need several widths first).
+        if (length > 1.1 * bestLength || (bestLength <= 0.0 && length > 0.0))
+        {
+          bestLength = length;
+          width = w;
+          worse = 0;
+        }
+        else if (bestLength > 0.0 && ++worse == 2)
+        {
+          break;
+        }
+      }
+      width = std::max(width, 0.0);
+      std::ostringstream note;
+      note << "smoothing width " << width << " cells (auto; significant curve length by width "
+           << ladder.str() << ")";
+      scaleNote = note.str();
+    }
   }
   else
   {
-    invariants->SetInputData(data);
-    invariants->SetInputArrayToProcess(0, 0, 0, array.Association, array.Name.c_str());
+    std::ostringstream note;
+    note << "smoothing width " << width << " cells" << (width == 0.0 ? " (none)" : "");
+    scaleNote = note.str();
   }
-  progress.Watch(invariants, "tensor invariants");
-  invariants->Update();
+  tensors.SetWidth(width);
+  progress.Watch(velocity ? static_cast<vtkAlgorithm*>(tensors.Strain)
+                          : static_cast<vtkAlgorithm*>(tensors.Smoothing),
+    velocity ? "rate of strain" : "tensors");
+  progress.Watch(tensors.Invariants, "tensor invariants");
+  tensors.Invariants->Update();
   progress.Done();
-  vtkDataObject* result = invariants->GetOutputDataObject(0);
+  vtkDataObject* result = tensors.Invariants->GetOutputDataObject(0);
   if (!errors.Empty() || !result || !FirstDataSet(result))
   {
     std::cerr << "tensorscope: analysis failed:\n  " << errors.Text() << "\n";
@@ -683,32 +411,22 @@ int RunAnalyze(const AnalyzeOptions& o)
               << "': " << ec.message() << "\n";
     return 2;
   }
-  std::string failure;
-  const std::string dataFile =
-    WriteXML(result, o.OutputDirectory, "tensors", errors, progress, failure);
-  if (dataFile.empty())
+  OutputBudget budget(o.MaxOutputMegabytes * 1e6);
+  StageResult data0;
+  if (!Write(result, o, "tensors", errors, progress, budget, data0))
   {
-    std::cerr << "tensorscope: " << failure << "\n";
     return 1;
   }
 
-  // ---- degenerate curves (thesis 6.2) of the rate of strain or the given tensor
+  // ---- degenerate curves (thesis 6.2): all written, with their significance
   vtkNew<vtkDegenerateCurves> degenerate;
-  std::string curveSummary, curvesFile, transitionsFile;
-  const bool curves = o.Curves && array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  StageResult curveStage;
+  const bool curves = o.Curves && pointTensors;
   if (curves)
   {
-    degenerate->SetInputConnection(invariants->GetOutputPort());
-    degenerate->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-      velocity ? strain->GetResultArrayName() : array.Name.c_str());
-    double b[6];
-    DataBounds(result, b);
-    const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-    degenerate->SetMinimumLength(o.MinCurveLength * diagonal);
-    degenerate->SetMinimumStrength(o.MinCurveStrength);
-    degenerate->SetMaximumGap(o.MaxCurveGap);
-    degenerate->SetTripleDegenerateThreshold(o.TripleThreshold);
+    ConfigureCurves(degenerate, o, diagonal, tensors.TensorName);
+    degenerate->SetMinimumSignificance(0.0);
+    degenerate->SetInputConnection(tensors.Invariants->GetOutputPort());
     errors.Watch(degenerate);
     progress.Watch(degenerate, "degenerate curves");
     degenerate->Update();
@@ -718,29 +436,33 @@ int RunAnalyze(const AnalyzeOptions& o)
       std::cerr << "tensorscope: degenerate curves failed:\n  " << errors.Text() << "\n";
       return 1;
     }
-    curvesFile = WriteXML(degenerate->GetOutputDataObject(0), o.OutputDirectory,
-      "degenerate-curves", errors, progress, failure);
-    transitionsFile = curvesFile.empty() ? std::string() : WriteXML(
-      degenerate->GetOutputDataObject(1), o.OutputDirectory, "transition-points", errors, progress, failure);
-    if (curvesFile.empty() || transitionsFile.empty())
+    if (!Write(degenerate->GetOutputDataObject(0), o, "degenerate-curves", errors, progress, budget,
+          curveStage) ||
+      !Write(degenerate->GetOutputDataObject(1), o, "transition-points", errors, progress, budget,
+        curveStage))
     {
-      std::cerr << "tensorscope: " << failure << "\n";
       return 1;
     }
-    curveSummary =
-      SummarizeCurves(degenerate->GetOutputDataObject(0), degenerate->GetOutputDataObject(1));
+    curveStage.Summary = SummarizeCurves(
+      degenerate->GetOutputDataObject(0), degenerate->GetOutputDataObject(1), o.MinSignificance);
   }
   else if (o.Curves)
   {
-    curveSummary = "degenerate curves:   skipped (they need point data; the tensors are cell data)\n";
+    curveStage.Summary =
+      "degenerate curves:   skipped (they need point data; the tensors are cell data)\n";
   }
+  // The noise floor the topology used (the curves' field data; else the tensors').
+  double noiseFloor = o.NoiseFloor >= 0.0 ? o.NoiseFloor
+    : curves ? FirstFieldValue(degenerate->GetOutputDataObject(0), "NoiseFloor")
+             : FirstFieldValue(result, "NoiseFloor");
+  const double significantDeviator = noiseFloor > 0.0 ? o.SignalToNoise * noiseFloor : 0.0;
 
-  // ---- neutral and traceless surfaces (thesis 2.2.1, 6.1.1)
-  const bool pointTensors = array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  const char* tensorName = velocity ? strain->GetResultArrayName() : array.Name.c_str();
+  // ---- neutral and traceless surfaces (thesis 2.2.1, 6.1.1), in the
+  // significant region
   vtkNew<vtkNeutralSurface> neutral;
   vtkNew<vtkTracelessSurface> traceless;
-  std::string surfaceSummary, neutralFile, tracelessFile, warning;
+  StageResult surfaceStage;
+  std::string warning;
   vtkNew<vtkCallbackCommand> warnings; // a warning is a result here (e.g. traceless everywhere)
   warnings->SetClientData(&warning);
   warnings->SetCallback([](vtkObject*, unsigned long, void* text, void* message) {
@@ -756,6 +478,7 @@ int RunAnalyze(const AnalyzeOptions& o)
     }
     *static_cast<std::string*>(text) = m;
   });
+  bool neutralWritten = false;
   for (int which = 0; which < 2; ++which)
   {
     vtkPolyDataAlgorithm* filter = which == 0 ? static_cast<vtkPolyDataAlgorithm*>(neutral)
@@ -767,11 +490,13 @@ int RunAnalyze(const AnalyzeOptions& o)
     }
     if (!pointTensors)
     {
-      surfaceSummary += std::string(label) + "skipped (it needs point data; the tensors are cell data)\n";
+      surfaceStage.Summary +=
+        std::string(label) + "skipped (it needs point data; the tensors are cell data)\n";
       continue;
     }
-    filter->SetInputConnection(invariants->GetOutputPort());
-    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensorName);
+    filter->SetInputConnection(tensors.Invariants->GetOutputPort());
+    filter->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensors.TensorName.c_str());
     if (which == 0)
     {
       neutral->SetMinimumStrength(o.MinNeutralStrength);
@@ -793,18 +518,17 @@ int RunAnalyze(const AnalyzeOptions& o)
     {
       // e.g. "the tensor field ... is traceless everywhere ...": no file.
       const auto colon = warning.find(": ");
-      surfaceSummary += std::string(label) + "none (" +
+      surfaceStage.Summary += std::string(label) + "none (" +
         (colon == std::string::npos ? warning : warning.substr(colon + 2)) + ")\n";
       continue;
     }
-    std::string& file = which == 0 ? neutralFile : tracelessFile;
-    file = WriteXML(filter->GetOutputDataObject(0), o.OutputDirectory,
-      which == 0 ? "neutral-surface" : "traceless-surface", errors, progress, failure);
-    if (file.empty())
+    const std::size_t before = surfaceStage.Files.size();
+    if (!Write(filter->GetOutputDataObject(0), o, which == 0 ? "neutral-surface" : "traceless-surface",
+          errors, progress, budget, surfaceStage))
     {
-      std::cerr << "tensorscope: " << failure << "\n";
       return 1;
     }
+    neutralWritten = neutralWritten || (which == 0 && surfaceStage.Files.size() > before);
     std::string adaptive;
     if (which == 0)
     {
@@ -823,26 +547,21 @@ int RunAnalyze(const AnalyzeOptions& o)
            << " tetrahedra subdivided, " << static_cast<long long>(uncertified) << " uncertified";
       adaptive = line.str();
     }
-    surfaceSummary += std::string(label) + counts + adaptive + "\n";
+    surfaceStage.Summary += std::string(label) + counts + adaptive + "\n";
   }
 
   // ---- hyperstreamlines (thesis 6.3), evenly spaced (thesis 5.5.2)
   static const char* fieldNames[3] = { "major", "medium", "minor" };
   vtkNew<vtkHyperstreamlines> hyper;
-  std::string hyperSummary, hyperFile;
-  const bool lines =
-    o.Hyperstreamlines >= 0 && array.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  StageResult hyperStage;
+  const bool lines = o.Hyperstreamlines >= 0 && pointTensors;
   if (lines)
   {
-    hyper->SetInputConnection(invariants->GetOutputPort());
-    hyper->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-      velocity ? strain->GetResultArrayName() : array.Name.c_str());
+    hyper->SetInputConnection(tensors.Invariants->GetOutputPort());
+    hyper->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensors.TensorName.c_str());
     hyper->SetEigenvectorField(o.Hyperstreamlines);
     hyper->SetSeedingModeToEvenlySpaced();
-    double b[6];
-    DataBounds(result, b);
-    const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
     hyper->SetSeparationDistance(o.Separation * diagonal);
     errors.Watch(hyper);
     progress.Watch(hyper, "hyperstreamlines");
@@ -853,38 +572,42 @@ int RunAnalyze(const AnalyzeOptions& o)
       std::cerr << "tensorscope: hyperstreamlines failed:\n  " << errors.Text() << "\n";
       return 1;
     }
-    hyperFile = WriteXML(hyper->GetOutputDataObject(0), o.OutputDirectory, "hyperstreamlines",
-      errors, progress, failure);
-    if (hyperFile.empty())
+    if (!Write(hyper->GetOutputDataObject(0), o, "hyperstreamlines", errors, progress, budget,
+          hyperStage))
     {
-      std::cerr << "tensorscope: " << failure << "\n";
       return 1;
     }
-    vtkIdType count = 0, points = 0;
+    vtkIdType count = 0, points = 0, closedOrbits = 0;
     ForEachDataSet(hyper->GetOutputDataObject(0), [&](vtkDataSet* poly) {
       count += poly->GetNumberOfCells();
       points += poly->GetNumberOfPoints();
+      if (vtkDataArray* closed = poly->GetCellData()->GetArray("Closed"))
+      {
+        for (vtkIdType c = 0; c < closed->GetNumberOfTuples(); ++c)
+        {
+          closedOrbits += closed->GetComponent(c, 0) != 0.0 ? 1 : 0;
+        }
+      }
     });
     std::ostringstream line;
     line << "hyperstreamlines:    " << count << " " << fieldNames[o.Hyperstreamlines]
-         << " eigenvector lines, " << points << " points, separation " << o.Separation
-         << " of the diagonal\n";
-    hyperSummary = line.str();
+         << " eigenvector lines (" << closedOrbits << " closed orbits), " << points
+         << " points, separation " << o.Separation << " of the diagonal\n";
+    hyperStage.Summary = line.str();
   }
   else if (o.Hyperstreamlines >= 0)
   {
-    hyperSummary = "hyperstreamlines:    skipped (they need point data; the tensors are cell data)\n";
+    hyperStage.Summary =
+      "hyperstreamlines:    skipped (they need point data; the tensors are cell data)\n";
   }
 
   // ---- traceless superquadric glyphs (thesis 6.3) on a regular grid of the
   // slice through the centre (vertical for the default normal y, Fig. 6.1b)
   vtkNew<vtkTracelessSuperquadricGlyphs> glyphs;
-  std::string glyphSummary, glyphFile;
+  StageResult glyphStage;
   const bool drawGlyphs = o.Glyphs && pointTensors;
   if (drawGlyphs)
   {
-    double b[6];
-    DataBounds(result, b);
     const int axis = o.SliceNormal == 'x' ? 0 : (o.SliceNormal == 'z' ? 2 : 1);
     const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
     const double eu = b[2 * u + 1] - b[2 * u], ev = b[2 * v + 1] - b[2 * v];
@@ -908,10 +631,11 @@ int RunAnalyze(const AnalyzeOptions& o)
     plane->SetResolution(nu - 1, nv - 1);
     vtkNew<vtkCompositeDataProbeFilter> probe;
     probe->SetInputConnection(plane->GetOutputPort());
-    probe->SetSourceConnection(invariants->GetOutputPort());
+    probe->SetSourceConnection(tensors.Invariants->GetOutputPort());
     probe->Update();
     glyphs->SetInputConnection(probe->GetOutputPort());
-    glyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensorName);
+    glyphs->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, tensors.TensorName.c_str());
     // One size (0.45 of the grid spacing) so that shape and orientation read
     // everywhere; points of the slice outside the data have zero tensors and
     // no glyph.
@@ -928,11 +652,8 @@ int RunAnalyze(const AnalyzeOptions& o)
       std::cerr << "tensorscope: glyphs failed:\n  " << errors.Text() << "\n";
       return 1;
     }
-    glyphFile = WriteXML(glyphs->GetOutputDataObject(0), o.OutputDirectory, "glyphs", errors,
-      progress, failure);
-    if (glyphFile.empty())
+    if (!Write(glyphs->GetOutputDataObject(0), o, "glyphs", errors, progress, budget, glyphStage))
     {
-      std::cerr << "tensorscope: " << failure << "\n";
       return 1;
     }
     const vtkIdType perGlyph = 24 * 13;
@@ -949,46 +670,66 @@ int RunAnalyze(const AnalyzeOptions& o)
     line << "glyphs:              " << (out ? out->GetNumberOfPoints() / perGlyph : 0)
          << " traceless superquadric glyphs on the slice normal to " << o.SliceNormal << " ("
          << classes[1] << " linear, " << classes[2] << " planar, " << classes[0] << " neutral)\n";
-    glyphSummary = line.str();
+    glyphStage.Summary = line.str();
   }
 
-  const std::string summary = Summarize(result, title, array, velocity) + curveSummary +
-    surfaceSummary + hyperSummary + glyphSummary;
-  std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
-  std::cout << summary << "wrote:               " << dataFile << "\n";
-  if (curves)
+  // ---- summary and the list of files
+  std::string noise = SummarizeNoise(
+    result, curves ? degenerate->GetOutputDataObject(0) : nullptr, significantDeviator, scaleNote);
+  if (masked > 0)
   {
-    std::cout << "wrote:               " << curvesFile << "\n";
-    std::cout << "wrote:               " << transitionsFile << "\n";
+    noise += "region of interest:  " + o.Mask + " (" + std::to_string(masked) +
+      " points masked out as missing values)\n";
   }
-  for (const std::string& file : { neutralFile, tracelessFile })
+  std::string summary = Summarize(result, title, array, velocity) + noise + curveStage.Summary +
+    surfaceStage.Summary + hyperStage.Summary + glyphStage.Summary;
   {
-    if (!file.empty())
+    std::ostringstream s;
+    s << "output:              " << static_cast<long long>(budget.Used() / 1e6 + 0.5) << " MB written";
+    if (budget.LimitBytes() > 0.0)
+    {
+      s << " (budget " << o.MaxOutputMegabytes << " MB)";
+    }
+    s << "\n";
+    for (const std::string& skipped : budget.Skipped())
+    {
+      s << "skipped:             " << skipped
+        << ": over the output budget; raise it with --max-output MB (0: no limit)\n";
+    }
+    summary += s.str();
+  }
+  std::ofstream(fs::path(o.OutputDirectory) / "summary.txt") << summary;
+  std::cout << summary;
+  for (const StageResult* stage : { &data0, &curveStage, &surfaceStage, &hyperStage, &glyphStage })
+  {
+    for (const std::string& file : stage->Files)
     {
       std::cout << "wrote:               " << file << "\n";
     }
   }
-  if (lines)
-  {
-    std::cout << "wrote:               " << hyperFile << "\n";
-  }
-  if (drawGlyphs)
-  {
-    std::cout << "wrote:               " << glyphFile << "\n";
-  }
 
-  // ---- picture
+  // ---- pictures: the significant curves, the significant region
   if (o.Picture)
   {
+    vtkSmartPointer<vtkPolyData> keptCurves, keptTransitions;
+    if (curves)
+    {
+      SignificantCurves(degenerate->GetOutputDataObject(0), degenerate->GetOutputDataObject(1),
+        o.MinSignificance, keptCurves, keptTransitions);
+    }
+    // Transition points drawn while they stay readable.
+    constexpr vtkIdType readableTransitions = 300;
+    const bool drawTransitions = keptTransitions && keptTransitions->GetNumberOfPoints() <= readableTransitions;
     PictureOptions picture;
     picture.FileName = (fs::path(o.OutputDirectory) / "analysis.png").string();
     picture.Size = o.PictureSize;
     picture.SliceNormal = o.SliceNormal;
+    picture.SignificantDeviator = significantDeviator;
     picture.Title = title + ": rate-of-strain mode, slice normal to " + o.SliceNormal;
     if (!velocity)
     {
-      picture.Title = title + ": tensor mode of '" + array.Name + "', slice normal to " +
-        o.SliceNormal;
+      picture.Title =
+        title + ": tensor mode of '" + array.Name + "', slice normal to " + o.SliceNormal;
     }
     const std::string sliceFailure = RenderModeSlice(result, picture);
     if (!sliceFailure.empty())
@@ -997,13 +738,23 @@ int RunAnalyze(const AnalyzeOptions& o)
       return 1;
     }
     std::cout << "wrote:               " << picture.FileName << "\n";
+    picture.SignificantDeviator = 0.0;
     if (curves)
     {
+      std::ostringstream note;
+      note << keptCurves->GetNumberOfCells() << " significant curves (of "
+           << vtkDataSet::SafeDownCast(FirstDataSet(degenerate->GetOutputDataObject(0)))->GetNumberOfCells()
+           << ")";
+      if (!drawTransitions)
+      {
+        note << "; " << keptTransitions->GetNumberOfPoints() << " transition points not drawn";
+      }
+      picture.Note = note.str();
       picture.FileName = (fs::path(o.OutputDirectory) / "degenerate-curves.png").string();
       picture.Title = title + ": degenerate curves of the " +
         (velocity ? std::string("rate of strain") : "tensor '" + array.Name + "'");
-      const std::string curveFailure = RenderDegenerateCurves(degenerate->GetOutputDataObject(0),
-        degenerate->GetOutputDataObject(1), result, picture);
+      const std::string curveFailure = RenderDegenerateCurves(
+        keptCurves, drawTransitions ? keptTransitions.Get() : nullptr, result, picture);
       if (!curveFailure.empty())
       {
         std::cerr << "tensorscope: no picture: " << curveFailure << "\n";
@@ -1011,15 +762,15 @@ int RunAnalyze(const AnalyzeOptions& o)
       }
       std::cout << "wrote:               " << picture.FileName << "\n";
     }
-    if (!neutralFile.empty())
+    if (neutralWritten)
     {
       picture.FileName = (fs::path(o.OutputDirectory) / "neutral-surface.png").string();
       // Short: the curves' color key shares the top right corner.
       picture.Title = title + ": neutral surface" + (curves ? " + degenerate curves" : "") +
         (velocity ? std::string() : " of '" + array.Name + "'");
       const std::string neutralFailure = RenderNeutralSurface(neutral->GetOutputDataObject(0),
-        curves ? degenerate->GetOutputDataObject(0) : nullptr,
-        curves ? degenerate->GetOutputDataObject(1) : nullptr, result, picture);
+        curves ? keptCurves.Get() : nullptr,
+        curves && drawTransitions ? keptTransitions.Get() : nullptr, result, picture);
       if (!neutralFailure.empty())
       {
         std::cerr << "tensorscope: no picture: " << neutralFailure << "\n";
@@ -1027,11 +778,11 @@ int RunAnalyze(const AnalyzeOptions& o)
       }
       std::cout << "wrote:               " << picture.FileName << "\n";
     }
+    picture.Note.clear();
     if (lines)
     {
       picture.FileName = (fs::path(o.OutputDirectory) / "hyperstreamlines.png").string();
-      picture.Title = title + ": " + fieldNames[o.Hyperstreamlines] +
-        " hyperstreamlines of the " +
+      picture.Title = title + ": " + fieldNames[o.Hyperstreamlines] + " hyperstreamlines of the " +
         (velocity ? std::string("rate of strain") : "tensor '" + array.Name + "'");
       const std::string lineFailure =
         RenderHyperstreamlines(hyper->GetOutputDataObject(0), result, o.Hyperstreamlines, picture);

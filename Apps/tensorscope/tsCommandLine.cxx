@@ -75,6 +75,24 @@ Options:
   --no-traceless    skip the traceless surface
   --no-glyphs       skip the traceless superquadric glyphs on the slice
                     (glyphs.vtp, glyphs.png; thesis 6.3, Fig. 6.1b)
+Noise and scale (docs/noise.md):
+  --smooth W        analyze the field at a scale: the rate of strain of the
+                    Gaussian-weighted linear fit of the velocity (a tensor:
+                    Gaussian smoothing) of standard deviation W cells; 0:
+                    none; auto (default): the width among 0, 1, 2, 3, 4 that
+                    makes the most degenerate-curve length significant
+  --noise-floor F   the noise floor of the deviator, in its eigenvalues'
+                    units (default: estimated from the data and reported)
+  --min-significance F  draw and list the curves of at least this
+                    significance (robustness over the noise floor; default
+                    3); every curve is written, with its "Significance"
+  --signal-to-noise F   topology only where the deviator magnitude reaches F
+                    times the noise floor (default 3; 0: everywhere)
+  --mask 'ARRAY>VALUE'  region of interest: only points where the point array
+                    (e.g. a mask or an intensity) compares so with VALUE
+                    (> >= < <=); the others are missing values
+  --max-output MB   write at most MB megabytes of files (default 500; 0: no
+                    limit); what does not fit is skipped and named
   --min-curve-length F    drop curves shorter than F times the data's
                     bounding-box diagonal (default 0)
   --min-curve-strength F  drop curves whose mean deviator magnitude is below
@@ -397,6 +415,44 @@ ParseResult Parse(int argc, char* argv[])
     else if (arg == "--no-glyphs")
     {
       o.Glyphs = false;
+    }
+    else if (arg == "--smooth")
+    {
+      char* end = nullptr;
+      const double w = value(v) ? std::strtod(v.c_str(), &end) : -1.0;
+      if (v == "auto")
+      {
+        o.SmoothingWidth = -1.0;
+      }
+      else if (v.empty() || end == v.c_str() || *end != '\0' || !(w >= 0.0 && w <= 16.0))
+      {
+        return Fail("--smooth needs a width in cells between 0 and 16, or auto");
+      }
+      else
+      {
+        o.SmoothingWidth = w;
+      }
+    }
+    else if (arg == "--noise-floor" || arg == "--min-significance" || arg == "--signal-to-noise" ||
+      arg == "--max-output")
+    {
+      char* end = nullptr;
+      const double x = value(v) ? std::strtod(v.c_str(), &end) : -1.0;
+      if (v.empty() || end == v.c_str() || *end != '\0' || !(x >= 0.0) || !std::isfinite(x))
+      {
+        return Fail(arg + " needs a number >= 0");
+      }
+      (arg == "--noise-floor"           ? o.NoiseFloor
+          : arg == "--min-significance" ? o.MinSignificance
+          : arg == "--signal-to-noise"  ? o.SignalToNoise
+                                        : o.MaxOutputMegabytes) = x;
+    }
+    else if (arg == "--mask")
+    {
+      if (!value(o.Mask) || o.Mask.find_first_of("<>") == std::string::npos)
+      {
+        return Fail("--mask needs ARRAY>VALUE, ARRAY>=VALUE, ARRAY<VALUE or ARRAY<=VALUE");
+      }
     }
     else if (arg == "--quiet")
     {

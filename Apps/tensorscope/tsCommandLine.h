@@ -26,6 +26,13 @@ struct AnalyzeOptions
   std::array<double, 3> RawOrigin = { { 0.0, 0.0, 0.0 } };  ///< raw first point
   bool RawBigEndian = false;       ///< raw byte order (default little endian)
   long long RawHeader = 0;         ///< raw bytes skipped at the start of the file
+  // Noise, scale and output size (docs/noise.md).
+  double SmoothingWidth = -1.0;    ///< Gaussian fit width in cells; -1: chosen from the data (auto)
+  double NoiseFloor = -1.0;        ///< the deviator's noise floor (eigenvalue units); -1: estimated
+  double MinSignificance = 3.0;    ///< curves drawn and listed from this significance on
+  double SignalToNoise = 3.0;      ///< topology only where |dev| reaches this times the noise floor
+  std::string Mask;                ///< region of interest "ARRAY>VALUE" (>, >=, <, <=); empty: all
+  double MaxOutputMegabytes = 500; ///< the files written at most, in MB; 0: no limit
   int Dimensions = 64;             ///< samples per axis of a built-in dataset
   std::string OutputDirectory = "tensorscope-output";
   bool Picture = true;

@@ -17,6 +17,7 @@
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkCutter.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkDataObject.h"
@@ -37,6 +38,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <limits>
 #include <vector>
 
 namespace tensorscope::cli
@@ -45,6 +48,50 @@ namespace tensorscope::cli
 namespace
 {
 /// All polydata leaves of @p data appended into one (or @p data itself).
+/// Calls @p f on every leaf data set of @p data.
+void ForEachLeaf(vtkDataObject* data, const std::function<void(vtkDataSet*)>& f)
+{
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        f(ds);
+      }
+    }
+  }
+  else if (auto* ds = vtkDataSet::SafeDownCast(data))
+  {
+    f(ds);
+  }
+}
+
+/// A copy of @p data whose leaves are shallow copies: arrays added to them
+/// do not reach @p data's leaves.
+vtkSmartPointer<vtkDataObject> ShallowLeafCopy(vtkDataObject* data)
+{
+  vtkSmartPointer<vtkDataObject> copy = vtk::TakeSmartPointer(data->NewInstance());
+  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
+  if (!composite)
+  {
+    copy->ShallowCopy(data);
+    return copy;
+  }
+  auto* tree = vtkCompositeDataSet::SafeDownCast(copy);
+  tree->CopyStructure(composite);
+  vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataObject* leaf = it->GetCurrentDataObject();
+    vtkSmartPointer<vtkDataObject> leafCopy = vtk::TakeSmartPointer(leaf->NewInstance());
+    leafCopy->ShallowCopy(leaf);
+    tree->SetDataSet(it, leafCopy);
+  }
+  return copy;
+}
+
 vtkSmartPointer<vtkPolyData> MergedPolyData(vtkDataObject* data)
 {
   auto merged = vtkSmartPointer<vtkPolyData>::New();
@@ -157,22 +204,64 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   double normal[3] = { 0, 0, 0 };
   normal[axis] = 1.0;
   plane->SetNormal(normal);
-  vtkNew<vtkCutter> slice;
-  slice->SetInputData(data);
-  slice->SetCutFunction(plane);
-
   // thesis 6.4.1 / Fig. 6.6: red planar, green linear; neutral gray.
   vtkNew<vtkColorTransferFunction> colors;
   colors->SetColorSpaceToLab();
   colors->AddRGBPoint(-1.0, 0.80, 0.10, 0.12);
   colors->AddRGBPoint(0.0, 0.78, 0.78, 0.78);
   colors->AddRGBPoint(1.0, 0.10, 0.62, 0.20);
+  // Below the noise the colors fade to dark gray: a blend from half the
+  // threshold (all gray) to the threshold (all mode color), as direct RGB on
+  // a copy of the data, which the slice interpolates smoothly.
+  vtkSmartPointer<vtkDataObject> shown = data;
+  if (options.SignificantDeviator > 0.0)
+  {
+    shown = ShallowLeafCopy(data);
+    ForEachLeaf(shown, [&](vtkDataSet* ds) {
+      vtkDataArray* mode = ds->GetPointData()->GetArray("Mode");
+      vtkDataArray* magnitude = ds->GetPointData()->GetArray("DeviatorMagnitude");
+      if (!mode || !magnitude)
+      {
+        return;
+      }
+      vtkNew<vtkUnsignedCharArray> rgb;
+      rgb->SetName("ModeColors");
+      rgb->SetNumberOfComponents(3);
+      rgb->SetNumberOfTuples(mode->GetNumberOfTuples());
+      const double gray[3] = { 0.30, 0.31, 0.33 };
+      for (vtkIdType i = 0; i < mode->GetNumberOfTuples(); ++i)
+      {
+        const double m = mode->GetComponent(i, 0), d = magnitude->GetComponent(i, 0);
+        const double w = std::isfinite(m) && std::isfinite(d)
+          ? std::clamp(2.0 * d / options.SignificantDeviator - 1.0, 0.0, 1.0)
+          : 0.0;
+        double c[3] = { gray[0], gray[1], gray[2] };
+        if (w > 0.0)
+        {
+          colors->GetColor(std::clamp(m, -1.0, 1.0), c);
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          rgb->SetValue(3 * i + k, static_cast<unsigned char>(255.0 * (w * c[k] + (1.0 - w) * gray[k])));
+        }
+      }
+      ds->GetPointData()->AddArray(rgb);
+    });
+  }
+
+  vtkNew<vtkCutter> slice;
+  slice->SetInputData(shown);
+  slice->SetCutFunction(plane);
 
   vtkNew<vtkCompositePolyDataMapper2> sliceMapper;
   sliceMapper->SetInputConnection(slice->GetOutputPort());
   sliceMapper->SetScalarModeToUsePointFieldData();
-  sliceMapper->SelectColorArray("Mode");
+  sliceMapper->SelectColorArray(shown == data ? "Mode" : "ModeColors");
   sliceMapper->SetLookupTable(colors);
+  if (shown != data)
+  {
+    sliceMapper->SetColorModeToDirectScalars();
+  }
   sliceMapper->SetScalarRange(-1.0, 1.0);
   sliceMapper->SetInterpolateScalarsBeforeMapping(true);
   sliceMapper->ScalarVisibilityOn();
@@ -195,7 +284,9 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   legend->GetLabelTextProperty()->SetFontSize(14);
 
   vtkNew<vtkTextActor> key;
-  key->SetInput("green: linear (+1)   gray: neutral (0)   red: planar (-1)");
+  key->SetInput(options.SignificantDeviator > 0.0
+      ? "green: linear (+1)   gray: neutral (0)   red: planar (-1)   dark: below the noise"
+      : "green: linear (+1)   gray: neutral (0)   red: planar (-1)");
   key->GetTextProperty()->SetFontSize(15);
   key->GetTextProperty()->SetColor(0.85, 0.85, 0.85);
   key->SetDisplayPosition(16, 14);
@@ -405,6 +496,15 @@ std::string RenderNeutralSurface(vtkDataObject* neutral, vtkDataObject* curves,
     bar->GetLabelTextProperty()->SetFontSize(12);
     bar->UnconstrainedFontSizeOn();
     renderer->AddViewProp(bar);
+  }
+  if (!options.Note.empty())
+  {
+    vtkNew<vtkTextActor> note;
+    note->SetInput(options.Note.c_str());
+    note->GetTextProperty()->SetFontSize(15);
+    note->GetTextProperty()->SetColor(0.85, 0.85, 0.85);
+    note->SetDisplayPosition(16, 14);
+    renderer->AddViewProp(note);
   }
   const char* names[4] = { "linear wedge", "linear trisector", "planar wedge", "planar trisector" };
   for (int t = 0; t < 5 && lines->GetNumberOfPoints() > 0; ++t)

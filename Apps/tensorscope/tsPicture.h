@@ -22,13 +22,18 @@ struct PictureOptions
   char SliceNormal = 'y';    ///< axis normal to the slice through the centre
   double Azimuth = 30.0;     ///< oblique views (curves, hyperstreamlines): camera azimuth
   double Elevation = 25.0;   ///< and elevation, degrees
+  /// Mode slice: where "DeviatorMagnitude" is below this (the signal-to-noise
+  /// threshold), the slice is dark gray instead of colored by mode; 0: all colored.
+  double SignificantDeviator = 0.0;
+  std::string Note;          ///< a line of text at the bottom (empty: none)
 };
 
 /**
  * Renders offscreen: the slice through the centre of @p data normal to
  * SliceNormal, colored by its point array "Mode" (red planar, gray neutral,
- * green linear; thesis 6.4.1), with the data's outline, a color legend and the
- * title, and writes the PNG. Returns an empty string or the reason it failed.
+ * green linear; thesis 6.4.1), dark gray where the deviator is below
+ * SignificantDeviator (indistinguishable from the noise), with the data's
+ * outline, a color legend and the title, and writes the PNG. Returns an empty string or the reason it failed.
  */
 std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options);
 

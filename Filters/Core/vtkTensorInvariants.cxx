@@ -16,6 +16,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkTensorInvariants);
@@ -73,7 +74,7 @@ int vtkTensorInvariants::RequestData(
   }
   if (problem.empty())
   {
-    problem = tensorscope::CheckFinite(tensors, name);
+    problem = tensorscope::CheckNotAllMissing(tensors, name);
   }
   if (!problem.empty())
   {
@@ -114,8 +115,33 @@ int vtkTensorInvariants::RequestData(
       for (vtkIdType i = begin; i < end; ++i)
       {
         tensors->GetTuple(i, c);
-        const tensorscope::TensorInvariants inv =
-          tensorscope::ComputeInvariants(tensorscope::TensorFromComponents(c, nc), tolerance);
+        const tensorscope::Matrix3 t = tensorscope::TensorFromComponents(c, nc);
+        if (!t.allFinite())
+        {
+          // A missing value: NaN invariants, class -1.
+          const double nan = std::numeric_limits<double>::quiet_NaN();
+          std::fill_n(eigenvalues->GetPointer(3 * i), 3, nan);
+          if (doVectors)
+          {
+            std::fill_n(major->GetPointer(3 * i), 3, nan);
+            std::fill_n(medium->GetPointer(3 * i), 3, nan);
+            std::fill_n(minor->GetPointer(3 * i), 3, nan);
+          }
+          for (vtkDoubleArray* a : { trace.Get(), magnitude.Get(), deviatorMagnitude.Get(),
+                 mode.Get(), lpAngle.Get(), discriminant.Get(), determinant.Get() })
+          {
+            a->SetValue(i, nan);
+          }
+          if (doLune)
+          {
+            rho->SetValue(i, nan);
+            theta->SetValue(i, nan);
+            phi->SetValue(i, nan);
+          }
+          tensorClass->SetValue(i, -1);
+          continue;
+        }
+        const tensorscope::TensorInvariants inv = tensorscope::ComputeInvariants(t, tolerance);
         std::copy_n(inv.Eigen.Values.data(), 3, eigenvalues->GetPointer(3 * i));
         if (doVectors)
         {

@@ -3,6 +3,9 @@
 #include "tsFilterSupport.h"
 #include "tsGaussianSmoothing.h"
 #include "tsLargeArrays.h"
+#include "tsNoiseEstimate.h"
+#include "tsNoiseFloor.h"
+#include "tsSymmetricTensor.h"
 
 #include "vtkCellType.h"
 #include "vtkCommunicator.h"
@@ -170,6 +173,7 @@ void vtkTensorSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Cutoff: " << this->Cutoff << "\n";
   os << indent << "KeepUnsmoothed: " << this->KeepUnsmoothed << "\n";
   os << indent << "ComputeNoiseGain: " << this->ComputeNoiseGain << "\n";
+  os << indent << "EstimateNoise: " << this->EstimateNoise << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -531,6 +535,89 @@ int vtkTensorSmoothing::RequestData(
     unfilled = global;
   }
 
+  // ---- the noise floor of the smoothed tensors (collective)
+  const bool tensor = anyRank(hasData && (nc == 6 || nc == 9));
+  double noiseFloor = -1.0, traceFloor = -1.0;
+  if (this->EstimateNoise && tensor)
+  {
+    vtkMultiProcessController* collective = distributed ? controller : nullptr;
+    const int tc = hasData ? nc : 9;
+    const double sigma = tensorscope::EstimateNoise(hasData ? input : nullptr,
+      hasData ? array : nullptr, tensorscope::IndependentTensorComponents(tc), collective)
+                           .Sigma;
+    // White noise in the six independent components, smoothed the same way.
+    std::vector<double> norms, traces;
+    if (hasData)
+    {
+      std::vector<double> noise(static_cast<std::size_t>(n * nc)), smoothedNoise(noise.size());
+      WithFiniteTest(array, [&](auto finite) {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          double x[3];
+          input->GetPoint(i, x);
+          const std::uint64_t key = tensorscope::noise::PositionKey(x);
+          double c6[6]; // xx yy zz xy yz xz
+          for (int c = 0; c < 6; ++c)
+          {
+            c6[c] = finite(i) ? sigma * tensorscope::noise::HashedNormal(key, c)
+                              : std::numeric_limits<double>::quiet_NaN();
+          }
+          double* t = &noise[i * nc];
+          if (nc == 6)
+          {
+            std::copy_n(c6, 6, t);
+          }
+          else
+          {
+            const double full[9] = { c6[0], c6[3], c6[5], c6[3], c6[1], c6[4], c6[5], c6[4], c6[2] };
+            std::copy_n(full, 9, t);
+          }
+        }
+      });
+      tensorscope::GaussianSmoothingResult noiseResult;
+      const std::array<std::int64_t, 3> gridDims = { dims[0], dims[1], dims[2] };
+      if (copy)
+      {
+        smoothedNoise = noise;
+      }
+      else
+      {
+        Smooth(structured, gridDims, xyz, nc, noise.data(), mask.empty() ? nullptr : mask.data(),
+          parameters, smoothedNoise.data(), nullptr, noiseResult, {});
+      }
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const tensorscope::Matrix3 t = tensorscope::SymmetricPart(
+          tensorscope::TensorFromComponents(&smoothedNoise[i * nc], nc));
+        if (counted[i] && t.allFinite())
+        {
+          norms.push_back(tensorscope::noise::DeviatorSpectralNorm(t));
+          traces.push_back(std::abs(t.trace()));
+        }
+      }
+    }
+    noiseFloor = tensorscope::DistributedQuantile(norms, 0.5, collective);
+    traceFloor = tensorscope::DistributedQuantile(traces, 0.5, collective);
+    double upstream = 0.0;
+    const bool hasUpstream = tensorscope::GetFieldValue(input, tensorscope::NoiseFloorArrayName, upstream);
+    if (!anyRank(!hasUpstream && hasData) && tensorscope::TensorNoiseFloor(sigma) > 0.0)
+    {
+      // Every piece has the upstream floor: scale it by the white-noise reduction.
+      const double reduction = noiseFloor / tensorscope::TensorNoiseFloor(sigma);
+      double all = hasUpstream ? upstream : 0.0;
+      if (distributed)
+      {
+        double local = all;
+        controller->AllReduce(&local, &all, 1, vtkCommunicator::MAX_OP);
+      }
+      noiseFloor = all * reduction;
+      double upstreamTrace = 0.0;
+      traceFloor = tensorscope::GetFieldValue(input, "TraceNoiseFloor", upstreamTrace)
+        ? upstreamTrace * reduction
+        : traceFloor;
+    }
+  }
+
   // ---- output: the input with the smoothed array in the original's place
   output->ShallowCopy(input);
   if (hasData)
@@ -579,6 +666,11 @@ int vtkTensorSmoothing::RequestData(
   widthArray->SetName("SmoothingWidth");
   widthArray->InsertNextValue(width);
   fd->AddArray(widthArray);
+  if (noiseFloor >= 0.0)
+  {
+    tensorscope::SetFieldValue(output, tensorscope::NoiseFloorArrayName, noiseFloor);
+    tensorscope::SetFieldValue(output, "TraceNoiseFloor", traceFloor);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -115,6 +115,23 @@ public:
   vtkBooleanMacro(ComputeNoiseGain, bool);
   ///@}
 
+  ///@{
+  /**
+   * For a tensor array (6 or 9 components): the noise floor of the smoothed
+   * field's deviator, field data "NoiseFloor" (and "TraceNoiseFloor"), which
+   * the topology filters take as theirs: the tensors' white-noise level is
+   * estimated from the input (tensorscope::EstimateNoise) and a synthetic
+   * white noise of that level is smoothed the same way. When the input
+   * already has a "NoiseFloor" (e.g. from vtkRateOfStrainTensor, whose noise
+   * is not white), that one is scaled by the smoothing's white-noise
+   * reduction (conservative: differentiated noise is reduced more). Default
+   * on.
+   */
+  vtkSetMacro(EstimateNoise, bool);
+  vtkGetMacro(EstimateNoise, bool);
+  vtkBooleanMacro(EstimateNoise, bool);
+  ///@}
+
 protected:
   vtkTensorSmoothing();
   ~vtkTensorSmoothing() override = default;
@@ -126,6 +143,7 @@ protected:
   double Cutoff = 3.0;
   bool KeepUnsmoothed = false;
   bool ComputeNoiseGain = false;
+  bool EstimateNoise = true;
 
 private:
   vtkTensorSmoothing(const vtkTensorSmoothing&) = delete;

@@ -169,7 +169,7 @@ struct ImageField
       }
     }
     t = TensorValues::ToMatrix(acc);
-    return true;
+    return t.allFinite(); // a missing value ends a line as the boundary does
   }
   /// In a cell of this piece (ghost cells included).
   bool Inside(const Vector3& p) const
@@ -266,7 +266,7 @@ struct CellField
       this->Tensors->Add(this->Cell->GetPointId(i), this->Weights[i], acc);
     }
     t = TensorValues::ToMatrix(acc);
-    return true;
+    return t.allFinite(); // a missing value ends a line as the boundary does
   }
   bool Inside(const Vector3& p) { return this->Locate(p) >= 0; }
   bool Owned(const Vector3& p)

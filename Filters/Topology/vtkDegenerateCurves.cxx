@@ -1403,13 +1403,47 @@ int vtkDegenerateCurves::RequestData(
   {
     settings.Circles.Radii.push_back(r);
   }
+  // A box domain (its cells fill its bounding box, whatever the grid type)
+  // is mirrored at its faces.
+  double volume = 0.0;
   auto* image = vtkImageData::SafeDownCast(input);
   bool axisAligned = true; // (a rotated image's box is not its domain)
   for (int e = 0; image && e < 9; ++e)
   {
     axisAligned = axisAligned && image->GetDirectionMatrix()->GetData()[e] == (e % 4 == 0 ? 1.0 : 0.0);
   }
-  settings.Mirror = boxDomain && axisAligned;
+  if (!emptyPiece && !(image && axisAligned))
+  {
+    vtkSMPThreadLocal<double> localVolume(0.0);
+    vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+      double& v = localVolume.Local();
+      vtkIdType ids[4];
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        if (!mesh.Skipped(t))
+        {
+          mesh.Tet(t, ids);
+          Matrix3 edges;
+          for (int k = 0; k < 3; ++k)
+          {
+            edges.col(k) = mesh.Point(ids[k + 1]) - mesh.Point(ids[0]);
+          }
+          v += std::abs(edges.determinant()) / 6.0;
+        }
+      }
+    });
+    for (double v : localVolume)
+    {
+      volume += v;
+    }
+  }
+  if (parallel && !(image && axisAligned))
+  {
+    double local = volume;
+    controller->AllReduce(&local, &volume, 1, vtkCommunicator::SUM_OP);
+  }
+  settings.Mirror = (image && axisAligned) ||
+    (!(image && axisAligned) && volume >= (1.0 - 1e-9) * (boxHi - boxLo).prod());
   settings.Lo = boxLo;
   settings.Hi = boxHi;
 

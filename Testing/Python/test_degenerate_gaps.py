@@ -30,6 +30,8 @@ def check(ok, message):
 
 def curves(source, gap, array="RateOfStrain"):
     dc = tensorscope.vtkDegenerateCurves()
+    # The extraction itself (not its significance): every curve.
+    dc.SetMinimumSignificance(0)
     if array:
         ros = tensorscope.vtkRateOfStrainTensor()
         ros.SetInputConnection(source.GetOutputPort())
@@ -80,6 +82,8 @@ for name, cls, n in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64),
         dev = t - np.trace(t, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
         top = np.sqrt((dev ** 2).sum(axis=(1, 2))).max()
         dc = tensorscope.vtkDegenerateCurves()
+        # The extraction itself (not its significance): every curve.
+        dc.SetMinimumSignificance(0)
         dc.SetInputConnection(ros.GetOutputPort())
         dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
         dc.SetMaximumGap(0.0)
@@ -197,6 +201,8 @@ def on_curves(out):
 
 def real(name, producer, array, strain):
     dc = tensorscope.vtkDegenerateCurves()
+    # The extraction itself (not its significance): every curve.
+    dc.SetMinimumSignificance(0)
     if strain:
         ros = tensorscope.vtkRateOfStrainTensor()
         ros.SetInputConnection(producer.GetOutputPort())
@@ -224,6 +230,8 @@ for name, cls, n in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64),
     src = cls()
     src.SetDimensions(n, n, n)
     dc = tensorscope.vtkDegenerateCurves()
+    # The extraction itself (not its significance): every curve.
+    dc.SetMinimumSignificance(0)
     ros = tensorscope.vtkRateOfStrainTensor()
     ros.SetInputConnection(src.GetOutputPort())
     dc.SetInputConnection(ros.GetOutputPort())

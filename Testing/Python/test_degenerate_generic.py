@@ -27,6 +27,8 @@ for output in ("image", "tetrahedra"):
         if output == "tetrahedra":
             src.SetOutputTypeToTetrahedra()
         dc = tensorscope.vtkDegenerateCurves()
+        # The extraction itself (not its significance): every curve.
+        dc.SetMinimumSignificance(0)
         dc.SetInputConnection(src.GetOutputPort())
         dc.Update()
         out = dc.GetOutput()
@@ -51,6 +53,8 @@ src.SetDimensions(48, 48, 48)
 ros = tensorscope.vtkRateOfStrainTensor()
 ros.SetInputConnection(src.GetOutputPort())
 dc = tensorscope.vtkDegenerateCurves()
+# The extraction itself (not its significance): every curve.
+dc.SetMinimumSignificance(0)
 dc.SetInputConnection(ros.GetOutputPort())
 dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
 dc.Update()
