@@ -27,7 +27,9 @@
         so that gradients at piece boundaries equal those of a serial run.
         The input must be volumetric (a 3D grid or 3D cells) when the array
         is a velocity; empty inputs, missing arrays, other component counts
-        and NaN/Inf values are rejected with an error.
+        and arrays missing everywhere are rejected with an error. Velocities
+        with a NaN or Inf component are missing values: the tensors that
+        need them are NaN (field data MissingValues, MissingTensors).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -103,6 +105,38 @@
         <Documentation>
           Also output the divergence div u = trace(S) as "Divergence" (default
           on); zero for an incompressible flow up to discretization error.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingWidth"
+                            command="SetSmoothingWidth"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="64" />
+        <Documentation>
+          Analyse the flow at a scale (default 0: vtkGradientFilter's
+          gradient). Above 0 the velocity gradient is that of the
+          Gaussian-weighted least-squares linear fit around every point
+          (first-order normalized convolution) of this standard deviation
+          in cells (index units on image, rectilinear and structured grids;
+          times the mean edge length of the cells on other data sets),
+          truncated at 3 standard deviations. Exact for linear fields at
+          walls and holes too; averages white noise over about
+          (2 sqrt(pi) s)^3 samples. Needs a point-data velocity.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="EstimateNoise"
+                         command="SetEstimateNoise"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Estimate the velocity's white-noise level from the data (fourth
+          differences on grids, quadratic-fit residuals elsewhere; a median,
+          robust to features) and push it through the same gradient as a
+          synthetic noise: field data VelocityNoise, NoiseFloor (the median
+          spectral norm of the noise's rate-of-strain deviator, which the
+          topology filters take as their noise floor) and TraceNoiseFloor
+          (default on; a second gradient computation).
         </Documentation>
       </IntVectorProperty>
       <Hints>
@@ -317,6 +351,21 @@
           s = 1, larger near boundaries and holes.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EstimateNoise"
+                         command="SetEstimateNoise"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          For a tensor array: the noise floor of the smoothed tensors'
+          deviator, field data NoiseFloor and TraceNoiseFloor, which the
+          topology filters take as theirs: the tensors' white-noise level
+          estimated from the input, and a synthetic white noise of that
+          level smoothed the same way. An input NoiseFloor (e.g. from Rate Of
+          Strain Tensor) is scaled by the smoothing's white-noise reduction
+          instead (conservative). Default on.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>
@@ -448,6 +497,66 @@
           inside are removed. Cell data JoinedGaps; field data JoinedGaps,
           RemovedFragments, RemovedDuplicateBranches, RemovedSpurs and
           DanglingEnds.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoiseFloor"
+                            command="SetNoiseFloor"
+                            number_of_elements="1"
+                            default_values="-1">
+        <Documentation>
+          The typical spectral norm of the noise in the deviator, in
+          eigenvalue units. Negative (default -1): the input's field data
+          NoiseFloor (written by Rate Of Strain Tensor or Tensor Smoothing,
+          which know the noise before it was differentiated or smoothed),
+          else estimated from the tensors (white noise in their independent
+          components). 0: an exact field. Field data NoiseFloor and
+          NoiseFloorSource (0 estimated, 1 from the input, 2 this property)
+          record what was used.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSignificance"
+                            command="SetMinimumSignificance"
+                            number_of_elements="1"
+                            default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Curves whose significance is below this are dropped, with their
+          transition points (default 3; 0 keeps every curve). A curve
+          point's robustness (point data Robustness) is a lower bound of the
+          perturbation, in eigenvalue units, that removes the curve there:
+          the smallest half eigenvalue gap on a circle around it whose
+          winding of the coalescing pair's eigenvector is nonzero (the
+          curve's index, thesis 2.2.2 and eq. 5.3), over circles of up to
+          Maximum Significance Radius cells. Significance (point and cell
+          data) is robustness over the noise floor, a curve's the median of
+          its points'. A curve of significance 3 cannot be removed by noise
+          of the floor's size and moves under it by at most a third of its
+          circle.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSignalToNoise"
+                            command="SetMinimumSignalToNoise"
+                            number_of_elements="1"
+                            default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Tetrahedra with a vertex whose deviator magnitude is below this
+          times the noise floor are not searched, like the nearly isotropic
+          ones (default 3; 0 searches everywhere). Field data
+          NoiseTetrahedra counts them, SearchThreshold holds the magnitude.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSignificanceRadius"
+                            command="SetMaximumSignificanceRadius"
+                            number_of_elements="1"
+                            default_values="4">
+        <DoubleRangeDomain name="range" min="0.5" max="16" />
+        <Documentation>
+          The largest circle of the robustness, in cell sizes: radii 0.5, 1,
+          2, 4, ... up to it (default 4). Circles leaving a box-shaped domain
+          continue into its mirror image; on other domains they are not
+          used. Distributed pieces ask for this many ghost levels and one
+          more.
         </Documentation>
       </DoubleVectorProperty>
       <Hints>

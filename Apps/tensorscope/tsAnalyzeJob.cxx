@@ -226,6 +226,49 @@ double FirstFieldValue(vtkDataObject* data, const char* name)
   return value;
 }
 
+/**
+ * The share of the samples whose deviator (Frobenius norm) reaches
+ * @p ratio times the noise floor (the option, else the tensors' field data
+ * "NoiseFloor") at the tensors' present scale; 1 when no floor is known.
+ */
+double SignificantShare(vtkAlgorithm* tensors, const std::string& name, double requested,
+  double ratio, ErrorCollector& errors)
+{
+  tensors->Update();
+  if (!errors.Empty())
+  {
+    return 1.0;
+  }
+  vtkDataObject* data = tensors->GetOutputDataObject(0);
+  const double floor = requested >= 0.0 ? requested : FirstFieldValue(data, "NoiseFloor");
+  if (!(floor > 0.0))
+  {
+    return 1.0;
+  }
+  long long total = 0, above = 0;
+  ForEachDataSet(data, [&](vtkDataSet* ds) {
+    vtkDataArray* t = ds->GetPointData()->GetArray(name.c_str());
+    const int nc = t ? t->GetNumberOfComponents() : 0;
+    for (vtkIdType i = 0; (nc == 9 || nc == 6) && i < t->GetNumberOfTuples(); ++i)
+    {
+      double c[9];
+      t->GetTuple(i, c);
+      const double d[6] = { nc == 9 ? c[0] : c[0], nc == 9 ? c[4] : c[1], nc == 9 ? c[8] : c[2],
+        nc == 9 ? 0.5 * (c[1] + c[3]) : c[3], nc == 9 ? 0.5 * (c[5] + c[7]) : c[4],
+        nc == 9 ? 0.5 * (c[2] + c[6]) : c[5] };
+      const double mean = (d[0] + d[1] + d[2]) / 3.0;
+      const double norm = std::sqrt((d[0] - mean) * (d[0] - mean) + (d[1] - mean) * (d[1] - mean) +
+        (d[2] - mean) * (d[2] - mean) + 2.0 * (d[3] * d[3] + d[4] * d[4] + d[5] * d[5]));
+      if (std::isfinite(norm))
+      {
+        ++total;
+        above += norm >= ratio * floor ? 1 : 0;
+      }
+    }
+  });
+  return total > 0 ? double(above) / double(total) : 1.0;
+}
+
 /// What a stage reports: its summary lines and the files it wrote.
 struct StageResult
 {
@@ -337,6 +380,17 @@ int RunAnalyze(const AnalyzeOptions& o)
     {
       width = 0.0;
       scaleNote = "no smoothing (auto needs the degenerate curves of point data)";
+    }
+    else if (const double share = SignificantShare(tensors.Tensors(), tensors.TensorName,
+               o.NoiseFloor, o.SignalToNoise, errors);
+             share >= 0.5)
+    {
+      // Most of the field stands above the noise: analysed as it is.
+      width = 0.0;
+      std::ostringstream note;
+      note << "no smoothing (auto: " << std::lround(100.0 * share)
+           << "% of the samples stand above the noise at the native scale)";
+      scaleNote = note.str();
     }
     else
     {

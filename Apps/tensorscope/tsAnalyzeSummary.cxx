@@ -273,6 +273,8 @@ std::string SummarizeCurves(
   std::vector<Row> rows;
   long long all = 0;
   double allLength = 0.0;
+  const double levels[4] = { 10.0, 3.0, 1.0, 0.3 };
+  long long byLevel[4] = { 0, 0, 0, 0 };
   ForEachDataSet(curves, [&](vtkDataSet* poly) {
     vtkCellData* cd = poly->GetCellData();
     vtkDataArray* lp = cd->GetArray("LinearPlanar");
@@ -290,6 +292,10 @@ std::string SummarizeCurves(
     {
       ++all;
       allLength += len->GetComponent(c, 0);
+      for (int l = 0; l < 4; ++l)
+      {
+        byLevel[l] += significance->GetComponent(c, 0) >= levels[l] ? 1 : 0;
+      }
       if (significance->GetComponent(c, 0) >= minimumSignificance)
       {
         rows.push_back({ significance->GetComponent(c, 0), static_cast<int>(id->GetComponent(c, 0)),
@@ -338,6 +344,9 @@ std::string SummarizeCurves(
   s << "  significant:       " << count[0] << " linear, " << count[1] << " planar; " << closed
     << " closed, " << linked << " with nonzero winding; " << transitionsOnKept
     << " transition points\n";
+  s << "  by significance:   >= 10: " << byLevel[0] << ", >= 3: " << byLevel[1]
+    << ", >= 1: " << byLevel[2] << ", >= 0.3: " << byLevel[3]
+    << " curves (--min-significance F draws another level)\n";
   s << "transition points:   " << transitionCount << " on all curves\n";
   s << "curve gaps joined:   " << FieldSum(curves, "JoinedGaps") << " (ends left inside the domain: "
     << FieldSum(curves, "DanglingEnds") << "; at triple-degenerate points: "

@@ -8,7 +8,9 @@
  * Structured grids (image data, rectilinear and structured grids) use the
  * fourth differences along the grid axes; other data sets the leverage-
  * corrected residuals of quadratic fits over each point's two-ring
- * neighbourhood (the points of its cells and of their points' cells). NaN and
+ * neighbourhood (the points of its cells and of their points' cells); the
+ * level is their lower quartile over |N(0, 1)|'s, residuals that vanish to
+ * rounding left out (tsNoiseFloor.h). NaN and
  * Inf values are missing: stencils and neighbourhoods leave them out. Ghost
  * points are not counted, so that each point of a distributed data set is
  * counted once; large data sets use a deterministic subsample of the centre

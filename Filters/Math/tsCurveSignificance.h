@@ -43,6 +43,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace tensorscope
@@ -88,12 +89,14 @@ inline double PairHalfGap(const Matrix3& deviator, bool linear, Vector3& simple)
  * a disc around it; see the file comment. @p cellSize scales the radii.
  * @p field(q, deviator) gives the (interpolated) deviator at q and returns
  * false where the field is not known (outside the domain): a circle reaching
- * there is not used, and no larger one either. A circle is also not used
- * where it cannot resolve the winding: its line field turns by more than
- * pi/3 between two samples, its projection onto the plane normal to the
- * non-degenerate eigenvector at @p x nearly vanishes, or the total is not
- * within a quarter of an integer (the non-degenerate direction moved too
- * far).
+ * there is not used, and no larger one either. Arcs along which the line
+ * field turns by more than pi/4 between samples are bisected (up to 4
+ * times). A circle is not used where it cannot resolve the winding: its line
+ * field still turns by more than pi/3 between two samples (it passes through
+ * another degenerate point, to rounding), its projection onto the plane
+ * normal to the non-degenerate eigenvector at @p x nearly vanishes, or the
+ * total is not within a quarter of an integer (the non-degenerate direction
+ * moved too far).
  */
 template <typename Field>
 RobustnessBound LocalRobustness(const Vector3& x, const Vector3& tangent, bool linear,
@@ -105,6 +108,7 @@ RobustnessBound LocalRobustness(const Vector3& x, const Vector3& tangent, bool l
   {
     return best;
   }
+  constexpr double pi = 3.141592653589793;
   // The plane of the pair at x: normal to the non-degenerate eigenvector.
   const EigenDecomposition at = Decompose(deviatorAtX);
   const Vector3 n = linear ? at.Vectors.col(0) : at.Vectors.col(2);
@@ -112,45 +116,91 @@ RobustnessBound LocalRobustness(const Vector3& x, const Vector3& tangent, bool l
   // The circles' plane: normal to the curve.
   const Vector3 t = tangent.normalized();
   const Vector3 c1 = t.unitOrthogonal(), c2 = t.cross(c1);
+  struct Sample
+  {
+    double Psi = 0.0; ///< angle of the projected pair eigenvector
+    double Gap = 0.0; ///< half gap of the pair
+    bool Inside = false, Projects = false;
+  };
+  // The circle of radius r at angle theta.
+  auto sample = [&](double radius, double theta) {
+    Sample out;
+    Matrix3 d;
+    out.Inside = field(Vector3(x + radius * (std::cos(theta) * c1 + std::sin(theta) * c2)), d);
+    if (out.Inside)
+    {
+      Vector3 v;
+      out.Gap = detail::PairHalfGap(d, linear, v);
+      const double p1 = v.dot(b1), p2 = v.dot(b2);
+      out.Projects = std::hypot(p1, p2) > 0.5;
+      out.Psi = std::atan2(p2, p1);
+    }
+    return out;
+  };
   const int m = options.Samples;
-  std::vector<double> angle(m);
   int sign = 0;
   for (double radiusInCells : options.Radii)
   {
     const double radius = radiusInCells * cellSize;
-    double minimum = std::numeric_limits<double>::infinity(), total = 0.0, previous = 0.0;
-    bool usable = true;
+    // The line field's turn along the circle, modulo pi per step; an arc whose
+    // step exceeds pi/4 is bisected (up to 4 times: a circle passing near
+    // another degenerate point turns fast there), the gaps' minimum over all
+    // samples.
+    double minimum = std::numeric_limits<double>::infinity(), total = 0.0;
+    bool usable = true, outside = false;
+    std::vector<std::pair<double, Sample>> ring(m);
     for (int k = 0; k < m && usable; ++k)
     {
-      const double theta = 6.283185307179586 * k / m;
-      const Vector3 q = x + radius * (std::cos(theta) * c1 + std::sin(theta) * c2);
-      Matrix3 d;
-      if (!field(q, d))
-      {
-        return best; // outside the domain: neither this circle nor larger ones
-      }
-      Vector3 v;
-      minimum = std::min(minimum, detail::PairHalfGap(d, linear, v));
-      const double p1 = v.dot(b1), p2 = v.dot(b2);
-      usable = std::hypot(p1, p2) > 0.5;
-      const double psi = std::atan2(p2, p1);
-      if (k > 0)
-      {
-        // A line field: the increment modulo pi, in (-pi/2, pi/2].
-        double step = std::remainder(psi - previous, 3.141592653589793);
-        usable = usable && std::abs(step) <= 3.141592653589793 / 3.0;
-        total += step;
-      }
-      angle[k] = psi;
-      previous = psi;
+      const double theta = 2.0 * pi * k / m;
+      ring[k] = { theta, sample(radius, theta) };
+      outside = outside || !ring[k].second.Inside;
+      usable = ring[k].second.Inside && ring[k].second.Projects;
     }
-    if (usable)
+    if (outside)
     {
-      const double closing = std::remainder(angle[0] - previous, 3.141592653589793);
-      usable = std::abs(closing) <= 3.141592653589793 / 3.0;
-      total += closing;
+      return best; // outside the domain: neither this circle nor larger ones
     }
-    const double turns = total / 3.141592653589793;
+    for (int k = 0; k < m && usable; ++k)
+    {
+      // Arc from sample k to k + 1, refined where it turns too fast.
+      std::vector<std::pair<double, Sample>> arc = { ring[k],
+        { k + 1 < m ? ring[k + 1].first : 2.0 * pi, ring[(k + 1) % m].second } };
+      for (int depth = 0; depth < 4; ++depth)
+      {
+        std::vector<std::pair<double, Sample>> finer = { arc.front() };
+        bool refined = false;
+        for (std::size_t j = 0; j + 1 < arc.size() && usable; ++j)
+        {
+          const double step = std::remainder(arc[j + 1].second.Psi - arc[j].second.Psi, pi);
+          if (std::abs(step) > pi / 4.0)
+          {
+            const double mid = 0.5 * (arc[j].first + arc[j + 1].first);
+            const Sample s = sample(radius, mid);
+            if (!s.Inside)
+            {
+              return best;
+            }
+            usable = s.Projects;
+            finer.emplace_back(mid, s);
+            refined = true;
+          }
+          finer.push_back(arc[j + 1]);
+        }
+        arc.swap(finer);
+        if (!refined || !usable)
+        {
+          break;
+        }
+      }
+      for (std::size_t j = 0; j + 1 < arc.size() && usable; ++j)
+      {
+        const double step = std::remainder(arc[j + 1].second.Psi - arc[j].second.Psi, pi);
+        usable = std::abs(step) <= pi / 3.0;
+        total += step;
+        minimum = std::min(minimum, arc[j].second.Gap);
+      }
+    }
+    const double turns = total / pi;
     const int winding = static_cast<int>(std::lround(turns));
     usable = usable && std::abs(turns - winding) < 0.25 && winding != 0 &&
       (sign == 0 || (winding > 0) == (sign > 0)) && minimum > 0.0;

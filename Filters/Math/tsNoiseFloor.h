@@ -21,10 +21,16 @@
  *   matrix diagonal), which again gives standard deviation sigma for white
  *   noise; a smooth field contributes its third-order terms.
  *
- * sigma = median |residual| / 0.6745 (the median absolute deviation of a
- * normal distribution), over all points, components and axes. The median
- * comes from a LogHistogram, whose counts add up exactly across the pieces of
- * a distributed data set, so every piece gets the serial value.
+ * sigma = (lower quartile of |residual|) / 0.3186 (the lower quartile of
+ * |N(0, 1)|), over all points, components and axes, leaving out residuals
+ * that vanish to rounding (exactly constant or polynomial regions, e.g. a
+ * zero velocity in solid cells, say nothing about noise). Where signal or
+ * model error adds to the noise (steep layers, shocks, a coarse grid's
+ * interpolation), it raises the larger residuals; the lower quartile is
+ * then still the noise's, where the median would not be. For pure white
+ * noise both agree. The quartile comes from a LogHistogram, whose counts add
+ * up exactly across the pieces of a distributed data set, so every piece
+ * gets the serial value.
  *
  * The noise floor of a tensor field is the median spectral norm of the
  * deviator of the noise tensor, in the units of the eigenvalues: the size of
@@ -53,6 +59,8 @@ namespace noise
 
 /// Median absolute deviation of a standard normal variable: sigma = MAD / this.
 constexpr double NormalMedianAbsoluteDeviation = 0.6744897501960817;
+/// The lower quartile of |N(0, 1)| (the 62.5th percentile of N(0, 1)).
+constexpr double NormalLowerQuartileAbsolute = 0.31863936396437515;
 
 /**
  * A histogram of non-negative values on logarithmic bins, for quantiles
@@ -104,17 +112,18 @@ public:
     return n;
   }
   /// The @p q quantile (0..1), interpolated geometrically within its bin; 0
-  /// for an empty histogram or one that falls in bin 0.
-  double Quantile(double q) const
+  /// for an empty histogram or one that falls in bin 0. With
+  /// @p withoutZeros, of the values above bin 0 only (0 when there are none).
+  double Quantile(double q, bool withoutZeros = false) const
   {
-    const long long total = this->Total();
+    const long long total = this->Total() - (withoutZeros && !this->Counts_.empty() ? this->Counts_[0] : 0);
     if (total == 0 || this->Top_ <= 0.0)
     {
       return 0.0;
     }
     const double target = std::clamp(q, 0.0, 1.0) * double(total);
     double below = 0.0;
-    for (int b = 0; b <= Bins; ++b)
+    for (int b = withoutZeros ? 1 : 0; b <= Bins; ++b)
     {
       const double c = double(this->Counts_[b]);
       if (c > 0.0 && below + c >= target)
@@ -264,10 +273,11 @@ void QuadraticFitResidual(const std::vector<Vector3>& positions, long long cente
   }
 }
 
-/// sigma from the histogram of |residuals| (median absolute deviation).
+/// sigma from the histogram of |residuals|: their lower quartile, of those
+/// that do not vanish to rounding, over |N(0, 1)|'s (see the file comment).
 inline double StandardDeviationFromResiduals(const LogHistogram& absoluteResiduals)
 {
-  return absoluteResiduals.Quantile(0.5) / NormalMedianAbsoluteDeviation;
+  return absoluteResiduals.Quantile(0.25, true) / NormalLowerQuartileAbsolute;
 }
 
 namespace detail

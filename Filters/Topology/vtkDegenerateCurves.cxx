@@ -750,6 +750,28 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
     d = sign.asDiagonal() * d * sign.asDiagonal(); // the reflected tensor
     return true;
   };
+  // The curve's direction at a point: along its segments (the chord between
+  // its two neighbours), more reliable than the constraints' null direction
+  // where the field is nearly degenerate around the curve; at ends and
+  // junctions the null direction.
+  std::vector<std::array<std::int64_t, 2>> neighbours(pointCount, { { -1, -1 } });
+  std::vector<int> degree(pointCount, 0);
+  for (const auto& sg : soup.Segments)
+  {
+    if (sg.first == sg.second)
+    {
+      continue;
+    }
+    for (int e = 0; e < 2; ++e)
+    {
+      const std::int64_t a = e == 0 ? sg.first : sg.second, b = e == 0 ? sg.second : sg.first;
+      if (degree[a] < 2)
+      {
+        neighbours[a][degree[a]] = b;
+      }
+      ++degree[a];
+    }
+  }
   vtkSMPTools::For(0, pointCount, 64, [&](vtkIdType begin, vtkIdType end) {
     Vector3 p[4];
     vtkIdType tet[4];
@@ -768,8 +790,21 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
       const double size = std::cbrt(std::abs(edges.determinant()));
       const Matrix3 deviator = tensorscope::Deviator(soup.Tensors[i]);
       const dg::PointClassification c = dg::Classify(deviator, soup.Gradients[i].data());
+      Vector3 tangent = c.Tangent;
+      if (degree[i] == 2)
+      {
+        tangent = soup.Positions[neighbours[i][1]] - soup.Positions[neighbours[i][0]];
+      }
+      else if (degree[i] == 1)
+      {
+        tangent = soup.Positions[neighbours[i][0]] - soup.Positions[i];
+      }
+      if (!(tangent.norm() > 0.0))
+      {
+        tangent = c.Tangent;
+      }
       soup.Robustness[i] = dg::LocalRobustness(
-        soup.Positions[i], c.Tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
+        soup.Positions[i], tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
                              .Value;
     }
   });

@@ -88,18 +88,18 @@ TEST(BadInput, WrongComponentCount)
 
 TEST(BadInput, NonFiniteValues)
 {
+  // Missing everywhere is an error; a few NaN/Inf values are missing values
+  // (tested with the filters that leave them out).
   for (double bad : { std::numeric_limits<double>::quiet_NaN(),
          std::numeric_limits<double>::infinity() })
   {
     auto image = Image(4, 4, 4, 3, "Velocity");
-    vtkDataArray* v = image->GetPointData()->GetArray("Velocity");
-    v->SetComponent(5, 1, bad);
-    v->SetComponent(40, 0, bad);
-    ExpectFailure<vtkRateOfStrainTensor>(
-      image, "Velocity", "has 2 tuple(s) with NaN or Inf values (first at tuple 5)");
+    image->GetPointData()->GetArray("Velocity")->Fill(bad);
+    ExpectFailure<vtkRateOfStrainTensor>(image, "Velocity",
+      "every one of the 64 tuples of input array 'Velocity' is NaN or Inf (missing)");
     auto tensors = Image(4, 4, 4, 9, "T");
-    tensors->GetPointData()->GetArray("T")->SetComponent(7, 8, bad);
-    ExpectFailure<vtkTensorInvariants>(tensors, "T", "NaN or Inf values (first at tuple 7)");
+    tensors->GetPointData()->GetArray("T")->Fill(bad);
+    ExpectFailure<vtkTensorInvariants>(tensors, "T", "is NaN or Inf (missing): nothing is left");
   }
 }
 

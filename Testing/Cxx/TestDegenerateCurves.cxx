@@ -286,8 +286,9 @@ TEST(DegenerateCurves, BadInput)
   add("Velocity", 3, 1.0);
   fail(image, "Tensor", "no point data array 'Tensor'");
   fail(image, "Velocity", "has 3 components; expected 6 or 9");
+  // Missing everywhere is an error (partly missing values are left out).
   add("Bad", 9, std::numeric_limits<double>::quiet_NaN());
-  fail(image, "Bad", "NaN or Inf");
+  fail(image, "Bad", "NaN or Inf (missing): nothing is left");
   vtkNew<vtkImageData> empty;
   fail(empty, "Tensor", "empty");
   vtkNew<vtkImageData> flat;

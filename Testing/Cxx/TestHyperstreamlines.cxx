@@ -811,13 +811,14 @@ TEST(Hyperstreamlines, BadInput)
   ExpectFailure(wrong, inside, "has 4 components; expected 6 or 9", [](vtkHyperstreamlines* f) {
     f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Q");
   });
-  // NaN / Inf
+  // NaN / Inf everywhere: nothing to trace (a few are missing values, which
+  // end lines as the boundary does)
   for (double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     vtkNew<vtkImageData> nan;
     nan->DeepCopy(image);
-    nan->GetPointData()->GetTensors()->SetComponent(5, 4, bad);
-    ExpectFailure(nan, inside, "NaN or Inf");
+    nan->GetPointData()->GetTensors()->Fill(bad);
+    ExpectFailure(nan, inside, "NaN or Inf (missing): nothing is left");
   }
   // zero tensors
   vtkNew<vtkImageData> zero;

@@ -73,8 +73,8 @@ expect_failure(ros, "Vectors", ["POINTS", "Velocity2"], "RateOfStrainTensor, 2-c
 expect_failure(ros, "Vectors", ["POINTS", "NoSuchArray"], "RateOfStrainTensor, missing array",
                ["NoSuchArray"])
 expect_failure(ros, "Vectors", ["POINTS", "Speed"], "RateOfStrainTensor, 1-component array", ["Speed"])
-expect_failure(ros, "Vectors", ["POINTS", "VelocityNaN"], "RateOfStrainTensor, NaN value",
-               ["VelocityNaN", "NaN"])
+expect_failure(ros, "Vectors", ["POINTS", "AllNaN"], "RateOfStrainTensor, every value NaN",
+               ["AllNaN", "NaN"])
 # (["CELLS", "Velocity"] is no error in ParaView: its post filter converts the
 # point array to cell data on request.)
 

@@ -71,7 +71,8 @@ T.check(worst == 0.0, "Sullivan: curve points differ by %g" % worst)
 
 # XML defaults equal the C++ defaults, and every property reaches the VTK object.
 props = {"MaximumSubdivisionLevel": 5, "TripleDegenerateThreshold": 0.01, "MinimumLength": 0.25,
-         "MinimumStrength": 0.125, "MaximumGap": 1.5}
+         "MinimumStrength": 0.125, "MaximumGap": 1.5, "NoiseFloor": 0.001, "MinimumSignificance": 2.0,
+         "MinimumSignalToNoise": 1.0, "MaximumSignificanceRadius": 2.0}
 cpp = tensorscope.vtkDegenerateCurves()
 for name in props:
     T.check(abs(curves.GetPropertyValue(name) - getattr(cpp, "Get" + name)()) < 1e-15,

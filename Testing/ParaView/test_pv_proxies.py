@@ -260,9 +260,14 @@ T.check(list(ros.Vectors) == ["POINTS", "Velocity"],
         "RateOfStrainTensor: default Vectors %s, expected the active point vectors" % list(ros.Vectors))
 out = round_trip(ros, "RateOfStrainTensor",
                  {"Vectors": ["POINTS", "Velocity"], "ResultArrayName": "S", "ComputeDeviator": 1,
-                  "ComputeVorticity": 0, "ComputeDivergence": 0},
+                  "ComputeVorticity": 0, "ComputeDivergence": 0, "SmoothingWidth": 1.5,
+                  "EstimateNoise": 1},
                  {"ResultArrayName": "S", "ComputeDeviator": 1, "ComputeVorticity": 0,
-                  "ComputeDivergence": 0})
+                  "ComputeDivergence": 0, "SmoothingWidth": 1.5, "EstimateNoise": 1})
+T.check(out.GetFieldData().GetArray("NoiseFloor") is not None
+        and out.GetFieldData().GetArray("SmoothingWidth").GetTuple1(0) == 1.5,
+        "RateOfStrainTensor: field data NoiseFloor / SmoothingWidth missing")
+ros.SmoothingWidth = 0
 names = tspv.array_names(out.GetPointData())
 T.check("S" in names and "SDeviator" in names and "Vorticity" not in names and "Divergence" not in names,
         "RateOfStrainTensor: output arrays %s after ResultArrayName=S, deviator on, vorticity/divergence off"
@@ -335,8 +340,9 @@ T.check(list(sm.Array) == ["POINTS", "S"],
         "TensorSmoothing: default Array %s, expected the active point tensors" % list(sm.Array))
 out = round_trip(sm, "TensorSmoothing",
                  {"Array": ["POINTS", "Velocity"], "StandardDeviation": 1.5, "Cutoff": 2.5,
-                  "KeepUnsmoothed": 1, "ComputeNoiseGain": 1},
-                 {"StandardDeviation": 1.5, "Cutoff": 2.5, "KeepUnsmoothed": 1, "ComputeNoiseGain": 1})
+                  "KeepUnsmoothed": 1, "ComputeNoiseGain": 1, "EstimateNoise": 0},
+                 {"StandardDeviation": 1.5, "Cutoff": 2.5, "KeepUnsmoothed": 1, "ComputeNoiseGain": 1,
+                  "EstimateNoise": 0})
 names = tspv.array_names(out.GetPointData())
 T.check("Velocity" in names and "Velocity_Unsmoothed" in names and "NoiseGain" in names and "S" in names,
         "TensorSmoothing: output arrays %s with KeepUnsmoothed and ComputeNoiseGain on" % names)

@@ -24,7 +24,7 @@ class Errors:
         obj.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
 
 
-def image(dims, components, name="Velocity", bad=None):
+def image(dims, components, name="Velocity", bad=None, everywhere=False):
     img = vtkImageData()
     img.SetDimensions(*dims)
     a = vtkDoubleArray()
@@ -32,7 +32,9 @@ def image(dims, components, name="Velocity", bad=None):
     a.SetNumberOfComponents(components)
     a.SetNumberOfTuples(img.GetNumberOfPoints())
     a.Fill(0.5)
-    if bad is not None:
+    if bad is not None and everywhere:
+        a.Fill(bad)
+    elif bad is not None:
         a.SetComponent(3, 0, bad)
     img.GetPointData().AddArray(a)
     return img
@@ -65,11 +67,27 @@ S = tensorscope.vtkRateOfStrainTensor
 I = tensorscope.vtkTensorInvariants
 expect_error(S, image((4, 4, 4), 3), "Missing", "no point data array 'Missing'")
 expect_error(S, image((4, 4, 4), 2), "Velocity", "has 2 components")
-expect_error(S, image((4, 4, 4), 3, bad=math.nan), "Velocity", "NaN or Inf")
-expect_error(S, image((4, 4, 4), 3, bad=math.inf), "Velocity", "NaN or Inf")
+# Missing everywhere is an error; a few missing values are not (see below).
+expect_error(S, image((4, 4, 4), 3, bad=math.nan, everywhere=True), "Velocity", "nothing is left")
+expect_error(S, image((4, 4, 4), 3, bad=math.inf, everywhere=True), "Velocity", "nothing is left")
 expect_error(S, vtkImageData(), "Velocity", "empty")
 expect_error(S, image((6, 6, 1), 3), "Velocity", "2D grid")
 expect_error(S, cloud, "Velocity", "no cells")
 expect_error(I, image((4, 4, 4), 3), "Velocity", "has 3 components; expected 6 or 9")
-expect_error(I, image((4, 4, 4), 9, "T", bad=math.nan), "T", "NaN or Inf")
+expect_error(I, image((4, 4, 4), 9, "T", bad=math.nan, everywhere=True), "T", "nothing is left")
+# A missing value is left out: NaN tensors where the gradient needs it,
+# counted, and NaN invariants there.
+s = S()
+s.SetInputData(image((6, 6, 6), 3, bad=math.nan))
+s.SetInputArrayToProcess(0, 0, 0, 0, "Velocity")
+s.Update()
+fd = s.GetOutput().GetFieldData()
+assert fd.GetArray("MissingValues").GetValue(0) == 1, fd.GetArray("MissingValues").GetValue(0)
+assert fd.GetArray("MissingTensors").GetValue(0) >= 1
+i = I()
+i.SetInputConnection(s.GetOutputPort())
+i.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+i.Update()
+cls = i.GetOutput().GetPointData().GetArray("TensorClass")
+assert any(cls.GetValue(k) == -1 for k in range(cls.GetNumberOfTuples()))
 print("bad input handled")

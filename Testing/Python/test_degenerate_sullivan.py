@@ -125,6 +125,10 @@ def extract(n, cells="image"):
     else:
         dc.SetInputConnection(ros.GetOutputPort())
     dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
+    # The extraction against the closed form: every curve, also the
+    # non-generic planar ground circle (tangent to its degenerate plane all
+    # along, so its robustness, and significance, is near zero).
+    dc.SetMinimumSignificance(0)
     dc.Update()
     return dc.GetOutput(0)
 
