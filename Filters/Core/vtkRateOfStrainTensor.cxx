@@ -486,7 +486,16 @@ int vtkRateOfStrainTensor::RequestData(
     {
       gradient->GetTuple(i, c);
       Matrix3 g = tensorscope::TensorFromComponents(c, nc);
-      if (!g.allFinite())
+      // A missing input value is missing in the output too (at the native
+      // scale its central differences would not use it).
+      bool inputMissing = false;
+      if (isVelocity && this->SmoothingWidth == 0.0)
+      {
+        double v[3];
+        array->GetTuple(i, v);
+        inputMissing = !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]));
+      }
+      if (inputMissing || !g.allFinite())
       {
         missing[i] = 1;
         g.setConstant(nan);

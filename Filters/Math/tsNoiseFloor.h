@@ -26,9 +26,11 @@
  * that vanish to rounding (exactly constant or polynomial regions, e.g. a
  * zero velocity in solid cells, say nothing about noise). Where signal or
  * model error adds to the noise (steep layers, shocks, a coarse grid's
- * interpolation), it raises the larger residuals; the lower quartile is
- * then still the noise's, where the median would not be. For pure white
- * noise both agree. The quartile comes from a LogHistogram, whose counts add
+ * interpolation), it raises the larger residuals, which move the lower
+ * quartile much less than the median (with a fraction f of the residuals
+ * raised far above the noise, the quartile stands at the noise's
+ * 0.25 / (1 - f) quantile, the median at its 0.5 / (1 - f) one: for f = 0.4
+ * 1.72 and 2.05 times the noise). For pure white noise both agree. The quartile comes from a LogHistogram, whose counts add
  * up exactly across the pieces of a distributed data set, so every piece
  * gets the serial value.
  *

@@ -1,10 +1,12 @@
 // Unit tests of tsNoiseFloor.h (noise estimation from the data, the noise
-// floor of a deviator) and tsCurveSignificance.h (the robustness bound of a
-// degenerate curve from the winding of its index, eq. 5.3). Known answers:
+// floor of a deviator), tsLocalLinearFit.h (the gradient at a scale) and
+// tsCurveSignificance.h (the robustness bound of a degenerate curve from the
+// winding of its index, eq. 5.3). Known answers:
 // white noise of a known standard deviation added to smooth fields; closed
 // forms of the half gap around a degenerate line (d = r), a pair of wedges
 // (index +1 in all) and a wedge-trisector pair (index 0 in all).
 #include "tsCurveSignificance.h"
+#include "tsLocalLinearFit.h"
 #include "tsNoiseFloor.h"
 
 #include <gtest/gtest.h>
@@ -325,6 +327,141 @@ TEST(CurveSignificance, NoIndexNoBoundAndTheMedian)
   EXPECT_DOUBLE_EQ(dg::CurveSignificance({ 0.0, 3.0, 6.0, 9.0, 1000.0 }, 2.0), 3.0);
   EXPECT_DOUBLE_EQ(dg::CurveSignificance({ 2.0, 4.0 }, 1.0), 3.0);
   EXPECT_EQ(dg::CurveSignificance({ 1.0 }, 0.0), std::numeric_limits<double>::max());
+}
+
+// Signal residuals (a checkerboard of amplitude 1, rough at the grid scale,
+// over 40% of the grid) raise the larger residuals: the lower quartile is
+// much less affected than the median (for 40% the expected factors are
+// 1.72 and 2.05 of the noise; for pure noise both are exact).
+TEST(NoiseFloor, LowerQuartileResistsSignalResiduals)
+{
+  const std::array<long long, 3> dims = { 40, 40, 40 };
+  const long long n = dims[0] * dims[1] * dims[2];
+  std::vector<double> f(n);
+  for (long long p = 0; p < n; ++p)
+  {
+    const long long i = p % dims[0], j = (p / dims[0]) % dims[1], k = p / (dims[0] * dims[1]);
+    const double layer = i < 16 ? (((i + j + k) % 2) ? 1.0 : -1.0) : 0.0;
+    f[p] = layer + 0.05 * noise::HashedNormal(std::uint64_t(p), 0);
+  }
+  std::vector<double> r;
+  noise::StructuredResiduals(
+    dims, 1, [&](long long p, int) { return f[p]; }, [](long long) { return true; },
+    [](long long) { return true; }, [&](double x) { r.push_back(std::abs(x)); });
+  noise::LogHistogram h(*std::max_element(r.begin(), r.end()));
+  for (double x : r)
+  {
+    h.Add(x);
+  }
+  const double quartile = noise::StandardDeviationFromResiduals(h) / 0.05;
+  const double median = ExactMedian(r) / noise::NormalMedianAbsoluteDeviation / 0.05;
+  EXPECT_LT(quartile, 1.9);
+  EXPECT_GT(median, 2.0);
+}
+
+// The Gaussian-weighted linear fit: exact for linear fields everywhere
+// (corners, faces, around holes), NaN where the valid samples span no 3D
+// neighbourhood, and white noise averaged (its slope's variance is the
+// weighted least-squares one).
+TEST(LocalLinearFit, ExactForLinearFieldsAtBoundariesAndHoles)
+{
+  const std::array<std::int64_t, 3> dims = { 12, 9, 7 };
+  const std::int64_t n = dims[0] * dims[1] * dims[2];
+  std::vector<double> v(2 * n);
+  std::vector<unsigned char> mask(n, 1);
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    const double x = double(p % dims[0]), y = double((p / dims[0]) % dims[1]),
+                 z = double(p / (dims[0] * dims[1]));
+    v[2 * p] = 1.0 + 2.0 * x - 3.0 * y + 0.5 * z;
+    v[2 * p + 1] = -x + 4.0 * z;
+    if (p % 11 == 3)
+    {
+      mask[p] = 0; // holes
+      v[2 * p] = 1e30;
+    }
+  }
+  v[2 * 5] = std::nan(""); // a missing value: left out without a mask
+  std::vector<double> g(6 * n), value(2 * n);
+  auto serial = [](std::int64_t b, std::int64_t e, auto&& f) { f(b, e); };
+  tensorscope::fit::FitGrid(dims, 2, v.data(), mask.data(), 1.5, 3.0, g.data(), value.data(), serial);
+  double worst = 0.0;
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    const double expected[6] = { 2.0, -3.0, 0.5, -1.0, 0.0, 4.0 };
+    for (int k = 0; k < 6; ++k)
+    {
+      worst = std::max(worst, std::abs(g[6 * p + k] - expected[k]));
+    }
+    const double x = double(p % dims[0]), y = double((p / dims[0]) % dims[1]),
+                 z = double(p / (dims[0] * dims[1]));
+    worst = std::max(worst, std::abs(value[2 * p] - (1.0 + 2.0 * x - 3.0 * y + 0.5 * z)));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // A flat grid (one z layer) cannot determine d/dz: NaN.
+  const std::array<std::int64_t, 3> flat = { 6, 6, 1 };
+  std::vector<double> w(36, 1.0), gf(3 * 36);
+  tensorscope::fit::FitGrid(flat, 1, w.data(), nullptr, 1.0, 3.0, gf.data(), nullptr, serial);
+  EXPECT_TRUE(std::isnan(gf[0]));
+  // FitPoint on scattered offsets: exact for a linear field; too few points: NaN.
+  std::vector<Vector3> offsets = { Vector3::Zero(), Vector3(1, 0, 0), Vector3(0, 1, 0),
+    Vector3(0, 0, 1), Vector3(-0.5, 0.3, 0.2), Vector3(0.1, -0.7, 0.4) };
+  std::vector<double> weights(offsets.size(), 1.0), values;
+  for (const Vector3& d : offsets)
+  {
+    values.push_back(3.0 + d.dot(Vector3(1.5, -2.0, 0.25)));
+  }
+  double grad[3];
+  ASSERT_TRUE(tensorscope::fit::FitPoint(offsets, weights, values.data(), 1, grad));
+  EXPECT_NEAR(grad[0], 1.5, 1e-12);
+  EXPECT_NEAR(grad[1], -2.0, 1e-12);
+  EXPECT_NEAR(grad[2], 0.25, 1e-12);
+  EXPECT_FALSE(tensorscope::fit::FitPoint({ Vector3::Zero(), Vector3(1, 0, 0) }, { 1.0, 1.0 },
+    values.data(), 1, grad));
+  EXPECT_TRUE(std::isnan(grad[0]));
+}
+
+TEST(LocalLinearFit, AveragesWhiteNoise)
+{
+  const std::array<std::int64_t, 3> dims = { 48, 48, 48 };
+  const std::int64_t n = dims[0] * dims[1] * dims[2];
+  std::vector<double> v(n);
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    v[p] = noise::HashedNormal(std::uint64_t(p), 0);
+  }
+  const double s = 2.0;
+  std::vector<double> g(3 * n);
+  auto serial = [](std::int64_t b, std::int64_t e, auto&& f) { f(b, e); };
+  tensorscope::fit::FitGrid(dims, 1, v.data(), nullptr, s, 3.0, g.data(), nullptr, serial);
+  // The interior slope along x: sum w x v / sum w x^2 with the product
+  // kernel; its variance is sum w^2 x^2 / (sum w x^2)^2 times the other
+  // axes' sum w^2 / (sum w)^2.
+  double w1 = 0, w2 = 0, x2 = 0, wx2 = 0;
+  for (int d = -6; d <= 6; ++d)
+  {
+    const double w = std::exp(-0.5 * d * d / (s * s));
+    w1 += w;
+    w2 += w * w;
+    x2 += w * d * d;
+    wx2 += w * w * d * d;
+  }
+  const double predicted = wx2 / (x2 * x2) * std::pow(w2 / (w1 * w1), 2);
+  double sum2 = 0.0;
+  long long count = 0;
+  for (std::int64_t k = 8; k < 40; ++k)
+  {
+    for (std::int64_t j = 8; j < 40; ++j)
+    {
+      for (std::int64_t i = 8; i < 40; ++i)
+      {
+        const double gx = g[3 * (i + 48 * (j + 48 * k))];
+        sum2 += gx * gx;
+        ++count;
+      }
+    }
+  }
+  EXPECT_NEAR(sum2 / double(count) / predicted, 1.0, 0.1);
 }
 
 } // namespace

@@ -7,6 +7,7 @@ add_executable(TensorScopeFilterTests
   TestBadInput.cxx
   TestComposite.cxx
   TestDegenerateCurves.cxx
+  TestNoise.cxx
   TestSurfaces.cxx
   TestHyperstreamlines.cxx
   TestGlyphs.cxx
