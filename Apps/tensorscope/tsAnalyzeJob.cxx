@@ -381,19 +381,12 @@ int RunAnalyze(const AnalyzeOptions& o)
       width = 0.0;
       scaleNote = "no smoothing (auto needs the degenerate curves of point data)";
     }
-    else if (const double share = SignificantShare(tensors.Tensors(), tensors.TensorName,
-               o.NoiseFloor, o.SignalToNoise, errors);
-             share >= 0.5)
-    {
-      // Most of the field stands above the noise: analysed as it is.
-      width = 0.0;
-      std::ostringstream note;
-      note << "no smoothing (auto: " << std::lround(100.0 * share)
-           << "% of the samples stand above the noise at the native scale)";
-      scaleNote = note.str();
-    }
     else
     {
+      // The native scale, unless the data needs smoothing: when less than
+      // half of it stands above the noise, or nothing is significant there.
+      const double share = SignificantShare(
+        tensors.Tensors(), tensors.TensorName, o.NoiseFloor, o.SignalToNoise, errors);
       std::ostringstream ladder;
       double bestLength = -1.0;
       int worse = 0;
@@ -415,6 +408,11 @@ int RunAnalyze(const AnalyzeOptions& o)
         }
         const double length = SignificantLength(trial->GetOutputDataObject(0), o.MinSignificance);
         ladder << (w > 0.0 ? ", " : "") << static_cast<int>(w) << ": " << length;
+        if (w == 0.0 && share >= 0.5 && length > 0.0)
+        {
+          width = 0.0;
+          break; // the field stands above the noise and has significant curves
+        }
         // A wider scale must add a tenth to be worth its blur; the ladder
         // stops two widths after the best one (but not before anything is
         // significant: noisy data may need several widths first).
@@ -431,7 +429,8 @@ int RunAnalyze(const AnalyzeOptions& o)
       }
       width = std::max(width, 0.0);
       std::ostringstream note;
-      note << "smoothing width " << width << " cells (auto; significant curve length by width "
+      note << "smoothing width " << width << " cells (auto: " << std::lround(100.0 * share)
+           << "% of the samples above the noise at the native scale; significant curve length by width "
            << ladder.str() << ")";
       scaleNote = note.str();
     }

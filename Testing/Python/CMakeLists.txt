@@ -50,3 +50,6 @@ tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Torus SCRIPT test_
 tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Bunny SCRIPT test_nrosy_surface_lic_mapper.py ARGS bunny LABELS rendering data)
 tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.Planar SCRIPT test_nrosy_surface_lic_mapper.py ARGS planar LABELS rendering TIMEOUT 600)
 tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.BadInput SCRIPT test_nrosy_surface_lic_mapper.py ARGS bad LABELS rendering)
+# Noise and significance (docs/noise.md): the degenerate curves of three
+# analytic flows under 1/5/10% velocity noise, with the CLI's defaults.
+tensorscope_add_python_test(NAME Python.NoiseRobustness SCRIPT test_noise_robustness.py TIMEOUT 1200)
