@@ -53,3 +53,7 @@ tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.BadInput SCRIPT te
 # Noise and significance (docs/noise.md): the degenerate curves of three
 # analytic flows under 1/5/10% velocity noise, with the CLI's defaults.
 tensorscope_add_python_test(NAME Python.NoiseRobustness SCRIPT test_noise_robustness.py TIMEOUT 1200)
+# The shared real data sets: stable significant curves under 1% noise, and
+# missing values (skipped when ../shared/data is absent).
+tensorscope_add_python_test(NAME Python.NoiseRealDataStability SCRIPT test_noise_real_data.py ARGS stability LABELS data TIMEOUT 1200)
+tensorscope_add_python_test(NAME Python.NoiseRealDataMissingValues SCRIPT test_noise_real_data.py ARGS missing LABELS data)
