@@ -18,6 +18,14 @@ target_link_libraries(BenchSurfaces PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchSurfaces PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+# The main job on the shared real data and a noisy 10^6-tetrahedron flow:
+#   TENSORSCOPE_DATA=../shared/data build/bin/BenchAnalyze
+add_executable(BenchAnalyze BenchAnalyze.cxx)
+target_link_libraries(BenchAnalyze PRIVATE tensorscope_analyze benchmark::benchmark)
+target_compile_options(BenchAnalyze PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS BenchAnalyze MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+
 add_executable(BenchHyperstreamlines BenchHyperstreamlines.cxx)
 target_link_libraries(BenchHyperstreamlines PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersStreamlines
