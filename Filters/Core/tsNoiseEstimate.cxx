@@ -74,17 +74,18 @@ std::vector<char> OwnedPointsOf(vtkDataSet* input, const int* extent)
 {
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<char> owned(n, 1);
-  if (vtkUnsignedCharArray* ghosts = input->GetPointGhostArray())
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      owned[i] = (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) ? 0 : 1;
-    }
-    return owned;
-  }
   vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
   if (!cellGhosts)
   {
+    // No ghost cells: a serial data set, or pieces without ghosts (which
+    // cannot tell their shared points apart).
+    if (vtkUnsignedCharArray* ghosts = input->GetPointGhostArray())
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        owned[i] = (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) ? 0 : 1;
+      }
+    }
     return owned;
   }
   auto ghostCell = [&](vtkIdType c) {
@@ -92,6 +93,8 @@ std::vector<char> OwnedPointsOf(vtkDataSet* input, const int* extent)
   };
   if (extent)
   {
+    // Structured pieces share their boundary planes: a point belongs to the
+    // piece that owns its lowest-corner cell (each cell has one owner).
     const vtkIdType d[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
       extent[5] - extent[4] + 1 };
     const vtkIdType c[3] = { std::max<vtkIdType>(d[0] - 1, 1), std::max<vtkIdType>(d[1] - 1, 1),
@@ -104,19 +107,49 @@ std::vector<char> OwnedPointsOf(vtkDataSet* input, const int* extent)
     }
     return owned;
   }
-  std::vector<char> inOwned(n, 0), inGhost(n, 0);
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
+  // Other pieces: a point belongs to the piece that owns, of the cells
+  // holding it, the one with the lexicographically smallest centroid (every
+  // piece with a ghost layer sees the same cells around a shared point).
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
   {
-    input->GetCellPoints(cell, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    grid->BuildLinks();
+  }
+  else if (auto* poly = vtkPolyData::SafeDownCast(input))
+  {
+    poly->BuildLinks();
+  }
+  std::vector<Vector3> centroid(static_cast<std::size_t>(input->GetNumberOfCells()));
+  {
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
     {
-      (ghostCell(cell) ? inGhost : inOwned)[ids->GetId(k)] = 1;
+      input->GetCellPoints(cell, ids);
+      Vector3 sum = Vector3::Zero();
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        double x[3];
+        input->GetPoint(ids->GetId(k), x);
+        sum += Vector3(x[0], x[1], x[2]);
+      }
+      centroid[cell] = sum / double(std::max<vtkIdType>(1, ids->GetNumberOfIds()));
     }
   }
+  vtkNew<vtkIdList> cells;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    owned[i] = inOwned[i] && !inGhost[i];
+    input->GetPointCells(i, cells);
+    vtkIdType first = -1;
+    for (vtkIdType k = 0; k < cells->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType c = cells->GetId(k);
+      if (first < 0 ||
+        std::lexicographical_compare(centroid[c].data(), centroid[c].data() + 3,
+          centroid[first].data(), centroid[first].data() + 3))
+      {
+        first = c;
+      }
+    }
+    owned[i] = first >= 0 && !ghostCell(first) ? 1 : 0;
   }
   return owned;
 }

@@ -599,18 +599,19 @@ TetrahedralField::TetrahedralField(const TetrahedralMesh& mesh)
   }
 }
 
-bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
+vtkIdType TetrahedralField::Locate(const Vector3& x, double weights[4]) const
 {
   const TetrahedralMesh& mesh = this->Mesh;
   if (mesh.NumberOfTets == 0)
   {
-    return false;
+    return -1;
   }
   constexpr double slack = 1e-9;
   if (this->Image)
   {
     // Index coordinates; the voxel and, from the order of the fractions,
-    // the Kuhn tetrahedron along the path 0 -> e_p0 -> e_p0 + e_p1 -> (1,1,1).
+    // the Kuhn tetrahedron along the path 0 -> e_p0 -> e_p0 + e_p1 -> (1,1,1)
+    // (TetrahedralMesh::Tet's numbering).
     const Vector3 u = this->InverseAxes * (x - mesh.ImageOrigin);
     vtkIdType corner[3];
     double f[3];
@@ -619,25 +620,32 @@ bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
       const double top = double(mesh.Dims[a] - 1);
       if (!(u[a] >= -slack && u[a] <= top + slack) || mesh.Dims[a] < 2)
       {
-        return false;
+        return -1;
       }
       corner[a] = std::clamp<vtkIdType>(static_cast<vtkIdType>(std::floor(u[a])), 0, mesh.Dims[a] - 2);
       f[a] = std::clamp(u[a] - double(corner[a]), 0.0, 1.0);
     }
     int p[3] = { 0, 1, 2 };
     std::sort(p, p + 3, [&](int a, int b) { return f[a] > f[b] || (f[a] == f[b] && a < b); });
-    const double w[4] = { 1.0 - f[p[0]], f[p[0]] - f[p[1]], f[p[1]] - f[p[2]], f[p[2]] };
-    vtkIdType ijk[3] = { corner[0], corner[1], corner[2] };
-    auto id = [&]() { return ijk[0] + mesh.Dims[0] * (ijk[1] + mesh.Dims[1] * ijk[2]); };
-    bool missing = !mesh.Missing.empty() && mesh.Missing[id()];
-    deviator = w[0] * mesh.Deviator(id());
-    for (int step = 0; step < 3; ++step)
+    static const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
+      { 2, 0, 1 }, { 2, 1, 0 } };
+    int which = 0;
+    for (int k = 0; k < 6; ++k)
     {
-      ++ijk[p[step]];
-      missing = missing || (!mesh.Missing.empty() && mesh.Missing[id()]);
-      deviator += w[step + 1] * mesh.Deviator(id());
+      if (permutations[k][0] == p[0] && permutations[k][1] == p[1])
+      {
+        which = k;
+      }
     }
-    return !missing;
+    if (weights)
+    {
+      weights[0] = 1.0 - f[p[0]];
+      weights[1] = f[p[0]] - f[p[1]];
+      weights[2] = f[p[1]] - f[p[2]];
+      weights[3] = f[p[2]];
+    }
+    const vtkIdType cx = mesh.Dims[0] - 1, cy = mesh.Dims[1] - 1;
+    return 6 * (corner[0] + cx * (corner[1] + cy * corner[2])) + which;
   }
   long long cell[3];
   for (int k = 0; k < 3; ++k)
@@ -645,7 +653,7 @@ bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
     const double c = std::floor((x[k] - this->Lo[k]) / this->Step);
     if (!(c >= -1.0 && c <= double(this->Size[k])))
     {
-      return false;
+      return -1;
     }
     cell[k] = std::clamp<long long>(static_cast<long long>(c), 0, this->Size[k] - 1);
   }
@@ -660,28 +668,43 @@ bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
     {
       m.col(v) = mesh.Point(ids[v + 1]) - p0;
     }
-    const Eigen::PartialPivLU<Matrix3> lu(m);
     if (!(std::abs(m.determinant()) > 0.0))
     {
       continue;
     }
-    const Vector3 b = lu.solve(x - p0);
+    const Vector3 b = Eigen::PartialPivLU<Matrix3>(m).solve(x - p0);
     if (b.minCoeff() < -slack || b.sum() > 1.0 + slack)
     {
       continue;
     }
-    if (mesh.TetMissing(this->Items[i]))
+    if (weights)
     {
-      return false;
+      weights[0] = 1.0 - b.sum();
+      weights[1] = b[0];
+      weights[2] = b[1];
+      weights[3] = b[2];
     }
-    deviator = (1.0 - b.sum()) * mesh.Deviator(ids[0]);
-    for (int v = 0; v < 3; ++v)
-    {
-      deviator += b[v] * mesh.Deviator(ids[v + 1]);
-    }
-    return true;
+    return this->Items[i];
   }
-  return false;
+  return -1;
+}
+
+bool TetrahedralField::Deviator(const Vector3& x, Matrix3& deviator) const
+{
+  double w[4];
+  const vtkIdType t = this->Locate(x, w);
+  if (t < 0 || this->Mesh.TetMissing(t))
+  {
+    return false;
+  }
+  vtkIdType ids[4];
+  this->Mesh.Tet(t, ids);
+  deviator = w[0] * this->Mesh.Deviator(ids[0]);
+  for (int v = 1; v < 4; ++v)
+  {
+    deviator += w[v] * this->Mesh.Deviator(ids[v]);
+  }
+  return true;
 }
 
 } // namespace tensorscope

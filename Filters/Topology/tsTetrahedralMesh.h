@@ -220,6 +220,9 @@ public:
   explicit TetrahedralField(const TetrahedralMesh& mesh);
   /// The deviator at @p x; false where no tetrahedron of the mesh holds it.
   bool Deviator(const Vector3& x, Matrix3& deviator) const;
+  /// The tetrahedron holding @p x (the first found: on a face either one), or
+  /// -1; @p weights (optional) its barycentric weights of x.
+  vtkIdType Locate(const Vector3& x, double weights[4] = nullptr) const;
 
 private:
   const TetrahedralMesh& Mesh;

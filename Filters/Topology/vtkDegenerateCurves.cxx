@@ -750,37 +750,29 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
     d = sign.asDiagonal() * d * sign.asDiagonal(); // the reflected tensor
     return true;
   };
-  // The curve's direction at a point: along its segments (the chord between
-  // its two neighbours), more reliable than the constraints' null direction
-  // where the field is nearly degenerate around the curve; at ends and
-  // junctions the null direction.
-  std::vector<std::array<std::int64_t, 2>> neighbours(pointCount, { { -1, -1 } });
-  std::vector<int> degree(pointCount, 0);
-  for (const auto& sg : soup.Segments)
-  {
-    if (sg.first == sg.second)
-    {
-      continue;
-    }
-    for (int e = 0; e < 2; ++e)
-    {
-      const std::int64_t a = e == 0 ? sg.first : sg.second, b = e == 0 ? sg.second : sg.first;
-      if (degree[a] < 2)
-      {
-        neighbours[a][degree[a]] = b;
-      }
-      ++degree[a];
-    }
-  }
+  // Each point's tetrahedron for the robustness: the one holding a point a
+  // hair off it in a fixed direction (the other way on the boundary), which
+  // every piece with a ghost layer finds alike, unlike the lowest tetrahedron
+  // this piece searched. Its linear field gives the curve's direction (the
+  // constraints' null direction) and its size the circles' unit: the cube
+  // root of six times its volume (a voxel's edge for structured grids).
+  const Vector3 skew = Vector3(1.0, 2.0, 3.0).normalized() * (1e-7 * cellSize);
   vtkSMPTools::For(0, pointCount, 64, [&](vtkIdType begin, vtkIdType end) {
     Vector3 p[4];
+    Matrix3 t[4];
     vtkIdType tet[4];
     for (vtkIdType i = begin; i < end; ++i)
     {
-      mesh.Tet(owner[i], tet);
+      vtkIdType probe = field.Locate(soup.Positions[i] + skew);
+      if (probe < 0)
+      {
+        probe = field.Locate(soup.Positions[i] - skew);
+      }
+      mesh.Tet(probe >= 0 ? probe : owner[i], tet);
       for (int v = 0; v < 4; ++v)
       {
         p[v] = mesh.Point(tet[v]);
+        t[v] = mesh.Deviator(tet[v]);
       }
       Matrix3 edges;
       for (int v = 0; v < 3; ++v)
@@ -788,23 +780,12 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
         edges.col(v) = p[v + 1] - p[0];
       }
       const double size = std::cbrt(std::abs(edges.determinant()));
+      Matrix3 gradient[3];
+      dg::LinearFieldGradient(p, t, gradient);
       const Matrix3 deviator = tensorscope::Deviator(soup.Tensors[i]);
-      const dg::PointClassification c = dg::Classify(deviator, soup.Gradients[i].data());
-      Vector3 tangent = c.Tangent;
-      if (degree[i] == 2)
-      {
-        tangent = soup.Positions[neighbours[i][1]] - soup.Positions[neighbours[i][0]];
-      }
-      else if (degree[i] == 1)
-      {
-        tangent = soup.Positions[neighbours[i][0]] - soup.Positions[i];
-      }
-      if (!(tangent.norm() > 0.0))
-      {
-        tangent = c.Tangent;
-      }
+      const dg::PointClassification c = dg::Classify(deviator, gradient);
       soup.Robustness[i] = dg::LocalRobustness(
-        soup.Positions[i], tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
+        soup.Positions[i], c.Tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
                              .Value;
     }
   });

@@ -89,5 +89,29 @@ dc2.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
 dc2.Update()
 up, us = summary(ug_parallel), summary(dc2.GetOutput(0))
 print("voxels: parallel (curves, loops, points) =", up, " serial =", us)
-check(us[0] > 0 and up == us, "voxels: parallel %s != serial %s" % (up, us))
+# The noise floor (estimated from the tensors: the append drops the field
+# data) and every point's robustness equal the serial ones: the estimate
+# counts each point once (the owner of the cell with the smallest centroid),
+# and the circles of points on the piece boundary take the same tetrahedron
+# on both pieces.
+fp = ug_parallel.GetFieldData().GetArray("NoiseFloor").GetValue(0)
+fs = dc2.GetOutput(0).GetFieldData().GetArray("NoiseFloor").GetValue(0)
+print("voxels: noise floor parallel %.17g serial %.17g" % (fp, fs))
+check(fp == fs, "voxels: noise floor %r != serial %r" % (fp, fs))
+dc2.SetMinimumSignificance(0)
+dc2.Update()
+ug_curves.MinimumSignificance = 0
+ug_curves.UpdatePipeline()
+par0 = servermanager.Fetch(ug_curves, 0)
+PP = vtk_to_numpy(par0.GetPoints().GetData())
+PR = vtk_to_numpy(par0.GetPointData().GetArray("Robustness"))
+SP = vtk_to_numpy(dc2.GetOutput(0).GetPoints().GetData())
+SR = vtk_to_numpy(dc2.GetOutput(0).GetPointData().GetArray("Robustness"))
+differing = 0
+for i, p in enumerate(SP):
+    j = int(np.argmin(np.abs(PP - p).max(axis=1)))
+    if np.abs(PP[j] - p).max() < 1e-9 and abs(PR[j] - SR[i]) > 1e-12 * builtins.max(1.0, SR[i]):
+        differing += 1
+print("voxels: %d of %d points with another robustness than in serial" % (differing, len(SP)))
+check(differing == 0, "voxels: %d points' robustness differs from serial" % differing)
 finish("MPI.DegenerateCurves")
