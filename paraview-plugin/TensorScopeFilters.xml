@@ -927,7 +927,29 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkDataSet" />
         </DataTypeDomain>
-        <Hints>
+        <DoubleVectorProperty name="NoiseFloor"
+                            command="SetNoiseFloor"
+                            number_of_elements="1"
+                            default_values="-1">
+        <Documentation>
+          The noise floor of the deviator (eigenvalue units). Negative
+          (default -1): the input's field data NoiseFloor (Rate Of Strain
+          Tensor, Tensor Smoothing), else estimated from the tensors; 0: an
+          exact field.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSignalToNoise"
+                            command="SetMinimumSignalToNoise"
+                            number_of_elements="1"
+                            default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Lines stop (stop reason 10, below the noise) where the deviator's
+          magnitude falls below this times the noise floor: the eigenvectors
+          there are the noise's (default 3; 0: never).
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
           <Optional />
         </Hints>
         <Documentation>

@@ -105,8 +105,10 @@ enum StopReason : int
                        ///< data set's ghost cells): continued by its owner
   ClosedOrbit = 8,     ///< came back to its seed with the seed's tangent: a closed
                        ///< orbit, ended exactly at the seed (see the file comment)
-  LimitCycle = 9       ///< came back onto its own earlier turn away from the seed
+  LimitCycle = 9,      ///< came back onto its own earlier turn away from the seed
                        ///< (spirals onto a limit cycle): stopped there
+  BelowNoise = 10      ///< the deviator fell below Options::MinimumDeviator: its
+                       ///< eigenvectors there are the noise's
 };
 
 /// Tangents count as parallel for closed-orbit detection when the cosine of
@@ -164,6 +166,9 @@ struct Options
   int MaximumNumberOfSteps = 10000;
   /// Stop where RelativeGap() of the followed eigenvalue is below this.
   double DegenerateThreshold = 1e-2;
+  /// Stop where the deviator's Frobenius norm is below this (BelowNoise):
+  /// the signal-to-noise threshold of a noisy field; 0: never.
+  double MinimumDeviator = 0.0;
   bool UseEigenvalueRange = false;
   double EigenvalueRange[2] = { 0.0, 1.0 };
   int IntegrationDirection = Both;
@@ -474,6 +479,14 @@ public:
   /// True when @p frame is usable: followed eigenvalue not repeated and in range.
   StopReason Check(const EigenDecomposition& frame) const
   {
+    if (this->Opt.MinimumDeviator > 0.0)
+    {
+      const double mean = frame.Values.sum() / 3.0;
+      if (!((frame.Values.array() - mean).matrix().norm() >= this->Opt.MinimumDeviator))
+      {
+        return BelowNoise;
+      }
+    }
     if (!(RelativeGap(frame.Values, this->Opt.Field) >= this->Opt.DegenerateThreshold))
     {
       return Degenerate;

@@ -1,6 +1,7 @@
 #include "vtkHyperstreamlines.h"
 
 #include "tsFilterSupport.h"
+#include "tsNoiseEstimate.h"
 #include "tsHyperstreamline.h"
 #include "tsSymmetricTensor.h"
 
@@ -915,6 +916,8 @@ void vtkHyperstreamlines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumLength: " << this->MaximumLength << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "DegenerateThreshold: " << this->DegenerateThreshold << "\n";
+  os << indent << "NoiseFloor: " << this->NoiseFloor << "\n";
+  os << indent << "MinimumSignalToNoise: " << this->MinimumSignalToNoise << "\n";
   os << indent << "UseEigenvalueRange: " << this->UseEigenvalueRange << "\n";
   os << indent << "EigenvalueRange: " << this->EigenvalueRange[0] << " "
      << this->EigenvalueRange[1] << "\n";
@@ -1008,6 +1011,11 @@ int vtkHyperstreamlines::RequestData(
     controller->AllReduce(&largest, &global, 1, vtkCommunicator::MAX_OP);
     largest = global;
   }
+  // The noise floor (collective) and the deviator below which lines stop.
+  int noiseSource = 0;
+  const double noiseFloor = tensorscope::ResolveNoiseFloor(this->NoiseFloor,
+    hasData ? input : nullptr, hasData ? tensors : nullptr, distributed ? controller : nullptr,
+    noiseSource);
   if (largest == 0.0)
   {
     problem = "the tensor array " + name + " is zero everywhere; it has no eigenvectors to follow";
@@ -1095,6 +1103,7 @@ int vtkHyperstreamlines::RequestData(
   options.MaximumLength = this->MaximumLength;
   options.MaximumNumberOfSteps = this->MaximumNumberOfSteps;
   options.DegenerateThreshold = this->DegenerateThreshold;
+  options.MinimumDeviator = this->MinimumSignalToNoise * noiseFloor;
   options.UseEigenvalueRange = this->UseEigenvalueRange;
   options.EigenvalueRange[0] = this->EigenvalueRange[0];
   options.EigenvalueRange[1] = this->EigenvalueRange[1];
@@ -1309,12 +1318,7 @@ int vtkHyperstreamlines::RequestData(
   }
 
   BuildOutput(outputLines, this->EigenvectorField, output);
-  auto addValue = [&](const char* n, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(n);
-    a->InsertNextValue(value);
-    output->GetFieldData()->AddArray(a);
-  };
+  auto addValue = [&](const char* n, double value) { tensorscope::SetFieldValue(output, n, value); };
   vtkNew<vtkIntArray> fieldValue;
   fieldValue->SetName("EigenvectorField");
   fieldValue->InsertNextValue(this->EigenvectorField);
@@ -1323,6 +1327,8 @@ int vtkHyperstreamlines::RequestData(
   addValue("SeparationDistance", this->SeedingMode == EVENLY_SPACED ? separation : 0.0);
   addValue("ClosedOrbitTolerance", orbitTolerance);
   addValue("RejectedSeeds", double(rejected));
+  addValue(tensorscope::NoiseFloorArrayName, noiseFloor);
+  addValue("NoiseFloorSource", double(noiseSource));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -24,7 +24,12 @@
  * is repeated; zero tensors are degenerate), at MaximumLength, after
  * MaximumNumberOfSteps, when the eigenvalue leaves EigenvalueRange (with
  * UseEigenvalueRange on), or, with evenly spaced seeding, closer than the test
- * distance to another line.
+ * distance to another line. Noise: where the deviator falls below
+ * MinimumSignalToNoise times the noise floor (NoiseFloor; by default the
+ * input's field data, else estimated from the tensors, see
+ * vtkDegenerateCurves) a line ends with BELOW_NOISE: the eigenvectors
+ * there are the noise's. Missing values (NaN/Inf tensors) end lines as the
+ * boundary does.
  *
  * Closed orbits (DetectClosedOrbits, on by default; tsHyperstreamline.h): a
  * line that, after a meaningful arc length (at least 4 steps, farther than
@@ -138,7 +143,8 @@ public:
     TOO_CLOSE = 6,
     PIECE_BOUNDARY = 7,
     CLOSED_ORBIT = 8, ///< back on its seed with the seed's tangent: closed, ended on the seed
-    LIMIT_CYCLE = 9   ///< wound onto its own earlier turn away from the seed: stopped there
+    LIMIT_CYCLE = 9,  ///< wound onto its own earlier turn away from the seed: stopped there
+    BELOW_NOISE = 10  ///< the deviator fell below MinimumSignalToNoise noise floors
   };
 
   /// The seeds (points of any data set) for SeedingMode SOURCE.
@@ -264,6 +270,27 @@ public:
   vtkGetMacro(ClosedOrbitTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * The noise floor of the deviator (eigenvalue units; see vtkDegenerateCurves):
+   * negative (default -1) the input's field data "NoiseFloor", else estimated
+   * from the tensors; 0: an exact field. Field data "NoiseFloor" and
+   * "NoiseFloorSource" record it.
+   */
+  vtkSetMacro(NoiseFloor, double);
+  vtkGetMacro(NoiseFloor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Lines stop (BELOW_NOISE) where the deviator's magnitude falls below this
+   * times the noise floor: its eigenvectors there are the noise's, and so
+   * would the line be. 0: never. Default 3.
+   */
+  vtkSetClampMacro(MinimumSignalToNoise, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumSignalToNoise, double);
+  ///@}
+
 protected:
   vtkHyperstreamlines();
   ~vtkHyperstreamlines() override = default;
@@ -288,6 +315,8 @@ protected:
   int IntegrationDirection = BOTH;
   bool DetectClosedOrbits = true;
   double ClosedOrbitTolerance = 0.1;
+  double NoiseFloor = -1.0;
+  double MinimumSignalToNoise = 3.0;
 
 private:
   vtkHyperstreamlines(const vtkHyperstreamlines&) = delete;

@@ -885,6 +885,17 @@ TEST(Hyperstreamlines, SomeSeedsOutsideOrDegenerate)
   ASSERT_EQ(out->GetNumberOfCells(), 1);
   EXPECT_EQ(out->GetCellData()->GetArray("SeedId")->GetComponent(0, 0), 0);
   EXPECT_EQ(out->GetFieldData()->GetArray("RejectedSeeds")->GetComponent(0, 0), 2);
+  // The zero region is below the noise floor (the field's own residuals):
+  // the lines stop where it starts, below the noise; without the noise
+  // threshold they stop at the zero tensors, degenerate.
+  EXPECT_EQ(out->GetCellData()->GetArray("StopReasonForward")->GetComponent(0, 0),
+    vtkHyperstreamlines::BELOW_NOISE);
+  EXPECT_EQ(out->GetCellData()->GetArray("StopReasonBackward")->GetComponent(0, 0),
+    vtkHyperstreamlines::BELOW_NOISE);
+  EXPECT_GT(out->GetFieldData()->GetArray("NoiseFloor")->GetComponent(0, 0), 0.0);
+  filter->SetMinimumSignalToNoise(0.0);
+  ASSERT_EQ(tstest::UpdateAndReport(filter), 1);
+  out = filter->GetOutput();
   EXPECT_EQ(out->GetCellData()->GetArray("StopReasonForward")->GetComponent(0, 0),
     vtkHyperstreamlines::DEGENERATE);
   EXPECT_EQ(out->GetCellData()->GetArray("StopReasonBackward")->GetComponent(0, 0),
