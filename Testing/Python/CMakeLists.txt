@@ -6,6 +6,7 @@ tensorscope_add_python_test(NAME Python.BadInput SCRIPT test_bad_input.py)
 tensorscope_add_python_test(NAME CLI.Usage SCRIPT test_cli.py ARGS usage)
 tensorscope_add_python_test(NAME CLI.Errors SCRIPT test_cli.py ARGS errors)
 tensorscope_add_python_test(NAME CLI.Sources SCRIPT test_cli.py ARGS sources)
+tensorscope_add_python_test(NAME CLI.Noise SCRIPT test_cli.py ARGS noise)
 tensorscope_add_python_test(NAME CLI.RealData SCRIPT test_cli.py ARGS realdata LABELS data)
 # Input formats (Apps/tensorscope/tsReaders.h): PLOT3D, EnSight, raw volumes.
 tensorscope_add_python_test(NAME CLI.Readers.PLOT3D SCRIPT test_cli_readers.py ARGS plot3d LABELS data)

@@ -1,6 +1,7 @@
 """The `tensorscope` program: usage, errors with clear messages and exit
 codes, every built-in source, real data (skipped when ../shared/data is absent)."""
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -170,5 +171,57 @@ def realdata():
     check(rc == 2 and "has 1 components" in err, err)
 
 
-{"usage": usage, "errors": errors, "sources": sources, "realdata": realdata}[sys.argv[1]]()
+def noise():
+    """The noise options: the scale, the noise floor, the region of interest,
+    the output budget, and their bad values."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
+    out_dir = os.path.join(TEMP, "cli-noise")
+    rc, out, err = run("--dims", "24", "--out", out_dir, "--no-picture", "--smooth", "1.5")
+    check(rc == 0 and "smoothing width 1.5 cells" in out and "noise floor:" in out, out + err)
+    check("by significance:" in out and "significant region:" in out, out)
+    r = vtkXMLImageDataReader()
+    r.SetFileName(os.path.join(out_dir, "tensors.vti"))
+    r.Update()
+    fd = r.GetOutput().GetFieldData()
+    check(fd.GetArray("SmoothingWidth") and fd.GetArray("SmoothingWidth").GetValue(0) == 1.5,
+          "tensors.vti: SmoothingWidth field data")
+    rc, out, err = run("--dims", "24", "--out", out_dir, "--no-picture", "--noise-floor", "0.5")
+    check(rc == 0 and re.search(r"noise floor:\s+0\.5 .*given", out), out + err)
+    for bad, message in ((["--smooth", "wide"], "--smooth needs a width"),
+                         (["--smooth", "-1"], "--smooth needs a width"),
+                         (["--noise-floor", "x"], "--noise-floor needs a number"),
+                         (["--min-significance", "-2"], "--min-significance needs a number"),
+                         (["--max-output", "lots"], "--max-output needs a number"),
+                         (["--mask", "Speed"], "--mask needs ARRAY>VALUE")):
+        rc, _, err = run(*bad, "--no-picture")
+        check(rc == 2 and message in err, " ".join(bad) + ": " + err)
+    # The budget: nothing fits into 1 kB; every file is named as skipped.
+    rc, out, err = run("--dims", "16", "--out", out_dir + "-budget", "--no-picture", "--max-output", "0.001")
+    check(rc == 0 and out.count("skipped:") >= 3 and "--max-output" in out, out + err)
+    check(not os.path.exists(os.path.join(out_dir + "-budget", "tensors.vti")), "tensors.vti written")
+    # A region of interest from a scalar array.
+    src = os.path.join(out_dir, "tensors.vti")
+    data = r.GetOutput()
+    x = np.array([data.GetPoint(i)[0] for i in range(data.GetNumberOfPoints())])
+    mask = numpy_to_vtk((x > 0).astype(float), deep=1)
+    mask.SetName("Inside")
+    data.GetPointData().AddArray(mask)
+    data.GetFieldData().Initialize()
+    masked = os.path.join(TEMP, "cli-masked.vti")
+    w = vtkXMLImageDataWriter()
+    w.SetFileName(masked)
+    w.SetInputData(data)
+    w.Write()
+    rc, out, err = run("--input", masked, "--array", "Velocity", "--out", out_dir + "-mask",
+                       "--no-picture", "--mask", "Inside>0.5")
+    expected = int((x <= 0).sum())
+    check(rc == 0 and "%d points masked out" % expected in out and "missing values:" in out, out + err)
+    rc, _, err = run("--input", masked, "--array", "Velocity", "--out", out_dir + "-mask",
+                     "--no-picture", "--mask", "Nowhere>0")
+    check(rc == 2 and "no point array named 'Nowhere'" in err, err)
+
+
+{"usage": usage, "errors": errors, "sources": sources, "realdata": realdata, "noise": noise}[sys.argv[1]]()
 print(sys.argv[1], "OK")
