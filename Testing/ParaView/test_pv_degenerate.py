@@ -50,6 +50,19 @@ T.check(pv_curves.GetOutputPort(2) is not None and pv_region.IsA("vtkUnstructure
         and pv_region.GetNumberOfCells() == 0,
         "third port: the (here empty) triple-degenerate region, an unstructured grid")
 
+# The noise floor comes from the rate of strain's field data, through the
+# ParaView pipeline, and every curve has its significance.
+source_floor = pv_out.GetFieldData().GetArray("NoiseFloorSource")
+T.check(source_floor is not None and source_floor.GetValue(0) == 1,
+        "Sullivan: NoiseFloorSource %s, expected 1 (Rate Of Strain Tensor's field data)"
+        % (source_floor.GetValue(0) if source_floor else None))
+strain_out = servermanager.Fetch(strain)
+T.check(abs(pv_out.GetFieldData().GetArray("NoiseFloor").GetValue(0)
+            - strain_out.GetFieldData().GetArray("NoiseFloor").GetValue(0)) == 0,
+        "Sullivan: the curves' noise floor is not the rate of strain's")
+T.check(pv_out.GetCellData().GetArray("Significance") is not None
+        and pv_out.GetPointData().GetArray("Robustness") is not None, "Sullivan: no significance arrays")
+
 src = tensorscope.vtkSullivanVortexSource()
 src.SetDimensions(24, 24, 16)
 ros = tensorscope.vtkRateOfStrainTensor()
