@@ -374,6 +374,16 @@ int RunAnalyze(const AnalyzeOptions& o)
   errors.Watch(tensors.Invariants);
   double width = o.SmoothingWidth;
   std::string scaleNote;
+  // The curves of the chosen width, when the ladder computed them already.
+  vtkSmartPointer<vtkDataObject> curveData, transitionData;
+  double curveWidth = -1.0;
+  auto keep = [&](vtkDegenerateCurves* trial, double w) {
+    curveData = vtk::TakeSmartPointer(trial->GetOutputDataObject(0)->NewInstance());
+    curveData->ShallowCopy(trial->GetOutputDataObject(0));
+    transitionData = vtk::TakeSmartPointer(trial->GetOutputDataObject(1)->NewInstance());
+    transitionData->ShallowCopy(trial->GetOutputDataObject(1));
+    curveWidth = w;
+  };
   if (width < 0.0)
   {
     if (!o.Curves || !pointTensors)
@@ -395,7 +405,7 @@ int RunAnalyze(const AnalyzeOptions& o)
         tensors.SetWidth(w);
         vtkNew<vtkDegenerateCurves> trial;
         ConfigureCurves(trial, o, diagonal, tensors.TensorName);
-        trial->SetMinimumSignificance(o.MinSignificance);
+        trial->SetMinimumSignificance(0.0); // every curve (the chosen width's are written)
         trial->SetInputConnection(tensors.Tensors()->GetOutputPort());
         errors.Watch(trial);
         progress.Watch(trial, "scale " + std::to_string(static_cast<int>(w)));
@@ -411,6 +421,7 @@ int RunAnalyze(const AnalyzeOptions& o)
         if (w == 0.0 && share >= 0.5 && length > 0.0)
         {
           width = 0.0;
+          keep(trial, w);
           break; // the field stands above the noise and has significant curves
         }
         // A wider scale must add a tenth to be worth its blur; the ladder
@@ -421,6 +432,7 @@ int RunAnalyze(const AnalyzeOptions& o)
           bestLength = length;
           width = w;
           worse = 0;
+          keep(trial, w);
         }
         else if (bestLength > 0.0 && ++worse == 2)
         {
@@ -472,32 +484,33 @@ int RunAnalyze(const AnalyzeOptions& o)
   }
 
   // ---- degenerate curves (thesis 6.2): all written, with their significance
-  vtkNew<vtkDegenerateCurves> degenerate;
   StageResult curveStage;
   const bool curves = o.Curves && pointTensors;
   if (curves)
   {
-    ConfigureCurves(degenerate, o, diagonal, tensors.TensorName);
-    degenerate->SetMinimumSignificance(0.0);
-    degenerate->SetInputConnection(tensors.Invariants->GetOutputPort());
-    errors.Watch(degenerate);
-    progress.Watch(degenerate, "degenerate curves");
-    degenerate->Update();
-    progress.Done();
-    if (!errors.Empty())
+    if (curveWidth != width)
     {
-      std::cerr << "tensorscope: degenerate curves failed:\n  " << errors.Text() << "\n";
+      vtkNew<vtkDegenerateCurves> degenerate;
+      ConfigureCurves(degenerate, o, diagonal, tensors.TensorName);
+      degenerate->SetMinimumSignificance(0.0);
+      degenerate->SetInputConnection(tensors.Invariants->GetOutputPort());
+      errors.Watch(degenerate);
+      progress.Watch(degenerate, "degenerate curves");
+      degenerate->Update();
+      progress.Done();
+      if (!errors.Empty())
+      {
+        std::cerr << "tensorscope: degenerate curves failed:\n  " << errors.Text() << "\n";
+        return 1;
+      }
+      keep(degenerate, width);
+    }
+    if (!Write(curveData, o, "degenerate-curves", errors, progress, budget, curveStage) ||
+      !Write(transitionData, o, "transition-points", errors, progress, budget, curveStage))
+    {
       return 1;
     }
-    if (!Write(degenerate->GetOutputDataObject(0), o, "degenerate-curves", errors, progress, budget,
-          curveStage) ||
-      !Write(degenerate->GetOutputDataObject(1), o, "transition-points", errors, progress, budget,
-        curveStage))
-    {
-      return 1;
-    }
-    curveStage.Summary = SummarizeCurves(
-      degenerate->GetOutputDataObject(0), degenerate->GetOutputDataObject(1), o.MinSignificance);
+    curveStage.Summary = SummarizeCurves(curveData, transitionData, o.MinSignificance);
   }
   else if (o.Curves)
   {
@@ -506,7 +519,7 @@ int RunAnalyze(const AnalyzeOptions& o)
   }
   // The noise floor the topology used (the curves' field data; else the tensors').
   double noiseFloor = o.NoiseFloor >= 0.0 ? o.NoiseFloor
-    : curves ? FirstFieldValue(degenerate->GetOutputDataObject(0), "NoiseFloor")
+    : curves ? FirstFieldValue(curveData.Get(), "NoiseFloor")
              : FirstFieldValue(result, "NoiseFloor");
   const double significantDeviator = noiseFloor > 0.0 ? o.SignalToNoise * noiseFloor : 0.0;
 
@@ -728,7 +741,7 @@ int RunAnalyze(const AnalyzeOptions& o)
 
   // ---- summary and the list of files
   std::string noise = SummarizeNoise(
-    result, curves ? degenerate->GetOutputDataObject(0) : nullptr, significantDeviator, scaleNote);
+    result, curves ? curveData.Get() : nullptr, significantDeviator, scaleNote);
   if (masked > 0)
   {
     noise += "region of interest:  " + o.Mask + " (" + std::to_string(masked) +
@@ -767,7 +780,7 @@ int RunAnalyze(const AnalyzeOptions& o)
     vtkSmartPointer<vtkPolyData> keptCurves, keptTransitions;
     if (curves)
     {
-      SignificantCurves(degenerate->GetOutputDataObject(0), degenerate->GetOutputDataObject(1),
+      SignificantCurves(curveData.Get(), transitionData.Get(),
         o.MinSignificance, keptCurves, keptTransitions);
     }
     // Transition points drawn while they stay readable.
@@ -796,7 +809,7 @@ int RunAnalyze(const AnalyzeOptions& o)
     {
       std::ostringstream note;
       note << keptCurves->GetNumberOfCells() << " significant curves (of "
-           << vtkDataSet::SafeDownCast(FirstDataSet(degenerate->GetOutputDataObject(0)))->GetNumberOfCells()
+           << vtkDataSet::SafeDownCast(FirstDataSet(curveData.Get()))->GetNumberOfCells()
            << ")";
       if (!drawTransitions)
       {
