@@ -723,6 +723,11 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
   // Robustness (tsCurveSignificance.h): circles around each point, of radii
   // in units of the cell size there (the cube root of six times its
   // tetrahedron's volume: a voxel's edge for structured grids).
+  if (pointCount == 0)
+  {
+    self->UpdateProgress(0.85);
+    return true;
+  }
   const tensorscope::TetrahedralField field(mesh);
   auto deviatorAt = [&](const Vector3& q, Matrix3& d) {
     if (!settings.Mirror)
