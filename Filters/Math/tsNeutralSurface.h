@@ -61,6 +61,16 @@
  * where the surface leaves a face between two of its points: an edge in the
  * face cannot be split within it there (Workspace::Refused), and the filter
  * extracts that tetrahedron one level finer.
+ *
+ * Noise. Measured fields carry noise of some spectral norm e in the deviator
+ * (the noise floor, tsNoiseFloor.h). It moves the surface by about
+ * SurfaceUncertainty = e spread(adj A) / |grad det A| (first order; e /
+ * |grad mu2| on the surface), and it can change each BB coefficient by
+ * CoefficientNoise. Both adaptive stages stop where they would only resolve
+ * the noise: the refinement does not split an edge whose midpoint is within
+ * the uncertainty of the surface (Refinement::NoiseFloor), and the A-patch
+ * subdivision does not subdivide a (sub-)tetrahedron whose coefficients are
+ * all within their noise (NoiseLimited, SheetLevel's noise argument).
  */
 #ifndef tsNeutralSurface_h
 #define tsNeutralSurface_h
@@ -162,6 +172,159 @@ inline bernstein::CubicTetrahedron::Basis DeterminantCoefficients(const Tensor6 
     }
   }
   return c;
+}
+
+/**
+ * The spread lambda_max - lambda_min of the symmetric matrix M that a polar
+ * form @p g stands for: the one with tr(M N) = g . N for every symmetric N
+ * (components xx yy zz xy xz yz; M has the diagonal g0 g1 g2 and the
+ * off-diagonal entries g3 / 2 (xy), g4 / 2 (xz), g5 / 2 (yz)). It is the
+ * most a traceless perturbation of unit spectral norm changes tr(M N) by:
+ *   sup { tr(M N) : tr N = 0, ||N||_2 <= 1 } = lambda_max(M) - lambda_min(M),
+ * because the diagonal of N in M's eigenbasis lies in the hexagon
+ * { |n_i| <= 1, n_1 + n_2 + n_3 = 0 } (Schur-Horn), whose vertices are the
+ * permutations of (1, -1, 0). Closed form (the trigonometric eigenvalues):
+ * with B = M - tr(M)/3 I, p = sqrt(tr(B^2) / 6), r = det(B) / (2 p^3) and
+ * phi = acos(r) / 3 in [0, pi/3], the spread is 2 sqrt(3) p sin(phi + pi/3).
+ * NaN for non-finite input.
+ */
+inline double PolarSpread(const Tensor6& g)
+{
+  const double mean = (g[0] + g[1] + g[2]) / 3.0;
+  const double b0 = g[0] - mean, b1 = g[1] - mean, b2 = g[2] - mean;
+  const double bxy = 0.5 * g[3], bxz = 0.5 * g[4], byz = 0.5 * g[5];
+  const double p2 =
+    (b0 * b0 + b1 * b1 + b2 * b2 + 2.0 * (bxy * bxy + bxz * bxz + byz * byz)) / 6.0;
+  if (p2 == 0.0)
+  {
+    return 0.0;
+  }
+  if (!std::isfinite(p2))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const double p = std::sqrt(p2);
+  const double det = b0 * b1 * b2 + 2.0 * bxy * bxz * byz - b0 * byz * byz - b1 * bxz * bxz -
+    b2 * bxy * bxy;
+  const double r = std::clamp(det / (2.0 * p2 * p), -1.0, 1.0);
+  constexpr double third = 1.0 / 3.0, sqrt3 = 1.7320508075688772, piThird = 1.0471975511965976;
+  return 2.0 * sqrt3 * p * std::sin(third * std::acos(r) + piThird);
+}
+
+/**
+ * The sensitivity of det to the noise, at a deviator @p a: the most a
+ * traceless perturbation N of unit spectral norm changes det(A) by, to first
+ * order. By Jacobi's formula det(A + N) = det A + tr(adj(A) N) + O(|N|^2),
+ * so it is the spread of adj(A) = 3 G(A, A) (PolarSpread). In eigenvalues
+ * mu1 >= mu2 >= mu3 of A, adj(A) has mu2 mu3, mu1 mu3, mu1 mu2; on the
+ * neutral surface (mu2 = 0, mu3 = -mu1) the spread is mu1^2 = |mu1 mu3|.
+ */
+inline double CofactorSpread(const Tensor6& a)
+{
+  return 3.0 * PolarSpread(DeterminantPolar(a, a));
+}
+
+/**
+ * How far noise moves the neutral surface at a point with deviator @p a and
+ * gradient @p gradient of f = det(A), for noise of spectral norm @p noise
+ * in the deviator (the noise floor; tsNoiseFloor.h), to first order:
+ *   delta = noise * CofactorSpread(A) / |grad f|.
+ * The noise changes f by at most noise * CofactorSpread(A) (and by that
+ * much for the worst orientation of the noise), and the zero set moves by
+ * the change over the gradient. On the surface f = mu1 mu2 mu3 has
+ * grad f = mu1 mu3 grad mu2 and the spread is |mu1 mu3|, so delta =
+ * noise / |grad mu2|: the distance over which the medium eigenvalue changes
+ * by the noise floor, which by Weyl's inequality is the most the noise moves
+ * it (2.2.1: the surface is where mu2 = 0). The constant is 1: the noise
+ * floor is a typical size (the median norm), so the surface moves by about
+ * delta, not at most. Infinite where the gradient vanishes (isotropic points,
+ * degenerate curves on the surface); 0 without noise.
+ */
+inline double SurfaceUncertainty(const Tensor6& a, const Vector3& gradient, double noise)
+{
+  if (!(noise > 0.0))
+  {
+    return 0.0;
+  }
+  const double g = gradient.norm();
+  return g > 0.0 ? noise * CofactorSpread(a) / g : std::numeric_limits<double>::infinity();
+}
+
+/**
+ * How much noise changes the 20 BB coefficients of det over a tetrahedron
+ * with vertex deviators @p a, for noise deviators N_i of spectral norm at
+ * most @p noise (e) at its vertices. The coefficient c_ijk = F(A_i, A_j, A_k)
+ * of the blossom F (trilinear) becomes F(A_i + N_i, A_j + N_j, A_k + N_k);
+ * expanding,
+ *   |dc_ijk| <= e [S(A_j, A_k) + S(A_i, A_k) + S(A_i, A_j)]
+ *             + e^2 (|A_i| + |A_j| + |A_k|) + e^3,
+ * with S(B, C) = PolarSpread(G(B, C)) the sharp bound of F(N, B, C) =
+ * G(B, C) . N (traceless N, ||N||_2 <= 1), and the terms with two or three
+ * noise arguments bounded by |F(X, Y, Z)| <= ||X||_2 ||Y||_2 ||Z||_2 (F is
+ * the mean of the six determinants whose columns are X e_1, Y e_2, Z e_3 in
+ * some order, each at most the product of its column norms by Hadamard's
+ * inequality). |A| is sqrt(2/3) ||A||_F, which bounds the spectral norm of
+ * a traceless A. In the order of DeterminantCoefficients.
+ */
+inline bernstein::CubicTetrahedron::Basis CoefficientNoise(const Tensor6 a[4], double noise)
+{
+  using BB = bernstein::CubicTetrahedron;
+  const auto& index = BB::GetTables().Index;
+  double spread[4][4], norm[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    norm[i] = std::sqrt(2.0 / 3.0 * degenerate::detail::FrobeniusSquared(a[i]));
+    for (int j = i; j < 4; ++j)
+    {
+      spread[i][j] = spread[j][i] = PolarSpread(DeterminantPolar(a[i], a[j]));
+    }
+  }
+  const double e = noise, e2 = noise * noise, e3 = e2 * noise;
+  BB::Basis u;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i; j < 4; ++j)
+    {
+      for (int k = j; k < 4; ++k)
+      {
+        u[index[i][j][k]] = e * (spread[j][k] + spread[i][k] + spread[i][j]) +
+          e2 * (norm[i] + norm[j] + norm[k]) + e3;
+      }
+    }
+  }
+  return u;
+}
+
+/**
+ * True when every BB coefficient @p c of det over the tetrahedron with vertex
+ * deviators @p a is within what noise of spectral norm @p noise can change it
+ * by (CoefficientNoise): the noise can give each coefficient either sign, so
+ * which sheets the cubic has in the tetrahedron (6.1.1's A-patch test on the
+ * signs) is the noise's, and subdividing to certify them resolves noise.
+ * False without noise.
+ */
+inline bool NoiseLimited(
+  const bernstein::CubicTetrahedron::Basis& c, const Tensor6 a[4], double noise)
+{
+  if (!(noise > 0.0))
+  {
+    return false;
+  }
+  const bernstein::CubicTetrahedron::Basis u = CoefficientNoise(a, noise);
+  for (int m = 0; m < bernstein::CubicTetrahedron::Size; ++m)
+  {
+    if (!(std::abs(c[m]) <= u[m]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// NoiseLimited for the tetrahedron's own coefficients.
+inline bool NoiseLimited(const Tensor6 a[4], double noise)
+{
+  return noise > 0.0 && NoiseLimited(DeterminantCoefficients(a), a, noise);
 }
 
 /**
@@ -532,7 +695,8 @@ enum class SheetTest
 {
   Empty,
   SingleSheet,
-  Unknown
+  Unknown,
+  NoiseLimited ///< (SheetLevel only) Unknown, but below the noise (NoiseLimited())
 };
 
 namespace detail
@@ -784,28 +948,52 @@ constexpr int MaximumUncertified = 2;
  * uncertified at @p level (never at level 0, a single tetrahedron, which is
  * always subdivided). A sub-tetrahedron's coefficients are the blossom at
  * its corner deviators (the field is linear in it).
+ *
+ * With @p noise > 0 (the noise floor: spectral norm of the noise in the
+ * deviator), an uncertified sub-tetrahedron whose 20 coefficients are all
+ * within what that noise can change them by (NoiseLimited; the noise of an
+ * interpolated deviator is no larger, by convexity) counts as resolved: its
+ * sheet structure is below the noise, and neither it nor its children are
+ * tested further. The level returned is then the smallest at which every
+ * sub-tetrahedron is Empty, a SingleSheet or NoiseLimited, and
+ * @p noiseLimited receives how many of its sub-tetrahedra are NoiseLimited
+ * at that level (0 when none or when uncertified ones remain). With noise 0
+ * the answers are those without it.
  */
-inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr)
+inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr,
+  double noise = 0.0, int* noiseLimited = nullptr)
 {
   maximumLevel = std::clamp(maximumLevel, 0, 4);
   level = std::clamp(level, 0, maximumLevel);
+  auto report = [&](int u, int n) {
+    if (unknown)
+    {
+      *unknown = u;
+    }
+    if (noiseLimited)
+    {
+      *noiseLimited = u > 0 ? 0 : n;
+    }
+  };
   // (reused: the lattice deviators, the polar forms of the lattice's pairs,
   // what the sub-tetrahedra of the previous and of this level hold)
   thread_local std::vector<Tensor6> a, polars;
   thread_local std::vector<char> have;
   thread_local std::vector<SheetTest> parent, held;
-  int atLevel = 0;
+  int atLevel = 0, atLevelLimited = 0;
   int first = level;
   if (level == 0) // (the common case first: the tetrahedron itself certified)
   {
-    const bool certified =
-      CulledByBound(dev) || ClassifySheet(DeterminantCoefficients(dev)) != SheetTest::Unknown;
-    if (certified || maximumLevel == 0)
+    bool certified = CulledByBound(dev), limited = false;
+    if (!certified)
     {
-      if (unknown)
-      {
-        *unknown = certified ? 0 : 1;
-      }
+      const bernstein::CubicTetrahedron::Basis c = DeterminantCoefficients(dev);
+      certified = ClassifySheet(c) != SheetTest::Unknown;
+      limited = !certified && NoiseLimited(c, dev, noise);
+    }
+    if (certified || limited || maximumLevel == 0)
+    {
+      report(certified || limited ? 0 : 1, limited ? 1 : 0);
       return 0;
     }
     // (level 0 is this answer: one uncertified tetrahedron; level 1 next)
@@ -827,11 +1015,13 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     polars.resize(lt.Pairs.size());
     have.assign(lt.Pairs.size(), 0);
     // (not tested, as when a level fails early: Unknown, so the next level
-    // tests its sub-tetrahedra)
+    // tests its sub-tetrahedra; the children of an empty or a noise-limited
+    // one are so too)
     held.assign(lt.Tets.size(), SheetTest::Unknown);
     for (std::size_t t = 0; l > level && t < lt.Tets.size(); ++t)
     {
-      held[t] = parent[t / 8] == SheetTest::Empty ? SheetTest::Empty : SheetTest::Unknown;
+      const SheetTest p = parent[t / 8];
+      held[t] = p == SheetTest::Empty || p == SheetTest::NoiseLimited ? p : SheetTest::Unknown;
     }
     auto classify = [&](std::size_t t) {
       const auto& tv = lt.Tets[t];
@@ -851,14 +1041,19 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
         }
         c[m] = polars[pc[0]].dot(a[pc[1]]);
       }
-      return ClassifySheet(c);
+      const SheetTest sheet = ClassifySheet(c);
+      return sheet == SheetTest::Unknown && NoiseLimited(c, corner, noise) ? SheetTest::NoiseLimited
+                                                                           : sheet;
     };
     // Lattice::Build splits each sub-tetrahedron t of a level into 8 t + 0..7
     // of the next: those of an empty one hold no zero either (their BB
     // coefficients are convex combinations of its own) and are not tested;
-    // those of an uncertified one go first, as the likeliest to fail.
+    // those of an uncertified one go first, as the likeliest to fail. A
+    // finer level that fails stops at its first uncertified sub-tetrahedron,
+    // except with noise: the next level must know which are noise-limited.
     int count = 0;
-    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || l == level); ++pass)
+    const bool complete = l == level || noise > 0.0;
+    for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || complete); ++pass)
     {
       const SheetTest wanted = pass == 0 ? SheetTest::Unknown : SheetTest::SingleSheet;
       for (std::size_t t = 0; t < lt.Tets.size(); ++t)
@@ -873,16 +1068,20 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
           continue;
         }
         ++count;
-        if (l > level)
+        if (!complete)
         {
           break; // this level fails (only the first level's count is reported)
         }
       }
     }
     parent.swap(held);
+    const int limited = noise > 0.0
+      ? static_cast<int>(std::count(parent.begin(), parent.end(), SheetTest::NoiseLimited))
+      : 0;
     if (l == level)
     {
       atLevel = count;
+      atLevelLimited = limited;
       if (count > MaximumUncertified)
       {
         break;
@@ -890,18 +1089,29 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     }
     if (count == 0)
     {
-      if (unknown)
-      {
-        *unknown = 0;
-      }
+      report(0, limited);
       return l;
     }
   }
-  if (unknown)
-  {
-    *unknown = atLevel;
-  }
+  report(atLevel, atLevelLimited);
   return level;
+}
+
+/// True when det changes sign among the lattice points of @p level in the
+/// tetrahedron with vertex deviators @p dev (f >= 0 counts as positive, as in
+/// the extraction): marching tetrahedra on that lattice gives it a triangle.
+inline bool SignChangeAtLevel(const Tensor6 dev[4], int level)
+{
+  const Lattice& lt = Lattice::Get(level);
+  const double inv = 1.0 / lt.N;
+  int positive = 0;
+  for (const auto& c : lt.Points)
+  {
+    const Tensor6 x = (c[0] * inv) * dev[0] + (c[1] * inv) * dev[1] + (c[2] * inv) * dev[2] +
+      (c[3] * inv) * dev[3];
+    positive += Determinant(x) >= 0.0 ? 1 : 0;
+  }
+  return positive > 0 && positive < static_cast<int>(lt.Points.size());
 }
 
 /**
@@ -1236,12 +1446,17 @@ struct BoundaryLevels
  * Adaptive refinement of the triangles (see RefineInTetrahedron): an edge
  * whose midpoint lies farther than Tolerance (a length) from the exact
  * surface is split at the midpoint's projection onto it, at most MaximumDepth
- * times along any edge. Tolerance 0 (the default) turns it off.
+ * times along any edge. Tolerance 0 (the default) turns it off. With
+ * NoiseFloor > 0 (spectral norm of the noise in the deviator) an edge is split
+ * only when its midpoint is also farther from the surface than the noise
+ * moves the surface there (SurfaceUncertainty, measured along the projection:
+ * detail::ProjectMidpoint): closer, a split follows the noise.
  */
 struct Refinement
 {
   double Tolerance = 0.0;
   int MaximumDepth = 0;
+  double NoiseFloor = 0.0;
 };
 
 namespace detail
@@ -1298,10 +1513,18 @@ V Combine(const RefinementTetrahedron& tet, const Eigen::Vector4d& lambda, const
  * the surface (|det A| / |grad det A| there): typically a face edge where
  * the surface leaves the face between the two points, which only a finer
  * lattice follows.
+ *
+ * With @p noise > 0 (the noise floor) the midpoint must also be farther from
+ * the surface than the noise moves the surface along the projection's line:
+ * with f(s) = det(A_mid + s dA) and s* its root, split when
+ * |s*| > noise CofactorSpread(A(s*)) / |f'(s*)| (SurfaceUncertainty along
+ * the line, at the projected point; the line's length unit cancels), and
+ * refused only when |det A| > noise CofactorSpread(A) at the midpoint too.
+ * Both use the face's data alone for a face edge, as the projection does.
  */
 inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronSurface& out,
   const std::vector<Eigen::Vector4d>& lambdas, int a, int b, double tolerance,
-  Eigen::Vector4d& lambda, bool* refused = nullptr)
+  Eigen::Vector4d& lambda, bool* refused = nullptr, double noise = 0.0)
 {
   if (Lexicographic(out.Points[b], out.Points[a]))
   {
@@ -1331,7 +1554,8 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
     {
       const Tensor6 am = Combine(tet, mid, tet.D);
       const double gn = DeterminantGradient(am, tet.Gradient).norm();
-      *refused = std::abs(Determinant(am)) > tolerance * gn;
+      const double f = std::abs(Determinant(am));
+      *refused = f > tolerance * gn && (!(noise > 0.0) || f > noise * CofactorSpread(am));
     }
     return false;
   };
@@ -1431,6 +1655,16 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
   {
     return false;
   }
+  if (noise > 0.0)
+  {
+    // |s| unit > delta = noise spread / (|f'(s)| / unit)  <=>  |s f'(s)| > noise spread
+    const double slope = (3.0 * c3 * s + 2.0 * c2) * s + c1;
+    const Tensor6 root = am + s * da;
+    if (!(std::abs(s * slope) > noise * CofactorSpread(root)))
+    {
+      return false;
+    }
+  }
   // The point may lie a little outside the face or the tetrahedron (where
   // the surface leaves it between two crossings near its corners); it stays
   // in the face's plane, and on the cubic of this tetrahedron's field.
@@ -1483,7 +1717,8 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
     Eigen::Vector4d lambda;
     bool refused = false;
     if (e[0] < refinement.MaximumDepth && refinement.Tolerance > 0.0 &&
-      detail::ProjectMidpoint(tet, out, ws.Lambda, a, b, refinement.Tolerance, lambda, &refused))
+      detail::ProjectMidpoint(
+        tet, out, ws.Lambda, a, b, refinement.Tolerance, lambda, &refused, refinement.NoiseFloor))
     {
       const int id = static_cast<int>(out.Points.size());
       const int level = e[0] + 1;

@@ -813,3 +813,353 @@ TEST(NeutralCore, AdaptiveLevelsMeetOnSharedFaces)
   EXPECT_GE(different, 10); // the two levels did differ
   EXPECT_GT(presplit, 0);   // and the coarse side followed the finer curve
 }
+
+namespace
+{
+/// The symmetric matrix of a polar form (tr(M N) = g . N).
+Matrix3 PolarMatrix(const ns::Tensor6& g)
+{
+  Matrix3 m;
+  m << g[0], 0.5 * g[3], 0.5 * g[4], 0.5 * g[3], g[1], 0.5 * g[5], 0.5 * g[4], 0.5 * g[5], g[2];
+  return m;
+}
+
+/// A random traceless symmetric tensor of spectral norm @p norm.
+Matrix3 RandomNoise(std::mt19937& rng, double norm)
+{
+  const Matrix3 d = tensorscope::Deviator(RandomSymmetric(rng));
+  Eigen::SelfAdjointEigenSolver<Matrix3> solver(d, Eigen::EigenvaluesOnly);
+  return norm / solver.eigenvalues().cwiseAbs().maxCoeff() * d;
+}
+
+ns::Tensor6 Dev(const Matrix3& t)
+{
+  return tensorscope::degenerate::detail::DeviatorComponents(t);
+}
+}
+
+TEST(NeutralCore, PolarSpreadIsTheSharpBoundOfATracelessPerturbation)
+{
+  // PolarSpread(g) = lambda_max - lambda_min of the polar form's matrix M, and
+  // that is sup tr(M N) over traceless N of unit spectral norm: never
+  // exceeded by random N, attained by N = v_max v_max^T - v_min v_min^T.
+  std::mt19937 rng(21);
+  for (int k = 0; k < 300; ++k)
+  {
+    const ns::Tensor6 g = ns::Components(RandomSymmetric(rng)) * std::pow(10.0, (k % 7) - 3);
+    const Matrix3 m = PolarMatrix(g);
+    Eigen::SelfAdjointEigenSolver<Matrix3> solver(m);
+    const double expected = solver.eigenvalues()[2] - solver.eigenvalues()[0];
+    const double spread = ns::PolarSpread(g);
+    ASSERT_NEAR(spread, expected, 1e-12 * std::max(1.0, expected)) << k;
+    const Vector3 vmin = solver.eigenvectors().col(0), vmax = solver.eigenvectors().col(2);
+    const Matrix3 best = vmax * vmax.transpose() - vmin * vmin.transpose();
+    EXPECT_NEAR((m * best).trace(), spread, 1e-12 * std::max(1.0, spread));
+    for (int r = 0; r < 20; ++r)
+    {
+      EXPECT_LE((m * RandomNoise(rng, 1.0)).trace(), spread * (1.0 + 1e-12) + 1e-300);
+    }
+  }
+  EXPECT_EQ(ns::PolarSpread(ns::Components(Matrix3::Identity())), 0.0);
+  ns::Tensor6 diag;
+  diag << 2.0, -1.0, -1.0, 0.0, 0.0, 0.0;
+  EXPECT_NEAR(ns::PolarSpread(diag), 3.0, 1e-14);
+  diag << 1.0, 0.0, -1.0, 0.0, 0.0, 0.0;
+  EXPECT_NEAR(ns::PolarSpread(diag), 2.0, 1e-14);
+  diag[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(ns::PolarSpread(diag)));
+  // The cofactor's spread: mu1^2 on the neutral surface (eigenvalues mu, 0, -mu).
+  diag << 3.0, 0.0, -3.0, 0.0, 0.0, 0.0;
+  EXPECT_NEAR(ns::CofactorSpread(diag), 9.0, 1e-13);
+}
+
+TEST(NeutralCore, SurfaceUncertaintyIsHowFarNoiseMovesTheSurface)
+{
+  // det A = 1/4 - x^2 - y^2 (the cylinder of radius 1/2; deviator
+  // [[1, 0, 0], [0, x - 1/2, y], [0, y, -x - 1/2]]). A constant traceless
+  // perturbation N of spectral norm e moves the surface along the radius at
+  // (1/2, 0, 0) (A = diag(1, 0, -1), |grad det A| = 1) by at most
+  // SurfaceUncertainty = e / |grad mu2| = e, to first order, and by that
+  // much for the worst N = e (e_y e_y^T - e_x e_x^T), which moves mu2 by e.
+  auto deviator = [](double x, double y, const Matrix3& n) {
+    Matrix3 a = Matrix3::Zero();
+    a(0, 0) = 1.0;
+    a(1, 1) = x - 0.5;
+    a(2, 2) = -x - 0.5;
+    a(1, 2) = a(2, 1) = y;
+    return Matrix3(a + n);
+  };
+  // The root of det along the x axis near 1/2 (bisection).
+  auto radius = [&](const Matrix3& n) {
+    double lo = 0.3, hi = 0.7;
+    const double flo = deviator(lo, 0.0, n).determinant();
+    for (int it = 0; it < 200; ++it)
+    {
+      const double mid = 0.5 * (lo + hi);
+      ((deviator(mid, 0.0, n).determinant() > 0.0) == (flo > 0.0) ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const ns::Tensor6 a = Dev(deviator(0.5, 0.0, Matrix3::Zero()));
+  const Vector3 gradient(-1.0, 0.0, 0.0); // -2x at x = 1/2
+  const double e = 1e-5;
+  const double delta = ns::SurfaceUncertainty(a, gradient, e);
+  EXPECT_NEAR(delta, e, 1e-15);
+  Matrix3 worst = Matrix3::Zero();
+  worst(1, 1) = e;
+  worst(0, 0) = -e;
+  EXPECT_NEAR(std::abs(radius(worst) - 0.5), delta, 1e-3 * delta);
+  std::mt19937 rng(22);
+  double largest = 0.0;
+  for (int k = 0; k < 2000; ++k)
+  {
+    const double moved = std::abs(radius(RandomNoise(rng, e)) - 0.5);
+    EXPECT_LE(moved, delta * (1.0 + 1e-3));
+    largest = std::max(largest, moved);
+  }
+  EXPECT_GT(largest, 0.5 * delta); // (the bound is not loose)
+  EXPECT_EQ(ns::SurfaceUncertainty(a, gradient, 0.0), 0.0);
+  EXPECT_TRUE(std::isinf(ns::SurfaceUncertainty(a, Vector3::Zero(), e)));
+}
+
+TEST(NeutralCore, CoefficientNoiseBoundsWhatNoiseDoesToTheCoefficients)
+{
+  // Vertex deviators A_i plus noise N_i of spectral norm e: every BB
+  // coefficient changes by at most CoefficientNoise, for noise small and
+  // large against the field (the terms of order e^2 and e^3 matter there),
+  // and the bound is attained to within a factor of a few.
+  std::mt19937 rng(23);
+  for (double e : { 1e-3, 0.1, 1.0, 10.0 })
+  {
+    double ratio = 0.0;
+    for (int k = 0; k < 400; ++k)
+    {
+      ns::Tensor6 a[4], b[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        a[i] = Dev(RandomSymmetric(rng));
+        b[i] = a[i] + Dev(RandomNoise(rng, e));
+      }
+      const auto c = ns::DeterminantCoefficients(a), cn = ns::DeterminantCoefficients(b);
+      const auto u = ns::CoefficientNoise(a, e);
+      for (int m = 0; m < 20; ++m)
+      {
+        ASSERT_LE(std::abs(cn[m] - c[m]), u[m] * (1.0 + 1e-12)) << "e " << e << " m " << m;
+        ratio = std::max(ratio, std::abs(cn[m] - c[m]) / u[m]);
+      }
+    }
+    EXPECT_GT(ratio, 0.2) << "e " << e;
+  }
+}
+
+TEST(NeutralCore, NoiseLimitedTetrahedraAreNotSubdivided)
+{
+  // A tetrahedron of pure noise (deviators of the noise floor's size) is
+  // noise-limited; a strong field is not, unless the noise is as large. The
+  // sheet cutting an edge twice (SheetLevelFindsASheetCuttingAnEdgeTwice),
+  // which SheetLevel subdivides without noise, stays at level 0 (reported
+  // noise-limited, not uncertified) under noise that can flip all its
+  // coefficients, and is subdivided as before under a negligible noise.
+  std::mt19937 rng(24);
+  int limited = 0;
+  for (int k = 0; k < 200; ++k)
+  {
+    ns::Tensor6 a[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      a[i] = Dev(RandomNoise(rng, 0.01));
+    }
+    limited += ns::NoiseLimited(a, 0.01) ? 1 : 0;
+    EXPECT_FALSE(ns::NoiseLimited(a, 0.0));
+  }
+  EXPECT_EQ(limited, 200);
+
+  Matrix3 t0 = Matrix3::Zero(), tx = Matrix3::Zero(), ty = Matrix3::Zero();
+  t0.diagonal() << 1.0, -0.5, -0.5;
+  tx.diagonal() << 0.0, 1.0, -1.0;
+  ty(1, 2) = ty(2, 1) = 1.0;
+  const Vector3 p[4] = { Vector3(0.45, -0.3, 0.0), Vector3(0.45, 0.3, 0.0), Vector3(0.9, 0.0, 0.3),
+    Vector3(0.9, 0.0, -0.3) };
+  ns::Tensor6 dev[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    dev[i] = Dev(t0 + p[i][0] * tx + p[i][1] * ty);
+  }
+  const auto c = ns::DeterminantCoefficients(dev);
+  double largest = 0.0;
+  for (int m = 0; m < 20; ++m)
+  {
+    largest = std::max(largest, std::abs(c[m]));
+  }
+  EXPECT_FALSE(ns::NoiseLimited(dev, 1e-3));
+  EXPECT_TRUE(ns::NoiseLimited(dev, largest)); // (each |c| <= 3 e^3 at least)
+  int unknown = -1, noiseLimited = -1;
+  const int clean = ns::SheetLevel(dev, 0, 4, &unknown, 0.0, &noiseLimited);
+  EXPECT_GE(clean, 1);
+  EXPECT_EQ(unknown, 0);
+  EXPECT_EQ(noiseLimited, 0);
+  EXPECT_EQ(ns::SheetLevel(dev, 0, 4, &unknown, 1e-12, &noiseLimited), clean);
+  EXPECT_EQ(noiseLimited, 0);
+  EXPECT_EQ(ns::SheetLevel(dev, 0, 4, &unknown, largest, &noiseLimited), 0);
+  EXPECT_EQ(unknown, 0);
+  EXPECT_EQ(noiseLimited, 1);
+  // Marching tetrahedra at level 0 sees no sign change; the sheet's lattice
+  // at the certified level does.
+  EXPECT_FALSE(ns::SignChangeAtLevel(dev, 0));
+  EXPECT_TRUE(ns::SignChangeAtLevel(dev, clean));
+}
+
+TEST(NeutralCore, SheetLevelWithNoiseMatchesTheDirectTest)
+{
+  // SheetLevel with noise against the plain definition: a sub-tetrahedron
+  // counts as resolved when Empty, a SingleSheet or NoiseLimited (its own
+  // coefficients and corner deviators), and the children of a noise-limited
+  // one are not looked at (checked here by their parent). Random deviators
+  // with a noise of 3% to 30% of their size, bases 0 and 1, maxima up to 3.
+  using ST = ns::SheetTest;
+  auto direct = [](const ns::Tensor6 dev[4], int level, int maximum, double noise, int& unknown,
+                  int& limited) {
+    unknown = limited = 0;
+    std::vector<ST> parent;
+    int atLevel = 0, atLimited = 0;
+    for (int l = level; l <= maximum; ++l)
+    {
+      const ns::Lattice& lt = ns::Lattice::Get(l);
+      std::vector<ST> held(lt.Tets.size());
+      int count = 0, nl = 0;
+      for (std::size_t s = 0; s < lt.Tets.size(); ++s)
+      {
+        if (l > level && (parent[s / 8] == ST::Empty || parent[s / 8] == ST::NoiseLimited))
+        {
+          held[s] = parent[s / 8];
+        }
+        else
+        {
+          const auto& tv = lt.Tets[s];
+          ns::Tensor6 corner[4];
+          for (int v = 0; v < 4; ++v)
+          {
+            corner[v].setZero();
+            for (int k = 0; k < 4; ++k)
+            {
+              corner[v] += (lt.Points[tv[v]][k] / double(lt.N)) * dev[k];
+            }
+          }
+          const auto c = ns::DeterminantCoefficients(corner);
+          held[s] = ns::CulledByBound(corner) ? ST::Empty : ns::ClassifySheet(c);
+          if (held[s] == ST::Unknown && ns::NoiseLimited(c, corner, noise))
+          {
+            held[s] = ST::NoiseLimited;
+          }
+        }
+        count += held[s] == ST::Unknown ? 1 : 0;
+        nl += held[s] == ST::NoiseLimited ? 1 : 0;
+      }
+      if (l == level)
+      {
+        atLevel = count;
+        atLimited = nl;
+        if (count > ns::MaximumUncertified && level > 0)
+        {
+          break;
+        }
+      }
+      if (count == 0)
+      {
+        limited = nl;
+        return l;
+      }
+      parent = held;
+    }
+    unknown = atLevel;
+    limited = atLevel > 0 ? 0 : atLimited;
+    return level;
+  };
+  std::mt19937 rng(25);
+  int tested = 0, reduced = 0, limitedSeen = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    ns::Tensor6 dev[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      dev[v] = Dev(RandomSymmetric(rng));
+    }
+    if (ns::CulledByBernstein(dev))
+    {
+      continue;
+    }
+    ++tested;
+    const double noise = (trial % 3 == 0 ? 0.03 : trial % 3 == 1 ? 0.1 : 0.3);
+    for (int level : { 0, 1 })
+    {
+      for (int maximum = level; maximum <= 3; ++maximum)
+      {
+        int eu = -1, el = -1, u = -1, nl = -1, u0 = -1;
+        const int expected = direct(dev, level, maximum, noise, eu, el);
+        ASSERT_EQ(ns::SheetLevel(dev, level, maximum, &u, noise, &nl), expected)
+          << "trial " << trial << " level " << level << " maximum " << maximum;
+        ASSERT_EQ(u, eu) << "trial " << trial;
+        ASSERT_EQ(nl, el) << "trial " << trial;
+        reduced += expected < ns::SheetLevel(dev, level, maximum, &u0) ? 1 : 0;
+        limitedSeen += nl > 0 ? 1 : 0;
+      }
+    }
+  }
+  std::cout << "[ measured ] " << tested << " tetrahedra, " << reduced
+            << " levels lowered by the noise, " << limitedSeen << " noise-limited\n";
+  EXPECT_GT(tested, 250);
+  EXPECT_GT(reduced, 10); // (the comparison covers levels the noise lowers)
+  EXPECT_GT(limitedSeen, 50);
+}
+
+TEST(NeutralCore, RefinementStopsAtTheNoise)
+{
+  // The cylinder of RefinementSplitsCurvedEdgesOntoTheSurface (at its points
+  // |grad det A| = 2r = 1 and spread(adj A) = 1, so the surface's noise
+  // uncertainty is the noise floor e itself). Noise above the plain chords'
+  // error (5e-3 and more) leaves the triangles as they are; a smaller noise
+  // refines until each edge midpoint is within about max(tolerance, e) of
+  // the cylinder, with fewer triangles than without noise.
+  Matrix3 t0 = Matrix3::Zero(), tx = Matrix3::Zero(), ty = Matrix3::Zero();
+  t0.diagonal() << 1.0, -0.5, -0.5;
+  tx.diagonal() << 0.0, 1.0, -1.0;
+  ty(1, 2) = ty(2, 1) = 1.0;
+  const Vector3 p[4] = { Vector3(0.3, 0.05, 0.0), Vector3(0.7, 0.05, 0.0), Vector3(0.3, 0.45, 0.0),
+    Vector3(0.3, 0.05, 0.4) };
+  Matrix3 t[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    t[i] = t0 + p[i][0] * tx + p[i][1] * ty;
+  }
+  auto worst = [](const ns::TetrahedronSurface& s) {
+    double w = 0.0;
+    for (const auto& tri : s.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vector3 m = 0.5 * (s.Points[tri[k]] + s.Points[tri[(k + 1) % 3]]);
+        w = std::max(w, std::abs(m.head<2>().norm() - 0.5));
+      }
+    }
+    return w;
+  };
+  ns::Workspace ws;
+  ns::TetrahedronSurface plain, clean, coarse, fine;
+  ns::ExtractInTetrahedron(p, t, 0, plain, ws);
+  ns::ExtractInTetrahedron(p, t, 0, clean, ws, { 1e-4, 6, 0.0 });
+  ns::ExtractInTetrahedron(p, t, 0, coarse, ws, { 1e-4, 6, 0.05 });
+  EXPECT_EQ(coarse.Triangles.size(), plain.Triangles.size());
+  EXPECT_EQ(coarse.Points.size(), plain.Points.size());
+  const double e = 1e-3;
+  ns::ExtractInTetrahedron(p, t, 0, fine, ws, { 1e-4, 6, e });
+  EXPECT_GT(fine.Triangles.size(), plain.Triangles.size());
+  EXPECT_LT(fine.Triangles.size(), clean.Triangles.size());
+  // (a midpoint's distance within the noise is along the projection's line,
+  // about the radial distance here; 5% for the curvature over the step)
+  EXPECT_LT(worst(fine), 1.05 * e);
+  EXPECT_GT(worst(fine), 0.25 * e); // (not refined below the noise)
+  for (const Vector3& x : fine.Points)
+  {
+    EXPECT_NEAR(x.head<2>().norm(), 0.5, 1e-12);
+  }
+}
