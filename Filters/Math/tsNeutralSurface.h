@@ -1426,6 +1426,10 @@ struct Workspace
   /// than the tolerance from the surface (see ProjectMidpoint), in the last
   /// ExtractInTetrahedron: a finer lattice level is needed there.
   int Refused = 0;
+  /// The most times the refinement split an edge, over every call since the
+  /// caller last reset it (a smaller Refinement::MaximumDepth down to it
+  /// gives the same triangles).
+  int DeepestSplit = 0;
 };
 
 /**
@@ -1722,6 +1726,7 @@ inline void RefineInTetrahedron(const detail::RefinementTetrahedron& tet,
     {
       const int id = static_cast<int>(out.Points.size());
       const int level = e[0] + 1;
+      ws.DeepestSplit = std::max(ws.DeepestSplit, level);
       e[1] = id; // (no insertion since info(a, b): the reference is valid)
       ws.Lambda.push_back(lambda);
       out.Points.push_back(detail::Combine(tet, lambda, tet.P));

@@ -4,9 +4,11 @@
 #include "tsSymmetricTensor.h"
 #include "tsFilterSupport.h"
 #include "tsLargeArrays.h"
+#include "tsNoiseEstimate.h"
 #include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -14,6 +16,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -314,6 +317,10 @@ void vtkNeutralSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
   os << indent << "NeutralTolerance: " << this->NeutralTolerance << "\n";
   os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
+  os << indent << "NoiseFloor: " << this->NoiseFloor << "\n";
+  os << indent << "MinimumSignalToNoise: " << this->MinimumSignalToNoise << "\n";
+  os << indent << "MaximumTrianglesPerTetrahedron: " << this->MaximumTrianglesPerTetrahedron
+     << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -352,7 +359,15 @@ int vtkNeutralSurface::RequestData(
     vtkErrorMacro("Neutral surface: the input must be a vtkDataSet.");
     return 0;
   }
+  // Distributed when the pipeline asks for one of several pieces (a serial
+  // pipeline inside an MPI program must not enter collectives). Every piece,
+  // an empty one too, then reaches every collective below in the same order:
+  // the scale, the noise floor, the neutral check, each extraction round's
+  // triangle count and the final counts.
   const bool parallel = tensorscope::IsDistributed(outputVector);
+  vtkMultiProcessController* controller =
+    parallel ? vtkMultiProcessController::GetGlobalController() : nullptr;
+  const bool reporter = !controller || controller->GetLocalProcessId() == 0;
   vtkDataArray* tensors = nullptr;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   std::string name;
@@ -365,29 +380,39 @@ int vtkNeutralSurface::RequestData(
     vtkErrorMacro("Neutral surface: " << problem << ".");
     return 0;
   }
-  // The largest deviator and the cell size of the whole data set (every
-  // piece takes part in the reduction, empty ones too).
+  const bool emptyPiece = input->GetNumberOfPoints() == 0; // (of a distributed data set)
+  tensorscope::TetrahedralMesh mesh; // (no points, no tetrahedra on an empty piece)
+  if (!emptyPiece)
+  {
+    problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh, /*storeDeviators=*/false);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("Neutral surface: " << problem << ".");
+      return 0;
+    }
+  }
+  // The largest deviator and the cell size of the whole data set, and the
+  // noise floor (collective).
   double maxDeviator = 0.0, cellSize = 0.0;
-  if (input->GetNumberOfPoints() == 0)
-  {
-    tensorscope::WholeDataScale(nullptr, parallel, maxDeviator, cellSize);
-    return 1; // an empty piece of a distributed data set
-  }
-
-  tensorscope::TetrahedralMesh mesh;
-  problem = tensorscope::BuildTetrahedralMesh(input, tensors, mesh, /*storeDeviators=*/false);
-  if (!problem.empty())
-  {
-    vtkErrorMacro("Neutral surface: " << problem << ".");
-    return 0;
-  }
-  tensorscope::WholeDataScale(&mesh, parallel, maxDeviator, cellSize);
+  tensorscope::WholeDataScale(emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize);
+  int noiseSource = 0;
+  const double noiseFloor = tensorscope::ResolveNoiseFloor(this->NoiseFloor,
+    emptyPiece ? nullptr : input, emptyPiece ? nullptr : tensors, controller, noiseSource);
   this->UpdateProgress(0.05);
-  const double strength = this->MinimumStrength * maxDeviator;
-  const double strength2 = strength * strength;
+  // Tetrahedra with a vertex whose deviator is below the noise threshold are
+  // noise (as for vtkDegenerateCurves: a tetrahedron of pure noise keeps all
+  // four vertices above three noise floors with a probability of about
+  // 1e-12, against 0.4% for one vertex); those whose vertices are all below
+  // the search threshold (the larger of it and the MinimumStrength fraction
+  // of the largest deviator) too weak to matter.
+  const double noiseThreshold = this->MinimumSignalToNoise * noiseFloor;
+  const double searchThreshold = std::max(this->MinimumStrength * maxDeviator, noiseThreshold);
+  const double noise2 = noiseThreshold * noiseThreshold;
+  const double strength2 = searchThreshold * searchThreshold;
   ns::Refinement refinement;
   refinement.Tolerance = this->RefinementTolerance * cellSize;
   refinement.MaximumDepth = this->MaximumRefinementDepth;
+  refinement.NoiseFloor = noiseFloor;
 
   // Point deviators and the neutral-everywhere check.
   const vtkIdType n = mesh.NumberOfPoints();
@@ -406,34 +431,59 @@ int vtkNeutralSurface::RequestData(
   };
   // Only whether some |mode| exceeds the tolerance matters: a field that is
   // not neutral everywhere usually shows it at its first points, so the
-  // scan stops at the first that does.
+  // scan stops at the first that does (missing points have mode 0). The
+  // whole data set decides, so that every piece goes on or none.
   double maxMode = 0.0;
   for (vtkIdType i = 0; i < n && maxMode <= this->NeutralTolerance; ++i)
   {
     maxMode = std::max(maxMode, std::abs(ns::ModeOfDeviator(dev(i))));
   }
+  if (controller)
+  {
+    double global = maxMode;
+    controller->AllReduce(&maxMode, &global, 1, vtkCommunicator::MAX_OP);
+    maxMode = global;
+  }
   if (maxMode <= this->NeutralTolerance)
   {
-    vtkWarningMacro("Neutral surface: the tensor field " << name
-                                                         << " is neutral everywhere (|mode| <= "
-                                                         << this->NeutralTolerance
-                                                         << "): a neutral volume, no surface.");
+    if (reporter)
+    {
+      vtkWarningMacro("Neutral surface: the tensor field "
+        << name << " is neutral everywhere (|mode| <= " << this->NeutralTolerance
+        << "): a neutral volume, no surface.");
+    }
     return 1;
   }
 
   // Culling (thesis 6.2 applied to det(A)): chunks of fixed size, survivors
-  // in ascending order whatever the thread count.
+  // in ascending order whatever the thread count. Tetrahedra with a missing
+  // vertex, and those with a vertex below the noise threshold, are counted
+  // apart.
   const vtkIdType tets = mesh.NumberOfTets;
-  // Too weak at every vertex, or the Weyl bound holds: no neutral point.
-  auto weakOrBounded = [&](ns::Tensor6 a[4]) {
-    double strongest2 = 0.0;
+  // The largest and the smallest squared Frobenius norm of the vertex deviators.
+  auto strongest = [](const ns::Tensor6 a[4]) {
+    double s = 0.0;
     for (int v = 0; v < 4; ++v)
     {
-      strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
+      s = std::max(s, tensorscope::degenerate::detail::FrobeniusSquared(a[v]));
     }
-    return strongest2 < strength2 || ns::CulledByBound(a);
+    return s;
   };
-  auto keep = [&](ns::Tensor6 a[4]) { return !(weakOrBounded(a) || ns::CulledByBernstein(a)); };
+  auto noisy = [&](const ns::Tensor6 a[4]) {
+    bool below = false;
+    for (int v = 0; v < 4; ++v)
+    {
+      below = below || tensorscope::degenerate::detail::FrobeniusSquared(a[v]) < noise2;
+    }
+    return below;
+  };
+  // Too weak at every vertex, or the Weyl bound holds: no neutral point.
+  auto weakOrBounded = [&](ns::Tensor6 a[4]) {
+    return strongest(a) < strength2 || ns::CulledByBound(a);
+  };
+  auto keep = [&](ns::Tensor6 a[4]) {
+    return !(noisy(a) || weakOrBounded(a) || ns::CulledByBernstein(a));
+  };
   // Explicit tetrahedra in chunks of 2^16; structured meshes (no stored
   // deviators) voxel by voxel, in chunks of 2^14 voxels: the 8 corner
   // deviators are computed once for the voxel's 6 Kuhn tetrahedra (the
@@ -444,6 +494,7 @@ int vtkNeutralSurface::RequestData(
   const vtkIdType units = voxels ? tets / 6 : tets;
   const vtkIdType chunks = (units + chunk - 1) / chunk;
   std::vector<std::vector<vtkIdType>> chunkSurvivors(chunks);
+  std::vector<vtkIdType> chunkMissing(chunks, 0), chunkNoise(chunks, 0);
   auto cullTets = [&](vtkIdType c) {
     ns::Tensor6 a[4];
     auto& found = chunkSurvivors[c];
@@ -454,8 +505,17 @@ int vtkNeutralSurface::RequestData(
       {
         continue;
       }
+      if (mesh.TetMissing(t))
+      {
+        ++chunkMissing[c];
+        continue;
+      }
       deviators(t, a);
-      if (keep(a))
+      if (noisy(a))
+      {
+        ++chunkNoise[c];
+      }
+      else if (keep(a))
       {
         found.push_back(t);
       }
@@ -468,6 +528,7 @@ int vtkNeutralSurface::RequestData(
     const vtkIdType cx = mesh.Dims[0] - 1;
     const vtkIdType stop = std::min(units, (c + 1) * chunk);
     ns::Tensor6 corner[8], a[4];
+    double norm2[8];
     ns::CornerBernstein bb;
     vtkIdType previous = -2;
     for (vtkIdType v = c * chunk; v < stop; ++v)
@@ -477,18 +538,62 @@ int vtkNeutralSurface::RequestData(
         continue;
       }
       const vtkIdType base = mesh.VoxelOrigin(v);
+      // A voxel with a missing corner: tetrahedron by tetrahedron.
+      bool missingCorner = false;
+      for (int k = 0; k < 8 && !mesh.Missing.empty(); ++k)
+      {
+        missingCorner = missingCorner || mesh.Missing[base + mesh.CornerOffset(k)];
+      }
+      if (missingCorner)
+      {
+        for (vtkIdType t = 6 * v; t < 6 * v + 6; ++t)
+        {
+          if (mesh.TetMissing(t))
+          {
+            ++chunkMissing[c];
+            continue;
+          }
+          deviators(t, a);
+          if (noisy(a))
+          {
+            ++chunkNoise[c];
+          }
+          else if (keep(a))
+          {
+            found.push_back(t);
+          }
+        }
+        previous = -2;
+        continue;
+      }
       const bool next = previous == v - 1 && v % cx != 0; // the same row, one step on
       for (int k = 0; k < 8; ++k)
       {
         corner[k] = (next && !(k & 1)) ? corner[k | 1] : deviatorOf(base + mesh.CornerOffset(k));
       }
       previous = v;
-      // Whole voxels first: too weak at every corner, or the bound holds
-      // over the convex hull of the 8 corner deviators.
+      // The noise tetrahedra (a vertex below the noise threshold), then whole
+      // voxels: too weak at every corner, or the bound holds over the convex
+      // hull of the 8 corner deviators.
       double strongest2 = 0.0;
-      for (const auto& d : corner)
+      for (int k = 0; k < 8; ++k)
       {
-        strongest2 = std::max(strongest2, tensorscope::degenerate::detail::FrobeniusSquared(d));
+        norm2[k] = tensorscope::degenerate::detail::FrobeniusSquared(corner[k]);
+        strongest2 = std::max(strongest2, norm2[k]);
+      }
+      int ids[6][4];
+      bool noise[6];
+      for (int k = 0; k < 6; ++k)
+      {
+        const int* p = permutations[k];
+        // (ascending corner indices, as CornerBernstein needs)
+        ids[k][0] = 0;
+        ids[k][1] = 1 << p[0];
+        ids[k][2] = (1 << p[0]) | (1 << p[1]);
+        ids[k][3] = 7;
+        noise[k] = std::min(std::min(norm2[ids[k][0]], norm2[ids[k][1]]),
+                     std::min(norm2[ids[k][2]], norm2[ids[k][3]])) < noise2;
+        chunkNoise[c] += noise[k] ? 1 : 0;
       }
       if (strongest2 < strength2 || ns::CulledByBound(corner, 8))
       {
@@ -497,15 +602,16 @@ int vtkNeutralSurface::RequestData(
       bb.Reset(corner, 8);
       for (int k = 0; k < 6; ++k)
       {
-        const int* p = permutations[k];
-        // (ascending corner indices, as CornerBernstein needs)
-        const int ids[4] = { 0, 1 << p[0], (1 << p[0]) | (1 << p[1]), 7 };
-        for (int v = 0; v < 4; ++v)
+        if (noise[k])
         {
-          a[v] = corner[ids[v]];
+          continue;
+        }
+        for (int w = 0; w < 4; ++w)
+        {
+          a[w] = corner[ids[k][w]];
         }
         // (the Bernstein test with the voxel's shared polar forms)
-        if (!(weakOrBounded(a) || bb.Culled(ids)))
+        if (!(weakOrBounded(a) || bb.Culled(ids[k])))
         {
           found.push_back(6 * v + k);
         }
@@ -542,16 +648,19 @@ int vtkNeutralSurface::RequestData(
         cullChunk(c);
       }
     });
-    this->UpdateProgress(0.05 + 0.45 * double(c1) / double(chunks));
+    this->UpdateProgress(0.05 + 0.4 * double(c1) / double(chunks));
     if (this->CheckAbort())
     {
       return 1;
     }
   }
   std::vector<vtkIdType> survivors;
-  for (const auto& s : chunkSurvivors)
+  vtkIdType missingTets = 0, noiseTets = 0;
+  for (vtkIdType c = 0; c < chunks; ++c)
   {
-    survivors.insert(survivors.end(), s.begin(), s.end());
+    survivors.insert(survivors.end(), chunkSurvivors[c].begin(), chunkSurvivors[c].end());
+    missingTets += chunkMissing[c];
+    noiseTets += chunkNoise[c];
   }
   chunkSurvivors.clear();
   vtkIdType skipped = 0;
@@ -561,28 +670,30 @@ int vtkNeutralSurface::RequestData(
   }
 
   // Adaptive A-patch subdivision (thesis 6.1.1): each surviving tetrahedron
-  // gets the smallest level at which every sub-tetrahedron is empty or a
-  // single sheet (ns::SheetLevel; it stays at its base level, uncertified,
-  // when no level up to the maximum achieves that). A coarser tetrahedron
-  // follows a finer neighbour's curve on their shared face, which takes a
-  // certified coarser side: so a finer tetrahedron sharing a face with an
-  // uncertified one takes its level too, and is then uncertified itself
-  // (repeated through the finer ones). Then a face or an edge gets the
-  // largest level of the tetrahedra around it. Ghost tetrahedra (another
-  // piece extracts them) take part, for distributed pieces. The base level
-  // is SubdivisionLevel, one more for the tetrahedra whose refinement could
-  // not follow the surface within a face (found by the extraction below).
+  // gets the smallest level at which every sub-tetrahedron is empty, a
+  // single sheet or, with a noise floor, noise-limited (its coefficients
+  // within the noise: ns::SheetLevel; it stays at its base level,
+  // uncertified, when no level up to the maximum achieves that). A coarser
+  // tetrahedron follows a finer neighbour's curve on their shared face,
+  // which takes a certified coarser side: so a finer tetrahedron sharing a
+  // face with an uncertified or noise-limited one takes its level too, and
+  // is then counted like it (repeated through the finer ones). Then a face
+  // or an edge gets the largest level of the tetrahedra around it. Ghost
+  // tetrahedra (another piece extracts them) take part, for distributed
+  // pieces. The base level is SubdivisionLevel, one more for the tetrahedra
+  // whose refinement could not follow the surface within a face (found by
+  // the extraction below).
   const int level = this->SubdivisionLevel;
-  const int maxLevel = std::max(level, this->MaximumSubdivisionLevel);
-  const bool adaptiveOn = maxLevel > level;
+  const int requestedMaxLevel = std::max(level, this->MaximumSubdivisionLevel);
+  int maxLevel = requestedMaxLevel; // (lowered by the triangle budget)
   const vtkIdType owned = static_cast<vtkIdType>(survivors.size());
   std::vector<vtkIdType> all(survivors.begin(), survivors.end()); // then the ghosts
-  if (adaptiveOn && skipped > 0)
+  if (requestedMaxLevel > level && skipped > 0)
   {
     ns::Tensor6 a[4];
     for (vtkIdType t = 0; t < tets; ++t)
     {
-      if (mesh.Skipped(t))
+      if (mesh.Skipped(t) && !mesh.TetMissing(t))
       {
         deviators(t, a);
         if (keep(a))
@@ -596,9 +707,11 @@ int vtkNeutralSurface::RequestData(
   // (the survivors first: levels[s] is survivor s's)
   std::vector<std::int8_t> levels(allCount, static_cast<std::int8_t>(level));
   std::vector<std::int8_t> sheetLevel(allCount); // SheetLevel's answer
-  std::vector<char> sheetUnsure(allCount);
+  // What SheetLevel left: 0 certified, 1 uncertified, 2 noise-limited; and
+  // after the revert cascade (the kinds the counts and the budget use).
+  std::vector<char> sheetUnsure(allCount, 0), unsure(allCount, 0);
   std::vector<char> raised(allCount, 0); // levels added to the base (see below)
-  vtkIdType uncertified = 0, adaptive = 0, raisedCount = 0;
+  vtkIdType uncertified = 0, noiseLimited = 0, adaptive = 0, raisedCount = 0;
   std::unordered_map<FaceKey, std::int8_t, KeyHash> faceLevel;
   std::unordered_map<EdgeKey, std::int8_t, KeyHash> edgeLevel;
   std::vector<char> touched; // per point: a vertex of a finer tetrahedron
@@ -612,10 +725,10 @@ int vtkNeutralSurface::RequestData(
           continue;
         }
         deviators(all[s], a);
-        int unknown = 0;
-        sheetLevel[s] =
-          static_cast<std::int8_t>(ns::SheetLevel(a, level + raised[s], maxLevel, &unknown));
-        sheetUnsure[s] = unknown > 0 ? 1 : 0;
+        int unknown = 0, limited = 0;
+        sheetLevel[s] = static_cast<std::int8_t>(
+          ns::SheetLevel(a, level + raised[s], maxLevel, &unknown, noiseFloor, &limited));
+        sheetUnsure[s] = unknown > 0 ? 1 : limited > 0 ? 2 : 0;
       }
     });
   };
@@ -631,7 +744,7 @@ int vtkNeutralSurface::RequestData(
   // the faces and edges.
   auto assignLevels = [&]() {
     levels = sheetLevel;
-    std::vector<char> unsure(sheetUnsure);
+    unsure = sheetUnsure;
     // The finer tetrahedra by face; those beside an uncertified one revert.
     std::unordered_multimap<FaceKey, vtkIdType, KeyHash> finerByFace;
     FaceKey f[4];
@@ -685,17 +798,18 @@ int vtkNeutralSurface::RequestData(
           if (levels[o] > levels[s])
           {
             levels[o] = levels[s];
-            unsure[o] = 1;
+            unsure[o] = unsure[s];
             queue.push_back(o);
           }
         }
       }
     }
-    adaptive = uncertified = raisedCount = 0;
+    adaptive = uncertified = noiseLimited = raisedCount = 0;
     for (vtkIdType s = 0; s < owned; ++s)
     {
       adaptive += levels[s] > level ? 1 : 0;
-      uncertified += unsure[s] ? 1 : 0;
+      uncertified += unsure[s] == 1 ? 1 : 0;
+      noiseLimited += unsure[s] == 2 ? 1 : 0;
       raisedCount += raised[s] > 0 && levels[s] > level ? 1 : 0; // (kept raised)
     }
     faceLevel.clear();
@@ -726,11 +840,6 @@ int vtkNeutralSurface::RequestData(
       }
     }
   };
-  if (adaptiveOn)
-  {
-    sheetLevels(nullptr);
-    assignLevels();
-  }
 
   // The levels of a tetrahedron's faces and edges (nullptr: all its own).
   auto boundaryOf = [&](vtkIdType survivor, const vtkIdType ids[4], ns::BoundaryLevels& b) {
@@ -761,6 +870,7 @@ int vtkNeutralSurface::RequestData(
   // first touch of fresh memory, not arithmetic, is what large outputs cost.
   const vtkIdType blocks = (static_cast<vtkIdType>(survivors.size()) + BlockSize - 1) / BlockSize;
   std::vector<Block> results(blocks);
+  std::vector<char> hasTriangles(owned, 0); // per survivor, in the last extraction
   struct Collected
   {
     std::vector<Vector3> Points;
@@ -790,25 +900,25 @@ int vtkNeutralSurface::RequestData(
   auto tetrahedron = [&](vtkIdType survivor, Vector3 p[4], Matrix3 t[4], vtkIdType ids[4]) {
     tetrahedronOf(survivors[survivor], p, t, ids);
   };
-  // Certified tetrahedra at the base level are raised where their
-  // refinement refuses a split (ns::Workspace::Refused).
-  const bool probe = adaptiveOn && level + 1 <= maxLevel && refinement.Tolerance > 0.0 &&
-    refinement.MaximumDepth > 0;
+  vtkIdType mismatches = 0, triangles = 0, crossed = 0;
+  int deepest = 0; // ns::Workspace::DeepestSplit over the pieces
+  int depthUsed = refinement.MaximumDepth;
   {
     vtkSMPThreadLocal<Scratch> scratch; // (freed after the extraction)
     // Whether the tetrahedron (p, t) on its own, at the base level and
     // without its neighbours' levels (the same answer in every piece),
     // refuses a split.
-    auto refusedAlone = [&](const Vector3 p[4], const Matrix3 t[4]) -> char {
+    auto refusedAlone = [&](const Vector3 p[4], const Matrix3 t[4], const ns::Refinement& r) -> char {
       Scratch& sc = scratch.Local();
       sc.ProbePiece.WithPointData = false;
-      ns::ExtractInTetrahedron(p, t, level, sc.ProbePiece, sc.ProbeWork, refinement);
+      ns::ExtractInTetrahedron(p, t, level, sc.ProbePiece, sc.ProbeWork, r);
       return sc.ProbeWork.Refused > 0 ? 1 : 0;
     };
     std::vector<char> mismatched(owned, 0); // a face chain could not be walked
-    // Extracts the blocks (all, or those of @p redo); in the first pass, notes
-    // the tetrahedra to raise.
-    auto extract = [&](const std::vector<char>* redo, double progress0, double progress1) {
+    // Extracts the blocks (all, or those of @p redo) with @p r; with
+    // @p probe, notes the tetrahedra to raise.
+    auto extract = [&](const std::vector<char>* redo, const ns::Refinement& r, bool probe,
+                     double progress0, double progress1) {
       for (vtkIdType b0 = 0; b0 < blocks; b0 += 64)
       {
         const vtkIdType b1 = std::min(blocks, b0 + 64);
@@ -835,7 +945,7 @@ int vtkNeutralSurface::RequestData(
             collect.Points.clear();
             collect.Tet.clear();
             collect.Triangles.clear();
-            const int mismatches = sc.Work.Mismatches;
+            const int mismatchesBefore = sc.Work.Mismatches;
             const vtkIdType start = b * BlockSize;
             const vtkIdType stop =
               std::min(static_cast<vtkIdType>(survivors.size()), start + BlockSize);
@@ -844,12 +954,13 @@ int vtkNeutralSurface::RequestData(
               tetrahedron(s, p, t, ids);
               const ns::BoundaryLevels* bl = boundaryOf(s, ids, boundary);
               const int before = sc.Work.Mismatches;
-              ns::ExtractInTetrahedron(p, t, levels[s], sc.Piece, sc.Work, refinement, bl);
+              ns::ExtractInTetrahedron(p, t, levels[s], sc.Piece, sc.Work, r, bl);
               mismatched[s] = sc.Work.Mismatches > before ? 1 : 0;
-              if (probe && !redo && levels[s] == level && !sheetUnsure[s])
+              hasTriangles[s] = sc.Piece.Triangles.empty() ? 0 : 1;
+              if (probe && levels[s] == level && !sheetUnsure[s])
               {
                 // (without finer neighbours this extraction is the probe)
-                raised[s] = bl ? refusedAlone(p, t) : (sc.Work.Refused > 0 ? 1 : 0);
+                raised[s] = bl ? refusedAlone(p, t, r) : (sc.Work.Refused > 0 ? 1 : 0);
               }
               const auto offset = static_cast<std::int32_t>(collect.Points.size());
               collect.Points.insert(
@@ -866,7 +977,7 @@ int vtkNeutralSurface::RequestData(
             block.Points = arena.Copy(collect.Points.data(), collect.Points.size());
             block.Tet = arena.Copy(collect.Tet.data(), collect.Tet.size());
             block.Triangles = arena.Copy(collect.Triangles.data(), collect.Triangles.size());
-            block.Mismatches = sc.Work.Mismatches - mismatches;
+            block.Mismatches = sc.Work.Mismatches - mismatchesBefore;
           }
         });
         this->UpdateProgress(progress0 + (progress1 - progress0) * double(b1) / double(blocks));
@@ -877,88 +988,233 @@ int vtkNeutralSurface::RequestData(
       }
       return true;
     };
-    if (!extract(nullptr, 0.5, 0.8))
+    // A fresh extraction of every block (the previous blocks' storage freed).
+    auto resetBlocks = [&]() {
+      for (auto& arena : arenas)
+      {
+        arena.reset();
+      }
+      for (Scratch& sc : scratch)
+      {
+        sc.Work.DeepestSplit = 0;
+      }
+    };
+    // The adaptive levels for maxLevel and an extraction with @p r: the
+    // tetrahedra whose refinement refuses a split are raised, and those that
+    // cannot follow a finer neighbour's face curve, then extracted again.
+    auto adaptiveExtraction = [&](const ns::Refinement& r, double progress0, double progress1) {
+      resetBlocks();
+      std::fill(raised.begin(), raised.end(), 0);
+      const bool adaptiveOn = maxLevel > level;
+      if (adaptiveOn)
+      {
+        sheetLevels(nullptr);
+        assignLevels();
+      }
+      else
+      {
+        std::fill(levels.begin(), levels.end(), static_cast<std::int8_t>(level));
+        std::fill(sheetUnsure.begin(), sheetUnsure.end(), 0);
+        std::fill(unsure.begin(), unsure.end(), 0);
+        adaptive = uncertified = noiseLimited = raisedCount = 0;
+        faceLevel.clear();
+        edgeLevel.clear();
+        touched.clear();
+      }
+      // Certified tetrahedra at the base level are raised where their
+      // refinement refuses a split (ns::Workspace::Refused).
+      const bool probe =
+        adaptiveOn && level + 1 <= maxLevel && r.Tolerance > 0.0 && r.MaximumDepth > 0;
+      const double progressMid = progress0 + 0.8 * (progress1 - progress0);
+      if (!extract(nullptr, r, probe, progress0, progressMid))
+      {
+        return false;
+      }
+      // The ghosts' answers (the pieces beside this one decide theirs alike).
+      if (probe)
+      {
+        vtkSMPTools::For(owned, allCount, [&](vtkIdType begin, vtkIdType end) {
+          Vector3 p[4];
+          Matrix3 t[4];
+          vtkIdType ids[4];
+          for (vtkIdType s = begin; s < end; ++s)
+          {
+            if (levels[s] == level && !sheetUnsure[s])
+            {
+              tetrahedronOf(all[s], p, t, ids);
+              raised[s] = refusedAlone(p, t, r);
+            }
+          }
+        });
+      }
+      // Raised tetrahedra: their levels again, then the blocks whose
+      // tetrahedra changed level or touch one that did. A coarser tetrahedron
+      // that cannot walk a finer neighbour's face chain (a degenerate surface,
+      // such as one containing a cell edge, where rounding decides the signs)
+      // is raised too, at most three more times.
+      std::vector<char> changed(raised.begin(), raised.end());
+      for (vtkIdType s = 0; adaptiveOn && s < owned; ++s)
+      {
+        if (mismatched[s] && !raised[s])
+        {
+          raised[s] = changed[s] = 1;
+        }
+      }
+      for (int round = 0; adaptiveOn && round < 4; ++round)
+      {
+        if (std::find(changed.begin(), changed.end(), 1) == changed.end())
+        {
+          break;
+        }
+        const std::vector<std::int8_t> before(levels);
+        sheetLevels(&changed);
+        assignLevels();
+        std::vector<char> moved(mesh.NumberOfPoints(), 0); // vertices of changed tetrahedra
+        for (vtkIdType s = 0; s < allCount; ++s)
+        {
+          if (levels[s] != before[s])
+          {
+            vtkIdType ids[4];
+            mesh.Tet(all[s], ids);
+            for (const vtkIdType id : ids)
+            {
+              moved[id] = 1;
+            }
+          }
+        }
+        std::vector<char> redo(blocks, 0);
+        for (vtkIdType s = 0; s < owned; ++s)
+        {
+          vtkIdType ids[4];
+          mesh.Tet(survivors[s], ids);
+          if (moved[ids[0]] || moved[ids[1]] || moved[ids[2]] || moved[ids[3]])
+          {
+            redo[s / BlockSize] = 1;
+          }
+        }
+        if (!extract(&redo, r, false, progressMid, progress1))
+        {
+          return false;
+        }
+        std::fill(changed.begin(), changed.end(), 0);
+        for (vtkIdType s = 0; s < owned; ++s)
+        {
+          if (mismatched[s] && level + raised[s] < maxLevel)
+          {
+            ++raised[s];
+            changed[s] = 1;
+          }
+        }
+      }
+      return true;
+    };
+    // This round's triangles (before merging: an upper bound of the
+    // output's) and deepest split, over all pieces.
+    auto countTriangles = [&]() {
+      vtkIdType local = 0;
+      for (const Block& block : results)
+      {
+        local += block.NumberOfTriangles;
+      }
+      int localDeepest = 0;
+      for (Scratch& sc : scratch)
+      {
+        localDeepest = std::max(localDeepest, sc.Work.DeepestSplit);
+      }
+      triangles = local;
+      deepest = localDeepest;
+      if (controller)
+      {
+        controller->AllReduce(&local, &triangles, 1, vtkCommunicator::SUM_OP);
+        controller->AllReduce(&localDeepest, &deepest, 1, vtkCommunicator::MAX_OP);
+      }
+    };
+    if (!adaptiveExtraction(refinement, 0.45, 0.8))
     {
       return 1;
     }
-    // The ghosts' answers (the pieces beside this one decide theirs alike).
-    if (probe)
+    countTriangles();
+    // The tetrahedra the surface crosses: those with a triangle at the base
+    // level (SubdivisionLevel), and those in which the certified adaptive
+    // subdivision finds a piece of it (a feature thinner than a cell).
     {
-      vtkSMPTools::For(owned, allCount, [&](vtkIdType begin, vtkIdType end) {
-        Vector3 p[4];
-        Matrix3 t[4];
-        vtkIdType ids[4];
-        for (vtkIdType s = begin; s < end; ++s)
-        {
-          if (levels[s] == level && !sheetUnsure[s])
-          {
-            tetrahedronOf(all[s], p, t, ids);
-            raised[s] = refusedAlone(p, t);
-          }
-        }
-      });
-    }
-    // Raised tetrahedra: their levels again, then the blocks whose
-    // tetrahedra changed level or touch one that did. A coarser tetrahedron
-    // that cannot walk a finer neighbour's face chain (a degenerate surface,
-    // such as one containing a cell edge, where rounding decides the signs)
-    // is raised too, at most three more times.
-    std::vector<char> changed(raised.begin(), raised.end());
-    for (vtkIdType s = 0; adaptiveOn && s < owned; ++s)
-    {
-      if (mismatched[s] && !raised[s])
-      {
-        raised[s] = changed[s] = 1;
-      }
-    }
-    for (int round = 0; adaptiveOn && round < 4; ++round)
-    {
-      if (std::find(changed.begin(), changed.end(), 1) == changed.end())
-      {
-        break;
-      }
-      const std::vector<std::int8_t> before(levels);
-      sheetLevels(&changed);
-      assignLevels();
-      std::vector<char> moved(mesh.NumberOfPoints(), 0); // vertices of changed tetrahedra
-      for (vtkIdType s = 0; s < allCount; ++s)
-      {
-        if (levels[s] != before[s])
-        {
-          vtkIdType ids[4];
-          mesh.Tet(all[s], ids);
-          for (const vtkIdType id : ids)
-          {
-            moved[id] = 1;
-          }
-        }
-      }
-      std::vector<char> redo(blocks, 0);
+      vtkIdType local = 0;
+      ns::Tensor6 a[4];
       for (vtkIdType s = 0; s < owned; ++s)
       {
-        vtkIdType ids[4];
-        mesh.Tet(survivors[s], ids);
-        if (moved[ids[0]] || moved[ids[1]] || moved[ids[2]] || moved[ids[3]])
+        if (!hasTriangles[s])
         {
-          redo[s / BlockSize] = 1;
+          continue;
+        }
+        if (levels[s] == level || unsure[s] == 0)
+        {
+          ++local;
+          continue;
+        }
+        deviators(survivors[s], a);
+        local += ns::SignChangeAtLevel(a, level) ? 1 : 0;
+      }
+      crossed = local;
+      if (controller)
+      {
+        controller->AllReduce(&local, &crossed, 1, vtkCommunicator::SUM_OP);
+      }
+    }
+    // The triangle budget: less refinement depth, then less subdivision,
+    // until the surface fits (the same decisions on every piece: the counts
+    // are the whole data set's). A depth above the deepest split made gives
+    // the same triangles, so the first step goes below it; down to depth 1
+    // the adaptive levels stay (blocks extracted again), depth 0 and each
+    // lower subdivision level are a fresh adaptive extraction.
+    const vtkIdType budget =
+      this->MaximumTrianglesPerTetrahedron > 0 ? this->MaximumTrianglesPerTetrahedron * crossed : 0;
+    const vtkIdType firstTriangles = triangles;
+    int depth = refinement.MaximumDepth;
+    while (budget > 0 && triangles > budget && (depth > 0 || maxLevel > level))
+    {
+      ns::Refinement r = refinement;
+      bool ok = true;
+      if (depth > 0)
+      {
+        depth = std::min(depth, std::max(deepest, 1)) - 1;
+        r.MaximumDepth = depth;
+        if (depth > 0)
+        {
+          resetBlocks();
+          ok = extract(nullptr, r, false, 0.8, 0.85);
+        }
+        else
+        {
+          ok = adaptiveExtraction(r, 0.8, 0.85);
         }
       }
-      if (!extract(&redo, 0.8, 0.85))
+      else
+      {
+        --maxLevel;
+        r.MaximumDepth = 0;
+        ok = adaptiveExtraction(r, 0.8, 0.85);
+      }
+      if (!ok)
       {
         return 1;
       }
-      std::fill(changed.begin(), changed.end(), 0);
-      for (vtkIdType s = 0; s < owned; ++s)
-      {
-        if (mismatched[s] && level + raised[s] < maxLevel)
-        {
-          ++raised[s];
-          changed[s] = 1;
-        }
-      }
+      countTriangles();
+    }
+    depthUsed = depth;
+    if (budget > 0 && firstTriangles > budget && reporter)
+    {
+      vtkWarningMacro("Neutral surface: "
+        << firstTriangles << " triangles exceed the budget of "
+        << this->MaximumTrianglesPerTetrahedron << " per crossed tetrahedron (" << budget
+        << " for " << crossed << " tetrahedra); extracted again with MaximumRefinementDepth "
+        << depth << " (instead of " << refinement.MaximumDepth << ") and MaximumSubdivisionLevel "
+        << maxLevel << " (instead of " << requestedMaxLevel << "): " << triangles << " triangles"
+        << (triangles > budget ? ", still above the budget (no refinement and no adaptive "
+                                 "subdivision left to remove)"
+                               : "")
+        << ".");
     }
   }
-  vtkIdType mismatches = 0;
   for (const Block& block : results)
   {
     mismatches += block.Mismatches;
@@ -1168,18 +1424,32 @@ int vtkNeutralSurface::RequestData(
     });
     pd->SetNormals(normals);
   }
-  auto addCount = [&](const char* arrayName, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(arrayName);
-    a->InsertNextValue(value);
-    output->GetFieldData()->AddArray(a);
-  };
-  addCount("Tetrahedra", double(tets - skipped));
-  addCount("CulledTetrahedra", double(tets - skipped - static_cast<vtkIdType>(survivors.size())));
-  addCount("AdaptiveTetrahedra", double(adaptive));
-  addCount("UncertifiedTetrahedra", double(uncertified));
-  addCount("RaisedTetrahedra", double(raisedCount));
-  addCount("ChainMismatches", double(mismatches));
+  // Counts (in parallel the whole data set's: ghost tetrahedra are counted
+  // by the piece that owns them).
+  vtkIdType counts[9] = { tets - skipped, tets - skipped - missingTets - noiseTets - owned,
+    missingTets, noiseTets, adaptive, uncertified, noiseLimited, raisedCount, mismatches };
+  if (controller)
+  {
+    vtkIdType global[9];
+    controller->AllReduce(counts, global, 9, vtkCommunicator::SUM_OP);
+    std::copy_n(global, 9, counts);
+  }
+  static const char* const countNames[9] = { "Tetrahedra", "CulledTetrahedra",
+    "MissingTetrahedra", "NoiseTetrahedra", "AdaptiveTetrahedra", "UncertifiedTetrahedra",
+    "NoiseLimitedTetrahedra", "RaisedTetrahedra", "ChainMismatches" };
+  for (int k = 0; k < 9; ++k)
+  {
+    tensorscope::SetFieldValue(output, countNames[k], double(counts[k]));
+  }
+  tensorscope::SetFieldValue(output, tensorscope::NoiseFloorArrayName, noiseFloor);
+  tensorscope::SetFieldValue(output, "NoiseFloorSource", double(noiseSource));
+  tensorscope::SetFieldValue(output, "SearchThreshold", searchThreshold);
+  tensorscope::SetFieldValue(output, "CrossedTetrahedra", double(crossed));
+  tensorscope::SetFieldValue(output, "TriangleBudget",
+    this->MaximumTrianglesPerTetrahedron > 0 ? double(this->MaximumTrianglesPerTetrahedron) * crossed
+                                             : 0.0);
+  tensorscope::SetFieldValue(output, "RefinementDepthUsed", double(depthUsed));
+  tensorscope::SetFieldValue(output, "SubdivisionLevelUsed", double(maxLevel));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -26,8 +26,11 @@
  * through grid lines does) is extracted again one level finer. Points on
  * shared faces are computed from the face's data alone, so the surface is
  * crack-free and merged exactly; output vertices lie on the exact surface,
- * and with the defaults the triangles stay within 0.75% of a cell of it on
- * the closed-form fields of the tests (curvature radii of 5 cells).
+ * and the triangles stay within 0.75% of a cell of it on the closed-form
+ * fields of the tests (curvature radii of 5 cells) with the default
+ * refinement and no triangle budget; the default budget of 4 triangles per
+ * crossed tetrahedron limits the cylinder of the tests (4.6 per crossed
+ * tetrahedron at full accuracy) to refinement depth 1, 1.6% of a cell.
  *
  * Output (vtkPolyData, triangles oriented so that their normals point to the
  * linear side). Point data: "Tensor" (the interpolated symmetric tensor),
@@ -36,13 +39,49 @@
  * "LinearDirection" (the unit gradient of det(A): it points to the linear
  * side, the planar side is behind it) and, with ComputeNormals, "Normals"
  * (area-weighted, towards the linear side). "Trace" is the active scalar.
- * Field data: "Tetrahedra", "CulledTetrahedra", "AdaptiveTetrahedra"
- * (subdivided beyond SubdivisionLevel), "UncertifiedTetrahedra" (left at
- * their base level with sub-tetrahedra not certified single-sheeted),
+ * Field data (in parallel the whole data set's): "Tetrahedra",
+ * "CulledTetrahedra" (no neutral point, or below MinimumStrength),
+ * "MissingTetrahedra" (a vertex with a NaN or Inf tensor: no field there,
+ * no surface), "NoiseTetrahedra" (every vertex below the noise threshold,
+ * see below), "AdaptiveTetrahedra" (subdivided beyond SubdivisionLevel),
+ * "UncertifiedTetrahedra" (left at their base level with sub-tetrahedra not
+ * certified single-sheeted), "NoiseLimitedTetrahedra" (not subdivided
+ * because their sheet structure is below the noise, see below),
  * "RaisedTetrahedra" (one level finer for the refinement, or because they
- * could not follow a finer neighbour's face curve) and "ChainMismatches"
- * (face curves of a finer neighbour that the coarser side could not follow,
- * left after raising; 0 unless something is wrong).
+ * could not follow a finer neighbour's face curve), "ChainMismatches" (face
+ * curves of a finer neighbour that the coarser side could not follow, left
+ * after raising; 0 unless something is wrong), "NoiseFloor",
+ * "NoiseFloorSource" (0 estimated from the tensors, 1 the input's field
+ * data, 2 the property), "SearchThreshold" (the deviator magnitude below
+ * which tetrahedra are skipped), "CrossedTetrahedra", "TriangleBudget",
+ * "RefinementDepthUsed" and "SubdivisionLevelUsed" (what the triangle
+ * budget left of MaximumRefinementDepth and MaximumSubdivisionLevel).
+ *
+ * Noise. Measured fields carry noise, and below its level the cubic's zero
+ * set is the noise's: refinement and subdivision would resolve it into
+ * millions of triangles. The filter works with a noise floor e, the typical
+ * spectral norm of the noise in the deviator (NoiseFloor: the property, else
+ * the input's field data "NoiseFloor" an upstream filter estimated, else
+ * estimated from the tensors by tensorscope::EstimateNoise), the same model
+ * as vtkDegenerateCurves. (1) Tetrahedra with a vertex whose deviator
+ * magnitude is below MinimumSignalToNoise x e are skipped, as the curves
+ * skip them (a region of pure noise is then skipped whole: each vertex of it
+ * exceeds three noise floors with a probability of 0.1%). (2) The noise moves
+ * the surface by about delta = e spread(adj A) / |grad det A| (to first
+ * order; e / |grad mu2| on the surface: the distance over which the medium
+ * eigenvalue changes by e): an edge is split by the refinement only where
+ * its midpoint is farther from the cubic than both RefinementTolerance x
+ * the cell size and delta. (3) A (sub-)tetrahedron whose 20 Bernstein-Bezier
+ * coefficients are all within what noise of norm e at its vertices can
+ * change them by (their sign pattern, which the A-patch test reads, is then
+ * the noise's) is not subdivided: "NoiseLimitedTetrahedra", not
+ * uncertified. (4) Whatever remains, the output has at most
+ * MaximumTrianglesPerTetrahedron triangles per crossed tetrahedron (a
+ * warning says what was reduced). tsNeutralSurface.h derives the bounds.
+ *
+ * Missing values: tensors with a NaN or Inf component are missing (masked
+ * regions, measurement gaps); the tetrahedra touching them take no part and
+ * the surface ends at their rim.
  *
  * A field whose deviator is neutral everywhere (e.g. the rate of strain of a
  * planar flow) has no neutral surface but a neutral volume: the filter warns
@@ -51,8 +90,9 @@
  * adaptive subdivision across piece boundaries), so distributed pieces give
  * the serial surface.
  *
- * @warning Bad input (no tensor array, a wrong component count, NaN/Inf
- * tensors, an empty or 2D data set) is rejected with an error.
+ * @warning Bad input (no tensor array, a wrong component count, tensors
+ * missing (NaN/Inf) everywhere, an empty or 2D data set) is rejected with an
+ * error.
  *
  * @sa vtkTracelessSurface vtkDegenerateCurves vtkTensorInvariants
  */
@@ -126,7 +166,9 @@ public:
    * tolerance or a depth of 0 turns refinement off. Defaults 3e-3 and 4
    * (chord errors below 0.75% of the cell size on a cylinder of radius 5
    * cells and a general cubic, with a fifth to a tenth of regular level 2's
-   * triangles).
+   * triangles, without the triangle budget). With a noise floor an edge is
+   * also left whole where its midpoint is within the noise's uncertainty of
+   * the surface (see NoiseFloor).
    */
   vtkSetClampMacro(RefinementTolerance, double, 0.0, 1.0);
   vtkGetMacro(RefinementTolerance, double);
@@ -166,6 +208,53 @@ public:
   vtkGetMacro(MinimumStrength, double);
   ///@}
 
+  ///@{
+  /**
+   * The noise floor: the typical spectral norm of the noise in the deviator
+   * (eigenvalue units; tsNoiseFloor.h). Negative (the default, -1): the
+   * input's field data "NoiseFloor" when it has one (written by
+   * vtkRateOfStrainTensor or vtkTensorSmoothing), else estimated from the
+   * tensors' independent components (tensorscope::EstimateNoise; white noise
+   * assumed). 0: an exact field (no noise threshold, refinement and
+   * subdivision as without noise).
+   */
+  vtkSetMacro(NoiseFloor, double);
+  vtkGetMacro(NoiseFloor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Tetrahedra with a vertex whose deviator magnitude (Frobenius norm) is
+   * below this times the noise floor are skipped, as by vtkDegenerateCurves:
+   * the field's type there is indistinguishable from noise, and so is the
+   * neutral surface (field data "NoiseTetrahedra"; the surface ends at holes
+   * around nearly isotropic regions, the same on every piece). 0 keeps them.
+   * Default 3.
+   */
+  vtkSetClampMacro(MinimumSignalToNoise, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumSignalToNoise, double);
+  ///@}
+
+  ///@{
+  /**
+   * The triangle budget: the output has at most this many triangles per
+   * tetrahedron the surface crosses (field data "CrossedTetrahedra": those
+   * with a triangle at the base level SubdivisionLevel, and those in which
+   * the certified adaptive subdivision finds a piece of the surface). When
+   * the adaptive result has more (counted before merging), the surface is
+   * extracted again with less refinement depth, then less adaptive
+   * subdivision, until it fits (the same steps on every run and piece), and
+   * a warning says by how much and what was reduced; field data
+   * "TriangleBudget", "RefinementDepthUsed", "SubdivisionLevelUsed". A
+   * safety net for noisy data whose noise floor is unknown or
+   * underestimated; clean surfaces curved on the scale of a few cells need
+   * about 2 to 5 triangles per crossed tetrahedron with the default
+   * refinement. 0: no budget. Default 4.
+   */
+  vtkSetClampMacro(MaximumTrianglesPerTetrahedron, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumTrianglesPerTetrahedron, int);
+  ///@}
+
 protected:
   vtkNeutralSurface();
   ~vtkNeutralSurface() override = default;
@@ -181,6 +270,9 @@ protected:
   bool ComputeNormals = true;
   double NeutralTolerance = 1e-6;
   double MinimumStrength = 0.0;
+  double NoiseFloor = -1.0;
+  double MinimumSignalToNoise = 3.0;
+  int MaximumTrianglesPerTetrahedron = 4;
 
 private:
   vtkNeutralSurface(const vtkNeutralSurface&) = delete;

@@ -3,12 +3,16 @@
 // exactly), on images and on tetrahedra; topology, sides, determinism and
 // bad input.
 #include "tsLargeArrays.h"
+#include "tsNoiseEstimate.h"
+#include "tsNoiseFloor.h"
 #include "tsTestUtilities.h"
 
 #include "vtkABCFlowSource.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkLinearTensorFieldSource.h"
 #include "vtkNeutralSurface.h"
@@ -26,7 +30,9 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -34,6 +40,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -268,6 +275,9 @@ TEST(NeutralSurface, CylinderOnImageAndTetrahedra)
     auto source = f.Source(21, -1.0, 1.0, type);
     vtkNew<vtkNeutralSurface> neutral;
     neutral->SetInputConnection(source->GetOutputPort());
+    // (no triangle budget: the refinement's full accuracy; the default budget
+    // is TriangleBudgetOnACleanCylinder's)
+    neutral->SetMaximumTrianglesPerTetrahedron(0);
     ASSERT_EQ(tstest::UpdateAndReport(neutral), 1);
     vtkPolyData* out = neutral->GetOutput();
     ASSERT_GT(out->GetNumberOfCells(), 1000);
@@ -394,7 +404,9 @@ TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
   // meet the 1% bound with fewer triangles than lattice level 1 with
   // refinement (the previous defaults) and far fewer than the regular level
   // 2, and stay crack-free. Without the raised level, the chords across the
-  // cylinder's grid lines stay 5% of a cell off.
+  // cylinder's grid lines stay 5% of a cell off. (Without the triangle
+  // budget, which would limit the cylinder's refinement: see
+  // TriangleBudgetOnACleanCylinder.)
   struct Run
   {
     vtkIdType Triangles;
@@ -405,6 +417,7 @@ TEST(NeutralSurface, AdaptiveRefinementIsAccurateWithFewerTriangles)
                const std::function<double(const Vec&)>& distance, double lo, double hi) {
     vtkNew<vtkNeutralSurface> neutral;
     neutral->SetInputConnection(source->GetOutputPort());
+    neutral->SetMaximumTrianglesPerTetrahedron(0);
     if (level >= 0)
     {
       neutral->SetSubdivisionLevel(level);
@@ -495,6 +508,9 @@ TEST(NeutralSurface, AdaptiveSubdivisionResolvesACylinderThinnerThanACell)
       auto extract = [&](int maxLevel) {
         auto neutral = vtkSmartPointer<vtkNeutralSurface>::New();
         neutral->SetInputConnection(source->GetOutputPort());
+        // (a feature only the subdivision finds: no triangle budget, which
+        // counts the crossed tetrahedra at the base level)
+        neutral->SetMaximumTrianglesPerTetrahedron(0);
         neutral->SetSubdivisionLevel(0);
         neutral->SetMaximumSubdivisionLevel(maxLevel);
         EXPECT_EQ(tstest::UpdateAndReport(neutral), 1);
@@ -790,12 +806,29 @@ void BadInputCases(const std::string& prefix)
   ExpectSurfaceFailure<Filter>(image, "Stress", prefix + ": no point data array 'Stress'");
   auto vectors = TensorImage(5, 5, 5, 3);
   ExpectSurfaceFailure<Filter>(vectors, "T", "has 3 components; expected 6 or 9");
+  // A tensor missing at some points (NaN or Inf) is a missing value, not an
+  // error; missing everywhere, nothing is left.
   for (double bad :
     { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
-    auto nan = TensorImage(5, 5, 5, 6);
-    nan->GetPointData()->GetArray("T")->SetComponent(7, 2, bad);
-    ExpectSurfaceFailure<Filter>(nan, "T", "NaN or Inf values (first at tuple 7)");
+    auto partly = TensorImage(5, 5, 5, 6);
+    partly->GetPointData()->GetArray("T")->SetComponent(7, 2, bad);
+    vtkNew<Filter> filter;
+    tstest::ErrorObserver errors;
+    errors.Watch(filter);
+    filter->SetInputData(partly);
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "T");
+    EXPECT_EQ(tstest::UpdateAndReport(filter), 1) << errors.All();
+    vtkPolyData* out = filter->GetOutput();
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      ASSERT_TRUE(Point(out, i).allFinite()) << i;
+    }
+    auto all = TensorImage(5, 5, 5, 6);
+    all->GetPointData()->GetArray("T")->Fill(bad);
+    ExpectSurfaceFailure<Filter>(all, "T",
+      "every one of the 125 tuples of input array 'T' is NaN or Inf (missing): nothing is left "
+      "to analyze");
   }
   vtkNew<vtkUnstructuredGrid> empty;
   ExpectSurfaceFailure<Filter>(empty, "T", "empty");
@@ -812,4 +845,503 @@ TEST(NeutralSurface, BadInput)
 TEST(TracelessSurface, BadInput)
 {
   BadInputCases<vtkTracelessSurface>("Traceless surface");
+}
+
+// ---------------------------------------------------------------------------
+// Noise and missing values.
+namespace
+{
+/// @p data with white noise of standard deviation @p sigma added to the six
+/// independent components of its 9-component tensor array @p name (kept
+/// symmetric; deterministic: a hash of each point's position), at the points
+/// where @p where holds.
+vtkSmartPointer<vtkDataSet> WithTensorNoise(vtkDataSet* data, const char* name, double sigma,
+  const std::function<bool(const Vec&)>& where = nullptr)
+{
+  vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(data->NewInstance());
+  copy->DeepCopy(data);
+  vtkDataArray* t = copy->GetPointData()->GetArray(name);
+  static const int pairs[6][2] = { { 0, 0 }, { 1, 1 }, { 2, 2 }, { 0, 1 }, { 0, 2 }, { 1, 2 } };
+  for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+  {
+    double x[3], v[9];
+    copy->GetPoint(i, x);
+    if (where && !where(Vec(x[0], x[1], x[2])))
+    {
+      continue;
+    }
+    t->GetTuple(i, v);
+    const std::uint64_t key = tensorscope::noise::PositionKey(x);
+    for (int c = 0; c < 6; ++c)
+    {
+      const double e = sigma * tensorscope::noise::HashedNormal(key, c);
+      v[3 * pairs[c][0] + pairs[c][1]] += e;
+      if (pairs[c][0] != pairs[c][1])
+      {
+        v[3 * pairs[c][1] + pairs[c][0]] += e;
+      }
+    }
+    t->SetTuple(i, v);
+  }
+  return copy;
+}
+
+double FieldValue(vtkDataObject* out, const char* name)
+{
+  double v = -1.0;
+  return tensorscope::GetFieldValue(out, name, v) ? v : -1.0;
+}
+
+struct Extraction
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  double Seconds = 0.0;
+  std::string Warnings;
+};
+
+/// The neutral surface of @p input (tensor array @p name) with @p setup applied.
+Extraction Neutral(vtkDataSet* input, const char* name,
+  const std::function<void(vtkNeutralSurface*)>& setup = nullptr)
+{
+  vtkNew<vtkNeutralSurface> neutral;
+  WarningObserver warnings;
+  warnings.Watch(neutral);
+  neutral->SetInputData(input);
+  neutral->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+  if (setup)
+  {
+    setup(neutral);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(tstest::UpdateAndReport(neutral), 1);
+  Extraction e;
+  e.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  e.Surface = vtkSmartPointer<vtkPolyData>::New();
+  e.Surface->ShallowCopy(neutral->GetOutput());
+  e.Warnings = warnings.Messages;
+  return e;
+}
+
+/// The cylinder's field (21^3 points on [-1, 1]) for x < 0.25 and an
+/// isotropic tensor (no deviator: no signal) beyond, with white noise of
+/// @p sigma everywhere: a measured volume whose flow fills part of it.
+vtkSmartPointer<vtkDataSet> CylinderBesideNoise(double sigma)
+{
+  auto source = Cylinder().Source(21, -1.0, 1.0, 0);
+  source->Update();
+  vtkSmartPointer<vtkDataSet> field = vtk::TakeSmartPointer(
+    vtkDataSet::SafeDownCast(source->GetOutputDataObject(0))->NewInstance());
+  field->DeepCopy(source->GetOutputDataObject(0));
+  vtkDataArray* t = field->GetPointData()->GetArray("Tensor");
+  for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    field->GetPoint(i, x);
+    if (x[0] > 0.25)
+    {
+      const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+      t->SetTuple(i, identity);
+    }
+  }
+  return WithTensorNoise(field, "Tensor", sigma);
+}
+
+/// The quantile @p q of @p values.
+double Quantile(std::vector<double> values, double q)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const auto k = static_cast<std::size_t>(q * double(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
+} // namespace
+
+TEST(NeutralSurface, NoisyCylinderStaysWithinTheNoiseUncertainty)
+{
+  // The cylinder det A = 1/4 - r^2 (21^3 points on [-1, 1], cell 0.1) with
+  // white noise of sigma = 0.03 in each independent tensor component. On
+  // the cylinder |grad det A| = 1 and spread(adj A) = 1, so the noise moves
+  // the surface by about delta = NoiseFloor (tsNeutralSurface.h
+  // SurfaceUncertainty), here 0.6 cells. With the noise floor estimated from
+  // the tensors: the estimate is TensorNoiseFloor(sigma) within 10%, the
+  // surface stays within the noise's uncertainty of the exact cylinder
+  // (measured: median 0.21 delta, 99% 1.1 delta, max 1.6 delta), has at most
+  // 4 triangles per crossed tetrahedron without the budget having to step
+  // in, and less than half the triangles of the noise features off
+  // (NoiseFloor 0: refinement and subdivision on the noise; measured 6562
+  // and 16040).
+  const double sigma = 0.03;
+  auto source = Cylinder().Source(21, -1.0, 1.0, 0);
+  source->Update();
+  auto noisy = WithTensorNoise(vtkDataSet::SafeDownCast(source->GetOutputDataObject(0)), "Tensor", sigma);
+  const Extraction with = Neutral(noisy, "Tensor");
+  const Extraction without = Neutral(noisy, "Tensor", [](vtkNeutralSurface* f) {
+    f->SetNoiseFloor(0.0);
+    f->SetMaximumTrianglesPerTetrahedron(0);
+  });
+  vtkPolyData* out = with.Surface;
+  const double floor = FieldValue(out, "NoiseFloor");
+  EXPECT_EQ(FieldValue(out, "NoiseFloorSource"), 0.0);
+  EXPECT_NEAR(floor, tensorscope::TensorNoiseFloor(sigma), 0.1 * tensorscope::TensorNoiseFloor(sigma));
+  EXPECT_NEAR(FieldValue(out, "SearchThreshold"), 3.0 * floor, 1e-12);
+  const double delta = floor; // (|grad det A| = spread(adj A) = 1 on the cylinder)
+  std::vector<double> distance;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    distance.push_back(std::abs(Point(out, i).head<2>().norm() - 0.5));
+  }
+  const double crossed = FieldValue(out, "CrossedTetrahedra");
+  const vtkIdType n = out->GetNumberOfCells(), n0 = without.Surface->GetNumberOfCells();
+  std::cout << "[ measured ] noise floor " << floor << " (sigma " << sigma << "); distance / delta: median "
+            << Quantile(distance, 0.5) / delta << ", 99% " << Quantile(distance, 0.99) / delta
+            << ", max " << Quantile(distance, 1.0) / delta << "; " << n << " triangles ("
+            << with.Seconds << " s) for " << crossed << " crossed tetrahedra, "
+            << FieldValue(out, "NoiseLimitedTetrahedra") << " noise-limited, "
+            << FieldValue(out, "UncertifiedTetrahedra") << " uncertified; noise features off: " << n0
+            << " triangles (" << without.Seconds << " s), "
+            << FieldValue(without.Surface, "UncertifiedTetrahedra") << " uncertified\n";
+  EXPECT_LE(Quantile(distance, 0.5), 0.5 * delta);
+  EXPECT_LE(Quantile(distance, 0.99), 2.0 * delta);
+  EXPECT_LE(Quantile(distance, 1.0), 3.0 * delta);
+  EXPECT_GT(crossed, 1000.0);
+  EXPECT_LE(double(n), 4.0 * crossed);
+  EXPECT_GT(FieldValue(out, "NoiseLimitedTetrahedra"), 0.0);
+  EXPECT_EQ(FieldValue(out, "UncertifiedTetrahedra"), 0.0);
+  EXPECT_EQ(FieldValue(out, "RefinementDepthUsed"), 4.0); // (the budget was not needed)
+  EXPECT_TRUE(with.Warnings.empty()) << with.Warnings;
+  EXPECT_LT(2 * n, n0);
+  const MeshTopology t = Topology(out);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+  ExpectWatertightInside(out, t, -1.0, 1.0);
+}
+
+TEST(NeutralSurface, PureNoiseGivesNoSurface)
+{
+  // A tensor field without deviatoric signal (isotropic, T = (1 + x) I) plus
+  // white noise: every tetrahedron is noise, and there is no surface; with
+  // the noise features off the noise's own surface fills the volume, 32
+  // triangles per tetrahedron (the size of the noise does not matter: the
+  // cubic of pure noise is scale-free). Beside the cylinder's field in the
+  // same data set (CylinderBesideNoise), the cylinder keeps its surface up to
+  // the first cell of noise, and the noise has none.
+  LinearField iso;
+  iso.T0 = Diag(1, 1, 1);
+  iso.Tx = Diag(1, 1, 1);
+  auto source = iso.Source(17, -1.0, 1.0, 0);
+  source->Update();
+  auto noisy = WithTensorNoise(vtkDataSet::SafeDownCast(source->GetOutputDataObject(0)), "Tensor", 0.01);
+  const Extraction with = Neutral(noisy, "Tensor");
+  const Extraction without = Neutral(noisy, "Tensor", [](vtkNeutralSurface* f) {
+    f->SetNoiseFloor(0.0);
+    f->SetMaximumTrianglesPerTetrahedron(0);
+  });
+  EXPECT_EQ(with.Surface->GetNumberOfCells(), 0);
+  EXPECT_GT(double(without.Surface->GetNumberOfCells()), 20.0 * FieldValue(without.Surface, "Tetrahedra"));
+  EXPECT_EQ(FieldValue(with.Surface, "NoiseTetrahedra"), FieldValue(with.Surface, "Tetrahedra"));
+
+  const Extraction half = Neutral(CylinderBesideNoise(0.01), "Tensor");
+  vtkPolyData* out = half.Surface;
+  ASSERT_GT(out->GetNumberOfCells(), 500);
+  double largestX = -1.0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    largestX = std::max(largestX, Point(out, i)[0]);
+  }
+  EXPECT_LE(largestX, 0.2 + 1e-9); // (nothing in the noise, which starts at x = 0.3)
+  EXPECT_GE(largestX, 0.15);       // (the cylinder up to the noise's first cell)
+  // Open edges on the box, or at the rim where the noise begins.
+  const MeshTopology t = Topology(out);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+  int inner = 0;
+  for (const auto& e : t.BoundaryEdges)
+  {
+    const Vec m = 0.5 * (Point(out, e[0]) + Point(out, e[1]));
+    inner += OnBox(m, -1.0, 1.0) || m[0] > 0.1 ? 0 : 1;
+  }
+  EXPECT_EQ(inner, 0);
+}
+
+TEST(NeutralSurface, TriangleBudgetReducesAndWarns)
+{
+  // The cylinder beside a region of pure noise with the noise features off
+  // (NoiseFloor 0): refinement on the noise's surface gives far more than 4
+  // triangles per crossed tetrahedron, so the surface is extracted again with
+  // less refinement until it fits, with a warning saying how many and what
+  // was reduced; the same surface for 1 and 2 threads, still crack-free. A
+  // budget of 1 also removes the adaptive subdivision; budget 0 is none.
+  auto noisy = CylinderBesideNoise(0.01);
+  const Extraction unlimited = Neutral(noisy, "Tensor", [](vtkNeutralSurface* f) {
+    f->SetNoiseFloor(0.0);
+    f->SetMaximumTrianglesPerTetrahedron(0);
+  });
+  std::vector<Extraction> budgeted;
+  for (int threads : { 1, 2 })
+  {
+    EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+    vtkSMPTools::Initialize(threads);
+    budgeted.push_back(Neutral(noisy, "Tensor", [](vtkNeutralSurface* f) { f->SetNoiseFloor(0.0); }));
+  }
+  vtkSMPTools::Initialize(0);
+  vtkPolyData* out = budgeted[0].Surface;
+  const double crossed = FieldValue(out, "CrossedTetrahedra");
+  const vtkIdType n = out->GetNumberOfCells(), n0 = unlimited.Surface->GetNumberOfCells();
+  std::cout << "[ measured ] noise features off: " << n0 << " triangles without a budget ("
+            << unlimited.Seconds << " s), " << n << " with the default budget ("
+            << budgeted[0].Seconds << " s, refinement depth "
+            << FieldValue(out, "RefinementDepthUsed") << ", subdivision level "
+            << FieldValue(out, "SubdivisionLevelUsed") << ") for " << crossed
+            << " crossed tetrahedra\n  " << budgeted[0].Warnings << "\n";
+  EXPECT_GT(double(n0), 10.0 * crossed);
+  EXPECT_LE(double(n), 4.0 * crossed);
+  EXPECT_EQ(FieldValue(out, "TriangleBudget"), 4.0 * crossed);
+  EXPECT_LT(FieldValue(out, "RefinementDepthUsed"), 4.0);
+  EXPECT_EQ(FieldValue(unlimited.Surface, "TriangleBudget"), 0.0);
+  EXPECT_EQ(FieldValue(unlimited.Surface, "RefinementDepthUsed"), 4.0);
+  EXPECT_TRUE(unlimited.Warnings.empty()) << unlimited.Warnings;
+  const std::string& w = budgeted[0].Warnings;
+  EXPECT_NE(w.find(std::to_string(n0) + " triangles exceed the budget of 4 per crossed tetrahedron"),
+    std::string::npos)
+    << w;
+  EXPECT_NE(w.find("MaximumRefinementDepth"), std::string::npos) << w;
+  EXPECT_NE(w.find(": " + std::to_string(n) + " triangles"), std::string::npos) << w;
+  ASSERT_EQ(out->GetNumberOfPoints(), budgeted[1].Surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    ASSERT_EQ(Point(out, i), Point(budgeted[1].Surface, i)) << i;
+  }
+  EXPECT_EQ(Triangles(out), Triangles(budgeted[1].Surface));
+  EXPECT_EQ(budgeted[0].Warnings.substr(budgeted[0].Warnings.find("Neutral surface")),
+    budgeted[1].Warnings.substr(budgeted[1].Warnings.find("Neutral surface")));
+  ExpectWatertightInside(out, Topology(out), -1.0, 1.0);
+
+  // One triangle per crossed tetrahedron: no refinement and no adaptive
+  // subdivision left (marching tetrahedra gives one or two a tetrahedron).
+  const Extraction tight = Neutral(noisy, "Tensor", [](vtkNeutralSurface* f) {
+    f->SetNoiseFloor(0.0);
+    f->SetMaximumTrianglesPerTetrahedron(1);
+  });
+  EXPECT_EQ(FieldValue(tight.Surface, "RefinementDepthUsed"), 0.0);
+  EXPECT_EQ(FieldValue(tight.Surface, "SubdivisionLevelUsed"), 0.0);
+  EXPECT_LE(double(tight.Surface->GetNumberOfCells()), 2.0 * crossed);
+  EXPECT_NE(tight.Warnings.find("still above the budget"), std::string::npos) << tight.Warnings;
+  ExpectWatertightInside(tight.Surface, Topology(tight.Surface), -1.0, 1.0);
+}
+
+TEST(NeutralSurface, TriangleBudgetOnACleanCylinder)
+{
+  // The clean cylinder of radius 5 cells needs 4.6 triangles per crossed
+  // tetrahedron for the refinement's 0.75% of a cell: the default budget of 4
+  // limits it to refinement depth 1 (1.3% of a cell on the image, 1.6% on
+  // tetrahedra), with the warning; it stays crack-free.
+  for (int type : { 0, 1 })
+  {
+    auto source = Cylinder().Source(21, -1.0, 1.0, type);
+    source->Update();
+    const Extraction e = Neutral(vtkDataSet::SafeDownCast(source->GetOutputDataObject(0)), "Tensor");
+    vtkPolyData* out = e.Surface;
+    const double crossed = FieldValue(out, "CrossedTetrahedra");
+    EXPECT_LE(double(out->GetNumberOfCells()), 4.0 * crossed);
+    EXPECT_EQ(FieldValue(out, "RefinementDepthUsed"), 1.0);
+    EXPECT_NE(e.Warnings.find("exceed the budget"), std::string::npos) << e.Warnings;
+    const double d = MaxDistance(out, [](const Vec& x) { return std::abs(x.head<2>().norm() - 0.5); });
+    EXPECT_LE(d, 0.02 * 0.1);
+    ExpectWatertightInside(out, Topology(out), -1.0, 1.0);
+  }
+}
+
+TEST(NeutralSurface, MissingValuesLeaveAHole)
+{
+  // The cylinder with the tensors missing (NaN, or Inf) in a ball around
+  // (0.5, 0, 0), on the surface: the tetrahedra touching a missing point
+  // take no part (field data MissingTetrahedra, exactly those), the surface
+  // elsewhere is the one without missing values (every triangle of it that
+  // does not touch the ball), and it is open only at the ball's rim.
+  for (int type : { 0, 1 })
+  {
+    SCOPED_TRACE("type " + std::to_string(type));
+    auto source = Cylinder().Source(21, -1.0, 1.0, type);
+    source->Update();
+    auto* clean = vtkDataSet::SafeDownCast(source->GetOutputDataObject(0));
+    vtkSmartPointer<vtkDataSet> holed = vtk::TakeSmartPointer(clean->NewInstance());
+    holed->DeepCopy(clean);
+    const Vec centre(0.5, 0.0, 0.0);
+    const double radius = 0.25;
+    vtkDataArray* t = holed->GetPointData()->GetArray("Tensor");
+    std::vector<char> missing(holed->GetNumberOfPoints(), 0);
+    for (vtkIdType i = 0; i < holed->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      holed->GetPoint(i, x);
+      if ((Vec(x[0], x[1], x[2]) - centre).norm() < radius)
+      {
+        t->SetComponent(i, i % 9, i % 2 ? std::numeric_limits<double>::quiet_NaN()
+                                       : std::numeric_limits<double>::infinity());
+        missing[i] = 1;
+      }
+    }
+    auto options = [](vtkNeutralSurface* f) { f->SetMaximumTrianglesPerTetrahedron(0); };
+    const Extraction whole = Neutral(clean, "Tensor", options);
+    const Extraction part = Neutral(holed, "Tensor", options);
+    vtkPolyData* out = part.Surface;
+    // The expected count: tetrahedra (6 per voxel, or the grid's cells) with a missing vertex.
+    vtkIdType expected = 0;
+    if (auto* image = vtkImageData::SafeDownCast(holed))
+    {
+      int d[3];
+      image->GetDimensions(d);
+      for (int k = 0; k + 1 < d[2]; ++k)
+        for (int j = 0; j + 1 < d[1]; ++j)
+          for (int i = 0; i + 1 < d[0]; ++i)
+          {
+            // Kuhn tetrahedra all hold corners 0 and 7; corners 1..6 each lie in two.
+            auto at = [&](int c) {
+              return missing[(i + (c & 1)) + d[0] * ((j + (c >> 1 & 1)) + d[1] * (k + (c >> 2 & 1)))] != 0;
+            };
+            static const int perm[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
+              { 2, 0, 1 }, { 2, 1, 0 } };
+            for (const auto& p : perm)
+            {
+              const int c1 = 1 << p[0], c2 = c1 | (1 << p[1]);
+              expected += (at(0) || at(c1) || at(c2) || at(7)) ? 1 : 0;
+            }
+          }
+    }
+    else
+    {
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < holed->GetNumberOfCells(); ++c)
+      {
+        holed->GetCellPoints(c, ids);
+        bool any = false;
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          any = any || missing[ids->GetId(k)];
+        }
+        expected += any ? 1 : 0;
+      }
+    }
+    EXPECT_GT(expected, 100);
+    EXPECT_EQ(FieldValue(out, "MissingTetrahedra"), double(expected));
+    EXPECT_EQ(FieldValue(whole.Surface, "MissingTetrahedra"), 0.0);
+    ASSERT_GT(out->GetNumberOfCells(), 1000);
+    ASSERT_LT(out->GetNumberOfCells(), whole.Surface->GetNumberOfCells());
+    // Every triangle is finite and on the cylinder, outside the ball; those of
+    // the whole surface farther than a cell diagonal from the ball are all kept.
+    using Key = std::array<double, 9>;
+    auto keys = [](vtkPolyData* pd, const std::function<bool(const Vec&)>& use) {
+      std::set<Key> k;
+      for (const auto& tri : Triangles(pd))
+      {
+        std::array<std::array<double, 3>, 3> v;
+        Vec c = Vec::Zero();
+        for (int r = 0; r < 3; ++r)
+        {
+          const Vec x = Point(pd, tri[r]);
+          c += x / 3.0;
+          v[r] = { x[0], x[1], x[2] };
+        }
+        if (!use(c))
+        {
+          continue;
+        }
+        std::sort(v.begin(), v.end());
+        k.insert({ v[0][0], v[0][1], v[0][2], v[1][0], v[1][1], v[1][2], v[2][0], v[2][1], v[2][2] });
+      }
+      return k;
+    };
+    const double far = radius + 0.1 * std::sqrt(3.0);
+    auto away = [&](const Vec& c) { return (c - centre).norm() > far; };
+    const std::set<Key> kept = keys(out, [](const Vec&) { return true; });
+    int lost = 0;
+    for (const Key& k : keys(whole.Surface, away))
+    {
+      lost += kept.count(k) ? 0 : 1;
+    }
+    EXPECT_EQ(lost, 0);
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      const Vec x = Point(out, i);
+      ASSERT_TRUE(x.allFinite());
+      EXPECT_GE((x - centre).norm(), radius - 1e-9);
+    }
+    // Open edges: on the box, or at the hole's rim (within a cell diagonal).
+    const MeshTopology topo = Topology(out);
+    EXPECT_EQ(topo.NonManifoldEdges, 0);
+    int inner = 0;
+    for (const auto& e : topo.BoundaryEdges)
+    {
+      const Vec m = 0.5 * (Point(out, e[0]) + Point(out, e[1]));
+      inner += OnBox(m, -1.0, 1.0) || (m - centre).norm() < far ? 0 : 1;
+    }
+    EXPECT_EQ(inner, 0);
+  }
+}
+
+TEST(NeutralSurface, NoisySullivanVortexDoesNotBlowUp)
+{
+  // The blow-up at a moderate size: the Sullivan vortex (40^3
+  // points) with white noise of 1% of the largest speed in each velocity
+  // component, its rate of strain, the neutral surface. With the noise
+  // features off (NoiseFloor 0, no budget) refinement and subdivision run on
+  // the noise (measured: 2.5 M triangles, 86 K uncertified tetrahedra, 3.4 s);
+  // with the defaults (noise floor estimated from the rate of strain; the
+  // weak outer flow is below three noise floors) the surface has at most 4
+  // triangles per crossed tetrahedron and a fraction of the triangles (18 K,
+  // 0.08 s).
+  vtkNew<vtkSullivanVortexSource> vortex;
+  vortex->SetDimensions(40, 40, 40);
+  vortex->SetOutputPrecision(vtkAnalyticFlowSource::DOUBLE_PRECISION);
+  vortex->Update();
+  vtkSmartPointer<vtkImageData> noisy = vtkSmartPointer<vtkImageData>::New();
+  noisy->DeepCopy(vortex->GetOutput());
+  vtkDataArray* v = noisy->GetPointData()->GetArray("Velocity");
+  double speed = 0.0;
+  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+  {
+    speed = std::max(speed, Vec(v->GetTuple3(i)).norm());
+  }
+  const double sigma = 0.01 * speed;
+  for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+  {
+    double x[3], u[3];
+    noisy->GetPoint(i, x);
+    v->GetTuple(i, u);
+    const std::uint64_t key = tensorscope::noise::PositionKey(x);
+    for (int c = 0; c < 3; ++c)
+    {
+      u[c] += sigma * tensorscope::noise::HashedNormal(key, c);
+    }
+    v->SetTuple(i, u);
+  }
+  vtkNew<vtkRateOfStrainTensor> strain;
+  strain->SetInputData(noisy);
+  strain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  strain->Update();
+  vtkDataSet* input = strain->GetOutput();
+  const Extraction before = Neutral(input, "RateOfStrain", [](vtkNeutralSurface* f) {
+    f->SetNoiseFloor(0.0);
+    f->SetMaximumTrianglesPerTetrahedron(0);
+  });
+  const Extraction after = Neutral(input, "RateOfStrain");
+  vtkPolyData* out = after.Surface;
+  const double crossed = FieldValue(out, "CrossedTetrahedra");
+  const vtkIdType n = out->GetNumberOfCells(), n0 = before.Surface->GetNumberOfCells();
+  std::cout << "[ measured ] Sullivan 40^3, velocity noise 1% of " << speed << ": noise features off "
+            << n0 << " triangles, " << FieldValue(before.Surface, "UncertifiedTetrahedra")
+            << " uncertified, " << before.Seconds << " s; defaults " << n << " triangles for "
+            << crossed << " crossed tetrahedra (noise floor " << FieldValue(out, "NoiseFloor")
+            << ", " << FieldValue(out, "NoiseTetrahedra") << " noise, "
+            << FieldValue(out, "NoiseLimitedTetrahedra") << " noise-limited, "
+            << FieldValue(out, "UncertifiedTetrahedra") << " uncertified, refinement depth "
+            << FieldValue(out, "RefinementDepthUsed") << "), " << after.Seconds << " s\n";
+  EXPECT_GT(FieldValue(out, "NoiseFloor"), 0.0);
+  EXPECT_GT(n, 1000);
+  EXPECT_LE(double(n), 4.0 * crossed);
+  EXPECT_LT(3 * n, n0);
+  EXPECT_LT(FieldValue(out, "UncertifiedTetrahedra"), 0.5 * FieldValue(before.Surface, "UncertifiedTetrahedra"));
+  const MeshTopology t = Topology(out);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
 }
