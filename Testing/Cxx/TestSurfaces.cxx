@@ -1345,3 +1345,215 @@ TEST(NeutralSurface, NoisySullivanVortexDoesNotBlowUp)
   const MeshTopology t = Topology(out);
   EXPECT_EQ(t.NonManifoldEdges, 0);
 }
+
+namespace
+{
+/// The traceless surface of @p input (tensor array "Tensor") with @p setup applied.
+Extraction Traceless(vtkDataSet* input, const std::function<void(vtkTracelessSurface*)>& setup = nullptr)
+{
+  vtkNew<vtkTracelessSurface> traceless;
+  WarningObserver warnings;
+  warnings.Watch(traceless);
+  traceless->SetInputData(input);
+  traceless->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tensor");
+  if (setup)
+  {
+    setup(traceless);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(tstest::UpdateAndReport(traceless), 1);
+  Extraction e;
+  e.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  e.Surface = vtkSmartPointer<vtkPolyData>::New();
+  e.Surface->ShallowCopy(traceless->GetOutput());
+  e.Warnings = warnings.Messages;
+  return e;
+}
+
+/// The compressible linear field of PlaneOnImageAndTetrahedra (trace 0.3 +
+/// 0.5 x - 0.3 y + 0.3 z, traceless on a plane) for x < 0.25, and beyond it
+/// a traceless (deviatoric) one: no trace signal, only the noise's.
+LinearField CompressibleField()
+{
+  LinearField f;
+  f.T0 = Diag(0.4, 0.1, -0.2);
+  f.Tx = Diag(0.5, 0.2, -0.2);
+  f.Ty = { 0, 0.3, 0, 0.3, -0.3, 0, 0, 0, 0 };
+  f.Tz = Diag(0.2, 0.2, -0.1);
+  return f;
+}
+} // namespace
+
+TEST(TracelessSurface, NoisyFieldKeepsThePlaneAndDropsThePureNoise)
+{
+  // 17^3 points on [-1, 1] (cell 0.125): the compressible linear field's
+  // deviator, and its trace t(x) = 0.3 + 0.5 x - 0.3 y + 0.3 z times a
+  // weight w(x) that is 1 for x < -0.75 and falls smoothly (smoothstep) to 0
+  // at x = 0.25: beyond it no trace signal at all, only the noise's (white
+  // noise of sigma = 0.005 in each independent component everywhere: trace
+  // noise sqrt(3) sigma, noise floor 0.674 of that). The zero set of t w is
+  // the plane t = 0 where w > 0. With the trace noise floor estimated: the
+  // floor within 10%; the plane kept whole where the signal is full
+  // (x < -0.5), each kept point within a few noise displacements
+  // (trace noise / |grad(t w)|) of it, and nothing of the noise's zero set
+  // beyond x = 0.25 + a cell; with MinimumSignalToNoise 0 the noise's zero
+  // set fills that region.
+  const Vec g(0.5, -0.3, 0.3);
+  const LinearField f = CompressibleField();
+  auto weight = [](double x) {
+    const double u = std::clamp(0.25 - x, 0.0, 1.0);
+    return u * u * (3.0 - 2.0 * u);
+  };
+  for (int type : { 0, 1 })
+  {
+    SCOPED_TRACE("type " + std::to_string(type));
+    auto source = f.Source(17, -1.0, 1.0, type);
+    source->Update();
+    vtkSmartPointer<vtkDataSet> field = vtk::TakeSmartPointer(
+      vtkDataSet::SafeDownCast(source->GetOutputDataObject(0))->NewInstance());
+    field->DeepCopy(source->GetOutputDataObject(0));
+    vtkDataArray* t = field->GetPointData()->GetArray("Tensor");
+    for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      field->GetPoint(i, x);
+      const Mat m = f.At(Vec(x[0], x[1], x[2]));
+      const double iso = weight(x[0]) * m.trace() / 3.0;
+      Mat scaled = m - m.trace() / 3.0 * Mat::Identity() + iso * Mat::Identity();
+      double v[9];
+      for (int c = 0; c < 9; ++c)
+      {
+        v[c] = scaled(c / 3, c % 3);
+      }
+      t->SetTuple(i, v);
+    }
+    const double sigma = 0.005;
+    auto noisy = WithTensorNoise(field, "Tensor", sigma);
+    const Extraction kept = Traceless(noisy);
+    const Extraction all = Traceless(noisy, [](vtkTracelessSurface* s) { s->SetMinimumSignalToNoise(0.0); });
+    vtkPolyData* out = kept.Surface;
+    const double floor = FieldValue(out, "TraceNoiseFloor");
+    const double expectedFloor = tensorscope::noise::NormalMedianAbsoluteDeviation * std::sqrt(3.0) * sigma;
+    EXPECT_NEAR(floor, expectedFloor, 0.1 * expectedFloor);
+    EXPECT_EQ(FieldValue(out, "NoiseFloorSource"), 0.0);
+    EXPECT_NEAR(FieldValue(out, "SearchThreshold"), 3.0 * floor, 1e-15);
+    int inNoise = 0, inNoiseAll = 0;
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      const Vec x = Point(out, i);
+      inNoise += x[0] > 0.25 + 0.125 ? 1 : 0;
+      // The plane's displacement by the noise there: trace noise (its
+      // standard deviation) over |grad (t w)| = w |g| on the plane.
+      const double displacement = std::sqrt(3.0) * sigma / (weight(x[0]) * g.norm());
+      worst = std::max(worst, std::abs(g.dot(x) + 0.3) / g.norm() / displacement);
+    }
+    for (vtkIdType i = 0; i < all.Surface->GetNumberOfPoints(); ++i)
+    {
+      inNoiseAll += Point(all.Surface, i)[0] > 0.25 + 0.125 ? 1 : 0;
+    }
+    auto area = [](vtkPolyData* pd, const std::function<bool(const Vec&)>& where) {
+      double a = 0.0;
+      for (const auto& tri : Triangles(pd))
+      {
+        const Vec p0 = Point(pd, tri[0]), p1 = Point(pd, tri[1]), p2 = Point(pd, tri[2]);
+        if (where((p0 + p1 + p2) / 3.0))
+        {
+          a += 0.5 * (p1 - p0).cross(p2 - p0).norm();
+        }
+      }
+      return a;
+    };
+    auto full = [](const Vec& c) { return c[0] < -0.5; };
+    const double keptArea = area(out, full), allArea = area(all.Surface, full);
+    std::cout << "[ measured ] type " << type << ": trace noise floor " << floor << " (expected "
+              << expectedFloor << "); " << out->GetNumberOfCells() << " triangles kept, "
+              << FieldValue(out, "InsignificantTriangles") << " dropped (" << kept.Seconds
+              << " s); worst distance " << worst << " noise displacements; " << inNoiseAll
+              << " points beyond x = 0.375 with MinimumSignalToNoise 0, " << inNoise
+              << " kept; plane area for x < -0.5 " << keptArea << " of " << allArea << "\n";
+    EXPECT_EQ(inNoise, 0);
+    EXPECT_GT(inNoiseAll, 500);
+    EXPECT_LE(worst, 5.0);
+    EXPECT_NEAR(keptArea, allArea, 1e-9 * allArea);
+    EXPECT_GT(keptArea, 0.5);
+    EXPECT_GT(FieldValue(out, "InsignificantTriangles"), 1000.0);
+    EXPECT_EQ(FieldValue(all.Surface, "InsignificantTriangles"), 0.0);
+  }
+}
+
+TEST(TracelessSurface, MissingValuesAreLeftOut)
+{
+  // The plane of the compressible linear field (no noise) with the tensors
+  // missing in a ball on it: the cells touching a missing point give nothing
+  // (MissingCells, exactly those), the rest of the plane is the one without
+  // missing values, and every output value is finite.
+  const Vec g(0.5, -0.3, 0.3);
+  const LinearField f = CompressibleField();
+  const Vec centre = -0.3 / g.squaredNorm() * g; // (on the plane)
+  const double radius = 0.3;
+  for (int type : { 0, 1 })
+  {
+    SCOPED_TRACE("type " + std::to_string(type));
+    auto source = f.Source(17, -1.0, 1.0, type);
+    source->Update();
+    auto* clean = vtkDataSet::SafeDownCast(source->GetOutputDataObject(0));
+    vtkSmartPointer<vtkDataSet> holed = vtk::TakeSmartPointer(clean->NewInstance());
+    holed->DeepCopy(clean);
+    vtkDataArray* t = holed->GetPointData()->GetArray("Tensor");
+    std::vector<char> missing(holed->GetNumberOfPoints(), 0);
+    for (vtkIdType i = 0; i < holed->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      holed->GetPoint(i, x);
+      if ((Vec(x[0], x[1], x[2]) - centre).norm() < radius)
+      {
+        t->SetComponent(i, 4, i % 2 ? std::numeric_limits<double>::quiet_NaN()
+                                   : -std::numeric_limits<double>::infinity());
+        missing[i] = 1;
+      }
+    }
+    vtkIdType expected = 0;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < holed->GetNumberOfCells(); ++c)
+    {
+      holed->GetCellPoints(c, ids);
+      bool any = false;
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        any = any || missing[ids->GetId(k)];
+      }
+      expected += any ? 1 : 0;
+    }
+    const Extraction whole = Traceless(clean);
+    const Extraction part = Traceless(holed);
+    vtkPolyData* out = part.Surface;
+    EXPECT_GT(expected, 20);
+    EXPECT_EQ(FieldValue(out, "MissingCells"), double(expected));
+    EXPECT_EQ(FieldValue(whole.Surface, "MissingCells"), 0.0);
+    ASSERT_GT(out->GetNumberOfCells(), 100);
+    EXPECT_LT(out->GetNumberOfCells(), whole.Surface->GetNumberOfCells());
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      const Vec x = Point(out, i);
+      ASSERT_TRUE(x.allFinite());
+      EXPECT_GE((x - centre).norm(), radius - 1e-9);
+      EXPECT_LE(std::abs(g.dot(x) + 0.3), 1e-6);
+      for (const char* array : { "Mode", "Trace", "Magnitude", "Determinant", "DeviatorMagnitude" })
+      {
+        ASSERT_TRUE(std::isfinite(out->GetPointData()->GetArray(array)->GetTuple1(i))) << array;
+      }
+    }
+    // Away from the ball (beyond a cell diagonal) the same triangles.
+    auto count = [&](vtkPolyData* pd) {
+      int c = 0;
+      for (const auto& tri : Triangles(pd))
+      {
+        const Vec m = (Point(pd, tri[0]) + Point(pd, tri[1]) + Point(pd, tri[2])) / 3.0;
+        c += (m - centre).norm() > radius + 0.125 * std::sqrt(3.0) ? 1 : 0;
+      }
+      return c;
+    };
+    EXPECT_EQ(count(out), count(whole.Surface));
+  }
+}
