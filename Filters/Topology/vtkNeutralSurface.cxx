@@ -330,14 +330,17 @@ int vtkNeutralSurface::RequestUpdateExtent(
   // Two ghost layers when the subdivision is adaptive: a distributed piece
   // then knows the levels of the tetrahedra beyond its boundary faces and
   // edges, and of their neighbours (which may keep them at the base level),
-  // and meets the neighbouring piece's surface as one process does.
+  // and meets the neighbouring piece's surface as one process does. Two too
+  // when the noise floor is estimated: the estimate's stencils (fourth
+  // differences, two-ring fits) reach two points beyond a piece's own.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int ghosts =
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
   const bool adaptive = this->MaximumSubdivisionLevel > this->SubdivisionLevel;
-  inInfo->Set(
-    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (adaptive ? 2 : 0));
+  const bool estimated = this->NoiseFloor < 0.0;
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+    ghosts + (adaptive || estimated ? 2 : 0));
   return 1;
 }
 
@@ -395,9 +398,13 @@ int vtkNeutralSurface::RequestData(
   // noise floor (collective).
   double maxDeviator = 0.0, cellSize = 0.0;
   tensorscope::WholeDataScale(emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize);
+  // (each point of a distributed structured grid counted by one piece)
+  vtkSmartPointer<vtkDataSet> estimationInput =
+    emptyPiece ? nullptr : tensorscope::NoiseEstimationInput(input, tensors);
   int noiseSource = 0;
-  const double noiseFloor = tensorscope::ResolveNoiseFloor(this->NoiseFloor,
-    emptyPiece ? nullptr : input, emptyPiece ? nullptr : tensors, controller, noiseSource);
+  const double noiseFloor = tensorscope::ResolveNoiseFloor(
+    this->NoiseFloor, estimationInput, emptyPiece ? nullptr : tensors, controller, noiseSource);
+  estimationInput = nullptr;
   this->UpdateProgress(0.05);
   // Tetrahedra with a vertex whose deviator is below the noise threshold are
   // noise (as for vtkDegenerateCurves: a tetrahedron of pure noise keeps all

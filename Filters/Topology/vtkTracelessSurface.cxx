@@ -5,6 +5,7 @@
 #include "tsFilterSupport.h"
 #include "tsNoiseEstimate.h"
 #include "tsNoiseFloor.h"
+#include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -28,9 +29,11 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkRectilinearGrid.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -251,6 +254,63 @@ vtkSmartPointer<vtkPolyData> KeepSignificant(vtkPolyData* surface, vtkIdType& dr
   return out;
 }
 
+/// For structured data (image, rectilinear or structured grid) with ghost
+/// cells whose own cells form a box: that box's extent in points, true (the
+/// data is cropped to it, keeping its type and so its contouring); false
+/// otherwise.
+bool OwnedExtent(vtkDataSet* input, int owned[6])
+{
+  int extent[6];
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    image->GetExtent(extent);
+  }
+  else if (auto* rect = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rect->GetExtent(extent);
+  }
+  else if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    grid->GetExtent(extent);
+  }
+  else
+  {
+    return false;
+  }
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  if (!ghosts)
+  {
+    return false;
+  }
+  const vtkIdType c[3] = { std::max(extent[1] - extent[0], 1), std::max(extent[3] - extent[2], 1),
+    std::max(extent[5] - extent[4], 1) };
+  vtkIdType lo[3] = { c[0], c[1], c[2] }, hi[3] = { -1, -1, -1 }, count = 0;
+  for (vtkIdType cell = 0; cell < ghosts->GetNumberOfTuples(); ++cell)
+  {
+    if (ghosts->GetValue(cell) & vtkDataSetAttributes::DUPLICATECELL)
+    {
+      continue;
+    }
+    ++count;
+    const vtkIdType ijk[3] = { cell % c[0], (cell / c[0]) % c[1], cell / (c[0] * c[1]) };
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], ijk[a]);
+      hi[a] = std::max(hi[a], ijk[a]);
+    }
+  }
+  if (count == 0 || count != (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1))
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    owned[2 * a] = extent[2 * a] + static_cast<int>(lo[a]);
+    owned[2 * a + 1] = extent[2 * a] + static_cast<int>(hi[a]) + 1;
+  }
+  return true;
+}
+
 double AllReduceDouble(vtkMultiProcessController* controller, double value, int op)
 {
   double out = value;
@@ -290,13 +350,16 @@ int vtkTracelessSurface::FillInputPortInformation(int, vtkInformation* info)
 int vtkTracelessSurface::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // One ghost layer: the trace's fit at a point on a piece's boundary uses
-  // the points of its cells on the other side, as one process does.
+  // Ghost layers: the trace's fit at a point on a piece's boundary uses the
+  // points of its cells on the other side (one layer), and the noise
+  // estimate's stencils there two points beyond it (two layers), as one
+  // process does.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int ghosts =
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+    ghosts + (this->NoiseFloor < 0.0 ? 2 : 1));
   return 1;
 }
 
@@ -431,9 +494,11 @@ int vtkTracelessSurface::RequestData(
     else
     {
       noiseSource = 0;
-      const tensorscope::NoiseEstimate estimate =
-        tensorscope::EstimateNoise(n > 0 ? input : nullptr, n > 0 ? trace.Get() : nullptr, { 0 },
-          controller);
+      // (each point of a distributed structured grid counted by one piece)
+      vtkSmartPointer<vtkDataSet> estimationInput =
+        n > 0 ? tensorscope::NoiseEstimationInput(input, trace) : nullptr;
+      const tensorscope::NoiseEstimate estimate = tensorscope::EstimateNoise(
+        estimationInput, n > 0 ? trace.Get() : nullptr, { 0 }, controller);
       traceNoise = estimate.Sigma * tensorscope::noise::NormalMedianAbsoluteDeviation;
     }
   }
@@ -480,14 +545,21 @@ int vtkTracelessSurface::RequestData(
   if (n > 0)
   {
     // The contour's input: the structure, the trace, the tensor and the mask;
-    // cells that another piece owns (duplicate ghosts) removed.
+    // cells that another piece owns (duplicate ghosts) removed: structured
+    // data cropped to its own box (the same contouring as in serial), other
+    // data sets by extracting their own cells.
     vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(input->NewInstance());
     copy->CopyStructure(input);
     copy->GetPointData()->AddArray(tensor9);
     copy->GetPointData()->AddArray(kept);
     copy->GetPointData()->SetScalars(trace);
     vtkSmartPointer<vtkDataSet> contourInput = copy;
-    if (cellGhosts)
+    int owned[6];
+    if (cellGhosts && OwnedExtent(input, owned))
+    {
+      copy->Crop(owned);
+    }
+    else if (cellGhosts)
     {
       vtkNew<vtkIdList> owned;
       for (vtkIdType c = 0; c < cellGhosts->GetNumberOfTuples(); ++c)
