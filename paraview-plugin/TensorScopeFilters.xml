@@ -547,7 +547,10 @@
         "Mode", "DeviatorMagnitude", "LinearDirection" (points to the linear
         side) and "Normals" (towards the linear side). Show it
         semi-transparent, colored by Trace or Magnitude, with the degenerate
-        curves (thesis Fig. 6.1c).
+        curves (thesis Fig. 6.1c). On measured data the noise floor keeps
+        refinement and subdivision above the noise, and a triangle budget
+        bounds the output; points with a NaN or Inf tensor (missing values)
+        are left out with the tetrahedra touching them.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -673,6 +676,59 @@
           type matters.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoiseFloor"
+                            command="SetNoiseFloor"
+                            number_of_elements="1"
+                            default_values="-1">
+        <Documentation>
+          The noise floor: the typical spectral norm of the noise in the
+          deviator, in eigenvalue units. Negative (the default, -1): the
+          input's field data NoiseFloor when an upstream filter wrote it
+          (Rate Of Strain Tensor, Tensor Smoothing), else estimated from the
+          tensors (white noise assumed). 0: an exact field. It drives three
+          things: tetrahedra with a vertex below MinimumSignalToNoise noise
+          floors are skipped; an edge is refined only where its midpoint is
+          farther from the surface than the noise moves the surface there
+          (noise floor x spread of the cofactor of the deviator / gradient of
+          det(deviator): the distance over which the medium eigenvalue
+          changes by the noise floor); a tetrahedron whose Bernstein-Bezier
+          coefficients are all within what the noise can change them by is
+          not subdivided (field data NoiseLimitedTetrahedra). Field data
+          NoiseFloor, NoiseFloorSource (0 estimated, 1 upstream, 2 this
+          property) and SearchThreshold record what was used.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSignalToNoise"
+                            command="SetMinimumSignalToNoise"
+                            number_of_elements="1"
+                            default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Tetrahedra with a vertex whose deviator magnitude is below this
+          many noise floors are skipped, as by Degenerate Curves (default 3):
+          the field's type is indistinguishable from noise there, and a
+          region of pure noise gives no surface (field data
+          NoiseTetrahedra). 0 keeps them.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumTrianglesPerTetrahedron"
+                         command="SetMaximumTrianglesPerTetrahedron"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          The triangle budget (default 4; 0: none): at most this many
+          triangles per tetrahedron the surface crosses (field data
+          CrossedTetrahedra: a triangle at the base level, or a piece the
+          certified adaptive subdivision finds). A surface with more is
+          extracted again with less refinement depth, then less adaptive
+          subdivision, until it fits, with a warning; field data
+          TriangleBudget, RefinementDepthUsed, SubdivisionLevelUsed. A safety
+          net for noisy data; clean surfaces curved on the scale of a few
+          cells need 2 to 5 triangles per crossed tetrahedron at the default
+          refinement (set 0 or more for their full accuracy).
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>
@@ -691,7 +747,10 @@
         tetrahedra). Point data: "Tensor", "Trace", "Magnitude",
         "Determinant", "DeviatorMagnitude" and "Mode" (active: color it by
         mode). The rate of strain of a divergence-free flow is traceless
-        everywhere: then the filter warns and outputs nothing.
+        everywhere: then the filter warns and outputs nothing. On measured
+        data the surface is kept only where the trace changes by more than
+        MinimumSignalToNoise trace noise floors; points with a NaN or Inf
+        tensor (missing values) are left out.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -748,6 +807,34 @@
           Compute point normals (default on).
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="NoiseFloor"
+                            command="SetNoiseFloor"
+                            number_of_elements="1"
+                            default_values="-1">
+        <Documentation>
+          The trace's noise floor: the typical (median) |trace| of the noise.
+          Negative (the default, -1): the input's field data TraceNoiseFloor
+          when Rate Of Strain Tensor wrote it, else estimated from the trace
+          as white noise (its standard deviation times 0.674). 0: an exact
+          field, the whole zero set is kept. Field data TraceNoiseFloor,
+          NoiseFloorSource (0 estimated, 1 upstream, 2 this property) and
+          SearchThreshold record what was used.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSignalToNoise"
+                            command="SetMinimumSignalToNoise"
+                            number_of_elements="1"
+                            default_values="3">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The surface is kept where the trace changes across the cells
+          around its points by at least this many trace noise floors
+          (default 3): the change of the trace's least-squares linear fit
+          over each point's neighbours, so that the fit averages the noise
+          out. Elsewhere the zero set is the noise's and is left out (field
+          data InsignificantTriangles). 0 keeps the whole zero set.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />
       </Hints>

@@ -1,8 +1,9 @@
 """Neutral Surface and Traceless Surface through the ParaView plugin: proxies
 in the TensorScope menu, XML defaults equal to the C++ defaults, every
-property reaching the VTK object, the same surface as the `tensorscope`
-Python package on the Sullivan vortex, the traceless plane of a linear field
-and the warning (empty output) for a divergence-free flow."""
+property reaching the VTK object (the noise floor, signal-to-noise and
+triangle budget too), the same surface as the `tensorscope` Python package on
+the Sullivan vortex, the traceless plane of a linear field and the warning
+(empty output) for a divergence-free flow."""
 import builtins
 
 import tspv
@@ -82,8 +83,10 @@ T.check(out.GetPointData().GetScalars() is not None and out.GetPointData().GetSc
 for proxy, cpp, props in (
         (neutral, tensorscope.vtkNeutralSurface(),
          {"SubdivisionLevel": 2, "MaximumSubdivisionLevel": 3, "RefinementTolerance": 0.0625, "MaximumRefinementDepth": 2,
-          "ComputeNormals": 0, "NeutralTolerance": 0.25, "MinimumStrength": 0.125}),
-        (plane, tensorscope.vtkTracelessSurface(), {"TraceTolerance": 0.125, "ComputeNormals": 0})):
+          "ComputeNormals": 0, "NeutralTolerance": 0.25, "MinimumStrength": 0.125, "NoiseFloor": 0.0625,
+          "MinimumSignalToNoise": 2.5, "MaximumTrianglesPerTetrahedron": 7}),
+        (plane, tensorscope.vtkTracelessSurface(),
+         {"TraceTolerance": 0.125, "ComputeNormals": 0, "NoiseFloor": 0.03125, "MinimumSignalToNoise": 1.5})):
     label = cpp.GetClassName()
     for name in props:
         T.check(abs(float(proxy.GetPropertyValue(name)) - float(getattr(cpp, "Get" + name)())) < 1e-15,
