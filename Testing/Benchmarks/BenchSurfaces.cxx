@@ -11,6 +11,13 @@
 // incompressible flows is empty by design (the filter detects a traceless
 // field); it is timed on a compressible variant, the rate of strain plus
 // x/L times the identity.
+// NoisyNeutralSurface: the Sullivan vortex at 56^3 (about 10^6 tetrahedra)
+// with white noise of 1% of its largest speed in each velocity component,
+// its rate of strain and the neutral surface: mode 0 the defaults (noise
+// floor estimated, triangle budget 4), mode 1 the noise features off
+// (NoiseFloor 0, no budget: refinement and subdivision on the noise), mode 2
+// the budget alone (NoiseFloor 0). Prints time, triangles, crossed
+// tetrahedra, the noise floor and the noise-limited and uncertified counts.
 //   BenchSurfaces [--benchmark_filter=...]
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -28,9 +35,12 @@
 #include "vtkTracelessSurface.h"
 
 #include "tsBenchmarkFlows.h"
+#include "tsNoiseFloor.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -152,7 +162,95 @@ void TracelessSurface(benchmark::State& state)
   state.counters["triangles"] = double(out->GetNumberOfCells());
   state.counters["threads"] = threads;
 }
+
+/// The rate of strain of the Sullivan vortex at n^3 whose velocity has white
+/// noise of @p fraction of the largest speed in each component (computed once).
+vtkDataSet* NoisyStrain(int n, double fraction)
+{
+  static std::map<std::pair<int, double>, vtkSmartPointer<vtkDataSet>> cache;
+  auto& entry = cache[{ n, fraction }];
+  if (!entry)
+  {
+    vtkNew<vtkSullivanVortexSource> vortex;
+    vortex->SetDimensions(n, n, n);
+    vortex->SetOutputPrecision(vtkAnalyticFlowSource::DOUBLE_PRECISION);
+    vortex->Update();
+    vtkNew<vtkImageData> noisy;
+    noisy->DeepCopy(vortex->GetOutput());
+    vtkDataArray* v = noisy->GetPointData()->GetArray("Velocity");
+    double speed = 0.0;
+    for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+    {
+      const double* u = v->GetTuple3(i);
+      speed = std::max(speed, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    }
+    for (vtkIdType i = 0; i < v->GetNumberOfTuples(); ++i)
+    {
+      double x[3], u[3];
+      noisy->GetPoint(i, x);
+      v->GetTuple(i, u);
+      const std::uint64_t key = tensorscope::noise::PositionKey(x);
+      for (int c = 0; c < 3; ++c)
+      {
+        u[c] += fraction * speed * tensorscope::noise::HashedNormal(key, c);
+      }
+      v->SetTuple(i, u);
+    }
+    vtkNew<vtkRateOfStrainTensor> strain;
+    strain->SetInputData(noisy);
+    strain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+    strain->Update();
+    entry = vtk::TakeSmartPointer(strain->GetOutput()->NewInstance());
+    entry->ShallowCopy(strain->GetOutput());
+  }
+  return entry;
 }
+
+void NoisyNeutralSurface(benchmark::State& state)
+{
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const int mode = static_cast<int>(state.range(2));
+  vtkDataSet* input = NoisyStrain(n, 0.01);
+  vtkSMPTools::Initialize(threads);
+  vtkSmartPointer<vtkPolyData> out;
+  for (auto _ : state)
+  {
+    vtkNew<vtkNeutralSurface> filter;
+    if (mode >= 1)
+    {
+      filter->SetNoiseFloor(0.0);
+    }
+    if (mode == 1)
+    {
+      filter->SetMaximumTrianglesPerTetrahedron(0);
+    }
+    filter->SetInputData(input);
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
+    filter->Update();
+    out = filter->GetOutput();
+  }
+  state.SetLabel(mode == 0 ? "sullivan+1% noise, defaults"
+      : mode == 1          ? "sullivan+1% noise, noise features off"
+                           : "sullivan+1% noise, budget only");
+  state.counters["triangles"] = double(out->GetNumberOfCells());
+  state.counters["tets"] = Field(out, "Tetrahedra");
+  state.counters["crossed"] = Field(out, "CrossedTetrahedra");
+  state.counters["noise_floor"] = Field(out, "NoiseFloor");
+  state.counters["noise_tets"] = Field(out, "NoiseTetrahedra");
+  state.counters["noise_limited"] = Field(out, "NoiseLimitedTetrahedra");
+  state.counters["uncertified"] = Field(out, "UncertifiedTetrahedra");
+  state.counters["depth"] = Field(out, "RefinementDepthUsed");
+  state.counters["threads"] = threads;
+}
+}
+
+BENCHMARK(NoisyNeutralSurface)
+  ->ArgNames({ "n", "threads", "mode" })
+  ->ArgsProduct({ { 56 }, { 1, 2 }, { 0, 1, 2 } })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(1);
 
 BENCHMARK(NeutralSurface)
   ->ArgNames({ "flow", "n", "threads", "mode" })

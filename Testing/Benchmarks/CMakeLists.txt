@@ -16,6 +16,7 @@ target_compile_options(BenchDegenerateCurves PRIVATE ${TENSORSCOPE_WARNING_FLAGS
 add_executable(BenchSurfaces BenchSurfaces.cxx)
 target_link_libraries(BenchSurfaces PRIVATE
   TensorScope::FiltersCore TensorScope::FiltersSources TensorScope::FiltersTopology
+  TensorScope::Math
   VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
 target_compile_options(BenchSurfaces PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
 add_executable(BenchHyperstreamlines BenchHyperstreamlines.cxx)
