@@ -750,6 +750,28 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
     d = sign.asDiagonal() * d * sign.asDiagonal(); // the reflected tensor
     return true;
   };
+  // The curve's direction at a point: along its segments (the chord between
+  // its two neighbours), more reliable than the constraints' null direction
+  // where the field is nearly degenerate around the curve; at ends and
+  // junctions the null direction.
+  std::vector<std::array<std::int64_t, 2>> neighbours(pointCount, { { -1, -1 } });
+  std::vector<int> degree(pointCount, 0);
+  for (const auto& sg : soup.Segments)
+  {
+    if (sg.first == sg.second)
+    {
+      continue;
+    }
+    for (int e = 0; e < 2; ++e)
+    {
+      const std::int64_t a = e == 0 ? sg.first : sg.second, b = e == 0 ? sg.second : sg.first;
+      if (degree[a] < 2)
+      {
+        neighbours[a][degree[a]] = b;
+      }
+      ++degree[a];
+    }
+  }
   vtkSMPTools::For(0, pointCount, 64, [&](vtkIdType begin, vtkIdType end) {
     Vector3 p[4];
     vtkIdType tet[4];
@@ -768,8 +790,21 @@ bool ExtractSegments(vtkDegenerateCurves* self, const TetMesh& mesh, const Searc
       const double size = std::cbrt(std::abs(edges.determinant()));
       const Matrix3 deviator = tensorscope::Deviator(soup.Tensors[i]);
       const dg::PointClassification c = dg::Classify(deviator, soup.Gradients[i].data());
+      Vector3 tangent = c.Tangent;
+      if (degree[i] == 2)
+      {
+        tangent = soup.Positions[neighbours[i][1]] - soup.Positions[neighbours[i][0]];
+      }
+      else if (degree[i] == 1)
+      {
+        tangent = soup.Positions[neighbours[i][0]] - soup.Positions[i];
+      }
+      if (!(tangent.norm() > 0.0))
+      {
+        tangent = c.Tangent;
+      }
       soup.Robustness[i] = dg::LocalRobustness(
-        soup.Positions[i], c.Tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
+        soup.Positions[i], tangent, c.Linear, deviator, size, deviatorAt, settings.Circles)
                              .Value;
     }
   });
@@ -1403,13 +1438,47 @@ int vtkDegenerateCurves::RequestData(
   {
     settings.Circles.Radii.push_back(r);
   }
+  // A box domain (its cells fill its bounding box, whatever the grid type)
+  // is mirrored at its faces.
+  double volume = 0.0;
   auto* image = vtkImageData::SafeDownCast(input);
   bool axisAligned = true; // (a rotated image's box is not its domain)
   for (int e = 0; image && e < 9; ++e)
   {
     axisAligned = axisAligned && image->GetDirectionMatrix()->GetData()[e] == (e % 4 == 0 ? 1.0 : 0.0);
   }
-  settings.Mirror = boxDomain && axisAligned;
+  if (!emptyPiece && !(image && axisAligned))
+  {
+    vtkSMPThreadLocal<double> localVolume(0.0);
+    vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+      double& v = localVolume.Local();
+      vtkIdType ids[4];
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        if (!mesh.Skipped(t))
+        {
+          mesh.Tet(t, ids);
+          Matrix3 edges;
+          for (int k = 0; k < 3; ++k)
+          {
+            edges.col(k) = mesh.Point(ids[k + 1]) - mesh.Point(ids[0]);
+          }
+          v += std::abs(edges.determinant()) / 6.0;
+        }
+      }
+    });
+    for (double v : localVolume)
+    {
+      volume += v;
+    }
+  }
+  if (parallel && !(image && axisAligned))
+  {
+    double local = volume;
+    controller->AllReduce(&local, &volume, 1, vtkCommunicator::SUM_OP);
+  }
+  settings.Mirror = (image && axisAligned) ||
+    (!(image && axisAligned) && volume >= (1.0 - 1e-9) * (boxHi - boxLo).prod());
   settings.Lo = boxLo;
   settings.Hi = boxHi;
 
