@@ -10,6 +10,9 @@
  * cell, so the surface is a plane inside each tetrahedron; it is extracted by
  * VTK's contouring of a "Trace" point array: vtkFlyingEdges3D on images,
  * vtkContour3DLinearGrid on tetrahedral grids, vtkContourFilter otherwise.
+ * (vtkContour3DLinearGrid is threaded and keeps whichever copy of a merged
+ * point a thread meets first: on tetrahedral grids the order of the points
+ * and their last bits vary from run to run; the surface is the same.)
  * The input tensors are interpolated to the surface.
  *
  * Output (vtkPolyData, triangles with normals). Point data: "Tensor" (the

@@ -1286,11 +1286,11 @@ TEST(NeutralSurface, NoisySullivanVortexDoesNotBlowUp)
   // points) with white noise of 1% of the largest speed in each velocity
   // component, its rate of strain, the neutral surface. With the noise
   // features off (NoiseFloor 0, no budget) refinement and subdivision run on
-  // the noise (measured: 2.5 M triangles, 86 K uncertified tetrahedra, 3.4 s);
-  // with the defaults (noise floor estimated from the rate of strain; the
-  // weak outer flow is below three noise floors) the surface has at most 4
-  // triangles per crossed tetrahedron and a fraction of the triangles (18 K,
-  // 0.08 s).
+  // the noise (measured: 2.5 M triangles, 86 K uncertified tetrahedra, 3.7 s);
+  // with the defaults (the noise floor vtkRateOfStrainTensor estimates from
+  // the velocity; the weak outer flow is below three noise floors) the
+  // surface has at most 4 triangles per crossed tetrahedron and a fraction of
+  // the triangles (10.5 K, 0.07 s).
   vtkNew<vtkSullivanVortexSource> vortex;
   vortex->SetDimensions(40, 40, 40);
   vortex->SetOutputPrecision(vtkAnalyticFlowSource::DOUBLE_PRECISION);
@@ -1429,7 +1429,28 @@ TEST(TracelessSurface, NoisyFieldKeepsThePlaneAndDropsThePureNoise)
     }
     const double sigma = 0.005;
     auto noisy = WithTensorNoise(field, "Tensor", sigma);
-    const Extraction kept = Traceless(noisy);
+    // (the same surface on 1 and 2 threads: bit for bit on the image; on
+    // tetrahedra vtkContour3DLinearGrid's threaded merge orders and rounds
+    // the points differently from run to run, see vtkTracelessSurface.h)
+    std::vector<Extraction> threaded;
+    for (int threads : { 1, 2 })
+    {
+      EXPECT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+      vtkSMPTools::Initialize(threads);
+      threaded.push_back(Traceless(noisy));
+    }
+    vtkSMPTools::Initialize(0);
+    ASSERT_EQ(threaded[0].Surface->GetNumberOfPoints(), threaded[1].Surface->GetNumberOfPoints());
+    ASSERT_EQ(threaded[0].Surface->GetNumberOfCells(), threaded[1].Surface->GetNumberOfCells());
+    for (vtkIdType i = 0; type == 0 && i < threaded[0].Surface->GetNumberOfPoints(); ++i)
+    {
+      ASSERT_EQ(Point(threaded[0].Surface, i), Point(threaded[1].Surface, i)) << i;
+    }
+    if (type == 0)
+    {
+      EXPECT_EQ(Triangles(threaded[0].Surface), Triangles(threaded[1].Surface));
+    }
+    const Extraction& kept = threaded[1];
     const Extraction all = Traceless(noisy, [](vtkTracelessSurface* s) { s->SetMinimumSignalToNoise(0.0); });
     vtkPolyData* out = kept.Surface;
     const double floor = FieldValue(out, "TraceNoiseFloor");
@@ -1475,7 +1496,7 @@ TEST(TracelessSurface, NoisyFieldKeepsThePlaneAndDropsThePureNoise)
     EXPECT_EQ(inNoise, 0);
     EXPECT_GT(inNoiseAll, 500);
     EXPECT_LE(worst, 5.0);
-    EXPECT_NEAR(keptArea, allArea, 1e-9 * allArea);
+    EXPECT_NEAR(keptArea, allArea, 1e-6 * allArea); // (float points on tetrahedra)
     EXPECT_GT(keptArea, 0.5);
     EXPECT_GT(FieldValue(out, "InsignificantTriangles"), 1000.0);
     EXPECT_EQ(FieldValue(all.Surface, "InsignificantTriangles"), 0.0);
