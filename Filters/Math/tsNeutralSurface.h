@@ -211,6 +211,18 @@ inline double PolarSpread(const Tensor6& g)
   return 2.0 * sqrt3 * p * std::sin(third * std::acos(r) + piThird);
 }
 
+/// An upper bound of PolarSpread(@p g) without its eigenvalues:
+/// 2 sqrt(3) p >= 2 sqrt(3) p sin(phi + pi/3) (equal when the eigenvalues
+/// are g, 0, -g about their mean), i.e. sqrt(2) times the Frobenius norm of
+/// the matrix's deviator.
+inline double PolarSpreadBound(const Tensor6& g)
+{
+  const double mean = (g[0] + g[1] + g[2]) / 3.0;
+  const double b0 = g[0] - mean, b1 = g[1] - mean, b2 = g[2] - mean;
+  const double bxy = 0.5 * g[3], bxz = 0.5 * g[4], byz = 0.5 * g[5];
+  return std::sqrt(2.0 * (b0 * b0 + b1 * b1 + b2 * b2 + 2.0 * (bxy * bxy + bxz * bxz + byz * byz)));
+}
+
 /**
  * The sensitivity of det to the noise, at a deviator @p a: the most a
  * traceless perturbation N of unit spectral norm changes det(A) by, to first
@@ -309,6 +321,23 @@ inline bool NoiseLimited(
   if (!(noise > 0.0))
   {
     return false;
+  }
+  // A bound of every u_m first, without the spreads: S(B, C) <= |B| |C|
+  // (the Hadamard bound), so u_m <= 3 e M^2 + 3 e^2 M + e^3 with M the
+  // largest |A_i|. (Most tetrahedra of a field above the noise fail here.)
+  double largest = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    largest = std::max(largest, degenerate::detail::FrobeniusSquared(a[i]));
+  }
+  const double m = std::sqrt(2.0 / 3.0 * largest);
+  const double bound = noise * (3.0 * m * m + noise * (3.0 * m + noise));
+  for (int k = 0; k < bernstein::CubicTetrahedron::Size; ++k)
+  {
+    if (!(std::abs(c[k]) <= bound))
+    {
+      return false;
+    }
   }
   const bernstein::CubicTetrahedron::Basis u = CoefficientNoise(a, noise);
   for (int m = 0; m < bernstein::CubicTetrahedron::Size; ++m)
@@ -953,12 +982,14 @@ constexpr int MaximumUncertified = 2;
  * deviator), an uncertified sub-tetrahedron whose 20 coefficients are all
  * within what that noise can change them by (NoiseLimited; the noise of an
  * interpolated deviator is no larger, by convexity) counts as resolved: its
- * sheet structure is below the noise, and neither it nor its children are
- * tested further. The level returned is then the smallest at which every
- * sub-tetrahedron is Empty, a SingleSheet or NoiseLimited, and
- * @p noiseLimited receives how many of its sub-tetrahedra are NoiseLimited
- * at that level (0 when none or when uncertified ones remain). With noise 0
- * the answers are those without it.
+ * sheet structure is below the noise, and its children are not tested (a
+ * finer level that fails stops at its first uncertified sub-tetrahedron, as
+ * without noise: the sub-tetrahedra after it are untested, and their
+ * children are tested at the next level). The level returned is then the
+ * smallest at which every sub-tetrahedron is Empty, a SingleSheet or
+ * NoiseLimited, and @p noiseLimited receives how many of its
+ * sub-tetrahedra are NoiseLimited at that level (0 when none or when
+ * uncertified ones remain). With noise 0 the answers are those without it.
  */
 inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* unknown = nullptr,
   double noise = 0.0, int* noiseLimited = nullptr)
@@ -1049,10 +1080,10 @@ inline int SheetLevel(const Tensor6 dev[4], int level, int maximumLevel, int* un
     // of the next: those of an empty one hold no zero either (their BB
     // coefficients are convex combinations of its own) and are not tested;
     // those of an uncertified one go first, as the likeliest to fail. A
-    // finer level that fails stops at its first uncertified sub-tetrahedron,
-    // except with noise: the next level must know which are noise-limited.
+    // finer level that fails stops at its first uncertified sub-tetrahedron
+    // (the rest untested, their children tested at the next level).
     int count = 0;
-    const bool complete = l == level || noise > 0.0;
+    const bool complete = l == level;
     for (int pass = l > level ? 0 : 1; pass < 2 && (count == 0 || complete); ++pass)
     {
       const SheetTest wanted = pass == 0 ? SheetTest::Unknown : SheetTest::SingleSheet;
@@ -1559,7 +1590,9 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
       const Tensor6 am = Combine(tet, mid, tet.D);
       const double gn = DeterminantGradient(am, tet.Gradient).norm();
       const double f = std::abs(Determinant(am));
-      *refused = f > tolerance * gn && (!(noise > 0.0) || f > noise * CofactorSpread(am));
+      *refused = f > tolerance * gn &&
+        (!(noise > 0.0) || f > noise * 3.0 * PolarSpreadBound(DeterminantPolar(am, am)) ||
+          f > noise * CofactorSpread(am));
     }
     return false;
   };
@@ -1662,9 +1695,14 @@ inline bool ProjectMidpoint(const RefinementTetrahedron& tet, const TetrahedronS
   if (noise > 0.0)
   {
     // |s| unit > delta = noise spread / (|f'(s)| / unit)  <=>  |s f'(s)| > noise spread
+    // (the spread's cheap upper bound decides most edges of a field well
+    // above the noise)
     const double slope = (3.0 * c3 * s + 2.0 * c2) * s + c1;
     const Tensor6 root = am + s * da;
-    if (!(std::abs(s * slope) > noise * CofactorSpread(root)))
+    const double change = std::abs(s * slope);
+    const Tensor6 adj3 = DeterminantPolar(root, root); // adj(A) / 3
+    if (!(change > noise * 3.0 * PolarSpreadBound(adj3)) &&
+      !(change > noise * 3.0 * PolarSpread(adj3)))
     {
       return false;
     }

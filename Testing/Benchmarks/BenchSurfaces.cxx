@@ -5,7 +5,9 @@
 // cells, adaptive refinement), mode 1 lattice level 2 without refinement (the
 // default before adaptive refinement), mode 2 plain marching tetrahedra, mode
 // 3 the defaults without the adaptive A-patch subdivision, mode 4 the
-// previous defaults (lattice level 1, refinement depth 3). Prints time,
+// previous defaults (lattice level 1, refinement depth 3), mode 5 the
+// defaults with NoiseFloor 0 (no noise features), mode 6 that without the
+// triangle budget too (the surface before the noise features). Prints time,
 // triangles and, for the neutral surface, the
 // fraction of tetrahedra culled. The traceless surface of these
 // incompressible flows is empty by design (the filter detects a traceless
@@ -97,7 +99,8 @@ void NeutralSurface(benchmark::State& state)
   // 2, adaptive refinement); 1: level 2 without refinement (the default
   // before refinement); 2: plain marching tetrahedra; 3: the defaults without
   // the adaptive subdivision (level 0 everywhere); 4: the previous defaults
-  // (base level 1, refinement depth 3).
+  // (base level 1, refinement depth 3); 5: NoiseFloor 0; 6: NoiseFloor 0 and
+  // no triangle budget.
   const int mode = static_cast<int>(state.range(3));
   vtkDataSet* input = Strain(flow, n);
   vtkSMPTools::Initialize(threads);
@@ -125,6 +128,15 @@ void NeutralSurface(benchmark::State& state)
     {
       filter->SetSubdivisionLevel(1);
       filter->SetMaximumRefinementDepth(3);
+    }
+    else if (mode == 5)
+    {
+      filter->SetNoiseFloor(0.0);
+    }
+    else if (mode == 6)
+    {
+      filter->SetNoiseFloor(0.0);
+      filter->SetMaximumTrianglesPerTetrahedron(0);
     }
     filter->SetInputData(input);
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RateOfStrain");
@@ -254,7 +266,7 @@ BENCHMARK(NoisyNeutralSurface)
 
 BENCHMARK(NeutralSurface)
   ->ArgNames({ "flow", "n", "threads", "mode" })
-  ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2, 3, 4 } })
+  ->ArgsProduct({ { 0, 1 }, { 64, 128 }, { 1, 2 }, { 0, 1, 2, 3, 4, 5, 6 } })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(1);

@@ -1013,9 +1013,12 @@ TEST(NeutralCore, SheetLevelWithNoiseMatchesTheDirectTest)
 {
   // SheetLevel with noise against the plain definition: a sub-tetrahedron
   // counts as resolved when Empty, a SingleSheet or NoiseLimited (its own
-  // coefficients and corner deviators), and the children of a noise-limited
-  // one are not looked at (checked here by their parent). Random deviators
-  // with a noise of 3% to 30% of their size, bases 0 and 1, maxima up to 3.
+  // coefficients and corner deviators), the children of a noise-limited one
+  // are not looked at, and a finer level that fails stops at its first
+  // uncertified sub-tetrahedron (children of uncertified ones first, then of
+  // single sheets; the rest untested, as Unknown for the next level).
+  // Random deviators with a noise of 3% to 30% of their size, bases 0 and 1,
+  // maxima up to 3.
   using ST = ns::SheetTest;
   auto direct = [](const ns::Tensor6 dev[4], int level, int maximum, double noise, int& unknown,
                   int& limited) {
@@ -1025,16 +1028,9 @@ TEST(NeutralCore, SheetLevelWithNoiseMatchesTheDirectTest)
     for (int l = level; l <= maximum; ++l)
     {
       const ns::Lattice& lt = ns::Lattice::Get(l);
-      std::vector<ST> held(lt.Tets.size());
+      std::vector<ST> held(lt.Tets.size(), ST::Unknown);
       int count = 0, nl = 0;
-      for (std::size_t s = 0; s < lt.Tets.size(); ++s)
-      {
-        if (l > level && (parent[s / 8] == ST::Empty || parent[s / 8] == ST::NoiseLimited))
-        {
-          held[s] = parent[s / 8];
-        }
-        else
-        {
+      auto test = [&](std::size_t s) {
           const auto& tv = lt.Tets[s];
           ns::Tensor6 corner[4];
           for (int v = 0; v < 4; ++v)
@@ -1051,9 +1047,38 @@ TEST(NeutralCore, SheetLevelWithNoiseMatchesTheDirectTest)
           {
             held[s] = ST::NoiseLimited;
           }
+          return held[s] == ST::Unknown;
+      };
+      if (l == level)
+      {
+        for (std::size_t s = 0; s < lt.Tets.size(); ++s)
+        {
+          count += test(s) ? 1 : 0;
         }
-        count += held[s] == ST::Unknown ? 1 : 0;
-        nl += held[s] == ST::NoiseLimited ? 1 : 0;
+      }
+      else
+      {
+        for (std::size_t s = 0; s < lt.Tets.size(); ++s)
+        {
+          if (parent[s / 8] == ST::Empty || parent[s / 8] == ST::NoiseLimited)
+          {
+            held[s] = parent[s / 8];
+          }
+        }
+        for (ST wanted : { ST::Unknown, ST::SingleSheet })
+        {
+          for (std::size_t s = 0; s < lt.Tets.size() && count == 0; ++s)
+          {
+            if (parent[s / 8] == wanted)
+            {
+              count += test(s) ? 1 : 0;
+            }
+          }
+        }
+      }
+      for (const ST h : held)
+      {
+        nl += h == ST::NoiseLimited ? 1 : 0;
       }
       if (l == level)
       {
