@@ -42,8 +42,8 @@
  * Field data (in parallel the whole data set's): "Tetrahedra",
  * "CulledTetrahedra" (no neutral point, or below MinimumStrength),
  * "MissingTetrahedra" (a vertex with a NaN or Inf tensor: no field there,
- * no surface), "NoiseTetrahedra" (every vertex below the noise threshold,
- * see below), "AdaptiveTetrahedra" (subdivided beyond SubdivisionLevel),
+ * no surface), "NoiseTetrahedra" (a vertex below the noise threshold, see
+ * below), "AdaptiveTetrahedra" (subdivided beyond SubdivisionLevel),
  * "UncertifiedTetrahedra" (left at their base level with sub-tetrahedra not
  * certified single-sheeted), "NoiseLimitedTetrahedra" (not subdivided
  * because their sheet structure is below the noise, see below),
@@ -87,8 +87,10 @@
  * planar flow) has no neutral surface but a neutral volume: the filter warns
  * and outputs nothing. Composite inputs are processed block by block; ghost
  * cells are skipped (two ghost layers are requested, for the levels of the
- * adaptive subdivision across piece boundaries), so distributed pieces give
- * the serial surface.
+ * adaptive subdivision across piece boundaries and for the noise estimate's
+ * stencils), every decision that needs the whole data set (the noise floor,
+ * the neutral check, the triangle budget) is taken on all pieces' numbers,
+ * and distributed pieces give the serial surface.
  *
  * @warning Bad input (no tensor array, a wrong component count, tensors
  * missing (NaN/Inf) everywhere, an empty or 2D data set) is rejected with an
