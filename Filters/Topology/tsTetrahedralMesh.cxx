@@ -4,14 +4,12 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -35,7 +33,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace tensorscope
 {
@@ -471,23 +468,6 @@ double TetrahedralMesh::CellSize() const
   Vector3 lo, hi;
   this->Bounds(lo, hi);
   return CellSize(lo, hi, this->NumberOfTets);
-}
-
-vtkSmartPointer<vtkDataSet> NoiseEstimationInput(vtkDataSet* input, vtkDataArray* array)
-{
-  const bool structured = vtkImageData::SafeDownCast(input) ||
-    vtkRectilinearGrid::SafeDownCast(input) || vtkStructuredGrid::SafeDownCast(input);
-  vtkUnsignedCharArray* cellGhosts = input ? input->GetCellGhostArray() : nullptr;
-  if (!structured || !cellGhosts || !input->GetPointGhostArray())
-  {
-    return input;
-  }
-  vtkSmartPointer<vtkDataSet> view = vtk::TakeSmartPointer(input->NewInstance());
-  view->CopyStructure(input);
-  view->GetPointData()->AddArray(array);
-  view->GetCellData()->AddArray(cellGhosts);
-  view->GetFieldData()->ShallowCopy(input->GetFieldData()); // (an upstream noise floor)
-  return view;
 }
 
 void WholeDataScale(const TetrahedralMesh* mesh, bool distributed, double& maxDeviator,

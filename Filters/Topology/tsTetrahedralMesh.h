@@ -259,20 +259,6 @@ std::string BuildTetrahedralMesh(
 void WholeDataScale(const TetrahedralMesh* mesh, bool distributed, double& maxDeviator,
   double& cellSize, Vector3* lo = nullptr, Vector3* hi = nullptr);
 
-/**
- * What a piece of a distributed data set hands tensorscope::EstimateNoise
- * so that each point is counted by one piece only: for structured data
- * (image data, rectilinear and structured grids) with ghost cells, a data
- * set of the same structure holding @p array, the cell ghost array and the
- * field data only, so that a point belongs to the piece that owns its
- * lowest-corner cell.
- * (EstimateNoise takes a point ghost array first when there is one, and the
- * pieces of a distributed image may both leave the plane they share
- * unmarked: measured on 2 pieces of 24^3 points, one plane of 576 points
- * counted twice, a 0.5% different noise floor.) Otherwise @p input itself.
- */
-vtkSmartPointer<vtkDataSet> NoiseEstimationInput(vtkDataSet* input, vtkDataArray* array);
-
 } // namespace tensorscope
 
 #endif

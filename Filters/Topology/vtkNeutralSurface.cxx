@@ -398,13 +398,9 @@ int vtkNeutralSurface::RequestData(
   // noise floor (collective).
   double maxDeviator = 0.0, cellSize = 0.0;
   tensorscope::WholeDataScale(emptyPiece ? nullptr : &mesh, parallel, maxDeviator, cellSize);
-  // (each point of a distributed structured grid counted by one piece)
-  vtkSmartPointer<vtkDataSet> estimationInput =
-    emptyPiece ? nullptr : tensorscope::NoiseEstimationInput(input, tensors);
   int noiseSource = 0;
-  const double noiseFloor = tensorscope::ResolveNoiseFloor(
-    this->NoiseFloor, estimationInput, emptyPiece ? nullptr : tensors, controller, noiseSource);
-  estimationInput = nullptr;
+  const double noiseFloor = tensorscope::ResolveNoiseFloor(this->NoiseFloor,
+    emptyPiece ? nullptr : input, emptyPiece ? nullptr : tensors, controller, noiseSource);
   this->UpdateProgress(0.05);
   // Tetrahedra with a vertex whose deviator is below the noise threshold are
   // noise (as for vtkDegenerateCurves: a tetrahedron of pure noise keeps all

@@ -5,7 +5,6 @@
 #include "tsFilterSupport.h"
 #include "tsNoiseEstimate.h"
 #include "tsNoiseFloor.h"
-#include "tsTetrahedralMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -494,11 +493,8 @@ int vtkTracelessSurface::RequestData(
     else
     {
       noiseSource = 0;
-      // (each point of a distributed structured grid counted by one piece)
-      vtkSmartPointer<vtkDataSet> estimationInput =
-        n > 0 ? tensorscope::NoiseEstimationInput(input, trace) : nullptr;
       const tensorscope::NoiseEstimate estimate = tensorscope::EstimateNoise(
-        estimationInput, n > 0 ? trace.Get() : nullptr, { 0 }, controller);
+        n > 0 ? input : nullptr, n > 0 ? trace.Get() : nullptr, { 0 }, controller);
       traceNoise = estimate.Sigma * tensorscope::noise::NormalMedianAbsoluteDeviation;
     }
   }

@@ -64,16 +64,12 @@ builtins_sum, builtins_min = builtins.sum, builtins.min
 # Neutral surface of the Sullivan vortex's rate of strain.
 DIMS = [32, 32, 24]
 vortex = SullivanVortex(Dimensions=DIMS)
-# (EstimateNoise off: the surfaces estimate the noise floor themselves; the
-# rate of strain's own estimate over 2 pieces differs from the serial one in
-# the last digits, a matter of its own)
-strain = RateOfStrainTensor(vortex, EstimateNoise=0)
+strain = RateOfStrainTensor(vortex)
 neutral = NeutralSurface(strain)
 neutral.UpdatePipeline()
 src = tensorscope.vtkSullivanVortexSource()
 src.SetDimensions(*DIMS)
 ros = tensorscope.vtkRateOfStrainTensor()
-ros.SetEstimateNoise(False)
 ros.SetInputConnection(src.GetOutputPort())
 ns = tensorscope.vtkNeutralSurface()
 ns.SetInputConnection(ros.GetOutputPort())
@@ -85,13 +81,12 @@ compare("neutral", neutral, ns.GetOutput())
 # all pieces: the same part of the surface as in one process (the tornado's
 # strain is strongest in one corner, so the pieces' own maxima differ).
 TDIMS = [24, 24, 24]
-tornado_strain = RateOfStrainTensor(Tornado(Dimensions=TDIMS), EstimateNoise=0)
+tornado_strain = RateOfStrainTensor(Tornado(Dimensions=TDIMS))
 strong = NeutralSurface(tornado_strain, MinimumStrength=0.3)
 strong.UpdatePipeline()
 tsrc = tensorscope.vtkTornadoSource()
 tsrc.SetDimensions(*TDIMS)
 tros = tensorscope.vtkRateOfStrainTensor()
-tros.SetEstimateNoise(False)
 tros.SetInputConnection(tsrc.GetOutputPort())
 tns = tensorscope.vtkNeutralSurface()
 tns.SetInputConnection(tros.GetOutputPort())
@@ -181,6 +176,8 @@ def noisy_serial(algorithm, name, amplitude):
 
 
 noisy_vortex = noisy_proxy(SullivanVortex(Dimensions=DIMS), "Velocity", 0.1)
+# (the rate of strain's noise floor off: the neutral surface estimates it
+# from the tensors, collectively)
 noisy_strain = RateOfStrainTensor(noisy_vortex, EstimateNoise=0)
 noisy_strain.Vectors = ["POINTS", "Velocity"]
 noisy_neutral = NeutralSurface(noisy_strain)
