@@ -823,10 +823,10 @@
       <IntVectorProperty name="MaximumTrianglesPerTetrahedron"
                          command="SetMaximumTrianglesPerTetrahedron"
                          number_of_elements="1"
-                         default_values="4">
+                         default_values="6">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          The triangle budget (default 4; 0: none): at most this many
+          The triangle budget (default 6; 0: none): at most this many
           triangles per tetrahedron the surface crosses (field data
           CrossedTetrahedra: a triangle at the base level, or a piece the
           certified adaptive subdivision finds). A surface with more is
@@ -1014,28 +1014,6 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkDataSet" />
         </DataTypeDomain>
-        <DoubleVectorProperty name="NoiseFloor"
-                            command="SetNoiseFloor"
-                            number_of_elements="1"
-                            default_values="-1">
-        <Documentation>
-          The noise floor of the deviator (eigenvalue units). Negative
-          (default -1): the input's field data NoiseFloor (Rate Of Strain
-          Tensor, Tensor Smoothing), else estimated from the tensors; 0: an
-          exact field.
-        </Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="MinimumSignalToNoise"
-                            command="SetMinimumSignalToNoise"
-                            number_of_elements="1"
-                            default_values="3">
-        <DoubleRangeDomain name="range" min="0" />
-        <Documentation>
-          Lines stop (stop reason 10, below the noise) where the deviator's
-          magnitude falls below this times the noise floor: the eigenvectors
-          there are the noise's (default 3; 0: never).
-        </Documentation>
-      </DoubleVectorProperty>
       <Hints>
           <Optional />
         </Hints>
@@ -1250,6 +1228,28 @@
           test distance. Field data ClosedOrbitTolerance holds the
           value used, in world units.
         </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoiseFloor"
+                          command="SetNoiseFloor"
+                          number_of_elements="1"
+                          default_values="-1">
+      <Documentation>
+        The noise floor of the deviator (eigenvalue units). Negative
+        (default -1): the input's field data NoiseFloor (Rate Of Strain
+        Tensor, Tensor Smoothing), else estimated from the tensors; 0: an
+        exact field.
+      </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSignalToNoise"
+                          command="SetMinimumSignalToNoise"
+                          number_of_elements="1"
+                          default_values="3">
+      <DoubleRangeDomain name="range" min="0" />
+      <Documentation>
+        Lines stop (stop reason 10, below the noise) where the deviator's
+        magnitude falls below this times the noise floor: the eigenvectors
+        there are the noise's (default 3; 0: never).
+      </Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TensorScope" />

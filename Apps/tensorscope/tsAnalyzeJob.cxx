@@ -566,6 +566,12 @@ int RunAnalyze(const AnalyzeOptions& o)
     if (which == 0)
     {
       neutral->SetMinimumStrength(o.MinNeutralStrength);
+      neutral->SetNoiseFloor(o.NoiseFloor);
+      neutral->SetMinimumSignalToNoise(o.SignalToNoise);
+    }
+    else
+    {
+      traceless->SetMinimumSignalToNoise(o.SignalToNoise);
     }
     errors.Watch(filter);
     filter->AddObserver(vtkCommand::WarningEvent, warnings);
@@ -599,7 +605,7 @@ int RunAnalyze(const AnalyzeOptions& o)
     if (which == 0)
     {
       // The adaptive A-patch subdivision (vtkNeutralSurface field data).
-      double subdivided = 0.0, uncertified = 0.0;
+      double subdivided = 0.0, uncertified = 0.0, limited = 0.0, crossed = 0.0;
       ForEachDataSet(filter->GetOutputDataObject(0), [&](vtkDataSet* ds) {
         auto value = [&](const char* arrayName) {
           vtkDataArray* a = ds->GetFieldData()->GetArray(arrayName);
@@ -607,10 +613,14 @@ int RunAnalyze(const AnalyzeOptions& o)
         };
         subdivided += value("AdaptiveTetrahedra");
         uncertified += value("UncertifiedTetrahedra");
+        limited += value("NoiseLimitedTetrahedra");
+        crossed += value("CrossedTetrahedra");
       });
       std::ostringstream line;
-      line << "; A-patch subdivision: " << static_cast<long long>(subdivided)
-           << " tetrahedra subdivided, " << static_cast<long long>(uncertified) << " uncertified";
+      line << " (" << static_cast<long long>(crossed) << " tetrahedra crossed); A-patch subdivision: "
+           << static_cast<long long>(subdivided) << " tetrahedra subdivided, "
+           << static_cast<long long>(uncertified) << " uncertified, " << static_cast<long long>(limited)
+           << " below the noise";
       adaptive = line.str();
     }
     surfaceStage.Summary += std::string(label) + counts + adaptive + "\n";

@@ -411,8 +411,8 @@ void SetFieldValue(vtkDataObject* data, const char* name, double value)
   data->GetFieldData()->AddArray(a);
 }
 
-double ResolveNoiseFloor(double requested, vtkDataSet* input, vtkDataArray* tensors,
-  vtkMultiProcessController* controller, int& source)
+double ResolveNoiseLevel(double requested, vtkDataObject* input, const char* fieldName,
+  const std::function<double()>& estimate, vtkMultiProcessController* controller, int& source)
 {
   if (requested >= 0.0)
   {
@@ -420,7 +420,7 @@ double ResolveNoiseFloor(double requested, vtkDataSet* input, vtkDataArray* tens
     return requested;
   }
   double upstream = 0.0;
-  const bool local = GetFieldValue(input, NoiseFloorArrayName, upstream) && upstream >= 0.0;
+  const bool local = GetFieldValue(input, fieldName, upstream) && upstream >= 0.0;
   // Every piece must take the same branch (the estimate is collective).
   const double all = AllReduce(controller, local ? 1.0 : 0.0, vtkCommunicator::MIN_OP);
   const double value = AllReduce(controller, local ? upstream : 0.0, vtkCommunicator::MAX_OP);
@@ -430,9 +430,17 @@ double ResolveNoiseFloor(double requested, vtkDataSet* input, vtkDataArray* tens
     return value;
   }
   source = 0;
-  const int nc = tensors ? tensors->GetNumberOfComponents() : 9;
-  return TensorNoiseFloor(
-    EstimateNoise(input, tensors, IndependentTensorComponents(nc), controller).Sigma);
+  return estimate();
+}
+
+double ResolveNoiseFloor(double requested, vtkDataSet* input, vtkDataArray* tensors,
+  vtkMultiProcessController* controller, int& source)
+{
+  return ResolveNoiseLevel(requested, input, NoiseFloorArrayName, [&]() {
+    const int nc = tensors ? tensors->GetNumberOfComponents() : 9;
+    return TensorNoiseFloor(
+      EstimateNoise(input, tensors, IndependentTensorComponents(nc), controller).Sigma);
+  }, controller, source);
 }
 
 } // namespace tensorscope

@@ -23,6 +23,7 @@
 
 #include "TensorScopeFiltersCoreModule.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,16 @@ TENSORSCOPEFILTERSCORE_EXPORT void SetFieldValue(vtkDataObject* data, const char
  */
 TENSORSCOPEFILTERSCORE_EXPORT double ResolveNoiseFloor(double requested, vtkDataSet* input,
   vtkDataArray* tensors, vtkMultiProcessController* controller, int& source);
+
+/**
+ * The same decision for any noise level: @p requested when >= 0 (source 2),
+ * else the input's field data @p fieldName when every piece has it (source
+ * 1; the largest), else @p estimate() (source 0), which every piece calls
+ * (it may be collective).
+ */
+TENSORSCOPEFILTERSCORE_EXPORT double ResolveNoiseLevel(double requested, vtkDataObject* input,
+  const char* fieldName, const std::function<double()>& estimate,
+  vtkMultiProcessController* controller, int& source);
 
 } // namespace tensorscope
 

@@ -251,7 +251,8 @@ public:
    * safety net for noisy data whose noise floor is unknown or
    * underestimated; clean surfaces curved on the scale of a few cells need
    * about 2 to 5 triangles per crossed tetrahedron with the default
-   * refinement. 0: no budget. Default 4.
+   * refinement, so the default leaves them alone, while a surface of noise
+   * (tens of triangles per tetrahedron) is cut down. 0: no budget. Default 6.
    */
   vtkSetClampMacro(MaximumTrianglesPerTetrahedron, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumTrianglesPerTetrahedron, int);
@@ -274,7 +275,7 @@ protected:
   double MinimumStrength = 0.0;
   double NoiseFloor = -1.0;
   double MinimumSignalToNoise = 3.0;
-  int MaximumTrianglesPerTetrahedron = 4;
+  int MaximumTrianglesPerTetrahedron = 6;
 
 private:
   vtkNeutralSurface(const vtkNeutralSurface&) = delete;

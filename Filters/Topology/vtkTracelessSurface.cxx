@@ -310,15 +310,6 @@ bool OwnedExtent(vtkDataSet* input, int owned[6])
   return true;
 }
 
-double AllReduceDouble(vtkMultiProcessController* controller, double value, int op)
-{
-  double out = value;
-  if (controller)
-  {
-    controller->AllReduce(&value, &out, 1, op);
-  }
-  return out;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -476,28 +467,14 @@ int vtkTracelessSurface::RequestData(
   // estimated from the trace as white noise: sigma (tensorscope::
   // EstimateNoise) times the median absolute value of a standard normal
   // (0.674), the median |trace| of the noise, as upstream filters define it.
-  int noiseSource = 2;
-  double traceNoise = this->NoiseFloor;
-  if (!(traceNoise >= 0.0))
-  {
-    double upstream = 0.0;
-    const bool have = n > 0 && tensorscope::GetFieldValue(input, "TraceNoiseFloor", upstream) &&
-      upstream >= 0.0;
-    const double all = AllReduceDouble(controller, have ? 1.0 : 0.0, vtkCommunicator::MIN_OP);
-    const double value = AllReduceDouble(controller, have ? upstream : 0.0, vtkCommunicator::MAX_OP);
-    if (all > 0.0)
-    {
-      noiseSource = 1;
-      traceNoise = value;
-    }
-    else
-    {
-      noiseSource = 0;
-      const tensorscope::NoiseEstimate estimate = tensorscope::EstimateNoise(
-        n > 0 ? input : nullptr, n > 0 ? trace.Get() : nullptr, { 0 }, controller);
-      traceNoise = estimate.Sigma * tensorscope::noise::NormalMedianAbsoluteDeviation;
-    }
-  }
+  int noiseSource = 0;
+  const double traceNoise = tensorscope::ResolveNoiseLevel(this->NoiseFloor, n > 0 ? input : nullptr,
+    "TraceNoiseFloor", [&]() {
+      return tensorscope::EstimateNoise(n > 0 ? input : nullptr, n > 0 ? trace.Get() : nullptr,
+               { 0 }, controller)
+               .Sigma *
+        tensorscope::noise::NormalMedianAbsoluteDeviation;
+    }, controller, noiseSource);
   const double threshold = this->MinimumSignalToNoise * traceNoise;
   this->UpdateProgress(0.2);
 

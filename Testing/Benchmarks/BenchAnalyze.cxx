@@ -136,6 +136,7 @@ void Job(benchmark::State& state, const std::string& name)
   state.counters["curves"] = Number(summary, R"(degenerate curves:\s+\d+ significant \(significance >= [0-9.]+\) of (\d+))");
   state.counters["significant"] = Number(summary, R"(degenerate curves:\s+(\d+) significant)");
   state.counters["triangles"] = Number(summary, R"(neutral surface:\s+(\d+) triangles)");
+  state.counters["crossed"] = Number(summary, R"(\((\d+) tetrahedra crossed\))");
   state.counters["MB"] = Number(summary, R"(output:\s+(\d+) MB written)");
   state.counters["width"] = Number(summary, R"(smoothing width ([0-9.]+) cells)");
 }

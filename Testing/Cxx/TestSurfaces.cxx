@@ -1133,14 +1133,19 @@ TEST(NeutralSurface, TriangleBudgetReducesAndWarns)
 TEST(NeutralSurface, TriangleBudgetOnACleanCylinder)
 {
   // The clean cylinder of radius 5 cells needs 4.6 triangles per crossed
-  // tetrahedron for the refinement's 0.75% of a cell: the default budget of 4
-  // limits it to refinement depth 1 (1.3% of a cell on the image, 1.6% on
-  // tetrahedra), with the warning; it stays crack-free.
+  // tetrahedron for the refinement's 0.75% of a cell: the default budget of 6
+  // leaves it alone; a budget of 4 limits it to refinement depth 1 (1.3% of a
+  // cell on the image, 1.6% on tetrahedra), with the warning, crack-free.
   for (int type : { 0, 1 })
   {
     auto source = Cylinder().Source(21, -1.0, 1.0, type);
     source->Update();
-    const Extraction e = Neutral(vtkDataSet::SafeDownCast(source->GetOutputDataObject(0)), "Tensor");
+    auto* input = vtkDataSet::SafeDownCast(source->GetOutputDataObject(0));
+    const Extraction whole = Neutral(input, "Tensor");
+    EXPECT_EQ(FieldValue(whole.Surface, "RefinementDepthUsed"), 4.0);
+    EXPECT_EQ(whole.Warnings.find("exceed the budget"), std::string::npos) << whole.Warnings;
+    const Extraction e = Neutral(input, "Tensor",
+      [](vtkNeutralSurface* f) { f->SetMaximumTrianglesPerTetrahedron(4); });
     vtkPolyData* out = e.Surface;
     const double crossed = FieldValue(out, "CrossedTetrahedra");
     EXPECT_LE(double(out->GetNumberOfCells()), 4.0 * crossed);
