@@ -214,6 +214,7 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   // threshold (all gray) to the threshold (all mode color), as direct RGB on
   // a copy of the data, which the slice interpolates smoothly.
   vtkSmartPointer<vtkDataObject> shown = data;
+  bool anyBelow = false;
   if (options.SignificantDeviator > 0.0)
   {
     shown = ShallowLeafCopy(data);
@@ -235,6 +236,7 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
         const double w = std::isfinite(m) && std::isfinite(d)
           ? std::clamp(2.0 * d / options.SignificantDeviator - 1.0, 0.0, 1.0)
           : 0.0;
+        anyBelow = anyBelow || w < 1.0;
         double c[3] = { gray[0], gray[1], gray[2] };
         if (w > 0.0)
         {
@@ -247,6 +249,10 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
       }
       ds->GetPointData()->AddArray(rgb);
     });
+    if (!anyBelow)
+    {
+      shown = data; // everything stands above the noise: the plain mode colors
+    }
   }
 
   vtkNew<vtkCutter> slice;
@@ -284,7 +290,7 @@ std::string RenderModeSlice(vtkDataObject* data, const PictureOptions& options)
   legend->GetLabelTextProperty()->SetFontSize(14);
 
   vtkNew<vtkTextActor> key;
-  key->SetInput(options.SignificantDeviator > 0.0
+  key->SetInput(anyBelow
       ? "green: linear (+1)   gray: neutral (0)   red: planar (-1)   dark: below the noise"
       : "green: linear (+1)   gray: neutral (0)   red: planar (-1)");
   key->GetTextProperty()->SetFontSize(15);

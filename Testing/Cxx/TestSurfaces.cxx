@@ -1067,7 +1067,7 @@ TEST(NeutralSurface, PureNoiseGivesNoSurface)
 TEST(NeutralSurface, TriangleBudgetReducesAndWarns)
 {
   // The cylinder beside a region of pure noise with the noise features off
-  // (NoiseFloor 0): refinement on the noise's surface gives far more than 4
+  // (NoiseFloor 0): refinement on the noise's surface gives far more than 6
   // triangles per crossed tetrahedron, so the surface is extracted again with
   // less refinement until it fits, with a warning saying how many and what
   // was reduced; the same surface for 1 and 2 threads, still crack-free. A
@@ -1095,14 +1095,14 @@ TEST(NeutralSurface, TriangleBudgetReducesAndWarns)
             << FieldValue(out, "SubdivisionLevelUsed") << ") for " << crossed
             << " crossed tetrahedra\n  " << budgeted[0].Warnings << "\n";
   EXPECT_GT(double(n0), 10.0 * crossed);
-  EXPECT_LE(double(n), 4.0 * crossed);
-  EXPECT_EQ(FieldValue(out, "TriangleBudget"), 4.0 * crossed);
+  EXPECT_LE(double(n), 6.0 * crossed);
+  EXPECT_EQ(FieldValue(out, "TriangleBudget"), 6.0 * crossed);
   EXPECT_LT(FieldValue(out, "RefinementDepthUsed"), 4.0);
   EXPECT_EQ(FieldValue(unlimited.Surface, "TriangleBudget"), 0.0);
   EXPECT_EQ(FieldValue(unlimited.Surface, "RefinementDepthUsed"), 4.0);
   EXPECT_TRUE(unlimited.Warnings.empty()) << unlimited.Warnings;
   const std::string& w = budgeted[0].Warnings;
-  EXPECT_NE(w.find(std::to_string(n0) + " triangles exceed the budget of 4 per crossed tetrahedron"),
+  EXPECT_NE(w.find(std::to_string(n0) + " triangles exceed the budget of 6 per crossed tetrahedron"),
     std::string::npos)
     << w;
   EXPECT_NE(w.find("MaximumRefinementDepth"), std::string::npos) << w;

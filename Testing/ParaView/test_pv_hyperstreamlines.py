@@ -137,7 +137,8 @@ check_defaults_and_round_trip(
      "StepSize": 0.25, "MinimumStep": 0.02, "MaximumStep": 0.5, "Tolerance": 1e-5,
      "MaximumLength": 4.0, "MaximumNumberOfSteps": 500, "DegenerateThreshold": 0.05,
      "UseEigenvalueRange": 1, "EigenvalueRange": [-1.0, 2.0], "IntegrationDirection": 0,
-     "DetectClosedOrbits": 0, "ClosedOrbitTolerance": 0.25},
+     "DetectClosedOrbits": 0, "ClosedOrbitTolerance": 0.25, "NoiseFloor": 0.125,
+     "MinimumSignalToNoise": 2.0},
     "Hyperstreamlines")
 check_defaults_and_round_trip(
     HyperstreamlineTubes(Input=even), tensorscope.vtkHyperstreamlineTubes(),

@@ -15,6 +15,7 @@ tensorscope_add_python_test(NAME CLI.Readers.EnSight SCRIPT test_cli_readers.py 
 tensorscope_add_python_test(NAME CLI.Readers.Raw SCRIPT test_cli_readers.py ARGS raw)
 tensorscope_add_python_test(NAME CLI.Readers.Errors SCRIPT test_cli_readers.py ARGS errors)
 tensorscope_add_python_test(NAME CLI.Picture SCRIPT test_cli_picture.py LABELS rendering)
+tensorscope_add_python_test(NAME CLI.PictureRealData SCRIPT test_cli_picture_real.py LABELS rendering data)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesSullivan SCRIPT test_degenerate_sullivan.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesWinding SCRIPT test_degenerate_winding.py)
 tensorscope_add_python_test(NAME Python.DegenerateCurvesRegion SCRIPT test_degenerate_region.py)

@@ -88,6 +88,7 @@ for name, cls, n in (("Sullivan", tensorscope.vtkSullivanVortexSource, 64),
         dc.SetInputArrayToProcess(0, 0, 0, 0, "RateOfStrain")
         dc.SetMaximumGap(0.0)
         dc.SetTripleDegenerateThreshold(0.0)
+        dc.SetMinimumSignalToNoise(0.0)  # no search threshold at all
         dc.Update()
         unthresholded = field(dc.GetOutput(), "DanglingEnds")
         check(st.max() < 1e-3 * top and before == 0 and after == 0 and unthresholded > 0,
