@@ -397,6 +397,11 @@ int RunAnalyze(const AnalyzeOptions& o)
       // half of it stands above the noise, or nothing is significant there.
       const double share = SignificantShare(
         tensors.Tensors(), tensors.TensorName, o.NoiseFloor, o.SignalToNoise, errors);
+      if (!errors.Empty())
+      {
+        std::cerr << "tensorscope: analysis failed:\n  " << errors.Text() << "\n";
+        return 1;
+      }
       std::ostringstream ladder;
       double bestLength = -1.0;
       int worse = 0;

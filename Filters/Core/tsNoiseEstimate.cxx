@@ -331,7 +331,69 @@ NoiseEstimate EstimateNoise(vtkDataSet* input, vtkDataArray* array,
   NoiseEstimate estimate;
   estimate.Residuals = histogram.Total();
   estimate.Sigma = noise::StandardDeviationFromResiduals(histogram);
+  // Never below the rounding of the input's values (an exact field's
+  // topology below that is the arithmetic's).
+  estimate.Sigma = std::max(estimate.Sigma, RoundingLevel(have ? array : nullptr, controller));
   return estimate;
+}
+
+double RoundingLevel(vtkDataArray* array, vtkMultiProcessController* controller)
+{
+  double largest = 0.0;
+  for (int c = 0; array && c < array->GetNumberOfComponents(); ++c)
+  {
+    double r[2];
+    array->GetFiniteRange(r, c);
+    if (r[0] <= r[1])
+    {
+      largest = std::max({ largest, std::abs(r[0]), std::abs(r[1]) });
+    }
+  }
+  largest = AllReduce(controller, largest, vtkCommunicator::MAX_OP);
+  // (the array's type, the same on every piece; an empty piece has none)
+  const int type = static_cast<int>(
+    AllReduce(controller, array ? double(array->GetDataType()) : 0.0, vtkCommunicator::MAX_OP));
+  if (!(largest > 0.0))
+  {
+    return 0.0;
+  }
+  int exponent = 0;
+  std::frexp(largest, &exponent); // largest = m 2^exponent, m in [1/2, 1)
+  const double ulp = type == VTK_FLOAT ? std::ldexp(1.0, exponent - 24)
+    : (type == VTK_DOUBLE || type == 0) ? std::ldexp(1.0, exponent - 53)
+                                        : 1.0; // integer samples: one quantization step
+  return ulp / std::sqrt(12.0);
+}
+
+double TypicalCellSize(vtkDataSet* input, vtkMultiProcessController* controller)
+{
+  double b[6] = { 0, -1, 0, -1, 0, -1 };
+  long long cells = 0;
+  if (input && input->GetNumberOfPoints() > 0)
+  {
+    input->GetBounds(b);
+    vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    {
+      cells += ghosts && (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 0 : 1;
+    }
+  }
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const bool valid = b[2 * a] <= b[2 * a + 1];
+    lo[a] = -AllReduce(controller, valid ? -b[2 * a] : -1e300, vtkCommunicator::MAX_OP);
+    hi[a] = AllReduce(controller, valid ? b[2 * a + 1] : -1e300, vtkCommunicator::MAX_OP);
+  }
+  cells = AllReduceSum(controller, cells);
+  if (cells == 0 || !(hi[0] >= lo[0]))
+  {
+    return 0.0;
+  }
+  const double extent[3] = { hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] };
+  const double volume = extent[0] * extent[1] * extent[2];
+  const double diagonal = std::sqrt(extent[0] * extent[0] + extent[1] * extent[1] + extent[2] * extent[2]);
+  return volume > 0.0 ? std::cbrt(volume / double(cells)) : diagonal / std::cbrt(double(cells));
 }
 
 std::vector<char> OwnedPoints(vtkDataSet* input)

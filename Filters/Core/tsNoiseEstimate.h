@@ -15,8 +15,12 @@
  * points are not counted, so that each point of a distributed data set is
  * counted once; large data sets use a deterministic subsample of the centre
  * points (chosen by a hash of the grid index or the position, the same on
- * every piece). Distributed: collective, every process calls it (an empty
- * piece with a null input), and all get the whole data set's value.
+ * every piece). The level is never below the rounding of the array's type
+ * at its largest value (double: one unit in the last place over sqrt(12);
+ * float likewise; integer types: one quantization step over sqrt(12)), so an
+ * exact field's topology is not that of its arithmetic. Distributed:
+ * collective, every process calls it (an empty piece with a null input),
+ * and all get the whole data set's value.
  */
 #ifndef tsNoiseEstimate_h
 #define tsNoiseEstimate_h
@@ -66,6 +70,23 @@ TENSORSCOPEFILTERSCORE_EXPORT std::vector<char> OwnedPoints(vtkDataSet* input);
  */
 TENSORSCOPEFILTERSCORE_EXPORT double DistributedQuantile(
   const std::vector<double>& values, double q, vtkMultiProcessController* controller);
+
+/**
+ * The rounding noise of @p array's values: one unit in the last place of its
+ * largest magnitude over sqrt(12) (the error of rounding, uniform over one
+ * unit) for double and float arrays, one quantization step over sqrt(12)
+ * for integer types. Collective (the largest over all pieces).
+ */
+TENSORSCOPEFILTERSCORE_EXPORT double RoundingLevel(
+  vtkDataArray* array, vtkMultiProcessController* controller);
+
+/**
+ * A typical cell size of the whole data set: the cube root of its bounding
+ * box's volume per cell (ghost cells not counted), all pieces together.
+ * Collective; @p input may be null or empty on some pieces.
+ */
+TENSORSCOPEFILTERSCORE_EXPORT double TypicalCellSize(
+  vtkDataSet* input, vtkMultiProcessController* controller);
 
 /// The independent components (xx yy zz xy xz yz) of a 9-component
 /// (row-major) or 6-component (XX YY ZZ XY YZ XZ) tensor array.

@@ -425,6 +425,17 @@ int vtkRateOfStrainTensor::RequestData(
       }
       floor = tensorscope::DistributedQuantile(deviatorNorms, 0.5, controller);
       traceFloor = tensorscope::DistributedQuantile(traces, 0.5, controller);
+      // Never below what the rounding of the velocity gives a difference
+      // quotient over a cell, which no smoothing removes from the
+      // arithmetic (an exact field's topology below that is the rounding's).
+      const double h = tensorscope::TypicalCellSize(emptyPiece ? nullptr : input, controller);
+      const double rounding = tensorscope::RoundingLevel(emptyPiece ? nullptr : array, controller);
+      if (h > 0.0 && rounding > 0.0)
+      {
+        const double g = rounding / (std::sqrt(2.0) * h);
+        floor = std::max(floor, tensorscope::noise::MedianDeviatorNorm({ g, g, g }));
+        traceFloor = std::max(traceFloor, std::sqrt(1.5) * g * tensorscope::noise::NormalMedianAbsoluteDeviation);
+      }
     }
     else
     {

@@ -598,6 +598,11 @@ int vtkTensorSmoothing::RequestData(
     }
     noiseFloor = tensorscope::DistributedQuantile(norms, 0.5, collective);
     traceFloor = tensorscope::DistributedQuantile(traces, 0.5, collective);
+    // Never below the rounding of the input tensors, which the smoothing's
+    // arithmetic keeps.
+    const double rounding = tensorscope::RoundingLevel(hasData ? array : nullptr, collective);
+    noiseFloor = std::max(noiseFloor, tensorscope::TensorNoiseFloor(rounding));
+    traceFloor = std::max(traceFloor, std::sqrt(3.0) * rounding * tensorscope::noise::NormalMedianAbsoluteDeviation);
     double upstream = 0.0;
     const bool hasUpstream = tensorscope::GetFieldValue(input, tensorscope::NoiseFloorArrayName, upstream);
     if (!anyRank(!hasUpstream && hasData) && tensorscope::TensorNoiseFloor(sigma) > 0.0)

@@ -112,10 +112,15 @@ TEST(Noise, RateOfStrainEstimatesVelocityNoiseAndItsFloor)
       << "width " << width;
     EXPECT_GT(Field(strain, "TraceNoiseFloor"), 0.0);
   }
-  // An exact linear field: no residual, noise 0, floor 0 (an exact field).
-  auto exact = Strain(VelocityImage(16, 0.1, A, 0.0));
-  EXPECT_EQ(Field(exact, "VelocityNoise"), 0.0);
-  EXPECT_EQ(Field(exact, "NoiseFloor"), 0.0);
+  // An exact linear field: no residual; the level is the rounding of the
+  // doubles (one unit in the last place of the largest value over sqrt 12),
+  // and the floor what that gives a difference quotient over a cell.
+  auto image = VelocityImage(16, 0.1, A, 0.0);
+  auto exact = Strain(image);
+  vtkDataArray* u = image->GetPointData()->GetArray("Velocity");
+  EXPECT_DOUBLE_EQ(Field(exact, "VelocityNoise"), tensorscope::RoundingLevel(u, nullptr));
+  EXPECT_GT(Field(exact, "NoiseFloor"), 0.0);
+  EXPECT_LT(Field(exact, "NoiseFloor"), 1e-14);
 }
 
 // The Gaussian-weighted linear fit reproduces a linear field's gradient at
@@ -225,13 +230,15 @@ vtkSmartPointer<vtkDegenerateCurves> Curves(vtkDataSet* input, double minimumSig
 
 TEST(Noise, CurveSignificanceOfAnExactAndANoisyLine)
 {
-  // Exact: no noise, every robust curve significant; the z axis's robustness
-  // is its half gap at the largest circle, 4 cells (d = r).
+  // Exact: no noise but the rounding's, the curve significant; the z axis's
+  // robustness is its half gap at the largest circle, 4 cells (d = r).
   auto exact = Curves(LineField(21, 0.0));
   vtkPolyData* out = exact->GetOutput();
   ASSERT_EQ(out->GetNumberOfCells(), 1);
-  EXPECT_EQ(Field(out, "NoiseFloor"), 0.0);
+  EXPECT_GT(Field(out, "NoiseFloor"), 0.0);
+  EXPECT_LT(Field(out, "NoiseFloor"), 1e-15);
   EXPECT_EQ(Field(out, "NoiseFloorSource"), 0.0);
+  EXPECT_GT(out->GetCellData()->GetArray("Significance")->GetComponent(0, 0), 1e12);
   const double cell = 1.0 / 20.0;
   EXPECT_NEAR(out->GetCellData()->GetArray("Robustness")->GetComponent(0, 0), 4.0 * cell, 0.05 * cell);
   // Noisy: the floor estimated within 10% of white noise's, the axis still
@@ -308,9 +315,12 @@ TEST(Noise, EstimatorOnConstantZeroAndMissingFields)
   tensorscope::NoiseEstimate zero = tensorscope::EstimateNoise(image, u, xyz, nullptr);
   EXPECT_EQ(zero.Sigma, 0.0);
   EXPECT_EQ(zero.Residuals, 0);
-  u->Fill(3.5);
-  EXPECT_EQ(tensorscope::EstimateNoise(image, u, xyz, nullptr).Sigma, 0.0);
+  u->Fill(3.5); // a constant: no residual, the level is its rounding
+  u->Modified();
+  EXPECT_DOUBLE_EQ(tensorscope::EstimateNoise(image, u, xyz, nullptr).Sigma,
+    std::ldexp(1.0, 2 - 53) / std::sqrt(12.0));
   u->Fill(std::nan(""));
+  u->Modified();
   EXPECT_EQ(tensorscope::EstimateNoise(image, u, xyz, nullptr).Residuals, 0);
   EXPECT_EQ(tensorscope::EstimateNoise(nullptr, nullptr, xyz, nullptr).Residuals, 0);
   vtkNew<vtkImageData> empty;
