@@ -77,7 +77,7 @@ Options:
                     (glyphs.vtp, glyphs.png; thesis 6.3, Fig. 6.1b)
 Noise and scale (docs/noise.md):
   --smooth W        analyze the field at a scale: the rate of strain of the
-                    Gaussian-weighted linear fit of the velocity (a tensor:
+                    Gaussian-weighted quadratic fit of the velocity (a tensor:
                     Gaussian smoothing) of standard deviation W cells; 0:
                     none; auto (default): the width among 0, 1, 2, 3, 4 that
                     makes the most degenerate-curve length significant

@@ -1,7 +1,7 @@
 #include "vtkRateOfStrainTensor.h"
 
 #include "tsFilterSupport.h"
-#include "tsLocalLinearFit.h"
+#include "tsLocalPolynomialFit.h"
 #include "tsNoiseEstimate.h"
 #include "tsNoiseFloor.h"
 #include "tsSymmetricTensor.h"
@@ -97,7 +97,7 @@ vtkSmartPointer<vtkDataArray> FilterGradient(
 
 /**
  * The gradient at scale of the 3-component point array @p field (the
- * Gaussian-weighted linear fit, tsLocalLinearFit.h): on grids of standard
+ * Gaussian-weighted quadratic fit, tsLocalPolynomialFit.h): on grids of standard
  * deviation @p width cells in index space, with the Jacobian of the points
  * from the same fit (image data: its axes); else of @p width times
  * @p edgeLength in space, over the points within the cutoff. NaN where the
@@ -194,7 +194,7 @@ vtkSmartPointer<vtkDoubleArray> FitGradient(
         }
       }
       double row[9];
-      tensorscope::fit::FitPoint(offsets, weights, neighbourValues.data(), 3, row);
+      tensorscope::fit::FitPoint(offsets, weights, neighbourValues.data(), 3, s, row);
       std::copy_n(row, 9, g + 9 * i); // (component, d/dx): G(i, j) = du_i/dx_j
     }
   });
@@ -316,7 +316,7 @@ int vtkRateOfStrainTensor::RequestData(
   const bool isVelocity = !emptyPiece && array->GetNumberOfComponents() == 3;
   const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
 
-  // ---- the gradient operator (vtkGradientFilter or the linear fit at scale)
+  // ---- the gradient operator (vtkGradientFilter or the quadratic fit at scale)
   double edgeLength = 0.0;
   int extent[6];
   if (this->SmoothingWidth > 0.0 && !tensorscope::GridExtent(input, extent))

@@ -14,15 +14,18 @@
  * (6 components XX, YY, ZZ, XY, YZ, XZ); the output is then its symmetric part
  * (and the vorticity of its antisymmetric part).
  *
- * Scale (SmoothingWidth > 0): the velocity gradient is that of the
- * Gaussian-weighted least-squares linear fit around every point (first-order
- * normalized convolution, tsLocalLinearFit.h), of standard deviation
- * SmoothingWidth cells: in index units on image data, rectilinear and
- * structured grids (the fit of the coordinates gives the Jacobian, so the
- * chain rule is exact for linear fields), SmoothingWidth times the mean
- * edge length of the cells on other data sets. It is exact for linear fields
- * at boundaries and around holes, where smoothing and then differencing would
- * bend them, and averages white noise over about (2 sqrt(pi) s)^3 samples.
+ * Scale (SmoothingWidth > 0): the velocity gradient is the linear part of
+ * the Gaussian-weighted least-squares quadratic fit around every point
+ * (second-order normalized convolution, tsLocalPolynomialFit.h), of standard
+ * deviation SmoothingWidth cells: in index units on image data, rectilinear
+ * and structured grids (the fit of the coordinates gives the Jacobian, so
+ * the chain rule is exact for linear fields), SmoothingWidth times the mean
+ * edge length of the cells on other data sets. Inside the data it equals the
+ * linear fit's gradient and averages white noise over about
+ * (2 sqrt(pi) s)^3 samples; at boundaries, walls and holes it stays exact
+ * for quadratic fields, where the linear fit would give the slope of the
+ * neighbours' centroid and smoothing then differencing would bend even
+ * linear fields.
  *
  * Noise (EstimateNoise, on by default): the velocity's white-noise level is
  * estimated from the data before it is differentiated (tsNoiseEstimate.h:
@@ -106,7 +109,7 @@ public:
 
   ///@{
   /**
-   * Standard deviation, in cells, of the Gaussian-weighted linear fit whose
+   * Standard deviation, in cells, of the Gaussian-weighted fit whose
    * gradient is taken (see the class comment); 0 (the default) uses
    * vtkGradientFilter's. Needs a point-data velocity.
    */

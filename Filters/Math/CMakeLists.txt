@@ -14,7 +14,7 @@ vtk_module_add_module(TensorScope::Math HEADER_ONLY
     tsGeometryAwareNRoSy.h
     tsHugePages.h
     tsHyperstreamline.h
-    tsLocalLinearFit.h
+    tsLocalPolynomialFit.h
     tsNRoSy.h
     tsNRoSyBasisField.h
     tsNRoSyLIC.h

@@ -1,12 +1,12 @@
 // Unit tests of tsNoiseFloor.h (noise estimation from the data, the noise
-// floor of a deviator), tsLocalLinearFit.h (the gradient at a scale) and
+// floor of a deviator), tsLocalPolynomialFit.h (the gradient at a scale) and
 // tsCurveSignificance.h (the robustness bound of a degenerate curve from the
 // winding of its index, eq. 5.3). Known answers:
 // white noise of a known standard deviation added to smooth fields; closed
 // forms of the half gap around a degenerate line (d = r), a pair of wedges
 // (index +1 in all) and a wedge-trisector pair (index 0 in all).
 #include "tsCurveSignificance.h"
-#include "tsLocalLinearFit.h"
+#include "tsLocalPolynomialFit.h"
 #include "tsNoiseFloor.h"
 
 #include <gtest/gtest.h>
@@ -359,11 +359,11 @@ TEST(NoiseFloor, LowerQuartileResistsSignalResiduals)
   EXPECT_GT(median, 2.0);
 }
 
-// The Gaussian-weighted linear fit: exact for linear fields everywhere
-// (corners, faces, around holes), NaN where the valid samples span no 3D
+// The Gaussian-weighted fit: exact for linear fields everywhere (corners,
+// faces, around holes), NaN where the valid samples span no 3D
 // neighbourhood, and white noise averaged (its slope's variance is the
-// weighted least-squares one).
-TEST(LocalLinearFit, ExactForLinearFieldsAtBoundariesAndHoles)
+// weighted least-squares one of the linear fit).
+TEST(LocalPolynomialFit, ExactForLinearFieldsAtBoundariesAndHoles)
 {
   const std::array<std::int64_t, 3> dims = { 12, 9, 7 };
   const std::int64_t n = dims[0] * dims[1] * dims[2];
@@ -412,16 +412,16 @@ TEST(LocalLinearFit, ExactForLinearFieldsAtBoundariesAndHoles)
     values.push_back(3.0 + d.dot(Vector3(1.5, -2.0, 0.25)));
   }
   double grad[3];
-  ASSERT_TRUE(tensorscope::fit::FitPoint(offsets, weights, values.data(), 1, grad));
+  ASSERT_TRUE(tensorscope::fit::FitPoint(offsets, weights, values.data(), 1, 1.0, grad));
   EXPECT_NEAR(grad[0], 1.5, 1e-12);
   EXPECT_NEAR(grad[1], -2.0, 1e-12);
   EXPECT_NEAR(grad[2], 0.25, 1e-12);
   EXPECT_FALSE(tensorscope::fit::FitPoint({ Vector3::Zero(), Vector3(1, 0, 0) }, { 1.0, 1.0 },
-    values.data(), 1, grad));
+    values.data(), 1, 1.0, grad));
   EXPECT_TRUE(std::isnan(grad[0]));
 }
 
-TEST(LocalLinearFit, AveragesWhiteNoise)
+TEST(LocalPolynomialFit, AveragesWhiteNoise)
 {
   const std::array<std::int64_t, 3> dims = { 48, 48, 48 };
   const std::int64_t n = dims[0] * dims[1] * dims[2];
@@ -462,6 +462,85 @@ TEST(LocalLinearFit, AveragesWhiteNoise)
     }
   }
   EXPECT_NEAR(sum2 / double(count) / predicted, 1.0, 0.1);
+}
+
+// The quadratic fit's point: exact for quadratic fields at the boundary and
+// around holes too, where a linear fit's slope is that of the neighbours'
+// centroid (about s inside); the linear fit where fewer than three layers
+// leave the curvature undetermined; the same result whatever the slabs.
+TEST(LocalPolynomialFit, ExactForQuadraticFieldsAtBoundariesAndHoles)
+{
+  const std::array<std::int64_t, 3> dims = { 13, 10, 8 };
+  const std::int64_t n = dims[0] * dims[1] * dims[2];
+  auto f = [](double x, double y, double z) {
+    return 1.0 + 2.0 * x - 3.0 * y + 0.5 * z + 0.3 * x * x - 0.2 * y * z + 0.1 * z * z - 0.05 * x * y;
+  };
+  auto grad = [](double x, double y, double z) {
+    return Vector3(2.0 + 0.6 * x - 0.05 * y, -3.0 - 0.2 * z - 0.05 * x, 0.5 - 0.2 * y + 0.2 * z);
+  };
+  std::vector<double> v(n);
+  std::vector<unsigned char> mask(n, 1);
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    const double x = double(p % dims[0]), y = double((p / dims[0]) % dims[1]),
+                 z = double(p / (dims[0] * dims[1]));
+    v[p] = f(x, y, z);
+    mask[p] = p % 13 == 5 ? 0 : 1; // holes
+  }
+  auto serial = [](std::int64_t b, std::int64_t e, auto&& fn) { fn(b, e); };
+  for (double s : { 0.5, 1.5 })
+  {
+    std::vector<double> g(3 * n);
+    tensorscope::fit::FitGrid(dims, 1, v.data(), mask.data(), s, 3.0, g.data(), nullptr, serial);
+    double worst = 0.0;
+    for (std::int64_t p = 0; p < n; ++p)
+    {
+      const double x = double(p % dims[0]), y = double((p / dims[0]) % dims[1]),
+                   z = double(p / (dims[0] * dims[1]));
+      worst = std::max(worst, (Eigen::Map<const Vector3>(&g[3 * p]) - grad(x, y, z)).norm());
+    }
+    EXPECT_LT(worst, 1e-8) << "s = " << s;
+    // Slabs of a few planes give the very same numbers.
+    std::vector<double> sliced(3 * n);
+    tensorscope::fit::FitGrid(dims, 1, v.data(), mask.data(), s, 3.0, sliced.data(), nullptr, serial,
+      std::int64_t(45) * dims[0] * dims[1] * 8 * 6);
+    EXPECT_EQ(sliced, g) << "s = " << s;
+  }
+  // Two layers along z: no curvature there, the linear fit (exact for a
+  // linear field, finite).
+  const std::array<std::int64_t, 3> thin = { 7, 6, 2 };
+  std::vector<double> lin(7 * 6 * 2), gl(3 * lin.size());
+  for (std::size_t p = 0; p < lin.size(); ++p)
+  {
+    lin[p] = 4.0 - double(p % 7) + 2.5 * double((p / 7) % 6) + 3.0 * double(p / 42);
+  }
+  tensorscope::fit::FitGrid(thin, 1, lin.data(), nullptr, 1.0, 3.0, gl.data(), nullptr, serial);
+  for (std::size_t p = 0; p < lin.size(); ++p)
+  {
+    EXPECT_NEAR(gl[3 * p], -1.0, 1e-10);
+    EXPECT_NEAR(gl[3 * p + 1], 2.5, 1e-10);
+    EXPECT_NEAR(gl[3 * p + 2], 3.0, 1e-10);
+  }
+  // FitPoint: a one-sided scattered neighbourhood (a wall at z = 0 below
+  // the point) of a quadratic field, exact.
+  std::vector<Vector3> offsets;
+  std::vector<double> weights, values;
+  for (int i = -2; i <= 2; ++i)
+  {
+    for (int j = -2; j <= 2; ++j)
+    {
+      for (int k = 0; k <= 3; ++k)
+      {
+        const Vector3 d(0.5 * i + 0.05 * j, 0.5 * j - 0.03 * k, 0.5 * k + 0.02 * i);
+        offsets.push_back(d);
+        weights.push_back(std::exp(-0.5 * d.squaredNorm() / 0.49));
+        values.push_back(f(d[0], d[1], d[2]));
+      }
+    }
+  }
+  double gp[3];
+  ASSERT_TRUE(tensorscope::fit::FitPoint(offsets, weights, values.data(), 1, 0.7, gp));
+  EXPECT_LT((Eigen::Map<const Vector3>(gp) - grad(0, 0, 0)).norm(), 1e-9);
 }
 
 } // namespace

@@ -55,6 +55,8 @@ tensorscope_add_python_test(NAME Python.NRoSySurfaceLICMapper.BadInput SCRIPT te
 # Noise and significance (docs/noise.md): the degenerate curves of three
 # analytic flows under 1/5/10% velocity noise, with the CLI's defaults.
 tensorscope_add_python_test(NAME Python.NoiseRobustness SCRIPT test_noise_robustness.py TIMEOUT 1200)
+# What the scale does to the clean flows' curves.
+tensorscope_add_python_test(NAME Python.SmoothingBias SCRIPT test_smoothing_bias.py TIMEOUT 600)
 # The shared real data sets: stable significant curves under 1% noise, and
 # missing values (skipped when ../shared/data is absent).
 tensorscope_add_python_test(NAME Python.NoiseRealDataStability SCRIPT test_noise_real_data.py ARGS stability LABELS data TIMEOUT 1200)

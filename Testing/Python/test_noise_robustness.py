@@ -12,7 +12,10 @@ distinguishable (a curve weaker than that can be removed by a perturbation
 of the noise's size, so no method can tell it from noise), without their
 stretches whose own robustness is below that (which the noise can move
 freely: the Sullivan vortex's axis lines where they cross its nearly
-degenerate disk at z = 1, for one). Recall: the
+degenerate disk at z = 1, for one) and without their stretches lying in a
+face of the domain (the Sullivan vortex's circles in its symmetry plane
+z = 0: robust for the field's mirror continuation, but noise that is not
+symmetric pushes stretches of them out of the domain). Recall: the
 share of the reference points within one cell of a significant curve of
 the noisy run. Extras: significant noisy curves of which less than half
 lies within one cell of any clean curve. Required: recall >= 0.9 where
@@ -126,7 +129,13 @@ def case(name, level, seed):
     rpts, rlines = lines(ref)
     rob = vtk_to_numpy(ref.GetPointData().GetArray("Robustness")) if rlines else np.zeros(0)
     curve_rob = vtk_to_numpy(ref.GetCellData().GetArray("Robustness")) if rlines else np.zeros(0)
-    chosen = [l[rob[l] >= 3.0 * floor] for l, r_ in zip(rlines, curve_rob) if r_ >= 3.0 * floor]
+    # Stretches lying in a face of the domain are left out: their robustness
+    # is that of the field's mirror continuation (symmetric perturbations),
+    # and noise pushes them out of the domain in places.
+    lo, hi = np.array(image.GetBounds()[0::2]), np.array(image.GetBounds()[1::2])
+    spacing = np.array(image.GetSpacing())
+    inside = (np.minimum(rpts - lo, hi - rpts) >= 0.5 * spacing).all(axis=1) if rlines else np.zeros(0, bool)
+    chosen = [l[(rob[l] >= 3.0 * floor) & inside[l]] for l, r_ in zip(rlines, curve_rob) if r_ >= 3.0 * floor]
     ref_pts = rpts[np.concatenate(chosen)] if chosen else np.zeros((0, 3))
     recall = float("nan")
     if len(ref_pts):
