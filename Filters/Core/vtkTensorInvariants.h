@@ -30,8 +30,13 @@
  * does not depend on the number of threads. Composite inputs are processed
  * block by block.
  *
+ * Missing values: a tensor with a NaN or Inf component gets NaN invariants
+ * and class -1 (masked regions of measured data are not a reason to refuse
+ * the data set).
+ *
  * @warning Empty inputs, missing arrays, arrays with other than 6 or 9
- * components and arrays with NaN/Inf values are rejected with an error.
+ * components and arrays whose values are all missing are rejected with an
+ * error.
  *
  * @sa vtkRateOfStrainTensor vtkTensorGlyph
  */

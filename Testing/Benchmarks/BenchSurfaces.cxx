@@ -16,7 +16,7 @@
 // NoisyNeutralSurface: the Sullivan vortex at 56^3 (about 10^6 tetrahedra)
 // with white noise of 1% of its largest speed in each velocity component,
 // its rate of strain and the neutral surface: mode 0 the defaults (noise
-// floor estimated, triangle budget 4), mode 1 the noise features off
+// floor estimated, triangle budget 6), mode 1 the noise features off
 // (NoiseFloor 0, no budget: refinement and subdivision on the noise), mode 2
 // the budget alone (NoiseFloor 0). Prints time, triangles, crossed
 // tetrahedra, the noise floor and the noise-limited and uncertified counts.

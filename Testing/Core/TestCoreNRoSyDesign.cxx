@@ -1420,8 +1420,8 @@ double MeanConstraintDeviation(const tensorscope::GeometryAwareResult& res, int 
 // is kept); no two closer than d_sing (dual-graph geodesic distance between
 // singularity clusters, see tsGeometryAwareNRoSy.h); mean deviation from the
 // principal (constraint) direction at the constrained vertices below 10
-// degrees. The cases that still miss a criterion are listed (README: known
-// misses) and checked against their measured figures so that a regression
+// degrees. The cases that still miss a criterion are listed below and
+// checked against their measured figures so that a regression
 // shows; a listed case that starts to pass fails too (update the list).
 TEST(GeometryAwareNRoSy, SharedMeshes)
 {
@@ -1435,12 +1435,12 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
     int N;
     bool Distance, Alignment;
   };
-  // None at present (README); add { file, N, distance, alignment } entries
+  // None at present; add { file, N, distance, alignment } entries
   // for cases that miss.
   const std::vector<Miss> misses = {};
   // The raw singular triangles of the final field (what the singularity
   // filter shows): opposite-sign pairs closer than the clustering linkage
-  // (2.5 mean edge lengths; OppositeSingularityPairs), measured (README).
+  // (2.5 mean edge lengths; OppositeSingularityPairs), as measured.
   // Step 8 (SmoothOppositePairs) removes those whose cancellation keeps the
   // clusters and their distance; step 9 (SwarmRounds) cancels the swarms that
   // hide singularities closer than d_sing and collapses those, where the
@@ -1454,7 +1454,7 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
   // fandisk N = 6 62) and PeriodJumpCancellation (step 16; without it:
   // bunny N = 6 1, cow 50 / 82, fandisk N = 6 36, rocker-arm N = 6 2).
   // Exact, so that a regression, or a fix, shows:
-  // update the list and the README together.
+  // update the list and docs/nrosy-design.md together.
   struct Pairs
   {
     const char* File;
@@ -1528,11 +1528,11 @@ TEST(GeometryAwareNRoSy, SharedMeshes)
       EXPECT_NE(distanceOk, distanceMiss) << file << " N=" << n << ": min distance " << res.MinimumFinalDistance
                                           << " / d_sing " << res.SingularityDistance;
       EXPECT_NE(alignmentOk, alignmentMiss) << file << " N=" << n << ": mean deviation " << dev << " deg";
-      // Known misses must not get much worse than measured (README).
+      // Known misses must not get much worse than measured.
       EXPECT_LT(dev, 25.0) << file << " N=" << n;
       // Against the raw (unsmoothed) principal directions at the same
       // vertices: reported, bounded by the deviation plus what the smoothing
-      // moved the constraints (README: at most 15.7 degrees, cow N = 4).
+      // moved the constraints.
       std::printf("[ info ] %s N=%d: deviation %.2f deg, from the raw directions %.2f deg (constraints %.2f deg "
                   "from them)\n",
         file, n, dev, res.RawMeanDeviation, res.RawConstraintDeviation);
