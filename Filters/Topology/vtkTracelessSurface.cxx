@@ -19,6 +19,7 @@
 #include "vtkFlyingEdges3D.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -63,8 +64,9 @@ constexpr const char* KeptArrayName = "vtkTracelessSurface_Kept";
  * change above a few noise floors is the signal's. Missing points (trace
  * NaN, @p missing) take no part and get -1; so does a point whose
  * neighbours do not span 3D. Neighbours are summed in the lexicographic
- * order of their positions, so the value does not depend on point or cell
- * numbering (the same on every piece of a distributed data set).
+ * order of their positions (on images: of their offsets), so the value does
+ * not depend on point or cell numbering (the same on every piece of a
+ * distributed data set).
  */
 std::vector<double> TraceChange(vtkDataSet* input, const std::vector<double>& trace,
   const std::vector<char>& missing)
@@ -73,9 +75,18 @@ std::vector<double> TraceChange(vtkDataSet* input, const std::vector<double>& tr
   std::vector<double> change(n, -1.0);
   auto* image = vtkImageData::SafeDownCast(input);
   int dims[3] = { 0, 0, 0 };
+  Matrix3 axes = Matrix3::Identity(); // image: x = origin + axes ijk
+  Vector3 origin = Vector3::Zero();
   if (image)
   {
     image->GetDimensions(dims);
+    int extent[6];
+    image->GetExtent(extent);
+    const Eigen::Map<const Vector3> spacing(image->GetSpacing());
+    axes = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(image->GetDirectionMatrix()->GetData()) *
+      spacing.asDiagonal();
+    origin = Eigen::Map<const Vector3>(image->GetOrigin()) +
+      axes * Vector3(extent[0], extent[2], extent[4]);
   }
   else if (n > 0)
   {
@@ -85,6 +96,19 @@ std::vector<double> TraceChange(vtkDataSet* input, const std::vector<double>& tr
     double x[3];
     input->GetPoint(0, x);
   }
+  auto position = [&](vtkIdType q, double x[3]) {
+    if (image)
+    {
+      const Vector3 ijk(double(q % dims[0]), double((q / dims[0]) % dims[1]),
+        double(q / (vtkIdType(dims[0]) * dims[1])));
+      Eigen::Map<Vector3> out(x);
+      out = origin + axes * ijk;
+    }
+    else
+    {
+      input->GetPoint(q, x);
+    }
+  };
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     vtkNew<vtkIdList> cells, points;
     std::vector<vtkIdType> ring;
@@ -137,12 +161,17 @@ std::vector<double> TraceChange(vtkDataSet* input, const std::vector<double>& tr
         if (!missing[q])
         {
           std::array<double, 3> x;
-          input->GetPoint(q, x.data());
+          position(q, x.data());
           samples.emplace_back(x, trace[q]);
         }
       }
-      std::sort(samples.begin(), samples.end(),
-        [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (!image)
+      {
+        // In position order: the same sums whatever the mesh's point order
+        // (an image's ring comes in a fixed order already).
+        std::sort(samples.begin(), samples.end(),
+          [](const auto& a, const auto& b) { return a.first < b.first; });
+      }
       if (samples.size() < 4)
       {
         continue;
@@ -171,7 +200,7 @@ std::vector<double> TraceChange(vtkDataSet* input, const std::vector<double>& tr
       }
       const Vector3 g = a.ldlt().solve(b);
       double x[3];
-      input->GetPoint(i, x);
+      position(i, x);
       const Eigen::Map<const Vector3> xi(x);
       double largest = 0.0;
       for (const auto& sample : samples)
