@@ -146,45 +146,31 @@ constexpr double LinearPivot = 1e-9;
 /// Solves the fit from the Gram matrix @p g (10 x 10, basis order) and the
 /// right-hand sides @p r (10 x components): the quadratic fit where
 /// determined, else the linear one (the leading 4 x 4 block), else NaN.
-/// Writes the linear coefficients (components x 3) and the constant.
-template <class RHS>
-void Solve(const Eigen::Matrix<double, 10, 10>& g, const RHS& r, int components, double* gradient,
-  double* value)
+/// Writes the constant and the linear coefficients to @p a (4 x components).
+template <class RHS, class Out>
+void Solve(const Eigen::Matrix<double, 10, 10>& g, const RHS& r, int components, Out& a)
 {
   const Eigen::LDLT<Eigen::Matrix<double, 10, 10>> quadratic(g);
   if (Determined(quadratic, g, QuadraticPivot))
   {
     for (int c = 0; c < components; ++c)
     {
-      const Eigen::Matrix<double, 10, 1> a = quadratic.solve(r.col(c));
-      std::copy_n(a.data() + 1, 3, gradient + 3 * c);
-      if (value)
-      {
-        value[c] = a[0];
-      }
+      a.col(c) = quadratic.solve(r.col(c)).template head<4>();
     }
     return;
   }
   const Eigen::Matrix4d g4 = g.template topLeftCorner<4, 4>();
   const Eigen::LDLT<Eigen::Matrix4d> linear(g4);
   const bool ok = Determined(linear, g4, LinearPivot);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int c = 0; c < components; ++c)
   {
-    if (!ok)
+    if (ok)
     {
-      std::fill_n(gradient + 3 * c, 3, nan);
-      if (value)
-      {
-        value[c] = nan;
-      }
-      continue;
+      a.col(c) = linear.solve(Eigen::Vector4d(r.col(c).template head<4>()));
     }
-    const Eigen::Vector4d a = linear.solve(Eigen::Vector4d(r.col(c).template head<4>()));
-    std::copy_n(a.data() + 1, 3, gradient + 3 * c);
-    if (value)
+    else
     {
-      value[c] = a[0];
+      a.col(c).setConstant(std::numeric_limits<double>::quiet_NaN());
     }
   }
 }
@@ -205,6 +191,11 @@ constexpr std::int64_t FitGridMemory = std::int64_t(256) << 20;
  * computed by one thread in a fixed order, and the slabs (of at most
  * @p memory bytes of work) do not change any sum, so the result depends on
  * neither.
+ *
+ * Without missing samples the mask moments are products of 1D sums that
+ * depend only on a point's distances to the grid's faces (up to the kernel
+ * radius), so the normal equations are solved once per such class of
+ * points and only the 10 value moments per component are correlated.
  */
 template <class For>
 void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const double* values,
@@ -217,7 +208,21 @@ void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const doub
     return;
   }
   const int nc = components;
-  const int channels = 35 + 10 * nc;
+  auto validAt = [&](std::int64_t q) {
+    bool valid = !mask || mask[q];
+    for (int c = 0; c < nc && valid; ++c)
+    {
+      valid = std::isfinite(values[q * nc + c]);
+    }
+    return valid;
+  };
+  bool complete = true;
+  for (std::int64_t q = 0; q < n && complete; ++q)
+  {
+    complete = validAt(q);
+  }
+  const int maskChannels = complete ? 0 : 35;
+  const int channels = maskChannels + 10 * nc;
   const std::int64_t radius = KernelRadius(sigma, cutoff);
   // Offsets in units of s: moments of order up to 4 stay of one size.
   std::vector<double> kernels[5];
@@ -228,6 +233,67 @@ void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const doub
     {
       const double x = double(d) / sigma;
       kernels[o][d + radius] = std::exp(-0.5 * x * x) * std::pow(x, o);
+    }
+  }
+  // Complete data: per axis, the class of each index (its distances to the
+  // two faces, clamped at the radius) and each class's 1D moments; per
+  // combination of classes, the rows of the solution operator giving the
+  // constant and the gradient (4 x 10; NaN where undetermined).
+  std::array<std::vector<int>, 3> classOf;
+  std::array<std::vector<std::array<double, 5>>, 3> classMoments;
+  std::vector<Eigen::Matrix<double, 4, 10>> operators;
+  if (complete)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+      classOf[axis].resize(static_cast<std::size_t>(dims[axis]));
+      for (std::int64_t t = 0; t < dims[axis]; ++t)
+      {
+        const std::pair<std::int64_t, std::int64_t> key(
+          std::min(t, radius), std::min(dims[axis] - 1 - t, radius));
+        auto found = std::find(keys.begin(), keys.end(), key);
+        if (found == keys.end())
+        {
+          keys.push_back(key);
+          std::array<double, 5> m{};
+          for (int o = 0; o < 5; ++o)
+          {
+            for (std::int64_t d = -key.first; d <= key.second; ++d)
+            {
+              m[o] += kernels[o][d + radius];
+            }
+          }
+          classMoments[axis].push_back(m);
+          found = keys.end() - 1;
+        }
+        classOf[axis][t] = static_cast<int>(found - keys.begin());
+      }
+    }
+    const std::size_t cx = classMoments[0].size(), cy = classMoments[1].size(),
+                      cz = classMoments[2].size();
+    operators.resize(cx * cy * cz);
+    for (std::size_t z = 0; z < cz; ++z)
+    {
+      for (std::size_t y = 0; y < cy; ++y)
+      {
+        for (std::size_t x = 0; x < cx; ++x)
+        {
+          Eigen::Matrix<double, 10, 10> g;
+          for (int i = 0; i < 10; ++i)
+          {
+            for (int j = 0; j < 10; ++j)
+            {
+              const int* a = detail::Basis[i];
+              const int* b = detail::Basis[j];
+              g(i, j) = classMoments[0][x][a[0] + b[0]] * classMoments[1][y][a[1] + b[1]] *
+                classMoments[2][z][a[2] + b[2]];
+            }
+          }
+          detail::Solve(g, Eigen::Matrix<double, 10, 10>::Identity(), 10,
+            operators[(z * cy + y) * cx + x]);
+        }
+      }
     }
   }
   // Slabs of output planes along k, each with its R planes of halo.
@@ -249,16 +315,11 @@ void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const doub
       for (std::int64_t p = begin; p < end; ++p)
       {
         const std::int64_t q = base + p;
-        bool valid = !mask || mask[q];
-        for (int c = 0; c < nc && valid; ++c)
-        {
-          valid = std::isfinite(values[q * nc + c]);
-        }
-        if (!valid)
+        if (!complete && !validAt(q))
         {
           continue;
         }
-        for (int c = 0; c < 35; ++c)
+        for (int c = 0; c < maskChannels; ++c)
         {
           work[c * m + p] = 1.0;
         }
@@ -266,7 +327,7 @@ void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const doub
         {
           for (int b = 0; b < 10; ++b)
           {
-            work[(35 + 10 * c + b) * m + p] = values[q * nc + c];
+            work[(maskChannels + 10 * c + b) * m + p] = values[q * nc + c];
           }
         }
       }
@@ -293,7 +354,8 @@ void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const doub
           {
             first = (line / dims[0]) * plane + line % dims[0];
           }
-          const int order = c < 35 ? detail::Moments.Orders[c][axis] : detail::Basis[(c - 35) % 10][axis];
+          const int order = c < maskChannels ? detail::Moments.Orders[c][axis]
+                                             : detail::Basis[(c - maskChannels) % 10][axis];
           detail::CorrelateLine(work.data() + c * m + first, length, stride[axis], kernels, order, scratch);
         }
       });
@@ -303,34 +365,46 @@ void FitGrid(const std::array<std::int64_t, 3>& dims, int components, const doub
     parallelFor(k0 * plane, k1 * plane, [&](std::int64_t begin, std::int64_t end) {
       Eigen::Matrix<double, 10, 10> g;
       Eigen::Matrix<double, 10, Eigen::Dynamic> r(10, nc);
-      std::vector<double> fitted(static_cast<std::size_t>(nc));
+      Eigen::Matrix<double, 4, Eigen::Dynamic> a(4, nc);
       for (std::int64_t q = begin; q < end; ++q)
       {
         const std::int64_t p = q - k0 * plane + offset;
         for (int i = 0; i < 10; ++i)
         {
-          for (int j = 0; j < 10; ++j)
-          {
-            const int* a = detail::Basis[i];
-            const int* b = detail::Basis[j];
-            g(i, j) = work[detail::MomentIndex(a[0] + b[0], a[1] + b[1], a[2] + b[2]) * m + p];
-          }
           for (int c = 0; c < nc; ++c)
           {
-            r(i, c) = work[(35 + 10 * c + i) * m + p];
+            r(i, c) = work[(maskChannels + 10 * c + i) * m + p];
           }
         }
-        double* out = gradient + q * nc * 3;
-        detail::Solve(g, r, nc, out, value ? fitted.data() : nullptr);
+        if (complete)
+        {
+          const std::size_t x = classOf[0][q % dims[0]], y = classOf[1][(q / dims[0]) % dims[1]],
+                            z = classOf[2][q / plane];
+          a.noalias() = operators[(z * classMoments[1].size() + y) * classMoments[0].size() + x] * r;
+        }
+        else
+        {
+          for (int i = 0; i < 10; ++i)
+          {
+            for (int j = 0; j < 10; ++j)
+            {
+              const int* u = detail::Basis[i];
+              const int* v = detail::Basis[j];
+              g(i, j) = work[detail::MomentIndex(u[0] + v[0], u[1] + v[1], u[2] + v[2]) * m + p];
+            }
+          }
+          detail::Solve(g, r, nc, a);
+        }
         for (int c = 0; c < nc; ++c)
         {
-          for (int a = 0; a < 3; ++a)
+          double* out = gradient + (q * nc + c) * 3;
+          for (int k = 0; k < 3; ++k)
           {
-            out[3 * c + a] /= sigma; // back from units of s to index units
+            out[k] = a(1 + k, c) / sigma; // back from units of s to index units
           }
           if (value)
           {
-            value[q * nc + c] = fitted[c];
+            value[q * nc + c] = a(0, c);
           }
         }
       }
@@ -371,10 +445,14 @@ inline bool FitPoint(const std::vector<Eigen::Vector3d>& offsets, const std::vec
       r.col(c) += w * values[j * components + c] * phi;
     }
   }
-  detail::Solve(g, r, components, gradient, nullptr);
-  for (int k = 0; k < 3 * components; ++k)
+  Eigen::Matrix<double, 4, Eigen::Dynamic> a(4, components);
+  detail::Solve(g, r, components, a);
+  for (int c = 0; c < components; ++c)
   {
-    gradient[k] *= unit;
+    for (int k = 0; k < 3; ++k)
+    {
+      gradient[3 * c + k] = a(1 + k, c) * unit;
+    }
   }
   return std::isfinite(gradient[0]);
 }

@@ -506,6 +506,30 @@ TEST(LocalPolynomialFit, ExactForQuadraticFieldsAtBoundariesAndHoles)
       std::int64_t(45) * dims[0] * dims[1] * 8 * 6);
     EXPECT_EQ(sliced, g) << "s = " << s;
   }
+  // Complete data (no mask, no missing value) takes the per-class solution:
+  // exact too, and the general path's numbers where one missing value far
+  // away sends the grid there.
+  for (double s : { 0.5, 1.5 })
+  {
+    std::vector<double> g(3 * n), general(3 * n);
+    tensorscope::fit::FitGrid(dims, 1, v.data(), nullptr, s, 3.0, g.data(), nullptr, serial);
+    std::vector<double> holed = v;
+    holed[n - 1] = std::nan(""); // the far corner
+    tensorscope::fit::FitGrid(dims, 1, holed.data(), nullptr, s, 3.0, general.data(), nullptr, serial);
+    const std::int64_t r = tensorscope::fit::KernelRadius(s, 3.0);
+    double worst = 0.0, apart = 0.0;
+    for (std::int64_t p = 0; p < n; ++p)
+    {
+      const std::int64_t x = p % dims[0], y = (p / dims[0]) % dims[1], z = p / (dims[0] * dims[1]);
+      worst = std::max(worst, (Eigen::Map<const Vector3>(&g[3 * p]) - grad(x, y, z)).norm());
+      if (std::max({ dims[0] - 1 - x, dims[1] - 1 - y, dims[2] - 1 - z }) > r)
+      {
+        apart = std::max(apart, (Eigen::Map<const Vector3>(&g[3 * p]) - Eigen::Map<const Vector3>(&general[3 * p])).norm());
+      }
+    }
+    EXPECT_LT(worst, 1e-8) << "s = " << s;
+    EXPECT_LT(apart, 1e-10) << "s = " << s;
+  }
   // Two layers along z: no curvature there, the linear fit (exact for a
   // linear field, finite).
   const std::array<std::int64_t, 3> thin = { 7, 6, 2 };
