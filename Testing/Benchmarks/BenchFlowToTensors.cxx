@@ -1,5 +1,7 @@
 // Rate of strain + tensor invariants on Crawfis' tornado at 128^3 (issue #2),
 // with 1 and 2 threads. Prints points per second for each stage and for both.
+// The rate of strain at the native scale and at SmoothingWidth 2 (the local
+// quadratic fit), both with the noise estimate (the default).
 // Also the Gaussian smoothing of the 9-component rate of strain at
 // StandardDeviation 1 and 2 (vtkTensorSmoothing).
 //   BenchFlowToTensors [--benchmark_filter=...] [--dims=N]
@@ -53,10 +55,12 @@ void RateOfStrain(benchmark::State& state)
   {
     vtkNew<vtkRateOfStrainTensor> strain;
     strain->SetInputData(input);
+    strain->SetSmoothingWidth(double(state.range(1)));
     strain->Update();
     benchmark::DoNotOptimize(strain->GetOutput());
   }
   Report(state, input->GetNumberOfPoints());
+  state.counters["width"] = double(state.range(1));
 }
 
 void Invariants(benchmark::State& state)
@@ -115,7 +119,7 @@ void Smoothing(benchmark::State& state)
 }
 }
 
-BENCHMARK(RateOfStrain)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(RateOfStrain)->Args({ 1, 0 })->Args({ 2, 0 })->Args({ 1, 2 })->Args({ 2, 2 })->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Invariants)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(RateOfStrainAndInvariants)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Smoothing)->Args({ 1, 1 })->Args({ 2, 1 })->Args({ 1, 2 })->Args({ 2, 2 })
