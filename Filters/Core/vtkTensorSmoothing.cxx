@@ -235,12 +235,7 @@ int vtkTensorSmoothing::RequestData(
     }
   }
   auto anyRank = [&](bool local) {
-    int mine = local ? 1 : 0, any = mine;
-    if (distributed)
-    {
-      controller->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
-    }
-    return any != 0;
+    return tensorscope::AnyProcess(local, distributed ? controller : nullptr);
   };
   if (anyRank(!problem.empty()))
   {

@@ -498,29 +498,32 @@ int vtkNeutralSurface::RequestData(
   const vtkIdType chunks = (units + chunk - 1) / chunk;
   std::vector<std::vector<vtkIdType>> chunkSurvivors(chunks);
   std::vector<vtkIdType> chunkMissing(chunks, 0), chunkNoise(chunks, 0);
+  // One tetrahedron of chunk c from its stored or interpolated deviators:
+  // missing, below the noise, or kept.
+  auto classify = [&](vtkIdType c, vtkIdType t, ns::Tensor6 a[4]) {
+    if (mesh.TetMissing(t))
+    {
+      ++chunkMissing[c];
+      return;
+    }
+    deviators(t, a);
+    if (noisy(a))
+    {
+      ++chunkNoise[c];
+    }
+    else if (keep(a))
+    {
+      chunkSurvivors[c].push_back(t);
+    }
+  };
   auto cullTets = [&](vtkIdType c) {
     ns::Tensor6 a[4];
-    auto& found = chunkSurvivors[c];
     const vtkIdType stop = std::min(tets, (c + 1) * chunk);
     for (vtkIdType t = c * chunk; t < stop; ++t)
     {
-      if (mesh.Skipped(t))
+      if (!mesh.Skipped(t))
       {
-        continue;
-      }
-      if (mesh.TetMissing(t))
-      {
-        ++chunkMissing[c];
-        continue;
-      }
-      deviators(t, a);
-      if (noisy(a))
-      {
-        ++chunkNoise[c];
-      }
-      else if (keep(a))
-      {
-        found.push_back(t);
+        classify(c, t, a);
       }
     }
   };
@@ -551,20 +554,7 @@ int vtkNeutralSurface::RequestData(
       {
         for (vtkIdType t = 6 * v; t < 6 * v + 6; ++t)
         {
-          if (mesh.TetMissing(t))
-          {
-            ++chunkMissing[c];
-            continue;
-          }
-          deviators(t, a);
-          if (noisy(a))
-          {
-            ++chunkNoise[c];
-          }
-          else if (keep(a))
-          {
-            found.push_back(t);
-          }
+          classify(c, t, a);
         }
         previous = -2;
         continue;
