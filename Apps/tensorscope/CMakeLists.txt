@@ -33,24 +33,13 @@ add_executable(tensorscope
   tsRoSyJob.cxx
   tsRoSyPicture.cxx
   tsRoSyDesignJob.cxx)
+# (the analysis library brings the filters and VTK modules it links publicly)
 target_link_libraries(tensorscope PRIVATE
   tensorscope_analyze
-  TensorScope::FiltersCore
-  TensorScope::FiltersSources
-  TensorScope::FiltersTopology
-  TensorScope::FiltersStreamlines
-  TensorScope::FiltersGlyphs
   TensorScope::FiltersNRoSyLIC
   TensorScope::RenderingNRoSyLIC
   TensorScope::FiltersNRoSy
-  TensorScope::FiltersNRoSyDesign
-  TensorScope::Math
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources
-  VTK::IOLegacy VTK::IOXML VTK::IOParallelXML VTK::IOExodus VTK::IOImage
-  VTK::IOParallel VTK::IOEnSight
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::RenderingAnnotation VTK::InteractionStyle)
+  TensorScope::FiltersNRoSyDesign)
 target_compile_options(tensorscope PRIVATE ${TENSORSCOPE_WARNING_FLAGS})
 target_compile_definitions(tensorscope PRIVATE TENSORSCOPE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS tensorscope MODULES
